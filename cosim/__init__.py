@@ -1,0 +1,1 @@
+"""The co-simulation master: scenarios, FMU slaves, stepping loop, observers, analysis, CLI."""

@@ -1,0 +1,77 @@
+"""The ``cosim`` command line: a thin layer over importable functions.
+
+Each sub-command lives in a module ``cosim.cmd_<name>`` that provides
+``register(subparsers)``; the parser it adds sets ``func`` to a callable taking the
+parsed arguments and returning an exit code.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+import traceback
+
+from cosim.errors import CosimError
+
+# Sub-command modules, in the order `cosim --help` lists them.
+COMMAND_MODULES = (
+    "cosim.cmd_run",
+    "cosim.cmd_analyze",
+    "cosim.cmd_design",
+    "cosim.cmd_sweep",
+    "cosim.cmd_check_fmu",
+    "cosim.cmd_plant",
+)
+
+
+class _Parser(argparse.ArgumentParser):
+    """Argument parser whose usage errors exit with code 2 and a one-line message."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.print_usage(sys.stderr)
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Build the ``cosim`` parser with every sub-command that is installed."""
+    parser = _Parser(
+        prog="cosim",
+        description="Co-simulation toolchain for UAV collision avoidance.",
+    )
+    parser.add_argument(
+        "--debug", action="store_true", help="show the full traceback of an error"
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name == name:  # that sub-command is not written yet
+                continue
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; return the process exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help(sys.stderr)
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except CosimError as exc:
+        if args.debug:
+            traceback.print_exc()
+        print(f"cosim: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print("cosim: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
