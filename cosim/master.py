@@ -1,0 +1,292 @@
+"""The stepped master: manipulators act, the plant steps, observers are told.
+
+Shaped like libcosim's ``execution::step()``. For each integer step ``k`` (simulated
+time ``t = t0 + k h``, never summed):
+
+1. read the plant outputs at ``t``;
+2. manipulators act: scenario events and the data link decide what guidance knows of
+   each target; guidance runs every ``guidance_every`` steps; the tracker turns the
+   desired direction into ``phi_com, theta_com`` and writes them to the plant;
+3. the plant does its step from ``t`` to ``t + h`` (commands held over the step);
+4. every observer sees ``step_complete`` with the step's record.
+
+After the last step the final state (``k = n``) is read and shown to the observers too.
+Nothing inside the loop prints; progress, logging and the summary are observers.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+import guidance
+from cosim.errors import RunError
+from cosim.plantsys import Plant
+from cosim.scenario import Scenario
+
+PHASES = ("read", "datalink", "guidance", "tracker", "fmu", "observers")
+
+
+@dataclass
+class StepRecord:
+    """What one step did. One instance is reused for every step: copy what you keep."""
+
+    k: int
+    t: float
+    own: np.ndarray  # (10,) x, y, z, vx, vy, vz, psi, theta, phi, V_H at t
+    targets: np.ndarray  # (N, 6) true target states at t
+    known: np.ndarray  # (N,) bool: guidance knows the target at t
+    reports: np.ndarray  # (N, 6) what guidance uses for each target
+    phi_com: float = 0.0
+    theta_com: float = 0.0
+    direction: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    decision: guidance.Decision | None = None  # set on steps where guidance ran
+    timing_ns: np.ndarray = field(default_factory=lambda: np.zeros(len(PHASES), np.int64))
+    final: bool = False
+
+
+@dataclass(frozen=True)
+class RunContext:
+    """What observers learn before the first step."""
+
+    scenario: Scenario
+    gains: object
+    margin: float
+    target_names: tuple[str, ...]
+    semi_axes: np.ndarray  # (N, 3) true semi-axes
+    predicted_entry_s: np.ndarray  # (N,) along the unmodified straight path, nan if none
+    provenance: dict[str, str]
+
+
+class Observer(Protocol):
+    """Told about the run; must not change it."""
+
+    def simulation_initialized(self, ctx: RunContext) -> None: ...
+    def step_complete(self, rec: StepRecord) -> None: ...
+    def simulation_finished(self, status: str, error: str | None) -> None: ...
+
+
+def predicted_entries(scn: Scenario) -> np.ndarray:
+    """Entry time of each target's ellipsoid along the unmodified straight path (s)."""
+    if not scn.targets:
+        return np.zeros(0)
+    p_t = np.array([t.position for t in scn.targets])
+    v_t = np.array([t.velocity for t in scn.targets])
+    axes = np.array([t.semi_axes for t in scn.targets])
+    data = guidance.conflicts(scn.position - p_t, scn.velocity - v_t, axes)
+    t_entry = np.where(data.conflict & (data.t_exit >= 0), np.maximum(data.t_entry, 0.0), np.nan)
+    return scn.start_s + t_entry
+
+
+class DataLink:
+    """What guidance knows of each target: sampled reports delivered after a latency.
+
+    Reports of all targets are sampled every ``every`` steps and delivered
+    ``latency_steps`` later; a target is reported only once it has appeared
+    (``appear_s``) and, with a sensor range, while it is within range. With
+    ``extrapolate`` the receiver dead-reckons each report to the current time.
+    """
+
+    def __init__(self, scn: Scenario) -> None:
+        n = len(scn.targets)
+        self.every = scn.datalink_every
+        self.latency = scn.latency_steps
+        self.extrapolate = scn.datalink_extrapolate
+        self.range = scn.range_m
+        self.appear = np.array([t.appear_s for t in scn.targets], float)
+        self.ideal = self.every == 1 and self.latency == 0 and self.range is None
+        self.ideal = self.ideal and not np.any(self.appear > scn.start_s)
+        self.queue: deque[tuple[int, float, np.ndarray, np.ndarray]] = deque()
+        self.reports = np.zeros((n, 6))
+        self.report_t = np.full(n, np.nan)
+        self.known = np.zeros(n, bool)
+        self.out = np.zeros((n, 6))
+
+    def update(self, k: int, t: float, own: np.ndarray, targets: np.ndarray) -> None:
+        """Sample and deliver reports for step ``k`` at time ``t``."""
+        if self.ideal:
+            self.out[:] = targets
+            self.known[:] = True
+            return
+        if k % self.every == 0:
+            visible = self.appear <= t + 1e-12
+            if self.range is not None:
+                visible &= np.linalg.norm(targets[:, :3] - own[:3], axis=1) <= self.range
+            self.queue.append((k + self.latency, t, targets.copy(), visible))
+        while self.queue and self.queue[0][0] <= k:
+            _, ts, states, visible = self.queue.popleft()
+            self.reports[visible] = states[visible]
+            self.report_t[visible] = ts
+            self.known |= visible
+        self.out[:] = self.reports
+        if self.extrapolate and self.known.any():
+            dt = np.where(self.known, t - self.report_t, 0.0)
+            self.out[:, :3] += self.reports[:, 3:] * dt[:, None]
+
+
+class Master:
+    """Runs one scenario on one plant with guidance and tracker in the loop."""
+
+    def __init__(
+        self,
+        scn: Scenario,
+        plant: Plant,
+        gains: object,
+        margin: float,
+        observers: list[Observer] | None = None,
+    ) -> None:
+        from guidance.tracker import Tracker
+
+        self.scn = scn
+        self.plant = plant
+        self.gains = gains
+        self.margin = margin
+        self.observers = list(observers or [])
+        self.tracker = Tracker(gains, scn.bank_limit_rad, scn.pitch_limit_rad)
+        self.datalink = DataLink(scn)
+        self.semi_axes = np.array([t.semi_axes for t in scn.targets]).reshape(-1, 3)
+        self.interrupted = False
+
+    def context(self) -> RunContext:
+        return RunContext(
+            scenario=self.scn,
+            gains=self.gains,
+            margin=self.margin,
+            target_names=tuple(t.name for t in self.scn.targets),
+            semi_axes=self.semi_axes,
+            predicted_entry_s=predicted_entries(self.scn),
+            provenance=dict(self.plant.provenance),
+        )
+
+    def _nominal(self, p_own: np.ndarray) -> np.ndarray:
+        scn = self.scn
+        if scn.goal is None:
+            return scn.nominal_direction
+        d = scn.goal - p_own
+        norm = float(np.linalg.norm(d))
+        return scn.nominal_direction if norm < 1e-9 else d / norm
+
+    def run(self) -> str:
+        """Run to the end (or until interrupted); return "complete" or "interrupted".
+
+        Raises RunError on a plant fault; observers have been told either way.
+        """
+        scn = self.scn
+        plant = self.plant
+        plant.setup(scn)
+        ctx = self.context()
+        for obs in self.observers:
+            obs.simulation_initialized(ctx)
+        status, error = "complete", None
+        try:
+            self._loop()
+            if self.interrupted:
+                status = "interrupted"
+        except KeyboardInterrupt:
+            status = "interrupted"
+        except RunError as exc:
+            status, error = "failed", str(exc)
+            raise
+        finally:
+            for obs in self.observers:
+                obs.simulation_finished(status, error)
+            plant.terminate()
+        return status
+
+    def _loop(self) -> None:
+        scn = self.scn
+        plant, tracker, datalink = self.plant, self.tracker, self.datalink
+        observers = self.observers
+        n, h, t0 = scn.n_steps, scn.step_s, scn.start_s
+        g_every = scn.guidance_every
+        mode = scn.guidance_mode
+        speed = scn.speed
+        axes = self.semi_axes
+        margin = self.margin
+        look_ahead = scn.look_ahead_s
+        seed = scn.seed
+        n_t = len(scn.targets)
+        clock = time.perf_counter_ns
+        isfinite = math.isfinite
+
+        own0, tg0 = plant.read()
+        rec = StepRecord(
+            k=0, t=t0, own=own0, targets=tg0, known=datalink.known, reports=datalink.out
+        )
+        timing = rec.timing_ns
+        direction = scn.velocity / speed
+        rec.direction = direction
+        phi_com = theta_com = 0.0
+        for k in range(n + 1):
+            c0 = clock()
+            t = t0 + k * h
+            own, targets = plant.read()
+            if not isfinite(own.sum()) or (n_t and not isfinite(targets.sum())):
+                bad = [
+                    name for name, val in zip(_own_names(), own, strict=True) if not isfinite(val)
+                ]
+                raise RunError(
+                    f"the plant returned non-finite outputs at step {k} "
+                    f"(t = {t:.6f} s): {', '.join(bad) or 'target states'}"
+                )
+            rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
+            rec.decision = None
+            rec.final = k == n
+            c1 = clock()
+            if n_t:
+                datalink.update(k, t, own, targets)
+            c2 = clock()
+            if k % g_every == 0 and mode != "off" and not rec.final:
+                known = datalink.known
+                nominal = self._nominal(own[:3])
+                if known.any():
+                    rep = datalink.out[known]
+                    dec = guidance.resolve(
+                        own[:3],
+                        speed,
+                        nominal,
+                        rep[:, :3],
+                        rep[:, 3:],
+                        axes[known],
+                        mode=mode,
+                        look_ahead_s=look_ahead,
+                        margin=margin,
+                        current=own[3:6] / speed,
+                        seed=seed,
+                    )
+                    direction = dec.direction
+                else:
+                    dec = None
+                    direction = nominal
+                rec.decision = dec
+                rec.direction = direction
+            c3 = clock()
+            if not rec.final:
+                phi_com, theta_com = tracker.command(direction, own[6], own[7], own[8], own[9])
+                rec.phi_com, rec.theta_com = phi_com, theta_com
+                plant.write(phi_com, theta_com)
+            c4 = clock()
+            if not rec.final:
+                plant.do_step(t, h)
+            c5 = clock()
+            timing[0] = c1 - c0
+            timing[1] = c2 - c1
+            timing[2] = c3 - c2
+            timing[3] = c4 - c3
+            timing[4] = c5 - c4
+            for obs in observers:
+                obs.step_complete(rec)
+            timing[5] = clock() - c5  # observers see the previous step's observer time
+            if self.interrupted:
+                return
+
+
+def _own_names() -> tuple[str, ...]:
+    from cosim.plantsys import OWN_ROLES
+
+    return OWN_ROLES

@@ -1,0 +1,502 @@
+"""The MCAP log of a run, written with foxglove-sdk, read back with ``mcap``.
+
+One file a run; message log time is simulated time in nanoseconds. Topics (JSON with
+embedded JSON Schemas, except the scene):
+
+``/ownship/state``   every step: t, x, y, z [m], vx, vy, vz [m/s], psi, theta, phi [rad], V_H
+``/control``         every step: phi_com, phi, theta_com, theta [rad] (commanded vs achieved)
+``/guidance``        each guidance update: mode, status, desired direction, heading and
+                     flight-path commands, conflicting and known targets, predicted entries
+``/targets/<name>``  every step: true position and velocity, whether guidance knows it,
+                     conflict data (A, B, C, upcoming, conflict, t_entry_s, t_exit_s) of the
+                     current own velocity against the true ellipsoid, signed miss distance
+``/timing``          every step: wall-clock microseconds of each phase of the step
+``/scene``           foxglove.SceneUpdate: the ellipsoids, the UAV and its trail (3D panel)
+
+Per-step rows are buffered for ``batch`` steps and then computed and written together
+(the conflict data and miss distances vectorised); the writer is flushed every
+``flush_every`` steps so a killed run leaves every finished chunk readable.
+Attachments: ``scenario.yaml``, ``gains.yaml``, ``provenance.json``, and at the end
+``summary.json``; metadata records ``provenance`` and ``run`` (status, error, summary).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import math
+import pathlib
+import platform
+import time
+from importlib import metadata as _md
+
+import numpy as np
+import yaml
+
+import guidance
+from cosim.master import PHASES, RunContext, StepRecord
+
+OWN_FIELDS = ("t", "x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")
+CONTROL_FIELDS = ("phi_com", "phi", "theta_com", "theta")
+TARGET_FIELDS = (
+    "x",
+    "y",
+    "z",
+    "vx",
+    "vy",
+    "vz",
+    "known",
+    "A",
+    "B",
+    "C",
+    "upcoming",
+    "conflict",
+    "t_entry_s",
+    "t_exit_s",
+    "miss_distance_m",
+)
+TIMING_FIELDS = (*[f"{p}_us" for p in PHASES], "total_us")
+
+_UNITS = {
+    "t": "s",
+    "x": "m",
+    "y": "m",
+    "z": "m",
+    "vx": "m/s",
+    "vy": "m/s",
+    "vz": "m/s",
+    "psi": "rad",
+    "theta": "rad",
+    "phi": "rad",
+    "V_H": "m/s",
+    "phi_com": "rad",
+    "theta_com": "rad",
+    "t_entry_s": "s",
+    "t_exit_s": "s",
+    "miss_distance_m": "m",
+}
+
+
+def _number_schema(
+    title: str,
+    fields: tuple[str, ...],
+    nullable: tuple[str, ...] = (),
+    booleans: tuple[str, ...] = (),
+) -> dict:
+    props = {}
+    for f in fields:
+        if f in booleans:
+            props[f] = {"type": "boolean"}
+        elif f in nullable:
+            props[f] = {"type": ["number", "null"]}
+        else:
+            props[f] = {"type": "number"}
+        if f in _UNITS:
+            props[f]["description"] = f"[{_UNITS[f]}]"
+    return {"title": title, "type": "object", "properties": props, "required": list(fields)}
+
+
+OWN_SCHEMA = _number_schema("cosim.OwnshipState", OWN_FIELDS)
+CONTROL_SCHEMA = _number_schema("cosim.Control", CONTROL_FIELDS)
+TARGET_SCHEMA = _number_schema(
+    "cosim.Target",
+    TARGET_FIELDS,
+    nullable=("t_entry_s", "t_exit_s"),
+    booleans=("known", "upcoming", "conflict"),
+)
+TIMING_SCHEMA = _number_schema("cosim.Timing", TIMING_FIELDS)
+GUIDANCE_SCHEMA = {
+    "title": "cosim.Guidance",
+    "type": "object",
+    "properties": {
+        "mode": {"type": "string"},
+        "status": {"type": "string", "description": "clear | avoiding | infeasible | blind"},
+        "direction": {
+            "type": "array",
+            "items": {"type": "number"},
+            "description": "desired unit velocity direction (ENU)",
+        },
+        "heading_cmd_rad": {"type": "number"},
+        "flight_path_cmd_rad": {"type": "number"},
+        "conflicting": {"type": "array", "items": {"type": "string"}},
+        "known": {"type": "array", "items": {"type": "string"}},
+        "t_entry_s": {"type": "object", "additionalProperties": {"type": ["number", "null"]}},
+    },
+}
+
+
+def _template(fields: tuple[str, ...]) -> str:
+    return "{" + ",".join(f'"{f}":%s' for f in fields) + "}"
+
+
+def _fmt(col: np.ndarray) -> list[str]:
+    """Numbers as JSON text; NaN and inf as null."""
+    return [repr(v) if v == v and v not in (math.inf, -math.inf) else "null" for v in col.tolist()]
+
+
+def _fmt_bool(col: np.ndarray) -> list[str]:
+    return ["true" if v else "false" for v in col.tolist()]
+
+
+def versions() -> dict[str, str]:
+    """Versions of the packages a run depends on."""
+    out = {"python": platform.python_version()}
+    for pkg in ("uav-cosim", "fmpy", "numpy", "scipy", "control", "foxglove-sdk", "mcap"):
+        try:
+            out[pkg] = _md.version(pkg)
+        except _md.PackageNotFoundError:
+            out[pkg] = "not installed"
+    return out
+
+
+def new_log_path(log_dir: str | pathlib.Path, scenario: str) -> pathlib.Path:
+    """A fresh file name ``<scenario>-<UTC time>.mcap`` that does not exist yet."""
+    log_dir = pathlib.Path(log_dir)
+    log_dir.mkdir(parents=True, exist_ok=True)
+    stamp = _dt.datetime.now(_dt.UTC).strftime("%Y%m%dT%H%M%SZ")
+    base = f"{scenario}-{stamp}"
+    path = log_dir / f"{base}.mcap"
+    i = 1
+    while path.exists():
+        i += 1
+        path = log_dir / f"{base}-{i}.mcap"
+    return path
+
+
+class McapObserver:
+    """Writes the run to an MCAP file; see the module docstring for the topics."""
+
+    def __init__(
+        self, path: str | pathlib.Path, *, summary=None, batch: int = 100, flush_every: int = 1000
+    ) -> None:
+        self.path = pathlib.Path(path)
+        self.summary = summary
+        self.batch = batch
+        self.flush_every = flush_every
+        self.writer = None
+
+    # -- start ---------------------------------------------------------------------
+
+    def simulation_initialized(self, ctx: RunContext) -> None:
+        import foxglove
+        from foxglove.channels import SceneUpdateChannel
+
+        scn = ctx.scenario
+        self.ctx = ctx
+        self.names = ctx.target_names
+        n_t = len(self.names)
+        self.context = foxglove.Context()
+        # Exclusive create: never overwrite an existing log.
+        self._file = open(self.path, "xb")
+        self.writer = foxglove.open_mcap(self._file, context=self.context)
+        ctx_ = self.context
+
+        def channel(topic, schema):
+            return foxglove.Channel(topic, schema=schema, context=ctx_).base
+
+        self.ch_own = channel("/ownship/state", OWN_SCHEMA)
+        self.ch_ctl = channel("/control", CONTROL_SCHEMA)
+        self.ch_gd = channel("/guidance", GUIDANCE_SCHEMA)
+        self.ch_tm = channel("/timing", TIMING_SCHEMA)
+        self.ch_tg = [channel(f"/targets/{name}", TARGET_SCHEMA) for name in self.names]
+        self.ch_scene = SceneUpdateChannel("/scene", context=ctx_)
+        self.tpl_own = _template(OWN_FIELDS)
+        self.tpl_ctl = _template(CONTROL_FIELDS)
+        self.tpl_tm = _template(TIMING_FIELDS)
+        self.tpl_tg = _template(TARGET_FIELDS)
+
+        b = self.batch
+        self.buf_t = np.empty(b)
+        self.buf_own = np.empty((b, 10))
+        self.buf_ctl = np.empty((b, 4))
+        self.buf_tm = np.empty((b, len(PHASES)), np.int64)
+        self.buf_tg = np.empty((b, n_t, 6))
+        self.buf_known = np.empty((b, n_t), bool)
+        self.fill = 0
+        self.trail: list[tuple[float, float, float]] = []
+        self.trail_id = 0
+        self.scene_every = scn.scene_every
+        self.h = scn.step_s
+        self.steps_since_flush = 0
+
+        now_ns = time.time_ns()
+        prov = {
+            "scenario": scn.name,
+            "scenario_file": str(scn.path) if scn.path else "",
+            "seed": str(scn.seed),
+            "started_utc": _dt.datetime.now(_dt.UTC).isoformat(),
+            "margin": repr(ctx.margin),
+            **{f"plant.{k}": v for k, v in ctx.provenance.items()},
+            **{f"version.{k}": v for k, v in versions().items()},
+        }
+        self.writer.write_metadata("provenance", prov)
+        self.writer.attach(
+            log_time=0,
+            create_time=now_ns,
+            name="scenario.yaml",
+            media_type="application/yaml",
+            data=scn.source.encode(),
+        )
+        gains = getattr(ctx.gains, "to_dict", None)
+        if gains is not None:
+            self.writer.attach(
+                log_time=0,
+                create_time=now_ns,
+                name="gains.yaml",
+                media_type="application/yaml",
+                data=yaml.safe_dump(gains(), sort_keys=False).encode(),
+            )
+        self.writer.attach(
+            log_time=0,
+            create_time=now_ns,
+            name="provenance.json",
+            media_type="application/json",
+            data=json.dumps(prov, indent=2).encode(),
+        )
+        self._scene_static()
+
+    # -- per step ------------------------------------------------------------------
+
+    def step_complete(self, rec: StepRecord) -> None:
+        i = self.fill
+        self.buf_t[i] = rec.t
+        self.buf_own[i] = rec.own
+        ctl = self.buf_ctl[i]
+        ctl[0] = rec.phi_com
+        ctl[1] = rec.own[8]
+        ctl[2] = rec.theta_com
+        ctl[3] = rec.own[7]
+        self.buf_tm[i] = rec.timing_ns
+        if self.names:
+            self.buf_tg[i] = rec.targets
+            self.buf_known[i] = rec.known
+        if rec.decision is not None or (rec.k == 0 and rec.decision is None):
+            self._log_guidance(rec)
+        if rec.k % self.scene_every == 0 or rec.final:
+            self._scene(rec)
+        self.fill = i + 1
+        if self.fill == self.batch:
+            self._drain()
+        self.steps_since_flush += 1
+        if self.steps_since_flush >= self.flush_every:
+            self.steps_since_flush = 0
+            self.writer.flush()
+
+    def _log_guidance(self, rec: StepRecord) -> None:
+        dec = rec.decision
+        d = rec.direction
+        known = [n for n, kn in zip(self.names, rec.known, strict=True) if kn]
+        if dec is None:
+            status, conflicting, entries = "blind" if self.names else "clear", [], {}
+        else:
+            idx = np.flatnonzero(rec.known)
+            status = dec.status
+            conflicting = [self.names[idx[j]] for j in dec.conflicting]
+            entries = {
+                self.names[idx[j]]: (float(v) if math.isfinite(v) else None)
+                for j, v in enumerate(np.asarray(dec.t_entry_s).tolist())
+            }
+        msg = {
+            "mode": self.ctx.scenario.guidance_mode,
+            "status": status,
+            "direction": [float(x) for x in d],
+            "heading_cmd_rad": math.atan2(d[1], d[0]),
+            "flight_path_cmd_rad": math.asin(max(-1.0, min(1.0, float(d[2])))),
+            "conflicting": conflicting,
+            "known": known,
+            "t_entry_s": entries,
+        }
+        self.ch_gd.log(json.dumps(msg).encode(), _ns(rec.t))
+
+    def _drain(self) -> None:
+        m = self.fill
+        if m == 0:
+            return
+        t = self.buf_t[:m]
+        own = self.buf_own[:m]
+        times = [_ns(x) for x in t.tolist()]
+        cols = [_fmt(t)] + [_fmt(own[:, j]) for j in range(10)]
+        log = self.ch_own.log
+        tpl = self.tpl_own
+        for j, row in enumerate(zip(*cols, strict=True)):
+            log((tpl % row).encode(), times[j])
+        ctl = self.buf_ctl[:m]
+        cols = [_fmt(ctl[:, j]) for j in range(4)]
+        log, tpl = self.ch_ctl.log, self.tpl_ctl
+        for j, row in enumerate(zip(*cols, strict=True)):
+            log((tpl % row).encode(), times[j])
+        tm = self.buf_tm[:m] / 1000.0
+        cols = [_fmt(tm[:, j]) for j in range(tm.shape[1])] + [_fmt(tm.sum(axis=1))]
+        log, tpl = self.ch_tm.log, self.tpl_tm
+        for j, row in enumerate(zip(*cols, strict=True)):
+            log((tpl % row).encode(), times[j])
+        for i, ch in enumerate(self.ch_tg):
+            tg = self.buf_tg[:m, i, :]
+            axes = self.ctx.semi_axes[i]
+            r = own[:, :3] - tg[:, :3]
+            v = own[:, 3:6] - tg[:, 3:]
+            cd = guidance.conflicts(r, v, np.broadcast_to(axes, r.shape))
+            miss = guidance.miss_distance(own[:, :3], tg[:, :3], axes)
+            cols = [_fmt(tg[:, j]) for j in range(6)]
+            cols += [
+                _fmt_bool(self.buf_known[:m, i]),
+                _fmt(cd.A),
+                _fmt(cd.B),
+                _fmt(cd.C),
+                _fmt_bool(cd.upcoming),
+                _fmt_bool(cd.conflict),
+                _fmt(cd.t_entry),
+                _fmt(cd.t_exit),
+                _fmt(miss),
+            ]
+            log, tpl = ch.log, self.tpl_tg
+            for j, row in enumerate(zip(*cols, strict=True)):
+                log((tpl % row).encode(), times[j])
+        self.fill = 0
+
+    # -- the 3D scene ------------------------------------------------------------------
+
+    def _scene_static(self) -> None:
+        from foxglove.messages import (
+            Color,
+            Pose,
+            Quaternion,
+            SceneEntity,
+            SceneUpdate,
+            SpherePrimitive,
+            Timestamp,
+            Vector3,
+        )
+
+        self._fg = __import__("foxglove.messages", fromlist=["x"])
+        scn = self.ctx.scenario
+        ents = []
+        for i, tgt in enumerate(scn.targets):
+            s = self.ctx.semi_axes[i]
+            ents.append(
+                SceneEntity(
+                    timestamp=Timestamp(0, 0),
+                    frame_id="world",
+                    id=f"ellipsoid/{tgt.name}",
+                    spheres=[
+                        SpherePrimitive(
+                            pose=Pose(
+                                position=Vector3(
+                                    x=float(tgt.position[0]),
+                                    y=float(tgt.position[1]),
+                                    z=float(tgt.position[2]),
+                                ),
+                                orientation=Quaternion(w=1.0),
+                            ),
+                            size=Vector3(x=2 * float(s[0]), y=2 * float(s[1]), z=2 * float(s[2])),
+                            color=Color(r=0.9, g=0.3, b=0.2, a=0.35),
+                        )
+                    ],
+                )
+            )
+        self.ch_scene.log(SceneUpdate(entities=ents), log_time=_ns(scn.start_s))
+
+    def _scene(self, rec: StepRecord) -> None:
+        fg = self._fg
+        own = rec.own
+        self.trail.append((float(own[0]), float(own[1]), float(own[2])))
+        ts = fg.Timestamp(*divmod(_ns(rec.t), 1_000_000_000))
+        ents = []
+        for i, name in enumerate(self.names):
+            s = self.ctx.semi_axes[i]
+            p = rec.targets[i]
+            ents.append(
+                fg.SceneEntity(
+                    timestamp=ts,
+                    frame_id="world",
+                    id=f"ellipsoid/{name}",
+                    spheres=[
+                        fg.SpherePrimitive(
+                            pose=fg.Pose(
+                                position=fg.Vector3(x=float(p[0]), y=float(p[1]), z=float(p[2])),
+                                orientation=fg.Quaternion(w=1.0),
+                            ),
+                            size=fg.Vector3(
+                                x=2 * float(s[0]), y=2 * float(s[1]), z=2 * float(s[2])
+                            ),
+                            color=fg.Color(r=0.9, g=0.3, b=0.2, a=0.35),
+                        )
+                    ],
+                )
+            )
+        psi, theta = float(own[6]), float(own[7])
+        # Arrow along +x rotated by yaw psi then pitch -theta (z up, theta climb positive).
+        cy, sy = math.cos(psi / 2), math.sin(psi / 2)
+        cp, sp = math.cos(-theta / 2), math.sin(-theta / 2)
+        quat = fg.Quaternion(x=-sy * sp, y=cy * sp, z=sy * cp, w=cy * cp)
+        ents.append(
+            fg.SceneEntity(
+                timestamp=ts,
+                frame_id="world",
+                id="uav",
+                arrows=[
+                    fg.ArrowPrimitive(
+                        pose=fg.Pose(
+                            position=fg.Vector3(x=float(own[0]), y=float(own[1]), z=float(own[2])),
+                            orientation=quat,
+                        ),
+                        shaft_length=300.0,
+                        shaft_diameter=60.0,
+                        head_length=150.0,
+                        head_diameter=150.0,
+                        color=fg.Color(r=0.1, g=0.5, b=1.0, a=1.0),
+                    )
+                ],
+            )
+        )
+        if len(self.trail) >= 2:
+            pts = [fg.Point3(x=a, y=b, z=c) for a, b, c in self.trail]
+            ents.append(
+                fg.SceneEntity(
+                    timestamp=ts,
+                    frame_id="world",
+                    id=f"trail/{self.trail_id}",
+                    lines=[
+                        fg.LinePrimitive(
+                            points=pts,
+                            thickness=3.0,
+                            scale_invariant=True,
+                            color=fg.Color(r=0.1, g=0.5, b=1.0, a=1.0),
+                        )
+                    ],
+                )
+            )
+            if len(self.trail) >= 50:  # start a new persistent segment
+                self.trail_id += 1
+                self.trail = self.trail[-1:]
+        self.ch_scene.log(fg.SceneUpdate(entities=ents), log_time=_ns(rec.t))
+
+    # -- end ---------------------------------------------------------------------------
+
+    def simulation_finished(self, status: str, error: str | None) -> None:
+        if self.writer is None:
+            return
+        try:
+            self._drain()
+            run = {"status": status, "error": error or ""}
+            result = getattr(self.summary, "result", None)
+            now_ns = time.time_ns()
+            if result is not None:
+                text = result.to_json()
+                run["summary"] = text
+                self.writer.attach(
+                    log_time=now_ns,
+                    create_time=now_ns,
+                    name="summary.json",
+                    media_type="application/json",
+                    data=text.encode(),
+                )
+            self.writer.write_metadata("run", run)
+        finally:
+            self.writer.close()
+            self._file.close()
+            self.writer = None
+
+
+def _ns(t: float) -> int:
+    return round(t * 1e9)

@@ -1,0 +1,170 @@
+"""Run a scenario: the importable core of ``cosim run``."""
+
+from __future__ import annotations
+
+import contextlib
+import pathlib
+import signal
+import threading
+import time
+
+from cosim.errors import InputError
+from cosim.master import Master, Observer, RunContext, StepRecord
+from cosim.scenario import Scenario, load_scenario
+from cosim.summary import RunResult, SummaryObserver
+
+
+def scenario_gains(scn: Scenario):
+    """Tracker gains for a scenario: its gains file, or designed for its tau and step."""
+    if scn.gains_path is not None:
+        from cosim.gains import read_gains_yaml
+
+        path = pathlib.Path(scn.gains_path)
+        if not path.is_absolute() and scn.path is not None:
+            path = scn.path.parent / path
+        return read_gains_yaml(path)
+    from guidance.design import design_gains
+
+    return design_gains(scn.tau_phi_s, scn.tau_theta_s, scn.step_s, scn.speed)
+
+
+def scenario_margin(scn: Scenario) -> float:
+    """The semi-axis scale factor guidance uses (``margin: auto`` resolved)."""
+    if scn.margin == "auto":
+        from cosim.margins import auto_margin
+
+        return auto_margin(scn)
+    return float(scn.margin)
+
+
+class Pacer:
+    """Observer that paces the run against the wall clock (``--realtime FACTOR``)."""
+
+    def __init__(self, factor: float) -> None:
+        if not factor > 0:
+            raise InputError(f"--realtime: factor must be > 0, got {factor}")
+        self.factor = factor
+        self.overruns = 0
+
+    def simulation_initialized(self, ctx: RunContext) -> None:
+        self.t0 = ctx.scenario.start_s
+        self.h = ctx.scenario.step_s
+        self.wall0 = time.perf_counter()
+
+    def step_complete(self, rec: StepRecord) -> None:
+        due = self.wall0 + (rec.t + self.h - self.t0) / self.factor
+        lag = due - time.perf_counter()
+        if lag > 0:
+            time.sleep(lag)
+        elif lag < -self.h / self.factor:
+            self.overruns += 1
+
+    def simulation_finished(self, status: str, error: str | None) -> None:
+        pass
+
+
+class ProgressObserver:
+    """A tqdm progress bar, shown only after the run has taken a second."""
+
+    def __init__(self, stream=None) -> None:
+        self.stream = stream
+
+    def simulation_initialized(self, ctx: RunContext) -> None:
+        from tqdm import tqdm
+
+        scn = ctx.scenario
+        self.every = max(1, scn.n_steps // 200)
+        self.bar = tqdm(
+            total=scn.n_steps,
+            unit="step",
+            delay=1.0,
+            file=self.stream,
+            desc=scn.name,
+            leave=False,
+            mininterval=0.2,
+        )
+
+    def step_complete(self, rec: StepRecord) -> None:
+        if rec.k and rec.k % self.every == 0:
+            self.bar.update(self.every)
+
+    def simulation_finished(self, status: str, error: str | None) -> None:
+        self.bar.close()
+
+
+def run_scenario(
+    scenario: str | pathlib.Path | Scenario,
+    *,
+    log_dir: str | pathlib.Path | None = None,
+    log: bool | None = None,
+    plant=None,
+    observers: list[Observer] | None = None,
+    progress: bool = False,
+    realtime: float | None = None,
+) -> RunResult:
+    """Run one scenario to the end and return its result.
+
+    Parameters
+    ----------
+    scenario : path or Scenario
+        A scenario file or an already loaded scenario.
+    log_dir : path, optional
+        Where the MCAP log goes (default: the scenario's ``log.dir``, relative to the
+        current directory).
+    log : bool, optional
+        Write the MCAP log (default: the scenario's ``log.mcap``).
+    plant : Plant, optional
+        The plant to fly (default: what the scenario names; the built-in FMU).
+    observers : list, optional
+        More observers, told after the summary and the log.
+    progress : bool
+        Show a progress bar (on a terminal, for runs longer than about a second).
+    realtime : float, optional
+        Pace the run at this multiple of real time.
+    """
+    scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    gains = scenario_gains(scn)
+    margin = scenario_margin(scn)
+    if plant is None:
+        from cosim.plantsys import make_plant
+
+        plant = make_plant(scn)
+    summary = SummaryObserver()
+    obs: list[Observer] = [summary]
+    writer = None
+    if scn.log_mcap if log is None else log:
+        from cosim.mcaplog import McapObserver, new_log_path
+
+        path = new_log_path(log_dir if log_dir is not None else scn.log_dir, scn.name)
+        summary.log_path = str(path)
+        writer = McapObserver(path, summary=summary)
+        obs.append(writer)
+    pacer = None
+    if realtime is not None:
+        pacer = Pacer(realtime)
+        obs.append(pacer)
+    if progress:
+        obs.append(ProgressObserver())
+    obs.extend(observers or [])
+    master = Master(scn, plant, gains, margin, obs)
+    with _interrupt_to_flag(master):
+        master.run()
+    assert summary.result is not None
+    return summary.result
+
+
+@contextlib.contextmanager
+def _interrupt_to_flag(master: Master):
+    """SIGINT stops the master at the next step boundary instead of mid-step."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, frame):
+        master.interrupted = True
+
+    previous = signal.signal(signal.SIGINT, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)

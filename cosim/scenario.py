@@ -1,0 +1,541 @@
+"""Scenario files: YAML with units in the key names, validated once and converted to SI.
+
+A scenario is loaded with :func:`load_scenario` (a file) or :func:`parse_scenario` (text
+or a mapping) and comes back as a frozen :class:`Scenario` in SI units (m, m/s, s, rad).
+Every problem is reported as :class:`cosim.errors.InputError` naming the file, the key
+path (``targets[1].semi_axes_m``), the line where YAML knows it, what was wrong and what
+is accepted. The format, with every key, unit and default, is documented in README.md.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import pathlib
+from dataclasses import dataclass, field
+from typing import Annotated, Any, Literal
+
+import numpy as np
+import yaml
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
+
+from cosim.errors import InputError
+
+# Relative tolerance for "a whole number of steps".
+_WHOLE_TOL = 1e-9
+
+Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class PlantSpec(_Strict):
+    fmu: str = "builtin"
+    fmi_version: Literal[2, 3] = 2
+    max_substep_s: Positive = 0.01
+    map: str | None = None
+
+
+class OwnshipSpec(_Strict):
+    position_m: Vec3
+    velocity_mps: Vec3
+    tau_phi_s: Positive = 0.5
+    tau_theta_s: Positive = 0.5
+    bank_limit_deg: Annotated[float, Field(gt=0, lt=85)] = 60.0
+    pitch_limit_deg: Annotated[float, Field(gt=0, lt=90)] = 45.0
+    goal_m: Vec3 | None = None
+    nominal_direction: Vec3 | None = None
+
+    @field_validator("position_m", "velocity_mps", "goal_m", "nominal_direction")
+    @classmethod
+    def _finite(cls, value: list[float] | None) -> list[float] | None:
+        if value is not None and not all(math.isfinite(x) for x in value):
+            raise ValueError("must be three finite numbers")
+        return value
+
+    @model_validator(mode="after")
+    def _checks(self) -> OwnshipSpec:
+        speed = math.hypot(*self.velocity_mps)
+        if speed <= 0:
+            raise ValueError(
+                "velocity_mps: own speed is zero; the model flies at constant speed > 0"
+            )
+        horizontal = math.hypot(self.velocity_mps[0], self.velocity_mps[1])
+        if horizontal <= 1e-6 * speed:
+            raise ValueError(
+                "velocity_mps: purely vertical flight has no heading; give a horizontal component"
+            )
+        if self.goal_m is not None and self.nominal_direction is not None:
+            raise ValueError("give goal_m or nominal_direction, not both")
+        if self.nominal_direction is not None and math.hypot(*self.nominal_direction) == 0:
+            raise ValueError("nominal_direction: must not be the zero vector")
+        return self
+
+
+class TargetSpec(_Strict):
+    name: str | None = None
+    position_m: Vec3
+    velocity_mps: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+    semi_axes_m: Vec3
+    appear_s: NonNegative = 0.0
+
+    @field_validator("position_m", "velocity_mps")
+    @classmethod
+    def _finite(cls, value: list[float]) -> list[float]:
+        if not all(math.isfinite(x) for x in value):
+            raise ValueError("must be three finite numbers")
+        return value
+
+    @field_validator("semi_axes_m")
+    @classmethod
+    def _positive(cls, value: list[float]) -> list[float]:
+        if not all(math.isfinite(x) and x > 0 for x in value):
+            raise ValueError("semi-axes must be three finite numbers > 0 (metres)")
+        return value
+
+
+class GuidanceSpec(_Strict):
+    mode: Literal["exact", "paper", "off"] = "exact"
+    rate_hz: Positive = 10.0
+    look_ahead_s: Positive = 120.0
+    margin: Annotated[float, Field(ge=1.0, le=10.0)] | Literal["auto"] = 1.05
+    range_m: Positive | None = None
+
+
+class TrackerSpec(_Strict):
+    gains: str | None = None
+
+
+class DataLinkSpec(_Strict):
+    rate_hz: Positive | None = None
+    latency_s: NonNegative = 0.0
+    extrapolate: bool = False
+
+
+class SimulationSpec(_Strict):
+    step_s: Positive = 0.01
+    duration_s: Positive
+    start_s: NonNegative = 0.0
+
+
+class LogSpec(_Strict):
+    dir: str = "logs"
+    mcap: bool = True
+    scene_rate_hz: Positive = 5.0
+
+
+class ScenarioSpec(_Strict):
+    name: str | None = None
+    description: str = ""
+    plant: PlantSpec = Field(default_factory=PlantSpec)
+    ownship: OwnshipSpec
+    targets: list[TargetSpec] = Field(default_factory=list, max_length=16)
+    guidance: GuidanceSpec = Field(default_factory=GuidanceSpec)
+    tracker: TrackerSpec = Field(default_factory=TrackerSpec)
+    datalink: DataLinkSpec = Field(default_factory=DataLinkSpec)
+    simulation: SimulationSpec
+    log: LogSpec = Field(default_factory=LogSpec)
+    seed: Annotated[int, Field(ge=0)] = 0
+
+
+# --------------------------------------------------------------------------- SI form
+
+
+@dataclass(frozen=True)
+class Target:
+    """One target in SI units."""
+
+    name: str
+    position: np.ndarray
+    velocity: np.ndarray
+    semi_axes: np.ndarray
+    appear_s: float
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario in SI units (m, m/s, s, rad); ``source`` is the YAML text."""
+
+    name: str
+    description: str
+    path: pathlib.Path | None
+    source: str
+    # plant
+    fmu: str
+    fmi_version: int
+    max_substep_s: float
+    port_map: str | None
+    # ownship
+    position: np.ndarray
+    velocity: np.ndarray
+    tau_phi_s: float
+    tau_theta_s: float
+    bank_limit_rad: float
+    pitch_limit_rad: float
+    goal: np.ndarray | None
+    nominal_direction: np.ndarray
+    targets: tuple[Target, ...]
+    # guidance
+    guidance_mode: str
+    guidance_rate_hz: float
+    look_ahead_s: float
+    margin: float | str
+    range_m: float | None
+    # tracker
+    gains_path: str | None
+    # data link
+    datalink_rate_hz: float | None
+    datalink_latency_s: float
+    datalink_extrapolate: bool
+    # time
+    step_s: float
+    duration_s: float
+    start_s: float
+    n_steps: int
+    guidance_every: int
+    datalink_every: int
+    latency_steps: int
+    # log
+    log_dir: str
+    log_mcap: bool
+    scene_every: int
+    seed: int
+    spec: ScenarioSpec = field(repr=False)
+
+    @property
+    def speed(self) -> float:
+        """Own constant speed V in m/s."""
+        return float(np.linalg.norm(self.velocity))
+
+    def time(self, k: int) -> float:
+        """Simulated time of step ``k``: ``start_s + k * step_s`` (never a running sum)."""
+        return self.start_s + k * self.step_s
+
+
+# --------------------------------------------------------------------------- errors
+
+
+def _where(source: str, loc: tuple[Any, ...]) -> str:
+    parts: list[str] = []
+    for item in loc:
+        if isinstance(item, int):
+            parts.append(f"[{item}]")
+        else:
+            parts.append(("." if parts else "") + str(item))
+    return "".join(parts) or "(top level)"
+
+
+def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
+    """The pydantic model class that owns the last key of ``loc``."""
+    model: Any = ScenarioSpec
+    for item in loc[:-1]:
+        if isinstance(item, int):
+            continue
+        fld = model.model_fields.get(item)
+        if fld is None:
+            return None
+        ann = fld.annotation
+        for cand in getattr(ann, "__args__", (ann,)):
+            inner = getattr(cand, "__args__", (cand,))
+            for c in (cand, *inner):
+                if isinstance(c, type) and issubclass(c, BaseModel):
+                    model = c
+                    break
+            else:
+                continue
+            break
+        else:
+            return None
+    return model
+
+
+def _line_of(node: yaml.Node | None, loc: tuple[Any, ...]) -> int | None:
+    """Line number (1-based) of the key at ``loc`` in the composed YAML tree."""
+    line = None
+    for item in loc:
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                if key.value == item:
+                    line = key.start_mark.line + 1
+                    node = value
+                    break
+            else:
+                return line
+        elif isinstance(node, yaml.SequenceNode) and isinstance(item, int):
+            if item >= len(node.value):
+                return line
+            node = node.value[item]
+            line = node.start_mark.line + 1
+        else:
+            return line
+    return line
+
+
+def _describe(err: dict[str, Any]) -> str:
+    loc = tuple(err["loc"])
+    kind = err["type"]
+    if kind == "extra_forbidden":
+        model = _model_at(loc)
+        valid = sorted(model.model_fields) if model else []
+        close = difflib.get_close_matches(str(loc[-1]), valid, n=1)
+        hint = f"; did you mean '{close[0]}'?" if close else ""
+        return f"unknown key{hint} (valid keys here: {', '.join(valid)})"
+    if kind == "missing":
+        return "required key is missing"
+    msg = str(err["msg"])
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, ") :]
+    if kind == "literal_error":
+        return f"{msg} (got {err.get('input')!r})"
+    if "input" in err and kind not in ("value_error",):
+        return f"{msg} (got {err['input']!r})"
+    return msg
+
+
+def _fail(origin: str, problems: list[str]) -> InputError:
+    if len(problems) == 1:
+        return InputError(f"{origin}: {problems[0]}")
+    body = "\n".join(f"  - {p}" for p in problems)
+    return InputError(f"{origin}: {len(problems)} problems:\n{body}")
+
+
+# --------------------------------------------------------------------------- loading
+
+
+def load_scenario(path: str | pathlib.Path) -> Scenario:
+    """Load and validate a scenario file; return it in SI units.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A YAML scenario file (format in README.md).
+
+    Raises
+    ------
+    cosim.errors.InputError
+        If the file cannot be read, is not valid YAML, or any key is wrong; the message
+        names the file, the key and its line.
+    """
+    path = pathlib.Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"{path}: scenario file not found") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read scenario file ({exc})") from None
+    return parse_scenario(text, origin=str(path), path=path)
+
+
+def parse_scenario(
+    text: str | dict[str, Any],
+    *,
+    origin: str = "<scenario>",
+    path: pathlib.Path | None = None,
+    overrides: dict[str, Any] | None = None,
+) -> Scenario:
+    """Validate scenario text (or an already-parsed mapping) and convert it to SI.
+
+    ``overrides`` maps dotted key paths (``ownship.tau_phi_s``, ``targets[0].appear_s``)
+    to values applied before validation; sweeps use it.
+    """
+    node = None
+    if isinstance(text, str):
+        source = text
+        try:
+            node = yaml.compose(text, Loader=yaml.SafeLoader)
+            data = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            mark = getattr(exc, "problem_mark", None)
+            where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+            problem = getattr(exc, "problem", None) or str(exc)
+            raise InputError(f"{origin}:{where}: YAML syntax error: {problem}") from None
+    else:
+        data = text
+        source = yaml.safe_dump(text, sort_keys=False)
+    if not isinstance(data, dict):
+        raise InputError(
+            f"{origin}: a scenario must be a YAML mapping of sections, got {type(data).__name__}"
+        )
+    if overrides:
+        data = apply_overrides(data, overrides, origin=origin)
+        source = yaml.safe_dump(data, sort_keys=False)
+        node = None
+    try:
+        spec = ScenarioSpec.model_validate(data)
+    except ValidationError as exc:
+        problems = []
+        for err in exc.errors():
+            loc = tuple(err["loc"])
+            line = _line_of(node, loc) if node is not None else None
+            at = f" (line {line})" if line else ""
+            problems.append(f"{_where(source, loc)}{at}: {_describe(err)}")
+        raise _fail(origin, problems) from None
+    return _to_si(spec, source=source, origin=origin, path=path)
+
+
+def apply_overrides(
+    data: dict[str, Any], overrides: dict[str, Any], *, origin: str = "<scenario>"
+) -> dict[str, Any]:
+    """Return a deep copy of ``data`` with dotted-key ``overrides`` applied."""
+    import copy
+    import re
+
+    out = copy.deepcopy(data)
+    for key, value in overrides.items():
+        parts: list[str | int] = []
+        for piece in key.split("."):
+            m = re.fullmatch(r"([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*)", piece)
+            if not m:
+                raise InputError(
+                    f"{origin}: cannot parse key path '{key}' "
+                    "(use dotted keys such as ownship.tau_phi_s or targets[0].appear_s)"
+                )
+            parts.append(m.group(1))
+            parts.extend(int(i) for i in re.findall(r"\[(\d+)\]", m.group(2)))
+        node: Any = out
+        for i, part in enumerate(parts[:-1]):
+            nxt = parts[i + 1]
+            if isinstance(part, int):
+                if not isinstance(node, list) or part >= len(node):
+                    raise InputError(f"{origin}: key path '{key}': no item [{part}]")
+                node = node[part]
+            else:
+                if not isinstance(node, dict):
+                    raise InputError(f"{origin}: key path '{key}': '{part}' is not a section")
+                node = node.setdefault(part, [] if isinstance(nxt, int) else {})
+        last = parts[-1]
+        if isinstance(last, int):
+            if not isinstance(node, list) or last >= len(node):
+                raise InputError(f"{origin}: key path '{key}': no item [{last}]")
+            node[last] = value
+        else:
+            if not isinstance(node, dict):
+                raise InputError(f"{origin}: key path '{key}': parent is not a section")
+            node[last] = value
+    return out
+
+
+def _whole(value: float, unit: float, what: str, origin: str) -> int:
+    n = round(value / unit)
+    if n < 1 or abs(n * unit - value) > _WHOLE_TOL * max(abs(value), unit):
+        raise InputError(
+            f"{origin}: {what} = {value:g} s is not a whole number of steps of "
+            f"simulation.step_s = {unit:g} s (accepted: an integer multiple, such as "
+            f"{max(n, 1) * unit:g} s)"
+        )
+    return n
+
+
+def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path | None) -> Scenario:
+    own, sim, gd, dl = spec.ownship, spec.simulation, spec.guidance, spec.datalink
+    h = sim.step_s
+    n_steps = _whole(sim.duration_s, h, "simulation.duration_s", origin)
+    g_period = 1.0 / gd.rate_hz
+    guidance_every = _whole(g_period, h, "1 / guidance.rate_hz", origin)
+    datalink_every = (
+        1 if dl.rate_hz is None else _whole(1.0 / dl.rate_hz, h, "1 / datalink.rate_hz", origin)
+    )
+    latency_steps = 0
+    if dl.latency_s > 0:
+        latency_steps = _whole(dl.latency_s, h, "datalink.latency_s", origin)
+    scene_every = max(1, round(1.0 / (spec.log.scene_rate_hz * h)))
+
+    position = np.array(own.position_m, dtype=float)
+    velocity = np.array(own.velocity_mps, dtype=float)
+    goal = None if own.goal_m is None else np.array(own.goal_m, dtype=float)
+    if own.nominal_direction is not None:
+        nominal = np.array(own.nominal_direction, dtype=float)
+    elif goal is not None:
+        nominal = goal - position
+        if np.linalg.norm(nominal) == 0:
+            raise InputError(f"{origin}: ownship.goal_m equals ownship.position_m")
+    else:
+        nominal = velocity.copy()
+    nominal = nominal / np.linalg.norm(nominal)
+
+    names: set[str] = set()
+    targets = []
+    problems = []
+    speed = float(np.linalg.norm(velocity))
+    for i, t in enumerate(spec.targets):
+        name = t.name or f"target{i + 1}"
+        if name in names:
+            problems.append(f"targets[{i}].name: duplicate name '{name}'")
+        names.add(name)
+        tgt = Target(
+            name=name,
+            position=np.array(t.position_m, dtype=float),
+            velocity=np.array(t.velocity_mps, dtype=float),
+            semi_axes=np.array(t.semi_axes_m, dtype=float),
+            appear_s=float(t.appear_s),
+        )
+        inside = float(np.sum(((position - tgt.position) / tgt.semi_axes) ** 2))
+        if inside <= 1.0:
+            problems.append(
+                f"targets[{i}] ({name}): the own UAV starts inside this target's ellipsoid "
+                f"(normalised radius {math.sqrt(inside):.3f} <= 1); move the start or the target"
+            )
+        if float(np.linalg.norm(tgt.velocity)) >= speed and spec.guidance.mode != "off":
+            problems.append(
+                f"targets[{i}].velocity_mps ({name}): target speed "
+                f"{np.linalg.norm(tgt.velocity):.1f} m/s is not below the own speed "
+                f"{speed:.1f} m/s; guidance at constant own speed cannot guarantee to avoid a "
+                "faster target (set guidance.mode: off to fly it anyway)"
+            )
+        targets.append(tgt)
+    if problems:
+        raise _fail(origin, problems)
+
+    name = spec.name or (path.stem if path is not None else "scenario")
+    return Scenario(
+        name=name,
+        description=spec.description,
+        path=path,
+        source=source,
+        fmu=spec.plant.fmu,
+        fmi_version=spec.plant.fmi_version,
+        max_substep_s=spec.plant.max_substep_s,
+        port_map=spec.plant.map,
+        position=position,
+        velocity=velocity,
+        tau_phi_s=own.tau_phi_s,
+        tau_theta_s=own.tau_theta_s,
+        bank_limit_rad=math.radians(own.bank_limit_deg),
+        pitch_limit_rad=math.radians(own.pitch_limit_deg),
+        goal=goal,
+        nominal_direction=nominal,
+        targets=tuple(targets),
+        guidance_mode=gd.mode,
+        guidance_rate_hz=gd.rate_hz,
+        look_ahead_s=gd.look_ahead_s,
+        margin=gd.margin,
+        range_m=gd.range_m,
+        gains_path=spec.tracker.gains,
+        datalink_rate_hz=dl.rate_hz,
+        datalink_latency_s=dl.latency_s,
+        datalink_extrapolate=dl.extrapolate,
+        step_s=h,
+        duration_s=sim.duration_s,
+        start_s=sim.start_s,
+        n_steps=n_steps,
+        guidance_every=guidance_every,
+        datalink_every=datalink_every,
+        latency_steps=latency_steps,
+        log_dir=spec.log.dir,
+        log_mcap=spec.log.mcap,
+        scene_every=scene_every,
+        seed=spec.seed,
+        spec=spec,
+    )

@@ -1,0 +1,463 @@
+"""Slaves: what the master steps.
+
+A slave has named inputs and outputs chosen once with :meth:`configure`; afterwards
+the master moves plain float arrays in that order (`read`, `write`) and steps it with
+`do_step(t, h)`. :class:`FMUSlave` wraps an FMI 2.0 or 3.0 co-simulation FMU through
+fmpy, with value references resolved once and the per-step calls going straight to
+the FMU's C functions; :class:`PythonPlantSlave` is an in-process copy of the built-in
+plant's equations, so the master can be tested without a C compiler.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import pathlib
+import shutil
+from collections.abc import Mapping, Sequence
+from typing import Protocol
+
+import numpy as np
+
+from cosim.errors import InputError, RunError
+
+
+class Slave(Protocol):
+    """The interface the master needs from a simulator."""
+
+    name: str
+    input_names: tuple[str, ...]
+    output_names: tuple[str, ...]
+
+    def configure(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
+        """Choose which variables `write` sets and `read` returns, in that order."""
+
+    def setup(self, start_time: float, parameters: Mapping[str, float | bool]) -> None:
+        """Set parameters and initialise (instantiate on first use, reset afterwards)."""
+
+    def read(self) -> np.ndarray:
+        """Current values of the configured outputs (a buffer the next call overwrites)."""
+
+    def write(self, values: Sequence[float]) -> None:
+        """Set the configured inputs."""
+
+    def do_step(self, t: float, h: float) -> None:
+        """Advance from ``t`` to ``t + h``; raise RunError on failure."""
+
+    def terminate(self) -> None:
+        """Terminate and free the instance."""
+
+
+# --------------------------------------------------------------------------- FMU slave
+
+_STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
+
+
+class FMUSlave:
+    """An FMI 2.0 or 3.0 co-simulation FMU driven through fmpy.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The ``.fmu`` file.
+    name : str
+        Instance name (also used in messages).
+    """
+
+    def __init__(self, path: str | pathlib.Path, name: str = "plant") -> None:
+        import fmpy
+        from fmpy.model_description import ModelDescription
+
+        self.path = pathlib.Path(path)
+        self.name = name
+        if not self.path.is_file():
+            raise InputError(f"{self.path}: FMU file not found")
+        try:
+            md: ModelDescription = fmpy.read_model_description(str(self.path))
+        except Exception as exc:  # fmpy raises plain Exceptions for bad archives
+            raise InputError(f"{self.path}: not a readable FMU ({exc})") from None
+        if md.coSimulation is None:
+            raise InputError(
+                f"{self.path}: the FMU has no co-simulation interface (it is model exchange "
+                "only); the master needs an FMI 2.0 or 3.0 co-simulation FMU"
+            )
+        self.model_description = md
+        self.fmi_version = int(md.fmiVersion.split(".")[0])
+        if self.fmi_version not in (2, 3):
+            raise InputError(f"{self.path}: FMI version {md.fmiVersion} is not supported (2 or 3)")
+        self.guid = md.guid
+        self.variables = {v.name: v for v in md.modelVariables}
+        self.messages: list[str] = []
+        self._unzipdir: str | None = None
+        self._fmu = None
+        self._instantiated = False
+        self._initialised = False
+        self.input_names: tuple[str, ...] = ()
+        self.output_names: tuple[str, ...] = ()
+
+    # -- set-up ------------------------------------------------------------------
+
+    def _check_names(self, names: Sequence[str], causalities: set[str], what: str) -> list[str]:
+        import difflib
+
+        problems = []
+        for n in names:
+            v = self.variables.get(n)
+            if v is None:
+                close = difflib.get_close_matches(n, list(self.variables), n=3)
+                hint = f" (closest: {', '.join(close)})" if close else ""
+                problems.append(f"{what} '{n}' is not a variable of the FMU{hint}")
+            elif v.causality not in causalities:
+                problems.append(
+                    f"{what} '{n}' has causality '{v.causality}', expected "
+                    f"{' or '.join(sorted(causalities))}"
+                )
+            elif v.type not in ("Real", "Float64", "Float32"):
+                problems.append(f"{what} '{n}' has type {v.type}, expected a real (Float64)")
+        return problems
+
+    def configure(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
+        """Resolve the value references of ``inputs`` and ``outputs`` once."""
+        problems = self._check_names(inputs, {"input", "parameter"}, "input")
+        problems += self._check_names(
+            outputs, {"output", "local", "parameter", "calculatedParameter"}, "output"
+        )
+        if problems:
+            raise InputError(f"{self.path}: " + "; ".join(problems))
+        self.input_names = tuple(inputs)
+        self.output_names = tuple(outputs)
+        vr_t = ctypes.c_uint32
+        self._in_vr = (vr_t * len(inputs))(*[self.variables[n].valueReference for n in inputs])
+        self._out_vr = (vr_t * len(outputs))(*[self.variables[n].valueReference for n in outputs])
+        self._in_buf = (ctypes.c_double * len(inputs))()
+        self._out_buf = (ctypes.c_double * len(outputs))()
+        self._out = np.frombuffer(self._out_buf, dtype=np.float64)
+        self._n_in = len(inputs)
+        self._n_out = len(outputs)
+
+    def _instantiate(self) -> None:
+        from fmpy import extract
+
+        self._unzipdir = extract(str(self.path))
+        md = self.model_description
+        kwargs = dict(
+            guid=md.guid,
+            unzipDirectory=self._unzipdir,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=self.name,
+        )
+        if self.fmi_version == 2:
+            from fmpy.fmi2 import (
+                FMU2Slave,
+                fmi2CallbackAllocateMemoryTYPE,
+                fmi2CallbackFreeMemoryTYPE,
+                fmi2CallbackFunctions,
+                fmi2CallbackLoggerTYPE,
+            )
+            from fmpy.logging import addLoggerProxy
+
+            fmu = FMU2Slave(**kwargs)
+
+            def logger(env, instance, status, category, message):
+                self._log(status, category, message)
+
+            cb = fmi2CallbackFunctions()
+            cb.logger = fmi2CallbackLoggerTYPE(logger)
+            cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_libc.calloc)
+            cb.freeMemory = fmi2CallbackFreeMemoryTYPE(_libc.free)
+            addLoggerProxy(ctypes.byref(cb))
+            self._callbacks = cb
+            fmu.instantiate(callbacks=cb, loggingOn=False)
+            f = fmu._functions
+            self._c_do_step = f["fmi2DoStep"]
+            self._c_get = f["fmi2GetReal"]
+            self._c_set = f["fmi2SetReal"]
+        else:
+            from fmpy.fmi3 import FMU3Slave
+
+            fmu = FMU3Slave(**kwargs)
+
+            def log_message(env, status, category, message):
+                self._log(status, category, message)
+
+            fmu.instantiate(logMessage=log_message, loggingOn=False)
+            f = fmu._functions
+            self._c_do_step = f["fmi3DoStep"]
+            self._c_get = f["fmi3GetFloat64"]
+            self._c_set = f["fmi3SetFloat64"]
+            self._ev = ctypes.c_bool()
+            self._term = ctypes.c_bool()
+            self._early = ctypes.c_bool()
+            self._last = ctypes.c_double()
+        self._fmu = fmu
+        self._comp = fmu.component
+        self._instantiated = True
+
+    def _log(self, status: int, category: bytes | None, message: bytes | None) -> None:
+        text = message.decode("utf-8", "replace") if message else ""
+        cat = category.decode("utf-8", "replace") if category else ""
+        self.messages.append(f"[{_STATUS.get(status, status)}] {cat}: {text}".strip())
+
+    def _fail(self, what: str) -> RunError:
+        tail = f": {self.messages[-1]}" if self.messages else ""
+        return RunError(f"FMU '{self.name}' ({self.path.name}): {what}{tail}")
+
+    def setup(self, start_time: float, parameters: Mapping[str, float | bool]) -> None:
+        """Instantiate (or reset), set ``parameters``, and initialise at ``start_time``."""
+        from fmpy.fmi1 import FMICallException
+
+        if not self._instantiated:
+            self._instantiate()
+        elif self._initialised:
+            self._fmu.reset()
+        self.messages.clear()
+        fmu = self._fmu
+        problems = []
+        for n in parameters:
+            if n not in self.variables:
+                problems.append(f"parameter '{n}' is not a variable of the FMU")
+        if problems:
+            raise InputError(f"{self.path}: " + "; ".join(problems))
+        try:
+            if self.fmi_version == 2:
+                fmu.setupExperiment(startTime=start_time)
+            else:
+                fmu.enterInitializationMode(startTime=start_time)
+            for n, value in parameters.items():
+                var = self.variables[n]
+                vr = [var.valueReference]
+                if var.type == "Boolean":
+                    fmu.setBoolean(vr, [bool(value)])
+                elif var.type in ("Integer", "Int32", "Int64", "Enumeration"):
+                    fmu.setInteger(vr, [int(value)]) if self.fmi_version == 2 else (
+                        fmu.setInt32(vr, [int(value)])
+                    )
+                elif self.fmi_version == 2:
+                    fmu.setReal(vr, [float(value)])
+                else:
+                    fmu.setFloat64(vr, [float(value)])
+            if self.fmi_version == 2:
+                fmu.enterInitializationMode()
+            fmu.exitInitializationMode()
+            if self.fmi_version == 3:
+                pass
+        except FMICallException as exc:
+            raise InputError(
+                f"{self.path}: the FMU refused its parameters ({exc})"
+                + (f": {'; '.join(self.messages)}" if self.messages else "")
+            ) from None
+        self._initialised = True
+
+    # -- per step ------------------------------------------------------------------
+
+    def read(self) -> np.ndarray:
+        """Return the configured outputs (a view of an internal buffer)."""
+        if self.fmi_version == 2:
+            status = self._c_get(self._comp, self._out_vr, self._n_out, self._out_buf)
+        else:
+            status = self._c_get(self._comp, self._out_vr, self._n_out, self._out_buf, self._n_out)
+        if status > 1:
+            raise self._fail(f"get outputs returned {_STATUS.get(status, status)}")
+        return self._out
+
+    def write(self, values: Sequence[float]) -> None:
+        """Set the configured inputs, in order."""
+        buf = self._in_buf
+        for i in range(self._n_in):
+            buf[i] = values[i]
+        if self.fmi_version == 2:
+            status = self._c_set(self._comp, self._in_vr, self._n_in, buf)
+        else:
+            status = self._c_set(self._comp, self._in_vr, self._n_in, buf, self._n_in)
+        if status > 1:
+            raise self._fail(f"set inputs returned {_STATUS.get(status, status)}")
+
+    def do_step(self, t: float, h: float) -> None:
+        """Advance from ``t`` to ``t + h`` (one ``doStep`` call)."""
+        if self.fmi_version == 2:
+            status = self._c_do_step(self._comp, t, h, 1)
+        else:
+            status = self._c_do_step(
+                self._comp,
+                t,
+                h,
+                True,
+                ctypes.byref(self._ev),
+                ctypes.byref(self._term),
+                ctypes.byref(self._early),
+                ctypes.byref(self._last),
+            )
+        if status > 1:
+            raise self._fail(f"doStep at t = {t:.6f} s returned {_STATUS.get(status, status)}")
+
+    def terminate(self) -> None:
+        """Terminate, free the instance and remove the extracted files."""
+        if self._fmu is not None:
+            try:
+                if self._initialised:
+                    self._fmu.terminate()
+            except Exception:
+                pass
+            try:
+                self._fmu.freeInstance()
+                self._fmu.freeLibrary()
+            except Exception:
+                pass
+            self._fmu = None
+        if self._unzipdir:
+            shutil.rmtree(self._unzipdir, ignore_errors=True)
+            self._unzipdir = None
+        self._instantiated = self._initialised = False
+
+
+class _LibC:
+    def __init__(self) -> None:
+        import ctypes.util
+
+        libc = ctypes.CDLL(ctypes.util.find_library("c"))
+        self.calloc = libc.calloc
+        self.calloc.restype = ctypes.c_void_p
+        self.calloc.argtypes = [ctypes.c_size_t, ctypes.c_size_t]
+        self.free = libc.free
+        self.free.argtypes = [ctypes.c_void_p]
+
+
+_libc = _LibC()
+
+
+# --------------------------------------------------------------------------- test slave
+
+OWN_OUTPUTS = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")
+TARGET_FIELDS = ("x", "y", "z", "vx", "vy", "vz")
+N_TARGET_SLOTS = 16
+
+
+def target_output_names(k: int) -> tuple[str, ...]:
+    """Output names of built-in target slot ``k`` (1-based)."""
+    return tuple(f"target{k}_{f}" for f in TARGET_FIELDS)
+
+
+class PythonPlantSlave:
+    """The built-in plant's equations in Python, behind the same interface as FMUSlave.
+
+    Used by tests of the master so they need no C compiler; RK4 with the same sub-step
+    rule as the C model (n = ceil(h / max_substep) equal sub-steps).
+    """
+
+    def __init__(self, name: str = "plant") -> None:
+        self.name = name
+        self.input_names: tuple[str, ...] = ()
+        self.output_names: tuple[str, ...] = ()
+        self.fail_at: float | None = None  # for fault-injection tests
+
+    def configure(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
+        known = {"phi_com", "theta_com"}
+        for n in inputs:
+            if n not in known:
+                raise InputError(f"python plant: unknown input '{n}'")
+        self.input_names = tuple(inputs)
+        self.output_names = tuple(outputs)
+        self._out = np.zeros(len(outputs))
+
+    def setup(self, start_time: float, parameters: Mapping[str, float | bool]) -> None:
+        p = {
+            "V": 187.0,
+            "tau_phi": 0.5,
+            "tau_theta": 0.5,
+            "g": 9.80665,
+            "x0": 0.0,
+            "y0": 0.0,
+            "z0": 0.0,
+            "psi0": 0.0,
+            "theta0": 0.0,
+            "phi0": 0.0,
+            "max_substep": 0.01,
+            "phi_clamp": math.radians(85.0),
+        }
+        p.update(parameters)
+        for key in ("V", "tau_phi", "tau_theta", "max_substep"):
+            if not float(p[key]) > 0:
+                raise InputError(f"python plant: parameter {key} must be > 0")
+        self.p = p
+        self.t = start_time
+        self.s = np.array([p["x0"], p["y0"], p["z0"], p["psi0"], p["phi0"], p["theta0"]], float)
+        self.u = np.zeros(2)
+        self.targets = {}
+        for k in range(1, N_TARGET_SLOTS + 1):
+            pre = f"target{k}_"
+            if (pre + "x0") in p:
+                self.targets[k] = (
+                    np.array([p[pre + "x0"], p[pre + "y0"], p[pre + "z0"]], float),
+                    np.array([p[pre + "vx0"], p[pre + "vy0"], p[pre + "vz0"]], float),
+                )
+        self.start = start_time
+
+    def _f(self, s: np.ndarray) -> np.ndarray:
+        p = self.p
+        V, g = p["V"], p["g"]
+        _, _, _, psi, phi, theta = s
+        vh = V * math.cos(theta)
+        clamp = p["phi_clamp"]
+        phi_c = min(max(phi, -clamp), clamp)
+        return np.array(
+            [
+                vh * math.cos(psi),
+                vh * math.sin(psi),
+                V * math.sin(theta),
+                g * math.tan(phi_c) / vh,
+                (self.u[0] - phi) / p["tau_phi"],
+                (self.u[1] - theta) / p["tau_theta"],
+            ]
+        )
+
+    def read(self) -> np.ndarray:
+        V = self.p["V"]
+        x, y, z, psi, phi, theta = self.s
+        vh = V * math.cos(theta)
+        values = {
+            "x": x,
+            "y": y,
+            "z": z,
+            "vx": vh * math.cos(psi),
+            "vy": vh * math.sin(psi),
+            "vz": V * math.sin(theta),
+            "psi": math.remainder(psi, 2 * math.pi),
+            "theta": theta,
+            "phi": phi,
+            "V_H": vh,
+        }
+        dt = self.t - self.start
+        for i, n in enumerate(self.output_names):
+            if n.startswith("target"):
+                k_str, fld = n[len("target") :].split("_", 1)
+                p0, v = self.targets[int(k_str)]
+                j = TARGET_FIELDS.index(fld)
+                self._out[i] = p0[j] + v[j] * dt if j < 3 else v[j - 3]
+            else:
+                self._out[i] = values[n]
+        return self._out
+
+    def write(self, values: Sequence[float]) -> None:
+        for i, n in enumerate(self.input_names):
+            self.u[0 if n == "phi_com" else 1] = values[i]
+
+    def do_step(self, t: float, h: float) -> None:
+        if self.fail_at is not None and t >= self.fail_at:
+            raise RunError(
+                f"python plant '{self.name}': doStep at t = {t:.6f} s returned Error "
+                "(injected fault)"
+            )
+        n = max(1, math.ceil(h / self.p["max_substep"] - 1e-9))
+        dt = h / n
+        s = self.s
+        for _ in range(n):
+            k1 = self._f(s)
+            k2 = self._f(s + 0.5 * dt * k1)
+            k3 = self._f(s + 0.5 * dt * k2)
+            k4 = self._f(s + dt * k3)
+            s = s + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        self.s = s
+        self.t = t + h
+
+    def terminate(self) -> None:
+        pass
