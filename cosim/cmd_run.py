@@ -1,0 +1,64 @@
+"""``cosim run SCENARIO``: fly a scenario, log it to MCAP, print the summary."""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+
+from cosim.errors import InputError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "run",
+        help="run a scenario and log it to MCAP",
+        description="Run a scenario with guidance and tracker in the loop.",
+    )
+    p.add_argument("scenario", type=pathlib.Path, help="scenario YAML file")
+    p.add_argument(
+        "--log-dir",
+        type=pathlib.Path,
+        default=None,
+        help="where the .mcap goes (default: the scenario's log.dir, 'logs')",
+    )
+    p.add_argument("--no-log", action="store_true", help="do not write an MCAP log")
+    p.add_argument(
+        "--json",
+        type=pathlib.Path,
+        default=None,
+        metavar="PATH",
+        help="also write the summary as JSON to PATH",
+    )
+    p.add_argument(
+        "--realtime",
+        type=float,
+        nargs="?",
+        const=1.0,
+        default=None,
+        metavar="FACTOR",
+        help="pace the run at FACTOR x real time (default 1)",
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=main)
+
+
+def main(args: argparse.Namespace) -> int:
+    from cosim.run import run_scenario
+    from cosim.summary import format_table
+
+    if args.json is not None and args.json.is_dir():
+        raise InputError(f"--json {args.json}: is a directory; give a file path")
+    result = run_scenario(
+        args.scenario,
+        log_dir=args.log_dir,
+        log=False if args.no_log else None,
+        progress=not args.no_progress and sys.stderr.isatty(),
+        realtime=args.realtime,
+    )
+    print(format_table(result))
+    if args.json is not None:
+        args.json.write_text(result.to_json() + "\n")
+    if result.status == "interrupted":
+        return 130
+    return 0 if result.status == "complete" else 1
