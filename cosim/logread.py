@@ -1,0 +1,415 @@
+"""Read a run's MCAP log back into numpy arrays: the input of ``cosim analyze``.
+
+The file is read front to back with :class:`mcap.stream_reader.StreamReader`, not through
+its summary section, so a log whose writer was killed (no summary, no footer, maybe a
+chunk cut in half) is read up to its last complete record and marked ``truncated``.
+Per-step topics (``/ownship/state``, ``/control``, ``/timing``, ``/targets/<name>``) are
+aligned on their common prefix of steps: a run killed while a batch was being written
+may have a few more own-state rows than target rows, and those rows are dropped. The
+Foxglove ``/scene`` topic is skipped (it is for viewing, not analysis).
+
+Messages are JSON; each topic is decoded with one ``json.loads`` over the joined message
+bodies, and the columns are built once from the decoded rows.
+"""
+
+from __future__ import annotations
+
+import json
+import pathlib
+import struct
+from dataclasses import dataclass
+from operator import itemgetter
+
+import numpy as np
+
+from cosim.errors import InputError
+from cosim.mcaplog import CONTROL_FIELDS, OWN_FIELDS, TARGET_FIELDS, TIMING_FIELDS
+
+OWN_TOPIC = "/ownship/state"
+CONTROL_TOPIC = "/control"
+TIMING_TOPIC = "/timing"
+GUIDANCE_TOPIC = "/guidance"
+TARGET_PREFIX = "/targets/"
+REQUIRED_TOPICS = (OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC)
+_BOOL_TARGET_FIELDS = ("known", "upcoming", "conflict")
+
+
+@dataclass(frozen=True)
+class RunLog:
+    """A run log as arrays; every per-step array has the length ``K`` of ``t``.
+
+    Attributes
+    ----------
+    path : pathlib.Path
+        The file read.
+    t : ndarray (K,)
+        Simulated time of each logged step [s].
+    own : dict of str to ndarray (K,)
+        Own state columns ``x, y, z`` [m], ``vx, vy, vz`` [m/s], ``psi, theta, phi`` [rad],
+        ``V_H`` [m/s].
+    control : dict of str to ndarray (K,)
+        ``phi_com, phi, theta_com, theta`` [rad]: commanded against achieved.
+    targets : dict of str to dict of str to ndarray (K,)
+        Per target name: true ``x, y, z, vx, vy, vz``, ``known``, conflict data
+        ``A, B, C, upcoming, conflict, t_entry_s, t_exit_s`` (nan where none) and the signed
+        ``miss_distance_m`` logged by the run.
+    timing : dict of str to ndarray (K,)
+        Wall-clock time of each phase of each step, ``<phase>_us`` and ``total_us`` [us].
+    guidance : tuple of dict
+        The guidance messages in order; each has its log time added as ``t`` [s].
+    metadata : dict of str to dict of str to str
+        MCAP metadata records by name (``provenance``, ``run``).
+    attachments : dict of str to bytes
+        Attachments by name (``scenario.yaml``, ``provenance.json``, ``summary.json`` ...).
+    truncated : bool
+        The file ends before its footer (the writer was killed); what is here is every
+        record that was complete.
+    status : str
+        The run's status from its ``run`` metadata (``complete``, ``interrupted``,
+        ``failed``), or ``truncated`` when the run never wrote it.
+    error : str
+        The run's error message from its metadata, or ``""``.
+    note : str
+        Why the file counts as truncated (empty when it is not).
+    """
+
+    path: pathlib.Path
+    t: np.ndarray
+    own: dict[str, np.ndarray]
+    control: dict[str, np.ndarray]
+    targets: dict[str, dict[str, np.ndarray]]
+    timing: dict[str, np.ndarray]
+    guidance: tuple[dict, ...]
+    metadata: dict[str, dict[str, str]]
+    attachments: dict[str, bytes]
+    truncated: bool
+    status: str
+    error: str = ""
+    note: str = ""
+
+    @property
+    def steps(self) -> int:
+        """Number of logged steps ``K``."""
+        return len(self.t)
+
+    @property
+    def target_names(self) -> tuple[str, ...]:
+        return tuple(self.targets)
+
+    @property
+    def own_pos(self) -> np.ndarray:
+        """Own position (K, 3) [m]."""
+        return np.column_stack([self.own["x"], self.own["y"], self.own["z"]])
+
+    @property
+    def target_pos(self) -> np.ndarray:
+        """True target positions (K, N, 3) [m], targets in ``target_names`` order."""
+        if not self.targets:
+            return np.zeros((len(self.t), 0, 3))
+        return np.stack(
+            [np.column_stack([tg["x"], tg["y"], tg["z"]]) for tg in self.targets.values()],
+            axis=1,
+        )
+
+    def attachment_text(self, name: str) -> str | None:
+        """An attachment decoded as UTF-8, or None if the log has none of that name."""
+        data = self.attachments.get(name)
+        return None if data is None else data.decode("utf-8", errors="replace")
+
+
+# Exceptions the mcap reader raises when the stream stops inside a record: EndOfFile
+# when a read returns nothing, struct.error when a fixed-size field is cut short,
+# UnicodeDecodeError when a string is, and zstd's error for a chunk whose data is cut short.
+def _truncation_errors() -> tuple[type[BaseException], ...]:
+    from mcap.exceptions import EndOfFile, McapError
+
+    errors: list[type[BaseException]] = [
+        EndOfFile,
+        McapError,
+        struct.error,
+        UnicodeDecodeError,
+    ]
+    try:
+        import zstandard
+
+        errors.append(zstandard.ZstdError)
+    except ImportError:  # pragma: no cover - zstandard is a dependency of the writer side
+        pass
+    return tuple(errors)
+
+
+def read_log(path: str | pathlib.Path) -> RunLog:
+    """Read a cosim MCAP log, complete or truncated, into arrays.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The ``.mcap`` file a run wrote.
+
+    Raises
+    ------
+    cosim.errors.InputError
+        If the file is missing or unreadable, is not an MCAP file, or has none of the
+        cosim topics (or no complete step of them).
+    """
+    from mcap.exceptions import EndOfFile, InvalidMagic, RecordLengthLimitExceeded
+    from mcap.records import Attachment, Channel, Chunk, Footer, Message, Metadata
+
+    path = pathlib.Path(path)
+    try:
+        fh = open(path, "rb")  # closed in the finally below
+    except FileNotFoundError:
+        raise InputError(f"{path}: log file not found") from None
+    except IsADirectoryError:
+        raise InputError(f"{path}: is a directory, not an MCAP log file") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read log file ({exc.strerror or exc})") from None
+
+    topics: dict[int, str] = {}
+    bodies: dict[int, list[bytes]] = {}
+    times: dict[int, list[int]] = {}
+    metadata: dict[str, dict[str, str]] = {}
+    attachments: dict[str, bytes] = {}
+    footer = False
+    note = ""
+
+    def take(rec) -> None:
+        if isinstance(rec, Message):
+            bodies.setdefault(rec.channel_id, []).append(rec.data)
+            times.setdefault(rec.channel_id, []).append(rec.log_time)
+        elif isinstance(rec, Channel):
+            topics[rec.id] = rec.topic
+
+    try:
+        size = path.stat().st_size
+        reader = _stream_reader(fh)
+        records = reader.records
+        try:
+            for rec in records:
+                if isinstance(rec, Chunk):
+                    _chunk_messages(rec, path, topics, bodies, times)
+                elif isinstance(rec, Message | Channel):
+                    take(rec)
+                elif isinstance(rec, Metadata):
+                    metadata[rec.name] = dict(rec.metadata)
+                elif isinstance(rec, Attachment):
+                    attachments[rec.name] = rec.data
+                elif isinstance(rec, Footer):
+                    footer = True
+        except InvalidMagic:
+            if fh.tell() <= 8:
+                raise InputError(
+                    f"{path}: not an MCAP file (it does not start with the MCAP magic bytes)"
+                ) from None
+            note = "the closing magic bytes after the footer are missing or wrong"
+        except _CorruptChunk as exc:
+            note = f"the log is corrupt after its last good chunk ({exc})"
+        except RecordLengthLimitExceeded as exc:
+            note = f"a record header is corrupt ({exc})"
+        except _truncation_errors() as exc:
+            if size < 8:
+                raise InputError(
+                    f"{path}: not an MCAP file ({size} bytes, shorter than the MCAP magic)"
+                ) from None
+            if isinstance(exc, EndOfFile):
+                note = "the file ends before the MCAP footer"
+            else:
+                note = f"the last record is cut short ({type(exc).__name__}: {exc})"
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read log file ({exc.strerror or exc})") from None
+    finally:
+        fh.close()
+    if not footer and not note:  # pragma: no cover - the reader stops at a footer or an error
+        note = "the file ends before the MCAP footer"
+    truncated = bool(note)
+
+    by_topic = {topic: cid for cid, topic in topics.items()}
+    missing = [tp for tp in REQUIRED_TOPICS if tp not in by_topic]
+    if missing:
+        have = ", ".join(sorted(by_topic)) or "no channels at all"
+        what = "a truncated MCAP file" if truncated else "an MCAP file"
+        raise InputError(
+            f"{path}: {what} without the cosim topics {', '.join(missing)} "
+            f"(it has: {have}); is it a log written by `cosim run`?"
+        )
+
+    def rows(topic: str) -> list[dict]:
+        cid = by_topic[topic]
+        data = bodies.get(cid, [])
+        if not data:
+            return []
+        try:
+            out = json.loads(b"[" + b",".join(data) + b"]")
+        except ValueError as exc:
+            raise InputError(
+                f"{path}: topic {topic} holds a message that is not JSON ({exc})"
+            ) from None
+        return out
+
+    def step_times(topic: str) -> np.ndarray:
+        return np.asarray(times.get(by_topic[topic], []), dtype=np.int64)
+
+    per_step = [OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC]
+    target_topics = sorted(
+        (tp for tp in by_topic if tp.startswith(TARGET_PREFIX)),
+        key=lambda tp: by_topic[tp],  # channel order = scenario order
+    )
+    per_step += target_topics
+    n = min(len(bodies.get(by_topic[tp], [])) for tp in per_step)
+    if n == 0:
+        raise InputError(
+            f"{path}: the log has the cosim topics but no complete step"
+            + (f" ({note})" if truncated else "")
+        )
+    ref = step_times(OWN_TOPIC)[:n]
+    for tp in per_step[1:]:
+        if not np.array_equal(step_times(tp)[:n], ref):
+            raise InputError(
+                f"{path}: topic {tp} is not logged at the same times as {OWN_TOPIC}; "
+                "the per-step topics of a cosim log share their step times"
+            )
+
+    own_rows = rows(OWN_TOPIC)[:n]
+    own_all = _columns(own_rows, OWN_FIELDS, path, OWN_TOPIC)
+    t = own_all.pop("t")
+    control = _columns(rows(CONTROL_TOPIC)[:n], CONTROL_FIELDS, path, CONTROL_TOPIC)
+    timing = _columns(rows(TIMING_TOPIC)[:n], TIMING_FIELDS, path, TIMING_TOPIC)
+    targets = {}
+    for tp in target_topics:
+        targets[tp[len(TARGET_PREFIX) :]] = _columns(
+            rows(tp)[:n], TARGET_FIELDS, path, tp, booleans=_BOOL_TARGET_FIELDS
+        )
+
+    guidance: list[dict] = []
+    if GUIDANCE_TOPIC in by_topic:
+        gt = step_times(GUIDANCE_TOPIC)
+        for msg, ns in zip(rows(GUIDANCE_TOPIC), gt.tolist(), strict=True):
+            msg["t"] = ns / 1e9
+            guidance.append(msg)
+
+    run = metadata.get("run", {})
+    status = run.get("status") or ("truncated" if truncated else "unknown")
+    return RunLog(
+        path=path,
+        t=_frozen(t),
+        own=own_all,
+        control=control,
+        targets=targets,
+        timing=timing,
+        guidance=tuple(guidance),
+        metadata=metadata,
+        attachments=attachments,
+        truncated=truncated,
+        status=status,
+        error=run.get("error", ""),
+        note=note,
+    )
+
+
+class _CorruptChunk(Exception):
+    pass
+
+
+_RECORD_HEAD = struct.Struct("<BQ")
+_MESSAGE_HEAD = struct.Struct("<HIQ")  # channel id, sequence, log time (publish time follows)
+
+
+def _chunk_messages(
+    chunk,
+    path: pathlib.Path,
+    topics: dict[int, str],
+    bodies: dict[int, list[bytes]],
+    times: dict[int, list[int]],
+) -> None:
+    """Collect the channels and messages of one complete chunk.
+
+    The chunk's records are parsed here with ``struct`` rather than through the mcap
+    reader's per-field stream (five times faster on a 100,000-message log).
+    """
+    import zlib
+    from io import BytesIO
+
+    from mcap.data_stream import ReadDataStream
+    from mcap.opcode import Opcode
+    from mcap.records import Channel
+
+    if chunk.compression == "zstd":
+        import zstandard
+
+        data = zstandard.decompress(chunk.data, chunk.uncompressed_size)
+    elif chunk.compression == "lz4":
+        try:
+            import lz4.frame
+        except ImportError:
+            raise InputError(
+                f"{path}: the log has lz4-compressed chunks and the lz4 package is not installed"
+            ) from None
+        data = lz4.frame.decompress(chunk.data)
+    elif chunk.compression == "":
+        data = chunk.data
+    else:
+        raise InputError(f"{path}: unsupported chunk compression '{chunk.compression}'")
+    if chunk.uncompressed_crc and zlib.crc32(data) != chunk.uncompressed_crc:
+        raise _CorruptChunk("a chunk fails its CRC check")
+    head, msg_head = _RECORD_HEAD.unpack_from, _MESSAGE_HEAD.unpack_from
+    message, channel = Opcode.MESSAGE, Opcode.CHANNEL
+    end = len(data)
+    i = 0
+    while i < end:
+        if i + 9 > end:
+            raise _CorruptChunk("a chunk ends inside a record header")
+        opcode, length = head(data, i)
+        i += 9
+        if i + length > end:
+            raise _CorruptChunk("a chunk ends inside a record")
+        if opcode == message:
+            cid, _, log_time = msg_head(data, i)
+            body = bodies.get(cid)
+            if body is None:
+                body = bodies[cid] = []
+                times[cid] = []
+            body.append(data[i + 22 : i + length])
+            times[cid].append(log_time)
+        elif opcode == channel:
+            rec = Channel.read(ReadDataStream(BytesIO(data[i : i + length])))
+            topics[rec.id] = rec.topic
+        i += length
+
+
+def _stream_reader(fh):
+    from mcap.stream_reader import StreamReader
+
+    # Chunks come whole (emit_chunks) so that one cut short is dropped as a unit.
+    return StreamReader(fh, emit_chunks=True, record_size_limit=2**31)
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
+
+
+def _columns(
+    rows: list[dict],
+    fields: tuple[str, ...],
+    path: pathlib.Path,
+    topic: str,
+    booleans: tuple[str, ...] = (),
+) -> dict[str, np.ndarray]:
+    """Columns of decoded rows: float arrays (null as nan), bool for ``booleans``."""
+    try:
+        table = list(map(itemgetter(*fields), rows))
+    except (KeyError, TypeError) as exc:
+        raise InputError(
+            f"{path}: a message on {topic} lacks field {exc} (expected: {', '.join(fields)})"
+        ) from None
+    if not table:
+        arr = np.zeros((0, len(fields)))
+    else:
+        arr = np.array(table, dtype=float)  # None (JSON null) becomes nan
+        if arr.ndim == 1:  # a single field
+            arr = arr[:, None]
+    out = {}
+    for j, f in enumerate(fields):
+        col = arr[:, j]
+        out[f] = _frozen(col.astype(bool) if f in booleans else np.ascontiguousarray(col))
+    return out
