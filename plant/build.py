@@ -1,0 +1,264 @@
+"""Build the UAVPlant FMU (FMI 2.0 or 3.0 co-simulation) with the system C compiler.
+
+``build_fmu`` compiles ``plant/uav`` and ``plant/src`` into one shared library, zips it
+with its model description, and caches the result under ``$XDG_CACHE_HOME/uav-cosim/``
+(default ``~/.cache/uav-cosim``), keyed by a SHA-256 of the sources, the FMI headers,
+the compiler's identity and the flags. A cache hit costs one ``cc --version`` call.
+Every file is written to a temporary name and moved into place with ``os.replace``, so
+two processes building at once both succeed and never see a half-written FMU.
+
+The instantiation token (FMI 2 GUID) is derived from the same hash: a rebuilt binary
+never pairs with a stale model description.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import os
+import pathlib
+import shlex
+import shutil
+import subprocess
+import tempfile
+import uuid
+import zipfile
+
+PLANT_DIR = pathlib.Path(__file__).resolve().parent
+MODEL_DIR = PLANT_DIR / "uav"
+SRC_DIR = PLANT_DIR / "src"
+MODEL_IDENTIFIER = "UAVPlant"
+TOKEN_PLACEHOLDER = "@INSTANTIATION_TOKEN@"
+
+CFLAGS = (
+    "-O2",
+    "-fPIC",
+    "-shared",
+    "-fvisibility=hidden",
+    "-Wall",
+    "-Wextra",
+    "-Wpedantic",
+    "-Werror",
+    "-std=c99",
+    # no fused multiply-add: the same results whatever -march a user's CC implies
+    "-ffp-contract=off",
+)
+LDLIBS = ("-lm",)
+
+_COMMON_SOURCES = ("src/cosimulation.c", "src/solver.c", "uav/model.c")
+_GLUE = {2: "src/fmi2Functions.c", 3: "src/fmi3Functions.c"}
+_XML = {2: "uav/FMI2.xml", 3: "uav/FMI3.xml"}
+_HEADERS = {
+    2: ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"),
+    3: ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h"),
+}
+# Bump when the build recipe changes in a way the hashed inputs do not show.
+_RECIPE_VERSION = b"uav-cosim plant build 1"
+
+
+class PlantBuildError(RuntimeError):
+    """The plant FMU could not be built (no C compiler, or compilation failed)."""
+
+
+def cache_dir() -> pathlib.Path:
+    """Return the FMU cache folder: ``$XDG_CACHE_HOME/uav-cosim`` or ``~/.cache/uav-cosim``."""
+    root = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return pathlib.Path(root) / "uav-cosim"
+
+
+def find_compiler() -> list[str]:
+    """Return the C compiler command: ``$CC`` if set, else the first of cc, gcc, clang."""
+    cc = os.environ.get("CC", "").strip()
+    if cc:
+        argv = shlex.split(cc)
+        if shutil.which(argv[0]) is None:
+            raise PlantBuildError(f"CC={cc!r} is not an executable on PATH")
+        return argv
+    for name in ("cc", "gcc", "clang"):
+        path = shutil.which(name)
+        if path:
+            return [path]
+    raise PlantBuildError(
+        "no C compiler found: looked for cc, gcc and clang on PATH; "
+        "install one (e.g. apt-get install gcc) or set CC"
+    )
+
+
+@functools.lru_cache(maxsize=8)
+def _compiler_identity(argv: tuple[str, ...]) -> bytes:
+    try:
+        out = subprocess.run([*argv, "--version"], capture_output=True, check=False, timeout=30)
+    except OSError as exc:
+        raise PlantBuildError(f"cannot run the C compiler {shlex.join(argv)}: {exc}") from exc
+    return out.stdout + out.stderr
+
+
+def _fmi_header_dir() -> pathlib.Path:
+    import fmpy
+
+    return pathlib.Path(fmpy.__file__).resolve().parent / "c-code"
+
+
+def _platform_dir(fmi_version: int) -> str:
+    import fmpy
+
+    return fmpy.platform if fmi_version == 2 else fmpy.platform_tuple
+
+
+def _library_name() -> str:
+    import fmpy
+
+    return MODEL_IDENTIFIER + fmpy.sharedLibraryExtension
+
+
+def _check_version(fmi_version: int) -> None:
+    if fmi_version not in (2, 3):
+        raise ValueError(f"fmi_version must be 2 or 3, not {fmi_version!r}")
+
+
+def _source_files() -> list[pathlib.Path]:
+    files = [
+        p
+        for folder in (MODEL_DIR, SRC_DIR)
+        for p in folder.iterdir()
+        if p.suffix in {".c", ".h", ".xml"} and p.is_file()
+    ]
+    return sorted(files, key=lambda p: p.relative_to(PLANT_DIR).as_posix())
+
+
+def source_hash(fmi_version: int, compiler: list[str] | None = None) -> str:
+    """Return the SHA-256 (hex) that keys the cache for this FMI version.
+
+    It covers every ``.c``, ``.h`` and ``.xml`` file under ``plant/uav`` and ``plant/src``,
+    the FMI headers from fmpy, the compiler command and its ``--version`` output, the
+    flags and the target platform.
+    """
+    _check_version(fmi_version)
+    compiler = compiler or find_compiler()
+    digest = hashlib.sha256()
+
+    def add(label: str, data: bytes) -> None:
+        digest.update(label.encode() + b"\0" + len(data).to_bytes(8, "little") + data)
+
+    add("recipe", _RECIPE_VERSION)
+    add("fmi", str(fmi_version).encode())
+    add("platform", _platform_dir(fmi_version).encode())
+    add("compiler", shlex.join(compiler).encode())
+    add("compiler-version", _compiler_identity(tuple(compiler)))
+    add("flags", " ".join(CFLAGS + LDLIBS).encode())
+    for path in _source_files():
+        add(path.relative_to(PLANT_DIR).as_posix(), path.read_bytes())
+    headers = _fmi_header_dir()
+    for name in _HEADERS[fmi_version]:
+        add("fmpy/c-code/" + name, (headers / name).read_bytes())
+    return digest.hexdigest()
+
+
+def instantiation_token(digest: str) -> str:
+    """Return the GUID-style token derived from a source hash: ``{8-4-4-4-12}``."""
+    return "{" + str(uuid.UUID(hex=digest[:32])) + "}"
+
+
+def _compile(fmi_version: int, compiler: list[str], token: str, out: pathlib.Path) -> None:
+    sources = [str(PLANT_DIR / s) for s in (_GLUE[fmi_version], *_COMMON_SOURCES)]
+    cmd = [
+        *compiler,
+        *CFLAGS,
+        f"-I{MODEL_DIR}",
+        f"-I{SRC_DIR}",
+        f"-I{_fmi_header_dir()}",
+        f'-DINSTANTIATION_TOKEN="{token}"',
+        *sources,
+        "-o",
+        str(out),
+        *LDLIBS,
+    ]
+    try:
+        result = subprocess.run(cmd, capture_output=True, text=True, check=False, timeout=300)
+    except OSError as exc:
+        raise PlantBuildError(f"cannot run the C compiler {shlex.join(compiler)}: {exc}") from exc
+    if result.returncode != 0 or not out.is_file():
+        output = (result.stdout + result.stderr).strip() or "(no output)"
+        raise PlantBuildError(
+            f"compiling the UAVPlant FMI {fmi_version} FMU failed (exit {result.returncode}).\n"
+            f"command: {shlex.join(cmd)}\n{output}"
+        )
+
+
+def _zip_fmu(fmi_version: int, library: pathlib.Path, token: str, out: pathlib.Path) -> None:
+    xml = (PLANT_DIR / _XML[fmi_version]).read_text(encoding="utf-8")
+    if TOKEN_PLACEHOLDER not in xml:
+        raise PlantBuildError(f"{_XML[fmi_version]} lacks the {TOKEN_PLACEHOLDER} placeholder")
+    xml = xml.replace(TOKEN_PLACEHOLDER, token)
+    members = [
+        ("modelDescription.xml", xml.encode("utf-8")),
+        (f"binaries/{_platform_dir(fmi_version)}/{_library_name()}", library.read_bytes()),
+    ]
+    with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        for name, data in members:
+            info = zipfile.ZipInfo(name, date_time=(1980, 1, 1, 0, 0, 0))
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, data)
+
+
+def _atomic_copy(src: pathlib.Path, dst: pathlib.Path) -> None:
+    fd, tmp = tempfile.mkstemp(dir=dst.parent, prefix=f".{dst.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        shutil.copyfile(src, tmp)
+        os.replace(tmp, dst)
+    except BaseException:
+        pathlib.Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def build_fmu(
+    fmi_version: int = 2, out_dir: pathlib.Path | None = None, *, force: bool = False
+) -> pathlib.Path:
+    """Build the UAVPlant co-simulation FMU, or take it from the cache.
+
+    Parameters
+    ----------
+    fmi_version : int
+        2 for FMI 2.0, 3 for FMI 3.0 co-simulation.
+    out_dir : pathlib.Path, optional
+        Also write the FMU to ``out_dir/UAVPlant-fmi{2,3}.fmu`` (the folder is created)
+        and return that path. Without it the path inside the cache is returned.
+    force : bool
+        Compile even if the cache holds an FMU for the same hash.
+
+    Returns
+    -------
+    pathlib.Path
+        The ``.fmu`` file.
+
+    Raises
+    ------
+    PlantBuildError
+        No C compiler was found, or compilation failed (the message holds the compiler
+        command and its output).
+    """
+    _check_version(fmi_version)
+    compiler = find_compiler()
+    digest = source_hash(fmi_version, compiler)
+    cache = cache_dir()
+    cache.mkdir(parents=True, exist_ok=True)
+    cached = cache / f"{MODEL_IDENTIFIER}-fmi{fmi_version}-{digest[:16]}.fmu"
+
+    if force or not cached.is_file():
+        token = instantiation_token(digest)
+        with tempfile.TemporaryDirectory(dir=cache, prefix=".build-") as tmp:
+            library = pathlib.Path(tmp) / _library_name()
+            _compile(fmi_version, compiler, token, library)
+            staged = pathlib.Path(tmp) / "staged.fmu"
+            _zip_fmu(fmi_version, library, token, staged)
+            os.replace(staged, cached)  # same file system: atomic
+
+    if out_dir is None:
+        return cached
+    out_dir = pathlib.Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    target = out_dir / f"{MODEL_IDENTIFIER}-fmi{fmi_version}.fmu"
+    _atomic_copy(cached, target)
+    return target

@@ -1,0 +1,385 @@
+/* UAVPlant physics: point mass at constant speed V in a coordinated turn, with
+ * first-order lags from the commanded to the achieved bank and flight-path angle.
+ * Targets move at constant velocity; their outputs are computed from time.
+ * Equations and conventions: readme.md.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "model.h"
+
+#define PI 3.14159265358979323846
+#define HALF_PI (0.5 * PI)
+
+/* Largest ratio max_substep / tau accepted. RK4 on the lag is stable up to 2.78 and its
+ * error in the lag's step response is about 2e-4 of the step at 0.5, 3e-7 at 0.1. */
+#define MAX_SUBSTEP_PER_TAU 0.5
+
+typedef enum { KindIndependent, KindInput, KindParameter, KindOutput } Kind;
+
+typedef struct {
+    unsigned vr;
+    const char *name;
+    Kind kind;
+    bool isBoolean;
+} OwnVariable;
+
+static const OwnVariable OWN[] = {
+    {vr_time, "time", KindIndependent, false},
+    {vr_phi_com, "phi_com", KindInput, false},
+    {vr_theta_com, "theta_com", KindInput, false},
+    {vr_V, "V", KindParameter, false},
+    {vr_tau_phi, "tau_phi", KindParameter, false},
+    {vr_tau_theta, "tau_theta", KindParameter, false},
+    {vr_g, "g", KindParameter, false},
+    {vr_x0, "x0", KindParameter, false},
+    {vr_y0, "y0", KindParameter, false},
+    {vr_z0, "z0", KindParameter, false},
+    {vr_psi0, "psi0", KindParameter, false},
+    {vr_theta0, "theta0", KindParameter, false},
+    {vr_phi0, "phi0", KindParameter, false},
+    {vr_max_substep, "max_substep", KindParameter, false},
+    {vr_phi_clamp, "phi_clamp", KindParameter, false},
+    {vr_ownship_active, "ownship_active", KindParameter, true},
+    {vr_x, "x", KindOutput, false},
+    {vr_y, "y", KindOutput, false},
+    {vr_z, "z", KindOutput, false},
+    {vr_vx, "vx", KindOutput, false},
+    {vr_vy, "vy", KindOutput, false},
+    {vr_vz, "vz", KindOutput, false},
+    {vr_psi, "psi", KindOutput, false},
+    {vr_theta, "theta", KindOutput, false},
+    {vr_phi, "phi", KindOutput, false},
+    {vr_V_H, "V_H", KindOutput, false},
+};
+
+static const char *const TARGET_FIELD_NAMES[NUM_TARGET_FIELDS] = {
+    "active", "x0", "y0", "z0", "vx0", "vy0", "vz0", "a", "b", "c",
+    "x", "y", "z", "vx", "vy", "vz"};
+
+/* What a value reference names: kind, type and a printable name. */
+typedef struct {
+    Kind kind;
+    bool isBoolean;
+    int target; /* 0-based slot, or -1 for an own-UAV variable */
+    int field;  /* TargetField, or -1 */
+    char name[32];
+} VariableInfo;
+
+static bool lookup(unsigned vr, VariableInfo *info) {
+    size_t i;
+    for (i = 0; i < sizeof(OWN) / sizeof(OWN[0]); i++) {
+        if (OWN[i].vr == vr) {
+            info->kind = OWN[i].kind;
+            info->isBoolean = OWN[i].isBoolean;
+            info->target = -1;
+            info->field = -1;
+            snprintf(info->name, sizeof(info->name), "%s", OWN[i].name);
+            return true;
+        }
+    }
+    if (vr >= VR_TARGET_BASE && vr < VR_TARGET_BASE + NUM_TARGETS * VR_TARGET_STRIDE) {
+        const unsigned offset = vr - VR_TARGET_BASE;
+        const unsigned field = offset % VR_TARGET_STRIDE;
+        if (field < NUM_TARGET_FIELDS) {
+            info->target = (int)(offset / VR_TARGET_STRIDE);
+            info->field = (int)field;
+            info->kind = field >= tf_x ? KindOutput : KindParameter;
+            info->isBoolean = field == tf_active;
+            snprintf(info->name, sizeof(info->name), "target%d_%s", info->target + 1,
+                     TARGET_FIELD_NAMES[field]);
+            return true;
+        }
+    }
+    return false;
+}
+
+void model_set_start_values(ModelData *M) {
+    int k;
+    /* The paper's start: (10, 20, 7) km, velocity (-70, -130, -115) m/s. */
+    const double vx = -70.0, vy = -130.0, vz = -115.0;
+
+    M->phi_com = 0.0;
+    M->theta_com = 0.0;
+
+    M->V = sqrt(vx * vx + vy * vy + vz * vz);
+    M->tau_phi = 0.5;
+    M->tau_theta = 0.5;
+    M->g = 9.80665;
+    M->x0 = 10000.0;
+    M->y0 = 20000.0;
+    M->z0 = 7000.0;
+    M->psi0 = atan2(vy, vx);
+    M->theta0 = asin(vz / M->V);
+    M->phi0 = 0.0;
+    M->max_substep = 0.01;
+    M->phi_clamp = 1.4835298641951802; /* 85 deg */
+    M->ownship_active = true;
+
+    for (k = 0; k < NUM_TARGETS; k++) {
+        Target *T = &M->target[k];
+        int i;
+        T->active = false;
+        for (i = 0; i < 3; i++) {
+            T->p0[i] = 0.0;
+            T->v[i] = 0.0;
+            T->axes[i] = 1000.0;
+        }
+    }
+    model_reset_state(M);
+}
+
+void model_reset_state(ModelData *M) {
+    M->x = M->x0;
+    M->y = M->y0;
+    M->z = M->z0;
+    M->psi = M->psi0;
+    M->phi = M->phi0;
+    M->theta = M->theta0;
+}
+
+#define REQUIRE(cond, ...)             \
+    do {                               \
+        if (!(cond)) {                 \
+            logError(comp, __VA_ARGS__); \
+            status = Error;            \
+        }                              \
+    } while (0)
+
+Status model_check_parameters(const ModelInstance *comp) {
+    const ModelData *M = &comp->M;
+    Status status = OK;
+    int k, i;
+
+    REQUIRE(M->V > 0.0, "V = %g m/s is not allowed: the speed must be > 0.", M->V);
+    REQUIRE(M->tau_phi > 0.0, "tau_phi = %g s is not allowed: it must be > 0.", M->tau_phi);
+    REQUIRE(M->tau_theta > 0.0, "tau_theta = %g s is not allowed: it must be > 0.",
+            M->tau_theta);
+    REQUIRE(M->g > 0.0, "g = %g m/s2 is not allowed: it must be > 0.", M->g);
+    REQUIRE(M->max_substep > 0.0, "max_substep = %g s is not allowed: it must be > 0.",
+            M->max_substep);
+    REQUIRE(M->phi_clamp > 0.0 && M->phi_clamp < HALF_PI,
+            "phi_clamp = %.17g rad is not allowed: it must be in (0, pi/2).", M->phi_clamp);
+    REQUIRE(fabs(M->phi0) <= M->phi_clamp,
+            "phi0 = %.17g rad is not allowed: |phi0| must not exceed phi_clamp = %.17g rad.",
+            M->phi0, M->phi_clamp);
+    REQUIRE(fabs(M->theta0) < HALF_PI,
+            "theta0 = %.17g rad is not allowed: it must be in (-pi/2, pi/2).", M->theta0);
+    if (status == OK) {
+        const double tau = fmin(M->tau_phi, M->tau_theta);
+        REQUIRE(M->max_substep <= MAX_SUBSTEP_PER_TAU * tau,
+                "max_substep = %g s is too large for tau_phi = %g s, tau_theta = %g s: RK4 "
+                "needs max_substep <= %g * min(tau_phi, tau_theta) = %g s.",
+                M->max_substep, M->tau_phi, M->tau_theta, MAX_SUBSTEP_PER_TAU,
+                MAX_SUBSTEP_PER_TAU * tau);
+    }
+    for (k = 0; k < NUM_TARGETS; k++) {
+        for (i = 0; i < 3; i++) {
+            const double s = M->target[k].axes[i];
+            REQUIRE(s > 0.0,
+                    "target%d_%s = %g m is not allowed: ellipsoid semi-axes must be > 0.",
+                    k + 1, TARGET_FIELD_NAMES[tf_a + i], s);
+        }
+    }
+    return status;
+}
+
+/* Heading reported in (-pi, pi]. */
+static double wrap_pi(double angle) {
+    double w = remainder(angle, 2.0 * PI);
+    if (w <= -PI) {
+        w += 2.0 * PI;
+    }
+    return w;
+}
+
+static double own_output(const ModelData *M, unsigned vr) {
+    const double vh = M->V * cos(M->theta);
+    if (!M->ownship_active) {
+        return 0.0;
+    }
+    switch (vr) {
+    case vr_x: return M->x;
+    case vr_y: return M->y;
+    case vr_z: return M->z;
+    case vr_vx: return vh * cos(M->psi);
+    case vr_vy: return vh * sin(M->psi);
+    case vr_vz: return M->V * sin(M->theta);
+    case vr_psi: return wrap_pi(M->psi);
+    case vr_theta: return M->theta;
+    case vr_phi: return M->phi;
+    case vr_V_H: return vh;
+    default: return 0.0; /* not reached: lookup() vetted vr */
+    }
+}
+
+static double *own_parameter(ModelData *M, unsigned vr) {
+    switch (vr) {
+    case vr_phi_com: return &M->phi_com;
+    case vr_theta_com: return &M->theta_com;
+    case vr_V: return &M->V;
+    case vr_tau_phi: return &M->tau_phi;
+    case vr_tau_theta: return &M->tau_theta;
+    case vr_g: return &M->g;
+    case vr_x0: return &M->x0;
+    case vr_y0: return &M->y0;
+    case vr_z0: return &M->z0;
+    case vr_psi0: return &M->psi0;
+    case vr_theta0: return &M->theta0;
+    case vr_phi0: return &M->phi0;
+    case vr_max_substep: return &M->max_substep;
+    case vr_phi_clamp: return &M->phi_clamp;
+    default: return NULL;
+    }
+}
+
+static double *target_parameter(ModelData *M, int k, int field) {
+    Target *T = &M->target[k];
+    if (field >= tf_x0 && field <= tf_z0) {
+        return &T->p0[field - tf_x0];
+    }
+    if (field >= tf_vx0 && field <= tf_vz0) {
+        return &T->v[field - tf_vx0];
+    }
+    if (field >= tf_a && field <= tf_c) {
+        return &T->axes[field - tf_a];
+    }
+    return NULL;
+}
+
+Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value) {
+    VariableInfo info;
+    if (!lookup(vr, &info) || info.isBoolean) {
+        logError(comp, "There is no Float64 variable with value reference %u.", vr);
+        return Error;
+    }
+    if (info.kind == KindIndependent) {
+        *value = comp->time;
+    } else if (info.target >= 0 && info.kind == KindOutput) {
+        /* exact constant-velocity motion, from time: p0 + v t (inactive slots too) */
+        const Target *T = &comp->M.target[info.target];
+        const int i = (info.field - tf_x) % 3;
+        *value = info.field <= tf_z ? T->p0[i] + T->v[i] * comp->time : T->v[i];
+    } else if (info.kind == KindOutput) {
+        *value = own_output(&comp->M, vr);
+    } else if (info.target >= 0) {
+        /* the slot helpers are shared with the setters; this path only reads */
+        *value = *target_parameter((ModelData *)&comp->M, info.target, info.field);
+    } else {
+        *value = *own_parameter((ModelData *)&comp->M, vr);
+    }
+    return OK;
+}
+
+/* Checks common to both types: may this variable be set now? */
+static Status check_settable(const ModelInstance *comp, const VariableInfo *info) {
+    if (info->kind == KindOutput || info->kind == KindIndependent) {
+        logError(comp, "%s is %s and cannot be set.", info->name,
+                 info->kind == KindOutput ? "an output" : "the independent variable");
+        return Error;
+    }
+    if (info->kind == KindParameter && comp->mode != ModeInstantiated &&
+        comp->mode != ModeInitialization) {
+        logError(comp, "%s is a fixed parameter: set it before exiting initialization mode.",
+                 info->name);
+        return Error;
+    }
+    return OK;
+}
+
+Status model_set_float64(ModelInstance *comp, unsigned vr, double value) {
+    VariableInfo info;
+    double *slot;
+    if (!lookup(vr, &info) || info.isBoolean) {
+        logError(comp, "There is no Float64 variable with value reference %u.", vr);
+        return Error;
+    }
+    if (check_settable(comp, &info) != OK) {
+        return Error;
+    }
+    if (!isfinite(value)) {
+        logError(comp, "%s = %g is not allowed: values must be finite.", info.name, value);
+        return Error;
+    }
+    if (vr == vr_theta_com && !(fabs(value) < HALF_PI)) {
+        logError(comp,
+                 "theta_com = %.17g rad is not allowed: it must be in (-pi/2, pi/2), where "
+                 "the horizontal speed V cos(theta) is positive.",
+                 value);
+        return Error;
+    }
+    slot = info.target >= 0 ? target_parameter(&comp->M, info.target, info.field)
+                            : own_parameter(&comp->M, vr);
+    *slot = value;
+    if (info.kind == KindParameter) {
+        model_reset_state(&comp->M);
+    }
+    return OK;
+}
+
+Status model_get_boolean(const ModelInstance *comp, unsigned vr, bool *value) {
+    VariableInfo info;
+    if (!lookup(vr, &info) || !info.isBoolean) {
+        logError(comp, "There is no Boolean variable with value reference %u.", vr);
+        return Error;
+    }
+    *value = info.target >= 0 ? comp->M.target[info.target].active : comp->M.ownship_active;
+    return OK;
+}
+
+Status model_set_boolean(ModelInstance *comp, unsigned vr, bool value) {
+    VariableInfo info;
+    if (!lookup(vr, &info) || !info.isBoolean) {
+        logError(comp, "There is no Boolean variable with value reference %u.", vr);
+        return Error;
+    }
+    if (check_settable(comp, &info) != OK) {
+        return Error;
+    }
+    if (info.target >= 0) {
+        comp->M.target[info.target].active = value;
+    } else {
+        comp->M.ownship_active = value;
+    }
+    return OK;
+}
+
+bool model_is_frozen(const ModelData *M) {
+    return !M->ownship_active;
+}
+
+double model_max_substep(const ModelData *M) {
+    return M->max_substep;
+}
+
+void model_get_states(const ModelData *M, double s[NX]) {
+    s[0] = M->x;
+    s[1] = M->y;
+    s[2] = M->z;
+    s[3] = M->psi;
+    s[4] = M->phi;
+    s[5] = M->theta;
+}
+
+void model_set_states(ModelData *M, const double s[NX]) {
+    M->x = s[0];
+    M->y = s[1];
+    M->z = s[2];
+    M->psi = s[3];
+    M->phi = s[4];
+    M->theta = s[5];
+}
+
+void model_derivatives(const ModelData *M, double t, const double s[NX], double ds[NX]) {
+    const double psi = s[3], phi = s[4], theta = s[5];
+    const double vh = M->V * cos(theta); /* > 0: |theta| < pi/2 is kept by the checks */
+    /* the commanded bank is clamped to +-phi_clamp; the lag then keeps |phi| <= phi_clamp */
+    const double phi_cmd = fmax(-M->phi_clamp, fmin(M->phi_clamp, M->phi_com));
+    (void)t;
+    ds[0] = vh * cos(psi);
+    ds[1] = vh * sin(psi);
+    ds[2] = M->V * sin(theta);
+    ds[3] = M->g * tan(phi) / vh;
+    ds[4] = (phi_cmd - phi) / M->tau_phi;
+    ds[5] = (M->theta_com - theta) / M->tau_theta;
+}
