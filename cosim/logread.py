@@ -32,6 +32,7 @@ GUIDANCE_TOPIC = "/guidance"
 TARGET_PREFIX = "/targets/"
 REQUIRED_TOPICS = (OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC)
 _BOOL_TARGET_FIELDS = ("known", "upcoming", "conflict")
+_NO_FOOTER = "it ends without an MCAP footer, as a killed run leaves it"
 
 
 @dataclass(frozen=True)
@@ -152,7 +153,7 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         If the file is missing or unreadable, is not an MCAP file, or has none of the
         cosim topics (or no complete step of them).
     """
-    from mcap.exceptions import EndOfFile, InvalidMagic, RecordLengthLimitExceeded
+    from mcap.exceptions import InvalidMagic, RecordLengthLimitExceeded
     from mcap.records import Attachment, Channel, Chunk, Footer, Message, Metadata
 
     path = pathlib.Path(path)
@@ -206,30 +207,31 @@ def read_log(path: str | pathlib.Path) -> RunLog:
             note = f"the log is corrupt after its last good chunk ({exc})"
         except RecordLengthLimitExceeded as exc:
             note = f"a record header is corrupt ({exc})"
-        except _truncation_errors() as exc:
+        except _truncation_errors():  # EndOfFile at a record boundary, others inside one
             if size < 8:
                 raise InputError(
                     f"{path}: not an MCAP file ({size} bytes, shorter than the MCAP magic)"
                 ) from None
-            if isinstance(exc, EndOfFile):
-                note = "the file ends before the MCAP footer"
-            else:
-                note = f"the last record is cut short ({type(exc).__name__}: {exc})"
+            note = _NO_FOOTER
     except OSError as exc:
         raise InputError(f"{path}: cannot read log file ({exc.strerror or exc})") from None
     finally:
         fh.close()
     if not footer and not note:  # pragma: no cover - the reader stops at a footer or an error
-        note = "the file ends before the MCAP footer"
+        note = _NO_FOOTER
     truncated = bool(note)
 
     by_topic = {topic: cid for cid, topic in topics.items()}
     missing = [tp for tp in REQUIRED_TOPICS if tp not in by_topic]
+    if missing and truncated and not by_topic:
+        raise InputError(
+            f"{path}: truncated MCAP file ({note}) that ends before its first complete "
+            "chunk: no step of the run is in it"
+        )
     if missing:
         have = ", ".join(sorted(by_topic)) or "no channels at all"
-        what = "a truncated MCAP file" if truncated else "an MCAP file"
         raise InputError(
-            f"{path}: {what} without the cosim topics {', '.join(missing)} "
+            f"{path}: an MCAP file without the cosim topics {', '.join(missing)} "
             f"(it has: {have}); is it a log written by `cosim run`?"
         )
 

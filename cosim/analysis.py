@@ -1,0 +1,375 @@
+"""Analysis of a run log: the summary recomputed from the log alone, and the figures.
+
+Nothing but the ``.mcap`` file is needed: the scenario text is attached to the log
+(``scenario.yaml``) and gives the semi-axes and the nominal path; the JSON topics give
+the trajectory (:mod:`cosim.logread`). The summary is computed by the same functions a
+run uses (:func:`cosim.summary.outcome_from_arrays`, :func:`cosim.summary.path_deviation`),
+so a log of a finished run gives back the result that run returned.
+
+Figures (PNG, echoing the paper's Figs. 6-10; positions and miss distances in km):
+
+``trace.png``          3D trace of the own UAV with each target's path and ellipsoid
+                       (wireframe, where the target was at the time of closest approach),
+                       beside a plan view (x-y)
+``miss_distance.png``  signed miss distance to each target against time, with the zero line
+``bank_pitch.png``     commanded against achieved bank and pitch: the actuator lag, over the
+                       whole run and zoomed on the largest lag
+``timing.png``         histogram of each phase's wall-clock time per step [us]
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+
+import numpy as np
+
+from cosim.errors import InputError
+from cosim.logread import RunLog, read_log
+from cosim.scenario import Scenario, parse_scenario
+from cosim.summary import RunResult, outcome_from_arrays, path_deviation
+
+FIGURE_DPI = 120
+_OWN_COLOR = "tab:blue"
+_TARGET_COLORS = ("tab:red", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:olive")
+
+
+def log_scenario(runlog: RunLog) -> Scenario:
+    """The scenario attached to the log (``scenario.yaml``), validated and in SI."""
+    text = runlog.attachment_text("scenario.yaml")
+    if text is None:
+        raise InputError(
+            f"{runlog.path}: the log has no scenario.yaml attachment, so the target "
+            "ellipsoids are unknown; it was not written by `cosim run`, or was cut "
+            "before its attachments"
+        )
+    return parse_scenario(text, origin=f"{runlog.path} (attached scenario.yaml)")
+
+
+def _target_table(runlog: RunLog, scn: Scenario) -> tuple[np.ndarray, np.ndarray]:
+    """Semi-axes (N, 3) and predicted entry times (N,) in the log's target order."""
+    from cosim.master import predicted_entries
+
+    index = {t.name: i for i, t in enumerate(scn.targets)}
+    unknown = [name for name in runlog.target_names if name not in index]
+    if unknown:
+        raise InputError(
+            f"{runlog.path}: logged target(s) {', '.join(unknown)} are not in the attached "
+            f"scenario (it has: {', '.join(index) or 'no targets'})"
+        )
+    order = [index[name] for name in runlog.target_names]
+    axes = np.array([scn.targets[i].semi_axes for i in order], float).reshape(-1, 3)
+    predicted = predicted_entries(scn)
+    return axes, np.asarray([predicted[i] for i in order], float)
+
+
+def _recorded_summary(runlog: RunLog) -> dict | None:
+    text = runlog.attachment_text("summary.json")
+    if text is None:
+        return None
+    try:
+        out = json.loads(text)
+    except ValueError:
+        return None
+    return out if isinstance(out, dict) else None
+
+
+def analyze_log(path: str | pathlib.Path) -> tuple[RunLog, RunResult]:
+    """Read a run log and recompute its summary.
+
+    Per-target outcomes (minimum miss distance, its time, intrusion) are computed from
+    the logged own and target positions and the attached scenario's semi-axes; the
+    predicted conflict times from the scenario's straight path. The wall time is the
+    run's own measurement when the log holds its summary, else the sum of the logged
+    step timings (a truncated log).
+
+    Raises
+    ------
+    cosim.errors.InputError
+        If the file is not a readable cosim log (see :func:`cosim.logread.read_log`), or
+        its scenario attachment is missing or does not match its targets.
+    """
+    runlog = read_log(path)
+    scn = log_scenario(runlog)
+    axes, predicted = _target_table(runlog, scn)
+    t = runlog.t
+    own_pos = runlog.own_pos
+    targets = outcome_from_arrays(
+        runlog.target_names, t, own_pos, runlog.target_pos, axes, predicted
+    )
+    recorded = _recorded_summary(runlog)
+    if recorded is not None and isinstance(recorded.get("wall_time_s"), int | float):
+        wall = float(recorded["wall_time_s"])
+    else:
+        wall = float(np.sum(runlog.timing["total_us"])) * 1e-6
+    sim_time = float(t[-1] - t[0])
+    name = runlog.metadata.get("provenance", {}).get("scenario") or scn.name
+    result = RunResult(
+        scenario=name,
+        status=runlog.status,
+        targets=targets,
+        path_deviation_m=path_deviation(own_pos, scn.position, scn.nominal_direction),
+        peak_bank_deg=math.degrees(float(np.max(np.abs(runlog.own["phi"])))),
+        steps=len(t) - 1,
+        sim_time_s=sim_time,
+        wall_time_s=wall,
+        realtime_factor=sim_time / wall if wall > 0 else math.inf,
+        log=str(runlog.path),
+        error=runlog.error or None,
+    )
+    return runlog, result
+
+
+def result_dict(runlog: RunLog, result: RunResult) -> dict:
+    """The JSON form `cosim analyze --json` writes: `cosim run --json`'s keys plus
+    ``truncated`` (and ``note``, why, when it is)."""
+    d = result.to_dict()
+    d["status"] = runlog.status
+    d["truncated"] = runlog.truncated
+    if runlog.truncated:
+        d["note"] = runlog.note
+    if not math.isfinite(d["realtime_factor"]):
+        d["realtime_factor"] = None
+    return d
+
+
+# --------------------------------------------------------------------------- figures
+
+
+def write_figures(runlog: RunLog, out_dir: str | pathlib.Path) -> list[pathlib.Path]:
+    """Write the analysis figures of a run log as PNG files into ``out_dir``.
+
+    Returns the paths written. Uses ``matplotlib.figure.Figure`` with the Agg canvas
+    directly: no pyplot, no global figure state.
+    """
+    out = pathlib.Path(out_dir)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"{out}: cannot create the figure folder ({exc.strerror})") from None
+    scn = log_scenario(runlog)
+    axes, predicted = _target_table(runlog, scn)
+    figures = [
+        ("trace.png", _trace_figure(runlog, axes)),
+        ("miss_distance.png", _miss_figure(runlog, predicted)),
+        ("bank_pitch.png", _control_figure(runlog, scn)),
+        ("timing.png", _timing_figure(runlog)),
+    ]
+    paths = []
+    for name, fig in figures:
+        path = out / name
+        _save(fig, path)
+        paths.append(path)
+    return paths
+
+
+def _new_figure(width: float, height: float):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(width, height), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _save(fig, path: pathlib.Path) -> None:
+    try:
+        fig.savefig(path, dpi=FIGURE_DPI)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot write figure ({exc.strerror})") from None
+
+
+def _title(runlog: RunLog, what: str) -> str:
+    name = runlog.metadata.get("provenance", {}).get("scenario", runlog.path.stem)
+    tail = " (truncated log)" if runlog.truncated else ""
+    if runlog.status not in ("complete", "truncated"):
+        tail += f" (run {runlog.status})"
+    return f"{name}: {what}{tail}"
+
+
+def _closest(runlog: RunLog) -> list[int]:
+    """Index of the step of closest approach to each target (logged miss distance)."""
+    out = []
+    for tg in runlog.targets.values():
+        d = tg["miss_distance_m"]
+        out.append(int(np.nanargmin(d)) if np.isfinite(d).any() else len(d) - 1)
+    return out
+
+
+def _ellipsoid(centre: np.ndarray, s: np.ndarray, n_u: int = 25, n_v: int = 13):
+    u = np.linspace(0.0, 2.0 * math.pi, n_u)
+    v = np.linspace(0.0, math.pi, n_v)
+    x = centre[0] + s[0] * np.outer(np.cos(u), np.sin(v))
+    y = centre[1] + s[1] * np.outer(np.sin(u), np.sin(v))
+    z = centre[2] + s[2] * np.outer(np.ones_like(u), np.cos(v))
+    return x, y, z
+
+
+def _trace_figure(runlog: RunLog, semi_axes: np.ndarray):
+    km = 1e-3
+    fig = _new_figure(12.0, 6.0)
+    ax3 = fig.add_subplot(1, 2, 1, projection="3d")
+    ax2 = fig.add_subplot(1, 2, 2)
+    own = runlog.own_pos * km
+    tpos = runlog.target_pos * km
+    idx = _closest(runlog)
+    ax3.plot(own[:, 0], own[:, 1], own[:, 2], color=_OWN_COLOR, lw=1.8, label="own UAV")
+    ax2.plot(own[:, 0], own[:, 1], color=_OWN_COLOR, lw=1.8, label="own UAV")
+    for ax in (ax3, ax2):
+        ax.plot(*own[0, : 3 if ax is ax3 else 2], "o", color=_OWN_COLOR, ms=5, label="start")
+    pts = [own]
+    for i, name in enumerate(runlog.target_names):
+        color = _TARGET_COLORS[i % len(_TARGET_COLORS)]
+        k = idx[i]
+        centre = tpos[k, i]
+        s = semi_axes[i] * km
+        moving = np.ptp(tpos[:, i, :], axis=0).max() > 1e-9
+        if moving:
+            ax3.plot(*tpos[:, i, :].T, "--", color=color, lw=1.0)
+            ax2.plot(tpos[:, i, 0], tpos[:, i, 1], "--", color=color, lw=1.0)
+        t_k = runlog.t[k]
+        label = f"{name} at {t_k:.1f} s (closest approach)"
+        ax3.plot_wireframe(*_ellipsoid(centre, s), color=color, lw=0.5, alpha=0.6, label=label)
+        ang = np.linspace(0.0, 2.0 * math.pi, 181)
+        ax2.plot(centre[0] + s[0] * np.cos(ang), centre[1] + s[1] * np.sin(ang), color=color, lw=1)
+        ax2.plot(*centre[:2], "+", color=color)
+        for ax in (ax3, ax2):
+            dims = 3 if ax is ax3 else 2
+            ax.plot(*own[k, :dims], "x", color=color, ms=7)
+        pts.append(centre + np.array([-1, -1, -1]) * s)
+        pts.append(centre + s)
+        if moving:
+            pts.append(tpos[:, i, :])
+    allp = np.vstack(pts)
+    lo, hi = allp.min(axis=0), allp.max(axis=0)
+    mid, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 0.5) * 1.05
+    ax3.set_xlim(mid[0] - half, mid[0] + half)
+    ax3.set_ylim(mid[1] - half, mid[1] + half)
+    ax3.set_zlim(mid[2] - half, mid[2] + half)
+    ax3.set_box_aspect((1, 1, 1))
+    ax3.set_xlabel("x [km]")
+    ax3.set_ylabel("y [km]")
+    ax3.set_zlabel("z [km]")
+    ax3.view_init(elev=22, azim=-125)
+    ax3.legend(loc="upper left", fontsize=8)
+    ax3.set_title("3D trace; x marks the UAV at closest approach", fontsize=10)
+    ax2.set_aspect("equal", adjustable="datalim")
+    ax2.set_xlabel("x (east) [km]")
+    ax2.set_ylabel("y (north) [km]")
+    ax2.grid(True, alpha=0.3)
+    ax2.set_title("plan view (x-y): ellipsoid outlines at closest approach", fontsize=10)
+    fig.suptitle(_title(runlog, f"trace of the own UAV, t = {runlog.t[0]:g}-{runlog.t[-1]:g} s"))
+    return fig
+
+
+def _miss_figure(runlog: RunLog, predicted: np.ndarray):
+    names = runlog.target_names
+    n = max(len(names), 1)
+    fig = _new_figure(8.0, 2.6 * n + 0.6)
+    axs = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
+    t = runlog.t
+    if not names:
+        axs[0].text(0.5, 0.5, "no targets", ha="center", va="center", transform=axs[0].transAxes)
+    for i, name in enumerate(names):
+        ax = axs[i]
+        color = _TARGET_COLORS[i % len(_TARGET_COLORS)]
+        d = runlog.targets[name]["miss_distance_m"]
+        ax.plot(t, d * 1e-3, color=color, lw=1.5)
+        ax.axhline(0.0, color="k", lw=0.8)
+        if np.isfinite(d).any():
+            k = int(np.nanargmin(d))
+            ax.plot(t[k], d[k] * 1e-3, "o", color=color)
+            ax.annotate(
+                f"min {d[k] * 1e-3:.3f} km at {t[k]:.2f} s",
+                (t[k], d[k] * 1e-3),
+                textcoords="offset points",
+                xytext=(8, 10),
+                fontsize=9,
+            )
+            neg = d < 0
+            if neg.any():
+                ax.fill_between(t, d * 1e-3, 0.0, where=neg, color=color, alpha=0.3, lw=0)
+        if np.isfinite(predicted[i]):
+            ax.axvline(predicted[i], color="0.4", ls=":", lw=1)
+            ax.text(
+                predicted[i],
+                0.97,
+                f" straight path enters at {predicted[i]:.1f} s",
+                transform=ax.get_xaxis_transform(),
+                fontsize=8,
+                va="top",
+                color="0.3",
+            )
+        ax.set_ylabel(f"{name}\nmiss distance [km]")
+        ax.grid(True, alpha=0.3)
+    axs[-1].set_xlabel("time [s]")
+    fig.suptitle(_title(runlog, "miss distance to each protected region"))
+    return fig
+
+
+def _control_figure(runlog: RunLog, scn: Scenario):
+    t = runlog.t
+    c = runlog.control
+    deg = 180.0 / math.pi
+    fig = _new_figure(12.0, 6.0)
+    axs = fig.subplots(2, 2, sharex="col", width_ratios=(2, 1))
+    lag = np.maximum(np.abs(c["phi_com"] - c["phi"]), np.abs(c["theta_com"] - c["theta"]))
+    lag = lag[:-1] if len(lag) > 1 else lag  # the final step has no command of its own
+    k = int(np.argmax(lag)) if len(lag) else 0
+    tau = max(scn.tau_phi_s, scn.tau_theta_s)
+    w = max(10.0 * tau, 20.0 * scn.step_s)
+    lo = max(t[0], t[k] - 0.3 * w)
+    hi = min(t[-1], lo + w)
+    zoom = (t >= lo) & (t <= hi)
+    rows = (
+        ("bank", "phi_com", "phi", scn.tau_phi_s),
+        ("pitch", "theta_com", "theta", scn.tau_theta_s),
+    )
+    for r, (label, cmd, ach, tau_r) in enumerate(rows):
+        for col, sel in enumerate((slice(None), zoom)):
+            ax = axs[r, col]
+            ax.plot(t[sel], c[cmd][sel] * deg, color="tab:orange", lw=1.2, label="commanded")
+            ax.plot(t[sel], c[ach][sel] * deg, color=_OWN_COLOR, lw=1.2, label="achieved")
+            ax.grid(True, alpha=0.3)
+            if col == 0:
+                ax.set_ylabel(f"{label} [deg]")
+                ax.legend(loc="best", fontsize=8, title=f"tau = {tau_r:g} s", title_fontsize=8)
+        axs[r, 0].axvspan(lo, hi, color="0.85", zorder=0)
+    axs[0, 1].set_title(f"zoom on the largest lag ({t[k]:.2f} s)", fontsize=10)
+    axs[0, 0].set_title("whole run", fontsize=10)
+    axs[1, 0].set_xlabel("time [s]")
+    axs[1, 1].set_xlabel("time [s]")
+    fig.suptitle(_title(runlog, "commanded against achieved bank and pitch"))
+    return fig
+
+
+def _timing_figure(runlog: RunLog):
+    fig = _new_figure(8.0, 5.0)
+    ax = fig.subplots()
+    cols = [(name[: -len("_us")], v) for name, v in runlog.timing.items()]
+    vals = np.concatenate([v for _, v in cols]) if cols else np.zeros(0)
+    pos = vals[np.isfinite(vals) & (vals > 0)]
+    lo = float(pos.min()) if len(pos) else 0.1
+    hi = float(pos.max()) if len(pos) else 1.0
+    lo, hi = max(lo, 1e-3), max(hi, lo * 10)
+    bins = np.geomspace(lo, hi, 80)
+    for j, (name, v) in enumerate(cols):
+        v = v[np.isfinite(v)]
+        med = float(np.median(v)) if len(v) else math.nan
+        style = {"lw": 2.2, "color": "k"} if name == "total" else {"lw": 1.3, "color": f"C{j}"}
+        ax.hist(
+            np.clip(v, lo, hi),
+            bins=bins,
+            histtype="step",
+            label=f"{name} (median {med:.1f} us)",
+            **style,
+        )
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall-clock time per step [us]")
+    ax.set_ylabel("steps")
+    ax.grid(True, alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    fig.suptitle(_title(runlog, f"step timing by phase ({runlog.steps} steps)"))
+    return fig

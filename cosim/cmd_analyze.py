@@ -1,0 +1,77 @@
+"""``cosim analyze LOG.mcap``: the summary and the figures of a run, from its log alone."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import sys
+
+from cosim.errors import InputError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "analyze",
+        help="recompute a run's summary from its MCAP log and plot it",
+        description=(
+            "Read a run log (complete, interrupted, or truncated by a killed run), "
+            "recompute the summary from the logged trajectory and the attached scenario, "
+            "print it, and write PNG figures: 3D trace with the ellipsoids, miss distance "
+            "against time, commanded against achieved bank and pitch, step timing."
+        ),
+    )
+    p.add_argument("log", type=pathlib.Path, help="the .mcap file a run wrote")
+    p.add_argument(
+        "--out",
+        type=pathlib.Path,
+        default=None,
+        metavar="DIR",
+        help="folder for the figures (default: next to the log, named after it)",
+    )
+    p.add_argument(
+        "--json",
+        type=pathlib.Path,
+        default=None,
+        metavar="PATH",
+        help="also write the summary as JSON to PATH (the keys of `cosim run --json`, "
+        "plus 'truncated')",
+    )
+    p.add_argument("--no-figures", action="store_true", help="only the summary, no PNG files")
+    p.set_defaults(func=main)
+
+
+def default_out_dir(log: pathlib.Path) -> pathlib.Path:
+    """``logs/run.mcap`` -> ``logs/run/``: the figures go beside the log."""
+    out = log.parent / log.stem
+    return out if out != log else log.parent / f"{log.name}.figures"
+
+
+def main(args: argparse.Namespace) -> int:
+    from cosim.analysis import analyze_log, result_dict, write_figures
+    from cosim.summary import format_table
+
+    if args.json is not None and args.json.is_dir():
+        raise InputError(f"--json {args.json}: is a directory; give a file path")
+    runlog, result = analyze_log(args.log)
+    if runlog.truncated:
+        print(
+            f"cosim: warning: {args.log} is truncated ({runlog.note}); analysed its "
+            f"{runlog.steps} complete steps, t = {runlog.t[0]:g} to {runlog.t[-1]:g} s",
+            file=sys.stderr,
+        )
+    if runlog.status in ("interrupted", "failed"):
+        why = f": {runlog.error}" if runlog.error else ""
+        print(f"cosim: warning: the run in {args.log} was {runlog.status}{why}", file=sys.stderr)
+    print(format_table(result))
+    if not args.no_figures:
+        out = args.out if args.out is not None else default_out_dir(args.log)
+        for path in write_figures(runlog, out):
+            print(f"figure: {path}")
+    if args.json is not None:
+        text = json.dumps(result_dict(runlog, result), indent=2, allow_nan=False)
+        try:
+            args.json.write_text(text + "\n")
+        except OSError as exc:
+            raise InputError(f"--json {args.json}: cannot write ({exc.strerror})") from None
+    return 0
