@@ -266,7 +266,7 @@ def _trace_figure(runlog: RunLog, semi_axes: np.ndarray):
 def _miss_figure(runlog: RunLog, predicted: np.ndarray):
     names = runlog.target_names
     n = max(len(names), 1)
-    fig = _new_figure(8.0, 2.6 * n + 0.6)
+    fig = _new_figure(8.0, max(4.0, 2.6 * n + 0.6))
     axs = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
     t = runlog.t
     if not names:
