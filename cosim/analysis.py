@@ -206,59 +206,96 @@ def _ellipsoid(centre: np.ndarray, s: np.ndarray, n_u: int = 25, n_v: int = 13):
     return x, y, z
 
 
+def _cube(ax, lo: np.ndarray, hi: np.ndarray) -> None:
+    """Equal-aspect 3D limits: a cube around the box ``lo``-``hi``."""
+    mid = (lo + hi) / 2
+    half = max(float((hi - lo).max()) / 2, 0.5) * 1.05
+    ax.set_xlim(mid[0] - half, mid[0] + half)
+    ax.set_ylim(mid[1] - half, mid[1] + half)
+    ax.set_zlim(mid[2] - half, mid[2] + half)
+    ax.set_box_aspect((1, 1, 1), zoom=0.88)
+    ax.set_xlabel("x [km]")
+    ax.set_ylabel("y [km]")
+    ax.set_zlabel("z [km]")
+    ax.view_init(elev=22, azim=-125)
+
+
+def _inside(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """``p`` (K, 3) with the rows outside the box set to nan (3D axes do not clip)."""
+    out = p.copy()
+    out[~np.all((p >= lo) & (p <= hi), axis=1)] = np.nan
+    return out
+
+
 def _trace_figure(runlog: RunLog, semi_axes: np.ndarray):
     km = 1e-3
-    fig = _new_figure(12.0, 6.0)
-    ax3 = fig.add_subplot(1, 2, 1, projection="3d")
-    ax2 = fig.add_subplot(1, 2, 2)
+    fig = _new_figure(16.0, 6.0)
+    ax_full = fig.add_subplot(1, 3, 1, projection="3d")
+    ax_zoom = fig.add_subplot(1, 3, 2, projection="3d")
+    ax_plan = fig.add_subplot(1, 3, 3)
     own = runlog.own_pos * km
     tpos = runlog.target_pos * km
     idx = _closest(runlog)
-    ax3.plot(own[:, 0], own[:, 1], own[:, 2], color=_OWN_COLOR, lw=1.8, label="own UAV")
-    ax2.plot(own[:, 0], own[:, 1], color=_OWN_COLOR, lw=1.8, label="own UAV")
-    for ax in (ax3, ax2):
-        ax.plot(*own[0, : 3 if ax is ax3 else 2], "o", color=_OWN_COLOR, ms=5, label="start")
-    pts = [own]
-    for i, name in enumerate(runlog.target_names):
+    names = runlog.target_names
+    # The zoom is on the closest encounter: the target with the smallest miss distance.
+    closest = [runlog.targets[n]["miss_distance_m"][k] for n, k in zip(names, idx, strict=True)]
+    worst = int(np.argmin(closest)) if names else None
+    full_box = [own.min(axis=0), own.max(axis=0)]
+    zoom_box = None
+    if worst is not None:
+        c = own[idx[worst]]
+        half = 2.5 * float(semi_axes[worst].max()) * km
+        zoom_box = (c - half, c + half)
+    for ax, box in ((ax_full, None), (ax_zoom, zoom_box)):
+        if ax is ax_zoom and box is None:
+            continue
+        path = own if box is None else _inside(own, *box)
+        ax.plot(*path.T, color=_OWN_COLOR, lw=1.8, label="own UAV")
+    ax_full.plot(*own[0], "o", color=_OWN_COLOR, ms=5, label="start")
+    ax_plan.plot(own[:, 0], own[:, 1], color=_OWN_COLOR, lw=1.8, label="own UAV")
+    ax_plan.plot(*own[0, :2], "o", color=_OWN_COLOR, ms=5, label="start")
+    ang = np.linspace(0.0, 2.0 * math.pi, 181)
+    for i, name in enumerate(names):
         color = _TARGET_COLORS[i % len(_TARGET_COLORS)]
         k = idx[i]
         centre = tpos[k, i]
         s = semi_axes[i] * km
         moving = np.ptp(tpos[:, i, :], axis=0).max() > 1e-9
+        d_k = runlog.targets[name]["miss_distance_m"][k]
+        label = f"{name} at {runlog.t[k]:.1f} s, miss {d_k * km:.3f} km"
+        full_box += [centre - s, centre + s]
         if moving:
-            ax3.plot(*tpos[:, i, :].T, "--", color=color, lw=1.0)
-            ax2.plot(tpos[:, i, 0], tpos[:, i, 1], "--", color=color, lw=1.0)
-        t_k = runlog.t[k]
-        label = f"{name} at {t_k:.1f} s (closest approach)"
-        ax3.plot_wireframe(*_ellipsoid(centre, s), color=color, lw=0.5, alpha=0.6, label=label)
-        ang = np.linspace(0.0, 2.0 * math.pi, 181)
-        ax2.plot(centre[0] + s[0] * np.cos(ang), centre[1] + s[1] * np.sin(ang), color=color, lw=1)
-        ax2.plot(*centre[:2], "+", color=color)
-        for ax in (ax3, ax2):
-            dims = 3 if ax is ax3 else 2
-            ax.plot(*own[k, :dims], "x", color=color, ms=7)
-        pts.append(centre + np.array([-1, -1, -1]) * s)
-        pts.append(centre + s)
+            full_box.append(tpos[:, i, :].min(axis=0))
+            full_box.append(tpos[:, i, :].max(axis=0))
+        for ax, box in ((ax_full, None), (ax_zoom, zoom_box)):
+            if ax is ax_zoom and box is None:
+                continue
+            if moving:
+                track = tpos[:, i, :] if box is None else _inside(tpos[:, i, :], *box)
+                ax.plot(*track.T, "--", color=color, lw=1.0)
+            ax.plot_wireframe(*_ellipsoid(centre, s), color=color, lw=0.5, alpha=0.6, label=label)
+            ax.plot(*own[k], "x", color=color, ms=8)
         if moving:
-            pts.append(tpos[:, i, :])
-    allp = np.vstack(pts)
-    lo, hi = allp.min(axis=0), allp.max(axis=0)
-    mid, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 0.5) * 1.05
-    ax3.set_xlim(mid[0] - half, mid[0] + half)
-    ax3.set_ylim(mid[1] - half, mid[1] + half)
-    ax3.set_zlim(mid[2] - half, mid[2] + half)
-    ax3.set_box_aspect((1, 1, 1))
-    ax3.set_xlabel("x [km]")
-    ax3.set_ylabel("y [km]")
-    ax3.set_zlabel("z [km]")
-    ax3.view_init(elev=22, azim=-125)
-    ax3.legend(loc="upper left", fontsize=8)
-    ax3.set_title("3D trace; x marks the UAV at closest approach", fontsize=10)
-    ax2.set_aspect("equal", adjustable="datalim")
-    ax2.set_xlabel("x (east) [km]")
-    ax2.set_ylabel("y (north) [km]")
-    ax2.grid(True, alpha=0.3)
-    ax2.set_title("plan view (x-y): ellipsoid outlines at closest approach", fontsize=10)
+            ax_plan.plot(tpos[:, i, 0], tpos[:, i, 1], "--", color=color, lw=1.0)
+        ax_plan.plot(
+            centre[0] + s[0] * np.cos(ang), centre[1] + s[1] * np.sin(ang), color=color, lw=1
+        )
+        ax_plan.plot(*centre[:2], "+", color=color)
+        ax_plan.plot(*own[k, :2], "x", color=color, ms=8)
+    allp = np.vstack(full_box)
+    _cube(ax_full, allp.min(axis=0), allp.max(axis=0))
+    ax_full.legend(loc="upper left", fontsize=8)
+    ax_full.set_title("3D trace; ellipsoids and x at closest approach", fontsize=10)
+    if zoom_box is not None:
+        _cube(ax_zoom, *zoom_box)
+        ax_zoom.set_title(f"zoom on the closest approach ({names[worst]})", fontsize=10)
+    else:
+        ax_zoom.set_axis_off()
+    ax_plan.set_aspect("equal", adjustable="datalim")
+    ax_plan.set_xlabel("x (east) [km]")
+    ax_plan.set_ylabel("y (north) [km]")
+    ax_plan.grid(True, alpha=0.3)
+    ax_plan.set_title("plan view (x-y), ellipsoid outlines at closest approach", fontsize=10)
     fig.suptitle(_title(runlog, f"trace of the own UAV, t = {runlog.t[0]:g}-{runlog.t[-1]:g} s"))
     return fig
 
