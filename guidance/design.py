@@ -496,29 +496,60 @@ def _dlqr(loop: _Loop, q_error: float, q_integral: float) -> np.ndarray:
 def _margins(loop_sys: control.StateSpace, h: float) -> tuple[float, float, float, float, float]:
     """Gain margin, phase margin (deg), stability margin, phase and gain crossover.
 
-    `control.stability_margins` with the polynomial method: its default 'best' falls
-    back, with a warning, to interpolated frequency data that misses crossings. Two
-    corrections: frequencies below ``epsw`` are left out, or the type-1 heading loop
-    (infinite gain at z = 1) shows a spurious crossing at DC with a zero gain margin;
-    and the polynomial method leaves out the Nyquist frequency ``pi / h`` (z = -1), where
-    the phase of a sampled loop is exactly -180 deg, so that crossing is added here.
+    `control.stability_margins` with the polynomial method (its default 'best' falls
+    back, with a warning, to interpolated frequency data that misses crossings), all
+    crossings returned, then three corrections:
+
+    - frequencies below ``epsw`` are left out: the type-1 heading loop (infinite gain at
+      z = 1) would show a crossing at DC with a zero gain margin;
+    - the polynomial method leaves out the Nyquist frequency ``pi / h`` (z = -1), where
+      the phase of a sampled loop is exactly -180 deg: that crossing is added;
+    - a phase crossing counts only if scaling the loop gain through it changes the
+      closed-loop stability (a loop with integral action has phase near -180 deg near
+      DC and shows numerically found crossings there that are not margins).
+
+    The gain margin returned is the one closest to 1 (0 dB); below 1 it is a margin
+    against a gain *decrease*.
     """
     tf = control.ss2tf(loop_sys)
     epsw = 1e-6 / h
-    gm, pm, sm, wpc, wgc, _ = control.stability_margins(tf, method="poly", epsw=epsw)
-    gm, pm, sm, wpc, wgc = (float(v) for v in (gm, pm, sm, wpc, wgc))
+    gms, pms, sms, wpcs, wgcs, _ = control.stability_margins(
+        tf, returnall=True, method="poly", epsw=epsw
+    )
+    cands = [
+        (float(g), float(w)) for g, w in zip(np.atleast_1d(gms), np.atleast_1d(wpcs), strict=True)
+    ]
     at_nyquist = complex(tf(-1.0))
     if at_nyquist.real < 0.0 and abs(at_nyquist.imag) <= 1e-9 * (1.0 + abs(at_nyquist)):
-        gm_nyq = 1.0 / abs(at_nyquist.real) if at_nyquist.real != 0.0 else math.inf
-        if not gm_nyq >= gm:  # also replaces a nan
-            gm, wpc = gm_nyq, math.pi / h
-    if not math.isfinite(pm):
-        pm = math.inf
+        cands.append((1.0 / abs(at_nyquist.real), math.pi / h))
+    A, B, C = (np.asarray(m, dtype=float) for m in (loop_sys.A, loop_sys.B, loop_sys.C))
+
+    def stable(c: float) -> bool:
+        return bool(np.max(np.abs(np.linalg.eigvals(A - c * (B @ C)))) < 1.0)
+
+    genuine = [
+        (g, w)
+        for g, w in cands
+        if math.isfinite(g) and g > 0.0 and stable(g * (1.0 - 1e-3)) != stable(g * (1.0 + 1e-3))
+    ]
+    if genuine:
+        gm, wpc = min(genuine, key=lambda gw: abs(math.log(gw[0])))
+    else:
+        gm, wpc = math.inf, math.nan
+    pms = np.atleast_1d(pms)
+    if pms.size:
+        i = int(np.argmin(np.abs(pms)))
+        pm, wgc = float(pms[i]), float(np.atleast_1d(wgcs)[i])
+    else:
+        pm, wgc = math.inf, math.nan
+    sm = float(np.min(sms)) if np.size(sms) else math.inf
     return gm, pm, sm, wpc, wgc
 
 
-def _loop_report(name: str, loop: _Loop, K: np.ndarray, ff: float) -> LoopReport:
-    """Analyse ``u_k = ff * r - K X_k`` on ``loop``."""
+def _loop_report(
+    name: str, loop: _Loop, K: np.ndarray, ff: float, *, with_step: bool = True
+) -> LoopReport:
+    """Analyse ``u_k = ff * r - K X_k`` on ``loop`` (step metrics nan if not ``with_step``)."""
     h = loop.h
     Kr = K.reshape(1, -1)
     # Loop broken at the plant input (after the delay): the stored-command feedback is
@@ -550,14 +581,17 @@ def _loop_report(name: str, loop: _Loop, K: np.ndarray, ff: float) -> LoopReport
 
     gm, pm, sm, wpc, wgc = _margins(loop_sys, h)
     stable = bool(np.all(np.abs(poles) < 1.0))
-    if stable and math.isfinite(time_constant):
+    nan = math.nan
+    info = {"RiseTime": nan, "SettlingTime": nan, "Overshoot": nan}
+    if with_step and stable and math.isfinite(time_constant):
         t_end = max(12.0 * time_constant, 200.0 * h, 2.0)
         n_steps = min(math.ceil(t_end / h), 200_000)
         T = np.arange(n_steps + 1) * h
-        info = control.step_info(closed, T=T)
-    else:
-        nan = math.nan
-        info = {"RiseTime": nan, "SettlingTime": nan, "Overshoot": nan}
+        y = np.squeeze(control.step_response(closed, T).outputs)
+        final = float(np.squeeze(closed.dcgain()))
+        # step_info indexes the first sample past 90 %: only call it when there is one
+        if final > 0.0 and y.max() >= 0.9 * final:
+            info = control.step_info(y, T=T, yfinal=final)
     return LoopReport(
         name=name,
         poles=tuple(complex(p) for p in poles),
@@ -681,11 +715,11 @@ def _design_loop(
         q = q_error * scale
         qi = q / integral_time**2 if integral_time is not None else 0.0
         K = _dlqr(loop, q, qi)
-        return K, _loop_report(name, loop, K, ff)
+        return K, _loop_report(name, loop, K, ff, with_step=False)
 
     K, report = attempt(1.0)
     if report.meets(spec):
-        return K, report
+        return K, _loop_report(name, loop, K, ff)
     lo, hi = -12.0, 0.0  # log10 of the weight scale: lo meets the floors, hi does not
     K_lo, rep_lo = attempt(10.0**lo)
     if not rep_lo.meets(spec):
@@ -709,7 +743,7 @@ def _design_loop(
         SpecNotMetWarning,
         stacklevel=3,
     )
-    return K_lo, rep_lo
+    return K_lo, _loop_report(name, loop, K_lo, ff)
 
 
 def design_gains(
