@@ -1,0 +1,170 @@
+"""The plant's model descriptions: valid, generated, and in agreement with config.h."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy.validation import validate_fmu
+
+from plant import xmlgen
+from plant.build import MODEL_DIR
+
+OWN_PARAMETERS = {
+    "V": "m/s",
+    "tau_phi": "s",
+    "tau_theta": "s",
+    "g": "m/s2",
+    "x0": "m",
+    "y0": "m",
+    "z0": "m",
+    "psi0": "rad",
+    "theta0": "rad",
+    "phi0": "rad",
+    "max_substep": "s",
+    "phi_clamp": "rad",
+}
+OWN_OUTPUTS = {
+    "x": "m",
+    "y": "m",
+    "z": "m",
+    "vx": "m/s",
+    "vy": "m/s",
+    "vz": "m/s",
+    "psi": "rad",
+    "theta": "rad",
+    "phi": "rad",
+    "V_H": "m/s",
+}
+TARGET_PARAMETERS = {
+    "x0": "m",
+    "y0": "m",
+    "z0": "m",
+    "vx0": "m/s",
+    "vy0": "m/s",
+    "vz0": "m/s",
+    "a": "m",
+    "b": "m",
+    "c": "m",
+}
+TARGET_OUTPUTS = {"x": "m", "y": "m", "z": "m", "vx": "m/s", "vy": "m/s", "vz": "m/s"}
+
+
+def config_h_value_references() -> dict[str, int]:
+    """Name -> value reference as config.h defines them (own enum + target formula)."""
+    text = (MODEL_DIR / "config.h").read_text()
+    own = {m[1]: int(m[2]) for m in re.finditer(r"\bvr_(\w+)\s*=\s*(\d+)", text)}
+    fields = {m[1]: int(m[2]) for m in re.finditer(r"\btf_(\w+)\s*=\s*(\d+)", text)}
+    base = int(re.search(r"#define VR_TARGET_BASE (\d+)", text)[1])
+    stride = int(re.search(r"#define VR_TARGET_STRIDE (\d+)", text)[1])
+    n = int(re.search(r"#define NUM_TARGETS (\d+)", text)[1])
+    assert len(own) == 26 and len(fields) == 16 and n == 16  # the parse found everything
+    out = dict(own)
+    for k in range(1, n + 1):
+        for name, f in fields.items():
+            out[f"target{k}_{name}"] = base + stride * (k - 1) + f
+    return out
+
+
+@pytest.fixture(params=[2, 3], ids=["fmi2", "fmi3"])
+def md(request, plant_dirs):
+    return plant_dirs[request.param][1]
+
+
+def test_fmpy_validation_finds_no_problems(plant_fmu2, plant_fmu3):
+    assert validate_fmu(str(plant_fmu2)) == []
+    assert validate_fmu(str(plant_fmu3)) == []
+
+
+def test_value_references_agree_with_config_h(md):
+    expected = config_h_value_references()
+    actual = {v.name: v.valueReference for v in md.modelVariables}
+    assert actual == expected
+    assert len(set(actual.values())) == len(actual), "value references must be unique"
+
+
+def test_committed_xml_is_what_xmlgen_writes():
+    assert xmlgen.stale_files() == [], "run: python -m plant.xmlgen"
+
+
+def test_fixed_interface_names_types_and_units(md):
+    v = {x.name: x for x in md.modelVariables}
+    real = "Real" if md.fmiVersion == "2.0" else "Float64"
+
+    def check(name, causality, unit, type_=real):
+        assert name in v, name
+        assert (v[name].causality, v[name].type, v[name].unit) == (causality, type_, unit), name
+
+    assert md.coSimulation.modelIdentifier == "UAVPlant"
+    check("time", "independent", "s")
+    check("phi_com", "input", "rad")
+    check("theta_com", "input", "rad")
+    for name, unit in OWN_PARAMETERS.items():
+        check(name, "parameter", unit)
+        assert v[name].variability == "fixed"
+    check("ownship_active", "parameter", None, "Boolean")
+    for name, unit in OWN_OUTPUTS.items():
+        check(name, "output", unit)
+    for k in range(1, 17):
+        check(f"target{k}_active", "parameter", None, "Boolean")
+        for field, unit in TARGET_PARAMETERS.items():
+            check(f"target{k}_{field}", "parameter", unit)
+        for field, unit in TARGET_OUTPUTS.items():
+            check(f"target{k}_{field}", "output", unit)
+    assert "target17_x" not in v
+    declared = {u.name for u in md.unitDefinitions}
+    assert declared == {"m", "m/s", "m/s2", "rad", "s"}
+
+
+def test_capabilities(md):
+    cs = md.coSimulation
+    # fmpy spells the FMI 3 attributes (canGetAndSetFMUState ...) the FMI 2 way
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    assert not cs.canInterpolateInputs
+
+
+def test_documented_defaults(md):
+    start = {v.name: v.start for v in md.modelVariables}
+    speed = math.sqrt(70**2 + 130**2 + 115**2)
+    np.testing.assert_allclose(float(start["V"]), speed, rtol=1e-15)
+    np.testing.assert_allclose(float(start["psi0"]), math.atan2(-130, -70), rtol=1e-15)
+    np.testing.assert_allclose(float(start["theta0"]), math.asin(-115 / speed), rtol=1e-15)
+    np.testing.assert_allclose(float(start["phi_clamp"]), math.radians(85), rtol=1e-15)
+    assert float(start["g"]) == 9.80665
+    assert float(start["max_substep"]) <= 0.01
+    assert (float(start["x0"]), float(start["y0"]), float(start["z0"])) == (1e4, 2e4, 7e3)
+    assert start["ownship_active"] in ("true", True)
+    assert start["target16_active"] in ("false", False)
+    assert float(start["target9_b"]) == 1000.0
+
+
+def test_binary_start_values_match_the_xml(version, make_plant, plant_dirs):
+    """Before any set, the C start values equal the XML start values to the bit."""
+    md = plant_dirs[version][1]
+    plant = make_plant(version, initialize=False)
+    for v in md.modelVariables:
+        if v.causality != "parameter" and v.causality != "input":
+            continue
+        if v.type == "Boolean":
+            assert plant.get_boolean(v.name) == (v.start in ("true", True)), v.name
+        else:
+            np.testing.assert_allclose(plant.get([v.name])[0], float(v.start), rtol=0, atol=0)
+
+
+def test_zip_layout(plant_fmu2, plant_fmu3):
+    import zipfile
+
+    with zipfile.ZipFile(plant_fmu2) as zf:
+        assert sorted(zf.namelist()) == [
+            f"binaries/{fmpy.platform}/UAVPlant{fmpy.sharedLibraryExtension}",
+            "modelDescription.xml",
+        ]
+    with zipfile.ZipFile(plant_fmu3) as zf:
+        assert sorted(zf.namelist()) == [
+            f"binaries/{fmpy.platform_tuple}/UAVPlant{fmpy.sharedLibraryExtension}",
+            "modelDescription.xml",
+        ]
