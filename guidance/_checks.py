@@ -1,0 +1,85 @@
+"""Input checks shared by the guidance modules.
+
+Every public function of `guidance` converts its array arguments here, so a wrong shape, a
+non-finite value or a non-positive semi-axis raises `ValueError` naming the argument and
+what would be accepted.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["as_points", "as_positive_scalar", "as_rows", "as_semi_axes", "as_vector"]
+
+
+def _as_float_array(x, name: str) -> np.ndarray:
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be an array of real numbers, got {x!r}") from exc
+    return a
+
+
+def _check_finite(a: np.ndarray, name: str) -> None:
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} must be finite (no nan or inf), got {a!r}")
+
+
+def as_vector(x, name: str) -> np.ndarray:
+    """Return `x` as a finite float array of shape (3,)."""
+    a = _as_float_array(x, name)
+    if a.shape != (3,):
+        raise ValueError(f"{name} must have shape (3,), got shape {a.shape}")
+    x0, x1, x2 = a.tolist()
+    if not (math.isfinite(x0) and math.isfinite(x1) and math.isfinite(x2)):
+        raise ValueError(f"{name} must be finite (no nan or inf), got {a!r}")
+    return a
+
+
+def as_semi_axes(x, name: str = "semi_axes", shape: tuple[int, ...] | None = None) -> np.ndarray:
+    """Return finite, strictly positive semi-axes; shape (3,) or `shape` if given."""
+    a = _as_float_array(x, name)
+    want = (3,) if shape is None else shape
+    if a.shape != want:
+        raise ValueError(f"{name} must have shape {want}, got shape {a.shape}")
+    if want == (3,):
+        x0, x1, x2 = a.tolist()
+        if 0.0 < x0 < math.inf and 0.0 < x1 < math.inf and 0.0 < x2 < math.inf:
+            return a
+    _check_finite(a, name)
+    if not (a > 0.0).all():
+        raise ValueError(f"{name} must be strictly positive lengths in m, got {a!r}")
+    return a
+
+
+def as_rows(x, name: str, n: int | None = None) -> np.ndarray:
+    """Return `x` as a finite float array of shape (N, 3); `n` fixes N when given."""
+    a = _as_float_array(x, name)
+    if a.ndim != 2 or a.shape[1] != 3 or (n is not None and a.shape[0] != n):
+        want = "(N, 3)" if n is None else f"({n}, 3)"
+        raise ValueError(f"{name} must have shape {want}, got shape {a.shape}")
+    _check_finite(a, name)
+    return a
+
+
+def as_points(x, name: str) -> np.ndarray:
+    """Return `x` as a finite float array of shape (..., 3)."""
+    a = _as_float_array(x, name)
+    if a.ndim == 0 or a.shape[-1] != 3:
+        raise ValueError(f"{name} must have shape (..., 3), got shape {a.shape}")
+    _check_finite(a, name)
+    return a
+
+
+def as_positive_scalar(x, name: str, *, allow_inf: bool = False) -> float:
+    """Return `x` as a float > 0 (finite unless `allow_inf`)."""
+    try:
+        f = float(x)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be a positive number, got {x!r}") from exc
+    if np.isnan(f) or f <= 0.0 or (np.isinf(f) and not allow_inf):
+        accepted = "a positive number or inf" if allow_inf else "a finite positive number"
+        raise ValueError(f"{name} must be {accepted}, got {x!r}")
+    return f
