@@ -9,6 +9,11 @@ reads the XML back with fmpy and compares it with that header.
 
 The instantiation token (FMI 2 GUID) is the placeholder ``@INSTANTIATION_TOKEN@``;
 ``plant.build`` replaces it with a token derived from the hash of the sources.
+
+FMI 3 requires the independent variable ``time`` to be declared; FMI 2 does not (it is
+then implicitly ``time`` in s), and the FMI Library inside libcosim logs two spurious
+"Start attribute is required" errors for a declared one, so FMI2.xml leaves it out. In
+FMI 2 the FMU time is read with ``fmi2GetRealStatus(fmi2LastSuccessfulTime)``.
 """
 
 from __future__ import annotations
@@ -209,7 +214,8 @@ def fmi2_xml() -> str:
     _common_tail(lines)
     lines.append("  <ModelVariables>")
     outputs = []
-    for index, v in enumerate(VARIABLES, start=1):
+    fmi2_variables = [v for v in VARIABLES if v.causality != "independent"]
+    for index, v in enumerate(fmi2_variables, start=1):
         lines.append(f"    <!-- {index} -->")
         lines.append(f"    <ScalarVariable {_attrs(v)}>")
         if v.boolean:

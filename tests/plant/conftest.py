@@ -103,6 +103,12 @@ class Plant:
             return np.array(self.fmu.getReal(vrs))
         return np.array(self.fmu.getFloat64(vrs))
 
+    def fmu_time(self) -> float:
+        """The FMU's own time: ``time`` in FMI 3, the last successful time in FMI 2."""
+        if self.version == 2:
+            return self.fmu.getRealStatus(fmi2.fmi2LastSuccessfulTime)
+        return float(self.get(["time"])[0])
+
     def get_boolean(self, name: str) -> bool:
         return bool(self.fmu.getBoolean([self.vr(name)])[0])
 

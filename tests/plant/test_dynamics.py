@@ -134,7 +134,7 @@ def test_targets_move_exactly_from_time(version, make_plant):
     times, outs = [], []
     for h in [0.1] * 30 + [0.037, 1.3, 0.001] * 10:  # the master may vary the step
         plant.do_step(plant.time, h)
-        times.append(plant.get(["time"])[0])
+        times.append(plant.fmu_time())
         outs.append(plant.get(names))
     t = np.array(times)
     out = np.array(outs).reshape(len(t), 5, 6)
@@ -150,7 +150,7 @@ def test_time_is_the_masters_point_plus_step(version, make_plant):
     for k in range(50):
         ccp = t0 + k * h  # the master's grid; a few ulps from the previous ccp + h
         plant.do_step(ccp, h)
-        assert plant.get(["time"])[0] == ccp + h  # exactly: no running sum in the FMU
+        assert plant.fmu_time() == ccp + h  # exactly: no running sum in the FMU
 
 
 def test_step_from_the_wrong_time_is_rejected(version, make_plant):
@@ -163,7 +163,7 @@ def test_step_from_the_wrong_time_is_rejected(version, make_plant):
         plant.do_step(0.1, 0.0)
     assert "communicationStepSize = 0 s" in plant.messages[-1]
     plant.do_step(0.1, 0.1)  # the rejected calls changed nothing
-    np.testing.assert_allclose(plant.get(["time"]), [0.2], rtol=1e-15)
+    np.testing.assert_allclose(plant.fmu_time(), 0.2, rtol=1e-15)
 
 
 def test_step_size_independence_for_constant_inputs(version, make_plant):
@@ -229,7 +229,9 @@ def _run_with_input_changes(plant, start_k, n):
     for k in range(start_k, start_k + n):
         plant.set(phi_com=0.6 * math.sin(0.1 * k))
         plant.do_step(0.05 * k, 0.05)
-        out.append(plant.get(["x", "y", "z", "psi", "phi", "theta", "target1_x", "time"]))
+        out.append(
+            [*plant.get(["x", "y", "z", "psi", "phi", "theta", "target1_x"]), plant.fmu_time()]
+        )
     return np.array(out)
 
 

@@ -81,6 +81,8 @@ def test_fmpy_validation_finds_no_problems(plant_fmu2, plant_fmu3):
 
 def test_value_references_agree_with_config_h(md):
     expected = config_h_value_references()
+    if md.fmiVersion == "2.0":
+        del expected["time"]  # implicit in FMI 2 (see plant/xmlgen.py)
     actual = {v.name: v.valueReference for v in md.modelVariables}
     assert actual == expected
     assert len(set(actual.values())) == len(actual), "value references must be unique"
@@ -99,7 +101,10 @@ def test_fixed_interface_names_types_and_units(md):
         assert (v[name].causality, v[name].type, v[name].unit) == (causality, type_, unit), name
 
     assert md.coSimulation.modelIdentifier == "UAVPlant"
-    check("time", "independent", "s")
+    if md.fmiVersion == "2.0":
+        assert "time" not in v  # implicit in FMI 2 (see plant/xmlgen.py)
+    else:
+        check("time", "independent", "s")
     check("phi_com", "input", "rad")
     check("theta_com", "input", "rad")
     for name, unit in OWN_PARAMETERS.items():
