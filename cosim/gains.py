@@ -1,0 +1,139 @@
+"""Tracker gains files: the YAML that ``cosim design`` writes and scenarios reference.
+
+A gains file is one mapping: the entries of `guidance.design.TrackerGains.to_dict`
+(the gains, what they were designed for, ``design_spec``) and, optionally, a
+``report`` mapping with the linear analysis, for people; it is not read back::
+
+    # Tracker gains: cosim design --tau-phi 0.5 --tau-theta 0.5 --step 0.05
+    k_psi: 9.43
+    k_bank: 0.223
+    ...
+    report:
+      heading: {gain_margin_db: 39.0, phase_margin_deg: 88.0, ...}
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import tempfile
+
+import yaml
+
+from cosim.errors import InputError
+from guidance.design import DesignReport, GainsFormatError, TrackerGains
+
+__all__ = ["read_gains_yaml", "report_dict", "write_gains_yaml"]
+
+_REPORT_KEY = "report"
+
+
+def report_dict(report: DesignReport) -> dict:
+    """The linear analysis as plain floats and lists, one mapping per loop."""
+    out: dict = {}
+    for loop, row in zip((report.heading, report.flight_path), report.rows(), strict=True):
+        del row["loop"]
+        row["gain_margin"] = float(loop.gain_margin)
+        row["poles_z"] = [[float(p.real), float(p.imag)] for p in loop.poles]
+        out[loop.name] = row
+    out["designed_for"] = {
+        "tau_phi_s": report.tau_phi_s,
+        "tau_theta_s": report.tau_theta_s,
+        "step_s": report.step_s,
+        "speed_mps": report.speed_mps,
+        "delay_steps": report.delay_steps,
+    }
+    return out
+
+
+def write_gains_yaml(
+    path: str | os.PathLike,
+    gains: TrackerGains,
+    report: DesignReport | None = None,
+    *,
+    comment: str | None = None,
+) -> pathlib.Path:
+    """Write ``gains`` (and, for people, ``report``) to a YAML file; return its path.
+
+    The file is written to a temporary name beside ``path`` and moved into place, so a
+    reader never sees half a file.
+    """
+    path = pathlib.Path(path)
+    data = gains.to_dict()
+    if report is not None:
+        data[_REPORT_KEY] = report_dict(report)
+    header = (
+        "# Tracker gains for uav-cosim (guidance.tracker). Reference this file from a\n"
+        "# scenario as tracker.gains; the 'report' section is information, not read back.\n"
+    )
+    if comment:
+        header += "".join(f"# {line}\n" for line in comment.splitlines())
+    text = header + yaml.safe_dump(data, sort_keys=False, default_flow_style=None)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot write the gains file: {exc.strerror or exc}") from None
+    return path
+
+
+def read_gains_yaml(path: str | os.PathLike) -> TrackerGains:
+    """Read a gains file written by `write_gains_yaml` (or by hand).
+
+    Raises
+    ------
+    InputError
+        Naming the file and, for bad content, the key and what would be accepted.
+    """
+    path = pathlib.Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(
+            f"{path}: gains file not found (write one with `cosim design ... --out {path}`)"
+        ) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read the gains file: {exc}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise InputError(f"{path}:{where}: not valid YAML: {problem}") from None
+    if not isinstance(data, dict):
+        raise InputError(
+            f"{path}: a gains file is a mapping of k_psi, k_bank, k_gamma, tau_phi_s, ...; "
+            f"got {type(data).__name__}"
+        )
+    data = dict(data)
+    report = data.pop(_REPORT_KEY, None)
+    if report is not None and not isinstance(report, dict):
+        raise InputError(f"{path}: key '{_REPORT_KEY}': expected a mapping, got {report!r}")
+    for key in data:
+        if not isinstance(key, str):
+            raise InputError(f"{path}: key {key!r}: keys must be strings")
+    try:
+        gains = TrackerGains.from_dict(data)
+    except GainsFormatError as exc:
+        detail = str(exc).split(": ", 1)[1] if ": " in str(exc) else str(exc)
+        raise InputError(f"{path}: key '{exc.key}': {detail}") from None
+    _check_plausible(path, gains)
+    return gains
+
+
+def _check_plausible(path: pathlib.Path, gains: TrackerGains) -> None:
+    """Reject gains that are unstable whatever the lag: the wrong feedback sign."""
+    if not gains.k_psi > 0.0:
+        raise InputError(
+            f"{path}: key 'k_psi': {gains.k_psi!r} would not turn towards the reference; "
+            "expected a number > 0"
+        )
+    if not gains.k_gamma > -1.0:
+        raise InputError(
+            f"{path}: key 'k_gamma': {gains.k_gamma!r} makes the flight-path loop unstable; "
+            "expected a number > -1"
+        )
