@@ -39,9 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="cosim",
         description="Co-simulation toolchain for UAV collision avoidance.",
     )
-    parser.add_argument(
-        "--debug", action="store_true", help="show the full traceback of an error"
-    )
+    parser.add_argument("--debug", action="store_true", help="show the full traceback of an error")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name in COMMAND_MODULES:
         try:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import functools
 import pathlib
 import signal
 import threading
@@ -23,9 +24,15 @@ def scenario_gains(scn: Scenario):
         if not path.is_absolute() and scn.path is not None:
             path = scn.path.parent / path
         return read_gains_yaml(path)
+    return _designed(scn.tau_phi_s, scn.tau_theta_s, scn.step_s, scn.speed)
+
+
+@functools.lru_cache(maxsize=256)
+def _designed(tau_phi_s: float, tau_theta_s: float, step_s: float, speed_mps: float):
+    """Designed gains, memoised: sweeps and repeated runs share one design per case."""
     from guidance.design import design_gains
 
-    return design_gains(scn.tau_phi_s, scn.tau_theta_s, scn.step_s, scn.speed)
+    return design_gains(tau_phi_s, tau_theta_s, step_s, speed_mps)
 
 
 def scenario_margin(scn: Scenario) -> float:

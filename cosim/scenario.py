@@ -113,6 +113,12 @@ class GuidanceSpec(_Strict):
     margin: Annotated[float, Field(ge=1.0, le=10.0)] | Literal["auto"] = 1.05
     range_m: Positive | None = None
 
+    @field_validator("mode", mode="before")
+    @classmethod
+    def _yaml_off(cls, value: Any) -> Any:
+        # YAML 1.1 reads a bare `off` as false; it means the mode "off" here.
+        return "off" if value is False else value
+
 
 class TrackerSpec(_Strict):
     gains: str | None = None
