@@ -20,6 +20,7 @@ COMMAND_MODULES = (
     "cosim.cmd_analyze",
     "cosim.cmd_design",
     "cosim.cmd_sweep",
+    "cosim.cmd_encounters",
     "cosim.cmd_check_fmu",
     "cosim.cmd_plant",
 )

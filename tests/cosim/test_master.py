@@ -96,7 +96,7 @@ def test_paper_prediction_on_pairwise():
 
 def test_plant_fault_stops_the_run_with_step_and_time():
     rec = Recorder()
-    scn, plant, master = _master(BASE, [rec])
+    _scn, plant, master = _master(BASE, [rec])
     plant.slave.fail_at = 3.0
     with pytest.raises(RunError, match=r"doStep at t = 3\.000000 s"):
         master.run()
@@ -107,7 +107,7 @@ def test_plant_fault_stops_the_run_with_step_and_time():
 
 def test_non_finite_output_is_caught():
     rec = Recorder()
-    scn, plant, master = _master(BASE, [rec])
+    _scn, plant, master = _master(BASE, [rec])
     slave = plant.slave
     original = slave.read
 
@@ -124,7 +124,7 @@ def test_non_finite_output_is_caught():
 
 def test_interrupt_flag_stops_at_a_step_boundary():
     rec = Recorder(stop_at=10)
-    scn, _, master = _master(BASE, [rec])
+    _scn, _, master = _master(BASE, [rec])
     rec.master = master
     assert master.run() == "interrupted"
     assert rec.k[-1] == 10
@@ -172,7 +172,7 @@ def test_datalink_appear_and_extrapolate():
 
 
 def test_datalink_range_limit():
-    scn, dl = _datalink(rate_hz=None, latency_s=0.0, range_m=1000.0)
+    _scn, dl = _datalink(rate_hz=None, latency_s=0.0, range_m=1000.0)
     truth = np.array([[1500.0, 0, 1000, 0, 0, 0]])
     own = np.zeros(10)
     own[2] = 1000.0
