@@ -81,7 +81,8 @@ class Tracker:
         Limit on ``|theta_com|`` and on the flight-path reference, rad, in (0, pi/2).
     rate_window_s : float, optional
         Longest interval between two reference changes that still counts as a
-        rotating reference, s (module docstring). Default 0.25 s (guidance at 4 Hz).
+        rotating reference, s (module docstring); at least one step. Default 0.25 s
+        (guidance at 4 Hz or faster); 0 turns the estimation off.
     """
 
     __slots__ = (
@@ -146,7 +147,10 @@ class Tracker:
         self._k_pitch_d = tuple(float(k) for k in gains.k_pitch_delay)
         self._d = len(self._k_bank_d)
         self._has_mem = self._d > 0
-        self._window_steps = round(rate_window_s / self._h)
+        # whole steps; at least one when on, as a master cannot update faster than h
+        self._window_steps = (
+            max(1, math.floor(rate_window_s / self._h + 1e-9)) if rate_window_s > 0 else 0
+        )
         self._p = [0.0] * self._d
         self._q = [0.0] * self._d
         self.reset()
