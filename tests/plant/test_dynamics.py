@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import fmpy
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
@@ -11,6 +12,7 @@ from fmpy.fmi1 import FMICallException
 G = 9.80665
 V0 = math.sqrt(70**2 + 130**2 + 115**2)
 TARGET_FIELDS = ("x", "y", "z", "vx", "vy", "vz")
+OWN = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")
 
 
 def test_initial_outputs_are_the_papers_start(version, make_plant):
@@ -274,3 +276,35 @@ def test_serialized_state_restores_into_a_new_instance(version, make_plant):
     np.testing.assert_allclose(other.get(["V"]), [120.0], rtol=0, atol=0)
     second = _run_with_input_changes(other, 100, 100)
     np.testing.assert_allclose(first, second, rtol=0, atol=0)
+
+
+def test_two_instances_in_one_process_are_independent(version, make_plant):
+    """The master may run a second instance carrying only the targets: no shared state."""
+    own = {"phi0": 0.1}
+    targets = _target_params() | {"ownship_active": False}
+    _, own_alone = make_plant(version, own, {"phi_com": 0.5}).run(0.1, 100)
+    _, targets_alone = make_plant(version, targets).run(0.1, 100, ["target1_x", "target7_x"])
+    a = make_plant(version, own, {"phi_com": 0.5})
+    b = make_plant(version, targets)
+    for k in range(100):  # interleaved, as a master steps its slaves
+        a.do_step(0.1 * k, 0.1)
+        b.do_step(0.1 * k, 0.1)
+    np.testing.assert_allclose(a.get(OWN), own_alone[-1], rtol=0, atol=0)
+    np.testing.assert_allclose(b.get(["target1_x", "target7_x"]), targets_alone[-1], rtol=0, atol=0)
+
+
+def test_simulate_fmu_runs_both_builds(plant_fmu2, plant_fmu3, make_plant):
+    inputs = {"phi_com": -0.4, "theta_com": 0.05}
+    _, loop = make_plant(2, inputs=inputs).run(0.05, 200, ["x", "y", "psi"])
+    for fmu in (plant_fmu2, plant_fmu3):
+        result = fmpy.simulate_fmu(
+            str(fmu),
+            stop_time=10.0,
+            step_size=0.05,
+            output_interval=0.05,
+            start_values=inputs,
+            output=["x", "y", "psi"],
+        )
+        got = np.column_stack([result["x"], result["y"], result["psi"]])
+        np.testing.assert_allclose(result["time"], 0.05 * np.arange(201), rtol=1e-14, atol=1e-14)
+        np.testing.assert_allclose(got, loop, rtol=1e-12, atol=1e-9)
