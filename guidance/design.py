@@ -60,9 +60,14 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import asdict, dataclass, field, fields
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
+
+# python-control is imported inside the functions that use it: it takes about 0.7 s to
+# load, and the tracker and the gains-file reader, which import this module, need none of it.
+if TYPE_CHECKING:
+    import control
 
 G = 9.80665  # m/s^2, standard gravity; the plant FMU's default ``g``
 
@@ -434,6 +439,8 @@ class _Loop:
 
 
 def _heading_plant(tau_phi_s: float, speed_mps: float) -> control.StateSpace:
+    import control
+
     a = G / speed_mps
     return control.ss(
         [[0.0, a], [0.0, -1.0 / tau_phi_s]], [[0.0], [1.0 / tau_phi_s]], [[1.0, 0.0]], [[0.0]]
@@ -441,11 +448,15 @@ def _heading_plant(tau_phi_s: float, speed_mps: float) -> control.StateSpace:
 
 
 def _flight_path_plant(tau_theta_s: float) -> control.StateSpace:
+    import control
+
     return control.ss([[-1.0 / tau_theta_s]], [[1.0 / tau_theta_s]], [[1.0]], [[0.0]])
 
 
 def _augment(plant: control.StateSpace, h: float, delay: int, memory: int, integral: bool) -> _Loop:
     """Sample ``plant`` with ZOH at ``h`` and add stored commands and the integrator."""
+    import control
+
     sampled = control.c2d(plant, h, method="zoh")
     Ad, Bd, Cd = (np.asarray(m, dtype=float) for m in (sampled.A, sampled.B, sampled.C))
     n = Ad.shape[0]
@@ -480,6 +491,8 @@ def _augment(plant: control.StateSpace, h: float, delay: int, memory: int, integ
 
 def _dlqr(loop: _Loop, q_error: float, q_integral: float) -> np.ndarray:
     """LQR gain row on the augmented state; the cost is sampled as ``h * (x'Qx + u^2)``."""
+    import control
+
     N = loop.A.shape[0]
     Q = np.zeros((N, N))
     Q[: loop.n, : loop.n] = q_error * (loop.C[:, : loop.n].T @ loop.C[:, : loop.n])
@@ -511,6 +524,8 @@ def _margins(loop_sys: control.StateSpace, h: float) -> tuple[float, float, floa
     The gain margin returned is the one closest to 1 (0 dB); below 1 it is a margin
     against a gain *decrease*.
     """
+    import control
+
     tf = control.ss2tf(loop_sys)
     epsw = 1e-6 / h
     gms, pms, sms, wpcs, wgcs, _ = control.stability_margins(
@@ -550,6 +565,8 @@ def _loop_report(
     name: str, loop: _Loop, K: np.ndarray, ff: float, *, with_step: bool = True
 ) -> LoopReport:
     """Analyse ``u_k = ff * r - K X_k`` on ``loop`` (step metrics nan if not ``with_step``)."""
+    import control
+
     h = loop.h
     Kr = K.reshape(1, -1)
     # Loop broken at the plant input (after the delay): the stored-command feedback is
