@@ -23,7 +23,14 @@ def scenario_gains(scn: Scenario):
         path = pathlib.Path(scn.gains_path)
         if not path.is_absolute() and scn.path is not None:
             path = scn.path.parent / path
-        return read_gains_yaml(path)
+        gains = read_gains_yaml(path)
+        if abs(gains.step_s - scn.step_s) > 1e-9 * scn.step_s:
+            raise InputError(
+                f"{path}: gains were designed for step_s = {gains.step_s:g} s but the scenario's "
+                f"simulation.step_s is {scn.step_s:g} s; the tracker runs at the design step "
+                f"(redesign with: cosim design --step {scn.step_s:g} ...)"
+            )
+        return gains
     return _designed(scn.tau_phi_s, scn.tau_theta_s, scn.step_s, scn.speed)
 
 

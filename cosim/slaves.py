@@ -154,8 +154,6 @@ class FMUSlave:
                 fmi2CallbackFunctions,
                 fmi2CallbackLoggerTYPE,
             )
-            from fmpy.logging import addLoggerProxy
-
             fmu = FMU2Slave(**kwargs)
 
             def logger(env, instance, status, category, message):
@@ -165,7 +163,8 @@ class FMUSlave:
             cb.logger = fmi2CallbackLoggerTYPE(logger)
             cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_libc.calloc)
             cb.freeMemory = fmi2CallbackFreeMemoryTYPE(_libc.free)
-            addLoggerProxy(ctypes.byref(cb))
+            # No fmpy.logging.addLoggerProxy: it is process-global and would route every
+            # instance's messages to the last one registered. Messages arrive unformatted.
             self._callbacks = cb
             fmu.instantiate(callbacks=cb, loggingOn=False)
             f = fmu._functions
@@ -239,8 +238,6 @@ class FMUSlave:
             if self.fmi_version == 2:
                 fmu.enterInitializationMode()
             fmu.exitInitializationMode()
-            if self.fmi_version == 3:
-                pass
         except FMICallException as exc:
             raise InputError(
                 f"{self.path}: the FMU refused its parameters ({exc})"
