@@ -31,3 +31,18 @@ def plant_fmu2(tmp_path_factory: pytest.TempPathFactory) -> pathlib.Path:
 def plant_fmu3(tmp_path_factory: pytest.TempPathFactory) -> pathlib.Path:
     """Path of the UAVPlant FMI 3.0 co-simulation FMU, built for this session."""
     return _build(3, tmp_path_factory)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _session_plant_cache(tmp_path_factory: pytest.TempPathFactory):
+    """Every build in the session (runs, subprocesses, Dask workers) uses a private cache."""
+    import os
+
+    cache = tmp_path_factory.getbasetemp() / "plant-cache"
+    old = os.environ.get("XDG_CACHE_HOME")
+    os.environ["XDG_CACHE_HOME"] = str(cache)
+    yield
+    if old is None:
+        os.environ.pop("XDG_CACHE_HOME", None)
+    else:
+        os.environ["XDG_CACHE_HOME"] = old
