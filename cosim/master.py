@@ -47,6 +47,7 @@ class StepRecord:
     direction: np.ndarray = field(default_factory=lambda: np.zeros(3))
     decision: guidance.Decision | None = None  # set on steps where guidance ran
     timing_ns: np.ndarray = field(default_factory=lambda: np.zeros(len(PHASES), np.int64))
+    late_us: float = 0.0  # with --realtime: how far the step ended behind the wall clock
     final: bool = False
 
 

@@ -55,7 +55,7 @@ TARGET_FIELDS = (
     "t_exit_s",
     "miss_distance_m",
 )
-TIMING_FIELDS = (*[f"{p}_us" for p in PHASES], "total_us")
+TIMING_FIELDS = (*[f"{p}_us" for p in PHASES], "total_us", "late_us")
 
 _UNITS = {
     "t": "s",
@@ -210,6 +210,7 @@ class McapObserver:
         self.buf_own = np.empty((b, 10))
         self.buf_ctl = np.empty((b, 4))
         self.buf_tm = np.empty((b, len(PHASES)), np.int64)
+        self.buf_late = np.zeros(b)
         self.buf_tg = np.empty((b, n_t, 6))
         self.buf_known = np.empty((b, n_t), bool)
         self.fill = 0
@@ -267,6 +268,7 @@ class McapObserver:
         ctl[2] = rec.theta_com
         ctl[3] = rec.own[7]
         self.buf_tm[i] = rec.timing_ns
+        self.buf_late[i] = rec.late_us
         if self.names:
             self.buf_tg[i] = rec.targets
             self.buf_known[i] = rec.known
@@ -326,7 +328,8 @@ class McapObserver:
         for j, row in enumerate(zip(*cols, strict=True)):
             log((tpl % row).encode(), times[j])
         tm = self.buf_tm[:m] / 1000.0
-        cols = [_fmt(tm[:, j]) for j in range(tm.shape[1])] + [_fmt(tm.sum(axis=1))]
+        cols = [_fmt(tm[:, j]) for j in range(tm.shape[1])]
+        cols += [_fmt(tm.sum(axis=1)), _fmt(self.buf_late[:m])]
         log, tpl = self.ch_tm.log, self.tpl_tm
         for j, row in enumerate(zip(*cols, strict=True)):
             log((tpl % row).encode(), times[j])

@@ -52,7 +52,11 @@ def scenario_margin(scn: Scenario) -> float:
 
 
 class Pacer:
-    """Observer that paces the run against the wall clock (``--realtime FACTOR``)."""
+    """Observer that paces the run against the wall clock (``--realtime FACTOR``).
+
+    It sleeps until each step is due; a step that ends more than one step late counts
+    as an overrun. It runs before the log, which records ``late_us`` on ``/timing``.
+    """
 
     def __init__(self, factor: float) -> None:
         if not factor > 0:
@@ -70,8 +74,11 @@ class Pacer:
         lag = due - time.perf_counter()
         if lag > 0:
             time.sleep(lag)
-        elif lag < -self.h / self.factor:
-            self.overruns += 1
+            rec.late_us = 0.0
+        else:
+            rec.late_us = -lag * 1e6
+            if lag < -self.h / self.factor:
+                self.overruns += 1
 
     def simulation_finished(self, status: str, error: str | None) -> None:
         pass
@@ -145,6 +152,10 @@ def run_scenario(
         plant = make_plant(scn)
     summary = SummaryObserver()
     obs: list[Observer] = [summary]
+    pacer = None
+    if realtime is not None:
+        pacer = Pacer(realtime)
+        obs.append(pacer)
     writer = None
     if scn.log_mcap if log is None else log:
         from cosim.mcaplog import McapObserver, new_log_path
@@ -153,10 +164,6 @@ def run_scenario(
         summary.log_path = str(path)
         writer = McapObserver(path, summary=summary)
         obs.append(writer)
-    pacer = None
-    if realtime is not None:
-        pacer = Pacer(realtime)
-        obs.append(pacer)
     if progress:
         obs.append(ProgressObserver())
     obs.extend(observers or [])
