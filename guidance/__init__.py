@@ -15,10 +15,12 @@ from guidance.grazing import (
     grazing_directions,
     lagrange_grazing,
 )
+from guidance.resolution import Decision, resolve
 
 __all__ = [
     "ConflictArrays",
     "ConflictData",
+    "Decision",
     "LagrangeConvergenceError",
     "LagrangeResult",
     "SpeedGrazing",
@@ -30,5 +32,6 @@ __all__ = [
     "grazing_directions",
     "lagrange_grazing",
     "miss_distance",
+    "resolve",
 ]
 # -- end of issue 3 exports --------------------------------------------------------------

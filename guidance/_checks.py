@@ -11,7 +11,15 @@ import math
 
 import numpy as np
 
-__all__ = ["as_points", "as_positive_scalar", "as_rows", "as_semi_axes", "as_vector"]
+__all__ = ["as_points", "as_positive_scalar", "as_rows", "as_semi_axes", "as_vector", "vecdot"]
+
+
+def _vecdot_einsum(a, b):
+    return np.einsum("...i,...i->...", a, b)
+
+
+#: Dot product over the last axis, broadcasting (the ufunc of numpy >= 2, else einsum).
+vecdot = getattr(np, "vecdot", _vecdot_einsum)
 
 
 def _as_float_array(x, name: str) -> np.ndarray:

@@ -35,7 +35,17 @@ from functools import lru_cache
 
 import numpy as np
 
-__all__ = ["Cones", "circle", "cone_function", "make_cones"]
+from guidance._checks import vecdot
+
+__all__ = [
+    "Cones",
+    "Curves",
+    "circle",
+    "cone_function",
+    "cone_function_pairs",
+    "make_cones",
+    "neighbours",
+]
 
 _EYE = np.eye(3)
 
@@ -59,14 +69,21 @@ class Cones:
 def make_cones(r: np.ndarray, s: np.ndarray, v_t: np.ndarray | None = None) -> Cones:
     """Cones of K targets from relative positions r (K, 3) outside (or on) the ellipsoids."""
     q = r / s
-    nq = np.sqrt(np.einsum("ij,ij->i", q, q))
+    nq = np.sqrt(vecdot(q, q))
     qh = q / nq[:, None]
     sin_a = 1.0 / nq
     cos_a = np.sqrt(np.maximum(0.0, (nq - 1.0) * (nq + 1.0))) / nq
     a = _EYE[np.argmin(np.abs(qh), axis=1)]
-    e1 = a - np.einsum("ij,ij->i", a, qh)[:, None] * qh
-    e1 /= np.sqrt(np.einsum("ij,ij->i", e1, e1))[:, None]
-    e2 = np.cross(qh, e1)
+    e1 = a - vecdot(a, qh)[:, None] * qh
+    e1 /= np.sqrt(vecdot(e1, e1))[:, None]
+    e2 = np.stack(
+        [
+            qh[:, 1] * e1[:, 2] - qh[:, 2] * e1[:, 1],
+            qh[:, 2] * e1[:, 0] - qh[:, 0] * e1[:, 2],
+            qh[:, 0] * e1[:, 1] - qh[:, 1] * e1[:, 0],
+        ],
+        axis=1,
+    )
     if v_t is None:
         v_t = np.zeros_like(r)
     return Cones(s, qh, cos_a, sin_a, e1, e2, v_t)
@@ -82,44 +99,14 @@ def circle(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return phi, c, s
 
 
-def grazing_rays(cones: Cones, cos_phi: np.ndarray, sin_phi: np.ndarray) -> np.ndarray:
-    """Unscaled grazing directions s * w(phi) (not normalised), shape (K, M, 3).
-
-    `cos_phi`, `sin_phi` are (M,) shared by all cones or (K, M) per cone.
-    """
-    c = cos_phi if cos_phi.ndim == 2 else cos_phi[None, :]
-    s = sin_phi if sin_phi.ndim == 2 else sin_phi[None, :]
-    sa = cones.sin_a[:, None, None]
-    w = (
-        (-cones.cos_a[:, None] * cones.qh)[:, None, :]
-        + sa * c[:, :, None] * cones.e1[:, None, :]
-        + sa * s[:, :, None] * cones.e2[:, None, :]
-    )
-    return w * cones.s[:, None, :]
-
-
-def speed_roots(cones: Cones, d: np.ndarray, speed: float) -> tuple[np.ndarray, np.ndarray]:
-    """Where the own velocity V u meets the rays v_t + rho d, rho > 0.
-
-    Solves |v_t + rho d|^2 = V^2 for rho along each ray d (K, M, 3). Returns rho (K, 2, M)
-    for the two roots (nan where a root is not a positive real number). For a target
-    slower than the own UAV there is exactly one positive root (branch 0).
-    """
-    a = np.einsum("kmi,kmi->km", d, d)
-    b = np.einsum("kmi,ki->km", d, cones.v_t)
-    c = (speed * speed - np.einsum("ki,ki->k", cones.v_t, cones.v_t))[:, None]  # V^2 - |v_t|^2
-    disc = b * b + a * c
-    with np.errstate(invalid="ignore", divide="ignore"):
-        sq = np.sqrt(disc)
-        # rho = (-b +- sq) / a, written without cancellation
-        big = np.where(b > 0.0, -(b + sq), sq - b)  # a * rho for the root of larger |.|
-        r_big = big / a
-        r_small = -c / big  # the product of the roots is -c / a
-        hi = np.maximum(r_big, r_small)
-        lo = np.minimum(r_big, r_small)
-    hi = np.where(hi > 0.0, hi, np.nan)
-    lo = np.where((lo > 0.0) & (c < 0.0), lo, np.nan)
-    return np.stack([hi, lo], axis=1), disc
+@lru_cache(maxsize=16)
+def neighbours(m: int) -> tuple[np.ndarray, np.ndarray]:
+    """Indices of the previous and the next of m cyclic samples."""
+    i = np.arange(m)
+    prv, nxt = np.roll(i, 1), np.roll(i, -1)
+    prv.flags.writeable = False
+    nxt.flags.writeable = False
+    return prv, nxt
 
 
 def cone_function(cones: Cones, x: np.ndarray) -> np.ndarray:
@@ -139,38 +126,122 @@ def cone_function(cones: Cones, x: np.ndarray) -> np.ndarray:
         (x - v_t)/s lies inside, rad. -(1 + cos(alpha))/sin(alpha) for zero relative velocity.
     """
     rel = (x[..., None, :] - cones.v_t) / cones.s  # (..., K, 3)
-    nr = np.sqrt(np.einsum("...i,...i->...", rel, rel))
+    nr = np.sqrt(vecdot(rel, rel))
     with np.errstate(invalid="ignore", divide="ignore"):
-        cos_t = -np.einsum("...ki,ki->...k", rel, cones.qh) / nr
+        cos_t = -vecdot(rel, cones.qh) / nr
     cos_t = np.where(nr > 0.0, cos_t, -1.0)
     return (cos_t - cones.cos_a) / cones.sin_a
 
 
-def curve_points(
-    cones: Cones, speed: float, cos_phi: np.ndarray, sin_phi: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Own unit directions u whose velocity V u grazes each cone (shifted by v_t).
+def cone_function_pairs(cones: Cones, j: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """kappa / sin(alpha) of own velocities x (L, 3) against cones j (L,), one each."""
+    rel = (x - cones.v_t[j]) / cones.s[j]
+    nr = np.sqrt(vecdot(rel, rel))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cos_t = np.where(nr > 0.0, -vecdot(rel, cones.qh[j]) / nr, -1.0)
+    return (cos_t - cones.cos_a[j]) / cones.sin_a[j]
 
-    Parameters
-    ----------
-    cones : Cones
-        K cones (with target velocities).
-    speed : float
-        Own speed V, m/s.
-    cos_phi, sin_phi : ndarray, shape (M,) or (K, M)
-        Where to sample the cone boundaries.
 
-    Returns
-    -------
-    u : ndarray, shape (K, 2, M, 3)
-        Own directions on branch 0 (the larger root rho; the only one for a target slower
-        than the own UAV) and branch 1 (the smaller root, faster targets only); nan where a
-        branch does not exist at that phi.
-    valid : ndarray of bool, shape (K, 2, M)
+class Curves:
+    """The own-speed grazing curves Gamma_k of K cones (see the module symbols).
+
+    A point is (k, branch, phi): the own direction u with V u = v_t + rho s w(phi), rho > 0,
+    |u| = 1. Branch 0 is the larger root rho (the only one for a target slower than the own
+    UAV: then Gamma_k is one closed loop over phi); branch 1 the smaller root, which exists
+    only for a faster target (then Gamma_k, if it exists, is made of both branches over the
+    phi where |v_t + rho s w| = V has positive roots).
     """
-    d = grazing_rays(cones, cos_phi, sin_phi)
-    rho, _ = speed_roots(cones, d, speed)
-    x = cones.v_t[:, None, None, :] + rho[..., None] * d[:, None, :, :]
-    with np.errstate(invalid="ignore"):
-        u = x / np.sqrt(np.einsum("kbmi,kbmi->kbm", x, x))[..., None]
-    return u, ~np.isnan(rho)
+
+    def __init__(self, cones: Cones, speed: float):
+        self.cones = cones
+        self.speed = speed
+        s = cones.s
+        self.c0s = -cones.cos_a[:, None] * cones.qh * s
+        self.e1s = cones.sin_a[:, None] * cones.e1 * s
+        self.e2s = cones.sin_a[:, None] * cones.e2 * s
+        self.cc = speed * speed - vecdot(cones.v_t, cones.v_t)  # V^2 - |v_t|^2
+        self.branches = 1 if (self.cc > 0.0).all() else 2
+
+    def __len__(self) -> int:
+        return len(self.cones)
+
+    def _points(self, d, vt, cc, lower):
+        """u, valid for rays d (..., 3); `lower` selects branch 1 (bool or array)."""
+        a = vecdot(d, d)
+        b = vecdot(d, vt)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            sq = np.sqrt(b * b + a * cc)
+            if self.branches == 1:  # all targets slower: one positive root, no cancellation
+                rho = np.where(b <= 0.0, (sq - b) / a, cc / (b + sq))
+                return (vt + rho[..., None] * d) * (1.0 / self.speed), np.isfinite(rho)
+            sgn = np.where(lower, -1.0, 1.0)
+            # rho = (-b + sgn sq) / a = cc / (b + sgn sq): the form without cancellation
+            rho = np.where(sgn * b <= 0.0, (sgn * sq - b) / a, cc / (b + sgn * sq))
+            valid = (rho > 0.0) & ~(lower & (cc >= 0.0))
+            x = vt + rho[..., None] * d
+            u = x * (1.0 / np.sqrt(vecdot(x, x)))[..., None]
+        return u, valid
+
+    def sample(self, m: int) -> tuple[np.ndarray, np.ndarray]:
+        """Points at m uniform angles: u (K, B, m, 3) and valid (K, B, m), B branches."""
+        _, c, s = circle(m)
+        d = (
+            self.c0s[:, None, :]
+            + c[None, :, None] * self.e1s[:, None, :]
+            + s[None, :, None] * self.e2s[:, None, :]
+        )[:, None]  # (K, 1, m, 3)
+        vt = self.cones.v_t[:, None, None, :]
+        cc = self.cc[:, None, None]
+        lower = (np.arange(self.branches) == 1)[None, :, None]
+        return self._points(d, vt, cc, lower)
+
+    def at(self, k: np.ndarray, branch: np.ndarray, phi: np.ndarray):
+        """Points at arbitrary (k, branch, phi), arrays of shape (L,): u (L, 3), valid (L,)."""
+        c, s = np.cos(phi)[:, None], np.sin(phi)[:, None]
+        d = self.c0s[k] + c * self.e1s[k] + s * self.e2s[k]
+        return self._points(d, self.cones.v_t[k], self.cc[k], branch == 1)
+
+    def maxima(self, n: np.ndarray, m: int, rounds: int):
+        """Local maxima of u . n along every curve.
+
+        Samples each branch at m angles, takes every discrete local maximum of f = u . n,
+        and refines it by `rounds` (>= 1) of parabolic interpolation: the first through
+        the samples, each next one through points 1/16 of the previous spacing apart.
+
+        Returns k, branch, phi, f, u for the L maxima found (arrays of length L), and the
+        samples u (K, B, m, 3), valid (K, B, m), f (K, B, m) (-inf where not valid).
+        """
+        u, valid = self.sample(m)
+        f = np.where(valid, u @ n, -np.inf)
+        prv, nxt = neighbours(m)
+        left, right = f[:, :, prv], f[:, :, nxt]
+        k, b, i = np.nonzero(valid & (f >= left) & (f > right))
+        h = 2.0 * math.pi / m
+        fl, fc, fr = left[k, b, i], f[k, b, i], right[k, b, i]
+        best_phi, best_f, best_u = circle(m)[0][i], fc, u[k, b, i]
+        L = k.size
+        for last in [False] * (rounds - 1) + [True]:
+            with np.errstate(invalid="ignore", divide="ignore"):
+                den = fl - 2.0 * fc + fr
+                delta = 0.5 * (fl - fr) / den
+            delta = np.where((den < 0.0) & (np.abs(delta) <= 0.5), delta, 0.0)
+            x = best_phi + delta * h
+            if last:
+                uu, vv = self.at(k, b, x)
+                ff = np.where(vv, uu @ n, -np.inf)
+            else:
+                h = h / 16.0
+                kk, bb = np.concatenate([k, k, k]), np.concatenate([b, b, b])
+                uu, vv = self.at(kk, bb, np.concatenate([x, x - h, x + h]))
+                ff3 = np.where(vv, uu @ n, -np.inf)
+                ff, uu = ff3[:L], uu[:L]
+            better = ff > best_f
+            best_phi = np.where(better, x, best_phi)
+            best_f = np.where(better, ff, best_f)
+            best_u = np.where(better[:, None], uu, best_u)
+            if not last:
+                ok = better & np.isfinite(ff3[L : 2 * L]) & np.isfinite(ff3[2 * L :])
+                fl = np.where(ok, ff3[L : 2 * L], 0.0)
+                fc = np.where(ok, ff, 0.0)
+                fr = np.where(ok, ff3[2 * L :], 0.0)  # zero curvature: delta = 0
+        return k, b, best_phi, best_f, best_u, (u, valid, f)

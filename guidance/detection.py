@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector
+from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector, vecdot
 
 __all__ = ["ConflictArrays", "ConflictData", "conflict", "conflicts"]
 
@@ -168,9 +168,9 @@ def conflicts(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictArr
 def _conflicts(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -> ConflictArrays:
     """`conflicts` on checked arrays; `m` is 1/s**2, (N, 3) or (3,)."""
     mr = r * m
-    A = np.einsum("ij,ij->i", v * m, v)
-    B = np.einsum("ij,ij->i", mr, v)
-    C = np.einsum("ij,ij->i", mr, r) - 1.0
+    A = vecdot(v * m, v)
+    B = vecdot(mr, v)
+    C = vecdot(mr, r) - 1.0
     D = B * B - A * C
     with np.errstate(divide="ignore", invalid="ignore"):
         q = -(B + np.copysign(np.sqrt(D), B))
@@ -180,6 +180,9 @@ def _conflicts(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -> Conf
     lo = np.minimum(t1, t2)
     hi = np.maximum(t1, t2)
     moving = A > 0.0
+    if moving.all() and not (q == 0.0).any():  # the usual case: no special values
+        hit = (D > 0.0) & (hi > 0.0) & (lo <= look)
+        return ConflictArrays(A, B, C, D, B <= 0.0, C < 0.0, hit, lo, hi, t_closest)
     still_inside = ~moving & (C < 0.0)
     touch0 = moving & (q == 0.0)
     lo = np.where(touch0, 0.0, lo)

@@ -32,7 +32,7 @@ import math
 
 import numpy as np
 
-from guidance._checks import as_points
+from guidance._checks import as_points, vecdot
 
 __all__ = ["closest_point", "miss_distance"]
 
@@ -63,7 +63,7 @@ def _solve(y: np.ndarray, e: np.ndarray):
     rho[:, 2] = 1.0
     z = y / e
     n = rho * z
-    g0 = np.einsum("ij,ij->i", z, z) - 1.0
+    g0 = vecdot(z, z) - 1.0
 
     # No root on (-1, inf) when every coordinate of a smallest axis is zero and
     # G(-1) <= 0 (inside only): the closest point is at t = -1, off that plane.
@@ -76,15 +76,15 @@ def _solve(y: np.ndarray, e: np.ndarray):
     done = degenerate | on_surface
 
     lo = np.maximum(-1.0, np.max(rho * (z - 1.0), axis=1))
-    hi = np.where(g0 < 0.0, 0.0, np.sqrt(np.einsum("ij,ij->i", n, n)) - 1.0)
+    hi = np.where(g0 < 0.0, 0.0, np.sqrt(vecdot(n, n)) - 1.0)
     t = np.where(done, 0.0, 0.5 * (lo + hi))
     with np.errstate(divide="ignore", invalid="ignore"):
         for _ in range(_MAX_ITER):
             if done.all():
                 break
             w = n / (t[:, None] + rho)
-            g1 = np.einsum("ij,ij->i", w, w)  # G + 1
-            dg = np.einsum("ij,ij->i", w * w, 1.0 / (t[:, None] + rho))  # -G'/2
+            g1 = vecdot(w, w)  # G + 1
+            dg = vecdot(w * w, 1.0 / (t[:, None] + rho))  # -G'/2
             pos = g1 > 1.0
             lo = np.where(pos, t, lo)
             hi = np.where(pos, hi, t)
@@ -99,12 +99,12 @@ def _solve(y: np.ndarray, e: np.ndarray):
             done = done | conv
         den = t[:, None] + rho
         x = rho * y / den
-        dist = np.abs(t) * np.sqrt(np.einsum("ij,ij->i", y / den, y / den))
+        dist = np.abs(t) * np.sqrt(vecdot(y / den, y / den))
         if degenerate.any():
             xd = np.where(flat, rho * y / (rho - 1.0), 0.0)
             xd[:, 2] = e[:, 2] * np.sqrt(np.maximum(0.0, -gm1))
             x = np.where(degenerate[:, None], xd, x)
-            dist = np.where(degenerate, np.sqrt(np.einsum("ij,ij->i", xd - y, xd - y)), dist)
+            dist = np.where(degenerate, np.sqrt(vecdot(xd - y, xd - y)), dist)
     x = np.where(on_surface[:, None], y, x)
     dist = np.where(on_surface, 0.0, dist)
     return x, dist
@@ -202,7 +202,7 @@ def closest_point(p, center, semi_axes) -> tuple[np.ndarray, np.ndarray]:
     x = np.empty_like(x_sorted)
     np.put_along_axis(x, order, x_sorted, axis=1)
     x = np.copysign(x, np.where(rel == 0.0, 1.0, rel))
-    inside = np.einsum("ij,ij->i", rel / s, rel / s) < 1.0
+    inside = vecdot(rel / s, rel / s) < 1.0
     d = np.where(inside, -dist, dist)
     x = (x + c.reshape(-1, 3)).reshape((*shape, 3))
     d = d.reshape(shape)

@@ -47,8 +47,8 @@ import numpy as np
 import scipy.optimize
 from scipy.linalg import lapack
 
-from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector
-from guidance.cones import Cones, circle, cone_function, curve_points, make_cones
+from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector, vecdot
+from guidance.cones import Cones, Curves, circle, cone_function, make_cones
 
 __all__ = [
     "LagrangeConvergenceError",
@@ -272,11 +272,11 @@ def _directions(cones: Cones, phi: np.ndarray) -> np.ndarray:
     c, s = np.cos(phi)[:, None], np.sin(phi)[:, None]
     w = -cones.cos_a[:, None] * cones.qh + cones.sin_a[:, None] * (c * cones.e1 + s * cones.e2)
     u = w * cones.s
-    return u / np.sqrt(np.einsum("ij,ij->i", u, u))[:, None]
+    return u / np.sqrt(vecdot(u, u))[:, None]
 
 
 def _check_outside(r: np.ndarray, s: np.ndarray, name: str = "r") -> None:
-    C = np.einsum("ij,ij->i", r / s, r / s) - 1.0
+    C = vecdot(r / s, r / s) - 1.0
     if (C < 0.0).any():
         k = int(np.flatnonzero(C < 0.0)[0])
         raise ValueError(
@@ -286,7 +286,7 @@ def _check_outside(r: np.ndarray, s: np.ndarray, name: str = "r") -> None:
 
 
 def _check_nonzero(v: np.ndarray, name: str) -> None:
-    norms = np.sqrt(np.einsum("ij,ij->i", v, v))
+    norms = np.sqrt(vecdot(v, v))
     if not (norms > 0.0).all():
         raise ValueError(f"{name} must be a non-zero vector (a direction to stay close to)")
 
@@ -491,70 +491,6 @@ class SpeedGrazing:
     reason: str
 
 
-def _refine_max(cones, speed, n, phi, branch, h, iters):
-    """Successive parabolic interpolation for the max of n . u(phi) on one branch.
-
-    phi (K, L), branch (K, L) ints, h: initial half-width (rad). Returns (phi, f) (K, L).
-    """
-
-    def f_at(x):
-        u, valid = curve_points(cones, speed, np.cos(x), np.sin(x))
-        ub = np.take_along_axis(u, branch[:, None, :, None], axis=1)[:, 0]
-        f = np.einsum("kli,ki->kl", ub, n)
-        vb = np.take_along_axis(valid, branch[:, None, :], axis=1)[:, 0]
-        return np.where(vb, f, -np.inf)
-
-    a, b, c = phi - h, phi, phi + h
-    fa, fb, fc = f_at(a), f_at(b), f_at(c)
-    for _ in range(iters):
-        with np.errstate(invalid="ignore", divide="ignore"):
-            p = (b - a) ** 2 * (fb - fc) - (b - c) ** 2 * (fb - fa)
-            q = (b - a) * (fb - fc) - (b - c) * (fb - fa)
-            x = b - 0.5 * p / q
-        ok = np.isfinite(x) & (x > a) & (x < c) & (x != b)
-        if not ok.any():
-            break
-        x = np.where(ok, x, b)
-        fx = f_at(x)
-        left = x < b
-        up = fx > fb
-        # new bracket: the best point in the middle
-        na = np.where(up, np.where(left, a, b), np.where(left, x, a))
-        nc = np.where(up, np.where(left, b, c), np.where(left, c, x))
-        nfa = np.where(up, np.where(left, fa, fb), np.where(left, fx, fa))
-        nfc = np.where(up, np.where(left, fb, fc), np.where(left, fc, fx))
-        nb = np.where(up, x, b)
-        nfb = np.where(up, fx, fb)
-        a, b, c, fa, fb, fc = na, nb, nc, nfa, nfb, nfc
-    return b, fb
-
-
-def speed_curve_maxima(cones: Cones, speed: float, n: np.ndarray, m: int, iters: int):
-    """Local maxima of n . u along each own-speed grazing curve.
-
-    Returns phi (K, L), branch (K, L), f (K, L), u (K, L, 3) for the L largest discrete local
-    maxima of each curve (sampled at m angles per branch), refined by parabolic steps; f is
-    -inf where a curve has fewer maxima.
-    """
-    phi0, cph, sph = circle(m)
-    u, valid = curve_points(cones, speed, cph, sph)
-    f = np.where(valid, np.einsum("kbmi,ki->kbm", u, n), -np.inf)
-    left, right = np.roll(f, 1, axis=2), np.roll(f, -1, axis=2)
-    peak = valid & (f >= left) & (f > right)
-    score = np.where(peak, f, -np.inf).reshape(len(cones), -1)
-    L = 3
-    idx = np.argsort(-score, axis=1)[:, :L]
-    top = np.take_along_axis(score, idx, axis=1)
-    branch, k = np.divmod(idx, m)
-    phi, fr = _refine_max(cones, speed, n, phi0[k], branch, 2.0 * math.pi / m, iters)
-    fr = np.where(np.isfinite(top), np.maximum(fr, top), -np.inf)
-    phi = np.where(fr >= top, phi, phi0[k])
-    c, s = np.cos(phi), np.sin(phi)
-    ur, _ = curve_points(cones, speed, c, s)
-    ub = np.take_along_axis(ur, branch[:, None, :, None], axis=1)[:, 0]
-    return phi, branch, fr, ub
-
-
 def grazing_direction_at_speed(
     r, v_target, speed, semi_axes, nominal, *, samples: int = 256
 ) -> SpeedGrazing:
@@ -596,11 +532,17 @@ def grazing_direction_at_speed(
     _check_outside(r[None, :], s[None, :])
     if not (vt == 0.0).all():
         cones = make_cones(r[None, :], s[None, :], vt[None, :])
-        _, _, f, u = speed_curve_maxima(cones, V, n[None, :], int(samples), 25)
-        if np.isfinite(f).any():
-            return SpeedGrazing(u[0, int(np.argmax(f[0]))], True, "grazing")
-        if cone_function(cones, V * n[None, :])[0, 0] > 0.0:
+        f, u = speed_grazing_maxima(Curves(cones, V), n, int(samples), 4)
+        if f.size:
+            return SpeedGrazing(u[int(np.argmax(f))], True, "grazing")
+        if cone_function(cones, V * n)[0] > 0.0:
             return SpeedGrazing(r / np.linalg.norm(r), False, "always_conflicts")
         return SpeedGrazing(n, False, "never_conflicts")
     cones = make_cones(r[None, :], s[None, :])
     return SpeedGrazing(_directions(cones, _global_phi(cones, n[None, :]))[0], True, "grazing")
+
+
+def speed_grazing_maxima(curves: Curves, n: np.ndarray, m: int, rounds: int):
+    """Local maxima (f, u) of u . n along one own-speed grazing curve (empty if none)."""
+    _, _, _, f, u, _ = curves.maxima(n, m, rounds)
+    return f, u

@@ -1,0 +1,571 @@
+"""Multi-target conflict resolution at constant own speed (paper section 4, and exact).
+
+Symbols (SI units; notation of shared/paper/NOTES.md and guidance.cones)
+------------------------------------------------------------------------
+p_own        own position, m, (3,)
+V            own speed, m/s
+n            nominal unit direction (where the own UAV wants to fly)
+u            own unit direction; the own velocity is V u
+p_t, v_t     target positions (m) and velocities (m/s), (N, 3)
+s            semi-axes times the margin factor, m, (N, 3)
+r            p_own - p_t, m
+T            look-ahead horizon, s
+VO_k         velocity obstacle of target k: v_t[k] + (forward collision cone of k)
+kappa_k(u)   cone function of V u - v_t[k] (guidance.cones): > 0 conflict, 0 grazing
+Gamma_k      the curve of own directions u with V u on the boundary of VO_k, sampled at
+             phi (guidance.cones.curve_points); one closed loop for a target slower than
+             the own UAV, up to two branches for a faster one
+f(u)         u . n, the objective (closeness to the nominal direction)
+
+Modes
+-----
+"exact": among all own directions at speed V, the one closest to n (largest u . n) whose
+velocity lies outside every considered target's velocity obstacle. The feasible set is
+the sphere minus the obstacles; when n is infeasible the optimum lies on its boundary,
+either inside an arc of one curve Gamma_k (a local maximum of f along Gamma_k) or at a
+vertex where two curves meet. Candidates of both kinds are found on every curve (f' and
+kappa_j sampled along it, sign changes refined by Illinois steps), and every candidate is
+verified against all considered targets; the best verified one wins (ties within 1e-9
+go to the one closest to `current`). A target is considered when it could be reached
+within the look-ahead in some direction (|r| - max(s) <= (V + |v_t|) T); for a
+considered target its whole cone is avoided, so a direction does not clear a target
+merely because the entry lies just beyond the horizon (it would come back as a conflict
+a few steps later). If no direction clears all whole cones, candidates are checked
+against the conflicts within the look-ahead only; if none clears those either, the
+status is "infeasible" and the direction is the candidate whose first predicted entry is
+latest.
+
+"paper": section 4. Conflicts along the nominal direction are ordered by predicted entry
+time and the first two are taken; from the current direction u, each one's own-speed
+grazing direction closest to u is found (guidance.grazing) and u <- normalise(g1 + g2)
+(one target: u <- g1). The paper iterates this "with very short time terms" while flying;
+here one call does `iterations` steps from `current` (the caller feeds the returned
+direction back). When the two deflections g_i - (g_i . u) u are antiparallel, so that
+the sum stays on the line and u still conflicts with both, the direction is tilted out
+of their plane by the larger deflection angle, to a side drawn from
+numpy.random.default_rng(seed): deterministic for a given seed.
+
+Already inside a protected region (C < 0), in either mode: the direction is the shortest
+way out of the deepest one (towards its nearest surface point), status "infeasible".
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector, vecdot
+from guidance.cones import (
+    Cones,
+    Curves,
+    circle,
+    cone_function,
+    cone_function_pairs,
+    make_cones,
+    neighbours,
+)
+from guidance.detection import _conflicts
+from guidance.distance import closest_point
+from guidance.grazing import _global_one, speed_grazing_maxima
+
+__all__ = ["Decision", "resolve"]
+
+FEASIBILITY_TOL = 1e-9  # rad (scaled-space angle, kappa / sin(alpha)) counted as grazing
+_INFLATE = 1e-7  # resolution works on semi-axes this much larger (relative), so that a
+# grazing answer is strictly outside the margin ellipsoid despite rounding
+_TIE = 1e-9  # candidates this close in u . n are ties, broken towards `current`
+_ILLINOIS_STEPS = 4
+_ROUNDS = 1  # parabolic refinements of curve maxima (error in u . n about 1e-10)
+
+
+@dataclass(frozen=True)
+class Decision:
+    """Outcome of `resolve`.
+
+    Attributes
+    ----------
+    direction : ndarray, shape (3,)
+        Unit own-velocity direction to fly. Never nan.
+    status : str
+        "clear": the nominal direction has no conflict within the look-ahead and is
+        returned. "avoiding": a direction that clears the targets was found (exact mode)
+        or the paper's iteration was applied (paper mode; see `clears`). "infeasible":
+        exact mode found no direction at the own speed that clears all targets within the
+        look-ahead (the direction is then the candidate whose first predicted entry is
+        latest), or the own UAV is already inside a protected region (the direction is the
+        shortest way out).
+    mode : str
+        "exact" or "paper".
+    conflicting : tuple of int
+        Targets in conflict along the nominal direction within the look-ahead, ordered by
+        predicted entry time.
+    t_entry_s : ndarray, shape (N,)
+        Predicted entry time along the nominal direction, s (nan when its straight line
+        does not cross that target's region in the future; reported even beyond the
+        look-ahead).
+    considered : tuple of int
+        Targets whose regions shaped the decision (paper: the pair; exact: every target
+        reachable within the look-ahead).
+    active : tuple of int
+        Targets whose region the chosen direction grazes (exact mode).
+    clears : bool
+        The chosen direction has no conflict within the look-ahead with any target.
+    turn_rad : float
+        Angle between the nominal and the chosen direction, rad.
+    inside : tuple of int
+        Targets whose region contains the own UAV now.
+    perturbed : bool
+        Paper mode applied its perturbation for parallel avoidance directions.
+    reason : str
+        One line saying how the direction was chosen.
+    """
+
+    direction: np.ndarray
+    status: str
+    mode: str
+    conflicting: tuple[int, ...]
+    t_entry_s: np.ndarray
+    considered: tuple[int, ...] = ()
+    active: tuple[int, ...] = ()
+    clears: bool = True
+    turn_rad: float = 0.0
+    inside: tuple[int, ...] = ()
+    perturbed: bool = False
+    reason: str = ""
+
+
+def _unit(x: np.ndarray) -> np.ndarray:
+    return x / math.sqrt(float(x @ x))
+
+
+def _cross(a, b) -> list[float]:
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> float:
+    """Angle between two vectors, rad (accurate for small and large angles)."""
+    al, bl = a.tolist(), b.tolist()
+    return math.atan2(math.hypot(*_cross(al, bl)), al[0] * bl[0] + al[1] * bl[1] + al[2] * bl[2])
+
+
+def resolve(
+    p_own,
+    speed,
+    nominal,
+    p_targets,
+    v_targets,
+    semi_axes,
+    *,
+    mode: str = "exact",
+    look_ahead_s: float = math.inf,
+    margin: float = 1.0,
+    current=None,
+    seed: int = 0,
+    iterations: int = 1,
+) -> Decision:
+    """Own velocity direction that avoids every target, closest to the nominal one.
+
+    Parameters
+    ----------
+    p_own : array_like, shape (3,)
+        Own position, m.
+    speed : float
+        Own speed V, m/s (> 0), held constant.
+    nominal : array_like, shape (3,)
+        Direction the own UAV wants to fly (towards its goal, or a fixed one); normalised
+        here.
+    p_targets, v_targets : array_like, shape (N, 3)
+        Target positions (m) and velocities (m/s); N may be 0.
+    semi_axes : array_like, shape (N, 3) or (3,)
+        Semi-axes of each target's protected ellipsoid, m (> 0).
+    mode : {"exact", "paper"}
+        See the module notes.
+    look_ahead_s : float
+        Conflicts count only if they start within this horizon, s (> 0, default inf).
+    margin : float
+        Safety factor >= 1 applied to the semi-axes in every test here.
+    current : array_like, shape (3,), optional
+        Current own velocity direction: the start of the paper's iteration, and the
+        tie-break of the exact mode. Default: the nominal direction.
+    seed : int
+        Seed of the paper mode's perturbation.
+    iterations : int
+        Paper mode: iterations of the vector-sum rule per call (default 1).
+
+    Returns
+    -------
+    Decision
+    """
+    if mode not in ("exact", "paper"):
+        raise ValueError(f"mode must be 'exact' or 'paper', got {mode!r}")
+    p = as_vector(p_own, "p_own")
+    V = as_positive_scalar(speed, "speed")
+    n = _direction(nominal, "nominal")
+    P = as_rows(p_targets, "p_targets")
+    k_all = P.shape[0]
+    VT = as_rows(v_targets, "v_targets", k_all)
+    S = np.asarray(semi_axes, dtype=float)
+    S = as_semi_axes(S, shape=(3,) if S.shape == (3,) else (k_all, 3))
+    look = as_positive_scalar(look_ahead_s, "look_ahead_s", allow_inf=True)
+    try:
+        fm = float(margin)
+    except (TypeError, ValueError):
+        fm = math.nan
+    if not (1.0 <= fm < math.inf):
+        raise ValueError(f"margin must be a finite factor >= 1, got {margin!r}")
+    cur = n if current is None else _direction(current, "current")
+    if isinstance(iterations, bool) or not isinstance(iterations, int) or iterations < 1:
+        raise ValueError(f"iterations must be an integer >= 1, got {iterations!r}")
+    S = np.broadcast_to(S * fm, (k_all, 3))
+
+    r = p - P
+    m = 1.0 / (S * S)
+    cd = _conflicts(r, V * n - VT, m, look)
+    future = cd.t_exit > 0.0
+    t_entry = np.where(future, cd.t_entry, np.nan)
+    hit = np.flatnonzero(cd.conflict)
+    conflicting = tuple(int(i) for i in hit[np.argsort(cd.t_entry[hit], kind="stable")])
+    if not conflicting:
+        return Decision(n, "clear", mode, (), t_entry, reason="nominal direction conflict-free")
+
+    inside = np.flatnonzero(cd.C < 0.0)
+    if inside.size:
+        return _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look)
+    if mode == "paper":
+        return _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry)
+    return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry)
+
+
+def _direction(x, name: str) -> np.ndarray:
+    a = as_vector(x, name)
+    norm = math.sqrt(float(a @ a))
+    if norm == 0.0:
+        raise ValueError(f"{name} must be a non-zero direction vector (unit preferred)")
+    return a / norm
+
+
+def _clears(u, V, r, VT, m, look) -> tuple[bool, np.ndarray]:
+    cd = _conflicts(r, V * u - VT, m, look)
+    return not cd.conflict.any(), cd
+
+
+def _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look) -> Decision:
+    x, d = closest_point(np.broadcast_to(p, (inside.size, 3)), P[inside], S[inside])
+    j = int(np.argmin(d))
+    out = x[j] - p
+    norm = float(np.linalg.norm(out))
+    if norm > 0.0:
+        u = out / norm
+    else:  # on the surface to rounding: the outward normal
+        u = _unit(r[inside[j]] * m[inside[j]])
+    ok, _ = _clears(u, V, r, VT, m, look)
+    return Decision(
+        u,
+        "infeasible",
+        mode,
+        conflicting,
+        t_entry,
+        considered=tuple(int(i) for i in inside),
+        clears=ok,
+        turn_rad=_angle(n, u),
+        inside=tuple(int(i) for i in inside),
+        reason=f"inside target {int(inside[j])}: shortest way out",
+    )
+
+
+# ------------------------------------------------------------------------------ paper
+
+
+def _speed_grazing(r, vt, s, V, u, curves_one):
+    """Own-speed grazing direction of one target closest to u (guidance.grazing)."""
+    if not vt.any():
+        return np.array(_global_one(r.tolist(), u.tolist(), (s * (1.0 + _INFLATE)).tolist()))
+    f, ug = speed_grazing_maxima(curves_one, u, 128, 3)
+    if f.size:
+        return ug[int(np.argmax(f))]
+    if cone_function(curves_one.cones, V * u)[0] > 0.0:
+        return _unit(r)  # faster target, every direction conflicts: fly away
+    return u  # faster target that no direction at this speed meets
+
+
+def _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry) -> Decision:
+    pair = conflicting[:2]
+    idx = np.array(pair)
+    cones = make_cones(r[idx], S[idx] * (1.0 + _INFLATE), VT[idx])
+    ones = [Curves(_subset(cones, slice(k, k + 1)), V) for k in range(len(pair))]
+    u = cur
+    perturbed = False
+    rng = np.random.default_rng(seed)
+    side = 1.0 if rng.random() < 0.5 else -1.0
+    for _ in range(iterations):
+        g = [_speed_grazing(r[i], VT[i], S[i], V, u, ones[k]) for k, i in enumerate(pair)]
+        if len(g) == 1:
+            u = _unit(g[0])
+            continue
+        d1 = g[0] - (g[0] @ u) * u
+        d2 = g[1] - (g[1] @ u) * u
+        total = g[0] + g[1]
+        n1, n2 = float(np.linalg.norm(d1)), float(np.linalg.norm(d2))
+        cross = float(np.linalg.norm(np.cross(d1, d2)))
+        antiparallel = n1 > 0.0 and n2 > 0.0 and d1 @ d2 < 0.0 and cross <= 1e-6 * n1 * n2
+        tn = float(np.linalg.norm(total))
+        stuck = tn <= 1e-12 or (antiparallel and np.linalg.norm(np.cross(total / tn, u)) < 1e-3)
+        if stuck and (cone_function(cones, V * u[None, :])[0] > FEASIBILITY_TOL).all():
+            axis = np.cross(u, d1 - d2)  # out of the plane of the deflections
+            axis = _unit(axis) if np.linalg.norm(axis) > 0.0 else _any_perpendicular(u)
+            beta = max(math.atan2(n1, float(g[0] @ u)), math.atan2(n2, float(g[1] @ u)))
+            base = total / tn if tn > 1e-12 else u
+            u = _unit(base + side * math.tan(min(beta, 1.0)) * axis)
+            perturbed = True
+        else:
+            u = total / tn
+    ok, _ = _clears(u, V, r, VT, m, look)
+    return Decision(
+        u,
+        "avoiding",
+        "paper",
+        conflicting,
+        t_entry,
+        considered=pair,
+        clears=ok,
+        turn_rad=_angle(n, u),
+        perturbed=perturbed,
+        reason="vector sum of the first two grazing directions"
+        if len(pair) == 2
+        else "grazing direction of the only conflict",
+    )
+
+
+def _subset(cones: Cones, k) -> Cones:
+    return Cones(*(getattr(cones, name)[k] for name in Cones.__dataclass_fields__))
+
+
+def _any_perpendicular(u: np.ndarray) -> np.ndarray:
+    a = np.eye(3)[int(np.argmin(np.abs(u)))]
+    return _unit(a - (a @ u) * u)
+
+
+# ------------------------------------------------------------------------------ exact
+
+
+def _samples_for(S: np.ndarray) -> int:
+    """Samples per curve: more for elongated ellipsoids (the curve's speed varies more)."""
+    ratio = float((S.max(axis=1) / S.min(axis=1)).max())
+    m = 128
+    while m < 1024 and m < 48.0 * ratio:
+        m *= 2
+    return m
+
+
+def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
+    k_all = r.shape[0]
+    if math.isfinite(look):
+        gap = np.sqrt(vecdot(r, r)) - S.max(axis=1)
+        reach = (V + np.sqrt(vecdot(VT, VT))) * look
+        rel = np.flatnonzero(gap <= reach)
+    else:
+        rel = np.arange(k_all)
+    considered = tuple(int(i) for i in rel)
+    cones = make_cones(r[rel], S[rel] * (1.0 + _INFLATE), VT[rel])
+    curves = Curves(cones, V)
+    M = _samples_for(S[rel])
+    K = rel.size
+
+    def verify(U, own):
+        kap = cone_function(cones, V * U)  # (L, K)
+        kap[np.arange(U.shape[0]), own] = 0.0  # on its own curve by construction
+        return (kap <= FEASIBILITY_TOL).all(axis=1), kap
+
+    def decide(U, kap, own, other):
+        # verified against every considered cone (inflated), and the others cannot be
+        # reached within the look-ahead: the direction clears every target
+        i = _pick(U, U @ n, cur)
+        uu = U[i]
+        act = {int(rel[own[i]])} | {int(rel[j]) for j in np.flatnonzero(np.abs(kap[i]) <= 1e-6)}
+        if other[i] >= 0:
+            act.add(int(rel[other[i]]))
+        kind = "vertex of targets" if len(act) > 1 else "single-cone optimum of target"
+        return Decision(
+            uu,
+            "avoiding",
+            "exact",
+            conflicting,
+            t_entry,
+            considered=considered,
+            active=tuple(sorted(act)),
+            clears=True,
+            turn_rad=_angle(n, uu),
+            reason=f"{kind} {', '.join(str(a) for a in sorted(act))}",
+        )
+
+    # 1. local maxima of u . n along every curve; if the best feasible one is the best of
+    #    all curves, nothing on the boundary of the feasible set can beat it.
+    k, _, _, fmax, umax, (u, valid, f) = curves.maxima(n, M, _ROUNDS)
+    ok, kap_max = verify(umax, k)
+    best_f = float(fmax[ok].max()) if ok.any() else -math.inf
+    if ok.any() and best_f >= float(fmax.max()) - 1e-12:
+        sel = np.flatnonzero(ok)
+        return decide(umax[sel], kap_max[sel], k[sel], np.full(sel.size, -1))
+
+    # 2. vertices: kappa_j changes sign between neighbouring samples of curve k. Each
+    #    vertex lies on both curves; it is looked for on curve min(k, j) only, and only in
+    #    cells where f could exceed the best feasible maximum (endpoints plus a curvature
+    #    allowance from second differences).
+    kap = cone_function(cones, V * u)  # (K, B, M, K)
+    own = np.arange(K)
+    kap[own, :, :, own] = 0.0
+    bad = (kap > FEASIBILITY_TOL) & valid[..., None]
+    prv, nxt = neighbours(M)
+    f_next = f[:, :, nxt]
+    with np.errstate(invalid="ignore"):
+        sd = np.abs(f[:, :, prv] - 2.0 * f + f_next)
+        sd = np.where(np.isfinite(sd), sd, np.inf)
+        bound = np.maximum(f, f_next) + 0.25 * np.maximum(sd, sd[:, :, nxt]) + 1e-12
+    cell = valid & valid[:, :, nxt] & (bound > best_f)
+    pos = kap > 0.0
+    km = (
+        cell[..., None]
+        & (pos != pos[:, :, nxt, :])
+        & (own[:, None] < own[None, :])[:, None, None, :]
+    )
+    n_bad = bad.sum(axis=-1)
+    km &= ((n_bad[..., None] - bad) == 0) | ((n_bad[:, :, nxt, None] - bad[:, :, nxt, :]) == 0)
+    h = 2.0 * math.pi / M
+    vk, vb, vi, vj = np.nonzero(km)
+    cand_u, cand_k, cand_j = [umax[ok]], [k[ok]], [np.full(int(ok.sum()), -1)]
+    if vk.size:
+        ua, ub = _illinois(curves, vk, vb, vj, vi, nxt[vi], kap, u, h, V)
+        cand_u += [ua, ub]
+        cand_k += [vk, vk]
+        cand_j += [vj, vj]
+    # the best feasible sample of each curve: an exact curve point, a safe fallback
+    fr = np.where(valid & ~bad.any(axis=-1), f, -np.inf).reshape(K, -1)
+    top = np.argmax(fr, axis=1)
+    has = np.isfinite(fr[own, top])
+    cand_u.append(u.reshape(K, -1, 3)[own[has], top[has]])
+    cand_k.append(own[has])
+    cand_j.append(np.full(int(has.sum()), -1))
+    U = np.concatenate(cand_u)
+    CK = np.concatenate(cand_k)
+    CJ = np.concatenate(cand_j)
+    if U.shape[0]:
+        okc, kapc = verify(U, CK)
+        if okc.any():
+            sel = np.flatnonzero(okc)
+            return decide(U[sel], kapc[sel], CK[sel], CJ[sel])
+
+    # 3. No direction clears every whole cone: test the conflicts within the look-ahead
+    #    only, over the candidates, all curve samples and a fixed set of probe directions.
+    pool = np.concatenate([U, u[valid], _fibonacci(256), n[None, :]])
+    clear = ~_conflicts_many(pool, V, r, VT, m, look).any(axis=1)
+    if clear.any():
+        sel = np.flatnonzero(clear)
+        i = sel[_pick(pool[sel], pool[sel] @ n, cur)]
+        uu = _unit(pool[i])
+        return Decision(
+            uu,
+            "avoiding",
+            "exact",
+            conflicting,
+            t_entry,
+            considered=considered,
+            clears=True,
+            turn_rad=_angle(n, uu),
+            reason="clears the look-ahead only: no direction clears every whole cone",
+        )
+    first = _first_entry(pool, V, r, VT, m)
+    i = int(np.argmax(first + 1e-9 * (pool @ n)))
+    uu = _unit(pool[i])
+    return Decision(
+        uu,
+        "infeasible",
+        "exact",
+        conflicting,
+        t_entry,
+        considered=considered,
+        clears=False,
+        turn_rad=_angle(n, uu),
+        reason="no direction at own speed clears every target: latest first entry",
+    )
+
+
+def _illinois(curves: Curves, k, b, j, ia, ib, kap, u, h, V):
+    """Refine where kappa_j = 0 along curve (k, b) between samples ia and ib.
+
+    Returns the two final bracket ends (L, 3): exact points of curve k, one of them on the
+    feasible side of cone j.
+    """
+    phi0 = circle(kap.shape[2])[0]
+    a = phi0[ia]
+    bb = a + h
+    ga = kap[k, b, ia, j]
+    gb = kap[k, b, ib, j]
+    ua = u[k, b, ia]
+    ub = u[k, b, ib]
+    for _ in range(_ILLINOIS_STEPS):
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x = (a * gb - bb * ga) / (gb - ga)
+        inside = (x > np.minimum(a, bb)) & (x < np.maximum(a, bb))
+        x = np.where(inside, x, 0.5 * (a + bb))
+        ux, vx = curves.at(k, b, x)
+        gx = np.where(vx, cone_function_pairs(curves.cones, j, V * ux), np.nan)
+        ok = np.isfinite(gx)
+        flip = ok & ((gx > 0.0) != (gb > 0.0))
+        a = np.where(flip, bb, a)
+        ga = np.where(flip, gb, np.where(ok, 0.5 * ga, ga))
+        ua = np.where(flip[:, None], ub, ua)
+        bb = np.where(ok, x, bb)
+        gb = np.where(ok, gx, gb)
+        ub = np.where(ok[:, None], ux, ub)
+    return ua, ub
+
+
+def _pick(U: np.ndarray, f: np.ndarray, cur: np.ndarray) -> int:
+    """Index of the best f; ties within _TIE go to the direction closest to `cur`."""
+    top = f >= f.max() - _TIE
+    idx = np.flatnonzero(top)
+    return int(idx[np.argmax(U[idx] @ cur)])
+
+
+def _conflicts_many(U, V, r, VT, m, look) -> np.ndarray:
+    """(L, N) conflict flags of own directions U (L, 3) against all targets."""
+    L, N = U.shape[0], r.shape[0]
+    vel = (V * U)[:, None, :] - VT[None, :, :]
+    cd = _conflicts(
+        np.broadcast_to(r, (L, N, 3)).reshape(-1, 3),
+        vel.reshape(-1, 3),
+        np.broadcast_to(m, (L, N, 3)).reshape(-1, 3),
+        look,
+    )
+    return cd.conflict.reshape(L, N)
+
+
+def _first_entry(U, V, r, VT, m) -> np.ndarray:
+    """Earliest future entry time over all targets for each own direction, s (inf: none)."""
+    L, N = U.shape[0], r.shape[0]
+    vel = (V * U)[:, None, :] - VT[None, :, :]
+    cd = _conflicts(
+        np.broadcast_to(r, (L, N, 3)).reshape(-1, 3),
+        vel.reshape(-1, 3),
+        np.broadcast_to(m, (L, N, 3)).reshape(-1, 3),
+        math.inf,
+    )
+    t = np.where(cd.conflict, np.maximum(cd.t_entry, 0.0), np.inf).reshape(L, N)
+    return t.min(axis=1)
+
+
+_FIB: dict[int, np.ndarray] = {}
+
+
+def _fibonacci(k: int) -> np.ndarray:
+    if k not in _FIB:
+        i = np.arange(k) + 0.5
+        z = 1.0 - 2.0 * i / k
+        t = math.pi * (1.0 + 5.0**0.5) * i
+        rr = np.sqrt(1.0 - z * z)
+        pts = np.stack([rr * np.cos(t), rr * np.sin(t), z], axis=1)
+        pts.flags.writeable = False
+        _FIB[k] = pts
+    return _FIB[k]
