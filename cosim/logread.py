@@ -8,8 +8,8 @@ aligned on their common prefix of steps: a run killed while a batch was being wr
 may have a few more own-state rows than target rows, and those rows are dropped. The
 Foxglove ``/scene`` topic is skipped (it is for viewing, not analysis).
 
-Messages are JSON; each topic is decoded with one ``json.loads`` over the joined message
-bodies, and the columns are built once from the decoded rows.
+The per-step topics are fixed-layout CDR messages (:mod:`cosim.codec`), decoded with
+one ``numpy.frombuffer`` per topic; ``/guidance`` is JSON.
 """
 
 from __future__ import annotations
@@ -18,12 +18,12 @@ import json
 import pathlib
 import struct
 from dataclasses import dataclass
-from operator import itemgetter
 
 import numpy as np
 
+from cosim.codec import CdrLayout
 from cosim.errors import InputError
-from cosim.mcaplog import CONTROL_FIELDS, OWN_FIELDS, TARGET_FIELDS, TIMING_FIELDS
+from cosim.mcaplog import CONTROL, OWN, TARGET, TIMING
 
 OWN_TOPIC = "/ownship/state"
 CONTROL_TOPIC = "/control"
@@ -271,16 +271,13 @@ def read_log(path: str | pathlib.Path) -> RunLog:
                 "the per-step topics of a cosim log share their step times"
             )
 
-    own_rows = rows(OWN_TOPIC)[:n]
-    own_all = _columns(own_rows, OWN_FIELDS, path, OWN_TOPIC)
+    own_all = _decode(OWN, bodies[by_topic[OWN_TOPIC]][:n], path, OWN_TOPIC)
     t = own_all.pop("t")
-    control = _columns(rows(CONTROL_TOPIC)[:n], CONTROL_FIELDS, path, CONTROL_TOPIC)
-    timing = _columns(rows(TIMING_TOPIC)[:n], TIMING_FIELDS, path, TIMING_TOPIC)
+    control = _decode(CONTROL, bodies[by_topic[CONTROL_TOPIC]][:n], path, CONTROL_TOPIC)
+    timing = _decode(TIMING, bodies[by_topic[TIMING_TOPIC]][:n], path, TIMING_TOPIC)
     targets = {}
     for tp in target_topics:
-        targets[tp[len(TARGET_PREFIX) :]] = _columns(
-            rows(tp)[:n], TARGET_FIELDS, path, tp, booleans=_BOOL_TARGET_FIELDS
-        )
+        targets[tp[len(TARGET_PREFIX) :]] = _decode(TARGET, bodies[by_topic[tp]][:n], path, tp)
 
     guidance: list[dict] = []
     if GUIDANCE_TOPIC in by_topic:
@@ -390,28 +387,14 @@ def _frozen(a: np.ndarray) -> np.ndarray:
     return a
 
 
-def _columns(
-    rows: list[dict],
-    fields: tuple[str, ...],
-    path: pathlib.Path,
-    topic: str,
-    booleans: tuple[str, ...] = (),
+def _decode(
+    layout: CdrLayout, data: list[bytes], path: pathlib.Path, topic: str
 ) -> dict[str, np.ndarray]:
-    """Columns of decoded rows: float arrays (null as nan), bool for ``booleans``."""
+    """Columns of a per-step topic's CDR messages (read-only arrays)."""
     try:
-        table = list(map(itemgetter(*fields), rows))
-    except (KeyError, TypeError) as exc:
+        cols = layout.decode(data)
+    except ValueError as exc:
         raise InputError(
-            f"{path}: a message on {topic} lacks field {exc} (expected: {', '.join(fields)})"
+            f"{path}: topic {topic}: {exc}; is it a log of this cosim version?"
         ) from None
-    if not table:
-        arr = np.zeros((0, len(fields)))
-    else:
-        arr = np.array(table, dtype=float)  # None (JSON null) becomes nan
-        if arr.ndim == 1:  # a single field
-            arr = arr[:, None]
-    out = {}
-    for j, f in enumerate(fields):
-        col = arr[:, j]
-        out[f] = _frozen(col.astype(bool) if f in booleans else np.ascontiguousarray(col))
-    return out
+    return {k: _frozen(v) for k, v in cols.items()}

@@ -1,7 +1,8 @@
 """The MCAP log of a run, written with foxglove-sdk, read back with ``mcap``.
 
-One file a run; message log time is simulated time in nanoseconds. Topics (JSON with
-embedded JSON Schemas, except the scene):
+One file a run; message log time is simulated time in nanoseconds. The per-step topics
+are fixed-layout CDR messages with ros2msg schemas (:mod:`cosim.codec`), ``/guidance`` is
+JSON with a JSON Schema, ``/scene`` is Foxglove's own SceneUpdate:
 
 ``/ownship/state``   every step: t, x, y, z [m], vx, vy, vz [m/s], psi, theta, phi [rad], V_H
 ``/control``         every step: phi_com, phi, theta_com, theta [rad] (commanded vs achieved)
@@ -34,77 +35,50 @@ import numpy as np
 import yaml
 
 import guidance
+from cosim.codec import CdrLayout
 from cosim.master import PHASES, RunContext, StepRecord
 
-OWN_FIELDS = ("t", "x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")
-CONTROL_FIELDS = ("phi_com", "phi", "theta_com", "theta")
-TARGET_FIELDS = (
-    "x",
-    "y",
-    "z",
-    "vx",
-    "vy",
-    "vz",
-    "known",
-    "A",
-    "B",
-    "C",
-    "upcoming",
-    "conflict",
-    "t_entry_s",
-    "t_exit_s",
-    "miss_distance_m",
+_UNITS = (
+    ("t", "s"),
+    ("x", "m"),
+    ("y", "m"),
+    ("z", "m"),
+    ("vx", "m/s"),
+    ("vy", "m/s"),
+    ("vz", "m/s"),
+    ("psi", "rad"),
+    ("theta", "rad"),
+    ("phi", "rad"),
+    ("V_H", "m/s"),
+    ("phi_com", "rad"),
+    ("theta_com", "rad"),
+    ("t_entry_s", "s, nan if none"),
+    ("t_exit_s", "s, nan if none"),
+    ("miss_distance_m", "m, negative inside"),
+    *((f"{p}_us", "us") for p in (*PHASES, "total", "late")),
 )
-TIMING_FIELDS = (*[f"{p}_us" for p in PHASES], "total_us", "late_us")
 
-_UNITS = {
-    "t": "s",
-    "x": "m",
-    "y": "m",
-    "z": "m",
-    "vx": "m/s",
-    "vy": "m/s",
-    "vz": "m/s",
-    "psi": "rad",
-    "theta": "rad",
-    "phi": "rad",
-    "V_H": "m/s",
-    "phi_com": "rad",
-    "theta_com": "rad",
-    "t_entry_s": "s",
-    "t_exit_s": "s",
-    "miss_distance_m": "m",
-}
-
-
-def _number_schema(
-    title: str,
-    fields: tuple[str, ...],
-    nullable: tuple[str, ...] = (),
-    booleans: tuple[str, ...] = (),
-) -> dict:
-    props = {}
-    for f in fields:
-        if f in booleans:
-            props[f] = {"type": "boolean"}
-        elif f in nullable:
-            props[f] = {"type": ["number", "null"]}
-        else:
-            props[f] = {"type": "number"}
-        if f in _UNITS:
-            props[f]["description"] = f"[{_UNITS[f]}]"
-    return {"title": title, "type": "object", "properties": props, "required": list(fields)}
-
-
-OWN_SCHEMA = _number_schema("cosim.OwnshipState", OWN_FIELDS)
-CONTROL_SCHEMA = _number_schema("cosim.Control", CONTROL_FIELDS)
-TARGET_SCHEMA = _number_schema(
-    "cosim.Target",
-    TARGET_FIELDS,
-    nullable=("t_entry_s", "t_exit_s"),
-    booleans=("known", "upcoming", "conflict"),
+OWN = CdrLayout(
+    "cosim/msg/OwnshipState",
+    ("t", "x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H"),
+    units=_UNITS,
 )
-TIMING_SCHEMA = _number_schema("cosim.Timing", TIMING_FIELDS)
+CONTROL = CdrLayout("cosim/msg/Control", ("phi_com", "phi", "theta_com", "theta"), units=_UNITS)
+TARGET = CdrLayout(
+    "cosim/msg/Target",
+    ("x", "y", "z", "vx", "vy", "vz", "A", "B", "C", "t_entry_s", "t_exit_s", "miss_distance_m"),
+    ("known", "upcoming", "conflict"),
+    units=_UNITS,
+)
+TIMING = CdrLayout(
+    "cosim/msg/Timing", (*[f"{p}_us" for p in PHASES], "total_us", "late_us"), units=_UNITS
+)
+OWN_FIELDS = OWN.fields
+CONTROL_FIELDS = CONTROL.fields
+TARGET_FIELDS = TARGET.fields
+TIMING_FIELDS = TIMING.fields
+LAYOUTS = {"/ownship/state": OWN, "/control": CONTROL, "/timing": TIMING}
+
 GUIDANCE_SCHEMA = {
     "title": "cosim.Guidance",
     "type": "object",
@@ -123,19 +97,6 @@ GUIDANCE_SCHEMA = {
         "t_entry_s": {"type": "object", "additionalProperties": {"type": ["number", "null"]}},
     },
 }
-
-
-def _template(fields: tuple[str, ...]) -> str:
-    return "{" + ",".join(f'"{f}":%s' for f in fields) + "}"
-
-
-def _fmt(col: np.ndarray) -> list[str]:
-    """Numbers as JSON text; NaN and inf as null."""
-    return [repr(v) if v == v and v not in (math.inf, -math.inf) else "null" for v in col.tolist()]
-
-
-def _fmt_bool(col: np.ndarray) -> list[str]:
-    return ["true" if v else "false" for v in col.tolist()]
 
 
 def versions() -> dict[str, str]:
@@ -191,19 +152,16 @@ class McapObserver:
         self.writer = foxglove.open_mcap(self._file, context=self.context)
         ctx_ = self.context
 
-        def channel(topic, schema):
-            return foxglove.Channel(topic, schema=schema, context=ctx_).base
+        def channel(topic: str, layout: CdrLayout):
+            schema = foxglove.Schema(name=layout.name, encoding="ros2msg", data=layout.schema)
+            return foxglove.Channel(topic, schema=schema, message_encoding="cdr", context=ctx_).base
 
-        self.ch_own = channel("/ownship/state", OWN_SCHEMA)
-        self.ch_ctl = channel("/control", CONTROL_SCHEMA)
-        self.ch_gd = channel("/guidance", GUIDANCE_SCHEMA)
-        self.ch_tm = channel("/timing", TIMING_SCHEMA)
-        self.ch_tg = [channel(f"/targets/{name}", TARGET_SCHEMA) for name in self.names]
+        self.ch_own = channel("/ownship/state", OWN)
+        self.ch_ctl = channel("/control", CONTROL)
+        self.ch_tm = channel("/timing", TIMING)
+        self.ch_tg = [channel(f"/targets/{name}", TARGET) for name in self.names]
+        self.ch_gd = foxglove.Channel("/guidance", schema=GUIDANCE_SCHEMA, context=ctx_).base
         self.ch_scene = SceneUpdateChannel("/scene", context=ctx_)
-        self.tpl_own = _template(OWN_FIELDS)
-        self.tpl_ctl = _template(CONTROL_FIELDS)
-        self.tpl_tm = _template(TIMING_FIELDS)
-        self.tpl_tg = _template(TARGET_FIELDS)
 
         b = self.batch
         self.buf_t = np.empty(b)
@@ -317,44 +275,37 @@ class McapObserver:
         t = self.buf_t[:m]
         own = self.buf_own[:m]
         times = [_ns(x) for x in t.tolist()]
-        cols = [_fmt(t)] + [_fmt(own[:, j]) for j in range(10)]
-        log = self.ch_own.log
-        tpl = self.tpl_own
-        for j, row in enumerate(zip(*cols, strict=True)):
-            log((tpl % row).encode(), times[j])
-        ctl = self.buf_ctl[:m]
-        cols = [_fmt(ctl[:, j]) for j in range(4)]
-        log, tpl = self.ch_ctl.log, self.tpl_ctl
-        for j, row in enumerate(zip(*cols, strict=True)):
-            log((tpl % row).encode(), times[j])
+        rows = OWN.empty(m)
+        rows["t"] = t
+        for j, f in enumerate(OWN.floats[1:]):
+            rows[f] = own[:, j]
+        _log_rows(self.ch_own.log, rows, times)
+        rows = CONTROL.empty(m)
+        for j, f in enumerate(CONTROL.floats):
+            rows[f] = self.buf_ctl[:m, j]
+        _log_rows(self.ch_ctl.log, rows, times)
         tm = self.buf_tm[:m] / 1000.0
-        cols = [_fmt(tm[:, j]) for j in range(tm.shape[1])]
-        cols += [_fmt(tm.sum(axis=1)), _fmt(self.buf_late[:m])]
-        log, tpl = self.ch_tm.log, self.tpl_tm
-        for j, row in enumerate(zip(*cols, strict=True)):
-            log((tpl % row).encode(), times[j])
+        rows = TIMING.empty(m)
+        for j, p in enumerate(PHASES):
+            rows[f"{p}_us"] = tm[:, j]
+        rows["total_us"] = tm.sum(axis=1)
+        rows["late_us"] = self.buf_late[:m]
+        _log_rows(self.ch_tm.log, rows, times)
         for i, ch in enumerate(self.ch_tg):
             tg = self.buf_tg[:m, i, :]
             axes = self.ctx.semi_axes[i]
             r = own[:, :3] - tg[:, :3]
             v = own[:, 3:6] - tg[:, 3:]
             cd = guidance.conflicts(r, v, np.broadcast_to(axes, r.shape))
-            miss = guidance.miss_distance(own[:, :3], tg[:, :3], axes)
-            cols = [_fmt(tg[:, j]) for j in range(6)]
-            cols += [
-                _fmt_bool(self.buf_known[:m, i]),
-                _fmt(cd.A),
-                _fmt(cd.B),
-                _fmt(cd.C),
-                _fmt_bool(cd.upcoming),
-                _fmt_bool(cd.conflict),
-                _fmt(cd.t_entry),
-                _fmt(cd.t_exit),
-                _fmt(miss),
-            ]
-            log, tpl = ch.log, self.tpl_tg
-            for j, row in enumerate(zip(*cols, strict=True)):
-                log((tpl % row).encode(), times[j])
+            rows = TARGET.empty(m)
+            for j, f in enumerate(("x", "y", "z", "vx", "vy", "vz")):
+                rows[f] = tg[:, j]
+            rows["A"], rows["B"], rows["C"] = cd.A, cd.B, cd.C
+            rows["t_entry_s"], rows["t_exit_s"] = cd.t_entry, cd.t_exit
+            rows["miss_distance_m"] = guidance.miss_distance(own[:, :3], tg[:, :3], axes)
+            rows["known"] = self.buf_known[:m, i]
+            rows["upcoming"], rows["conflict"] = cd.upcoming, cd.conflict
+            _log_rows(ch.log, rows, times)
         self.fill = 0
 
     # -- the 3D scene ------------------------------------------------------------------
@@ -503,3 +454,11 @@ class McapObserver:
 
 def _ns(t: float) -> int:
     return round(t * 1e9)
+
+
+def _log_rows(log, rows: np.ndarray, times: list[int]) -> None:
+    """Log each row of a CDR batch as one message at its time."""
+    raw = rows.tobytes()
+    size = rows.itemsize
+    for j, ns in enumerate(times):
+        log(raw[j * size : (j + 1) * size], ns)

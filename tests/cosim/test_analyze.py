@@ -103,20 +103,16 @@ def test_json_has_the_run_keys_plus_truncated(pairwise):
 def test_missing_scenario_attachment(tmp_path):
     from mcap.writer import Writer
 
-    from cosim.mcaplog import CONTROL_FIELDS, OWN_FIELDS, TIMING_FIELDS
+    from cosim.mcaplog import CONTROL, OWN, TIMING
 
     path = tmp_path / "bare.mcap"
     with open(path, "wb") as fh:
         w = Writer(fh)
         w.start()
-        sid = w.register_schema("s", "jsonschema", b"{}")
-        for topic, fields in (
-            ("/ownship/state", OWN_FIELDS),
-            ("/control", CONTROL_FIELDS),
-            ("/timing", TIMING_FIELDS),
-        ):
-            cid = w.register_channel(topic, "json", sid)
-            w.add_message(cid, 0, json.dumps(dict.fromkeys(fields, 0.0)).encode(), 0)
+        for topic, layout in (("/ownship/state", OWN), ("/control", CONTROL), ("/timing", TIMING)):
+            sid = w.register_schema(layout.name, "ros2msg", layout.schema)
+            cid = w.register_channel(topic, "cdr", sid)
+            w.add_message(cid, 0, layout.empty(1).tobytes(), 0)
         w.finish()
     with pytest.raises(InputError, match=r"bare\.mcap: the log has no scenario\.yaml attachment"):
         analyze_log(path)

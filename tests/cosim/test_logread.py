@@ -301,34 +301,29 @@ def test_per_step_topics_are_cut_to_their_common_prefix(tmp_path):
     """A kill between the topics of one batch leaves more own rows than target rows."""
     from mcap.writer import Writer
 
-    from cosim.mcaplog import CONTROL_FIELDS, OWN_FIELDS, TARGET_FIELDS, TIMING_FIELDS
+    from cosim.mcaplog import CONTROL, OWN, TARGET, TIMING
 
     path = tmp_path / "hand.mcap"
+    layouts = {"/ownship/state": OWN, "/control": CONTROL, "/timing": TIMING, "/targets/a": TARGET}
     with open(path, "wb") as fh:
         w = Writer(fh)
         w.start()
-        sid = w.register_schema("s", "jsonschema", b"{}")
         ids = {
-            topic: w.register_channel(topic, "json", sid)
-            for topic in ("/ownship/state", "/control", "/timing", "/targets/a")
-        }
-        fields = {
-            "/ownship/state": OWN_FIELDS,
-            "/control": CONTROL_FIELDS,
-            "/timing": TIMING_FIELDS,
-            "/targets/a": TARGET_FIELDS,
+            topic: w.register_channel(
+                topic, "cdr", w.register_schema(layout.name, "ros2msg", layout.schema)
+            )
+            for topic, layout in layouts.items()
         }
         rows = {"/ownship/state": 5, "/control": 5, "/timing": 4, "/targets/a": 3}
         for topic, count in rows.items():
             for k in range(count):
-                msg = {
-                    f: (k * 0.5 if f == "t" else None if f == "t_exit_s" else 1.0)
-                    for f in fields[topic]
-                }
-                for f in ("known", "upcoming", "conflict"):
-                    if topic == "/targets/a":
+                msg = layouts[topic].empty(1)
+                for f in layouts[topic].floats:
+                    msg[f] = k * 0.5 if f == "t" else np.nan if f == "t_exit_s" else 1.0
+                if topic == "/targets/a":
+                    for f in ("known", "upcoming", "conflict"):
                         msg[f] = k % 2 == 0
-                w.add_message(ids[topic], round(k * 0.5e9), json.dumps(msg).encode(), 0)
+                w.add_message(ids[topic], round(k * 0.5e9), msg.tobytes(), 0)
         w.finish()
     log = read_log(path)
     assert not log.truncated

@@ -1,0 +1,66 @@
+"""Fixed-layout CDR messages for the per-step log topics.
+
+The per-step topics carry only numbers and flags, so each is a ROS 2 message definition
+(schema encoding ``ros2msg``, message encoding ``cdr``) that Foxglove decodes natively.
+A message is the 4-byte CDR little-endian encapsulation header followed by the
+``float64`` fields (8-byte aligned from the start of the body, so packed) and then the
+``bool`` fields (one byte each). Every message of a topic has the same size, so a batch
+of rows is one numpy structured array, encoded with one ``tobytes`` and decoded with one
+``frombuffer``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+CDR_LE_HEADER = b"\x00\x01\x00\x00"
+
+
+@dataclass(frozen=True)
+class CdrLayout:
+    """One topic's message: its name, float64 fields with units, and bool fields."""
+
+    name: str  # ros2msg type name, package/msg/Type
+    floats: tuple[str, ...]
+    bools: tuple[str, ...] = ()
+    units: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def fields(self) -> tuple[str, ...]:
+        return self.floats + self.bools
+
+    @property
+    def dtype(self) -> np.dtype:
+        return np.dtype(
+            [("_cdr", "V4")] + [(f, "<f8") for f in self.floats] + [(b, "u1") for b in self.bools]
+        )
+
+    @property
+    def schema(self) -> bytes:
+        """The ros2msg definition, units as comments."""
+        units = dict(self.units)
+        lines = [f"float64 {f}" + (f"  # [{units[f]}]" if f in units else "") for f in self.floats]
+        lines += [f"bool {b}" for b in self.bools]
+        return ("\n".join(lines) + "\n").encode()
+
+    def empty(self, n: int) -> np.ndarray:
+        """A batch of ``n`` rows with the header filled in."""
+        rows = np.zeros(n, self.dtype)
+        rows["_cdr"] = np.frombuffer(CDR_LE_HEADER, dtype="V4")[0]
+        return rows
+
+    def decode(self, bodies: list[bytes]) -> dict[str, np.ndarray]:
+        """Columns of the messages ``bodies`` (each one message of this layout)."""
+        dt = self.dtype
+        bad = [len(b) for b in bodies if len(b) != dt.itemsize]
+        if bad:
+            raise ValueError(
+                f"{self.name}: message of {bad[0]} bytes, expected {dt.itemsize} "
+                f"(fields {', '.join(self.fields)})"
+            )
+        rows = np.frombuffer(b"".join(bodies), dtype=dt)
+        out = {f: rows[f].astype(np.float64) for f in self.floats}
+        out.update({b: rows[b].astype(bool) for b in self.bools})
+        return out
