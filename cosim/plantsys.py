@@ -25,7 +25,12 @@ COMMAND_ROLES = ("phi_com", "theta_com")
 
 
 class Plant(Protocol):
-    """Role-level access to the simulated aircraft and targets."""
+    """Role-level access to the simulated aircraft and targets.
+
+    ``read`` returns (own (10,), targets (N, 6)) in SI/ENU; the arrays may be views of a
+    buffer the next ``read`` overwrites (the same objects every call is allowed), so the
+    master copies what it keeps.
+    """
 
     n_targets: int
     provenance: dict[str, str]
@@ -74,20 +79,25 @@ class SlavePlant:
         for k in range(1, n_targets + 1):
             outputs.extend(target_output_names(k))
         slave.configure(list(COMMAND_ROLES), outputs)
-        self._cmd = [0.0, 0.0]
+        self._y = None
+
+    def _views(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        self._y = y
+        self._own = y[:10]
+        self._targets = y[10:].reshape(self.n_targets, 6)
+        return self._own, self._targets
 
     def setup(self, scenario: Scenario) -> None:
         self.slave.setup(scenario.start_s, builtin_parameters(scenario))
 
     def read(self) -> tuple[np.ndarray, np.ndarray]:
         y = self.slave.read()
-        return y[:10], y[10:].reshape(self.n_targets, 6)
+        if y is self._y:  # the slave refilled the same buffer: the views still hold
+            return self._own, self._targets
+        return self._views(y)
 
     def write(self, phi_com: float, theta_com: float) -> None:
-        cmd = self._cmd
-        cmd[0] = phi_com
-        cmd[1] = theta_com
-        self.slave.write(cmd)
+        self.slave.write((phi_com, theta_com))
 
     def do_step(self, t: float, h: float) -> None:
         self.slave.do_step(t, h)

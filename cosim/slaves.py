@@ -260,8 +260,7 @@ class FMUSlave:
     def write(self, values: Sequence[float]) -> None:
         """Set the configured inputs, in order."""
         buf = self._in_buf
-        for i in range(self._n_in):
-            buf[i] = values[i]
+        buf[:] = values
         if self.fmi_version == 2:
             status = self._c_set(self._comp, self._in_vr, self._n_in, buf)
         else:
