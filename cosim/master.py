@@ -107,12 +107,13 @@ class DataLink:
         self.report_t = np.full(n, np.nan)
         self.known = np.zeros(n, bool)
         self.out = np.zeros((n, 6))
+        if self.ideal:  # every target known from the start, reports are the true states
+            self.known[:] = True
 
     def update(self, k: int, t: float, own: np.ndarray, targets: np.ndarray) -> None:
         """Sample and deliver reports for step ``k`` at time ``t``."""
         if self.ideal:
-            self.out[:] = targets
-            self.known[:] = True
+            self.out = targets  # no copy: guidance reads it before the plant steps again
             return
         if k % self.every == 0:
             visible = self.appear <= t + 1e-12
@@ -193,6 +194,9 @@ class Master:
         except RunError as exc:
             status, error = "failed", str(exc)
             raise
+        except Exception as exc:  # a bug or an unexpected plant error: still a failed run
+            status, error = "failed", f"{type(exc).__name__}: {exc}"
+            raise
         finally:
             for obs in self.observers:
                 obs.simulation_finished(status, error)
@@ -222,12 +226,15 @@ class Master:
         timing = rec.timing_ns
         direction = scn.velocity / speed
         rec.direction = direction
+        d_xyz = direction.tolist()
         phi_com = theta_com = 0.0
         for k in range(n + 1):
             c0 = clock()
             t = t0 + k * h
             own, targets = plant.read()
-            if not isfinite(own.sum()) or (n_t and not isfinite(targets.sum())):
+            # Python floats for the scalar code (tracker, checks): faster than numpy scalars.
+            x = own.tolist()
+            if not isfinite(sum(x)) or (n_t and not isfinite(targets.sum())):
                 bad = [
                     name for name, val in zip(_own_names(), own, strict=True) if not isfinite(val)
                 ]
@@ -241,19 +248,21 @@ class Master:
             c1 = clock()
             if n_t:
                 datalink.update(k, t, own, targets)
+                rec.reports = datalink.out
             c2 = clock()
             if k % g_every == 0 and mode != "off" and not rec.final:
                 known = datalink.known
                 nominal = self._nominal(own[:3])
                 if known.any():
-                    rep = datalink.out[known]
+                    every = known.all()
+                    rep = datalink.out if every else datalink.out[known]
                     dec = guidance.resolve(
                         own[:3],
                         speed,
                         nominal,
                         rep[:, :3],
                         rep[:, 3:],
-                        axes[known],
+                        axes if every else axes[known],
                         mode=mode,
                         look_ahead_s=look_ahead,
                         margin=margin,
@@ -266,14 +275,18 @@ class Master:
                     direction = nominal
                 rec.decision = dec
                 rec.direction = direction
+                d_xyz = direction.tolist()
             c3 = clock()
             if not rec.final:
-                phi_com, theta_com = tracker.command(direction, own[6], own[7], own[8], own[9])
+                phi_com, theta_com = tracker.command(d_xyz, x[6], x[7], x[8], x[9])
                 rec.phi_com, rec.theta_com = phi_com, theta_com
                 plant.write(phi_com, theta_com)
             c4 = clock()
             if not rec.final:
-                plant.do_step(t, h)
+                try:
+                    plant.do_step(t, h)
+                except RunError as exc:
+                    raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}") from exc
             c5 = clock()
             timing[0] = c1 - c0
             timing[1] = c2 - c1
