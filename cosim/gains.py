@@ -14,6 +14,8 @@ A gains file is one mapping: the entries of `guidance.design.TrackerGains.to_dic
 
 from __future__ import annotations
 
+import hashlib
+import json
 import os
 import pathlib
 import tempfile
@@ -23,7 +25,7 @@ import yaml
 from cosim.errors import InputError
 from guidance.design import DesignReport, GainsFormatError, TrackerGains
 
-__all__ = ["read_gains_yaml", "report_dict", "write_gains_yaml"]
+__all__ = ["designed_gains", "read_gains_yaml", "report_dict", "write_gains_yaml"]
 
 _REPORT_KEY = "report"
 
@@ -137,3 +139,49 @@ def _check_plausible(path: pathlib.Path, gains: TrackerGains) -> None:
             f"{path}: key 'k_gamma': {gains.k_gamma!r} makes the flight-path loop unstable; "
             "expected a number > -1"
         )
+
+
+def _design_key(tau_phi_s: float, tau_theta_s: float, step_s: float, speed_mps: float) -> str:
+    """Cache key of a default design: its inputs, the design code and python-control."""
+    import importlib.metadata
+
+    import guidance.design
+
+    source = pathlib.Path(guidance.design.__file__).read_bytes()
+    inputs = [repr(float(x)) for x in (tau_phi_s, tau_theta_s, step_s, speed_mps)]
+    try:
+        version = importlib.metadata.version("control")
+    except importlib.metadata.PackageNotFoundError:  # pragma: no cover - a dependency
+        version = "?"
+    blob = json.dumps([inputs, hashlib.sha256(source).hexdigest(), version]).encode()
+    return hashlib.sha256(blob).hexdigest()[:24]
+
+
+def designed_gains(
+    tau_phi_s: float, tau_theta_s: float, step_s: float, speed_mps: float
+) -> TrackerGains:
+    """Gains of the default design for these lags, step and speed, cached on disk.
+
+    Designing imports python-control (about 2-3 s on this machine, most of a short run's
+    start-up), so designs are kept as gains files under ``$XDG_CACHE_HOME/uav-cosim/gains``
+    (beside the built FMUs), keyed by the inputs, the source of `guidance.design` and the
+    python-control version. A cached file reads back to the same floats (YAML keeps the
+    shortest repr); an unreadable or stale entry is designed again and replaced.
+    """
+    from plant.build import cache_dir
+
+    path = cache_dir() / "gains" / f"{_design_key(tau_phi_s, tau_theta_s, step_s, speed_mps)}.yaml"
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data.pop(_REPORT_KEY, None)
+        return TrackerGains.from_dict(data)
+    except (OSError, yaml.YAMLError, AttributeError, GainsFormatError, TypeError, ValueError):
+        pass  # not cached yet, or a damaged entry: design again
+    from guidance.design import design_gains
+
+    gains = design_gains(tau_phi_s, tau_theta_s, step_s, speed_mps)
+    try:
+        write_gains_yaml(path, gains, comment="cached default design (cosim.gains.designed_gains)")
+    except InputError:
+        pass  # a read-only cache only costs the next run a design
+    return gains

@@ -9,7 +9,7 @@ import signal
 import threading
 import time
 
-from cosim.errors import InputError
+from cosim.errors import InputError, RunError
 from cosim.master import Master, Observer, RunContext, StepRecord
 from cosim.scenario import Scenario, load_scenario
 from cosim.summary import RunResult, SummaryObserver
@@ -36,10 +36,10 @@ def scenario_gains(scn: Scenario):
 
 @functools.lru_cache(maxsize=256)
 def _designed(tau_phi_s: float, tau_theta_s: float, step_s: float, speed_mps: float):
-    """Designed gains, memoised: sweeps and repeated runs share one design per case."""
-    from guidance.design import design_gains
+    """Designed gains, memoised in the process and cached on disk (cosim.gains)."""
+    from cosim.gains import designed_gains
 
-    return design_gains(tau_phi_s, tau_theta_s, step_s, speed_mps)
+    return designed_gains(tau_phi_s, tau_theta_s, step_s, speed_mps)
 
 
 def scenario_margin(scn: Scenario) -> float:
@@ -169,14 +169,22 @@ def run_scenario(
     obs.extend(observers or [])
     master = Master(scn, plant, gains, margin, obs)
     with _interrupt_to_flag(master):
-        master.run()
+        try:
+            master.run()
+        except RunError as exc:
+            if summary.log_path is None:
+                raise
+            raise RunError(f"{exc} (the log up to the fault: {summary.log_path})") from exc
     assert summary.result is not None
     return summary.result
 
 
 @contextlib.contextmanager
 def _interrupt_to_flag(master: Master):
-    """SIGINT stops the master at the next step boundary instead of mid-step."""
+    """SIGINT or SIGTERM stops the master at the next step boundary instead of mid-step.
+
+    The run then finishes as "interrupted": its log is closed whole and says so.
+    """
     if threading.current_thread() is not threading.main_thread():
         yield
         return
@@ -184,8 +192,10 @@ def _interrupt_to_flag(master: Master):
     def handler(signum, frame):
         master.interrupted = True
 
-    previous = signal.signal(signal.SIGINT, handler)
+    signals = (signal.SIGINT, signal.SIGTERM)
+    previous = [signal.signal(sig, handler) for sig in signals]
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for sig, old in zip(signals, previous, strict=True):
+            signal.signal(sig, old)
