@@ -44,7 +44,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.optimize
 from scipy.linalg import lapack
 
 from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector, vecdot
@@ -448,6 +447,8 @@ def lagrange_grazing(
         u, l1, l2 = x[:3], x[3], x[4]
         Qu = Q @ u
         return np.concatenate([vh + 2.0 * l1 * Qu + 2.0 * l2 * u, [u @ Qu, u @ u - 1.0]])
+
+    import scipy.optimize  # here: the reference method only; keeps `import guidance` light
 
     sol = scipy.optimize.root(equations, np.concatenate([start, [0.0, -0.5]]), method=root_method)
     u = sol.x[:3]
