@@ -13,6 +13,10 @@ Cases, each the median of ``--repeat`` runs (15,000 steps of 10 ms):
 
 It also prints the per-step cost of each phase of the cosim run (median over steps, from
 the run's own ``/timing`` topic) next to the raw ctypes floor of the same FMU calls.
+Then the cost against the number of targets (1, 4 and 16, guidance in exact mode; the
+extra targets are seeded around the pairwise track, all within the look-ahead's reach
+so that guidance considers every one) and the start-up of ``cosim run`` in a fresh
+process (imports, cached FMU and gains, instantiate, one step, log closed).
 Run: ``python benchmarks/run.py [--repeat 5]``.
 """
 
@@ -138,6 +142,48 @@ def ctypes_floor(fmu: pathlib.Path, steps: int, h: float, n_out: int) -> float:
     return elapsed / steps * 1e6
 
 
+def many_targets(scn_path: pathlib.Path, n: int, seed: int = 1):
+    """The pairwise scenario with ``n`` targets: target1 and n - 1 seeded extra ones."""
+    import yaml
+
+    from cosim.scenario import parse_scenario
+
+    data = yaml.safe_load(scn_path.read_text())
+    rng = np.random.default_rng(seed)
+    own_p = np.array(data["ownship"]["position_m"], float)
+    own_v = np.array(data["ownship"]["velocity_mps"], float)
+    extra = []
+    for i in range(n - 1):
+        t_cpa = rng.uniform(40.0, 140.0)  # where the extra target meets the own track
+        cpa = own_p + own_v * t_cpa + rng.normal(0.0, 1500.0, 3)
+        v = rng.normal(0.0, 40.0, 3)
+        extra.append(
+            {
+                "name": f"extra{i + 1}",
+                "position_m": (cpa - v * t_cpa).round(1).tolist(),
+                "velocity_mps": v.round(2).tolist(),
+                "semi_axes_m": rng.uniform(300.0, 900.0, 3).round(0).tolist(),
+            }
+        )
+    data["targets"] = data["targets"][:1] + extra
+    data["name"] = f"pairwise_{n}_targets"
+    return parse_scenario(data, origin=f"{scn_path} with {n} targets")
+
+
+def startup_time(repeat: int) -> float:
+    """Median wall time of `cosim run` on a one-step pairwise run in a fresh process."""
+    import subprocess
+
+    text = SCENARIO.read_text().replace("duration_s: 150", "duration_s: 0.01")
+    with tempfile.TemporaryDirectory() as tmp:
+        path = pathlib.Path(tmp) / "short.yaml"
+        path.write_text(text)
+        cmd = [sys.executable, "-m", "cosim.cli", "run", str(path), "--log-dir", tmp]
+        cmd.append("--no-progress")
+        subprocess.run(cmd, check=True, capture_output=True)  # caches warm
+        return median_time(lambda: subprocess.run(cmd, check=True, capture_output=True), repeat)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
@@ -186,6 +232,28 @@ def main() -> None:
         print(f"  {key:<14} median {np.median(col):7.2f}   mean {np.mean(col):7.2f}")
     floor = ctypes_floor(fmu, n, scn.step_s, 16)
     print(f"  raw ctypes floor (set 2, doStep, get 16): {floor:.2f} us/step")
+
+    print("\ncost against the number of targets (exact mode, full log):")
+    head = ("targets", "wall s", "us/step", "guidance us/call", "vs 1 target")
+    print("{:>8} {:>8} {:>8} {:>17} {:>12}".format(*head))
+    base = None
+    for count in (1, 4, 16):
+        many = many_targets(SCENARIO, count)
+        out = {}
+
+        def run_many(many=many, out=out):
+            out["result"] = run_scenario(many, log_dir=tmp)
+
+        t = median_time(run_many, args.repeat)
+        timing = read_log(out["result"].log).timing["guidance_us"]
+        per_call = float(np.sum(timing)) / (many.n_steps / many.guidance_every)
+        base = base or t
+        print(f"{count:8d} {t:8.3f} {t / n * 1e6:8.1f} {per_call:17.1f} {t / base:11.2f}x")
+
+    print(
+        f"\ncosim run start-up (fresh process, one step, log written): "
+        f"{startup_time(args.repeat):.2f} s median of {args.repeat}"
+    )
 
 
 if __name__ == "__main__":
