@@ -166,7 +166,7 @@ class McapObserver:
         b = self.batch
         self.buf_t = np.empty(b)
         self.buf_own = np.empty((b, 10))
-        self.buf_ctl = np.empty((b, 4))
+        self.buf_cmd = np.empty((b, 2))
         self.buf_tm = np.empty((b, len(PHASES)), np.int64)
         self.buf_late = np.zeros(b)
         self.buf_tg = np.empty((b, n_t, 6))
@@ -220,11 +220,7 @@ class McapObserver:
         i = self.fill
         self.buf_t[i] = rec.t
         self.buf_own[i] = rec.own
-        ctl = self.buf_ctl[i]
-        ctl[0] = rec.phi_com
-        ctl[1] = rec.own[8]
-        ctl[2] = rec.theta_com
-        ctl[3] = rec.own[7]
+        self.buf_cmd[i] = (rec.phi_com, rec.theta_com)  # achieved: from buf_own in _drain
         self.buf_tm[i] = rec.timing_ns
         self.buf_late[i] = rec.late_us
         if self.names:
@@ -281,8 +277,11 @@ class McapObserver:
             rows[f] = own[:, j]
         _log_rows(self.ch_own.log, rows, times)
         rows = CONTROL.empty(m)
-        for j, f in enumerate(CONTROL.floats):
-            rows[f] = self.buf_ctl[:m, j]
+        cmd = self.buf_cmd[:m]
+        for f, col in zip(
+            CONTROL.floats, (cmd[:, 0], own[:, 8], cmd[:, 1], own[:, 7]), strict=True
+        ):
+            rows[f] = col
         _log_rows(self.ch_ctl.log, rows, times)
         tm = self.buf_tm[:m] / 1000.0
         rows = TIMING.empty(m)
