@@ -19,7 +19,9 @@ Conventions
 - `upcoming` is the paper's B <= 0 (closing on the target in the scaled metric).
 - A *conflict* is a crossing of the interior in the future: D > 0 and t_exit > 0, with
   t_entry <= look_ahead_s. Tangency (D == 0) touches the surface only and is not a conflict,
-  which is what makes a grazing direction conflict-free. Already inside (C < 0) is a
+  which is what makes a grazing direction conflict-free. D is the difference of two
+  nearly equal products near tangency, so |D| <= 8 eps (B**2 + |A C|) (eps the float64
+  machine epsilon: rounding level) counts as D == 0. Already inside (C < 0) is a
   conflict with t_entry <= 0.
 - t_entry/t_exit are nan when the line does not meet the ellipsoid (D < 0, or A == 0 while
   outside); both equal -B/A at tangency; zero relative velocity inside gives
@@ -33,9 +35,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector, vecdot
+from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector
 
 __all__ = ["ConflictArrays", "ConflictData", "conflict", "conflicts"]
+
+_ROUNDING = 8.0 * float(np.finfo(float).eps)
 
 
 @dataclass(frozen=True)
@@ -133,8 +137,9 @@ def conflict(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictData
     B = vx * rx * ia + vy * ry * ib + vz * rz * ic
     C = rx * rx * ia + ry * ry * ib + rz * rz * ic - 1.0
     D = B * B - A * C
-    t1, t2 = _roots_scalar(A, B, C, D)
-    crossing = (A > 0.0 and D > 0.0) or (A == 0.0 and C < 0.0)
+    Dz = 0.0 if abs(D) <= _ROUNDING * (B * B + abs(A * C)) else D
+    t1, t2 = _roots_scalar(A, B, C, Dz)
+    crossing = (A > 0.0 and Dz > 0.0) or (A == 0.0 and C < 0.0)
     hit = bool(crossing and t2 > 0.0 and t1 <= look)
     t_closest = -B / A if A > 0.0 else math.nan
     return ConflictData(A, B, C, D, B <= 0.0, C < 0.0, hit, t1, t2, t_closest)
@@ -166,14 +171,22 @@ def conflicts(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictArr
 
 
 def _conflicts(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -> ConflictArrays:
-    """`conflicts` on checked arrays; `m` is 1/s**2, (N, 3) or (3,)."""
-    mr = r * m
-    A = vecdot(v * m, v)
-    B = vecdot(mr, v)
-    C = vecdot(mr, r) - 1.0
+    """`conflicts` on checked arrays; `m` is 1/s**2, (N, 3) or (3,).
+
+    Every quantity is formed with the same floating-point operations, in the same order,
+    as in `conflict` (column by column rather than with a dot product, whose summation
+    order is the library's choice), so both give bit-identical results.
+    """
+    rx, ry, rz = r[:, 0], r[:, 1], r[:, 2]
+    vx, vy, vz = v[:, 0], v[:, 1], v[:, 2]
+    ia, ib, ic = m[..., 0], m[..., 1], m[..., 2]
+    A = vx * vx * ia + vy * vy * ib + vz * vz * ic
+    B = vx * rx * ia + vy * ry * ib + vz * rz * ic
+    C = rx * rx * ia + ry * ry * ib + rz * rz * ic - 1.0
     D = B * B - A * C
-    with np.errstate(divide="ignore", invalid="ignore"):
-        q = -(B + np.copysign(np.sqrt(D), B))
+    Dz = np.where(np.abs(D) <= _ROUNDING * (B * B + np.abs(A * C)), 0.0, D)
+    with np.errstate(all="ignore"):  # A == 0 or tiny, D < 0: handled below
+        q = -(B + np.copysign(np.sqrt(Dz), B))
         t1 = q / A
         t2 = C / q
         t_closest = -B / A
@@ -181,15 +194,15 @@ def _conflicts(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -> Conf
     hi = np.maximum(t1, t2)
     moving = A > 0.0
     if moving.all() and not (q == 0.0).any():  # the usual case: no special values
-        hit = (D > 0.0) & (hi > 0.0) & (lo <= look)
+        hit = (Dz > 0.0) & (hi > 0.0) & (lo <= look)
         return ConflictArrays(A, B, C, D, B <= 0.0, C < 0.0, hit, lo, hi, t_closest)
+    # the special cases of `_roots_scalar`: touching at tau = 0 (q == 0), and no relative
+    # motion (A == 0): inside for ever, or never meeting the ellipsoid
     still_inside = ~moving & (C < 0.0)
     touch0 = moving & (q == 0.0)
-    lo = np.where(touch0, 0.0, lo)
-    hi = np.where(touch0, 0.0, hi)
-    lo = np.where(still_inside, -np.inf, lo)
-    hi = np.where(still_inside, np.inf, hi)
+    lo = np.where(touch0, 0.0, np.where(moving, lo, np.where(still_inside, -np.inf, np.nan)))
+    hi = np.where(touch0, 0.0, np.where(moving, hi, np.where(still_inside, np.inf, np.nan)))
     t_closest = np.where(moving, t_closest, np.nan)
-    crossing = (moving & (D > 0.0)) | still_inside
+    crossing = (moving & (Dz > 0.0)) | still_inside
     hit = crossing & (hi > 0.0) & (lo <= look)
     return ConflictArrays(A, B, C, D, B <= 0.0, C < 0.0, hit, lo, hi, t_closest)

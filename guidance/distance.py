@@ -20,10 +20,17 @@ of G on (-1, inf) inside the bracket [max(rho*(z - 1)), |rho*z| - 1] (or [.., 0]
 and treat the case where no root exists there (a point inside, on the plane of the
 smallest axis, the closest point off that plane) by t = -1. Eberly bisects; here a
 Newton step on 1/sqrt(G + 1) - 1 (exact in one step when one term dominates) is
-safeguarded by that bracket, which converges in a handful of iterations, vectorised over
-points. The distance is formed as |t| * |y / (t + rho)|, so it keeps its relative
-accuracy close to the surface, for nearly spherical and very flat ellipsoids and for
-points on an axis.
+safeguarded by that bracket (bisected, geometrically when it is positive), which
+converges in a handful of iterations, vectorised over points. The distance is formed as
+|t| * |y / (t + rho)|, so it keeps its relative accuracy close to the surface, for nearly
+spherical and very flat ellipsoids and for points on an axis.
+
+Two refinements for points close to the plane of the smallest axis. When the root lies
+in (-1, -1/2] (G(-1/2) <= 0, an inside point) the unknown is tau = t + 1 instead of t,
+so that t + 1, the denominator of the smallest axis, keeps its relative precision however
+close to -1 the root is (in t its spacing of 1e-16 would misplace the closest point). A
+coordinate below 1e-150 semi-axes is set to zero: the answer is then Eberly's limit
+case, off by a negligible amount, and G's squares do not underflow.
 """
 
 from __future__ import annotations
@@ -37,6 +44,7 @@ from guidance._checks import as_points, vecdot
 __all__ = ["closest_point", "miss_distance"]
 
 _MAX_ITER = 200
+_TINY = 1e-150  # coordinates below this many semi-axes count as zero (module notes)
 
 
 def _prepare(p, center, semi_axes):
@@ -62,6 +70,8 @@ def _solve(y: np.ndarray, e: np.ndarray):
     rho = (e / e[:, 2:3]) ** 2
     rho[:, 2] = 1.0
     z = y / e
+    y = np.where(z < _TINY, 0.0, y)  # (module notes: negligible coordinates)
+    z = np.where(z < _TINY, 0.0, z)
     n = rho * z
     g0 = vecdot(z, z) - 1.0
 
@@ -75,31 +85,37 @@ def _solve(y: np.ndarray, e: np.ndarray):
     on_surface = (g0 == 0.0) & ~degenerate
     done = degenerate | on_surface
 
-    lo = np.maximum(-1.0, np.max(rho * (z - 1.0), axis=1))
-    hi = np.where(g0 < 0.0, 0.0, np.sqrt(vecdot(n, n)) - 1.0)
-    t = np.where(done, 0.0, 0.5 * (lo + hi))
+    # the unknown tau = t + shift, shift = 1 when the root lies in (-1, -1/2] (G(-1/2) <= 0)
+    wh = n / (rho - 0.5)
+    near = vecdot(wh, wh) <= 1.0
+    shift = np.where(near, 1.0, 0.0)
+    rs = rho - shift[:, None]
+    lo = np.maximum(np.where(near, 0.0, -0.5), np.max(n - rs, axis=1))
+    hi = np.where(near, 0.5, np.where(g0 < 0.0, 0.0, np.sqrt(vecdot(n, n)) - 1.0))
+    tau = np.where(done, 0.0, 0.5 * (lo + hi))
     with np.errstate(divide="ignore", invalid="ignore"):
         for _ in range(_MAX_ITER):
             if done.all():
                 break
-            w = n / (t[:, None] + rho)
+            den = tau[:, None] + rs
+            w = n / den
             g1 = vecdot(w, w)  # G + 1
-            dg = vecdot(w * w, 1.0 / (t[:, None] + rho))  # -G'/2
+            dg = vecdot(w * w, 1.0 / den)  # -G'/2
             pos = g1 > 1.0
-            lo = np.where(pos, t, lo)
-            hi = np.where(pos, hi, t)
+            lo = np.where(pos, tau, lo)
+            hi = np.where(pos, hi, tau)
             # Newton on H = g1**-0.5 - 1 (increasing, root of G), H' = g1**-1.5 * dg
             step = (np.sqrt(g1) - 1.0) * g1 / dg
-            conv = (np.abs(step) <= 4e-16 * np.abs(t)) | (g1 == 1.0)
-            tn = t + step
+            conv = (np.abs(step) <= 4e-16 * np.abs(tau)) | (g1 == 1.0)
+            tn = tau + step
             out = ~((tn > lo) & (tn < hi))  # also catches nan
-            tn = np.where(out, 0.5 * (lo + hi), tn)
+            tn = np.where(out, np.where(lo > 0.0, np.sqrt(lo * hi), 0.5 * (lo + hi)), tn)
             conv |= out & ((tn <= lo) | (tn >= hi))  # bracket down to adjacent floats
-            t = np.where(done | conv, t, tn)
+            tau = np.where(done | conv, tau, tn)
             done = done | conv
-        den = t[:, None] + rho
+        den = tau[:, None] + rs
         x = rho * y / den
-        dist = np.abs(t) * np.sqrt(vecdot(y / den, y / den))
+        dist = np.abs(tau - shift) * np.sqrt(vecdot(y / den, y / den))
         if degenerate.any():
             xd = np.where(flat, rho * y / (rho - 1.0), 0.0)
             xd[:, 2] = e[:, 2] * np.sqrt(np.maximum(0.0, -gm1))
@@ -115,7 +131,9 @@ def _solve_one(y: list[float], e: list[float]) -> tuple[list[float], float]:
     e0, e1, e2 = e
     r0, r1 = (e0 / e2) ** 2, (e1 / e2) ** 2
     rho = (r0, r1, 1.0)
-    z = (y[0] / e0, y[1] / e1, y[2] / e2)
+    z = [yi / ei for yi, ei in zip(y, e, strict=True)]
+    y = [0.0 if zi < _TINY else yi for yi, zi in zip(y, z, strict=True)]
+    z = [0.0 if zi < _TINY else zi for zi in z]
     n = (r0 * z[0], r1 * z[1], z[2])
     g0 = z[0] * z[0] + z[1] * z[1] + z[2] * z[2] - 1.0
     gm1 = -1.0
@@ -130,31 +148,35 @@ def _solve_one(y: list[float], e: list[float]) -> tuple[list[float], float]:
         return x, math.dist(x, y)
     if g0 == 0.0:
         return list(y), 0.0
-    lo = max(-1.0, r0 * (z[0] - 1.0), r1 * (z[1] - 1.0), z[2] - 1.0)
-    hi = 0.0 if g0 < 0.0 else math.sqrt(n[0] ** 2 + n[1] ** 2 + n[2] ** 2) - 1.0
-    t = 0.5 * (lo + hi)
+    near = sum((ni / (ri - 0.5)) ** 2 for ni, ri in zip(n, rho, strict=True)) <= 1.0
+    shift = 1.0 if near else 0.0
+    s0, s1, s2 = (ri - shift for ri in rho)
+    lo = max(0.0 if near else -0.5, n[0] - s0, n[1] - s1, n[2] - s2)
+    hi = 0.5 if near else (0.0 if g0 < 0.0 else math.sqrt(n[0] ** 2 + n[1] ** 2 + n[2] ** 2) - 1.0)
+    tau = 0.5 * (lo + hi)
     for _ in range(_MAX_ITER):
-        w0, w1, w2 = n[0] / (t + r0), n[1] / (t + r1), n[2] / (t + 1.0)
+        d0, d1, d2 = tau + s0, tau + s1, tau + s2
+        w0, w1, w2 = n[0] / d0, n[1] / d1, n[2] / d2
         g1 = w0 * w0 + w1 * w1 + w2 * w2
         if g1 == 1.0:
             break
-        dg = w0 * w0 / (t + r0) + w1 * w1 / (t + r1) + w2 * w2 / (t + 1.0)
+        dg = w0 * w0 / d0 + w1 * w1 / d1 + w2 * w2 / d2
         if g1 > 1.0:
-            lo = t
+            lo = tau
         else:
-            hi = t
+            hi = tau
         step = (math.sqrt(g1) - 1.0) * g1 / dg
-        if abs(step) <= 4e-16 * abs(t):
+        if abs(step) <= 4e-16 * abs(tau):
             break
-        tn = t + step
+        tn = tau + step
         if not lo < tn < hi:
-            tn = 0.5 * (lo + hi)
+            tn = math.sqrt(lo * hi) if lo > 0.0 else 0.5 * (lo + hi)
             if tn <= lo or tn >= hi:
                 break
-        t = tn
-    d = [yi / (t + ri) for yi, ri in zip(y, rho, strict=True)]
+        tau = tn
+    d = [yi / (tau + si) for yi, si in zip(y, (s0, s1, s2), strict=True)]
     x = [ri * di for ri, di in zip(rho, d, strict=True)]
-    return x, abs(t) * math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    return x, abs(tau - shift) * math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
 
 
 def _closest_one(p: np.ndarray, c: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, float]:
