@@ -28,6 +28,7 @@ import guidance
 from cosim.errors import RunError
 from cosim.plantsys import Plant
 from cosim.scenario import Scenario
+from guidance.envelope import constrain_flight_path
 
 PHASES = ("read", "datalink", "guidance", "tracker", "fmu", "observers")
 
@@ -215,6 +216,7 @@ class Master:
         margin = self.margin
         look_ahead = scn.look_ahead_s
         seed = scn.seed
+        pitch_limit = scn.pitch_limit_rad
         n_t = len(scn.targets)
         clock = time.perf_counter_ns
         isfinite = math.isfinite
@@ -269,6 +271,20 @@ class Master:
                         current=own[3:6] / speed,
                         seed=seed,
                     )
+                    if mode == "exact":  # fly only what the pitch limit lets it hold
+                        dec = constrain_flight_path(
+                            dec,
+                            own[:3],
+                            speed,
+                            nominal,
+                            rep[:, :3],
+                            rep[:, 3:],
+                            axes if every else axes[known],
+                            max_flight_path_rad=pitch_limit,
+                            look_ahead_s=look_ahead,
+                            margin=margin,
+                            current=own[3:6] / speed,
+                        )
                     direction = dec.direction
                 else:
                     dec = None
