@@ -3,7 +3,9 @@
 Pure numerics on numpy/scipy/control: no I/O, no fmpy.
 """
 
-# -- detection, miss distance, grazing, resolution (issue 3) ---------------------------
+# detection, miss distance, grazing, resolution (issue 3); the tracker and its gains
+# (issue 4): python-control is imported only inside design_gains/analyze_gains
+from guidance.design import DesignSpec, TrackerGains, analyze_gains, design_gains
 from guidance.detection import ConflictArrays, ConflictData, conflict, conflicts
 from guidance.distance import closest_point, miss_distance
 from guidance.grazing import (
@@ -16,17 +18,23 @@ from guidance.grazing import (
     lagrange_grazing,
 )
 from guidance.resolution import Decision, resolve
+from guidance.tracker import Tracker
 
 __all__ = [
     "ConflictArrays",
     "ConflictData",
     "Decision",
+    "DesignSpec",
     "LagrangeConvergenceError",
     "LagrangeResult",
     "SpeedGrazing",
+    "Tracker",
+    "TrackerGains",
+    "analyze_gains",
     "closest_point",
     "conflict",
     "conflicts",
+    "design_gains",
     "grazing_direction",
     "grazing_direction_at_speed",
     "grazing_directions",
@@ -34,4 +42,3 @@ __all__ = [
     "miss_distance",
     "resolve",
 ]
-# -- end of issue 3 exports --------------------------------------------------------------

@@ -204,9 +204,11 @@ class Curves:
     def maxima(self, n: np.ndarray, m: int, rounds: int):
         """Local maxima of u . n along every curve.
 
-        Samples each branch at m angles, takes every discrete local maximum of f = u . n,
-        and refines it by `rounds` (>= 1) of parabolic interpolation: the first through
-        the samples, each next one through points 1/16 of the previous spacing apart.
+        Samples each branch at m angles and takes every discrete local maximum of f = u . n.
+        rounds == 1 refines it by one parabolic step through the samples (what `resolve`
+        uses, with m chosen for the ellipsoid's elongation). rounds >= 2 runs `rounds`
+        bracketed steps instead (`_refine`), which keep converging on sharp, asymmetric
+        peaks where a parabola through coarse samples overshoots.
 
         Returns k, branch, phi, f, u for the L maxima found (arrays of length L), and the
         samples u (K, B, m, 3), valid (K, B, m), f (K, B, m) (-inf where not valid).
@@ -219,6 +221,11 @@ class Curves:
         h = 2.0 * math.pi / m
         fl, fc, fr = left[k, b, i], f[k, b, i], right[k, b, i]
         best_phi, best_f, best_u = circle(m)[0][i], fc, u[k, b, i]
+        if rounds >= 2:
+            best_phi, best_f, best_u = self._refine(
+                k, b, n, best_phi, best_f, best_u, fl, fr, h, rounds
+            )
+            return k, b, best_phi, best_f, best_u, (u, valid, f)
         L = k.size
         for last in [False] * (rounds - 1) + [True]:
             with np.errstate(invalid="ignore", divide="ignore"):
@@ -245,3 +252,45 @@ class Curves:
                 fc = np.where(ok, ff, 0.0)
                 fr = np.where(ok, ff3[2 * L :], 0.0)  # zero curvature: delta = 0
         return k, b, best_phi, best_f, best_u, (u, valid, f)
+
+    def _refine(self, k, b, n, phi, fc, uc, fl, fr, h, rounds):
+        """Bracketed refinement of maxima of u . n at phi (L,), neighbours at phi -+ h.
+
+        Each round: the parabola through the centre and its neighbours (the centre is the
+        best of the three, so its vertex lies within h/2) proposes a point, kept if better;
+        then the spacing shrinks by 4 and the new neighbours are evaluated; if one of them
+        beats the centre, the centre moves there (the peak lies that way) and its own
+        neighbours are evaluated. The centre's value never decreases.
+        """
+
+        def f_at(x):
+            uu, vv = self.at(k, b, x)
+            return np.where(vv, uu @ n, -np.inf), uu
+
+        def keep(better, x, fx, ux, phi, fc, uc):
+            return (
+                np.where(better, x, phi),
+                np.where(better, fx, fc),
+                np.where(better[:, None], ux, uc),
+            )
+
+        h = np.full(phi.shape, h)
+        for _ in range(rounds):
+            with np.errstate(invalid="ignore", divide="ignore"):
+                den = fl - 2.0 * fc + fr
+                delta = np.where(den < 0.0, 0.5 * (fl - fr) / den, 0.0)
+            delta = np.clip(np.where(np.isfinite(delta), delta, 0.0), -0.5, 0.5)
+            x = phi + delta * h
+            fx, ux = f_at(x)
+            phi, fc, uc = keep(fx > fc, x, fx, ux, phi, fc, uc)
+            h = 0.25 * h
+            for _ in range(2):  # at most one move of the centre per round
+                fl, ul = f_at(phi - h)
+                fr, ur = f_at(phi + h)
+                left_better = (fl > fc) & (fl >= fr)
+                right_better = (fr > fc) & ~left_better
+                if not (left_better | right_better).any():
+                    break
+                phi, fc, uc = keep(left_better, phi - h, fl, ul, phi, fc, uc)
+                phi, fc, uc = keep(right_better, phi + h, fr, ur, phi, fc, uc)
+        return phi, fc, uc

@@ -121,10 +121,10 @@ def _stationary_angles(n: np.ndarray, d: np.ndarray) -> np.ndarray:
         F[:, j + 1 : j + 6] += 1j * (2 * j - ls) * Nc[:, j + 1 : j + 2] * Dc
     scale = np.abs(F).max(axis=1)
     flat = scale == 0.0  # f constant on the curve: every angle is optimal
-    scale = np.where(flat, 1.0, scale)
+    F = F / np.where(flat, 1.0, scale)[:, None]  # largest |F_m| is 1: no overflow below
     lead = F[:, 6]
-    small = np.abs(lead) < 1e-13 * scale  # degree drops: keep a tiny leading coefficient
-    lead = np.where(small, 1e-13 * scale, lead)
+    small = np.abs(lead) < 1e-13  # degree drops: keep a tiny leading coefficient
+    lead = np.where(small, 1e-13, lead)
     comp = np.zeros((k, 6, 6), dtype=complex)
     comp[:, 0, :] = -F[:, 5::-1] / lead[:, None]
     comp[:, np.arange(1, 6), np.arange(5)] = 1.0
@@ -143,8 +143,9 @@ def _global_phi(cones: Cones, v: np.ndarray) -> np.ndarray:
     f, F, dF = _evaluate(n, d, phi)
     best_f, best_phi = f, phi
     for _ in range(3):  # Newton on F, keeping every improvement
-        with np.errstate(divide="ignore", invalid="ignore"):
-            phi = phi - np.where(dF != 0.0, F / dF, 0.0)
+        with np.errstate(all="ignore"):
+            step = F / dF
+        phi = phi - np.where(np.isfinite(step), step, 0.0)
         f, F, dF = _evaluate(n, d, phi)
         better = f > best_f
         best_f = np.where(better, f, best_f)
@@ -165,7 +166,7 @@ def _tan_half_basis() -> np.ndarray:
 
 
 _T_BASIS = _tan_half_basis()
-_COMPANION = np.asfortranarray(np.diag(np.ones(5), -1))
+_GRID_ANGLES = (circle(_GRID)[0] + math.pi / _GRID).tolist()  # off the candidates above
 
 
 def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
@@ -173,7 +174,10 @@ def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
 
     Same mathematics as `_global_phi` (module notes), with the stationarity polynomial
     written in t = tan(phi / 2) so that its roots are the real eigenvalues of a real
-    companion matrix (LAPACK dgeev).
+    companion matrix (LAPACK dgeev). When the polynomial's degree drops (a symmetric
+    problem: F odd in phi), the leading coefficients vanish and the roots at t = inf are
+    phi = pi; keeping a tiny leading coefficient instead would make the companion matrix
+    so badly scaled that the finite roots come out wrong.
     """
     q = [ri / si for ri, si in zip(r, s, strict=True)]
     nq = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2])
@@ -230,13 +234,15 @@ def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
             F[j + i] += 1j * (2 * j - i) * Nc[j] * Dc[i]
     coef = (np.array(F) @ _T_BASIS).real.tolist()  # ascending powers of t
     scale = max(abs(x) for x in coef)
-    candidates = [math.atan2(n2, n1)]
-    if scale > 0.0:
-        lead = coef[6]
-        if abs(lead) < 1e-14 * scale:
-            lead = 1e-14 * scale
-        comp = _COMPANION.copy(order="F")
-        comp[0, :] = [-x / lead for x in coef[5::-1]]
+    # t = inf (phi = pi) is a root when the degree drops; the grid guards the rest
+    candidates = [math.atan2(n2, n1), math.pi, *_GRID_ANGLES]
+    deg = 6
+    while deg > 0 and abs(coef[deg]) <= 1e-9 * scale:
+        deg -= 1  # a tiny leading coefficient is a root near t = inf: dropped, phi = pi
+    if deg > 0:
+        comp = np.zeros((deg, deg), order="F")
+        comp[np.arange(1, deg), np.arange(deg - 1)] = 1.0
+        comp[0, :] = [-x / coef[deg] for x in coef[deg - 1 :: -1]]
         wr = lapack.dgeev(comp, compute_vl=0, compute_vr=0, overwrite_a=1)[0]
         candidates += [2.0 * math.atan(t) for t in wr.tolist()]
 
@@ -544,6 +550,13 @@ def grazing_direction_at_speed(
 
 
 def speed_grazing_maxima(curves: Curves, n: np.ndarray, m: int, rounds: int):
-    """Local maxima (f, u) of u . n along one own-speed grazing curve (empty if none)."""
-    _, _, _, f, u, _ = curves.maxima(n, m, rounds)
+    """Local maxima (f, u) of u . n along one own-speed grazing curve (empty if none).
+
+    When u . n is constant along the curve (n along its axis of symmetry) there is no
+    strict local maximum and every point is optimal: the best sample is returned.
+    """
+    _, _, _, f, u, (us, valid, fs) = curves.maxima(n, m, rounds)
+    if f.size == 0 and valid.any():
+        i = np.unravel_index(np.argmax(fs), fs.shape)
+        return fs[i][None], us[i][None, :]
     return f, u
