@@ -47,6 +47,15 @@ class PlantSpec(_Strict):
     max_substep_s: Positive = 0.01
     map: str | None = None
 
+    @model_validator(mode="after")
+    def _map_needs_fmu_file(self) -> PlantSpec:
+        if self.map is not None and self.fmu in ("builtin", "python"):
+            raise ValueError(
+                f"'map' (a port map) applies to an FMU file (fmu: PATH), not to "
+                f"fmu: {self.fmu}, whose variables the master knows already"
+            )
+        return self
+
 
 class OwnshipSpec(_Strict):
     position_m: Vec3

@@ -46,3 +46,52 @@ def _session_plant_cache(tmp_path_factory: pytest.TempPathFactory):
         os.environ.pop("XDG_CACHE_HOME", None)
     else:
         os.environ["XDG_CACHE_HOME"] = old
+
+
+MODELS = pathlib.Path(__file__).resolve().parent / "models"
+
+
+def _pythonfmu(script: str, factory: pytest.TempPathFactory) -> pathlib.Path:
+    from pythonfmu.builder import FmuBuilder
+
+    return FmuBuilder.build_FMU(MODELS / script, dest=factory.mktemp(script.removesuffix(".py")))
+
+
+@pytest.fixture(scope="session")
+def ned_aircraft_fmu(tmp_path_factory: pytest.TempPathFactory) -> pathlib.Path:
+    """NedAircraft.fmu (tests/models/ned_aircraft.py) exported with pythonfmu for this session."""
+    return _pythonfmu("ned_aircraft.py", tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def ned_traffic_fmu(tmp_path_factory: pytest.TempPathFactory) -> pathlib.Path:
+    """NedTraffic.fmu (tests/models/ned_traffic.py) exported with pythonfmu for this session."""
+    return _pythonfmu("ned_traffic.py", tmp_path_factory)
+
+
+class _Trace:
+    """Observer that keeps every step's own state, target states and commands."""
+
+    def simulation_initialized(self, ctx) -> None:
+        self.provenance = dict(ctx.provenance)
+        self._own: list = []
+        self._targets: list = []
+        self._cmd: list = []
+
+    def step_complete(self, rec) -> None:
+        self._own.append(rec.own.copy())
+        self._targets.append(rec.targets.copy())
+        self._cmd.append((rec.phi_com, rec.theta_com))
+
+    def simulation_finished(self, status: str, error: str | None) -> None:
+        import numpy as np
+
+        self.own = np.array(self._own)  # (K, 10)
+        self.targets = np.array(self._targets)  # (K, N, 6)
+        self.cmd = np.array(self._cmd)  # (K, 2)
+
+
+@pytest.fixture(scope="session")
+def trace():
+    """Factory of observers that record a run's trajectory: ``obs = trace()``."""
+    return _Trace

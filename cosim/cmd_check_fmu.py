@@ -1,0 +1,34 @@
+"""``cosim check-fmu X.fmu [--map MAP.yaml]``: validate an FMU and check a port map."""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``check-fmu`` command."""
+    p = subparsers.add_parser(
+        "check-fmu",
+        help="validate an FMU, list its variables, check a port map against it",
+        description=(
+            "Validate an FMU with fmpy (findings are warnings), list its variables (name, "
+            "causality, type, unit) and, with --map, check every variable the port map "
+            "names: missing (with the closest names), wrong causality, wrong type, unit "
+            "mismatch. Exit code 2 when the map has any problem."
+        ),
+    )
+    p.add_argument("fmu", type=pathlib.Path, help="the .fmu file")
+    p.add_argument(
+        "--map", type=pathlib.Path, default=None, metavar="MAP.yaml", help="port map to check"
+    )
+    p.add_argument("--no-variables", action="store_true", help="do not list the FMU's variables")
+    p.set_defaults(func=main)
+
+
+def main(args: argparse.Namespace) -> int:
+    from cosim.fmucheck import check_fmu
+
+    report = check_fmu(args.fmu, args.map)
+    print(report.format(variables=not args.no_variables))
+    return 2 if report.problems else 0
