@@ -17,6 +17,7 @@ from typing import Protocol
 
 import numpy as np
 
+from cosim.errors import InputError
 from cosim.scenario import Scenario
 from cosim.slaves import OWN_OUTPUTS, FMUSlave, PythonPlantSlave, Slave, target_output_names
 
@@ -126,14 +127,23 @@ def builtin_plant(scn: Scenario) -> SlavePlant:
 def fmu_plant(path: pathlib.Path, scn: Scenario) -> SlavePlant:
     """A plant from an FMU that offers the built-in plant's variable names."""
     slave = FMUSlave(path, name="plant")
-    prov = {
+    try:
+        plant = SlavePlant(slave, len(scn.targets), {})
+    except InputError as exc:
+        slave.terminate()
+        raise InputError(
+            f"{exc}\n{path}: without plant.map an FMU must offer the built-in plant's "
+            "variable names; for any other FMU give plant.map (README: 'Bring your own "
+            "plant FMU', or `cosim check-fmu` to list its variables)"
+        ) from None
+    plant.provenance = {
         "fmu_path": str(path),
         "fmu_sha256": sha256_of(path),
         "fmu_guid": slave.guid,
         "fmi_version": str(slave.fmi_version),
         "generator": str(slave.model_description.generationTool),
     }
-    return SlavePlant(slave, len(scn.targets), prov)
+    return plant
 
 
 def python_plant(scn: Scenario) -> SlavePlant:

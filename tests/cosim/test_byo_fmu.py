@@ -348,3 +348,16 @@ def test_the_documented_example_map_fits_the_fmu(ned_aircraft_fmu):
     assert pmap.spec == parse_port_map(NED_MAP.read_text()).spec
     report = check_fmu(ned_aircraft_fmu, pmap)
     assert report.ok, report.problems
+
+
+def test_an_fmu_without_a_map_points_to_plant_map(ned_aircraft_fmu):
+    scn = parse_scenario(
+        (ROOT / "scenarios" / "pairwise.yaml").read_text(),
+        origin="pairwise.yaml",
+        overrides={"plant.fmu": str(ned_aircraft_fmu)},
+    )
+    with pytest.raises(InputError) as info:
+        make_plant(scn)
+    text = str(info.value)
+    assert "phi_com" in text  # the built-in name it looked for
+    assert "plant.map" in text and "check-fmu" in text
