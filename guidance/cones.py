@@ -42,6 +42,7 @@ __all__ = [
     "Curves",
     "circle",
     "cone_function",
+    "cone_function_of",
     "cone_function_pairs",
     "make_cones",
     "neighbours",
@@ -76,14 +77,10 @@ def make_cones(r: np.ndarray, s: np.ndarray, v_t: np.ndarray | None = None) -> C
     a = _EYE[np.argmin(np.abs(qh), axis=1)]
     e1 = a - vecdot(a, qh)[:, None] * qh
     e1 /= np.sqrt(vecdot(e1, e1))[:, None]
-    e2 = np.stack(
-        [
-            qh[:, 1] * e1[:, 2] - qh[:, 2] * e1[:, 1],
-            qh[:, 2] * e1[:, 0] - qh[:, 0] * e1[:, 2],
-            qh[:, 0] * e1[:, 1] - qh[:, 1] * e1[:, 0],
-        ],
-        axis=1,
-    )
+    e2 = np.empty_like(qh)  # qh x e1
+    e2[:, 0] = qh[:, 1] * e1[:, 2] - qh[:, 2] * e1[:, 1]
+    e2[:, 1] = qh[:, 2] * e1[:, 0] - qh[:, 0] * e1[:, 2]
+    e2[:, 2] = qh[:, 0] * e1[:, 1] - qh[:, 1] * e1[:, 0]
     if v_t is None:
         v_t = np.zeros_like(r)
     return Cones(s, qh, cos_a, sin_a, e1, e2, v_t)
@@ -127,19 +124,28 @@ def cone_function(cones: Cones, x: np.ndarray) -> np.ndarray:
     """
     rel = (x[..., None, :] - cones.v_t) / cones.s  # (..., K, 3)
     nr = np.sqrt(vecdot(rel, rel))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        cos_t = -vecdot(rel, cones.qh) / nr
-    cos_t = np.where(nr > 0.0, cos_t, -1.0)
+    cos_t = np.divide(-vecdot(rel, cones.qh), nr, out=np.full_like(nr, -1.0), where=nr > 0.0)
     return (cos_t - cones.cos_a) / cones.sin_a
 
 
 def cone_function_pairs(cones: Cones, j: np.ndarray, x: np.ndarray) -> np.ndarray:
     """kappa / sin(alpha) of own velocities x (L, 3) against cones j (L,), one each."""
-    rel = (x - cones.v_t[j]) / cones.s[j]
-    nr = np.sqrt(vecdot(rel, rel))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        cos_t = np.where(nr > 0.0, -vecdot(rel, cones.qh[j]) / nr, -1.0)
-    return (cos_t - cones.cos_a[j]) / cones.sin_a[j]
+    return cone_function_of(cones, j)(x)
+
+
+def cone_function_of(cones: Cones, j: np.ndarray):
+    """`cone_function_pairs` for fixed cones j (L,): a function of x (L, 3), with the
+    cones' data gathered once (for iterations against the same cones)."""
+    vt, s, qh = cones.v_t[j], cones.s[j], cones.qh[j]
+    cos_a, sin_a = cones.cos_a[j], cones.sin_a[j]
+
+    def kappa(x: np.ndarray) -> np.ndarray:
+        rel = (x - vt) / s
+        nr = np.sqrt(vecdot(rel, rel))
+        cos_t = np.divide(-vecdot(rel, qh), nr, out=np.full_like(nr, -1.0), where=nr > 0.0)
+        return (cos_t - cos_a) / sin_a
+
+    return kappa
 
 
 class Curves:
@@ -169,11 +175,13 @@ class Curves:
         """u, valid for rays d (..., 3); `lower` selects branch 1 (bool or array)."""
         a = vecdot(d, d)
         b = vecdot(d, vt)
+        if self.branches == 1:  # all targets slower: one positive root, no cancellation
+            # (a > 0 and cc > 0, so b + sq > 0: nothing here can raise a warning)
+            sq = np.sqrt(b * b + a * cc)
+            rho = np.where(b <= 0.0, (sq - b) / a, cc / (b + sq))
+            return (vt + rho[..., None] * d) * (1.0 / self.speed), np.isfinite(rho)
         with np.errstate(invalid="ignore", divide="ignore"):
             sq = np.sqrt(b * b + a * cc)
-            if self.branches == 1:  # all targets slower: one positive root, no cancellation
-                rho = np.where(b <= 0.0, (sq - b) / a, cc / (b + sq))
-                return (vt + rho[..., None] * d) * (1.0 / self.speed), np.isfinite(rho)
             sgn = np.where(lower, -1.0, 1.0)
             # rho = (-b + sgn sq) / a = cc / (b + sgn sq): the form without cancellation
             rho = np.where(sgn * b <= 0.0, (sgn * sq - b) / a, cc / (b + sgn * sq))
@@ -192,14 +200,27 @@ class Curves:
         )[:, None]  # (K, 1, m, 3)
         vt = self.cones.v_t[:, None, None, :]
         cc = self.cc[:, None, None]
-        lower = (np.arange(self.branches) == 1)[None, :, None]
+        lower = None if self.branches == 1 else (np.arange(2) == 1)[None, :, None]
         return self._points(d, vt, cc, lower)
 
     def at(self, k: np.ndarray, branch: np.ndarray, phi: np.ndarray):
         """Points at arbitrary (k, branch, phi), arrays of shape (L,): u (L, 3), valid (L,)."""
-        c, s = np.cos(phi)[:, None], np.sin(phi)[:, None]
-        d = self.c0s[k] + c * self.e1s[k] + s * self.e2s[k]
-        return self._points(d, self.cones.v_t[k], self.cc[k], branch == 1)
+        return self.along(k, branch)(phi)
+
+    def along(self, k: np.ndarray, branch: np.ndarray):
+        """`at` for fixed curves (k, branch) of shape (L,): a function of phi (L,), with the
+        curves' data gathered once (for iterations along the same curves)."""
+        if len(self) == 1:  # k is all 0: broadcast instead of gathering
+            k = 0
+        c0, e1, e2 = self.c0s[k], self.e1s[k], self.e2s[k]
+        vt, cc = self.cones.v_t[k], self.cc[k]
+        lower = None if self.branches == 1 else branch == 1
+
+        def at_phi(phi: np.ndarray):
+            c, s = np.cos(phi)[:, None], np.sin(phi)[:, None]
+            return self._points(c0 + c * e1 + s * e2, vt, cc, lower)
+
+        return at_phi
 
     def maxima(self, n: np.ndarray, m: int, rounds: int):
         """Local maxima of u . n along every curve.

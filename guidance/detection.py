@@ -167,33 +167,37 @@ def conflicts(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictArr
     s = np.asarray(semi_axes, dtype=float)
     s = as_semi_axes(s, shape=(3,) if s.shape == (3,) else r.shape)
     look = as_positive_scalar(look_ahead_s, "look_ahead_s", allow_inf=True)
-    return _conflicts(r, v, 1.0 / (s * s), look)
+    with np.errstate(all="ignore"):  # A == 0 or tiny, D < 0: handled in _conflicts
+        return _conflicts(r, v, 1.0 / (s * s), look)
 
 
 def _conflicts(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -> ConflictArrays:
     """`conflicts` on checked arrays; `m` is 1/s**2, (N, 3) or (3,).
 
     Every quantity is formed with the same floating-point operations, in the same order,
-    as in `conflict` (column by column rather than with a dot product, whose summation
-    order is the library's choice), so both give bit-identical results.
+    as in `conflict` (products column by column, summed left to right, rather than with a
+    dot product, whose summation order is the library's choice), so both give
+    bit-identical results. The caller ignores floating-point warnings (np.errstate): the
+    special values of A == 0 and D < 0 are replaced below.
     """
-    rx, ry, rz = r[:, 0], r[:, 1], r[:, 2]
-    vx, vy, vz = v[:, 0], v[:, 1], v[:, 2]
-    ia, ib, ic = m[..., 0], m[..., 1], m[..., 2]
-    A = vx * vx * ia + vy * vy * ib + vz * vz * ic
-    B = vx * rx * ia + vy * ry * ib + vz * rz * ic
-    C = rx * rx * ia + ry * ry * ib + rz * rz * ic - 1.0
-    D = B * B - A * C
-    Dz = np.where(np.abs(D) <= _ROUNDING * (B * B + np.abs(A * C)), 0.0, D)
-    with np.errstate(all="ignore"):  # A == 0 or tiny, D < 0: handled below
-        q = -(B + np.copysign(np.sqrt(Dz), B))
-        t1 = q / A
-        t2 = C / q
-        t_closest = -B / A
+    vm = v * v * m  # (vx * vx) * ia, ... as in `conflict`
+    rm = v * r * m
+    cm = r * r * m
+    A = vm[:, 0] + vm[:, 1] + vm[:, 2]
+    B = rm[:, 0] + rm[:, 1] + rm[:, 2]
+    C = cm[:, 0] + cm[:, 1] + cm[:, 2] - 1.0
+    BB = B * B
+    AC = A * C
+    D = BB - AC
+    Dz = np.where(np.abs(D) <= _ROUNDING * (BB + np.abs(AC)), 0.0, D)
+    q = -(B + np.copysign(np.sqrt(Dz), B))
+    t1 = q / A
+    t2 = C / q
+    t_closest = -B / A
     lo = np.minimum(t1, t2)
     hi = np.maximum(t1, t2)
     moving = A > 0.0
-    if moving.all() and not (q == 0.0).any():  # the usual case: no special values
+    if moving.all() and q.all():  # the usual case: no special values
         hit = (Dz > 0.0) & (hi > 0.0) & (lo <= look)
         return ConflictArrays(A, B, C, D, B <= 0.0, C < 0.0, hit, lo, hi, t_closest)
     # the special cases of `_roots_scalar`: touching at tau = 0 (q == 0), and no relative

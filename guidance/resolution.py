@@ -62,7 +62,7 @@ from guidance.cones import (
     Curves,
     circle,
     cone_function,
-    cone_function_pairs,
+    cone_function_of,
     make_cones,
     neighbours,
 )
@@ -218,19 +218,25 @@ def resolve(
     cur = n if current is None else _direction(current, "current")
     if isinstance(iterations, bool) or not isinstance(iterations, int) or iterations < 1:
         raise ValueError(f"iterations must be an integer >= 1, got {iterations!r}")
-    S = np.broadcast_to(S * fm, (k_all, 3))
+    S = S * fm
+    if S.ndim == 1:
+        S = np.repeat(S[None, :], k_all, axis=0)
+    # the helpers below mask the special values they create (0/0, inf - inf) themselves
+    with np.errstate(all="ignore"):
+        return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations)
 
+
+def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations) -> Decision:
     r = p - P
     m = 1.0 / (S * S)
     cd = _conflicts(r, V * n - VT, m, look)
-    future = cd.t_exit > 0.0
-    t_entry = np.where(future, cd.t_entry, np.nan)
-    hit = np.flatnonzero(cd.conflict)
-    conflicting = tuple(int(i) for i in hit[np.argsort(cd.t_entry[hit], kind="stable")])
-    if not conflicting:
+    t_entry = np.where(cd.t_exit > 0.0, cd.t_entry, np.nan)
+    hit = cd.conflict.nonzero()[0]
+    if not hit.size:
         return Decision(n, "clear", mode, (), t_entry, reason="nominal direction conflict-free")
+    conflicting = tuple(hit[np.argsort(cd.t_entry[hit], kind="stable")].tolist())
 
-    inside = np.flatnonzero(cd.C < 0.0)
+    inside = (cd.C < 0.0).nonzero()[0]
     if inside.size:
         return _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look)
     if mode == "paper":
@@ -352,7 +358,7 @@ def _any_perpendicular(u: np.ndarray) -> np.ndarray:
 
 def _samples_for(S: np.ndarray) -> int:
     """Samples per curve: more for elongated ellipsoids (the curve's speed varies more)."""
-    ratio = float((S.max(axis=1) / S.min(axis=1)).max())
+    ratio = max(max(row) / min(row) for row in S.tolist())
     m = 128
     while m < 1024 and m < 48.0 * ratio:
         m *= 2
@@ -361,19 +367,24 @@ def _samples_for(S: np.ndarray) -> int:
 
 def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     k_all = r.shape[0]
+    rel = np.arange(k_all)
+    rc, VTc, Sc = r, VT, S  # the considered targets
     if math.isfinite(look):
         gap = np.sqrt(vecdot(r, r)) - S.max(axis=1)
         reach = (V + np.sqrt(vecdot(VT, VT))) * look
-        rel = np.flatnonzero(gap <= reach)
-    else:
-        rel = np.arange(k_all)
-    considered = tuple(int(i) for i in rel)
-    cones = make_cones(r[rel], S[rel] * (1.0 + _INFLATE), VT[rel])
+        near = gap <= reach
+        if not near.all():
+            rel = near.nonzero()[0]
+            rc, VTc, Sc = r[rel], VT[rel], S[rel]
+    considered = tuple(rel.tolist())
+    cones = make_cones(rc, Sc * (1.0 + _INFLATE), VTc)
     curves = Curves(cones, V)
-    M = _samples_for(S[rel])
+    M = _samples_for(Sc)
     K = rel.size
 
     def verify(U, own):
+        if K == 1:  # each candidate lies on its own curve by construction
+            return np.ones(U.shape[0], dtype=bool), np.zeros((U.shape[0], 1))
         kap = cone_function(cones, V * U)  # (L, K)
         kap[np.arange(U.shape[0]), own] = 0.0  # on its own curve by construction
         return (kap <= FEASIBILITY_TOL).all(axis=1), kap
@@ -381,9 +392,10 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     def decide(U, kap, own, other):
         # verified against every considered cone (inflated), and the others cannot be
         # reached within the look-ahead: the direction clears every target
-        i = _pick(U, U @ n, cur)
+        i = _pick(U, n, cur)
         uu = U[i]
-        act = {int(rel[own[i]])} | {int(rel[j]) for j in np.flatnonzero(np.abs(kap[i]) <= 1e-6)}
+        act = {int(rel[own[i]])}
+        act.update(int(rel[j]) for j, x in enumerate(kap[i].tolist()) if abs(x) <= 1e-6)
         if other[i] >= 0:
             act.add(int(rel[other[i]]))
         kind = "vertex of targets" if len(act) > 1 else "single-cone optimum of target"
@@ -406,7 +418,9 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     ok, kap_max = verify(umax, k)
     best_f = float(fmax[ok].max()) if ok.any() else -math.inf
     if ok.any() and best_f >= float(fmax.max()) - 1e-12:
-        sel = np.flatnonzero(ok)
+        if ok.all():
+            return decide(umax, kap_max, k, np.full(ok.size, -1))
+        sel = ok.nonzero()[0]
         return decide(umax[sel], kap_max[sel], k[sel], np.full(sel.size, -1))
 
     # 2. vertices: kappa_j changes sign between neighbouring samples of curve k. Each
@@ -419,10 +433,9 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     bad = (kap > FEASIBILITY_TOL) & valid[..., None]
     prv, nxt = neighbours(M)
     f_next = f[:, :, nxt]
-    with np.errstate(invalid="ignore"):
-        sd = np.abs(f[:, :, prv] - 2.0 * f + f_next)
-        sd = np.where(np.isfinite(sd), sd, np.inf)
-        bound = np.maximum(f, f_next) + 0.25 * np.maximum(sd, sd[:, :, nxt]) + 1e-12
+    sd = np.abs(f[:, :, prv] - 2.0 * f + f_next)  # (resolve ignores -inf - -inf warnings)
+    sd = np.where(np.isfinite(sd), sd, np.inf)
+    bound = np.maximum(f, f_next) + 0.25 * np.maximum(sd, sd[:, :, nxt]) + 1e-12
     cell = valid & valid[:, :, nxt] & (bound > best_f)
     pos = kap > 0.0
     km = (
@@ -462,7 +475,7 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     clear = ~_conflicts_many(pool, V, r, VT, m, look).any(axis=1)
     if clear.any():
         sel = np.flatnonzero(clear)
-        i = sel[_pick(pool[sel], pool[sel] @ n, cur)]
+        i = sel[_pick(pool[sel], n, cur)]
         uu = _unit(pool[i])
         return Decision(
             uu,
@@ -504,13 +517,14 @@ def _illinois(curves: Curves, k, b, j, ia, ib, kap, u, h, V):
     gb = kap[k, b, ib, j]
     ua = u[k, b, ia]
     ub = u[k, b, ib]
+    at_phi = curves.along(k, b)
+    kappa_j = cone_function_of(curves.cones, j)
     for _ in range(_ILLINOIS_STEPS):
-        with np.errstate(invalid="ignore", divide="ignore"):
-            x = (a * gb - bb * ga) / (gb - ga)
+        x = (a * gb - bb * ga) / (gb - ga)  # (resolve ignores 0/0 warnings: masked below)
         inside = (x > np.minimum(a, bb)) & (x < np.maximum(a, bb))
         x = np.where(inside, x, 0.5 * (a + bb))
-        ux, vx = curves.at(k, b, x)
-        gx = np.where(vx, cone_function_pairs(curves.cones, j, V * ux), np.nan)
+        ux, vx = at_phi(x)
+        gx = np.where(vx, kappa_j(V * ux), np.nan)
         ok = np.isfinite(gx)
         flip = ok & ((gx > 0.0) != (gb > 0.0))
         a = np.where(flip, bb, a)
@@ -522,11 +536,13 @@ def _illinois(curves: Curves, k, b, j, ia, ib, kap, u, h, V):
     return ua, ub
 
 
-def _pick(U: np.ndarray, f: np.ndarray, cur: np.ndarray) -> int:
-    """Index of the best f; ties within _TIE go to the direction closest to `cur`."""
-    top = f >= f.max() - _TIE
-    idx = np.flatnonzero(top)
-    return int(idx[np.argmax(U[idx] @ cur)])
+def _pick(U: np.ndarray, n: np.ndarray, cur: np.ndarray) -> int:
+    """Index of the best U . n; ties within _TIE go to the direction closest to `cur`."""
+    if U.shape[0] == 1:
+        return 0
+    f = U @ n
+    idx = (f >= f.max() - _TIE).nonzero()[0]
+    return int(idx[np.argmax(U[idx] @ cur)]) if idx.size > 1 else int(idx[0])
 
 
 def _conflicts_many(U, V, r, VT, m, look) -> np.ndarray:
