@@ -40,6 +40,7 @@ from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vecto
 __all__ = ["ConflictArrays", "ConflictData", "conflict", "conflicts"]
 
 _ROUNDING = 8.0 * float(np.finfo(float).eps)
+_FEW = 8  # up to this many targets, `_conflicts` computes in plain floats
 
 
 @dataclass(frozen=True)
@@ -130,9 +131,14 @@ def conflict(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictData
     v = as_vector(v, "v")
     s = as_semi_axes(semi_axes)
     look = as_positive_scalar(look_ahead_s, "look_ahead_s", allow_inf=True)
-    rx, ry, rz = r.tolist()
-    vx, vy, vz = v.tolist()
-    ia, ib, ic = (1.0 / (s * s)).tolist()
+    return ConflictData(*_one(r.tolist(), v.tolist(), (1.0 / (s * s)).tolist(), look))
+
+
+def _one(r: list[float], v: list[float], m: list[float], look: float) -> tuple:
+    """The fields of `ConflictData` for one target in plain floats; m is 1/s**2."""
+    rx, ry, rz = r
+    vx, vy, vz = v
+    ia, ib, ic = m
     A = vx * vx * ia + vy * vy * ib + vz * vz * ic
     B = vx * rx * ia + vy * ry * ib + vz * rz * ic
     C = rx * rx * ia + ry * ry * ib + rz * rz * ic - 1.0
@@ -142,7 +148,7 @@ def conflict(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictData
     crossing = (A > 0.0 and Dz > 0.0) or (A == 0.0 and C < 0.0)
     hit = bool(crossing and t2 > 0.0 and t1 <= look)
     t_closest = -B / A if A > 0.0 else math.nan
-    return ConflictData(A, B, C, D, B <= 0.0, C < 0.0, hit, t1, t2, t_closest)
+    return A, B, C, D, B <= 0.0, C < 0.0, hit, t1, t2, t_closest
 
 
 def conflicts(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictArrays:
@@ -179,7 +185,15 @@ def _conflicts(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -> Conf
     dot product, whose summation order is the library's choice), so both give
     bit-identical results. The caller ignores floating-point warnings (np.errstate): the
     special values of A == 0 and D < 0 are replaced below.
+
+    A few targets go through `_one` in plain floats (the same operations, a fraction of
+    the numpy calls' overhead); many at once through numpy.
     """
+    if 0 < r.shape[0] <= _FEW:
+        ml = m.tolist()
+        ms = [ml] * r.shape[0] if m.ndim == 1 else ml
+        rows = zip(*map(_one, r.tolist(), v.tolist(), ms, [look] * r.shape[0]), strict=True)
+        return ConflictArrays(*(np.array(col) for col in rows))
     vm = v * v * m  # (vx * vx) * ia, ... as in `conflict`
     rm = v * r * m
     cm = r * r * m

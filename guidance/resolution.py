@@ -526,6 +526,13 @@ def _illinois(curves: Curves, k, b, j, ia, ib, kap, u, h, V):
         ux, vx = at_phi(x)
         gx = np.where(vx, kappa_j(V * ux), np.nan)
         ok = np.isfinite(gx)
+        if ok.all():  # the usual case: every new point is on its curve
+            flip = (gx > 0.0) != (gb > 0.0)
+            a = np.where(flip, bb, a)
+            ga = np.where(flip, gb, 0.5 * ga)
+            ua = np.where(flip[:, None], ub, ua)
+            bb, gb, ub = x, gx, ux
+            continue
         flip = ok & ((gx > 0.0) != (gb > 0.0))
         a = np.where(flip, bb, a)
         ga = np.where(flip, gb, np.where(ok, 0.5 * ga, ga))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from unittest import mock
 
 import numpy as np
 import pytest
@@ -10,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import guidance
-from guidance import ConflictArrays, ConflictData, conflict, conflicts
+from guidance import ConflictArrays, ConflictData, conflict, conflicts, detection
 
 KM = 1000.0
 OWN_P = np.array([10.0, 20.0, 7.0]) * KM
@@ -106,9 +107,13 @@ def test_vectorised_conflicts_equal_the_scalar_test(rows):
     v = np.array([x[1] for x in rows]).reshape(-1, 3)
     s = np.array([x[2] for x in rows]).reshape(-1, 3)
     many = conflicts(r, v, s, look_ahead_s=2.0)
-    assert many.conflict.shape == (len(rows),)
+    with mock.patch.object(detection, "_FEW", 0):  # numpy for any number of targets
+        with_numpy = conflicts(r, v, s, look_ahead_s=2.0)
+    assert many.conflict.shape == with_numpy.conflict.shape == (len(rows),)
     for i in range(len(rows)):
-        _assert_same(many, i, conflict(r[i], v[i], s[i], look_ahead_s=2.0))
+        one = conflict(r[i], v[i], s[i], look_ahead_s=2.0)
+        _assert_same(many, i, one)
+        _assert_same(with_numpy, i, one)
 
 
 @pytest.mark.parametrize(
