@@ -20,7 +20,8 @@ file that says which variable of an FMU plays each role, in which unit and frame
     parameters: {mass_kg: 25.0}     # fixed values
     targets: builtin                # or FMUs mapped to target roles
 
-The full format is in docs/byo_fmu.md. Conversions are a gather, a scale and an offset
+The full format is in README.md ("Bring your own plant FMU"). Conversions are a gather,
+a scale and an offset
 applied to the slave's output buffer once per step (:mod:`cosim.system`), plus the
 axis swap and heading convention of the frame; commands are converted on write.
 
@@ -528,7 +529,7 @@ def parse_port_map(
 
 
 def load_port_map(path: str | pathlib.Path) -> PortMap:
-    """Load and validate a port map file (format in docs/byo_fmu.md)."""
+    """Load and validate a port map file (format in README.md, "Bring your own plant FMU")."""
     path = pathlib.Path(path)
     try:
         text = path.read_text(encoding="utf-8")

@@ -28,7 +28,7 @@ SCENARIOS = ROOT / "scenarios"
 PAIRWISE = SCENARIOS / "pairwise.yaml"
 TWO_TARGETS = SCENARIOS / "two_targets.yaml"
 NED_MAP = SCENARIOS / "byo" / "ned_aircraft.map.yaml"
-DOC = ROOT / "docs" / "byo_fmu.md"
+DOC = ROOT / "README.md"
 
 
 def byo_scenario(path: pathlib.Path, fmu: pathlib.Path, map_path: pathlib.Path, **over):
@@ -344,7 +344,7 @@ def test_the_documented_example_map_fits_the_fmu(ned_aircraft_fmu):
     text = DOC.read_text()
     section = text[text.index("### A complete example map") :]
     block = re.search(r"```yaml\n(.*?)```", section, re.S).group(1)
-    pmap = parse_port_map(block, origin="docs/byo_fmu.md")
+    pmap = parse_port_map(block, origin="README.md")
     assert pmap.spec == parse_port_map(NED_MAP.read_text()).spec
     report = check_fmu(ned_aircraft_fmu, pmap)
     assert report.ok, report.problems
