@@ -21,9 +21,9 @@ file that says which variable of an FMU plays each role, in which unit and frame
     targets: builtin                # or FMUs mapped to target roles
 
 The full format is in README.md ("Bring your own plant FMU"). Conversions are a gather,
-a scale and an offset
-applied to the slave's output buffer once per step (:mod:`cosim.system`), plus the
-axis swap and heading convention of the frame; commands are converted on write.
+a scale and an offset applied to the slave's output buffer once per step
+(:mod:`cosim.system`), plus the axis swap and heading convention of the frame; commands
+are converted on write.
 
 Frames. ``ENU``: x east, y north, z up. ``NED``: x north, y east, z down. The heading
 convention defaults to the frame's (``east_ccw`` for ENU: from +x, counter-clockwise;
