@@ -4,9 +4,10 @@ Prints the median time per call of:
 
 - the conflict test (eq. 6): `conflict` for one target, `conflicts` vectorised over 1
   and 32 targets;
-- the global grazing solve (`grazing_direction`);
+- the global grazing solve: one call (`grazing_direction`) and vectorised over all the
+  geometries (`grazing_directions`, per geometry);
 - `resolve` in exact mode with 2, 8 and 32 targets (random encounters with at least one
-  conflict on the nominal path);
+  conflict on the nominal path, a look-ahead of 120 s as in the scenarios);
 - the paper's Lagrange system (`lagrange_grazing`, scipy's root finder) on N random
   geometries (default 10,000), with its success rate against the global solve: a run
   succeeds when it converged to a forward grazing point whose u . v equals the global
@@ -189,13 +190,16 @@ def main() -> None:
         )
 
     # -- exact resolve
-    print("\nresolve(mode='exact'), random encounters with a conflict on the nominal path")
+    print(
+        "\nresolve(mode='exact', look_ahead_s=120), random encounters (targets within 30 km) "
+        "with a conflict on the nominal path"
+    )
     for k in (2, 8, 32):
-        sets = _encounters(rng, k, 300 if k < 32 else 150)
-        t = _median_us(lambda *a: resolve(*a, mode="exact"), sets)
+        sets = _encounters(rng, k, 300 if k < 32 else 100)
+        t = _median_us(lambda *a: resolve(*a, mode="exact", look_ahead_s=120.0), sets)
         kinds: dict[str, int] = {}
         for a in sets:
-            dec = resolve(*a, mode="exact")
+            dec = resolve(*a, mode="exact", look_ahead_s=120.0)
             key = dec.status if dec.status != "avoiding" else dec.reason.split(" ")[0]
             kinds[key] = kinds.get(key, 0) + 1
         mix = ", ".join(f"{key} {val}" for key, val in sorted(kinds.items()))

@@ -12,7 +12,8 @@ phi      angle around the collision cone's axis in scaled coordinates (guidance.
 N(phi)   v . (s * w(phi))            (a trigonometric polynomial of degree 1)
 D(phi)   |s * w(phi)|**2             (degree 2)
 f(phi)   u(phi) . v = N / sqrt(D)    the objective of eq. 7 along the grazing curve
-F(phi)   2 N' D - N D' = 2 D**1.5 f'  (degree 3): its zeros are the stationary points
+F(phi)   2 N' D - N D' = 2 D**1.5 f'  (degree 2, see below): its zeros are the stationary
+         points
 V        own speed, m/s; v_t target velocity, m/s (own-speed version)
 
 The global solve
@@ -20,13 +21,16 @@ The global solve
 Eq. 7-8 ask for the u with B**2 - A*C = 0 (and |u| = 1) that maximises u . v. The grazing
 directions of the forward nappe (B < 0, the target ahead) form a closed curve, given in
 closed form by u(phi) = s*w(phi) / |s*w(phi)| (guidance.cones), so eq. 7-8 is the 1-D
-problem max f(phi) over the circle. Its stationary points are the zeros of the degree-3
-trigonometric polynomial F, i.e. the roots of a degree-6 polynomial in z = exp(i phi):
-at most six, found together as the eigenvalues of its companion matrix, polished by
-Newton steps on F and compared by value with a few fixed angles. The best of them is the
-global maximum; no starting point, no local minimum or saddle. When v conflicts (lies in
-the forward cone) this maximum over the forward nappe is also the maximum over both
-nappes of B**2 - A*C = 0, which is the paper's problem as printed.
+problem max f(phi) over the circle. Its stationary points are the zeros of F. The terms
+of degree 3 of 2 N' D and N D' cancel, so F is a trigonometric polynomial of degree 2 and,
+with t = tan(psi / 2) around a well-chosen angle, (1 + t**2)**2 F is a real quartic: at
+most four stationary points (geometrically: two conics meet in four points). Its roots
+come from Ferrari's formulas, vectorised over targets, polished by Newton steps; they
+are compared by value with a few fixed angles and the best two polished by Newton steps
+on F. The best of them is the global maximum; no starting point, no local minimum or
+saddle. When v conflicts (lies in the forward cone) this maximum over the forward nappe
+is also the maximum over both nappes of B**2 - A*C = 0, which is the paper's problem as
+printed.
 
 The Lagrange reference (method="lagrange")
 ------------------------------------------
@@ -40,11 +44,11 @@ system is so badly conditioned that it hardly converges. See `lagrange_grazing`.
 
 from __future__ import annotations
 
+import cmath
 import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import lapack
 
 from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector, vecdot
 from guidance.cones import Cones, Curves, circle, cone_function, make_cones
@@ -100,9 +104,12 @@ def _evaluate(n: np.ndarray, d: np.ndarray, phi: np.ndarray):
     return N / np.sqrt(D), F, dF
 
 
-def _stationary_angles(n: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """Angles of the roots of F (K, 6), from the companion matrix in z = exp(i phi)."""
-    k = n.shape[1]
+def _f_harmonics(n: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """F's complex harmonics F_m, m = -2..2 (K, 5): F(phi) = sum F_m exp(i m phi).
+
+    F_m = sum over j + l = m of i (2 j - l) N_j D_l (j in -1..1, l in -2..2). The m = +-3
+    terms cancel identically (2 j - l = 0 for j = 1, l = 2), so F has degree 2.
+    """
     Nc = np.stack([0.5 * (n[1] + 1j * n[2]), n[0] + 0j, 0.5 * (n[1] - 1j * n[2])], axis=1)
     Dc = np.stack(
         [
@@ -114,32 +121,163 @@ def _stationary_angles(n: np.ndarray, d: np.ndarray) -> np.ndarray:
         ],
         axis=1,
     )
-    # F_m = sum over j + l = m of i (2 j - l) N_j D_l, j in -1..1, l in -2..2
-    F = np.zeros((k, 7), dtype=complex)
+    F = np.zeros((n.shape[1], 7), dtype=complex)
     ls = np.arange(-2, 3)
     for j in (-1, 0, 1):
         F[:, j + 1 : j + 6] += 1j * (2 * j - ls) * Nc[:, j + 1 : j + 2] * Dc
-    scale = np.abs(F).max(axis=1)
-    flat = scale == 0.0  # f constant on the curve: every angle is optimal
-    F = F / np.where(flat, 1.0, scale)[:, None]  # largest |F_m| is 1: no overflow below
-    lead = F[:, 6]
-    small = np.abs(lead) < 1e-13  # degree drops: keep a tiny leading coefficient
-    lead = np.where(small, 1e-13, lead)
-    comp = np.zeros((k, 6, 6), dtype=complex)
-    comp[:, 0, :] = -F[:, 5::-1] / lead[:, None]
-    comp[:, np.arange(1, 6), np.arange(5)] = 1.0
-    comp[flat] = 0.0
-    roots = np.linalg.eigvals(comp)
-    return np.angle(roots)
+    return np.ascontiguousarray(F[:, 1:6])
+
+
+_FIVE = 2.0 * np.pi * np.arange(5) / 5.0
+_FIVE_C, _FIVE_S = np.cos(_FIVE), np.sin(_FIVE)
+_FIVE_C2, _FIVE_S2 = np.cos(2.0 * _FIVE), np.sin(2.0 * _FIVE)
+_OMEGA = np.exp(2j * np.pi * np.arange(3) / 3.0)
+_FIVE_LIST = _FIVE.tolist()
+_FIVE_CS = list(
+    zip(_FIVE_C.tolist(), _FIVE_S.tolist(), _FIVE_C2.tolist(), _FIVE_S2.tolist(), strict=True)
+)
+_OMEGA_LIST = _OMEGA.tolist()
+
+
+def _stationary_angles(n: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Angles at (or next to) every stationary point of f, shape (K, 4).
+
+    F has degree 2 (`_f_harmonics`): F = a0 + a1 cos + b1 sin + a2 cos 2 + b2 sin 2. With
+    psi = phi - phi0 and t = tan(psi / 2), (1 + t**2)**2 F is the real quartic
+    c0 + c1 t + ... + c4 t**4 with c0 = a0 + a1 + a2, c1 = 2 b1 + 4 b2, c2 = 2 a0 - 6 a2,
+    c3 = 2 b1 - 4 b2, c4 = a0 - a1 + a2 = F(phi0 + pi) (the harmonics turned by phi0).
+    phi0 + pi is the one of five equally spaced angles where |F| is largest (a non-zero F
+    of degree 2 has at most four zeros), which keeps the quartic well scaled. Its roots,
+    by Ferrari's method on all targets at once and polished by Newton steps, give the
+    stationary points as the real ones; a near-double real root may come out as a
+    complex pair, so every root's real part is returned (the caller compares by value
+    and polishes on F).
+    """
+    F = _f_harmonics(n, d)
+    a0 = F[:, 2].real
+    a1, b1 = 2.0 * F[:, 3].real, -2.0 * F[:, 3].imag
+    a2, b2 = 2.0 * F[:, 4].real, -2.0 * F[:, 4].imag
+    at_five = (
+        a0[:, None]
+        + a1[:, None] * _FIVE_C
+        + b1[:, None] * _FIVE_S
+        + a2[:, None] * _FIVE_C2
+        + b2[:, None] * _FIVE_S2
+    )
+    top = np.argmax(np.abs(at_five), axis=1)
+    phi0 = _FIVE[top] - np.pi
+    c, s = np.cos(phi0), np.sin(phi0)
+    c2, s2 = c * c - s * s, 2.0 * s * c
+    a1, b1 = a1 * c + b1 * s, b1 * c - a1 * s
+    a2, b2 = a2 * c2 + b2 * s2, b2 * c2 - a2 * s2
+    lead = a0 - a1 + a2
+    flat = lead == 0.0  # F == 0: f is constant along the curve, every angle is optimal
+    inv = 1.0 / np.where(flat, 1.0, lead)  # the monic quartic t**4 + k3 t**3 + ... + k0
+    k0, k1 = (a0 + a1 + a2) * inv, (2.0 * b1 + 4.0 * b2) * inv
+    k2, k3 = (2.0 * a0 - 6.0 * a2) * inv, (2.0 * b1 - 4.0 * b2) * inv
+    t = _quartic_roots(k0, k1, k2, k3)
+    k0, k1, k2, k3 = k0[:, None], k1[:, None], k2[:, None], k3[:, None]
+    for _ in range(2):  # Newton on the quartic: Ferrari's formulas lose some digits
+        p = (((t + k3) * t + k2) * t + k1) * t + k0
+        dp = ((4.0 * t + 3.0 * k3) * t + 2.0 * k2) * t + k1
+        step = p / dp
+        t = np.where(np.isfinite(step), t - step, t)
+    phi = phi0[:, None] + 2.0 * np.arctan(t.real)
+    return np.where(flat[:, None] | ~np.isfinite(phi), 0.0, phi)
+
+
+def _quartic_roots(b0, b1, b2, b3) -> np.ndarray:
+    """Complex roots (K, 4) of t**4 + b3 t**3 + b2 t**2 + b1 t + b0 (Ferrari, vectorised)."""
+    b33 = b3 * b3
+    p = b2 - 0.375 * b33
+    q = b1 - 0.5 * b2 * b3 + 0.125 * b33 * b3
+    r = b0 - 0.25 * b1 * b3 + 0.0625 * b2 * b33 - 3.0 / 256.0 * b33 * b33
+    # resolvent cubic m**3 + p m**2 + (p**2 / 4 - r) m - q**2 / 8 = 0: its largest root
+    A, B, C = p, 0.25 * p * p - r, -0.125 * q * q
+    P = B - A * A / 3.0
+    Q = 2.0 * A * A * A / 27.0 - A * B / 3.0 + C
+    sq = np.sqrt((0.25 * Q * Q + P * P * P / 27.0).astype(complex))
+    u3 = np.where(-Q >= 0.0, -0.5 * Q + sq, -0.5 * Q - sq)  # no cancellation
+    u = u3 ** (1.0 / 3.0)
+    safe = np.where(u == 0.0, 1.0, u)
+    z = u[:, None] * _OMEGA - np.where(u == 0.0, 0.0, P / (3.0 * safe))[:, None] / _OMEGA
+    m = z - (A / 3.0)[:, None]
+    m = m[np.arange(m.shape[0]), np.argmax(np.abs(m), axis=1)]
+    sm = np.sqrt(2.0 * m)
+    w = np.where(sm == 0.0, 0.0, 2.0 * q / np.where(sm == 0.0, 1.0, sm))
+    e1 = np.sqrt(-(2.0 * p + 2.0 * m + w))
+    e2 = np.sqrt(-(2.0 * p + 2.0 * m - w))
+    y = np.stack([sm + e1, sm - e1, -sm + e2, -sm - e2], axis=1) * 0.5
+    return y - 0.25 * b3[:, None]
+
+
+def _stationary_one(n0, n1, n2, d0, d1, d2, d3, d4) -> list[float]:
+    """`_stationary_angles` for one target in plain floats (same steps)."""
+    Nm, N0, Np = 0.5 * complex(n1, n2), complex(n0), 0.5 * complex(n1, -n2)  # j = -1, 0, 1
+    Dm, D0, Dp = 0.5 * complex(d1, d2), complex(d0), 0.5 * complex(d1, -d2)  # l = -1, 0, 1
+    Dpp = 0.5 * complex(d3, -d4)  # l = 2
+    F0 = 3j * (Np * Dm - Nm * Dp)  # F_m = sum over j + l = m of i (2 j - l) N_j D_l
+    F1 = -4j * Nm * Dpp - 1j * N0 * Dp + 2j * Np * D0
+    F2 = -2j * N0 * Dpp + 1j * Np * Dp
+    a0, a1, b1, a2, b2 = F0.real, 2.0 * F1.real, -2.0 * F1.imag, 2.0 * F2.real, -2.0 * F2.imag
+    at_five = [a0 + a1 * c + b1 * s + a2 * c2 + b2 * s2 for c, s, c2, s2 in _FIVE_CS]
+    top = max(range(5), key=lambda j: abs(at_five[j]))
+    if at_five[top] == 0.0:
+        return []  # F == 0: f is constant along the curve
+    phi0 = _FIVE_LIST[top] - math.pi
+    c, s = math.cos(phi0), math.sin(phi0)
+    c2, s2 = c * c - s * s, 2.0 * s * c
+    a1, b1 = a1 * c + b1 * s, b1 * c - a1 * s
+    a2, b2 = a2 * c2 + b2 * s2, b2 * c2 - a2 * s2
+    inv = 1.0 / (a0 - a1 + a2)
+    k0, k1 = (a0 + a1 + a2) * inv, (2.0 * b1 + 4.0 * b2) * inv
+    k2, k3 = (2.0 * a0 - 6.0 * a2) * inv, (2.0 * b1 - 4.0 * b2) * inv
+    out = []
+    for t in _quartic_roots_one(k0, k1, k2, k3):
+        for _ in range(2):  # Newton on the quartic
+            dp = ((4.0 * t + 3.0 * k3) * t + 2.0 * k2) * t + k1
+            if dp == 0.0:
+                break
+            t -= ((((t + k3) * t + k2) * t + k1) * t + k0) / dp
+        if cmath.isfinite(t):
+            out.append(phi0 + 2.0 * math.atan(t.real))
+    return out
+
+
+def _quartic_roots_one(b0, b1, b2, b3) -> list[complex]:
+    """`_quartic_roots` for one quartic in plain floats (same steps)."""
+    b33 = b3 * b3
+    p = b2 - 0.375 * b33
+    q = b1 - 0.5 * b2 * b3 + 0.125 * b33 * b3
+    r = b0 - 0.25 * b1 * b3 + 0.0625 * b2 * b33 - 3.0 / 256.0 * b33 * b33
+    A, B, C = p, 0.25 * p * p - r, -0.125 * q * q
+    P = B - A * A / 3.0
+    Q = 2.0 * A * A * A / 27.0 - A * B / 3.0 + C
+    sq = cmath.sqrt(0.25 * Q * Q + P * P * P / 27.0)
+    u3 = -0.5 * Q + sq if -Q >= 0.0 else -0.5 * Q - sq
+    u = u3 ** (1.0 / 3.0) if u3 != 0.0 else 0j
+    zs = [u * w - (P / (3.0 * u * w) if u != 0.0 else 0.0) for w in _OMEGA_LIST]
+    m = max((z - A / 3.0 for z in zs), key=abs)
+    sm = cmath.sqrt(2.0 * m)
+    w = 2.0 * q / sm if sm != 0.0 else 0.0
+    e1 = cmath.sqrt(-(2.0 * p + 2.0 * m + w))
+    e2 = cmath.sqrt(-(2.0 * p + 2.0 * m - w))
+    return [0.5 * y - 0.25 * b3 for y in (sm + e1, sm - e1, -sm + e2, -sm - e2)]
 
 
 def _global_phi(cones: Cones, v: np.ndarray) -> np.ndarray:
-    """phi of the global maximum of f for each cone, shape (K,)."""
+    """phi of the global maximum of f for each cone, shape (K,).
+
+    The candidates are the quartic's roots (every stationary point) and a few fixed
+    angles; they are compared by value, and the best two polished by Newton steps on F.
+    """
     n, d = _trig_coefficients(cones, v)
     grid = circle(_GRID)[0]
     phi = np.concatenate(
         [_stationary_angles(n, d), np.broadcast_to(grid, (n.shape[1], _GRID))], axis=1
     )
+    rows = np.arange(phi.shape[0])[:, None]
+    phi = phi[rows, np.argsort(-_f_only(n, d, phi), axis=1)[:, :2]]
     f, F, dF = _evaluate(n, d, phi)
     best_f, best_phi = f, phi
     for _ in range(3):  # Newton on F, keeping every improvement
@@ -151,33 +289,27 @@ def _global_phi(cones: Cones, v: np.ndarray) -> np.ndarray:
         best_f = np.where(better, f, best_f)
         best_phi = np.where(better, phi, best_phi)
     i = np.argmax(best_f, axis=1)
-    return best_phi[np.arange(best_phi.shape[0]), i]
+    return best_phi[rows[:, 0], i]
 
 
-def _tan_half_basis() -> np.ndarray:
-    """Row m+3: ascending coefficients in t of (1 + i t)**(3 + m) * (1 - i t)**(3 - m).
-
-    With t = tan(phi / 2), exp(i m phi) * (1 + t**2)**3 equals that polynomial, so
-    (1 + t**2)**3 * F(phi) = sum_m F_m * row_m, a real polynomial of degree 6 in t.
-    """
-    P = np.polynomial.polynomial
-    rows = [P.polymul(P.polypow([1, 1j], 3 + m), P.polypow([1, -1j], 3 - m)) for m in range(-3, 4)]
-    return np.array(rows)
+def _f_only(n: np.ndarray, d: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """f at angles phi (K, L)."""
+    c, s = np.cos(phi), np.sin(phi)
+    N = n[0][:, None] + n[1][:, None] * c + n[2][:, None] * s
+    D = d[0][:, None] + d[1][:, None] * c + d[2][:, None] * s
+    D += d[3][:, None] * (c * c - s * s) + d[4][:, None] * (2.0 * s * c)
+    return N / np.sqrt(D)
 
 
-_T_BASIS = _tan_half_basis()
-_GRID_ANGLES = (circle(_GRID)[0] + math.pi / _GRID).tolist()  # off the candidates above
+_GRID_ANGLES = (circle(_GRID)[0] + math.pi / _GRID).tolist()  # fixed angles, _global_one
 
 
 def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
     """`grazing_direction` (global) for one target in plain floats: the fast path.
 
-    Same mathematics as `_global_phi` (module notes), with the stationarity polynomial
-    written in t = tan(phi / 2) so that its roots are the real eigenvalues of a real
-    companion matrix (LAPACK dgeev). When the polynomial's degree drops (a symmetric
-    problem: F odd in phi), the leading coefficients vanish and the roots at t = inf are
-    phi = pi; keeping a tiny leading coefficient instead would make the companion matrix
-    so badly scaled that the finite roots come out wrong.
+    Same mathematics as `_global_phi` (module notes): the quartic's roots
+    (`_stationary_one`, the twin of `_stationary_angles`) and a few fixed angles compared
+    by value, the best two polished by Newton steps on F.
     """
     q = [ri / si for ri, si in zip(r, s, strict=True)]
     nq = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2])
@@ -220,31 +352,11 @@ def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
         D2 = -(d1 * c + d2 * sn) - 4.0 * (d3 * c2_ + d4 * s2_)
         return N / math.sqrt(D), 2.0 * N1 * D - N * D1, 2.0 * N2 * D + N1 * D1 - N * D2
 
-    Nc = (0.5 * complex(n1, n2), complex(n0), 0.5 * complex(n1, -n2))
-    Dc = (
-        0.5 * complex(d3, d4),
-        0.5 * complex(d1, d2),
-        complex(d0),
-        0.5 * complex(d1, -d2),
-        0.5 * complex(d3, -d4),
-    )
-    F = [0j] * 7
-    for j in range(3):
-        for i in range(5):
-            F[j + i] += 1j * (2 * j - i) * Nc[j] * Dc[i]
-    coef = (np.array(F) @ _T_BASIS).real.tolist()  # ascending powers of t
-    scale = max(abs(x) for x in coef)
-    # t = inf (phi = pi) is a root when the degree drops; the grid guards the rest
-    candidates = [math.atan2(n2, n1), math.pi, *_GRID_ANGLES]
-    deg = 6
-    while deg > 0 and abs(coef[deg]) <= 1e-9 * scale:
-        deg -= 1  # a tiny leading coefficient is a root near t = inf: dropped, phi = pi
-    if deg > 0:
-        comp = np.zeros((deg, deg), order="F")
-        comp[np.arange(1, deg), np.arange(deg - 1)] = 1.0
-        comp[0, :] = [-x / coef[deg] for x in coef[deg - 1 :: -1]]
-        wr = lapack.dgeev(comp, compute_vl=0, compute_vr=0, overwrite_a=1)[0]
-        candidates += [2.0 * math.atan(t) for t in wr.tolist()]
+    candidates = [
+        math.atan2(n2, n1),
+        *_GRID_ANGLES,
+        *_stationary_one(n0, n1, n2, d0, d1, d2, d3, d4),
+    ]
 
     def f_only(phi):
         c, sn = math.cos(phi), math.sin(phi)
