@@ -44,7 +44,6 @@ system is so badly conditioned that it hardly converges. See `lagrange_grazing`.
 
 from __future__ import annotations
 
-import cmath
 import math
 from dataclasses import dataclass
 
@@ -180,7 +179,8 @@ def _stationary_angles(n: np.ndarray, d: np.ndarray) -> np.ndarray:
     for _ in range(2):  # Newton on the quartic: Ferrari's formulas lose some digits
         p = (((t + k3) * t + k2) * t + k1) * t + k0
         dp = ((4.0 * t + 3.0 * k3) * t + 2.0 * k2) * t + k1
-        step = p / dp
+        with np.errstate(all="ignore"):  # dp == 0 at a multiple root: no step
+            step = p / dp
         t = np.where(np.isfinite(step), t - step, t)
     phi = phi0[:, None] + 2.0 * np.arctan(t.real)
     return np.where(flat[:, None] | ~np.isfinite(phi), 0.0, phi)
@@ -239,7 +239,7 @@ def _stationary_one(n0, n1, n2, d0, d1, d2, d3, d4) -> list[float]:
             if dp == 0.0:
                 break
             t -= ((((t + k3) * t + k2) * t + k1) * t + k0) / dp
-        if cmath.isfinite(t):
+        if math.isfinite(t.real) and math.isfinite(t.imag):
             out.append(phi0 + 2.0 * math.atan(t.real))
     return out
 
@@ -253,16 +253,25 @@ def _quartic_roots_one(b0, b1, b2, b3) -> list[complex]:
     A, B, C = p, 0.25 * p * p - r, -0.125 * q * q
     P = B - A * A / 3.0
     Q = 2.0 * A * A * A / 27.0 - A * B / 3.0 + C
-    sq = cmath.sqrt(0.25 * Q * Q + P * P * P / 27.0)
+    sq = _csqrt(0.25 * Q * Q + P * P * P / 27.0)
     u3 = -0.5 * Q + sq if -Q >= 0.0 else -0.5 * Q - sq
     u = u3 ** (1.0 / 3.0) if u3 != 0.0 else 0j
     zs = [u * w - (P / (3.0 * u * w) if u != 0.0 else 0.0) for w in _OMEGA_LIST]
     m = max((z - A / 3.0 for z in zs), key=abs)
-    sm = cmath.sqrt(2.0 * m)
+    sm = _csqrt(2.0 * m)
     w = 2.0 * q / sm if sm != 0.0 else 0.0
-    e1 = cmath.sqrt(-(2.0 * p + 2.0 * m + w))
-    e2 = cmath.sqrt(-(2.0 * p + 2.0 * m - w))
+    e1 = _csqrt(-(2.0 * p + 2.0 * m + w))
+    e2 = _csqrt(-(2.0 * p + 2.0 * m - w))
     return [0.5 * y - 0.25 * b3 for y in (sm + e1, sm - e1, -sm + e2, -sm - e2)]
+
+
+def _csqrt(z) -> complex:
+    """Principal square root of a real or complex number (numpy's branch cut)."""
+    z = complex(z)
+    r = abs(z)
+    re = math.sqrt(0.5 * (r + z.real))
+    im = math.copysign(math.sqrt(0.5 * max(0.0, r - z.real)), z.imag)
+    return complex(re, im)
 
 
 def _global_phi(cones: Cones, v: np.ndarray) -> np.ndarray:
