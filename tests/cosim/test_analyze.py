@@ -243,23 +243,8 @@ def test_cli_help_lists_analyze(capsys):
 # --------------------------------------------------------------------------- a real run
 
 
-def _real_run_available() -> str | None:
-    try:
-        import guidance
-        from guidance.design import design_gains  # noqa: F401
-        from guidance.tracker import Tracker  # noqa: F401
-
-        guidance.resolve  # noqa: B018
-    except (ImportError, AttributeError) as exc:
-        return f"guidance is not complete yet ({exc})"
-    return None
-
-
 @pytest.fixture(scope="module")
 def real_run(tmp_path_factory):
-    why = _real_run_available()
-    if why:
-        pytest.skip(why)
     from cosim.plantsys import python_plant
     from cosim.run import run_scenario
     from cosim.scenario import parse_scenario
