@@ -1,0 +1,234 @@
+"""``cosim encounters --kind KIND --n N --seed S``: seeded Monte Carlo encounters on Dask."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import pathlib
+import sys
+
+from cosim.errors import InputError
+
+
+def _pair(text: str, option: str) -> tuple[float, float]:
+    try:
+        parts = [float(x) for x in text.split(",")]
+    except ValueError:
+        parts = []
+    if len(parts) == 1:
+        parts = parts * 2
+    if len(parts) != 2 or not all(math.isfinite(x) for x in parts) or parts[0] > parts[1]:
+        raise InputError(f"{option} {text!r}: give LOW,HIGH (two numbers, LOW <= HIGH)")
+    return parts[0], parts[1]
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    from cosim.cmd_sweep import add_cluster_options
+    from cosim.encounters import KINDS
+
+    p = sub.add_parser(
+        "encounters",
+        help="run seeded Monte Carlo encounters and report intrusion and clearance",
+        description=(
+            "Generate N seeded encounters around a chosen closest point of approach, "
+            "projected back in time (README: Encounters), run each as its own simulation "
+            "through the sweep machinery, and report the intrusion rate, the clearance "
+            "distribution and the share of geometries that cannot be resolved (the "
+            "documented criterion). The margin defaults to auto (the lag-aware rule)."
+        ),
+    )
+    p.add_argument(
+        "--kind",
+        default="mixed",
+        help=f"{' | '.join(KINDS)} | mixed, or a comma-separated list (default: mixed; "
+        "with several, encounter i is of kind i mod their number)",
+    )
+    p.add_argument("--n", type=int, default=100, help="number of encounters (default 100)")
+    p.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    p.add_argument(
+        "--duration", type=float, default=120.0, metavar="S", help="run length, s (default 120)"
+    )
+    p.add_argument(
+        "--step", type=float, default=0.02, metavar="S", help="communication step, s (default 0.02)"
+    )
+    p.add_argument(
+        "--margin",
+        default="auto",
+        help="guidance.margin for every encounter: auto (default) or a factor >= 1",
+    )
+    p.add_argument(
+        "--lead",
+        default="2,45",
+        metavar="LOW,HIGH",
+        help="detection lead before the straight-path entry, s, drawn uniformly "
+        "(default 2,45; e.g. 200,200 to know every target from the start)",
+    )
+    p.add_argument(
+        "--cpa",
+        default="0.45,0.7",
+        metavar="LOW,HIGH",
+        help="time of the closest point of approach as a fraction of the run, drawn "
+        "uniformly (default 0.45,0.7)",
+    )
+    p.add_argument(
+        "--speed", default="60,150", metavar="LOW,HIGH", help="own speed, m/s (default 60,150)"
+    )
+    p.add_argument(
+        "--semi-axis",
+        default="150,600",
+        metavar="LOW,HIGH",
+        help="horizontal semi-axis of the targets, m (default 150,600)",
+    )
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        dest="sets",
+        metavar="KEY=VALUE",
+        help="set a scenario key for every encounter (e.g. tau=1.0, datalink.latency_s=0.2)",
+    )
+    p.add_argument(
+        "--vary",
+        action="append",
+        default=[],
+        metavar="KEY=V1,V2,...",
+        help="run every encounter at each value (a grid, as in cosim sweep)",
+    )
+    p.add_argument(
+        "--out",
+        type=pathlib.Path,
+        default=None,
+        metavar="TABLE",
+        help="table file, .csv or .parquet (default: logs/encounters-<kind>-<UTC>.csv)",
+    )
+    p.add_argument(
+        "--json", type=pathlib.Path, default=None, metavar="PATH", help="write the metrics as JSON"
+    )
+    p.add_argument(
+        "--plots",
+        type=pathlib.Path,
+        default=None,
+        metavar="DIR",
+        help="folder for the PNG plots (default: beside the table, named after it)",
+    )
+    p.add_argument("--no-plots", action="store_true", help="no PNG plots")
+    add_cluster_options(p)
+    p.set_defaults(func=main)
+
+
+def build(args: argparse.Namespace):
+    """Encounters, fixed overrides and axes from the parsed arguments (checked)."""
+    from cosim.encounters import EncounterConfig, generate_many, parse_kinds
+    from cosim.scenario import parse_scenario
+    from cosim.sweep import check_key, expand_key, make_axis, parse_assignment
+
+    kinds = parse_kinds(args.kind)
+    if args.n < 1:
+        raise InputError(f"--n must be >= 1, got {args.n}")
+    if not args.duration > 0 or not args.step > 0:
+        raise InputError("--duration and --step must be > 0")
+    cfg = EncounterConfig(
+        duration_s=args.duration,
+        step_s=args.step,
+        speed_mps=_pair(args.speed, "--speed"),
+        semi_axis_m=_pair(args.semi_axis, "--semi-axis"),
+        lead_s=_pair(args.lead, "--lead"),
+        cpa_fraction=_pair(args.cpa, "--cpa"),
+    )
+    encounters = generate_many(kinds, args.n, args.seed, cfg)
+    base = encounters[0].scenario
+    fixed: dict = {}
+    margin = args.margin if args.margin == "auto" else _margin(args.margin)
+    fixed["guidance.margin"] = margin
+    for text in args.sets:
+        key, values = parse_assignment(text, option="--set")
+        if len(values) != 1:
+            raise InputError(f"--set {text!r}: give one value (use --vary for several)")
+        for k in expand_key(key):
+            check_key(k, base, origin="--set")
+            fixed[k] = values[0]
+    axes = []
+    for text in args.vary:
+        key, values = parse_assignment(text, option="--vary")
+        axes.append(make_axis(key, values, base, origin="--vary"))
+    both = sorted({k for a in axes for k in a.keys} & set(fixed))
+    if both:
+        raise InputError(f"{', '.join(both)} is both set and varied; give it once")
+    # the first encounter must load with the fixed keys, or every case would be invalid
+    parse_scenario(base, origin="encounter 0", overrides=fixed)
+    return kinds, encounters, fixed, axes
+
+
+def _margin(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not 1.0 <= value <= 10.0:
+        raise InputError(f"--margin {text!r}: give auto or a factor in [1, 10]")
+    return value
+
+
+def main(args: argparse.Namespace) -> int:
+    from cosim.cmd_sweep import check_cluster_options, check_table_path, print_run
+    from cosim.encounters import format_summary, plot_encounters, run_encounters, summarize
+    from cosim.sweep import default_table_path, read_table
+
+    check_cluster_options(args)
+    kinds, encounters, fixed, axes = build(args)
+    name = "-".join(kinds) if len(kinds) < 5 else "mixed"
+    out = args.out or default_table_path(name, prefix="encounters")
+    check_table_path(out)
+    if args.json is not None and args.json.is_dir():
+        raise InputError(f"--json {args.json}: is a directory; give a file path")
+    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
+    print(
+        f"encounters: {len(encounters)}"
+        + "".join(f" x {len(a.values)} ({a.name})" for a in axes)
+        + f" = {n_cases} cases, seed {args.seed}, kinds {', '.join(kinds)}",
+        file=sys.stderr,
+    )
+    run = run_encounters(
+        encounters,
+        out,
+        fixed=fixed,
+        axes=axes,
+        scheduler=args.scheduler,
+        n_workers=args.workers,
+        batch=args.batch,
+        mcap_dir=args.mcap,
+        resume=args.resume,
+        progress=not args.no_progress,
+    )
+    rows = read_table(run.table)
+    groups = [a.name for a in axes]
+    overall = summarize(rows, groups)
+    by_kind = summarize(rows, ["kind", *groups]) if len(kinds) > 1 else []
+    print(format_summary(overall, groups))
+    if by_kind:
+        print()
+        print(format_summary(by_kind, ["kind", *groups]))
+    print_run(run)
+    print(f"table: {run.table}")
+    bad = [r for r in rows if r["status"] in ("invalid", "failed")]
+    for r in bad[:10]:
+        print(f"case {r['case']} {r['status']}: {r['error']}", file=sys.stderr)
+    if args.json is not None:
+        doc = {
+            "seed": args.seed,
+            "kinds": list(kinds),
+            "n": len(encounters),
+            "table": str(run.table),
+            "interrupted": run.interrupted,
+            "overall": overall,
+            "by_kind": by_kind,
+        }
+        args.json.write_text(json.dumps(doc, indent=2, default=str) + "\n")
+    if not args.no_plots and rows:
+        plots = args.plots or run.table.with_suffix("")
+        for path in plot_encounters(rows, axes, plots, out.stem):
+            print(f"plot: {path}")
+    if run.interrupted:
+        return 130
+    return 1 if any(r["status"] == "failed" for r in rows) else 0
