@@ -11,7 +11,15 @@ import math
 
 import numpy as np
 
-__all__ = ["as_points", "as_positive_scalar", "as_rows", "as_semi_axes", "as_vector", "vecdot"]
+__all__ = [
+    "as_direction",
+    "as_points",
+    "as_positive_scalar",
+    "as_rows",
+    "as_semi_axes",
+    "as_vector",
+    "vecdot",
+]
 
 
 def _vecdot_einsum(a, b):
@@ -44,6 +52,23 @@ def as_vector(x, name: str) -> np.ndarray:
     if not (math.isfinite(x0) and math.isfinite(x1) and math.isfinite(x2)):
         raise ValueError(f"{name} must be finite (no nan or inf), got {a!r}")
     return a
+
+
+def as_direction(x, name: str) -> np.ndarray:
+    """Return `x` (shape (3,), finite, non-zero) divided by its length: a unit vector.
+
+    A vector so short or long that its squared length under- or overflows is first
+    scaled by a power of 2 (exactly), so the result is a unit vector all the same.
+    """
+    a = as_vector(x, name)
+    norm2 = float(a @ a)
+    if not 1e-280 < norm2 < 1e280:
+        big = float(np.abs(a).max())
+        if big == 0.0:
+            raise ValueError(f"{name} must be a non-zero direction vector (unit preferred)")
+        a = np.ldexp(a, -math.frexp(big)[1])
+        norm2 = float(a @ a)
+    return a / math.sqrt(norm2)
 
 
 def as_semi_axes(x, name: str = "semi_axes", shape: tuple[int, ...] | None = None) -> np.ndarray:

@@ -49,7 +49,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector, vecdot
+from guidance._checks import (
+    as_direction,
+    as_positive_scalar,
+    as_rows,
+    as_semi_axes,
+    as_vector,
+    vecdot,
+)
 from guidance.cones import Cones, Curves, circle, cone_function, make_cones
 
 __all__ = [
@@ -87,7 +94,7 @@ def _trig_coefficients(cones: Cones, v: np.ndarray):
 
 
 def _evaluate(n: np.ndarray, d: np.ndarray, phi: np.ndarray):
-    """f, F and F' at angles phi (K, L); n (3, K), d (5, K)."""
+    """F and F' at angles phi (K, L); n (3, K), d (5, K)."""
     c, s = np.cos(phi), np.sin(phi)
     c2, s2 = c * c - s * s, 2.0 * s * c
     n0, n1, n2 = (x[:, None] for x in n)
@@ -100,7 +107,7 @@ def _evaluate(n: np.ndarray, d: np.ndarray, phi: np.ndarray):
     D2 = -(d1 * c + d2 * s) - 4.0 * (d3 * c2 + d4 * s2)
     F = 2.0 * N1 * D - N * D1
     dF = 2.0 * N2 * D + N1 * D1 - N * D2
-    return N / np.sqrt(D), F, dF
+    return F, dF
 
 
 def _f_harmonics(n: np.ndarray, d: np.ndarray) -> np.ndarray:
@@ -156,6 +163,10 @@ def _stationary_angles(n: np.ndarray, d: np.ndarray) -> np.ndarray:
     a0 = F[:, 2].real
     a1, b1 = 2.0 * F[:, 3].real, -2.0 * F[:, 3].imag
     a2, b2 = 2.0 * F[:, 4].real, -2.0 * F[:, 4].imag
+    # scale by a power of 2 (exact) so that the largest harmonic is about 1: a subnormal F
+    # would overflow 1 / lead below
+    e = -np.frexp(np.max(np.abs(np.stack([a0, a1, b1, a2, b2])), axis=0))[1]
+    a0, a1, b1, a2, b2 = (np.ldexp(x, e) for x in (a0, a1, b1, a2, b2))
     at_five = (
         a0[:, None]
         + a1[:, None] * _FIVE_C
@@ -220,6 +231,8 @@ def _stationary_one(n0, n1, n2, d0, d1, d2, d3, d4) -> list[float]:
     F1 = -4j * Nm * Dpp - 1j * N0 * Dp + 2j * Np * D0
     F2 = -2j * N0 * Dpp + 1j * Np * Dp
     a0, a1, b1, a2, b2 = F0.real, 2.0 * F1.real, -2.0 * F1.imag, 2.0 * F2.real, -2.0 * F2.imag
+    e = -math.frexp(max(abs(a0), abs(a1), abs(b1), abs(a2), abs(b2)))[1]  # exact scaling
+    a0, a1, b1, a2, b2 = (math.ldexp(x, e) for x in (a0, a1, b1, a2, b2))
     at_five = [a0 + a1 * c + b1 * s + a2 * c2 + b2 * s2 for c, s, c2, s2 in _FIVE_CS]
     top = max(range(5), key=lambda j: abs(at_five[j]))
     if at_five[top] == 0.0:
@@ -229,7 +242,10 @@ def _stationary_one(n0, n1, n2, d0, d1, d2, d3, d4) -> list[float]:
     c2, s2 = c * c - s * s, 2.0 * s * c
     a1, b1 = a1 * c + b1 * s, b1 * c - a1 * s
     a2, b2 = a2 * c2 + b2 * s2, b2 * c2 - a2 * s2
-    inv = 1.0 / (a0 - a1 + a2)
+    lead = a0 - a1 + a2
+    if lead == 0.0:
+        return []
+    inv = 1.0 / lead
     k0, k1 = (a0 + a1 + a2) * inv, (2.0 * b1 + 4.0 * b2) * inv
     k2, k3 = (2.0 * a0 - 6.0 * a2) * inv, (2.0 * b1 - 4.0 * b2) * inv
     out = []
@@ -279,35 +295,44 @@ def _global_phi(cones: Cones, v: np.ndarray) -> np.ndarray:
 
     The candidates are the quartic's roots (every stationary point) and a few fixed
     angles; they are compared by value, and the best two polished by Newton steps on F.
+    f is evaluated from the direction itself (`_f_only`), which stays accurate where the
+    trigonometric form of D cancels (near the tip of a needle-thin ellipsoid).
     """
     n, d = _trig_coefficients(cones, v)
     grid = circle(_GRID)[0]
-    phi = np.concatenate(
-        [_stationary_angles(n, d), np.broadcast_to(grid, (n.shape[1], _GRID))], axis=1
-    )
-    rows = np.arange(phi.shape[0])[:, None]
-    phi = phi[rows, np.argsort(-_f_only(n, d, phi), axis=1)[:, :2]]
-    f, F, dF = _evaluate(n, d, phi)
-    best_f, best_phi = f, phi
-    for _ in range(3):  # Newton on F, keeping every improvement
-        with np.errstate(all="ignore"):
+    with np.errstate(all="ignore"):  # degenerate curves give nan/inf, masked below
+        phi = np.concatenate(
+            [_stationary_angles(n, d), np.broadcast_to(grid, (n.shape[1], _GRID))], axis=1
+        )
+        rows = np.arange(phi.shape[0])[:, None]
+        phi = phi[rows, np.argsort(-_f_only(cones, v, phi), axis=1)[:, :2]]
+        best_f, best_phi = _f_only(cones, v, phi), phi
+        for _ in range(3):  # Newton on F, keeping every improvement
+            F, dF = _evaluate(n, d, phi)
             step = F / dF
-        phi = phi - np.where(np.isfinite(step), step, 0.0)
-        f, F, dF = _evaluate(n, d, phi)
-        better = f > best_f
-        best_f = np.where(better, f, best_f)
-        best_phi = np.where(better, phi, best_phi)
+            phi = phi - np.where(np.isfinite(step), step, 0.0)
+            f = _f_only(cones, v, phi)
+            better = f > best_f
+            best_f = np.where(better, f, best_f)
+            best_phi = np.where(better, phi, best_phi)
     i = np.argmax(best_f, axis=1)
     return best_phi[rows[:, 0], i]
 
 
-def _f_only(n: np.ndarray, d: np.ndarray, phi: np.ndarray) -> np.ndarray:
-    """f at angles phi (K, L)."""
+def _f_only(cones: Cones, v: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """f = u . v at angles phi (K, L), from u = s * w(phi) (-inf where u vanishes)."""
     c, s = np.cos(phi), np.sin(phi)
-    N = n[0][:, None] + n[1][:, None] * c + n[2][:, None] * s
-    D = d[0][:, None] + d[1][:, None] * c + d[2][:, None] * s
-    D += d[3][:, None] * (c * c - s * s) + d[4][:, None] * (2.0 * s * c)
-    return N / np.sqrt(D)
+    c0 = -cones.cos_a[:, None] * cones.qh * cones.s  # (K, 3): u = c0 + c c1 + s c2
+    c1 = cones.sin_a[:, None] * cones.e1 * cones.s
+    c2 = cones.sin_a[:, None] * cones.e2 * cones.s
+    dot = 0.0
+    nu2 = 0.0
+    for i in range(3):
+        ui = c0[:, i : i + 1] + c * c1[:, i : i + 1] + s * c2[:, i : i + 1]
+        dot = dot + ui * v[:, i : i + 1]
+        nu2 = nu2 + ui * ui
+    f = dot / np.sqrt(nu2)
+    return np.where(np.isfinite(f), f, -np.inf)
 
 
 _GRID_ANGLES = (circle(_GRID)[0] + math.pi / _GRID).tolist()  # fixed angles, _global_one
@@ -350,7 +375,7 @@ def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
     d0, d1, d2 = p00 + 0.5 * (p11 + p22), 2.0 * p01, 2.0 * p02
     d3, d4 = 0.5 * (p11 - p22), p12
 
-    def evaluate(phi):
+    def evaluate(phi):  # F and F'
         c, sn = math.cos(phi), math.sin(phi)
         c2_, s2_ = c * c - sn * sn, 2.0 * sn * c
         N = n0 + n1 * c + n2 * sn
@@ -359,7 +384,7 @@ def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
         D = d0 + d1 * c + d2 * sn + d3 * c2_ + d4 * s2_
         D1 = d2 * c - d1 * sn + 2.0 * (d4 * c2_ - d3 * s2_)
         D2 = -(d1 * c + d2 * sn) - 4.0 * (d3 * c2_ + d4 * s2_)
-        return N / math.sqrt(D), 2.0 * N1 * D - N * D1, 2.0 * N2 * D + N1 * D1 - N * D2
+        return 2.0 * N1 * D - N * D1, 2.0 * N2 * D + N1 * D1 - N * D2
 
     candidates = [
         math.atan2(n2, n1),
@@ -367,10 +392,16 @@ def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
         *_stationary_one(n0, n1, n2, d0, d1, d2, d3, d4),
     ]
 
-    def f_only(phi):
+    def direction(phi):  # u = s * w(phi), not normalised
         c, sn = math.cos(phi), math.sin(phi)
-        D = d0 + d1 * c + d2 * sn + d3 * (c * c - sn * sn) + 2.0 * d4 * sn * c
-        return (n0 + n1 * c + n2 * sn) / math.sqrt(D)
+        return [(c0[i] + c * c1[i] + sn * c2[i]) * s[i] for i in range(3)]
+
+    def f_only(phi):  # from the direction: accurate where D's trigonometric form cancels
+        if not math.isfinite(phi):
+            return -math.inf
+        u = direction(phi)
+        nu = math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2])
+        return (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / nu if nu > 0.0 else -math.inf
 
     scored = sorted(((f_only(p), p) for p in candidates), reverse=True)
     best_f, best_phi = scored[0]
@@ -378,19 +409,18 @@ def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
         if f0 < best_f - 1e-9:  # a clearly worse stationary point: no need to polish
             break
         for _ in range(3):  # Newton on F, keeping every improvement
-            f, Fv, dF = evaluate(phi)
-            if f > best_f:
-                best_f, best_phi = f, phi
-            if dF == 0.0 or abs(Fv) <= 1e-15 * abs(dF):
+            Fv, dF = evaluate(phi)
+            if dF == 0.0 or abs(Fv) <= 1e-15 * abs(dF) or not math.isfinite(Fv / dF):
                 break
             phi -= Fv / dF
-        else:
             f = f_only(phi)
             if f > best_f:
                 best_f, best_phi = f, phi
-    c, sn = math.cos(best_phi), math.sin(best_phi)
-    u = [(c0[i] + c * c1[i] + sn * c2[i]) * s[i] for i in range(3)]
+    u = direction(best_phi)
     nu = math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2])
+    if not nu > 0.0:  # no usable candidate (a degenerate curve): the cone's axis
+        u, nu = [-x * si for x, si in zip(qh, s, strict=True)], 1.0
+        nu = math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2])
     return [x / nu for x in u]
 
 
@@ -656,7 +686,7 @@ def grazing_direction_at_speed(
     s = as_semi_axes(semi_axes)
     n = as_vector(nominal, "nominal")
     _check_nonzero(n[None, :], "nominal")
-    n = n / np.linalg.norm(n)
+    n = as_direction(n, "nominal")
     _check_outside(r[None, :], s[None, :])
     if not (vt == 0.0).all():
         cones = make_cones(r[None, :], s[None, :], vt[None, :])

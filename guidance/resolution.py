@@ -56,7 +56,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector, vecdot
+from guidance._checks import (
+    as_direction,
+    as_positive_scalar,
+    as_rows,
+    as_semi_axes,
+    as_vector,
+    vecdot,
+)
 from guidance.cones import (
     Cones,
     Curves,
@@ -202,7 +209,7 @@ def resolve(
         raise ValueError(f"mode must be 'exact' or 'paper', got {mode!r}")
     p = as_vector(p_own, "p_own")
     V = as_positive_scalar(speed, "speed")
-    n = _direction(nominal, "nominal")
+    n = as_direction(nominal, "nominal")
     P = as_rows(p_targets, "p_targets")
     k_all = P.shape[0]
     VT = as_rows(v_targets, "v_targets", k_all)
@@ -215,7 +222,7 @@ def resolve(
         fm = math.nan
     if not (1.0 <= fm < math.inf):
         raise ValueError(f"margin must be a finite factor >= 1, got {margin!r}")
-    cur = n if current is None else _direction(current, "current")
+    cur = n if current is None else as_direction(current, "current")
     if isinstance(iterations, bool) or not isinstance(iterations, int) or iterations < 1:
         raise ValueError(f"iterations must be an integer >= 1, got {iterations!r}")
     S = S * fm
@@ -242,14 +249,6 @@ def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations) -> Decision:
     if mode == "paper":
         return _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry)
     return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry)
-
-
-def _direction(x, name: str) -> np.ndarray:
-    a = as_vector(x, name)
-    norm = math.sqrt(float(a @ a))
-    if norm == 0.0:
-        raise ValueError(f"{name} must be a non-zero direction vector (unit preferred)")
-    return a / norm
 
 
 def _clears(u, V, r, VT, m, look) -> tuple[bool, np.ndarray]:
