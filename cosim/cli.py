@@ -70,6 +70,15 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("cosim: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:  # a bug: say so in one line; --debug shows where
+        if args.debug:
+            traceback.print_exc()
+        print(
+            f"cosim: internal error: {type(exc).__name__}: {exc} "
+            "(this is a bug; run with --debug for the traceback)",
+            file=sys.stderr,
+        )
+        return 1
 
 
 if __name__ == "__main__":

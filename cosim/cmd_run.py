@@ -14,6 +14,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         "run",
         help="run a scenario and log it to MCAP",
         description="Run a scenario with guidance and tracker in the loop.",
+        epilog=(
+            "Exit codes: 0 the run completed; 1 it failed (the plant FMU returned an error, "
+            "discard or fatal status, or non-finite outputs: the message gives the step and "
+            "time, and the log, closed and readable, records the error); 2 bad input (the "
+            "message names the file and the key or variable); 130 interrupted by SIGINT or "
+            "SIGTERM (the run stops at a step boundary and its log is marked interrupted)."
+        ),
     )
     p.add_argument("scenario", type=pathlib.Path, help="scenario YAML file")
     p.add_argument(
@@ -49,6 +56,8 @@ def main(args: argparse.Namespace) -> int:
 
     if args.json is not None and args.json.is_dir():
         raise InputError(f"--json {args.json}: is a directory; give a file path")
+    if args.realtime is not None and not 0 < args.realtime < float("inf"):
+        raise InputError(f"--realtime: factor must be > 0 and finite, got {args.realtime}")
     result = run_scenario(
         args.scenario,
         log_dir=args.log_dir,
@@ -60,5 +69,11 @@ def main(args: argparse.Namespace) -> int:
     if args.json is not None:
         args.json.write_text(result.to_json() + "\n")
     if result.status == "interrupted":
+        where = f"; the log {result.log} is closed and marked interrupted" if result.log else ""
+        print(
+            f"cosim: interrupted after {result.steps} steps ({result.sim_time_s:g} s "
+            f"simulated){where}",
+            file=sys.stderr,
+        )
         return 130
     return 0 if result.status == "complete" else 1

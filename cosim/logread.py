@@ -206,7 +206,12 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         except _CorruptChunk as exc:
             note = f"the log is corrupt after its last good chunk ({exc})"
         except RecordLengthLimitExceeded as exc:
-            note = f"a record header is corrupt ({exc})"
+            if f"length {2**64 - 1} " in str(exc):  # the writer's placeholder, never patched
+                note = (
+                    "it ends inside a chunk the writer had not finished, as a killed run leaves it"
+                )
+            else:
+                note = f"a record header is corrupt ({exc})"
         except _truncation_errors():  # EndOfFile at a record boundary, others inside one
             if size < 8:
                 raise InputError(

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import os
 import pathlib
 import signal
 import threading
@@ -31,7 +32,15 @@ def scenario_gains(scn: Scenario):
                 f"(redesign with: cosim design --step {scn.step_s:g} ...)"
             )
         return gains
-    return _designed(scn.tau_phi_s, scn.tau_theta_s, scn.step_s, scn.speed)
+    try:
+        return _designed(scn.tau_phi_s, scn.tau_theta_s, scn.step_s, scn.speed)
+    except ValueError as exc:  # no gains meet the design floors for these lags and step
+        raise InputError(
+            f"{scn.path or scn.name}: cannot design tracker gains for ownship.tau_phi_s = "
+            f"{scn.tau_phi_s:g} s, ownship.tau_theta_s = {scn.tau_theta_s:g} s and "
+            f"simulation.step_s = {scn.step_s:g} s: {exc} (change the step or the lags, or "
+            "give tracker.gains from `cosim design`)"
+        ) from None
 
 
 @functools.lru_cache(maxsize=256)
@@ -45,7 +54,15 @@ def _designed(tau_phi_s: float, tau_theta_s: float, step_s: float, speed_mps: fl
 def scenario_margin(scn: Scenario) -> float:
     """The semi-axis scale factor guidance uses (``margin: auto`` resolved)."""
     if scn.margin == "auto":
-        from cosim.margins import auto_margin
+        try:
+            from cosim.margins import auto_margin
+        except ModuleNotFoundError as exc:
+            if exc.name != "cosim.margins":
+                raise
+            raise InputError(
+                f"{scn.path or scn.name}: guidance.margin: 'auto' is not available in this "
+                "installation (no cosim.margins); give a factor such as 1.1"
+            ) from None
 
         return auto_margin(scn)
     return float(scn.margin)
@@ -144,6 +161,9 @@ def run_scenario(
         Pace the run at this multiple of real time.
     """
     scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    logging = scn.log_mcap if log is None else log
+    if logging:
+        log_dir = check_log_dir(log_dir if log_dir is not None else scn.log_dir)
     gains = scenario_gains(scn)
     margin = scenario_margin(scn)
     if plant is None:
@@ -157,10 +177,13 @@ def run_scenario(
         pacer = Pacer(realtime)
         obs.append(pacer)
     writer = None
-    if scn.log_mcap if log is None else log:
+    if logging:
         from cosim.mcaplog import McapObserver, new_log_path
 
-        path = new_log_path(log_dir if log_dir is not None else scn.log_dir, scn.name)
+        try:
+            path = new_log_path(log_dir, scn.name)
+        except OSError as exc:
+            raise InputError(f"{log_dir}: cannot create the log folder ({exc})") from None
         summary.log_path = str(path)
         writer = McapObserver(path, summary=summary)
         obs.append(writer)
@@ -177,6 +200,24 @@ def run_scenario(
             raise RunError(f"{exc} (the log up to the fault: {summary.log_path})") from exc
     assert summary.result is not None
     return summary.result
+
+
+def check_log_dir(log_dir: str | pathlib.Path) -> pathlib.Path:
+    """The log folder, checked before anything runs: a folder, or creatable as one.
+
+    Nothing is created here; the log file itself is created (exclusively, never over an
+    existing file) when the run starts.
+    """
+    log_dir = pathlib.Path(log_dir)
+    probe = log_dir
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir():
+        what = "the log folder" if probe == log_dir else f"the log folder {log_dir}: its parent"
+        raise InputError(f"{probe}: {what} (--log-dir, or log.dir in the scenario) is not a folder")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise InputError(f"{probe}: the log folder is not writable (--log-dir, or log.dir)")
+    return log_dir
 
 
 @contextlib.contextmanager

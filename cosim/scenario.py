@@ -5,6 +5,15 @@ or a mapping) and comes back as a frozen :class:`Scenario` in SI units (m, m/s, 
 Every problem is reported as :class:`cosim.errors.InputError` naming the file, the key
 path (``targets[1].semi_axes_m``), the line where YAML knows it, what was wrong and what
 is accepted. The format, with every key, unit and default, is documented in README.md.
+
+Beyond the per-key checks a scenario is refused when a key is given twice in one mapping
+(YAML would keep the last silently); when the run would have more than ``MAX_STEPS``
+steps; when a position exceeds ``MAX_LENGTH_M`` or a speed ``MAX_SPEED_MPS`` in
+magnitude, or a semi-axis lies outside [``MIN_SEMI_AXIS_M``, ``MAX_LENGTH_M``]; when the
+built-in plant's RK4 sub-step is too long for the lags (``max_substep_s <= 0.5 min(tau)``);
+when the own UAV starts inside (or on) a target's ellipsoid; and, with guidance on, when
+a target is at least as fast as the own UAV: guidance holds the own speed constant, so it
+can promise to avoid only slower targets (with ``guidance.mode: off`` such a scenario runs).
 """
 
 from __future__ import annotations
@@ -30,11 +39,28 @@ from cosim.errors import InputError
 
 # Relative tolerance for "a whole number of steps".
 _WHOLE_TOL = 1e-9
+# Most communication steps one run may have: the run keeps its trajectory in memory
+# (about 40 bytes a step plus 24 a target), so a typo in a duration or a step must not
+# turn into a run that fills the memory hours later.
+MAX_STEPS = 10_000_000
+# Largest position, semi-axis (m) or speed (m/s) accepted: far beyond any encounter, small
+# enough that squares and products in guidance stay finite.
+MAX_LENGTH_M = 1e9
+MIN_SEMI_AXIS_M = 1e-3
+MAX_SPEED_MPS = 1e6
 
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
+
+
+def _check_vector(value: list[float], name: str) -> None:
+    if not all(math.isfinite(x) for x in value):
+        raise ValueError("must be three finite numbers")
+    limit, unit = (MAX_SPEED_MPS, "m/s") if name == "velocity_mps" else (MAX_LENGTH_M, "m")
+    if name != "nominal_direction" and not all(abs(x) <= limit for x in value):
+        raise ValueError(f"must be three numbers of magnitude at most {limit:g} {unit}")
 
 
 class _Strict(BaseModel):
@@ -69,9 +95,9 @@ class OwnshipSpec(_Strict):
 
     @field_validator("position_m", "velocity_mps", "goal_m", "nominal_direction")
     @classmethod
-    def _finite(cls, value: list[float] | None) -> list[float] | None:
-        if value is not None and not all(math.isfinite(x) for x in value):
-            raise ValueError("must be three finite numbers")
+    def _finite(cls, value: list[float] | None, info) -> list[float] | None:
+        if value is not None:
+            _check_vector(value, info.field_name)
         return value
 
     @model_validator(mode="after")
@@ -102,16 +128,18 @@ class TargetSpec(_Strict):
 
     @field_validator("position_m", "velocity_mps")
     @classmethod
-    def _finite(cls, value: list[float]) -> list[float]:
-        if not all(math.isfinite(x) for x in value):
-            raise ValueError("must be three finite numbers")
+    def _finite(cls, value: list[float], info) -> list[float]:
+        _check_vector(value, info.field_name)
         return value
 
     @field_validator("semi_axes_m")
     @classmethod
     def _positive(cls, value: list[float]) -> list[float]:
-        if not all(math.isfinite(x) and x > 0 for x in value):
-            raise ValueError("semi-axes must be three finite numbers > 0 (metres)")
+        if not all(math.isfinite(x) and MIN_SEMI_AXIS_M <= x <= MAX_LENGTH_M for x in value):
+            raise ValueError(
+                f"semi-axes must be three finite numbers > 0 (metres, from {MIN_SEMI_AXIS_M:g} "
+                f"to {MAX_LENGTH_M:g})"
+            )
         return value
 
 
@@ -313,10 +341,43 @@ def _describe(err: dict[str, Any]) -> str:
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
     if kind == "literal_error":
-        return f"{msg} (got {err.get('input')!r})"
+        return f"{msg} (got {_short(err.get('input'))})"
     if "input" in err and kind not in ("value_error",):
-        return f"{msg} (got {err['input']!r})"
+        return f"{msg} (got {_short(err['input'])})"
     return msg
+
+
+def _short(value: Any, limit: int = 80) -> str:
+    """``repr(value)``, cut to ``limit`` characters: a message quotes, it does not dump."""
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 4] + " ..."
+
+
+def _duplicate_keys(node: yaml.Node, loc: tuple[Any, ...] = (), seen=None) -> list[str]:
+    """Keys given twice in one mapping (YAML itself keeps the last one silently)."""
+    seen = set() if seen is None else seen
+    if id(node) in seen:  # an alias: already walked
+        return []
+    seen.add(id(node))
+    problems: list[str] = []
+    if isinstance(node, yaml.MappingNode):
+        first: dict[Any, int] = {}
+        for key, value in node.value:
+            name = getattr(key, "value", None)
+            if isinstance(key, yaml.ScalarNode) and name != "<<":
+                line = key.start_mark.line + 1
+                if name in first:
+                    problems.append(
+                        f"{_where('', (*loc, name))} (line {line}): duplicate key (first given "
+                        f"on line {first[name]}); give each key once"
+                    )
+                else:
+                    first[name] = line
+            problems += _duplicate_keys(value, (*loc, name), seen)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            problems += _duplicate_keys(item, (*loc, i), seen)
+    return problems
 
 
 def _fail(origin: str, problems: list[str]) -> InputError:
@@ -375,10 +436,24 @@ def parse_scenario(
             mark = getattr(exc, "problem_mark", None)
             where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
             problem = getattr(exc, "problem", None) or str(exc)
+            context, start = getattr(exc, "context", None), getattr(exc, "context_mark", None)
+            if context and start is not None and (mark is None or start.line != mark.line):
+                problem += f" ({context} that starts on line {start.line + 1})"
             raise InputError(f"{origin}:{where}: YAML syntax error: {problem}") from None
+        except RecursionError:
+            raise InputError(f"{origin}: YAML nested too deeply to be a scenario") from None
+        if node is not None:
+            duplicates = _duplicate_keys(node)
+            if duplicates:
+                raise _fail(origin, duplicates)
     else:
         data = text
         source = yaml.safe_dump(text, sort_keys=False)
+    if data is None:
+        raise InputError(
+            f"{origin}: the scenario is empty; it needs at least the sections ownship and "
+            "simulation (see README.md, Scenario format)"
+        )
     if not isinstance(data, dict):
         raise InputError(
             f"{origin}: a scenario must be a YAML mapping of sections, got {type(data).__name__}"
@@ -391,8 +466,20 @@ def parse_scenario(
         spec = ScenarioSpec.model_validate(data)
     except ValidationError as exc:
         problems = []
-        for err in exc.errors():
+        errors = exc.errors()
+        # A misspelt required key gives "unknown key" and "missing" both: keep the first,
+        # which names the line and the key meant.
+        meant = set()
+        for err in errors:
+            if err["type"] == "extra_forbidden":
+                model = _model_at(tuple(err["loc"]))
+                valid = list(model.model_fields) if model else []
+                for close in difflib.get_close_matches(str(err["loc"][-1]), valid, n=1):
+                    meant.add((*tuple(err["loc"])[:-1], close))
+        for err in errors:
             loc = tuple(err["loc"])
+            if err["type"] == "missing" and loc in meant:
+                continue
             line = _line_of(node, loc) if node is not None else None
             at = f" (line {line})" if line else ""
             problems.append(f"{_where(source, loc)}{at}: {_describe(err)}")
@@ -443,7 +530,14 @@ def apply_overrides(
 
 
 def _whole(value: float, unit: float, what: str, origin: str) -> int:
-    n = round(value / unit)
+    ratio = value / unit
+    if not ratio <= MAX_STEPS:
+        raise InputError(
+            f"{origin}: {what} = {value:g} s is {ratio:.3g} steps of simulation.step_s = "
+            f"{unit:g} s, over the limit of {MAX_STEPS:,} steps a run may have "
+            "(shorten it or lengthen the step)"
+        )
+    n = round(ratio)
     if n < 1 or abs(n * unit - value) > _WHOLE_TOL * max(abs(value), unit):
         raise InputError(
             f"{origin}: {what} = {value:g} s is not a whole number of steps of "
@@ -478,11 +572,20 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
             raise InputError(f"{origin}: ownship.goal_m equals ownship.position_m")
     else:
         nominal = velocity.copy()
+    nominal = nominal / np.max(np.abs(nominal))  # scaled first: |1e-200 ...| stays > 0
     nominal = nominal / np.linalg.norm(nominal)
 
     names: set[str] = set()
     targets = []
     problems = []
+    tau = min(own.tau_phi_s, own.tau_theta_s)
+    if spec.plant.fmu in ("builtin", "python") and spec.plant.max_substep_s > 0.5 * tau:
+        problems.append(
+            f"plant.max_substep_s = {spec.plant.max_substep_s:g} s is too large for "
+            f"ownship.tau_phi_s = {own.tau_phi_s:g} s and ownship.tau_theta_s = "
+            f"{own.tau_theta_s:g} s: the built-in plant's RK4 needs max_substep_s <= "
+            f"0.5 * min(tau) = {0.5 * tau:g} s"
+        )
     speed = float(np.linalg.norm(velocity))
     for i, t in enumerate(spec.targets):
         name = t.name or f"target{i + 1}"
@@ -506,8 +609,10 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
             problems.append(
                 f"targets[{i}].velocity_mps ({name}): target speed "
                 f"{np.linalg.norm(tgt.velocity):.1f} m/s is not below the own speed "
-                f"{speed:.1f} m/s; guidance at constant own speed cannot guarantee to avoid a "
-                "faster target (set guidance.mode: off to fly it anyway)"
+                f"{speed:.1f} m/s. Guidance holds the own speed constant, so it can promise to "
+                "avoid only targets slower than the own UAV: it cannot guarantee to avoid one "
+                "at least as fast, which can close in from directions no turn escapes (set "
+                "guidance.mode: off to fly the scenario without guidance)"
             )
         targets.append(tgt)
     if problems:

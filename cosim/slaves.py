@@ -92,6 +92,7 @@ class FMUSlave:
         self._fmu = None
         self._instantiated = False
         self._initialised = False
+        self._fatal = False  # a call returned Fatal: the FMI standard allows no further call
         self.input_names: tuple[str, ...] = ()
         self.output_names: tuple[str, ...] = ()
 
@@ -154,6 +155,7 @@ class FMUSlave:
                 fmi2CallbackFunctions,
                 fmi2CallbackLoggerTYPE,
             )
+
             fmu = FMU2Slave(**kwargs)
 
             def logger(env, instance, status, category, message):
@@ -197,7 +199,8 @@ class FMUSlave:
         cat = category.decode("utf-8", "replace") if category else ""
         self.messages.append(f"[{_STATUS.get(status, status)}] {cat}: {text}".strip())
 
-    def _fail(self, what: str) -> RunError:
+    def _fail(self, what: str, status: int = 3) -> RunError:
+        self._fatal = self._fatal or status == 4
         tail = f": {self.messages[-1]}" if self.messages else ""
         return RunError(f"FMU '{self.name}' ({self.path.name}): {what}{tail}")
 
@@ -254,7 +257,7 @@ class FMUSlave:
         else:
             status = self._c_get(self._comp, self._out_vr, self._n_out, self._out_buf, self._n_out)
         if status > 1:
-            raise self._fail(f"get outputs returned {_STATUS.get(status, status)}")
+            raise self._fail(f"get outputs returned {_STATUS.get(status, status)}", status)
         return self._out
 
     def write(self, values: Sequence[float]) -> None:
@@ -266,7 +269,7 @@ class FMUSlave:
         else:
             status = self._c_set(self._comp, self._in_vr, self._n_in, buf, self._n_in)
         if status > 1:
-            raise self._fail(f"set inputs returned {_STATUS.get(status, status)}")
+            raise self._fail(f"set inputs returned {_STATUS.get(status, status)}", status)
 
     def do_step(self, t: float, h: float) -> None:
         """Advance from ``t`` to ``t + h`` (one ``doStep`` call)."""
@@ -284,10 +287,15 @@ class FMUSlave:
                 ctypes.byref(self._last),
             )
         if status > 1:
-            raise self._fail(f"doStep at t = {t:.6f} s returned {_STATUS.get(status, status)}")
+            raise self._fail(
+                f"doStep at t = {t:.6f} s returned {_STATUS.get(status, status)}", status
+            )
 
     def terminate(self) -> None:
         """Terminate, free the instance and remove the extracted files."""
+        if self._fatal:  # after Fatal, no call at all (pythonfmu FMUs crash the process)
+            self._fmu = None
+            self._fatal = False
         if self._fmu is not None:
             try:
                 if self._initialised:

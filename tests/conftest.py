@@ -50,11 +50,24 @@ def _session_plant_cache(tmp_path_factory: pytest.TempPathFactory):
 
 MODELS = pathlib.Path(__file__).resolve().parent / "models"
 
+# Import the installed pythonfmu now. An FMU exported by the pythonfmu CLI carries a copy
+# of the package (without its binaries) in resources/; loading such an FMU in this process
+# puts that folder on sys.path, and a later first `import pythonfmu` would pick the copy,
+# whose builder then writes FMUs with no binaries/ ("Cannot find shared library").
+import pythonfmu.builder  # noqa: E402
+
 
 def _pythonfmu(script: str, factory: pytest.TempPathFactory) -> pathlib.Path:
-    from pythonfmu.builder import FmuBuilder
+    import zipfile
 
-    return FmuBuilder.build_FMU(MODELS / script, dest=factory.mktemp(script.removesuffix(".py")))
+    fmu = pythonfmu.builder.FmuBuilder.build_FMU(
+        MODELS / script, dest=factory.mktemp(script.removesuffix(".py"))
+    )
+    with zipfile.ZipFile(fmu) as z:
+        assert any(n.startswith("binaries/") for n in z.namelist()), (
+            f"pythonfmu ({pythonfmu.builder.__file__}) built {fmu} without binaries"
+        )
+    return fmu
 
 
 @pytest.fixture(scope="session")

@@ -1,0 +1,2 @@
+# Bad input: an empty file.
+# nothing here

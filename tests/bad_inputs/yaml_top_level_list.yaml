@@ -1,0 +1,3 @@
+# Bad input: a list where the scenario mapping should be.
+- ownship
+- simulation
