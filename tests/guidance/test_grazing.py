@@ -219,3 +219,49 @@ def test_faster_target_with_a_grazing_curve():
     res = grazing_direction_at_speed(r, vt, 150.0, np.array([500.0, 500, 500]), [1.0, 0, 0])
     assert res.exists and res.reason == "grazing"
     assert _scaled_tangency(r, 150.0 * res.direction - vt, np.array([500.0, 500, 500])) < 1e-7
+
+
+# -- regressions found by the property tests ---------------------------------------------
+
+
+def test_symmetric_geometry_where_the_stationarity_polynomial_loses_degree():
+    # F is odd in phi here: the old scalar solve kept a tiny leading coefficient, got the
+    # roots wrong and returned a worse stationary point (8.5e-5 below the maximum)
+    r = np.array([1812.6120084, 1812.6120084, 1071.08891406])
+    v = np.array([0.34375, 0.34375, 0.25])
+    s = 1000.0 * np.exp(np.array([0.34375, 0.34375, 0.25]))
+    vh = v / np.linalg.norm(v)
+    best = float((_curve(r, s) @ vh).max())
+    assert float(grazing_direction(r, v, s) @ vh) >= best - 1e-12
+    assert float(grazing_directions(r[None], v[None], s[None])[0] @ vh) >= best - 1e-12
+
+
+def test_own_speed_maximum_on_a_sharp_peak():
+    # close to an elongated ellipsoid the peak of u . n is narrower than the samples: one
+    # parabolic step overshot and stalled 1.8e-7 (and up to 4e-6) below the maximum
+    r = np.array([204.05689057, 0.0, 0.0])
+    s = 1000.0 * np.exp(np.array([-1.8125, -1.0, 0.0]))
+    vt, V = np.array([0.0, 0.0, 37.5]), 150.0
+    nominal = np.array([0.0, 1.0, 0.95703125])
+    u = grazing_direction_at_speed(r, vt, V, s, nominal).direction
+    cones = make_cones(r[None, :], s[None, :], vt[None, :])
+    us, valid = Curves(cones, V).sample(200000)
+    nh = nominal / np.linalg.norm(nominal)
+    assert float(u @ nh) >= float((us[valid] @ nh).max()) - 1e-9
+
+
+def test_own_speed_with_u_dot_n_constant_along_the_curve():
+    # the nominal along the curve's axis of symmetry: every point is optimal, and one
+    # exists (the old code found no strict maximum and said "never_conflicts")
+    res = grazing_direction_at_speed(
+        [0.0, 16500.0, 0.0], [0.0, 112.5, 0.0], 150.0, [1000.0, 1000, 1000], [0.0, 1.0, 0]
+    )
+    assert res.exists and res.reason == "grazing"
+    assert (
+        _scaled_tangency(
+            np.array([0.0, 16500.0, 0]),
+            150.0 * res.direction - np.array([0.0, 112.5, 0]),
+            np.full(3, 1000.0),
+        )
+        < 1e-7
+    )
