@@ -165,7 +165,6 @@ def test_table_writer_sorts_and_resumes(tmp_path):
 
 
 def test_parquet_table(tmp_path):
-    pytest.importorskip("pyarrow")
     cols = table_columns(["tau"], ["target1"])
     w = TableWriter(tmp_path / "t.parquet", cols)
     w.write([{"case": 0, "status": "ok", "tau": 0.2, "min_miss_m": 1.5}])
