@@ -258,32 +258,13 @@ class Master:
                 if known.any():
                     every = known.all()
                     rep = datalink.out if every else datalink.out[known]
-                    dec = guidance.resolve(
-                        own[:3],
-                        speed,
-                        nominal,
-                        rep[:, :3],
-                        rep[:, 3:],
-                        axes if every else axes[known],
-                        mode=mode,
-                        look_ahead_s=look_ahead,
-                        margin=margin,
-                        current=own[3:6] / speed,
-                        seed=seed,
-                    )
+                    args = (own[:3], speed, nominal, rep[:, :3], rep[:, 3:])
+                    args += (axes if every else axes[known],)
+                    common = dict(look_ahead_s=look_ahead, margin=margin, current=own[3:6] / speed)
+                    dec = guidance.resolve(*args, mode=mode, seed=seed, **common)
                     if mode == "exact":  # fly only what the pitch limit lets it hold
                         dec = constrain_flight_path(
-                            dec,
-                            own[:3],
-                            speed,
-                            nominal,
-                            rep[:, :3],
-                            rep[:, 3:],
-                            axes if every else axes[known],
-                            max_flight_path_rad=pitch_limit,
-                            look_ahead_s=look_ahead,
-                            margin=margin,
-                            current=own[3:6] / speed,
+                            dec, *args, max_flight_path_rad=pitch_limit, **common
                         )
                     direction = dec.direction
                 else:

@@ -47,6 +47,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from cosim.errors import InputError
+from cosim.scenario import model_at, yaml_line
 
 # --------------------------------------------------------------------------- units
 
@@ -399,25 +400,7 @@ class PortMap:
 
 
 def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
-    model: Any = MapSpec
-    for item in loc[:-1]:
-        if isinstance(item, int):
-            continue
-        fld = model.model_fields.get(item) if hasattr(model, "model_fields") else None
-        if fld is None:
-            return None
-        found = None
-        stack = [fld.annotation]
-        while stack:
-            ann = stack.pop()
-            if isinstance(ann, type) and issubclass(ann, BaseModel):
-                found = ann
-                break
-            stack.extend(getattr(ann, "__args__", ()))
-        if found is None:
-            return None
-        model = found
-    return model
+    return model_at(MapSpec, loc)
 
 
 def _where(loc: tuple[Any, ...]) -> str:
@@ -428,27 +411,6 @@ def _where(loc: tuple[Any, ...]) -> str:
         elif not str(item)[:1].isupper() and item not in ("function-after", "function-before"):
             parts.append(("." if parts else "") + str(item))
     return "".join(parts) or "(top level)"
-
-
-def _line_of(node: Any, loc: tuple[Any, ...]) -> int | None:
-    line = None
-    for item in loc:
-        if isinstance(node, yaml.MappingNode):
-            for key, value in node.value:
-                if key.value == item:
-                    line = key.start_mark.line + 1
-                    node = value
-                    break
-            else:
-                return line
-        elif isinstance(node, yaml.SequenceNode) and isinstance(item, int):
-            if item >= len(node.value):
-                return line
-            node = node.value[item]
-            line = node.start_mark.line + 1
-        else:
-            return line
-    return line
 
 
 def _describe(err: Any) -> str:
@@ -481,7 +443,7 @@ def _problems(exc: ValidationError, node: Any) -> list[str]:
         if (where, text) in seen:
             continue
         seen.add((where, text))
-        line = _line_of(node, loc) if node is not None else None
+        line = yaml_line(node, loc) if node is not None else None
         at = f" (line {line})" if line else ""
         out.append(f"{where}{at}: {text}")
     return out

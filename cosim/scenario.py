@@ -280,31 +280,34 @@ def _where(source: str, loc: tuple[Any, ...]) -> str:
     return "".join(parts) or "(top level)"
 
 
-def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
-    """The pydantic model class that owns the last key of ``loc``."""
-    model: Any = ScenarioSpec
+def model_at(root: type[BaseModel], loc: tuple[Any, ...]) -> type[BaseModel] | None:
+    """The pydantic model class under ``root`` that owns the last key of ``loc``."""
+    model: Any = root
     for item in loc[:-1]:
         if isinstance(item, int):
             continue
-        fld = model.model_fields.get(item)
+        fld = model.model_fields.get(item) if hasattr(model, "model_fields") else None
         if fld is None:
             return None
-        ann = fld.annotation
-        for cand in getattr(ann, "__args__", (ann,)):
-            inner = getattr(cand, "__args__", (cand,))
-            for c in (cand, *inner):
-                if isinstance(c, type) and issubclass(c, BaseModel):
-                    model = c
-                    break
-            else:
-                continue
-            break
-        else:
+        found = None
+        stack = [fld.annotation]
+        while stack:
+            ann = stack.pop()
+            if isinstance(ann, type) and issubclass(ann, BaseModel):
+                found = ann
+                break
+            stack.extend(getattr(ann, "__args__", ()))
+        if found is None:
             return None
+        model = found
     return model
 
 
-def _line_of(node: yaml.Node | None, loc: tuple[Any, ...]) -> int | None:
+def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
+    return model_at(ScenarioSpec, loc)
+
+
+def yaml_line(node: yaml.Node | None, loc: tuple[Any, ...]) -> int | None:
     """Line number (1-based) of the key at ``loc`` in the composed YAML tree."""
     line = None
     for item in loc:
@@ -480,7 +483,7 @@ def parse_scenario(
             loc = tuple(err["loc"])
             if err["type"] == "missing" and loc in meant:
                 continue
-            line = _line_of(node, loc) if node is not None else None
+            line = yaml_line(node, loc) if node is not None else None
             at = f" (line {line})" if line else ""
             problems.append(f"{_where(source, loc)}{at}: {_describe(err)}")
         raise _fail(origin, problems) from None
