@@ -7,10 +7,11 @@ sweep machinery on a fresh ``LocalCluster`` of 1 and then of 2 single-threaded w
 processes, and prints for each the wall time (cluster start-up excluded: it is started
 and warmed before the clock starts), the throughput in encounters per second, and the
 scaling efficiency ``throughput(2) / (2 * throughput(1))``. With ``--repeats R`` each is
-run R times and the median is quoted. Also printed: the median wall time of one
-encounter on its worker (the simulation itself), so the Dask overhead shows as the
-difference. The goal in issue 7: 1,000 encounters of 120 s at 20 ms in under 60 s on 2
-cores. This is a benchmark, not a test: on a shared machine the numbers move.
+run R times and the median is quoted. Also printed: the median and mean wall time of
+one encounter on its worker (the simulation itself) and how busy the workers were (the
+rest is Dask and the client). The goal in issue 7: 1,000 encounters of 120 s at 20 ms
+in under 60 s on 2 cores. This is a benchmark, not a test: on a shared machine the
+numbers move.
 """
 
 from __future__ import annotations
@@ -103,9 +104,12 @@ def main(argv: list[str] | None = None) -> int:
             )
         med = statistics.median(walls)
         results[n_workers] = (med, args.n / med)
+        busy = sum(per_case) / (sum(walls) * n_workers)
         print(
             f"{n_workers} worker(s): median {med:.1f} s, {args.n / med:.1f} encounters/s; "
-            f"median encounter {statistics.median(per_case) * 1e3:.0f} ms on its worker"
+            f"one encounter on its worker: median {statistics.median(per_case) * 1e3:.0f} ms, "
+            f"mean {statistics.fmean(per_case) * 1e3:.0f} ms; workers busy {100 * busy:.0f} % "
+            "of the wall time"
         )
     if 1 in results and 2 in results:
         eff = results[2][1] / (2 * results[1][1])
