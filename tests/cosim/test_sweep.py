@@ -171,6 +171,14 @@ def test_parquet_table(tmp_path):
     w.close()
     (row,) = read_table(tmp_path / "t.parquet")
     assert row["tau"] == 0.2 and row["min_miss_m"] == 1.5
+    assert not (tmp_path / "t.parquet.partial.csv").exists()
+    # a finished Parquet table can be resumed too
+    w = TableWriter(tmp_path / "t.parquet", cols, resume=True)
+    assert w.done == {0}
+    w.write([{"case": 1, "status": "ok", "tau": 0.5, "min_miss_m": -2.0}])
+    w.close()
+    rows = read_table(tmp_path / "t.parquet")
+    assert [(r["case"], r["tau"], r["min_miss_m"]) for r in rows] == [(0, 0.2, 1.5), (1, 0.5, -2.0)]
 
 
 def test_parquet_without_pyarrow_is_an_input_error(tmp_path, monkeypatch):
