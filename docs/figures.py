@@ -40,8 +40,10 @@ def main() -> int:
                     f"| {tr.min_miss_distance_m:.1f} m | {tr.time_of_min_miss_s:.1f} s "
                     f"| {'yes' if tr.intruded else 'no'} | {res.path_deviation_m:.0f} m |"
                 )
-    print("| scenario | mode | target | predicted conflict | min miss distance | at | intruded "
-          "| path deviation |")
+    print(
+        "| scenario | mode | target | predicted conflict | min miss distance | at | intruded "
+        "| path deviation |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))
     return 0

@@ -22,9 +22,22 @@ def _imports(path: pathlib.Path) -> set[str]:
 
 
 def test_guidance_imports_only_numerics():
-    allowed = {"numpy", "scipy", "control", "guidance", "__future__", "dataclasses",
-               "math", "typing", "enum", "functools", "collections", "warnings",
-               "itertools", "collections.abc"}
+    allowed = {
+        "numpy",
+        "scipy",
+        "control",
+        "guidance",
+        "__future__",
+        "dataclasses",
+        "math",
+        "typing",
+        "enum",
+        "functools",
+        "collections",
+        "warnings",
+        "itertools",
+        "collections.abc",
+    }
     for path in (ROOT / "guidance").rglob("*.py"):
         bad = _imports(path) - allowed
         assert not bad, f"{path.relative_to(ROOT)} imports {sorted(bad)}"
@@ -47,7 +60,9 @@ def test_cli_help_runs():
 def test_cli_unknown_command_is_usage_error():
     out = subprocess.run(
         [sys.executable, "-m", "cosim.cli", "no-such-command"],
-        capture_output=True, text=True, check=False,
+        capture_output=True,
+        text=True,
+        check=False,
     )
     assert out.returncode == 2
     assert "Traceback" not in out.stderr
