@@ -187,23 +187,23 @@ def constrain_flight_path(
         phi, _, _ = circle(N_CURVE)
         cstep = 2.0 * math.pi / N_CURVE
         u, valid = curves.sample(N_CURVE)  # (K, B, M, 3), (K, B, M)
-        for k in range(K):
-            for br in range(u.shape[1]):
+        own = np.broadcast_to(np.arange(K)[:, None, None], valid.shape)
+        ok = valid & (np.abs(u[..., 2]) <= zmax) & clear_of(u, own)  # (K, B, M)
+        pool.append(u[ok])
+        # all curves' flips refined together: one bisection over every (k, branch) pair
+        nxt = np.roll(np.arange(N_CURVE), -1)
+        kk, bb, ii = np.nonzero(ok != ok[:, :, nxt])
+        if kk.size:
+            first = ok[kk, bb, ii]
+            a0 = phi[ii]
+            lo = np.where(first, a0, a0 + cstep)
+            hi = np.where(first, a0 + cstep, a0)
 
-                def good(t, k=k, br=br):
-                    uu, vv = curves.at(np.full(t.shape, k), np.full(t.shape, br), t)
-                    return vv & (np.abs(uu[:, 2]) <= zmax) & clear_of(uu, np.full(t.shape, k))
+            def good(t):
+                uu, vv = curves.at(kk, bb, t)
+                return vv & (np.abs(uu[:, 2]) <= zmax) & clear_of(uu, kk)
 
-                def point(t, k=k, br=br):
-                    return curves.at(np.full(t.shape, k), np.full(t.shape, br), t)[0]
-
-                uk = u[k, br]
-                own = np.full(N_CURVE, k)
-                ok = valid[k, br] & (np.abs(uk[:, 2]) <= zmax) & clear_of(uk, own)
-                pool.append(uk[ok])
-                lo, hi, _ = _flips(ok, phi, cstep)
-                if lo.size:
-                    pool.append(_refine(lo, hi, good, point))
+            pool.append(_refine(lo, hi, good, lambda t: curves.at(kk, bb, t)[0]))
     U = np.concatenate(pool)
     U = U[np.abs(U[:, 2]) <= zmax + 1e-12]
     f = U @ n
