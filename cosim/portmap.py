@@ -36,7 +36,6 @@ flight-path angle are positive nose up / climbing in every frame.
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import hashlib
 import math
 import pathlib
@@ -47,7 +46,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from cosim.errors import InputError
-from cosim.scenario import model_at, yaml_line
+from cosim.scenario import describe_error, yaml_line
 
 # --------------------------------------------------------------------------- units
 
@@ -399,10 +398,6 @@ class PortMap:
         return hashlib.sha256(self.source.encode()).hexdigest()
 
 
-def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
-    return model_at(MapSpec, loc)
-
-
 def _where(loc: tuple[Any, ...]) -> str:
     parts: list[str] = []
     for item in loc:
@@ -413,25 +408,6 @@ def _where(loc: tuple[Any, ...]) -> str:
     return "".join(parts) or "(top level)"
 
 
-def _describe(err: Any) -> str:
-    loc = tuple(err["loc"])
-    kind = err["type"]
-    if kind == "extra_forbidden":
-        model = _model_at(loc)
-        valid = sorted(model.model_fields) if model else []
-        close = difflib.get_close_matches(str(loc[-1]), valid, n=1)
-        hint = f"; did you mean '{close[0]}'?" if close else ""
-        return f"unknown key{hint} (valid keys here: {', '.join(valid)})"
-    if kind == "missing":
-        return "required key is missing"
-    msg = str(err["msg"])
-    if msg.startswith("Value error, "):
-        return msg[len("Value error, ") :]
-    if "input" in err and kind != "value_error":
-        return f"{msg} (got {err['input']!r})"
-    return msg
-
-
 def _problems(exc: ValidationError, node: Any) -> list[str]:
     out = []
     seen = set()
@@ -439,7 +415,7 @@ def _problems(exc: ValidationError, node: Any) -> list[str]:
         loc = tuple(x for x in err["loc"] if not (isinstance(x, str) and x[:1].isupper()))
         where = _where(loc)
         # a union's failed branches repeat the same key; keep the first message per key
-        text = _describe(err)
+        text = describe_error(err, MapSpec)
         if (where, text) in seen:
             continue
         seen.add((where, text))

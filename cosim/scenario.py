@@ -329,11 +329,12 @@ def yaml_line(node: yaml.Node | None, loc: tuple[Any, ...]) -> int | None:
     return line
 
 
-def _describe(err: dict[str, Any]) -> str:
+def describe_error(err: dict[str, Any], root: type[BaseModel]) -> str:
+    """One pydantic error of a model under ``root`` as a line for people."""
     loc = tuple(err["loc"])
     kind = err["type"]
     if kind == "extra_forbidden":
-        model = _model_at(loc)
+        model = model_at(root, loc)
         valid = sorted(model.model_fields) if model else []
         close = difflib.get_close_matches(str(loc[-1]), valid, n=1)
         hint = f"; did you mean '{close[0]}'?" if close else ""
@@ -485,7 +486,7 @@ def parse_scenario(
                 continue
             line = yaml_line(node, loc) if node is not None else None
             at = f" (line {line})" if line else ""
-            problems.append(f"{_where(source, loc)}{at}: {_describe(err)}")
+            problems.append(f"{_where(source, loc)}{at}: {describe_error(err, ScenarioSpec)}")
         raise _fail(origin, problems) from None
     return _to_si(spec, source=source, origin=origin, path=path)
 
