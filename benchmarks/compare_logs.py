@@ -6,9 +6,9 @@ run every scenario before and after the change into two folders, then
     python benchmarks/compare_logs.py OLD_DIR NEW_DIR
 
 Logs are paired by scenario name (the file name without its UTC time stamp). For each
-pair every message of every topic is compared (log time and data) except the wall-clock
-topic ``/timing``; the ``/guidance`` JSON is compared field by field, without its
-wall-clock fields if any. Exit code 0 when all pairs agree, 1 otherwise.
+pair every message of every topic is compared, log time and bytes, except the wall-clock
+topic ``/timing`` (no other topic carries wall-clock time). Exit code 0 when all pairs
+agree, 1 otherwise.
 """
 
 from __future__ import annotations

@@ -49,16 +49,21 @@ from dataclasses import replace
 import numpy as np
 
 from guidance.cones import Curves, circle, cone_function, make_cones
-from guidance.detection import conflicts
-from guidance.resolution import FEASIBILITY_TOL, Decision
+from guidance.resolution import (
+    _INFLATE,
+    FEASIBILITY_TOL,
+    Decision,
+    _angle,
+    _conflicts_many,
+    _first_entry,
+    _pick,
+)
 
 __all__ = ["N_CURVE", "N_EDGE", "constrain_flight_path", "flight_path_angle"]
 
 N_EDGE = 720  # headings sampled on each edge circle
 N_CURVE = 1024  # samples of phi on each boundary curve
 _BISECT = 32  # halvings of a sample interval: to about 2e-12 rad
-_INFLATE = 1e-7  # as in guidance.resolution: a boundary answer is strictly outside
-_TIE = 1e-9
 
 
 def flight_path_angle(u) -> float:
@@ -70,26 +75,6 @@ def flight_path_angle(u) -> float:
 def _edge(g: float, psi: np.ndarray) -> np.ndarray:
     c = math.cos(g)
     return np.stack([c * np.cos(psi), c * np.sin(psi), np.full_like(psi, math.sin(g))], axis=-1)
-
-
-def _hits(U: np.ndarray, V: float, r, VT, S, look: float) -> np.ndarray:
-    """(L, K) bool: direction U[l] at speed V conflicts with target k within ``look``."""
-    L, K = U.shape[0], r.shape[0]
-    rel_v = V * U[:, None, :] - VT[None, :, :]
-    rr = np.broadcast_to(r, (L, K, 3)).reshape(-1, 3)
-    ss = np.broadcast_to(S, (L, K, 3)).reshape(-1, 3)
-    cd = conflicts(rr, rel_v.reshape(-1, 3), ss, look_ahead_s=look)
-    return cd.conflict.reshape(L, K)
-
-
-def _first_entry(U: np.ndarray, V: float, r, VT, S) -> np.ndarray:
-    L, K = U.shape[0], r.shape[0]
-    rel_v = V * U[:, None, :] - VT[None, :, :]
-    rr = np.broadcast_to(r, (L, K, 3)).reshape(-1, 3)
-    ss = np.broadcast_to(S, (L, K, 3)).reshape(-1, 3)
-    cd = conflicts(rr, rel_v.reshape(-1, 3), ss)
-    t = np.where(cd.conflict, cd.t_entry, np.inf).reshape(L, K)
-    return t.min(axis=1)
 
 
 def _refine(lo: np.ndarray, hi: np.ndarray, good, point) -> np.ndarray:
@@ -109,12 +94,6 @@ def _flips(ok: np.ndarray, t: np.ndarray, step: float):
     a = t[i]
     good_first = ok[i]
     return np.where(good_first, a, a + step), np.where(good_first, a + step, a), i
-
-
-def _pick(U: np.ndarray, f: np.ndarray, cur: np.ndarray) -> int:
-    best = f.max()
-    near = np.flatnonzero(f >= best - _TIE)
-    return int(near[np.argmax(U[near] @ cur)])
 
 
 def constrain_flight_path(
@@ -211,14 +190,14 @@ def constrain_flight_path(
     ok = clear_of(U)
     if ok.any():
         sel = np.flatnonzero(ok)
-        i = sel[_pick(U[sel], f[sel], cur)]
+        i = sel[_pick(U[sel], n, cur)]
         return _decided(decision, U[i], n, g_max, True, "clears every considered cone")
-    clear = ~_hits(U, V, r, VT, S, look_ahead_s).any(axis=1)
+    clear = ~_conflicts_many(U, V, r, VT, 1.0 / (S * S), look_ahead_s).any(axis=1)
     if clear.any():
         sel = np.flatnonzero(clear)
-        i = sel[_pick(U[sel], f[sel], cur)]
+        i = sel[_pick(U[sel], n, cur)]
         return _decided(decision, U[i], n, g_max, True, "clears the look-ahead only")
-    first = _first_entry(U, V, r, VT, S)
+    first = _first_entry(U, V, r, VT, 1.0 / (S * S))
     i = int(np.argmax(first + 1e-9 * f))
     return replace(
         _decided(decision, U[i], n, g_max, False, "no band direction clears the look-ahead"),
@@ -228,13 +207,12 @@ def constrain_flight_path(
 
 def _decided(dec: Decision, u: np.ndarray, n: np.ndarray, g_max: float, clears: bool, why: str):
     u = u / math.sqrt(float(u @ u))
-    turn = math.acos(min(1.0, max(-1.0, float(u @ n))))
     return replace(
         dec,
         direction=u,
         status="avoiding",
         clears=clears,
         active=(),
-        turn_rad=turn,
+        turn_rad=_angle(n, u),
         reason=f"flight-path limit {math.degrees(g_max):.1f} deg: {why}",
     )
