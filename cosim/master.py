@@ -12,6 +12,12 @@ time ``t = t0 + k h``, never summed):
 
 After the last step the final state (``k = n``) is read and shown to the observers too.
 Nothing inside the loop prints; progress, logging and the summary are observers.
+
+Observers that work on many steps at once (the log, the summary) implement
+``steps_complete(trace)`` instead: a `TraceRecorder` copies each step's record into the
+rows of a `Trace` and hands them the filled trace every `TRACE_ROWS` steps and at the end
+(also after a fault or an interrupt, with the steps completed by then). That is one copy
+of each step for all of them, and one Python call per batch instead of one per step.
 """
 
 from __future__ import annotations
@@ -71,6 +77,107 @@ class Observer(Protocol):
     def simulation_initialized(self, ctx: RunContext) -> None: ...
     def step_complete(self, rec: StepRecord) -> None: ...
     def simulation_finished(self, status: str, error: str | None) -> None: ...
+
+
+class BatchObserver(Protocol):
+    """Told about the run in batches of steps (see `TraceRecorder`); must not change it."""
+
+    def simulation_initialized(self, ctx: RunContext) -> None: ...
+    def steps_complete(self, trace: Trace) -> None: ...
+    def simulation_finished(self, status: str, error: str | None) -> None: ...
+
+
+TRACE_ROWS = 100  # steps a Trace holds before it is handed over
+
+
+@dataclass
+class GuidanceEvent:
+    """A step with a guidance decision, or step 0 (what guidance was told and chose)."""
+
+    k: int
+    t: float
+    decision: guidance.Decision | None
+    direction: np.ndarray  # (3,) desired unit direction from this step on
+    known: np.ndarray  # (N,) bool: targets guidance knew at this step
+
+
+class Trace:
+    """Consecutive steps ``k0 .. k0 + n - 1`` of a run, one row each.
+
+    The arrays are reused for the next batch: copy what you keep. ``late_us`` is what the
+    per-step observers (the pacer) left in the record; ``timing_ns`` the step's phases as
+    in `StepRecord`. ``final`` is true when the last row is the final state (k = n).
+    """
+
+    def __init__(self, rows: int, n_targets: int) -> None:
+        self.rows = rows
+        self.k0 = 0
+        self.n = 0
+        self.final = False
+        self.t = np.empty(rows)
+        self.own = np.empty((rows, 10))
+        self.targets = np.empty((rows, n_targets, 6))
+        self.known = np.empty((rows, n_targets), bool)
+        self.cmd = np.empty((rows, 2))  # phi_com, theta_com held over the step (rad)
+        self.timing_ns = np.empty((rows, len(PHASES)), np.int64)
+        self.late_us = np.zeros(rows)
+        self.guidance: list[GuidanceEvent] = []
+
+
+class TraceRecorder:
+    """Observer that fills a `Trace` from the step records and hands it to batch observers.
+
+    It must come after the observers that write into the record (the pacer's late_us).
+    The master puts its batch observers behind one; tests can drive it by hand.
+    """
+
+    def __init__(self, observers: list[BatchObserver], rows: int = TRACE_ROWS) -> None:
+        self.observers = list(observers)
+        self.rows = rows
+
+    def simulation_initialized(self, ctx: RunContext) -> None:
+        self.trace = Trace(self.rows, len(ctx.target_names))
+        for obs in self.observers:
+            obs.simulation_initialized(ctx)
+
+    def step_complete(self, rec: StepRecord) -> None:
+        tr = self.trace
+        i = tr.n
+        if i == 0:
+            tr.k0 = rec.k
+        tr.t[i] = rec.t
+        tr.own[i] = rec.own
+        tr.targets[i] = rec.targets
+        tr.known[i] = rec.known
+        cmd = tr.cmd
+        cmd[i, 0] = rec.phi_com
+        cmd[i, 1] = rec.theta_com
+        tr.timing_ns[i] = rec.timing_ns
+        tr.late_us[i] = rec.late_us
+        if rec.decision is not None or rec.k == 0:
+            tr.guidance.append(
+                GuidanceEvent(rec.k, rec.t, rec.decision, rec.direction, rec.known.copy())
+            )
+        tr.n = i + 1
+        if rec.final or tr.n == self.rows:
+            tr.final = rec.final
+            self._hand_over()
+
+    def _hand_over(self) -> None:
+        tr = self.trace
+        if tr.n == 0:
+            return
+        for obs in self.observers:
+            obs.steps_complete(tr)
+        tr.n = 0
+        tr.guidance = []
+
+    def simulation_finished(self, status: str, error: str | None) -> None:
+        try:
+            self._hand_over()  # the steps completed before a fault or an interrupt
+        finally:
+            for obs in self.observers:
+                obs.simulation_finished(status, error)
 
 
 def predicted_entries(scn: Scenario) -> np.ndarray:
@@ -149,7 +256,7 @@ class Master:
         self.plant = plant
         self.gains = gains
         self.margin = margin
-        self.observers = list(observers or [])
+        self.observers = _with_recorder(list(observers or []))
         self.tracker = Tracker(gains, scn.bank_limit_rad, scn.pitch_limit_rad)
         self.datalink = DataLink(scn)
         self.semi_axes = np.array([t.semi_axes for t in scn.targets]).reshape(-1, 3)
@@ -295,6 +402,18 @@ class Master:
             timing[5] = clock() - c5  # observers see the previous step's observer time
             if self.interrupted:
                 return
+
+
+def _with_recorder(observers: list) -> list:
+    """The observers with the batch observers behind one TraceRecorder, which takes the
+    place of the last of them: per-step observers listed before it (the pacer) have
+    written into the record by then, and those after it see the step already recorded."""
+    batch = [i for i, obs in enumerate(observers) if hasattr(obs, "steps_complete")]
+    if not batch:
+        return observers
+    out = [obs for i, obs in enumerate(observers) if i not in batch or i == batch[-1]]
+    out[out.index(observers[batch[-1]])] = TraceRecorder([observers[i] for i in batch])
+    return out
 
 
 def _own_names() -> tuple[str, ...]:

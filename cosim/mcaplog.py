@@ -14,9 +14,10 @@ JSON with a JSON Schema, ``/scene`` is Foxglove's own SceneUpdate:
 ``/timing``          every step: wall-clock microseconds of each phase of the step
 ``/scene``           foxglove.SceneUpdate: the ellipsoids, the UAV and its trail (3D panel)
 
-Per-step rows are buffered for ``batch`` steps and then computed and written together
-(the conflict data and miss distances vectorised); the writer is flushed every
-``flush_every`` steps so a killed run leaves every finished chunk readable.
+It is a batch observer: the master hands it its `Trace` of recent steps (100 at a time),
+whose rows are computed and written together (the conflict data and miss distances
+vectorised); the writer is flushed every ``flush_every`` steps so a killed run leaves
+every finished chunk readable.
 Attachments: ``scenario.yaml``, ``gains.yaml``, ``provenance.json``, and at the end
 ``summary.json``; metadata records ``provenance`` and ``run`` (status, error, summary).
 """
@@ -36,7 +37,7 @@ import yaml
 
 import guidance
 from cosim.codec import CdrLayout
-from cosim.master import PHASES, RunContext, StepRecord
+from cosim.master import PHASES, GuidanceEvent, RunContext, Trace
 
 _UNITS = (
     ("t", "s"),
@@ -127,12 +128,9 @@ def new_log_path(log_dir: str | pathlib.Path, scenario: str) -> pathlib.Path:
 class McapObserver:
     """Writes the run to an MCAP file; see the module docstring for the topics."""
 
-    def __init__(
-        self, path: str | pathlib.Path, *, summary=None, batch: int = 100, flush_every: int = 1000
-    ) -> None:
+    def __init__(self, path: str | pathlib.Path, *, summary=None, flush_every: int = 1000) -> None:
         self.path = pathlib.Path(path)
         self.summary = summary
-        self.batch = batch
         self.flush_every = flush_every
         self.writer = None
 
@@ -145,7 +143,6 @@ class McapObserver:
         scn = ctx.scenario
         self.ctx = ctx
         self.names = ctx.target_names
-        n_t = len(self.names)
         self.context = foxglove.Context()
         # Exclusive create: never overwrite an existing log.
         self._file = open(self.path, "xb")
@@ -163,15 +160,6 @@ class McapObserver:
         self.ch_gd = foxglove.Channel("/guidance", schema=GUIDANCE_SCHEMA, context=ctx_).base
         self.ch_scene = SceneUpdateChannel("/scene", context=ctx_)
 
-        b = self.batch
-        self.buf_t = np.empty(b)
-        self.buf_own = np.empty((b, 10))
-        self.buf_cmd = np.empty((b, 2))
-        self.buf_tm = np.empty((b, len(PHASES)), np.int64)
-        self.buf_late = np.zeros(b)
-        self.buf_tg = np.empty((b, n_t, 6))
-        self.buf_known = np.empty((b, n_t), bool)
-        self.fill = 0
         self.trail: list[tuple[float, float, float]] = []
         self.trail_id = 0
         self.scene_every = scn.scene_every
@@ -216,36 +204,37 @@ class McapObserver:
 
     # -- per step ------------------------------------------------------------------
 
-    def step_complete(self, rec: StepRecord) -> None:
-        i = self.fill
-        self.buf_t[i] = rec.t
-        self.buf_own[i] = rec.own
-        self.buf_cmd[i] = (rec.phi_com, rec.theta_com)  # achieved: from buf_own in _drain
-        self.buf_tm[i] = rec.timing_ns
-        self.buf_late[i] = rec.late_us
-        if self.names:
-            self.buf_tg[i] = rec.targets
-            self.buf_known[i] = rec.known
-        if rec.decision is not None or (rec.k == 0 and rec.decision is None):
-            self._log_guidance(rec)
-        if rec.k % self.scene_every == 0 or rec.final:
-            self._scene(rec)
-        self.fill = i + 1
-        if self.fill == self.batch:
-            self._drain()
-        self.steps_since_flush += 1
+    def steps_complete(self, trace: Trace) -> None:
+        # In step order, as they happened: the guidance update and the scene of a step,
+        # then the per-step topics of the whole batch.
+        m, k0, every = trace.n, trace.k0, self.scene_every
+        scenes = list(range(-k0 % every, m, every))
+        if trace.final and (not scenes or scenes[-1] != m - 1):
+            scenes.append(m - 1)
+        events = iter(trace.guidance)
+        ev = next(events, None)
+        for row in scenes:
+            while ev is not None and ev.k <= k0 + row:
+                self._log_guidance(ev)
+                ev = next(events, None)
+            self._scene(float(trace.t[row]), trace.own[row], trace.targets[row])
+        while ev is not None:
+            self._log_guidance(ev)
+            ev = next(events, None)
+        self._drain(trace)
+        self.steps_since_flush += m
         if self.steps_since_flush >= self.flush_every:
             self.steps_since_flush = 0
             self.writer.flush()
 
-    def _log_guidance(self, rec: StepRecord) -> None:
-        dec = rec.decision
-        d = rec.direction
-        known = [n for n, kn in zip(self.names, rec.known, strict=True) if kn]
+    def _log_guidance(self, ev: GuidanceEvent) -> None:
+        dec = ev.decision
+        d = ev.direction
+        known = [n for n, kn in zip(self.names, ev.known, strict=True) if kn]
         if dec is None:
             status, conflicting, entries = "blind" if self.names else "clear", [], {}
         else:
-            idx = np.flatnonzero(rec.known)
+            idx = np.flatnonzero(ev.known)
             status = dec.status
             conflicting = [self.names[idx[j]] for j in dec.conflicting]
             entries = {
@@ -262,14 +251,12 @@ class McapObserver:
             "known": known,
             "t_entry_s": entries,
         }
-        self.ch_gd.log(json.dumps(msg).encode(), _ns(rec.t))
+        self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
 
-    def _drain(self) -> None:
-        m = self.fill
-        if m == 0:
-            return
-        t = self.buf_t[:m]
-        own = self.buf_own[:m]
+    def _drain(self, trace: Trace) -> None:
+        m = trace.n
+        t = trace.t[:m]
+        own = trace.own[:m]
         times = [_ns(x) for x in t.tolist()]
         rows = OWN.empty(m)
         rows["t"] = t
@@ -277,21 +264,21 @@ class McapObserver:
             rows[f] = own[:, j]
         _log_rows(self.ch_own.log, rows, times)
         rows = CONTROL.empty(m)
-        cmd = self.buf_cmd[:m]
+        cmd = trace.cmd[:m]  # commanded; achieved from the own state
         for f, col in zip(
             CONTROL.floats, (cmd[:, 0], own[:, 8], cmd[:, 1], own[:, 7]), strict=True
         ):
             rows[f] = col
         _log_rows(self.ch_ctl.log, rows, times)
-        tm = self.buf_tm[:m] / 1000.0
+        tm = trace.timing_ns[:m] / 1000.0
         rows = TIMING.empty(m)
         for j, p in enumerate(PHASES):
             rows[f"{p}_us"] = tm[:, j]
         rows["total_us"] = tm.sum(axis=1)
-        rows["late_us"] = self.buf_late[:m]
+        rows["late_us"] = trace.late_us[:m]
         _log_rows(self.ch_tm.log, rows, times)
         for i, ch in enumerate(self.ch_tg):
-            tg = self.buf_tg[:m, i, :]
+            tg = trace.targets[:m, i, :]
             axes = self.ctx.semi_axes[i]
             r = own[:, :3] - tg[:, :3]
             v = own[:, 3:6] - tg[:, 3:]
@@ -302,10 +289,9 @@ class McapObserver:
             rows["A"], rows["B"], rows["C"] = cd.A, cd.B, cd.C
             rows["t_entry_s"], rows["t_exit_s"] = cd.t_entry, cd.t_exit
             rows["miss_distance_m"] = guidance.miss_distance(own[:, :3], tg[:, :3], axes)
-            rows["known"] = self.buf_known[:m, i]
+            rows["known"] = trace.known[:m, i]
             rows["upcoming"], rows["conflict"] = cd.upcoming, cd.conflict
             _log_rows(ch.log, rows, times)
-        self.fill = 0
 
     # -- the 3D scene ------------------------------------------------------------------
 
@@ -349,15 +335,14 @@ class McapObserver:
             )
         self.ch_scene.log(SceneUpdate(entities=ents), log_time=_ns(scn.start_s))
 
-    def _scene(self, rec: StepRecord) -> None:
+    def _scene(self, t: float, own: np.ndarray, targets: np.ndarray) -> None:
         fg = self._fg
-        own = rec.own
         self.trail.append((float(own[0]), float(own[1]), float(own[2])))
-        ts = fg.Timestamp(*divmod(_ns(rec.t), 1_000_000_000))
+        ts = fg.Timestamp(*divmod(_ns(t), 1_000_000_000))
         ents = []
         for i, name in enumerate(self.names):
             s = self.ctx.semi_axes[i]
-            p = rec.targets[i]
+            p = targets[i]
             ents.append(
                 fg.SceneEntity(
                     timestamp=ts,
@@ -422,7 +407,7 @@ class McapObserver:
             if len(self.trail) >= 50:  # start a new persistent segment
                 self.trail_id += 1
                 self.trail = self.trail[-1:]
-        self.ch_scene.log(fg.SceneUpdate(entities=ents), log_time=_ns(rec.t))
+        self.ch_scene.log(fg.SceneUpdate(entities=ents), log_time=_ns(t))
 
     # -- end ---------------------------------------------------------------------------
 
@@ -430,7 +415,6 @@ class McapObserver:
         if self.writer is None:
             return
         try:
-            self._drain()
             run = {"status": status, "error": error or ""}
             result = getattr(self.summary, "result", None)
             now_ns = time.time_ns()

@@ -15,7 +15,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 import guidance
-from cosim.master import RunContext, StepRecord
+from cosim.master import RunContext, Trace
 
 
 @dataclass(frozen=True)
@@ -114,13 +114,14 @@ class SummaryObserver:
 
         self._wall0 = time.perf_counter()
 
-    def step_complete(self, rec: StepRecord) -> None:
-        i = self.count
-        self.t[i] = rec.t
-        self.own[i] = rec.own[:3]
-        self.tgt[i] = rec.targets[:, :3]
-        self.phi[i] = rec.own[8]
-        self.count = i + 1
+    def steps_complete(self, trace: Trace) -> None:
+        i, m = self.count, trace.n
+        j = i + m
+        self.t[i:j] = trace.t[:m]
+        self.own[i:j] = trace.own[:m, :3]
+        self.tgt[i:j] = trace.targets[:m, :, :3]
+        self.phi[i:j] = trace.own[:m, 8]
+        self.count = j
 
     def simulation_finished(self, status: str, error: str | None) -> None:
         import time

@@ -1,8 +1,9 @@
 """Reading run logs back: complete, interrupted, killed, cut short, and not logs at all.
 
-The logs are written by driving ``McapObserver`` (and the summary observer) directly with
-a synthetic straight-line trajectory, so these tests need neither the FMU nor guidance's
-resolution; ``write_log`` is reused by test_analyze.py.
+The logs are written by driving ``McapObserver`` and the summary observer (through a
+``TraceRecorder``, as the master does) directly with a synthetic straight-line trajectory,
+so these tests need neither the FMU nor guidance's resolution; ``write_log`` is reused by
+test_analyze.py.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import pytest
 
 from cosim.errors import InputError
 from cosim.logread import read_log
-from cosim.master import PHASES, RunContext, StepRecord, predicted_entries
+from cosim.master import PHASES, RunContext, StepRecord, TraceRecorder, predicted_entries
 from cosim.scenario import load_scenario, parse_scenario
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -75,7 +76,8 @@ def write_log(
     )
     summary = SummaryObserver()
     writer = McapObserver(path, summary=summary)
-    observers = (summary, writer)
+    recorder = TraceRecorder([summary, writer])
+    observers = (recorder,)
     for obs in observers:
         obs.simulation_initialized(ctx)
     n_t = len(names)
