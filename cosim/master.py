@@ -87,7 +87,7 @@ class BatchObserver(Protocol):
     def simulation_finished(self, status: str, error: str | None) -> None: ...
 
 
-TRACE_ROWS = 100  # steps a Trace holds before it is handed over
+TRACE_ROWS = 500  # steps a Trace holds before it is handed over
 
 
 @dataclass
@@ -325,6 +325,7 @@ class Master:
         seed = scn.seed
         pitch_limit = scn.pitch_limit_rad
         n_t = len(scn.targets)
+        few = n_t <= 8
         clock = time.perf_counter_ns
         isfinite = math.isfinite
 
@@ -343,7 +344,11 @@ class Master:
             own, targets = plant.read()
             # Python floats for the scalar code (tracker, checks): faster than numpy scalars.
             x = own.tolist()
-            if not isfinite(sum(x)) or (n_t and not isfinite(targets.sum())):
+            # A finite sum means every term is finite (nan and inf propagate); for a few
+            # targets, summing a list is faster than numpy's sum.
+            if not isfinite(sum(x)) or (
+                n_t and not isfinite(sum(targets.ravel().tolist()) if few else targets.sum())
+            ):
                 bad = [
                     name for name, val in zip(_own_names(), own, strict=True) if not isfinite(val)
                 ]

@@ -160,7 +160,7 @@ class McapObserver:
         self.ch_gd = foxglove.Channel("/guidance", schema=GUIDANCE_SCHEMA, context=ctx_).base
         self.ch_scene = SceneUpdateChannel("/scene", context=ctx_)
 
-        self.trail: list[tuple[float, float, float]] = []
+        self.trail: list = []  # foxglove Point3 of the current trail segment
         self.trail_id = 0
         self.scene_every = scn.scene_every
         self.h = scn.step_s
@@ -229,26 +229,26 @@ class McapObserver:
 
     def _log_guidance(self, ev: GuidanceEvent) -> None:
         dec = ev.decision
-        d = ev.direction
-        known = [n for n, kn in zip(self.names, ev.known, strict=True) if kn]
+        d = ev.direction.tolist()
+        names = self.names
+        idx = [i for i, kn in enumerate(ev.known.tolist()) if kn]  # the targets it knew
         if dec is None:
-            status, conflicting, entries = "blind" if self.names else "clear", [], {}
+            status, conflicting, entries = "blind" if names else "clear", [], {}
         else:
-            idx = np.flatnonzero(ev.known)
             status = dec.status
-            conflicting = [self.names[idx[j]] for j in dec.conflicting]
+            conflicting = [names[idx[j]] for j in dec.conflicting]
             entries = {
-                self.names[idx[j]]: (float(v) if math.isfinite(v) else None)
-                for j, v in enumerate(np.asarray(dec.t_entry_s).tolist())
+                names[idx[j]]: (v if math.isfinite(v) else None)
+                for j, v in enumerate(np.asarray(dec.t_entry_s, dtype=float).tolist())
             }
         msg = {
             "mode": self.ctx.scenario.guidance_mode,
             "status": status,
-            "direction": [float(x) for x in d],
+            "direction": d,
             "heading_cmd_rad": math.atan2(d[1], d[0]),
-            "flight_path_cmd_rad": math.asin(max(-1.0, min(1.0, float(d[2])))),
+            "flight_path_cmd_rad": math.asin(max(-1.0, min(1.0, d[2]))),
             "conflicting": conflicting,
-            "known": known,
+            "known": [names[i] for i in idx],
             "t_entry_s": entries,
         }
         self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
@@ -296,73 +296,42 @@ class McapObserver:
     # -- the 3D scene ------------------------------------------------------------------
 
     def _scene_static(self) -> None:
-        from foxglove.messages import (
-            Color,
-            Pose,
-            Quaternion,
-            SceneEntity,
-            SceneUpdate,
-            SpherePrimitive,
-            Timestamp,
-            Vector3,
-        )
-
-        self._fg = __import__("foxglove.messages", fromlist=["x"])
+        fg = self._fg = __import__("foxglove.messages", fromlist=["x"])
+        # the parts every scene repeats, built once
+        self._sizes = [
+            fg.Vector3(x=2 * float(a[0]), y=2 * float(a[1]), z=2 * float(a[2]))
+            for a in self.ctx.semi_axes
+        ]
+        self._level = fg.Quaternion(w=1.0)
+        self._red = fg.Color(r=0.9, g=0.3, b=0.2, a=0.35)
+        self._blue = fg.Color(r=0.1, g=0.5, b=1.0, a=1.0)
         scn = self.ctx.scenario
-        ents = []
-        for i, tgt in enumerate(scn.targets):
-            s = self.ctx.semi_axes[i]
-            ents.append(
-                SceneEntity(
-                    timestamp=Timestamp(0, 0),
-                    frame_id="world",
-                    id=f"ellipsoid/{tgt.name}",
-                    spheres=[
-                        SpherePrimitive(
-                            pose=Pose(
-                                position=Vector3(
-                                    x=float(tgt.position[0]),
-                                    y=float(tgt.position[1]),
-                                    z=float(tgt.position[2]),
-                                ),
-                                orientation=Quaternion(w=1.0),
-                            ),
-                            size=Vector3(x=2 * float(s[0]), y=2 * float(s[1]), z=2 * float(s[2])),
-                            color=Color(r=0.9, g=0.3, b=0.2, a=0.35),
-                        )
-                    ],
+        zero = fg.Timestamp(0, 0)
+        ents = [self._ellipsoid(i, tgt.position, zero) for i, tgt in enumerate(scn.targets)]
+        self.ch_scene.log(fg.SceneUpdate(entities=ents), log_time=_ns(scn.start_s))
+
+    def _ellipsoid(self, i: int, position: np.ndarray, ts) -> object:
+        fg = self._fg
+        x, y, z = np.asarray(position, dtype=float)[:3].tolist()
+        return fg.SceneEntity(
+            timestamp=ts,
+            frame_id="world",
+            id=f"ellipsoid/{self.names[i]}",
+            spheres=[
+                fg.SpherePrimitive(
+                    pose=fg.Pose(position=fg.Vector3(x=x, y=y, z=z), orientation=self._level),
+                    size=self._sizes[i],
+                    color=self._red,
                 )
-            )
-        self.ch_scene.log(SceneUpdate(entities=ents), log_time=_ns(scn.start_s))
+            ],
+        )
 
     def _scene(self, t: float, own: np.ndarray, targets: np.ndarray) -> None:
         fg = self._fg
-        self.trail.append((float(own[0]), float(own[1]), float(own[2])))
+        x, y, z, _, _, _, psi, theta = own[:8].tolist()
+        self.trail.append(fg.Point3(x=x, y=y, z=z))
         ts = fg.Timestamp(*divmod(_ns(t), 1_000_000_000))
-        ents = []
-        for i, name in enumerate(self.names):
-            s = self.ctx.semi_axes[i]
-            p = targets[i]
-            ents.append(
-                fg.SceneEntity(
-                    timestamp=ts,
-                    frame_id="world",
-                    id=f"ellipsoid/{name}",
-                    spheres=[
-                        fg.SpherePrimitive(
-                            pose=fg.Pose(
-                                position=fg.Vector3(x=float(p[0]), y=float(p[1]), z=float(p[2])),
-                                orientation=fg.Quaternion(w=1.0),
-                            ),
-                            size=fg.Vector3(
-                                x=2 * float(s[0]), y=2 * float(s[1]), z=2 * float(s[2])
-                            ),
-                            color=fg.Color(r=0.9, g=0.3, b=0.2, a=0.35),
-                        )
-                    ],
-                )
-            )
-        psi, theta = float(own[6]), float(own[7])
+        ents = [self._ellipsoid(i, targets[i], ts) for i in range(len(self.names))]
         # Arrow along +x rotated by yaw psi then pitch -theta (z up, theta climb positive).
         cy, sy = math.cos(psi / 2), math.sin(psi / 2)
         cp, sp = math.cos(-theta / 2), math.sin(-theta / 2)
@@ -374,21 +343,17 @@ class McapObserver:
                 id="uav",
                 arrows=[
                     fg.ArrowPrimitive(
-                        pose=fg.Pose(
-                            position=fg.Vector3(x=float(own[0]), y=float(own[1]), z=float(own[2])),
-                            orientation=quat,
-                        ),
+                        pose=fg.Pose(position=fg.Vector3(x=x, y=y, z=z), orientation=quat),
                         shaft_length=300.0,
                         shaft_diameter=60.0,
                         head_length=150.0,
                         head_diameter=150.0,
-                        color=fg.Color(r=0.1, g=0.5, b=1.0, a=1.0),
+                        color=self._blue,
                     )
                 ],
             )
         )
         if len(self.trail) >= 2:
-            pts = [fg.Point3(x=a, y=b, z=c) for a, b, c in self.trail]
             ents.append(
                 fg.SceneEntity(
                     timestamp=ts,
@@ -396,10 +361,10 @@ class McapObserver:
                     id=f"trail/{self.trail_id}",
                     lines=[
                         fg.LinePrimitive(
-                            points=pts,
+                            points=self.trail,
                             thickness=3.0,
                             scale_invariant=True,
-                            color=fg.Color(r=0.1, g=0.5, b=1.0, a=1.0),
+                            color=self._blue,
                         )
                     ],
                 )

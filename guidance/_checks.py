@@ -39,6 +39,10 @@ def _as_float_array(x, name: str) -> np.ndarray:
 
 
 def _check_finite(a: np.ndarray, name: str) -> None:
+    # A finite sum means every element is finite (nan and inf propagate); only a sum
+    # that is not (an overflow, or a bad element) needs the element-wise test.
+    if a.size <= 64 and math.isfinite(sum(a.ravel().tolist())):
+        return
     if not np.isfinite(a).all():
         raise ValueError(f"{name} must be finite (no nan or inf), got {a!r}")
 
@@ -114,7 +118,7 @@ def as_positive_scalar(x, name: str, *, allow_inf: bool = False) -> float:
         f = float(x)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{name} must be a positive number, got {x!r}") from exc
-    if np.isnan(f) or f <= 0.0 or (np.isinf(f) and not allow_inf):
+    if math.isnan(f) or f <= 0.0 or (math.isinf(f) and not allow_inf):
         accepted = "a positive number or inf" if allow_inf else "a finite positive number"
         raise ValueError(f"{name} must be {accepted}, got {x!r}")
     return f
