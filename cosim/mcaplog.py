@@ -257,7 +257,7 @@ class McapObserver:
         m = trace.n
         t = trace.t[:m]
         own = trace.own[:m]
-        times = [_ns(x) for x in t.tolist()]
+        times = np.rint(t * 1e9).astype(np.int64).tolist()  # = _ns of each, vectorised
         rows = OWN.empty(m)
         rows["t"] = t
         for j, f in enumerate(OWN.floats[1:]):
