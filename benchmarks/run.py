@@ -5,18 +5,25 @@ Cases, each the median of ``--repeat`` runs (15,000 steps of 10 ms):
 - ``cosim``: `cosim.run.run_scenario` on scenarios/pairwise.yaml with guidance, tracker
   and the full MCAP log (every topic);
 - ``cosim, no log``: the same without the MCAP observer;
+- ``cosim, guidance off``: the same with the full log but guidance mode off (the UAV
+  flies straight): what the master, the tracker and the log cost without guidance;
 - ``simulate_fmu``: bare ``fmpy.simulate_fmu`` on the same built-in FMU for the same
   steps, with the same parameters and recording the same 16 outputs (no controller);
 - ``libcosim + controller``: libcosimpy steps the same FMU one step at a time and the same
   Python guidance and tracker run between its steps (the master with a libcosim-backed
   plant, no log).
 
-It also prints the per-step cost of each phase of the cosim run (median over steps, from
-the run's own ``/timing`` topic) next to the raw ctypes floor of the same FMU calls.
+The cases take turns (one run of each per round, ``--repeat`` rounds), so a change in the
+machine's speed during the benchmark (it is shared) reaches every case alike.
+
+It also prints the per-step cost of each phase of the cosim run (median and mean over
+steps, from the run's own ``/timing`` topic) next to the raw ctypes floor of the same FMU
+calls, and the time guidance alone takes in the run against simulate_fmu's.
 Then the cost against the number of targets (1, 4 and 16, guidance in exact mode; the
 extra targets are seeded around the pairwise track, all within the look-ahead's reach
-so that guidance considers every one) and the start-up of ``cosim run`` in a fresh
-process (imports, cached FMU and gains, instantiate, one step, log closed).
+so that guidance considers every one), the start-up of ``cosim run`` in a fresh process
+(imports, cached FMU and gains, instantiate, one step, log closed) and the same first run
+with an empty cache (the FMU is built and the gains designed).
 Run: ``python benchmarks/run.py [--repeat 5]``.
 """
 
@@ -37,7 +44,7 @@ sys.path.insert(0, str(ROOT))
 from cosim.logread import read_log  # noqa: E402
 from cosim.plantsys import OWN_ROLES, builtin_parameters  # noqa: E402
 from cosim.run import run_scenario  # noqa: E402
-from cosim.scenario import load_scenario  # noqa: E402
+from cosim.scenario import load_scenario, parse_scenario  # noqa: E402
 from cosim.slaves import target_output_names  # noqa: E402
 from plant.build import build_fmu  # noqa: E402
 
@@ -96,12 +103,18 @@ class LibcosimPlant:
 
 
 def median_time(fn, repeat: int) -> float:
-    times = []
+    return median_times({"": fn}, repeat)[""]
+
+
+def median_times(cases: dict, repeat: int) -> dict[str, float]:
+    """Median wall time of each case, the cases taking turns round by round."""
+    times: dict[str, list[float]] = {name: [] for name in cases}
     for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+        for name, fn in cases.items():
+            start = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - start)
+    return {name: statistics.median(t) for name, t in times.items()}
 
 
 def simulate_fmu_case(fmu: pathlib.Path, scn) -> None:
@@ -146,8 +159,6 @@ def many_targets(scn_path: pathlib.Path, n: int, seed: int = 1):
     """The pairwise scenario with ``n`` targets: target1 and n - 1 seeded extra ones."""
     import yaml
 
-    from cosim.scenario import parse_scenario
-
     data = yaml.safe_load(scn_path.read_text())
     rng = np.random.default_rng(seed)
     own_p = np.array(data["ownship"]["position_m"], float)
@@ -170,8 +181,10 @@ def many_targets(scn_path: pathlib.Path, n: int, seed: int = 1):
     return parse_scenario(data, origin=f"{scn_path} with {n} targets")
 
 
-def startup_time(repeat: int) -> float:
-    """Median wall time of `cosim run` on a one-step pairwise run in a fresh process."""
+def startup_time(repeat: int, cold: bool = False) -> float:
+    """Median wall time of `cosim run` on a one-step pairwise run in a fresh process:
+    with the FMU and the gains cached, or (``cold``) with an empty cache each time."""
+    import os
     import subprocess
 
     text = SCENARIO.read_text().replace("duration_s: 150", "duration_s: 0.01")
@@ -181,7 +194,15 @@ def startup_time(repeat: int) -> float:
         cmd = [sys.executable, "-m", "cosim.cli", "run", str(path), "--log-dir", tmp]
         cmd.append("--no-progress")
         subprocess.run(cmd, check=True, capture_output=True)  # caches warm
-        return median_time(lambda: subprocess.run(cmd, check=True, capture_output=True), repeat)
+        if not cold:
+            return median_time(lambda: subprocess.run(cmd, check=True, capture_output=True), repeat)
+
+        def first_run():
+            with tempfile.TemporaryDirectory() as cache:
+                env = dict(os.environ, XDG_CACHE_HOME=cache)
+                subprocess.run(cmd, check=True, capture_output=True, env=env)
+
+        return median_time(first_run, repeat)
 
 
 def main() -> None:
@@ -199,30 +220,31 @@ def main() -> None:
     def cosim_logged():
         last["result"] = run_scenario(scn, log_dir=tmp)
 
-    t_cosim = median_time(cosim_logged, args.repeat)
-    t_nolog = median_time(lambda: run_scenario(scn, log=False), args.repeat)
-    t_sim = median_time(lambda: simulate_fmu_case(fmu, scn), args.repeat)
+    straight = parse_scenario(
+        SCENARIO.read_text(), origin=str(SCENARIO), overrides={"guidance.mode": "off"}
+    )
+    cases = {
+        "cosim (full MCAP log)": cosim_logged,
+        "cosim, no log": lambda: run_scenario(scn, log=False),
+        "cosim, guidance off": lambda: run_scenario(straight, log_dir=tmp),
+        "fmpy.simulate_fmu": lambda: simulate_fmu_case(fmu, scn),
+    }
     try:
         import libcosimpy  # noqa: F401
 
-        t_lc = median_time(
-            lambda: run_scenario(
-                scn, log=False, plant=LibcosimPlant(fmu, len(scn.targets), scn.step_s)
-            ),
-            args.repeat,
+        cases["libcosim + controller"] = lambda: run_scenario(
+            scn, log=False, plant=LibcosimPlant(fmu, len(scn.targets), scn.step_s)
         )
     except ImportError:
-        t_lc = float("nan")
+        pass
+    times = median_times(cases, args.repeat)
+    t_cosim, t_sim = times["cosim (full MCAP log)"], times["fmpy.simulate_fmu"]
+    t_lc = times.get("libcosim + controller", float("nan"))
 
     n = scn.n_steps
     print(f"pairwise: {n} steps of {scn.step_s * 1e3:g} ms, median of {args.repeat} runs")
     print(f"{'case':<28} {'wall s':>8} {'us/step':>8} {'vs simulate_fmu':>16}")
-    for name, t in (
-        ("cosim (full MCAP log)", t_cosim),
-        ("cosim, no log", t_nolog),
-        ("fmpy.simulate_fmu", t_sim),
-        ("libcosim + controller", t_lc),
-    ):
+    for name, t in times.items():
         print(f"{name:<28} {t:8.3f} {t / n * 1e6:8.1f} {t / t_sim:15.2f}x")
     print(f"libcosim + controller / cosim (full log): {t_lc / t_cosim:.2f}x")
 
@@ -232,6 +254,11 @@ def main() -> None:
         print(f"  {key:<14} median {np.median(col):7.2f}   mean {np.mean(col):7.2f}")
     floor = ctypes_floor(fmu, n, scn.step_s, 16)
     print(f"  raw ctypes floor (set 2, doStep, get 16): {floor:.2f} us/step")
+    t_guidance = float(np.sum(log.timing["guidance_us"])) * 1e-6
+    print(
+        f"  guidance alone: {t_guidance:.3f} s in the logged run = {t_guidance / t_sim:.2f}x "
+        "simulate_fmu's whole run"
+    )
 
     print("\ncost against the number of targets (exact mode, full log):")
     head = ("targets", "wall s", "us/step", "guidance us/call", "vs 1 target")
@@ -252,7 +279,9 @@ def main() -> None:
 
     print(
         f"\ncosim run start-up (fresh process, one step, log written): "
-        f"{startup_time(args.repeat):.2f} s median of {args.repeat}"
+        f"{startup_time(args.repeat):.2f} s median of {args.repeat}; "
+        f"first run with an empty cache (FMU build, gains design): "
+        f"{startup_time(args.repeat, cold=True):.2f} s"
     )
 
 
