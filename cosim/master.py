@@ -289,9 +289,13 @@ class Master:
         scn = self.scn
         plant = self.plant
         plant.setup(scn)
-        ctx = self.context()
-        for obs in self.observers:
-            obs.simulation_initialized(ctx)
+        try:
+            ctx = self.context()
+            for obs in self.observers:
+                obs.simulation_initialized(ctx)
+        except BaseException:  # e.g. the log file cannot be created: no run, no leftovers
+            plant.terminate()
+            raise
         status, error = "complete", None
         try:
             self._loop()

@@ -37,6 +37,7 @@ import yaml
 
 import guidance
 from cosim.codec import CdrLayout
+from cosim.errors import InputError
 from cosim.master import PHASES, GuidanceEvent, RunContext, Trace
 
 _UNITS = (
@@ -112,9 +113,12 @@ def versions() -> dict[str, str]:
 
 
 def new_log_path(log_dir: str | pathlib.Path, scenario: str) -> pathlib.Path:
-    """A fresh file name ``<scenario>-<UTC time>.mcap`` that does not exist yet."""
+    """A fresh file name ``<scenario>-<UTC time>.mcap`` that does not exist yet.
+
+    Nothing is created here: the observer creates the folder and the file when the run
+    starts, so a run refused before its first step leaves nothing behind.
+    """
     log_dir = pathlib.Path(log_dir)
-    log_dir.mkdir(parents=True, exist_ok=True)
     stamp = _dt.datetime.now(_dt.UTC).strftime("%Y%m%dT%H%M%SZ")
     base = f"{scenario}-{stamp}"
     path = log_dir / f"{base}.mcap"
@@ -145,7 +149,11 @@ class McapObserver:
         self.names = ctx.target_names
         self.context = foxglove.Context()
         # Exclusive create: never overwrite an existing log.
-        self._file = open(self.path, "xb")
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._file = open(self.path, "xb")
+        except OSError as exc:
+            raise InputError(f"{self.path}: cannot create the log file ({exc})") from None
         self.writer = foxglove.open_mcap(self._file, context=self.context)
         ctx_ = self.context
 

@@ -183,7 +183,7 @@ def run_scenario(
         try:
             path = new_log_path(log_dir, scn.name)
         except OSError as exc:
-            raise InputError(f"{log_dir}: cannot create the log folder ({exc})") from None
+            raise InputError(f"{log_dir}: cannot use the log folder ({exc})") from None
         summary.log_path = str(path)
         writer = McapObserver(path, summary=summary)
         obs.append(writer)

@@ -304,9 +304,11 @@ def test_a_map_without_the_start_state_is_refused_at_setup(tmp_path, ned_aircraf
     data = ned_map()
     del data["initial"]
     scn = byo_scenario(PAIRWISE, ned_aircraft_fmu, write_map(tmp_path, data))
+    logs = tmp_path / "new" / "logs"
     with pytest.raises(InputError, match="does not start where the scenario does") as exc:
-        run_scenario(scn)
+        run_scenario(scn, log_dir=logs)
     assert "own UAV (NedAircraft.fmu): starts at" in str(exc.value)
+    assert not (tmp_path / "new").exists()  # refused before the first step: no log folder
 
 
 def test_a_map_without_targets_for_the_scenario_is_refused(tmp_path, ned_aircraft_fmu):
