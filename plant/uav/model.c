@@ -57,14 +57,24 @@ static const char *const TARGET_FIELD_NAMES[NUM_TARGET_FIELDS] = {
     "active", "x0", "y0", "z0", "vx0", "vy0", "vz0", "a", "b", "c",
     "x", "y", "z", "vx", "vy", "vz"};
 
-/* What a value reference names: kind, type and a printable name. */
+/* What a value reference names: kind, type and where its name comes from. */
 typedef struct {
     Kind kind;
     bool isBoolean;
-    int target; /* 0-based slot, or -1 for an own-UAV variable */
-    int field;  /* TargetField, or -1 */
-    char name[32];
+    int target;           /* 0-based slot, or -1 for an own-UAV variable */
+    int field;            /* TargetField, or -1 */
+    const char *own_name; /* own-UAV variables: the name; targets: NULL */
 } VariableInfo;
+
+/* The printable name, written into buf when it must be formatted (a target's variable).
+   Only error messages need it, so lookup() does not format it on every get and set. */
+static const char *variable_name(const VariableInfo *info, char *buf, size_t size) {
+    if (info->own_name != NULL) {
+        return info->own_name;
+    }
+    snprintf(buf, size, "target%d_%s", info->target + 1, TARGET_FIELD_NAMES[info->field]);
+    return buf;
+}
 
 static bool lookup(unsigned vr, VariableInfo *info) {
     size_t i;
@@ -74,7 +84,7 @@ static bool lookup(unsigned vr, VariableInfo *info) {
             info->isBoolean = OWN[i].isBoolean;
             info->target = -1;
             info->field = -1;
-            snprintf(info->name, sizeof(info->name), "%s", OWN[i].name);
+            info->own_name = OWN[i].name;
             return true;
         }
     }
@@ -86,8 +96,7 @@ static bool lookup(unsigned vr, VariableInfo *info) {
             info->field = (int)field;
             info->kind = field >= tf_x ? KindOutput : KindParameter;
             info->isBoolean = field == tf_active;
-            snprintf(info->name, sizeof(info->name), "target%d_%s", info->target + 1,
-                     TARGET_FIELD_NAMES[field]);
+            info->own_name = NULL;
             return true;
         }
     }
@@ -194,7 +203,6 @@ static double wrap_pi(double angle) {
 }
 
 static double own_output(const ModelData *M, unsigned vr) {
-    const double vh = M->V * cos(M->theta);
     if (!M->ownship_active) {
         return 0.0;
     }
@@ -202,13 +210,13 @@ static double own_output(const ModelData *M, unsigned vr) {
     case vr_x: return M->x;
     case vr_y: return M->y;
     case vr_z: return M->z;
-    case vr_vx: return vh * cos(M->psi);
-    case vr_vy: return vh * sin(M->psi);
+    case vr_vx: return M->V * cos(M->theta) * cos(M->psi);
+    case vr_vy: return M->V * cos(M->theta) * sin(M->psi);
     case vr_vz: return M->V * sin(M->theta);
     case vr_psi: return wrap_pi(M->psi);
     case vr_theta: return M->theta;
     case vr_phi: return M->phi;
-    case vr_V_H: return vh;
+    case vr_V_H: return M->V * cos(M->theta); /* the horizontal speed */
     default: return 0.0; /* not reached: lookup() vetted vr */
     }
 }
@@ -273,15 +281,16 @@ Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value) 
 
 /* Checks common to both types: may this variable be set now? */
 static Status check_settable(const ModelInstance *comp, const VariableInfo *info) {
+    char name[32];
     if (info->kind == KindOutput || info->kind == KindIndependent) {
-        logError(comp, "%s is %s and cannot be set.", info->name,
+        logError(comp, "%s is %s and cannot be set.", variable_name(info, name, sizeof(name)),
                  info->kind == KindOutput ? "an output" : "the independent variable");
         return Error;
     }
     if (info->kind == KindParameter && comp->mode != ModeInstantiated &&
         comp->mode != ModeInitialization) {
         logError(comp, "%s is a fixed parameter: set it before exiting initialization mode.",
-                 info->name);
+                 variable_name(info, name, sizeof(name)));
         return Error;
     }
     return OK;
@@ -298,7 +307,9 @@ Status model_set_float64(ModelInstance *comp, unsigned vr, double value) {
         return Error;
     }
     if (!isfinite(value)) {
-        logError(comp, "%s = %g is not allowed: values must be finite.", info.name, value);
+        char name[32];
+        logError(comp, "%s = %g is not allowed: values must be finite.",
+                 variable_name(&info, name, sizeof(name)), value);
         return Error;
     }
     if (vr == vr_theta_com && !(fabs(value) < HALF_PI)) {
