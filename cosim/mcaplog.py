@@ -14,7 +14,7 @@ JSON with a JSON Schema, ``/scene`` is Foxglove's own SceneUpdate:
 ``/timing``          every step: wall-clock microseconds of each phase of the step
 ``/scene``           foxglove.SceneUpdate: the ellipsoids, the UAV and its trail (3D panel)
 
-It is a batch observer: the master hands it its `Trace` of recent steps (100 at a time),
+It is a batch observer: the master hands it its `Trace` of recent steps (500 at a time),
 whose rows are computed and written together (the conflict data and miss distances
 vectorised); the writer is flushed every ``flush_every`` steps so a killed run leaves
 every finished chunk readable.
