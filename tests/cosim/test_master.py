@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from cosim.errors import RunError
-from cosim.master import DataLink, Master, predicted_entries
+from cosim.master import TRACE_ROWS, DataLink, Master, predicted_entries
 from cosim.plantsys import python_plant
 from cosim.run import run_scenario, scenario_gains
 from cosim.scenario import load_scenario, parse_scenario
@@ -68,6 +68,96 @@ def test_observers_see_every_step_with_exact_times():
     assert rec.k == list(range(scn.n_steps + 1))
     # t = t0 + k*h exactly, never a running sum
     assert rec.t == [2.0 + k * 0.05 for k in range(scn.n_steps + 1)]
+
+
+class Batches:
+    """A batch observer: keeps a copy of every trace it is handed."""
+
+    def __init__(self):
+        self.calls = []
+        self.rows = []  # (k, t, own, targets, cmd, late_us) of every row handed over
+        self.events = []
+
+    def simulation_initialized(self, ctx):
+        self.calls.append("init")
+
+    def steps_complete(self, trace):
+        self.calls.append(("batch", trace.k0, trace.n, trace.final))
+        for i in range(trace.n):
+            self.rows.append(
+                (
+                    trace.k0 + i,
+                    float(trace.t[i]),
+                    trace.own[i].copy(),
+                    trace.targets[i].copy(),
+                    trace.cmd[i].copy(),
+                    float(trace.late_us[i]),
+                )
+            )
+        self.events.extend((ev.k, ev.decision is None) for ev in trace.guidance)
+
+    def simulation_finished(self, status, error):
+        self.calls.append(("finished", status))
+
+
+class Steps(Recorder):
+    """A per-step observer that keeps the records, and marks late_us as a pacer would."""
+
+    def __init__(self, stop_at=None):
+        super().__init__(stop_at)
+        self.records = []
+
+    def step_complete(self, rec):
+        rec.late_us = 1000.0 + rec.k
+        self.records.append(
+            (rec.k, rec.t, rec.own.copy(), rec.targets.copy(), (rec.phi_com, rec.theta_com))
+        )
+        super().step_complete(rec)
+
+
+def test_batch_observers_get_every_step_once_in_order_as_the_records_were():
+    text = BASE.replace("guidance: {mode: off}", "guidance: {mode: exact, rate_hz: 5}")
+    text = text.replace("duration_s: 5,", "duration_s: 60,")  # 1,201 steps: three batches
+    steps, batches = Steps(), Batches()
+    scn, _, master = _master(text, [steps, batches])
+    assert master.run() == "complete"
+    n = scn.n_steps + 1
+    assert [r[0] for r in batches.rows] == list(range(n))  # each step once, in order
+    for (k, t, own, tg, cmd), (kb, tb, ownb, tgb, cmdb, late) in zip(
+        steps.records, batches.rows, strict=True
+    ):
+        assert (k, t) == (kb, tb)
+        np.testing.assert_array_equal(own, ownb)
+        np.testing.assert_array_equal(tg, tgb)
+        if k < n - 1:  # the final state has no command of its own
+            assert tuple(cmdb) == cmd
+        assert late == 1000.0 + k  # what the per-step observer before it wrote
+    # handed over in full batches and a last, final one; then told the end once
+    sizes = [c[2] for c in batches.calls if c[0] == "batch"]
+    assert sizes == [TRACE_ROWS, TRACE_ROWS, n - 2 * TRACE_ROWS]
+    assert [c[3] for c in batches.calls[1:-1]] == [False, False, True]
+    assert batches.calls[0] == "init" and batches.calls[-1] == ("finished", "complete")
+    # step 0 and every guidance update (5 Hz at 0.05 s steps: every 4 steps, not the final)
+    assert [k for k, _ in batches.events] == list(range(0, n - 1, 4))
+
+
+def test_a_fault_hands_over_the_steps_completed_before_it():
+    batches = Batches()
+    _scn, plant, master = _master(BASE, [batches])
+    plant.slave.fail_at = 3.0
+    with pytest.raises(RunError):
+        master.run()
+    ks = [r[0] for r in batches.rows]
+    assert ks == list(range(len(ks))) and 2.0 + ks[-1] * 0.05 < 3.0 <= 2.0 + (ks[-1] + 1) * 0.05
+    assert batches.calls[-1] == ("finished", "failed")
+
+
+def test_an_interrupt_after_a_step_keeps_that_step_for_batch_observers():
+    steps, batches = Steps(stop_at=10), Batches()
+    _scn, _, master = _master(BASE, [batches, steps])
+    steps.master = master
+    assert master.run() == "interrupted"
+    assert [r[0] for r in batches.rows] == list(range(11))
 
 
 def test_straight_flight_with_guidance_off_is_exact():
