@@ -9,6 +9,11 @@ Logs are paired by scenario name (the file name without its UTC time stamp). For
 pair every message of every topic is compared, log time and bytes, except the wall-clock
 topic ``/timing`` (no other topic carries wall-clock time). Exit code 0 when all pairs
 agree, 1 otherwise.
+
+One difference in bytes is not one in results: the sign and payload bits of a NaN
+("none", in ``t_entry_s`` and ``t_exit_s``). CDR messages whose bytes differ are decoded
+with their layout and compared again with every NaN made the same; a pair that agrees
+only that way is reported as "same (NaN bits differ)".
 """
 
 from __future__ import annotations
@@ -17,37 +22,62 @@ import pathlib
 import re
 import sys
 
+import numpy as np
 from mcap.reader import make_reader
 
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from cosim.mcaplog import CONTROL, OWN, TARGET  # noqa: E402
+
 SKIP = {"/timing"}
+LAYOUTS = {layout.name: layout for layout in (OWN, CONTROL, TARGET)}
 
 
-def messages(path: pathlib.Path) -> dict[str, list[tuple[int, bytes]]]:
-    out: dict[str, list[tuple[int, bytes]]] = {}
+def messages(path: pathlib.Path) -> dict[str, list[tuple[int, bytes, str]]]:
+    out: dict[str, list[tuple[int, bytes, str]]] = {}
     with open(path, "rb") as f:
-        for _schema, channel, msg in make_reader(f).iter_messages(log_time_order=True):
+        for schema, channel, msg in make_reader(f).iter_messages(log_time_order=True):
             if channel.topic not in SKIP:
-                out.setdefault(channel.topic, []).append((msg.log_time, msg.data))
+                name = schema.name if schema is not None else ""
+                out.setdefault(channel.topic, []).append((msg.log_time, msg.data, name))
     return out
+
+
+def same_but_nan_bits(a: bytes, b: bytes, schema: str) -> bool:
+    """Whether two CDR messages agree once every NaN is the same NaN."""
+    layout = LAYOUTS.get(schema)
+    if layout is None or len(a) != len(b) or len(a) != layout.dtype.itemsize:
+        return False
+    x, y = (np.frombuffer(m, dtype=layout.dtype).copy() for m in (a, b))
+    for f in layout.floats:
+        x[f] = np.where(np.isnan(x[f]), np.nan, x[f])
+        y[f] = np.where(np.isnan(y[f]), np.nan, y[f])
+    return x.tobytes() == y.tobytes()
 
 
 def scenario_of(path: pathlib.Path) -> str:
     return re.sub(r"[-_]\d{8}T\d{6}.*$", "", path.stem)
 
 
-def compare(old: pathlib.Path, new: pathlib.Path) -> list[str]:
+def compare(old: pathlib.Path, new: pathlib.Path) -> tuple[list[str], int]:
+    """The differences between two logs, and how many messages differ in NaN bits only."""
     a, b = messages(old), messages(new)
-    problems = []
+    problems, nan_only = [], 0
     for topic in sorted(set(a) | set(b)):
         ma, mb = a.get(topic, []), b.get(topic, [])
         if len(ma) != len(mb):
             problems.append(f"{topic}: {len(ma)} messages before, {len(mb)} after")
             continue
         for i, (x, y) in enumerate(zip(ma, mb, strict=True)):
-            if x != y:
-                problems.append(f"{topic}: message {i} (log time {x[0]} ns) differs")
-                break
-    return problems
+            if x == y:
+                continue
+            if x[0] == y[0] and x[2] == y[2] and same_but_nan_bits(x[1], y[1], x[2]):
+                nan_only += 1
+                continue
+            problems.append(f"{topic}: message {i} (log time {x[0]} ns) differs")
+            break
+    return problems, nan_only
 
 
 def main(argv: list[str]) -> int:
@@ -62,8 +92,11 @@ def main(argv: list[str]) -> int:
             print(f"{name}: only in {'the old' if name in old else 'the new'} folder")
             bad += 1
             continue
-        problems = compare(old[name], new[name])
-        print(f"{name}: {'same' if not problems else 'DIFFERENT'}")
+        problems, nan_only = compare(old[name], new[name])
+        verdict = "DIFFERENT" if problems else "same"
+        if nan_only and not problems:
+            verdict += f" ({nan_only} messages differ in NaN bits only)"
+        print(f"{name}: {verdict}")
         for p in problems:
             print(f"  {p}")
         bad += bool(problems)

@@ -285,20 +285,30 @@ class McapObserver:
         rows["total_us"] = tm.sum(axis=1)
         rows["late_us"] = trace.late_us[:m]
         _log_rows(self.ch_tm.log, rows, times)
+        if not self.ch_tg:
+            return
+        # every target's conflict data and miss distance in one vectorised call each
+        # (each row is computed on its own: the same values as one target at a time)
+        tg = trace.targets[:m]  # (m, N, 6)
+        axes = self.ctx.semi_axes  # (N, 3)
+        r = own[:, None, :3] - tg[:, :, :3]
+        v = own[:, None, 3:6] - tg[:, :, 3:]
+        shape = r.shape[:2]
+        cd = guidance.conflicts(
+            r.reshape(-1, 3), v.reshape(-1, 3), np.broadcast_to(axes, r.shape).reshape(-1, 3)
+        )
+        cols = {f: getattr(cd, f).reshape(shape) for f in _CONFLICT_FIELDS}
+        for f in ("t_entry", "t_exit"):  # "none": one NaN, whichever path made it
+            cols[f] = np.where(np.isnan(cols[f]), np.nan, cols[f])
+        miss = guidance.miss_distance(own[:, None, :3], tg[:, :, :3], axes)  # (m, N)
         for i, ch in enumerate(self.ch_tg):
-            tg = trace.targets[:m, i, :]
-            axes = self.ctx.semi_axes[i]
-            r = own[:, :3] - tg[:, :3]
-            v = own[:, 3:6] - tg[:, 3:]
-            cd = guidance.conflicts(r, v, np.broadcast_to(axes, r.shape))
             rows = TARGET.empty(m)
             for j, f in enumerate(("x", "y", "z", "vx", "vy", "vz")):
-                rows[f] = tg[:, j]
-            rows["A"], rows["B"], rows["C"] = cd.A, cd.B, cd.C
-            rows["t_entry_s"], rows["t_exit_s"] = cd.t_entry, cd.t_exit
-            rows["miss_distance_m"] = guidance.miss_distance(own[:, :3], tg[:, :3], axes)
+                rows[f] = tg[:, i, j]
+            for f, name in _CONFLICT_FIELDS.items():
+                rows[name] = cols[f][:, i]
+            rows["miss_distance_m"] = miss[:, i]
             rows["known"] = trace.known[:m, i]
-            rows["upcoming"], rows["conflict"] = cd.upcoming, cd.conflict
             _log_rows(ch.log, rows, times)
 
     # -- the 3D scene ------------------------------------------------------------------
@@ -406,6 +416,18 @@ class McapObserver:
             self.writer.close()
             self._file.close()
             self.writer = None
+
+
+# ConflictArrays fields -> /targets/<name> fields
+_CONFLICT_FIELDS = {
+    "A": "A",
+    "B": "B",
+    "C": "C",
+    "t_entry": "t_entry_s",
+    "t_exit": "t_exit_s",
+    "upcoming": "upcoming",
+    "conflict": "conflict",
+}
 
 
 def _ns(t: float) -> int:

@@ -19,7 +19,14 @@ import pytest
 
 from cosim.errors import InputError
 from cosim.logread import read_log
-from cosim.master import PHASES, RunContext, StepRecord, TraceRecorder, predicted_entries
+from cosim.master import (
+    PHASES,
+    TRACE_ROWS,
+    RunContext,
+    StepRecord,
+    TraceRecorder,
+    predicted_entries,
+)
 from cosim.scenario import load_scenario, parse_scenario
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -203,6 +210,25 @@ def test_finished_log_round_trips_every_column(finished, full):
     np.testing.assert_allclose(log.timing["observers_us"], (6000 + k % 7) / 1000)
     phases = sum(log.timing[f"{p}_us"] for p in PHASES)
     np.testing.assert_allclose(log.timing["total_us"], phases)
+
+
+def test_none_is_one_nan_in_the_target_topics(tmp_path):
+    """t_entry_s / t_exit_s "none" has one bit pattern, whichever code path computed it:
+    guidance.conflicts works in plain floats for a few rows (here the last batch, one
+    step) and in numpy for many, where a NaN's sign follows the closing rate's."""
+    path = tmp_path / "miss.mcap"  # 3 km east: the line misses both regions, passing them
+    write_log(path, "two_targets.yaml", offset=(3e3, 0, 0))
+    log = read_log(path)
+    assert log.steps % TRACE_ROWS == 1  # the last batch is one step
+    for name in log.target_names:
+        closing = log.targets[name]["B"] <= 0.0
+        assert closing.any() and not closing.all()  # closing, then opening
+    canonical = np.array(np.nan).view(np.uint64)
+    for name in log.target_names:
+        for field in ("t_entry_s", "t_exit_s"):
+            col = log.targets[name][field]
+            assert np.isnan(col).all(), (name, field)
+            assert (col.view(np.uint64) == canonical).all(), (name, field)
 
 
 def test_finished_log_keeps_guidance_metadata_and_attachments(finished, full):
