@@ -171,7 +171,6 @@ class McapObserver:
         self.trail: list = []  # foxglove Point3 of the current trail segment
         self.trail_id = 0
         self.scene_every = scn.scene_every
-        self.h = scn.step_s
         self.steps_since_flush = 0
 
         now_ns = time.time_ns()
@@ -298,8 +297,6 @@ class McapObserver:
             r.reshape(-1, 3), v.reshape(-1, 3), np.broadcast_to(axes, r.shape).reshape(-1, 3)
         )
         cols = {f: getattr(cd, f).reshape(shape) for f in _CONFLICT_FIELDS}
-        for f in ("t_entry", "t_exit"):  # "none": one NaN, whichever path made it
-            cols[f] = np.where(np.isnan(cols[f]), np.nan, cols[f])
         miss = guidance.miss_distance(own[:, None, :3], tg[:, :, :3], axes)  # (m, N)
         for i, ch in enumerate(self.ch_tg):
             rows = TARGET.empty(m)

@@ -208,8 +208,12 @@ def _conflicts(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -> Conf
     t1 = q / A
     t2 = C / q
     t_closest = -B / A
+    # No real root (D < 0): the NaN of `_roots_scalar`; sqrt's NaN carries a sign bit,
+    # which would make the bytes of "none" depend on which path computed it.
     lo = np.minimum(t1, t2)
+    lo = np.where(np.isnan(lo), np.nan, lo)
     hi = np.maximum(t1, t2)
+    hi = np.where(np.isnan(hi), np.nan, hi)
     moving = A > 0.0
     if moving.all() and q.all():  # the usual case: no special values
         hit = (Dz > 0.0) & (hi > 0.0) & (lo <= look)

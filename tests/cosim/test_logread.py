@@ -215,7 +215,7 @@ def test_finished_log_round_trips_every_column(finished, full):
 def test_none_is_one_nan_in_the_target_topics(tmp_path):
     """t_entry_s / t_exit_s "none" has one bit pattern, whichever code path computed it:
     guidance.conflicts works in plain floats for a few rows (here the last batch, one
-    step) and in numpy for many, where a NaN's sign follows the closing rate's."""
+    step) and in numpy for many, where sqrt's NaN would carry the closing rate's sign."""
     path = tmp_path / "miss.mcap"  # 3 km east: the line misses both regions, passing them
     write_log(path, "two_targets.yaml", offset=(3e3, 0, 0))
     log = read_log(path)
