@@ -28,7 +28,7 @@ from mcap.reader import make_reader
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from cosim.mcaplog import CONTROL, OWN, TARGET  # noqa: E402
+from cosim.log.layouts import CONTROL, OWN, TARGET  # noqa: E402
 
 SKIP = {"/timing"}
 LAYOUTS = {layout.name: layout for layout in (OWN, CONTROL, TARGET)}

@@ -41,11 +41,14 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from cosim.logread import read_log  # noqa: E402
-from cosim.plantsys import OWN_ROLES, builtin_parameters  # noqa: E402
+from cosim.log.reader import read_log  # noqa: E402
 from cosim.run import run_scenario  # noqa: E402
 from cosim.scenario import load_scenario, parse_scenario  # noqa: E402
-from cosim.slaves import target_output_names  # noqa: E402
+from cosim.slaves.base import (  # noqa: E402
+    OWN_ROLES,
+    builtin_parameters,
+    target_output_names,
+)
 from plant.build import build_fmu  # noqa: E402
 
 SCENARIO = ROOT / "scenarios" / "pairwise.yaml"
@@ -135,7 +138,7 @@ def simulate_fmu_case(fmu: pathlib.Path, scn) -> None:
 
 def ctypes_floor(fmu: pathlib.Path, steps: int, h: float, n_out: int) -> float:
     """Microseconds per step of the bare C calls (set 2, doStep, get n_out) via ctypes."""
-    from cosim.slaves import FMUSlave
+    from cosim.slaves.fmu import FMUSlave
 
     scn = load_scenario(SCENARIO)
     slave = FMUSlave(fmu)

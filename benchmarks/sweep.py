@@ -43,8 +43,8 @@ def run_once(encounters, n_workers: int, batch: int | None) -> tuple[float, list
     """Wall time of one run of ``encounters`` on a fresh cluster, and per-case times."""
     from distributed import Client, LocalCluster
 
-    from cosim.encounters import run_encounters
-    from cosim.sweep import read_table
+    from cosim.studies.encounters import run_encounters
+    from cosim.studies.table import read_table
 
     with (
         LocalCluster(
@@ -71,7 +71,7 @@ def run_once(encounters, n_workers: int, batch: int | None) -> tuple[float, list
 
 
 def main(argv: list[str] | None = None) -> int:
-    from cosim.encounters import KINDS, EncounterConfig, generate_many
+    from cosim.studies.encounters import KINDS, EncounterConfig, generate_many
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=1000)

@@ -2,7 +2,7 @@
 
 Nothing but the ``.mcap`` file is needed: the scenario text is attached to the log
 (``scenario.yaml``) and gives the semi-axes and the nominal path; the JSON topics give
-the trajectory (:mod:`cosim.logread`). The summary is computed by the same functions a
+the trajectory (:mod:`cosim.log.reader`). The summary is computed by the same functions a
 run uses (:func:`cosim.summary.outcome_from_arrays`, :func:`cosim.summary.path_deviation`),
 so a log of a finished run gives back the result that run returned.
 
@@ -26,9 +26,18 @@ import pathlib
 import numpy as np
 
 from cosim.errors import InputError
-from cosim.logread import RunLog, read_log
-from cosim.scenario import Scenario, parse_scenario
+from cosim.log.reader import RunLog, read_log
+from cosim.scenario import Scenario, parse_scenario, predicted_entries
 from cosim.summary import RunResult, outcome_from_arrays, path_deviation
+
+__all__ = [
+    "FIGURE_DPI",
+    "analyze_log",
+    "log_scenario",
+    "result_dict",
+    "write_figures",
+]
+
 
 FIGURE_DPI = 120
 _OWN_COLOR = "tab:blue"
@@ -49,8 +58,6 @@ def log_scenario(runlog: RunLog) -> Scenario:
 
 def _target_table(runlog: RunLog, scn: Scenario) -> tuple[np.ndarray, np.ndarray]:
     """Semi-axes (N, 3) and predicted entry times (N,) in the log's target order."""
-    from cosim.master import predicted_entries
-
     index = {t.name: i for i, t in enumerate(scn.targets)}
     unknown = [name for name in runlog.target_names if name not in index]
     if unknown:
@@ -87,7 +94,7 @@ def analyze_log(path: str | pathlib.Path) -> tuple[RunLog, RunResult]:
     Raises
     ------
     cosim.errors.InputError
-        If the file is not a readable cosim log (see :func:`cosim.logread.read_log`), or
+        If the file is not a readable cosim log (see :func:`cosim.log.reader.read_log`), or
         its scenario attachment is missing or does not match its targets.
     """
     runlog = read_log(path)

@@ -7,6 +7,12 @@ without a traceback unless ``--debug`` is given.
 
 from __future__ import annotations
 
+__all__ = [
+    "CosimError",
+    "InputError",
+    "RunError",
+]
+
 
 class CosimError(Exception):
     """Base class of the toolchain's deliberate errors."""

@@ -14,7 +14,10 @@ A gains file is one mapping: the entries of `guidance.design.TrackerGains.to_dic
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import hashlib
+import importlib.metadata
 import json
 import os
 import pathlib
@@ -22,10 +25,23 @@ import tempfile
 
 import yaml
 
+import guidance.design
 from cosim.errors import InputError
-from guidance.design import DesignReport, GainsFormatError, TrackerGains
+from cosim.scenario import Scenario
+from guidance.design import DesignReport, GainsFormatError, TrackerGains, design_gains
+from plant.build import cache_dir
 
-__all__ = ["designed_gains", "read_gains_yaml", "report_dict", "write_gains_yaml"]
+__all__ = [
+    "REFERENCE_SPEED_MPS",
+    "design_key",
+    "designed_gains",
+    "memo_designed_gains",
+    "read_gains_yaml",
+    "report_dict",
+    "scenario_gains",
+    "study_gains",
+    "write_gains_yaml",
+]
 
 _REPORT_KEY = "report"
 
@@ -141,12 +157,8 @@ def _check_plausible(path: pathlib.Path, gains: TrackerGains) -> None:
         )
 
 
-def _design_key(tau_phi_s: float, tau_theta_s: float, step_s: float, speed_mps: float) -> str:
+def design_key(tau_phi_s: float, tau_theta_s: float, step_s: float, speed_mps: float) -> str:
     """Cache key of a default design: its inputs, the design code and python-control."""
-    import importlib.metadata
-
-    import guidance.design
-
     source = pathlib.Path(guidance.design.__file__).read_bytes()
     inputs = [repr(float(x)) for x in (tau_phi_s, tau_theta_s, step_s, speed_mps)]
     try:
@@ -168,20 +180,77 @@ def designed_gains(
     python-control version. A cached file reads back to the same floats (YAML keeps the
     shortest repr); an unreadable or stale entry is designed again and replaced.
     """
-    from plant.build import cache_dir
-
-    path = cache_dir() / "gains" / f"{_design_key(tau_phi_s, tau_theta_s, step_s, speed_mps)}.yaml"
+    path = cache_dir() / "gains" / f"{design_key(tau_phi_s, tau_theta_s, step_s, speed_mps)}.yaml"
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
         data.pop(_REPORT_KEY, None)
         return TrackerGains.from_dict(data)
     except (OSError, yaml.YAMLError, AttributeError, GainsFormatError, TypeError, ValueError):
         pass  # not cached yet, or a damaged entry: design again
-    from guidance.design import design_gains
-
     gains = design_gains(tau_phi_s, tau_theta_s, step_s, speed_mps)
     try:
         write_gains_yaml(path, gains, comment="cached default design (cosim.gains.designed_gains)")
     except InputError:
         pass  # a read-only cache only costs the next run a design
     return gains
+
+
+def scenario_gains(scn: Scenario) -> TrackerGains:
+    """Tracker gains for a scenario: its gains file, or designed for its tau and step."""
+    if scn.gains_path is not None:
+        path = pathlib.Path(scn.gains_path)
+        if not path.is_absolute() and scn.path is not None:
+            path = scn.path.parent / path
+        gains = read_gains_yaml(path)
+        if abs(gains.step_s - scn.step_s) > 1e-9 * scn.step_s:
+            raise InputError(
+                f"{path}: gains were designed for step_s = {gains.step_s:g} s but the scenario's "
+                f"simulation.step_s is {scn.step_s:g} s; the tracker runs at the design step "
+                f"(redesign with: cosim design --step {scn.step_s:g} ...)"
+            )
+        return gains
+    try:
+        return memo_designed_gains(scn.tau_phi_s, scn.tau_theta_s, scn.step_s, scn.speed)
+    except ValueError as exc:  # no gains meet the design floors for these lags and step
+        raise InputError(
+            f"{scn.path or scn.name}: cannot design tracker gains for ownship.tau_phi_s = "
+            f"{scn.tau_phi_s:g} s, ownship.tau_theta_s = {scn.tau_theta_s:g} s and "
+            f"simulation.step_s = {scn.step_s:g} s: {exc} (change the step or the lags, or "
+            "give tracker.gains from `cosim design`)"
+        ) from None
+
+
+@functools.lru_cache(maxsize=256)
+def memo_designed_gains(
+    tau_phi_s: float, tau_theta_s: float, step_s: float, speed_mps: float
+) -> TrackerGains:
+    """:func:`designed_gains`, memoised in the process as well."""
+    return designed_gains(tau_phi_s, tau_theta_s, step_s, speed_mps)
+
+
+REFERENCE_SPEED_MPS = 100.0  # study designs are made here and scheduled to each case's speed
+
+
+def study_gains(scn: Scenario) -> TrackerGains:
+    """The tracker gains a sweep case flies with: what ``cosim run`` would use, designed
+    once per (tau_phi, tau_theta, step) per process instead of once per speed.
+
+    The design is speed-free: the tracker schedules the heading-error gains on
+    ``V_H / speed_mps`` (guidance.design), so a design at one speed with ``k_psi`` (and
+    its integral) scaled by ``V / V_ref`` is the design at ``V`` (equal to about 1e-13;
+    tests/cosim/test_sweep.py checks it). Monte Carlo encounters draw a new speed each,
+    and a design costs more than a short run. Gains with a delay model, and gains
+    files, are taken as ``cosim run`` takes them.
+    """
+    if scn.gains_path is not None:
+        return scenario_gains(scn)
+    try:
+        ref = memo_designed_gains(scn.tau_phi_s, scn.tau_theta_s, scn.step_s, REFERENCE_SPEED_MPS)
+    except ValueError:  # no design for these lags and step: let scenario_gains say why
+        return scenario_gains(scn)
+    if ref.delay_steps or ref.k_bank_delay or ref.k_pitch_delay:
+        return scenario_gains(scn)
+    ratio = scn.speed / ref.speed_mps
+    return dataclasses.replace(
+        ref, k_psi=ref.k_psi * ratio, k_psi_int=ref.k_psi_int * ratio, speed_mps=scn.speed
+    )

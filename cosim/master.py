@@ -25,171 +25,20 @@ from __future__ import annotations
 import math
 import time
 from collections import deque
-from dataclasses import dataclass, field
-from typing import Protocol
 
 import numpy as np
 
 import guidance
 from cosim.errors import RunError
-from cosim.plantsys import Plant
-from cosim.scenario import Scenario
+from cosim.observers import Observer, RunContext, StepRecord, TraceRecorder
+from cosim.scenario import Scenario, predicted_entries
+from cosim.slaves.base import OWN_ROLES, Plant
 from guidance.envelope import constrain_flight_path
 
-PHASES = ("read", "datalink", "guidance", "tracker", "fmu", "observers")
-
-
-@dataclass
-class StepRecord:
-    """What one step did. One instance is reused for every step: copy what you keep."""
-
-    k: int
-    t: float
-    own: np.ndarray  # (10,) x, y, z, vx, vy, vz, psi, theta, phi, V_H at t
-    targets: np.ndarray  # (N, 6) true target states at t
-    known: np.ndarray  # (N,) bool: guidance knows the target at t
-    reports: np.ndarray  # (N, 6) what guidance uses for each target
-    phi_com: float = 0.0
-    theta_com: float = 0.0
-    direction: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    decision: guidance.Decision | None = None  # set on steps where guidance ran
-    timing_ns: np.ndarray = field(default_factory=lambda: np.zeros(len(PHASES), np.int64))
-    late_us: float = 0.0  # with --realtime: how far the step ended behind the wall clock
-    final: bool = False
-
-
-@dataclass(frozen=True)
-class RunContext:
-    """What observers learn before the first step."""
-
-    scenario: Scenario
-    gains: object
-    margin: float
-    target_names: tuple[str, ...]
-    semi_axes: np.ndarray  # (N, 3) true semi-axes
-    predicted_entry_s: np.ndarray  # (N,) along the unmodified straight path, nan if none
-    provenance: dict[str, str]
-
-
-class Observer(Protocol):
-    """Told about the run; must not change it."""
-
-    def simulation_initialized(self, ctx: RunContext) -> None: ...
-    def step_complete(self, rec: StepRecord) -> None: ...
-    def simulation_finished(self, status: str, error: str | None) -> None: ...
-
-
-class BatchObserver(Protocol):
-    """Told about the run in batches of steps (see `TraceRecorder`); must not change it."""
-
-    def simulation_initialized(self, ctx: RunContext) -> None: ...
-    def steps_complete(self, trace: Trace) -> None: ...
-    def simulation_finished(self, status: str, error: str | None) -> None: ...
-
-
-TRACE_ROWS = 500  # steps a Trace holds before it is handed over
-
-
-@dataclass
-class GuidanceEvent:
-    """A step with a guidance decision, or step 0 (what guidance was told and chose)."""
-
-    k: int
-    t: float
-    decision: guidance.Decision | None
-    direction: np.ndarray  # (3,) desired unit direction from this step on
-    known: np.ndarray  # (N,) bool: targets guidance knew at this step
-
-
-class Trace:
-    """Consecutive steps ``k0 .. k0 + n - 1`` of a run, one row each.
-
-    The arrays are reused for the next batch: copy what you keep. ``late_us`` is what the
-    per-step observers (the pacer) left in the record; ``timing_ns`` the step's phases as
-    in `StepRecord`. ``final`` is true when the last row is the final state (k = n).
-    """
-
-    def __init__(self, rows: int, n_targets: int) -> None:
-        self.rows = rows
-        self.k0 = 0
-        self.n = 0
-        self.final = False
-        self.t = np.empty(rows)
-        self.own = np.empty((rows, 10))
-        self.targets = np.empty((rows, n_targets, 6))
-        self.known = np.empty((rows, n_targets), bool)
-        self.cmd = np.empty((rows, 2))  # phi_com, theta_com held over the step (rad)
-        self.timing_ns = np.empty((rows, len(PHASES)), np.int64)
-        self.late_us = np.zeros(rows)
-        self.guidance: list[GuidanceEvent] = []
-
-
-class TraceRecorder:
-    """Observer that fills a `Trace` from the step records and hands it to batch observers.
-
-    It must come after the observers that write into the record (the pacer's late_us).
-    The master puts its batch observers behind one; tests can drive it by hand.
-    """
-
-    def __init__(self, observers: list[BatchObserver], rows: int = TRACE_ROWS) -> None:
-        self.observers = list(observers)
-        self.rows = rows
-
-    def simulation_initialized(self, ctx: RunContext) -> None:
-        self.trace = Trace(self.rows, len(ctx.target_names))
-        for obs in self.observers:
-            obs.simulation_initialized(ctx)
-
-    def step_complete(self, rec: StepRecord) -> None:
-        tr = self.trace
-        i = tr.n
-        if i == 0:
-            tr.k0 = rec.k
-        tr.t[i] = rec.t
-        tr.own[i] = rec.own
-        tr.targets[i] = rec.targets
-        tr.known[i] = rec.known
-        cmd = tr.cmd
-        cmd[i, 0] = rec.phi_com
-        cmd[i, 1] = rec.theta_com
-        tr.timing_ns[i] = rec.timing_ns
-        tr.late_us[i] = rec.late_us
-        if rec.decision is not None or rec.k == 0:
-            tr.guidance.append(
-                GuidanceEvent(rec.k, rec.t, rec.decision, rec.direction, rec.known.copy())
-            )
-        tr.n = i + 1
-        if rec.final or tr.n == self.rows:
-            tr.final = rec.final
-            self._hand_over()
-
-    def _hand_over(self) -> None:
-        tr = self.trace
-        if tr.n == 0:
-            return
-        for obs in self.observers:
-            obs.steps_complete(tr)
-        tr.n = 0
-        tr.guidance = []
-
-    def simulation_finished(self, status: str, error: str | None) -> None:
-        try:
-            self._hand_over()  # the steps completed before a fault or an interrupt
-        finally:
-            for obs in self.observers:
-                obs.simulation_finished(status, error)
-
-
-def predicted_entries(scn: Scenario) -> np.ndarray:
-    """Entry time of each target's ellipsoid along the unmodified straight path (s)."""
-    if not scn.targets:
-        return np.zeros(0)
-    p_t = np.array([t.position for t in scn.targets])
-    v_t = np.array([t.velocity for t in scn.targets])
-    axes = np.array([t.semi_axes for t in scn.targets])
-    data = guidance.conflicts(scn.position - p_t, scn.velocity - v_t, axes)
-    t_entry = np.where(data.conflict & (data.t_exit >= 0), np.maximum(data.t_entry, 0.0), np.nan)
-    return scn.start_s + t_entry
+__all__ = [
+    "DataLink",
+    "Master",
+]
 
 
 class DataLink:
@@ -353,9 +202,7 @@ class Master:
             if not isfinite(sum(x)) or (
                 n_t and not isfinite(sum(targets.ravel().tolist()) if few else targets.sum())
             ):
-                bad = [
-                    name for name, val in zip(_own_names(), own, strict=True) if not isfinite(val)
-                ]
+                bad = [name for name, val in zip(OWN_ROLES, own, strict=True) if not isfinite(val)]
                 raise RunError(
                     f"the plant returned non-finite outputs at step {k} "
                     f"(t = {t:.6f} s): {', '.join(bad) or 'target states'}"
@@ -423,9 +270,3 @@ def _with_recorder(observers: list) -> list:
     out = [obs for i, obs in enumerate(observers) if i not in batch or i == batch[-1]]
     out[out.index(observers[batch[-1]])] = TraceRecorder([observers[i] for i in batch])
     return out
-
-
-def _own_names() -> tuple[str, ...]:
-    from cosim.plantsys import OWN_ROLES
-
-    return OWN_ROLES

@@ -1,133 +1,57 @@
-"""Run a scenario: the importable core of ``cosim run``."""
+"""Run a scenario: the importable core of ``cosim run``.
+
+:func:`run_observers` is the one place that assembles a run's observers (the summary,
+the pacer, the MCAP log, the progress bar, then any more), for ``cosim run`` and for
+every sweep case alike.
+"""
 
 from __future__ import annotations
 
 import contextlib
-import functools
 import os
 import pathlib
 import signal
 import threading
-import time
+from collections.abc import Sequence
 
 from cosim.errors import InputError, RunError
-from cosim.master import Master, Observer, RunContext, StepRecord
+from cosim.gains import scenario_gains
+from cosim.log.writer import McapObserver, new_log_path
+from cosim.margins import scenario_margin
+from cosim.master import Master
+from cosim.observers import Observer, Pacer, ProgressObserver
 from cosim.scenario import Scenario, load_scenario
+from cosim.slaves.base import Plant
+from cosim.slaves.factory import make_plant
 from cosim.summary import RunResult, SummaryObserver
 
-
-def scenario_gains(scn: Scenario):
-    """Tracker gains for a scenario: its gains file, or designed for its tau and step."""
-    if scn.gains_path is not None:
-        from cosim.gains import read_gains_yaml
-
-        path = pathlib.Path(scn.gains_path)
-        if not path.is_absolute() and scn.path is not None:
-            path = scn.path.parent / path
-        gains = read_gains_yaml(path)
-        if abs(gains.step_s - scn.step_s) > 1e-9 * scn.step_s:
-            raise InputError(
-                f"{path}: gains were designed for step_s = {gains.step_s:g} s but the scenario's "
-                f"simulation.step_s is {scn.step_s:g} s; the tracker runs at the design step "
-                f"(redesign with: cosim design --step {scn.step_s:g} ...)"
-            )
-        return gains
-    try:
-        return _designed(scn.tau_phi_s, scn.tau_theta_s, scn.step_s, scn.speed)
-    except ValueError as exc:  # no gains meet the design floors for these lags and step
-        raise InputError(
-            f"{scn.path or scn.name}: cannot design tracker gains for ownship.tau_phi_s = "
-            f"{scn.tau_phi_s:g} s, ownship.tau_theta_s = {scn.tau_theta_s:g} s and "
-            f"simulation.step_s = {scn.step_s:g} s: {exc} (change the step or the lags, or "
-            "give tracker.gains from `cosim design`)"
-        ) from None
+__all__ = ["check_log_dir", "run_observers", "run_scenario"]
 
 
-@functools.lru_cache(maxsize=256)
-def _designed(tau_phi_s: float, tau_theta_s: float, step_s: float, speed_mps: float):
-    """Designed gains, memoised in the process and cached on disk (cosim.gains)."""
-    from cosim.gains import designed_gains
+def run_observers(
+    *,
+    log_path: pathlib.Path | None = None,
+    realtime: float | None = None,
+    progress: bool = False,
+    extra: Sequence[Observer] = (),
+) -> tuple[SummaryObserver, list[Observer]]:
+    """The observers of a run, in the order they must be told, and its summary.
 
-    return designed_gains(tau_phi_s, tau_theta_s, step_s, speed_mps)
-
-
-def scenario_margin(scn: Scenario) -> float:
-    """The semi-axis scale factor guidance uses (``margin: auto`` resolved)."""
-    if scn.margin == "auto":
-        try:
-            from cosim.margins import auto_margin
-        except ModuleNotFoundError as exc:
-            if exc.name != "cosim.margins":
-                raise
-            raise InputError(
-                f"{scn.path or scn.name}: guidance.margin: 'auto' is not available in this "
-                "installation (no cosim.margins); give a factor such as 1.1"
-            ) from None
-
-        return auto_margin(scn)
-    return float(scn.margin)
-
-
-class Pacer:
-    """Observer that paces the run against the wall clock (``--realtime FACTOR``).
-
-    It sleeps until each step is due; a step that ends more than one step late counts
-    as an overrun. It runs before the log, which records ``late_us`` on ``/timing``.
+    The summary comes first; the pacer (``realtime``) before the log, which records how
+    late each step ended; the log (``log_path``, an MCAP file that does not exist yet);
+    the progress bar; then ``extra``, which see every step already logged.
     """
-
-    def __init__(self, factor: float) -> None:
-        if not factor > 0:
-            raise InputError(f"--realtime: factor must be > 0, got {factor}")
-        self.factor = factor
-        self.overruns = 0
-
-    def simulation_initialized(self, ctx: RunContext) -> None:
-        self.t0 = ctx.scenario.start_s
-        self.h = ctx.scenario.step_s
-        self.wall0 = time.perf_counter()
-
-    def step_complete(self, rec: StepRecord) -> None:
-        due = self.wall0 + (rec.t + self.h - self.t0) / self.factor
-        lag = due - time.perf_counter()
-        if lag > 0:
-            time.sleep(lag)
-            rec.late_us = 0.0
-        else:
-            rec.late_us = -lag * 1e6
-            if lag < -self.h / self.factor:
-                self.overruns += 1
-
-    def simulation_finished(self, status: str, error: str | None) -> None:
-        pass
-
-
-class ProgressObserver:
-    """A tqdm progress bar, shown only after the run has taken a second."""
-
-    def __init__(self, stream=None) -> None:
-        self.stream = stream
-
-    def simulation_initialized(self, ctx: RunContext) -> None:
-        from tqdm import tqdm
-
-        scn = ctx.scenario
-        self.every = max(1, scn.n_steps // 200)
-        self.bar = tqdm(
-            total=scn.n_steps,
-            unit="step",
-            delay=1.0,
-            file=self.stream,
-            desc=scn.name,
-            leave=False,
-            mininterval=0.2,
-        )
-
-    def step_complete(self, rec: StepRecord) -> None:
-        if rec.k and rec.k % self.every == 0:
-            self.bar.update(self.every)
-
-    def simulation_finished(self, status: str, error: str | None) -> None:
-        self.bar.close()
+    summary = SummaryObserver()
+    obs: list[Observer] = [summary]
+    if realtime is not None:
+        obs.append(Pacer(realtime))
+    if log_path is not None:
+        summary.log_path = str(log_path)
+        obs.append(McapObserver(log_path, summary=summary))
+    if progress:
+        obs.append(ProgressObserver())
+    obs.extend(extra)
+    return summary, obs
 
 
 def run_scenario(
@@ -135,8 +59,8 @@ def run_scenario(
     *,
     log_dir: str | pathlib.Path | None = None,
     log: bool | None = None,
-    plant=None,
-    observers: list[Observer] | None = None,
+    plant: Plant | None = None,
+    observers: Sequence[Observer] = (),
     progress: bool = False,
     realtime: float | None = None,
 ) -> RunResult:
@@ -167,29 +91,16 @@ def run_scenario(
     gains = scenario_gains(scn)
     margin = scenario_margin(scn)
     if plant is None:
-        from cosim.plantsys import make_plant
-
         plant = make_plant(scn)
-    summary = SummaryObserver()
-    obs: list[Observer] = [summary]
-    pacer = None
-    if realtime is not None:
-        pacer = Pacer(realtime)
-        obs.append(pacer)
-    writer = None
+    log_path = None
     if logging:
-        from cosim.mcaplog import McapObserver, new_log_path
-
         try:
-            path = new_log_path(log_dir, scn.name)
+            log_path = new_log_path(log_dir, scn.name)
         except OSError as exc:
             raise InputError(f"{log_dir}: cannot use the log folder ({exc})") from None
-        summary.log_path = str(path)
-        writer = McapObserver(path, summary=summary)
-        obs.append(writer)
-    if progress:
-        obs.append(ProgressObserver())
-    obs.extend(observers or [])
+    summary, obs = run_observers(
+        log_path=log_path, realtime=realtime, progress=progress, extra=observers
+    )
     master = Master(scn, plant, gains, margin, obs)
     with _interrupt_to_flag(master):
         try:

@@ -35,7 +35,34 @@ from pydantic import (
     model_validator,
 )
 
+import guidance
 from cosim.errors import InputError
+
+__all__ = [
+    "MAX_LENGTH_M",
+    "MAX_SPEED_MPS",
+    "MAX_STEPS",
+    "MIN_SEMI_AXIS_M",
+    "DataLinkSpec",
+    "GuidanceSpec",
+    "LogSpec",
+    "OwnshipSpec",
+    "PlantSpec",
+    "Scenario",
+    "ScenarioSpec",
+    "SimulationSpec",
+    "Target",
+    "TargetSpec",
+    "TrackerSpec",
+    "apply_overrides",
+    "describe_error",
+    "load_scenario",
+    "model_at",
+    "parse_scenario",
+    "predicted_entries",
+    "yaml_line",
+]
+
 
 # Relative tolerance for "a whole number of steps".
 _WHOLE_TOL = 1e-9
@@ -75,7 +102,7 @@ class PlantSpec(_Strict):
 
     @model_validator(mode="after")
     def _map_needs_fmu_file(self) -> PlantSpec:
-        if self.map is not None and self.fmu in ("builtin", "python"):
+        if self.map is not None and self.fmu == "builtin":
             raise ValueError(
                 f"'map' (a port map) applies to an FMU file (fmu: PATH), not to "
                 f"fmu: {self.fmu}, whose variables the master knows already"
@@ -583,7 +610,7 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
     targets = []
     problems = []
     tau = min(own.tau_phi_s, own.tau_theta_s)
-    if spec.plant.fmu in ("builtin", "python") and spec.plant.max_substep_s > 0.5 * tau:
+    if spec.plant.fmu == "builtin" and spec.plant.max_substep_s > 0.5 * tau:
         problems.append(
             f"plant.max_substep_s = {spec.plant.max_substep_s:g} s is too large for "
             f"ownship.tau_phi_s = {own.tau_phi_s:g} s and ownship.tau_theta_s = "
@@ -663,3 +690,15 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         seed=spec.seed,
         spec=spec,
     )
+
+
+def predicted_entries(scn: Scenario) -> np.ndarray:
+    """Entry time of each target's ellipsoid along the unmodified straight path (s)."""
+    if not scn.targets:
+        return np.zeros(0)
+    p_t = np.array([t.position for t in scn.targets])
+    v_t = np.array([t.velocity for t in scn.targets])
+    axes = np.array([t.semi_axes for t in scn.targets])
+    data = guidance.conflicts(scn.position - p_t, scn.velocity - v_t, axes)
+    t_entry = np.where(data.conflict & (data.t_exit >= 0), np.maximum(data.t_entry, 0.0), np.nan)
+    return scn.start_s + t_entry

@@ -15,7 +15,16 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 import guidance
-from cosim.master import RunContext, Trace
+from cosim.observers import RunContext, Trace
+
+__all__ = [
+    "RunResult",
+    "SummaryObserver",
+    "TargetResult",
+    "format_table",
+    "outcome_from_arrays",
+    "path_deviation",
+]
 
 
 @dataclass(frozen=True)

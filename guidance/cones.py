@@ -1,6 +1,6 @@
 """Collision cones of ellipsoids and their boundary curves (shared by grazing and resolution).
 
-Symbols (SI units; notation of shared/paper/NOTES.md)
+Symbols (SI units; notation of docs/method.md)
 -----------------------------------------------------
 r        relative position own minus target, m, shape (K, 3)
 s        semi-axes of the target's ellipsoid, m

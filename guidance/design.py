@@ -5,7 +5,7 @@ step ``h`` of the stepped master. Both are designed here as discrete-time LQR st
 feedback on exact zero-order-hold models of the plant's first-order actuator lags,
 then checked by their closed-loop poles, margins and step metrics.
 
-Symbols (SI; shared/paper/NOTES.md)
+Symbols (SI; docs/method.md)
 -----------------------------------
 psi        heading, rad, from +x counter-clockwise
 phi        bank angle, rad

@@ -1,6 +1,6 @@
 """Conflict detection against ellipsoidal protected regions (paper section 3.1, eq. 6).
 
-Symbols (SI units; notation of shared/paper/NOTES.md)
+Symbols (SI units; notation of docs/method.md)
 -----------------------------------------------------
 r        relative position, own minus target, m, shape (3,) or (N, 3)
 v        relative velocity, own minus target, m/s
@@ -40,7 +40,7 @@ from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vecto
 __all__ = ["ConflictArrays", "ConflictData", "conflict", "conflicts"]
 
 _ROUNDING = 8.0 * float(np.finfo(float).eps)
-_FEW = 8  # up to this many targets, `_conflicts` computes in plain floats
+_FEW = 8  # up to this many targets, `conflicts_arrays` computes in plain floats
 
 
 @dataclass(frozen=True)
@@ -173,11 +173,11 @@ def conflicts(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictArr
     s = np.asarray(semi_axes, dtype=float)
     s = as_semi_axes(s, shape=(3,) if s.shape == (3,) else r.shape)
     look = as_positive_scalar(look_ahead_s, "look_ahead_s", allow_inf=True)
-    with np.errstate(all="ignore"):  # A == 0 or tiny, D < 0: handled in _conflicts
-        return _conflicts(r, v, 1.0 / (s * s), look)
+    with np.errstate(all="ignore"):  # A == 0 or tiny, D < 0: handled in conflicts_arrays
+        return conflicts_arrays(r, v, 1.0 / (s * s), look)
 
 
-def _conflicts(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -> ConflictArrays:
+def conflicts_arrays(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -> ConflictArrays:
     """`conflicts` on checked arrays; `m` is 1/s**2, (N, 3) or (3,).
 
     Every quantity is formed with the same floating-point operations, in the same order,

@@ -1,6 +1,6 @@
 """Signed Euclidean distance from points to an ellipsoid surface (miss distance).
 
-Symbols (SI units; notation of shared/paper/NOTES.md)
+Symbols (SI units; notation of docs/method.md)
 -----------------------------------------------------
 p        point (own UAV position), m, shape (..., 3)
 c        ellipsoid centre (target position), m

@@ -50,13 +50,13 @@ import numpy as np
 
 from guidance.cones import Curves, circle, cone_function, make_cones
 from guidance.resolution import (
-    _INFLATE,
     FEASIBILITY_TOL,
+    INFLATE,
     Decision,
-    _angle,
-    _conflicts_many,
-    _first_entry,
-    _pick,
+    angle_between,
+    conflicts_many,
+    first_entry,
+    pick_closest,
 )
 
 __all__ = ["N_CURVE", "N_EDGE", "constrain_flight_path", "flight_path_angle"]
@@ -134,7 +134,7 @@ def constrain_flight_path(
     S_all = np.broadcast_to(np.asarray(semi_axes, float) * margin, P.shape)
     r = np.asarray(p_own, float) - P[idx]
     VT = np.asarray(v_targets, float).reshape(-1, 3)[idx]
-    S = S_all[idx] * (1.0 + _INFLATE)
+    S = S_all[idx] * (1.0 + INFLATE)
     K = idx.size
     cones = make_cones(r, S, VT)
     zmax = math.sin(g_max)
@@ -190,14 +190,14 @@ def constrain_flight_path(
     ok = clear_of(U)
     if ok.any():
         sel = np.flatnonzero(ok)
-        i = sel[_pick(U[sel], n, cur)]
+        i = sel[pick_closest(U[sel], n, cur)]
         return _decided(decision, U[i], n, g_max, True, "clears every considered cone")
-    clear = ~_conflicts_many(U, V, r, VT, 1.0 / (S * S), look_ahead_s).any(axis=1)
+    clear = ~conflicts_many(U, V, r, VT, 1.0 / (S * S), look_ahead_s).any(axis=1)
     if clear.any():
         sel = np.flatnonzero(clear)
-        i = sel[_pick(U[sel], n, cur)]
+        i = sel[pick_closest(U[sel], n, cur)]
         return _decided(decision, U[i], n, g_max, True, "clears the look-ahead only")
-    first = _first_entry(U, V, r, VT, 1.0 / (S * S))
+    first = first_entry(U, V, r, VT, 1.0 / (S * S))
     i = int(np.argmax(first + 1e-9 * f))
     return replace(
         _decided(decision, U[i], n, g_max, False, "no band direction clears the look-ahead"),
@@ -213,6 +213,6 @@ def _decided(dec: Decision, u: np.ndarray, n: np.ndarray, g_max: float, clears: 
         status="avoiding",
         clears=clears,
         active=(),
-        turn_rad=_angle(n, u),
+        turn_rad=angle_between(n, u),
         reason=f"flight-path limit {math.degrees(g_max):.1f} deg: {why}",
     )

@@ -1,6 +1,6 @@
 """Minimum avoidance (grazing) directions for one target (paper section 3.2, eq. 7-10).
 
-Symbols (SI units; notation of shared/paper/NOTES.md and guidance.cones)
+Symbols (SI units; notation of docs/method.md and guidance.cones)
 ------------------------------------------------------------------------
 r        relative position own minus target, m
 v        relative velocity (or any reference direction to stay close to), m/s
@@ -335,10 +335,10 @@ def _f_only(cones: Cones, v: np.ndarray, phi: np.ndarray) -> np.ndarray:
     return np.where(np.isfinite(f), f, -np.inf)
 
 
-_GRID_ANGLES = (circle(_GRID)[0] + math.pi / _GRID).tolist()  # fixed angles, _global_one
+_GRID_ANGLES = (circle(_GRID)[0] + math.pi / _GRID).tolist()  # fixed angles, global_grazing_one
 
 
-def _global_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
+def global_grazing_one(r: list[float], v: list[float], s: list[float]) -> list[float]:
     """`grazing_direction` (global) for one target in plain floats: the fast path.
 
     Same mathematics as `_global_phi` (module notes): the quartic's roots
@@ -525,7 +525,7 @@ def grazing_direction(r, v, semi_axes, method: str = "global") -> np.ndarray:
         _check_outside(r[None, :], s[None, :])
     if not any(vl):
         _check_nonzero(v[None, :], "v")
-    return np.array(_global_one(rl, vl, sl))
+    return np.array(global_grazing_one(rl, vl, sl))
 
 
 # ---------------------------------------------------------------------- Lagrange reference

@@ -1,6 +1,6 @@
 """Multi-target conflict resolution at constant own speed (paper section 4, and exact).
 
-Symbols (SI units; notation of shared/paper/NOTES.md and guidance.cones)
+Symbols (SI units; notation of docs/method.md and guidance.cones)
 ------------------------------------------------------------------------
 p_own        own position, m, (3,)
 V            own speed, m/s
@@ -73,14 +73,14 @@ from guidance.cones import (
     make_cones,
     neighbours,
 )
-from guidance.detection import _conflicts
+from guidance.detection import conflicts_arrays
 from guidance.distance import closest_point
-from guidance.grazing import _global_one, speed_grazing_maxima
+from guidance.grazing import global_grazing_one, speed_grazing_maxima
 
 __all__ = ["Decision", "resolve"]
 
 FEASIBILITY_TOL = 1e-9  # rad (scaled-space angle, kappa / sin(alpha)) counted as grazing
-_INFLATE = 1e-7  # resolution works on semi-axes this much larger (relative), so that a
+INFLATE = 1e-7  # resolution works on semi-axes this much larger (relative), so that a
 # grazing answer is strictly outside the margin ellipsoid despite rounding
 _TIE = 1e-9  # candidates this close in u . n are ties, broken towards `current`
 _ILLINOIS_STEPS = 4
@@ -151,7 +151,7 @@ def _cross(a, b) -> list[float]:
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
 
-def _angle(a: np.ndarray, b: np.ndarray) -> float:
+def angle_between(a: np.ndarray, b: np.ndarray) -> float:
     """Angle between two vectors, rad (accurate for small and large angles)."""
     al, bl = a.tolist(), b.tolist()
     return math.atan2(math.hypot(*_cross(al, bl)), al[0] * bl[0] + al[1] * bl[1] + al[2] * bl[2])
@@ -236,7 +236,7 @@ def resolve(
 def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations) -> Decision:
     r = p - P
     m = 1.0 / (S * S)
-    cd = _conflicts(r, V * n - VT, m, look)
+    cd = conflicts_arrays(r, V * n - VT, m, look)
     t_entry = np.where(cd.t_exit > 0.0, cd.t_entry, np.nan)
     hit = cd.conflict.nonzero()[0]
     if not hit.size:
@@ -252,7 +252,7 @@ def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations) -> Decision:
 
 
 def _clears(u, V, r, VT, m, look) -> tuple[bool, np.ndarray]:
-    cd = _conflicts(r, V * u - VT, m, look)
+    cd = conflicts_arrays(r, V * u - VT, m, look)
     return not cd.conflict.any(), cd
 
 
@@ -274,7 +274,7 @@ def _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look) -
         t_entry,
         considered=tuple(int(i) for i in inside),
         clears=ok,
-        turn_rad=_angle(n, u),
+        turn_rad=angle_between(n, u),
         inside=tuple(int(i) for i in inside),
         reason=f"inside target {int(inside[j])}: shortest way out",
     )
@@ -286,7 +286,7 @@ def _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look) -
 def _speed_grazing(r, vt, s, V, u, curves_one):
     """Own-speed grazing direction of one target closest to u (guidance.grazing)."""
     if not vt.any():
-        return np.array(_global_one(r.tolist(), u.tolist(), (s * (1.0 + _INFLATE)).tolist()))
+        return np.array(global_grazing_one(r.tolist(), u.tolist(), (s * (1.0 + INFLATE)).tolist()))
     f, ug = speed_grazing_maxima(curves_one, u, 128, 3)
     if f.size:
         return ug[int(np.argmax(f))]
@@ -298,7 +298,7 @@ def _speed_grazing(r, vt, s, V, u, curves_one):
 def _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry) -> Decision:
     pair = conflicting[:2]
     idx = np.array(pair)
-    cones = make_cones(r[idx], S[idx] * (1.0 + _INFLATE), VT[idx])
+    cones = make_cones(r[idx], S[idx] * (1.0 + INFLATE), VT[idx])
     ones = [Curves(_subset(cones, slice(k, k + 1)), V) for k in range(len(pair))]
     u = cur
     perturbed = False
@@ -335,7 +335,7 @@ def _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry)
         t_entry,
         considered=pair,
         clears=ok,
-        turn_rad=_angle(n, u),
+        turn_rad=angle_between(n, u),
         perturbed=perturbed,
         reason="vector sum of the first two grazing directions"
         if len(pair) == 2
@@ -376,7 +376,7 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
             rel = near.nonzero()[0]
             rc, VTc, Sc = r[rel], VT[rel], S[rel]
     considered = tuple(rel.tolist())
-    cones = make_cones(rc, Sc * (1.0 + _INFLATE), VTc)
+    cones = make_cones(rc, Sc * (1.0 + INFLATE), VTc)
     curves = Curves(cones, V)
     M = _samples_for(Sc)
     K = rel.size
@@ -391,7 +391,7 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     def decide(U, kap, own, other):
         # verified against every considered cone (inflated), and the others cannot be
         # reached within the look-ahead: the direction clears every target
-        i = _pick(U, n, cur)
+        i = pick_closest(U, n, cur)
         uu = U[i]
         act = {int(rel[own[i]])}
         act.update(int(rel[j]) for j, x in enumerate(kap[i].tolist()) if abs(x) <= 1e-6)
@@ -407,7 +407,7 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
             considered=considered,
             active=tuple(sorted(act)),
             clears=True,
-            turn_rad=_angle(n, uu),
+            turn_rad=angle_between(n, uu),
             reason=f"{kind} {', '.join(str(a) for a in sorted(act))}",
         )
 
@@ -471,10 +471,10 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     # 3. No direction clears every whole cone: test the conflicts within the look-ahead
     #    only, over the candidates, all curve samples and a fixed set of probe directions.
     pool = np.concatenate([U, u[valid], _fibonacci(256), n[None, :]])
-    clear = ~_conflicts_many(pool, V, r, VT, m, look).any(axis=1)
+    clear = ~conflicts_many(pool, V, r, VT, m, look).any(axis=1)
     if clear.any():
         sel = np.flatnonzero(clear)
-        i = sel[_pick(pool[sel], n, cur)]
+        i = sel[pick_closest(pool[sel], n, cur)]
         uu = _unit(pool[i])
         return Decision(
             uu,
@@ -484,10 +484,10 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
             t_entry,
             considered=considered,
             clears=True,
-            turn_rad=_angle(n, uu),
+            turn_rad=angle_between(n, uu),
             reason="clears the look-ahead only: no direction clears every whole cone",
         )
-    first = _first_entry(pool, V, r, VT, m)
+    first = first_entry(pool, V, r, VT, m)
     i = int(np.argmax(first + 1e-9 * (pool @ n)))
     uu = _unit(pool[i])
     return Decision(
@@ -498,7 +498,7 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
         t_entry,
         considered=considered,
         clears=False,
-        turn_rad=_angle(n, uu),
+        turn_rad=angle_between(n, uu),
         reason="no direction at own speed clears every target: latest first entry",
     )
 
@@ -542,7 +542,7 @@ def _illinois(curves: Curves, k, b, j, ia, ib, kap, u, h, V):
     return ua, ub
 
 
-def _pick(U: np.ndarray, n: np.ndarray, cur: np.ndarray) -> int:
+def pick_closest(U: np.ndarray, n: np.ndarray, cur: np.ndarray) -> int:
     """Index of the best U . n; ties within _TIE go to the direction closest to `cur`."""
     if U.shape[0] == 1:
         return 0
@@ -551,11 +551,11 @@ def _pick(U: np.ndarray, n: np.ndarray, cur: np.ndarray) -> int:
     return int(idx[np.argmax(U[idx] @ cur)]) if idx.size > 1 else int(idx[0])
 
 
-def _conflicts_many(U, V, r, VT, m, look) -> np.ndarray:
+def conflicts_many(U, V, r, VT, m, look) -> np.ndarray:
     """(L, N) conflict flags of own directions U (L, 3) against all targets."""
     L, N = U.shape[0], r.shape[0]
     vel = (V * U)[:, None, :] - VT[None, :, :]
-    cd = _conflicts(
+    cd = conflicts_arrays(
         np.broadcast_to(r, (L, N, 3)).reshape(-1, 3),
         vel.reshape(-1, 3),
         np.broadcast_to(m, (L, N, 3)).reshape(-1, 3),
@@ -564,11 +564,11 @@ def _conflicts_many(U, V, r, VT, m, look) -> np.ndarray:
     return cd.conflict.reshape(L, N)
 
 
-def _first_entry(U, V, r, VT, m) -> np.ndarray:
+def first_entry(U, V, r, VT, m) -> np.ndarray:
     """Earliest future entry time over all targets for each own direction, s (inf: none)."""
     L, N = U.shape[0], r.shape[0]
     vel = (V * U)[:, None, :] - VT[None, :, :]
-    cd = _conflicts(
+    cd = conflicts_arrays(
         np.broadcast_to(r, (L, N, 3)).reshape(-1, 3),
         vel.reshape(-1, 3),
         np.broadcast_to(m, (L, N, 3)).reshape(-1, 3),

@@ -4,7 +4,7 @@ The stepped master calls `Tracker.command` once per communication step ``h`` wit
 outputs it read at ``t_k``; the command is then held over ``[t_k, t_k + h)``. The gains
 come from `guidance.design.design_gains`, which models exactly that timing.
 
-Symbols (SI; shared/paper/NOTES.md)
+Symbols (SI; docs/method.md)
 -----------------------------------
 psi, psi_ref       heading and its reference, rad, from +x counter-clockwise
 gamma_ref          flight-path reference, rad (elevation of the desired direction)

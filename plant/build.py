@@ -24,6 +24,23 @@ import tempfile
 import uuid
 import zipfile
 
+__all__ = [
+    "CFLAGS",
+    "LDLIBS",
+    "MODEL_DIR",
+    "MODEL_IDENTIFIER",
+    "PLANT_DIR",
+    "SRC_DIR",
+    "TOKEN_PLACEHOLDER",
+    "PlantBuildError",
+    "build_fmu",
+    "cache_dir",
+    "find_compiler",
+    "instantiation_token",
+    "source_hash",
+]
+
+
 PLANT_DIR = pathlib.Path(__file__).resolve().parent
 MODEL_DIR = PLANT_DIR / "uav"
 SRC_DIR = PLANT_DIR / "src"

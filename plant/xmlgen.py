@@ -25,6 +25,27 @@ import sys
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
+__all__ = [
+    "DESCRIPTION",
+    "GENERATED",
+    "MODEL_DIR",
+    "MODEL_IDENTIFIER",
+    "NUM_TARGETS",
+    "PHI_CLAMP_DEFAULT",
+    "TARGET_FIELDS",
+    "TOKEN_PLACEHOLDER",
+    "UNITS",
+    "VARIABLES",
+    "VR_TARGET_BASE",
+    "VR_TARGET_STRIDE",
+    "Variable",
+    "fmi2_xml",
+    "fmi3_xml",
+    "main",
+    "stale_files",
+]
+
+
 MODEL_DIR = pathlib.Path(__file__).resolve().parent / "uav"
 TOKEN_PLACEHOLDER = "@INSTANTIATION_TOKEN@"
 MODEL_IDENTIFIER = "UAVPlant"

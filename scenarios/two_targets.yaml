@@ -1,5 +1,5 @@
 # The paper's two-target encounter (section 6.2), with target 2 at the corrected
-# position (0, 1.5, -6.0) km (see shared/paper/NOTES.md: the printed (0, 15, -60) km
+# position (0, 1.5, -6.0) km (see docs/method.md: the printed (0, 15, -60) km
 # never meets the straight path).
 name: two_targets
 description: >

@@ -14,7 +14,7 @@ import pytest
 from cosim.analysis import analyze_log, result_dict, write_figures
 from cosim.cli import main as cli_main
 from cosim.errors import InputError
-from cosim.logread import read_log
+from cosim.log.reader import read_log
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -103,7 +103,7 @@ def test_json_has_the_run_keys_plus_truncated(pairwise):
 def test_missing_scenario_attachment(tmp_path):
     from mcap.writer import Writer
 
-    from cosim.mcaplog import CONTROL, OWN, TIMING
+    from cosim.log.layouts import CONTROL, OWN, TIMING
 
     path = tmp_path / "bare.mcap"
     with open(path, "wb") as fh:
@@ -245,9 +245,9 @@ def test_cli_help_lists_analyze(capsys):
 
 @pytest.fixture(scope="module")
 def real_run(tmp_path_factory):
-    from cosim.plantsys import python_plant
     from cosim.run import run_scenario
     from cosim.scenario import parse_scenario
+    from cosim.slaves.python_plant import python_plant
 
     src = ROOT / "scenarios" / "pairwise.yaml"
     # 110 s covers the encounter (closest approach near 100 s) at two thirds the cost.

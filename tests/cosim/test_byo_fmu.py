@@ -16,12 +16,13 @@ import pytest
 import yaml
 
 from cosim.errors import InputError
-from cosim.fmucheck import check_fmu
-from cosim.plantsys import make_plant, python_plant
-from cosim.portmap import parse_port_map, target_counts
 from cosim.run import run_scenario
 from cosim.scenario import load_scenario, parse_scenario
-from cosim.system import SystemPlant
+from cosim.slaves.factory import make_plant
+from cosim.slaves.fmucheck import check_fmu
+from cosim.slaves.portmap import parse_port_map, target_counts
+from cosim.slaves.python_plant import python_plant
+from cosim.slaves.system import SystemPlant
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios"

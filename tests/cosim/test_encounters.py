@@ -9,23 +9,22 @@ import math
 import numpy as np
 import pytest
 
-from cosim.encounters import (
+from cosim.errors import InputError
+from cosim.resolvability import assess, escape_manoeuvres, escape_paths, reaction_time
+from cosim.scenario import parse_scenario
+from cosim.studies.encounters import (
     KINDS,
+    AssessHook,
     EncounterConfig,
-    assess,
     encounter_cases,
-    escape_manoeuvres,
-    escape_paths,
     generate,
     generate_many,
     parse_kinds,
-    reaction_time,
     run_encounters,
     summarize,
 )
-from cosim.errors import InputError
-from cosim.scenario import parse_scenario
-from cosim.sweep import make_axis, read_table
+from cosim.studies.keys import make_axis
+from cosim.studies.table import read_table
 
 SHORT = EncounterConfig(duration_s=40.0, step_s=0.02)
 
@@ -120,8 +119,8 @@ def test_reaction_time_follows_the_data_link_and_guidance_grids():
 
 def test_escape_paths_match_the_plant_equations():
     """The lag-limited escapes are the Python plant's equations under held commands."""
-    from cosim.plantsys import OWN_ROLES, builtin_parameters
-    from cosim.slaves import PythonPlantSlave
+    from cosim.slaves.base import OWN_ROLES, builtin_parameters
+    from cosim.slaves.python_plant import PythonPlantSlave
 
     enc = generate("crossing", 3, seed=1, cfg=EncounterConfig(duration_s=20.0))
     scn = _load(enc, **{"ownship.tau_phi_s": 0.8, "ownship.tau_theta_s": 0.4})
@@ -153,14 +152,16 @@ def test_late_target_found_while_avoiding_another_is_judged_from_the_real_state(
     """Multi-target: t2 is known from the start and avoided; t1 appears 3.5 s before its
     entry. From the straight start path an escape from t1 exists, but from where the
     UAV really is when t1 appears none keeps clear of both: unresolvable."""
-    from cosim.sweep import Case, WorkerOptions, run_case
+    from cosim.studies.keys import Case
+    from cosim.studies.runner import WorkerOptions, run_case
 
     cfg = EncounterConfig(duration_s=40, lead_s=(0.5, 15), cpa_fraction=(0.55, 0.75))
     enc = generate("multi", 24, seed=101, cfg=cfg)
     assert enc.labels["n_targets"] == 2 and enc.labels["lead_s"] < 4
     assert assess(_load(enc, **{"guidance.margin": 1.1}), 1.1).resolvable
     row = run_case(
-        Case(0, enc.labels, enc.scenario, {"guidance.margin": 1.1}), WorkerOptions(assess=True)
+        Case(0, enc.labels, enc.scenario, {"guidance.margin": 1.1}),
+        WorkerOptions(hook=AssessHook()),
     )
     assert row["status"] == "ok" and row["intruded"]
     assert row["resolvable"] is False and row["unresolvable_reason"] == "late-detection"
@@ -173,7 +174,7 @@ def test_assess_early_late_and_faster():
     early = assess(scn, 1.05)
     assert early.resolvable and early.reason == "" and early.escape_rho > 1.05
     # reported only when the straight path reaches the ellipsoid: too late to turn
-    from cosim.encounters import _straight_entry
+    from cosim.resolvability import straight_entry as _straight_entry
 
     t = scn.targets[0]
     t_entry = _straight_entry(scn.position - t.position, scn.velocity - t.velocity, t.semi_axes)

@@ -7,9 +7,9 @@ import pathlib
 import numpy as np
 import pytest
 
-from cosim.plantsys import fmu_plant, make_plant
 from cosim.run import run_scenario
 from cosim.scenario import load_scenario, parse_scenario
+from cosim.slaves.factory import fmu_plant, make_plant
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.yaml"))

@@ -11,11 +11,11 @@ import yaml
 
 from cosim.cli import main
 from cosim.errors import InputError
-from cosim.fmucheck import check_fmu
-from cosim.portmap import load_port_map, parse_port_map
 from cosim.run import run_scenario
 from cosim.scenario import parse_scenario
-from cosim.slaves import FMUSlave
+from cosim.slaves.fmu import FMUSlave
+from cosim.slaves.fmucheck import check_fmu
+from cosim.slaves.portmap import load_port_map, parse_port_map
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 PAIRWISE = ROOT / "scenarios" / "pairwise.yaml"

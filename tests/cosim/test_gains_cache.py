@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 import guidance.design
-from cosim.gains import _design_key, designed_gains
+from cosim.gains import design_key as _design_key
+from cosim.gains import designed_gains
 from plant.build import cache_dir
 
 

@@ -18,16 +18,9 @@ import numpy as np
 import pytest
 
 from cosim.errors import InputError
-from cosim.logread import read_log
-from cosim.master import (
-    PHASES,
-    TRACE_ROWS,
-    RunContext,
-    StepRecord,
-    TraceRecorder,
-    predicted_entries,
-)
-from cosim.scenario import load_scenario, parse_scenario
+from cosim.log.reader import read_log
+from cosim.observers import PHASES, TRACE_ROWS, RunContext, StepRecord, TraceRecorder
+from cosim.scenario import load_scenario, parse_scenario, predicted_entries
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios"
@@ -57,7 +50,7 @@ def write_log(
     at constant velocity. ``status=None`` never closes the writer; with ``kill_copy`` the
     file is copied just before the end, as a SIGKILL would leave it.
     """
-    from cosim.mcaplog import McapObserver
+    from cosim.log.writer import McapObserver
     from cosim.summary import SummaryObserver
 
     src = SCENARIOS / scenario
@@ -329,7 +322,7 @@ def test_per_step_topics_are_cut_to_their_common_prefix(tmp_path):
     """A kill between the topics of one batch leaves more own rows than target rows."""
     from mcap.writer import Writer
 
-    from cosim.mcaplog import CONTROL, OWN, TARGET, TIMING
+    from cosim.log.layouts import CONTROL, OWN, TARGET, TIMING
 
     path = tmp_path / "hand.mcap"
     layouts = {"/ownship/state": OWN, "/control": CONTROL, "/timing": TIMING, "/targets/a": TARGET}

@@ -7,8 +7,7 @@ import pathlib
 import pytest
 
 from cosim.errors import InputError
-from cosim.margins import C0_S, C_TAU, auto_margin, delay_s, lag_clearance_m
-from cosim.run import scenario_margin
+from cosim.margins import C0_S, C_TAU, auto_margin, delay_s, lag_clearance_m, scenario_margin
 from cosim.scenario import load_scenario, parse_scenario
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]

@@ -9,10 +9,12 @@ import pytest
 import yaml
 
 from cosim.errors import RunError
-from cosim.master import TRACE_ROWS, DataLink, Master, predicted_entries
-from cosim.plantsys import python_plant
-from cosim.run import run_scenario, scenario_gains
-from cosim.scenario import load_scenario, parse_scenario
+from cosim.gains import scenario_gains
+from cosim.master import DataLink, Master
+from cosim.observers import TRACE_ROWS
+from cosim.run import run_scenario
+from cosim.scenario import load_scenario, parse_scenario, predicted_entries
+from cosim.slaves.python_plant import python_plant
 
 BASE = """
 ownship:

@@ -7,8 +7,9 @@ import pathlib
 import numpy as np
 import pytest
 
-from cosim.logread import read_log
-from cosim.run import run_scenario, scenario_margin
+from cosim.log.reader import read_log
+from cosim.margins import scenario_margin
+from cosim.run import run_scenario
 from cosim.scenario import load_scenario
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]

@@ -9,19 +9,9 @@ import pytest
 import yaml
 
 from cosim.errors import InputError
-from cosim.sweep import (
-    Case,
-    TableWriter,
-    WorkerOptions,
-    check_key,
-    load_sweep,
-    parse_assignment,
-    read_table,
-    run_case,
-    run_cases,
-    run_sweep,
-    table_columns,
-)
+from cosim.studies.keys import Case, check_key, load_sweep, parse_assignment
+from cosim.studies.runner import WorkerOptions, run_case, run_cases, run_sweep
+from cosim.studies.table import TableWriter, read_table, table_columns
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 LATE = ROOT / "scenarios" / "late_detection.yaml"
@@ -332,8 +322,8 @@ def test_sweep_gains_equal_a_design_at_the_case_speed(tau):
     import dataclasses
     import warnings
 
+    from cosim.gains import study_gains as sweep_gains
     from cosim.scenario import parse_scenario
-    from cosim.sweep import sweep_gains
     from guidance.design import design_gains
 
     base = yaml.safe_load(LATE.read_text())

@@ -17,7 +17,7 @@ KM = 1000.0
 OWN_P = np.array([10.0, 20.0, 7.0]) * KM
 OWN_V = np.array([-70.0, -130.0, -115.0])
 T1 = dict(p=np.zeros(3), v=np.array([30.0, 70.0, -50.0]), s=np.array([2.0, 1.5, 1.0]) * KM)
-# target 2 with the erratum of NOTES.md: (0, 1.5, -6.0) km, not the printed (0, 15, -60)
+# target 2 with the erratum in docs/method.md: (0, 1.5, -6.0) km, not the printed (0, 15, -60)
 T2 = dict(p=np.array([0.0, 1.5, -6.0]) * KM, v=np.zeros(3), s=np.array([5.0, 6.5, 3.0]) * KM)
 
 finite = st.floats(-1.0, 1.0, allow_nan=False)

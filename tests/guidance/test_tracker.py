@@ -1,6 +1,6 @@
 """Tracker law: geometry, limits, feed-forward, anti-windup, and closed loop on a Python plant.
 
-The plant here is the FMU's model (shared/paper/NOTES.md) integrated with RK4 sub-steps
+The plant here is the FMU's model (docs/method.md) integrated with RK4 sub-steps
 and driven the way the stepped master drives the FMU: read at t_k, command, hold over
 [t_k, t_k + h). The same checks on the real FMU are in test_tracker_fmu.py.
 """

@@ -17,10 +17,11 @@ import numpy as np
 import pytest
 
 from cosim.errors import RunError
-from cosim.logread import read_log
-from cosim.plantsys import fmu_plant, python_plant
+from cosim.log.reader import read_log
 from cosim.run import run_scenario
 from cosim.scenario import parse_scenario
+from cosim.slaves.factory import fmu_plant
+from cosim.slaves.python_plant import python_plant
 
 STEP, DURATION, FAULT_AT = 0.05, 2.0, 1.0
 FAULT_STEP = round(FAULT_AT / STEP)  # 20
@@ -161,7 +162,7 @@ def test_faulty_fmu_without_fault_runs_clean(tmp_path, make_fault_variant, cli):
 
 
 def test_python_plant_fail_at_is_logged(tmp_path):
-    scn = parse_scenario(scenario_text("python"))
+    scn = parse_scenario(scenario_text("builtin"))
     plant = python_plant(scn)
     plant.slave.fail_at = FAULT_AT
     with pytest.raises(RunError) as info:
@@ -200,7 +201,7 @@ def test_builtin_fmu_answering_error_from_dostep(tmp_path, plant_fmu2):
 
 def test_unexpected_exception_still_closes_the_log_as_failed(tmp_path, cli):
     """A bug (not a RunError) in the plant: the log is closed, readable, marked failed."""
-    scn = parse_scenario(scenario_text("python"))
+    scn = parse_scenario(scenario_text("builtin"))
     plant = python_plant(scn)
     slave = plant.slave
     step = slave.do_step
@@ -229,7 +230,7 @@ def test_cli_reports_a_bug_in_one_line(tmp_path, cli, monkeypatch):
 
     monkeypatch.setattr(cosim.run, "run_scenario", boom)
     scn = tmp_path / "s.yaml"
-    scn.write_text(scenario_text("python"))
+    scn.write_text(scenario_text("builtin"))
     code, _, err = cli(["run", scn, "--no-log"])
     assert code == 1
     assert "Traceback" not in err
@@ -256,7 +257,7 @@ def test_interrupt_flag_closes_the_log_marked_interrupted(tmp_path):
         def simulation_finished(self, status, error):
             pass
 
-    scn = parse_scenario(scenario_text("python"))
+    scn = parse_scenario(scenario_text("builtin"))
     result = run_scenario(scn, plant=python_plant(scn), log_dir=tmp_path, observers=[StopAt()])
     assert result.status == "interrupted"
     _, runlog = the_log(tmp_path)

@@ -18,10 +18,10 @@ import time
 import numpy as np
 import pytest
 
-from cosim.logread import read_log
-from cosim.plantsys import builtin_plant
+from cosim.log.reader import read_log
 from cosim.run import run_scenario
 from cosim.scenario import parse_scenario
+from cosim.slaves.factory import builtin_plant
 
 STEP = 0.01
 LONG = f"""\

@@ -8,6 +8,10 @@ import sys
 
 from cosim.errors import InputError, RunError
 
+__all__ = [
+    "register",
+]
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``plant`` command and its ``build`` action."""

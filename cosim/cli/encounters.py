@@ -8,7 +8,21 @@ import math
 import pathlib
 import sys
 
+from cosim.cli.common import (
+    add_cluster_options,
+    check_cluster_options,
+    check_output_file,
+    check_table_path,
+    print_run,
+    write_output_file,
+)
 from cosim.errors import InputError
+
+__all__ = [
+    "build",
+    "main",
+    "register",
+]
 
 
 def _pair(text: str, option: str) -> tuple[float, float]:
@@ -24,8 +38,7 @@ def _pair(text: str, option: str) -> tuple[float, float]:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from cosim.cmd_sweep import add_cluster_options
-    from cosim.encounters import KINDS
+    from cosim.studies.encounters import KINDS
 
     p = sub.add_parser(
         "encounters",
@@ -119,9 +132,9 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def build(args: argparse.Namespace):
     """Encounters, fixed overrides and axes from the parsed arguments (checked)."""
-    from cosim.encounters import EncounterConfig, generate_many, parse_kinds
     from cosim.scenario import parse_scenario
-    from cosim.sweep import check_key, expand_key, make_axis, parse_assignment
+    from cosim.studies.encounters import EncounterConfig, generate_many, parse_kinds
+    from cosim.studies.keys import check_key, expand_key, make_axis, parse_assignment
 
     kinds = parse_kinds(args.kind)
     if args.n < 1:
@@ -171,17 +184,16 @@ def _margin(text: str) -> float:
 
 
 def main(args: argparse.Namespace) -> int:
-    from cosim.cmd_sweep import check_cluster_options, check_table_path, print_run
-    from cosim.encounters import format_summary, plot_encounters, run_encounters, summarize
-    from cosim.sweep import default_table_path, read_table
+    from cosim.studies.encounters import format_summary, run_encounters, summarize
+    from cosim.studies.plots import plot_encounters
+    from cosim.studies.table import default_table_path, read_table
 
     check_cluster_options(args)
     kinds, encounters, fixed, axes = build(args)
     name = "-".join(kinds) if len(kinds) < 5 else "mixed"
     out = args.out or default_table_path(name, prefix="encounters")
     check_table_path(out)
-    if args.json is not None and args.json.is_dir():
-        raise InputError(f"--json {args.json}: is a directory; give a file path")
+    check_output_file(args.json, "--json")
     n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
     print(
         f"encounters: {len(encounters)}"
@@ -224,7 +236,7 @@ def main(args: argparse.Namespace) -> int:
             "overall": overall,
             "by_kind": by_kind,
         }
-        args.json.write_text(json.dumps(doc, indent=2, default=str) + "\n")
+        write_output_file(args.json, json.dumps(doc, indent=2, default=str) + "\n", "--json")
     if not args.no_plots and rows:
         plots = args.plots or run.table.with_suffix("")
         for path in plot_encounters(rows, axes, plots, out.stem):

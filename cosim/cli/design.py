@@ -14,9 +14,10 @@ import warnings
 
 from cosim.errors import InputError
 
-DEFAULT_SPEED_MPS = 187.1  # the paper scenario's own speed
-
 __all__ = ["DEFAULT_SPEED_MPS", "format_report", "main", "register", "write_plots"]
+
+
+DEFAULT_SPEED_MPS = 187.1  # the paper scenario's own speed
 
 
 def register(sub: argparse._SubParsersAction) -> None:

@@ -6,65 +6,17 @@ import argparse
 import pathlib
 import sys
 
-from cosim.errors import InputError
+from cosim.cli.common import add_cluster_options, check_cluster_options, check_table_path, print_run
 
-
-def add_cluster_options(p: argparse.ArgumentParser) -> None:
-    """Options shared by ``sweep`` and ``encounters``: where cases run, how they report."""
-    p.add_argument(
-        "--scheduler",
-        metavar="ADDRESS",
-        default=None,
-        help="address of an existing Dask scheduler (tcp://host:8786); default: a "
-        "LocalCluster of one single-threaded worker process per core",
-    )
-    p.add_argument(
-        "--workers",
-        type=int,
-        default=None,
-        metavar="N",
-        help="worker processes of the local cluster (default: one per core)",
-    )
-    p.add_argument(
-        "--batch",
-        type=int,
-        default=None,
-        metavar="N",
-        help="cases per Dask task (default: chosen from the number of cases and workers)",
-    )
-    p.add_argument(
-        "--mcap",
-        type=pathlib.Path,
-        default=None,
-        metavar="DIR",
-        help="also write one MCAP log per case to DIR (default: no logs)",
-    )
-    p.add_argument(
-        "--resume",
-        action="store_true",
-        help="continue an existing --out table: cases already in it are not run again",
-    )
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
-
-
-def check_cluster_options(args: argparse.Namespace) -> None:
-    if args.workers is not None and args.workers < 1:
-        raise InputError(f"--workers must be >= 1, got {args.workers}")
-    if args.batch is not None and args.batch < 1:
-        raise InputError(f"--batch must be >= 1, got {args.batch}")
-    if args.workers is not None and args.scheduler is not None:
-        raise InputError("--workers sizes a local cluster; it cannot be used with --scheduler")
-
-
-def check_table_path(out: pathlib.Path) -> None:
-    if out.suffix not in (".csv", ".parquet"):
-        raise InputError(f"--out {out}: the table must end in .csv or .parquet")
-    if out.is_dir():
-        raise InputError(f"--out {out}: is a directory; give a file path")
+__all__ = [
+    "format_rows",
+    "main",
+    "register",
+]
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from cosim.sweep import aliases_help
+    from cosim.studies.keys import aliases_help
 
     p = sub.add_parser(
         "sweep",
@@ -119,20 +71,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=main)
 
 
-def print_run(run, stream=None) -> None:
-    """One line: how many cases ran, how, in what time, on how many workers."""
-    stream = sys.stdout if stream is None else stream
-    counts = ", ".join(f"{v} {k}" for k, v in run.counts.items() if v)
-    done = len(run.rows) + run.skipped
-    state = "interrupted" if run.interrupted else "done"
-    extra = f", {run.skipped} already in the table" if run.skipped else ""
-    print(
-        f"{state}: {done}/{run.n_cases} cases ({counts or 'none run'}{extra}) in "
-        f"{run.wall_time_s:.1f} s on {run.n_workers} worker(s)",
-        file=stream,
-    )
-
-
 def _fmt(v) -> str:
     if isinstance(v, float):
         return f"{v:.4g}"
@@ -150,7 +88,10 @@ def format_rows(rows, labels) -> str:
 
 
 def main(args: argparse.Namespace) -> int:
-    from cosim.sweep import default_table_path, load_sweep, plot_sweep, read_table, run_sweep
+    from cosim.studies.keys import load_sweep
+    from cosim.studies.plots import plot_sweep
+    from cosim.studies.runner import run_sweep
+    from cosim.studies.table import default_table_path, read_table
 
     check_cluster_options(args)
     sweep = load_sweep(args.scenario, vary=args.vary, sets=args.sets)

@@ -6,7 +6,13 @@ import argparse
 import pathlib
 import sys
 
+from cosim.cli.common import check_output_file, write_output_file
 from cosim.errors import InputError
+
+__all__ = [
+    "main",
+    "register",
+]
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -54,8 +60,7 @@ def main(args: argparse.Namespace) -> int:
     from cosim.run import run_scenario
     from cosim.summary import format_table
 
-    if args.json is not None and args.json.is_dir():
-        raise InputError(f"--json {args.json}: is a directory; give a file path")
+    check_output_file(args.json, "--json")
     if args.realtime is not None and not 0 < args.realtime < float("inf"):
         raise InputError(f"--realtime: factor must be > 0 and finite, got {args.realtime}")
     result = run_scenario(
@@ -67,7 +72,7 @@ def main(args: argparse.Namespace) -> int:
     )
     print(format_table(result))
     if args.json is not None:
-        args.json.write_text(result.to_json() + "\n")
+        write_output_file(args.json, result.to_json() + "\n", "--json")
     if result.status == "interrupted":
         where = f"; the log {result.log} is closed and marked interrupted" if result.log else ""
         print(

@@ -8,7 +8,7 @@ aligned on their common prefix of steps: a run killed while a batch was being wr
 may have a few more own-state rows than target rows, and those rows are dropped. The
 Foxglove ``/scene`` topic is skipped (it is for viewing, not analysis).
 
-The per-step topics are fixed-layout CDR messages (:mod:`cosim.codec`), decoded with
+The per-step topics are fixed-layout CDR messages (:mod:`cosim.log.layouts`), decoded with
 one ``numpy.frombuffer`` per topic; ``/guidance`` is JSON.
 """
 
@@ -21,16 +21,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.codec import CdrLayout
 from cosim.errors import InputError
-from cosim.mcaplog import CONTROL, OWN, TARGET, TIMING
+from cosim.log.layouts import (
+    CONTROL,
+    CONTROL_TOPIC,
+    GUIDANCE_TOPIC,
+    OWN,
+    OWN_TOPIC,
+    REQUIRED_TOPICS,
+    TARGET,
+    TARGET_PREFIX,
+    TIMING,
+    TIMING_TOPIC,
+    CdrLayout,
+)
 
-OWN_TOPIC = "/ownship/state"
-CONTROL_TOPIC = "/control"
-TIMING_TOPIC = "/timing"
-GUIDANCE_TOPIC = "/guidance"
-TARGET_PREFIX = "/targets/"
-REQUIRED_TOPICS = (OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC)
+__all__ = ["RunLog", "read_log"]
+
 _BOOL_TARGET_FIELDS = ("known", "upcoming", "conflict")
 _NO_FOOTER = "it ends without an MCAP footer, as a killed run leaves it"
 

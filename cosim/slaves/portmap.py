@@ -1,7 +1,7 @@
 """Port maps: fly a third-party plant FMU through the roles the master needs.
 
 The master speaks roles, in SI units and the project's frame (x east, y north, z up;
-heading from +x, counter-clockwise; see :mod:`cosim.plantsys`). A port map is a YAML
+heading from +x, counter-clockwise; see :mod:`cosim.slaves.base`). A port map is a YAML
 file that says which variable of an FMU plays each role, in which unit and frame:
 
 .. code-block:: yaml
@@ -22,7 +22,7 @@ file that says which variable of an FMU plays each role, in which unit and frame
 
 The full format is in README.md ("Bring your own plant FMU"). Conversions are a gather,
 a scale and an offset applied to the slave's output buffer once per step
-(:mod:`cosim.system`), plus the axis swap and heading convention of the frame; commands
+(:mod:`cosim.slaves.system`), plus the axis swap and heading convention of the frame; commands
 are converted on write.
 
 Frames. ``ENU``: x east, y north, z up. ``NED``: x north, y east, z down. The heading
@@ -47,6 +47,40 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from cosim.errors import InputError
 from cosim.scenario import describe_error, yaml_line
+
+__all__ = [
+    "DEG",
+    "DYNAMICS_ROLES",
+    "FT",
+    "INITIAL_ROLES",
+    "INPUT_ROLES",
+    "OWN_ROLES",
+    "SI_UNIT",
+    "TARGET_ROLES",
+    "UNITS",
+    "UNIT_ALIASES",
+    "DynamicsPorts",
+    "Frame",
+    "InitialPorts",
+    "MapSpec",
+    "OwnPorts",
+    "PortMap",
+    "Scalar",
+    "TargetInitialPorts",
+    "TargetPorts",
+    "TargetSource",
+    "Vector",
+    "factors",
+    "fmu_unit",
+    "frame_of",
+    "load_port_map",
+    "parse_port_map",
+    "replace_targets",
+    "resolve_fmu",
+    "target_counts",
+    "unit_of",
+]
+
 
 # --------------------------------------------------------------------------- units
 
@@ -562,25 +596,6 @@ def target_counts(pmap: PortMap, n_targets: int) -> list[int]:
             f"({listed or 'no source'}) but the scenario has {n_targets}; {why}"
         )
     return counts
-
-
-def mapped_plant(path: pathlib.Path, scn: Any) -> Any:
-    """The plant for a scenario whose ``plant.fmu`` is a third-party FMU with a port map.
-
-    The FMU (and any target FMU the map names) is checked against the map first
-    (:func:`cosim.fmucheck.check_fmu`); every problem is reported at once as an
-    InputError before anything is instantiated.
-    """
-    from cosim.fmucheck import check_fmu
-    from cosim.system import build_system
-
-    base = scn.path.parent if scn.path is not None else pathlib.Path.cwd()
-    pmap = load_port_map(resolve_fmu(scn.port_map, base))
-    report = check_fmu(path, pmap)
-    if report.problems:
-        raise InputError(report.problem_text())
-    counts = target_counts(pmap, len(scn.targets))
-    return build_system(path, pmap, scn, counts)
 
 
 def replace_targets(scn: Any, first: int, count: int) -> Any:

@@ -17,16 +17,30 @@ from dataclasses import dataclass
 from typing import Any
 
 from cosim.errors import InputError
-from cosim.portmap import (
+from cosim.slaves.portmap import (
     DYNAMICS_ROLES,
     INITIAL_ROLES,
     OWN_ROLES,
+    SI_UNIT,
     TARGET_ROLES,
     PortMap,
+    fmu_unit,
     load_port_map,
     resolve_fmu,
     unit_of,
 )
+
+__all__ = [
+    "OUTPUT_CAUSALITIES",
+    "PARAMETER_CAUSALITIES",
+    "REAL_TYPES",
+    "FmuReport",
+    "VariableRow",
+    "check_fmu",
+    "map_problems",
+    "read_fmu",
+]
+
 
 REAL_TYPES = ("Real", "Float64")
 OUTPUT_CAUSALITIES = ("output", "local", "parameter", "calculatedParameter")
@@ -277,7 +291,6 @@ class _Checker:
             self._unit(key, name, v, dimension, unit)
 
     def _unit(self, key: str, name: str, v: Any, dimension: str, unit: str | None) -> None:
-        from cosim.portmap import SI_UNIT, fmu_unit
 
         declared, dim, factor = fmu_unit(v, self.md.unitDefinitions)
         if declared is None or dim is None:

@@ -1,6 +1,6 @@
 """The ``cosim`` command line: a thin layer over importable functions.
 
-Each sub-command lives in a module ``cosim.cmd_<name>`` that provides
+Each sub-command lives in a module ``cosim.cli.<name>`` that provides
 ``register(subparsers)``; the parser it adds sets ``func`` to a callable taking the
 parsed arguments and returning an exit code.
 """
@@ -14,15 +14,17 @@ import traceback
 
 from cosim.errors import CosimError
 
+__all__ = ["build_parser", "main"]
+
 # Sub-command modules, in the order `cosim --help` lists them.
 COMMAND_MODULES = (
-    "cosim.cmd_run",
-    "cosim.cmd_analyze",
-    "cosim.cmd_design",
-    "cosim.cmd_sweep",
-    "cosim.cmd_encounters",
-    "cosim.cmd_check_fmu",
-    "cosim.cmd_plant",
+    "cosim.cli.run",
+    "cosim.cli.analyze",
+    "cosim.cli.design",
+    "cosim.cli.sweep",
+    "cosim.cli.encounters",
+    "cosim.cli.check_fmu",
+    "cosim.cli.plant",
 )
 
 
@@ -73,7 +75,3 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 1
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,6 +1,6 @@
-"""A plant made of several FMU instances, each mapped to roles (see cosim.portmap).
+"""A plant made of several FMU instances, each mapped to roles (see cosim.slaves.portmap).
 
-:class:`SystemPlant` implements the :class:`cosim.plantsys.Plant` protocol over any
+:class:`SystemPlant` implements the :class:`cosim.slaves.base.Plant` protocol over any
 number of :class:`Member` slaves: exactly one provides the own UAV and takes the
 commands, and any of them provide rows of the target array. Each step every slave's
 outputs are read once and converted with a gather, a scale and an offset into
@@ -18,11 +18,42 @@ import math
 import pathlib
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
 from cosim.errors import InputError
+from cosim.scenario import Scenario
+from cosim.slaves.base import Slave, builtin_parameters, sha256_of, target_output_names
+from cosim.slaves.fmu import FMUSlave
+from cosim.slaves.portmap import (
+    DynamicsPorts,
+    Frame,
+    InitialPorts,
+    OwnPorts,
+    PortMap,
+    Scalar,
+    TargetPorts,
+    TargetSource,
+    Vector,
+    factors,
+    frame_of,
+    replace_targets,
+    resolve_fmu,
+)
+from plant.build import build_fmu
+
+__all__ = [
+    "START_TOL_M",
+    "START_TOL_MPS",
+    "START_TOL_REL",
+    "TAU",
+    "Member",
+    "OwnConversion",
+    "SystemPlant",
+    "TargetConversion",
+    "build_system",
+]
+
 
 TAU = 2.0 * math.pi
 
@@ -68,10 +99,10 @@ class Member:
     parameters and the scenario's start state, converted to the FMU's units).
     """
 
-    slave: Any  # cosim.slaves.Slave
+    slave: Slave
     inputs: Sequence[str]
     outputs: Sequence[str]
-    parameters: Callable[[Any], Mapping[str, float | bool | int]]
+    parameters: Callable[[Scenario], Mapping[str, float | bool | int]]
     own: OwnConversion | None = None
     targets: list[TargetConversion] = field(default_factory=list)
     label: str = ""
@@ -130,13 +161,13 @@ class SystemPlant:
 
     # -- set-up ----------------------------------------------------------------------
 
-    def setup(self, scenario: Any) -> None:
+    def setup(self, scenario: Scenario) -> None:
         """Set every member's parameters, initialise, and check the start state."""
         for m in self.members:
             m.slave.setup(scenario.start_s, dict(m.parameters(scenario)))
         self._check_start(scenario)
 
-    def _check_start(self, scn: Any) -> None:
+    def _check_start(self, scn: Scenario) -> None:
         own, targets = self.read()
         problems = []
         if self._own_member.check_start:
@@ -265,15 +296,14 @@ def _fmt(x: np.ndarray) -> str:
 # --------------------------------------------------------------------------- from a map
 
 
-def build_system(path: pathlib.Path, pmap: Any, scn: Any, counts: Sequence[int]) -> SystemPlant:
+def build_system(
+    path: pathlib.Path, pmap: PortMap, scn: Scenario, counts: Sequence[int]
+) -> SystemPlant:
     """The SystemPlant a checked port map describes, for scenario ``scn``.
 
     ``counts[i]``: how many scenario targets target source ``i`` carries
-    (:func:`cosim.portmap.target_counts`).
+    (:func:`cosim.slaves.portmap.target_counts`).
     """
-    from cosim.plantsys import sha256_of
-    from cosim.portmap import frame_of
-    from cosim.slaves import FMUSlave
 
     spec = pmap.spec
     frame = frame_of(spec.frame, spec.heading_convention)
@@ -283,7 +313,7 @@ def build_system(path: pathlib.Path, pmap: Any, scn: Any, counts: Sequence[int])
     inputs = [spec.ownship.bank_cmd.var, spec.ownship.pitch_cmd.var]
     fixed = dict(spec.parameters)
 
-    def own_parameters(s: Any) -> dict[str, float | bool | int]:
+    def own_parameters(s: Scenario) -> dict[str, float | bool | int]:
         values: dict[str, float | bool | int] = dict(fixed)
         values.update(_initial_values(spec.initial, spec.dynamics, frame, s))
         return values
@@ -308,7 +338,7 @@ def build_system(path: pathlib.Path, pmap: Any, scn: Any, counts: Sequence[int])
         check_start=spec.check_start,
     )
     members = [own_member]
-    own_extra: list[Callable[[Any], Mapping[str, float | bool | int]]] = []
+    own_extra: list[Callable[[Scenario], Mapping[str, float | bool | int]]] = []
     first = 0
     for i, (src, count) in enumerate(zip(spec.targets, counts, strict=True)):
         key = f"targets_{i + 1}"
@@ -331,7 +361,7 @@ def build_system(path: pathlib.Path, pmap: Any, scn: Any, counts: Sequence[int])
             init = _target_initial(src.slots, tframe, first)
             tfixed = dict(src.parameters)
 
-            def params(s: Any, init=init, tfixed=tfixed) -> dict[str, float | bool | int]:
+            def params(s: Scenario, init=init, tfixed=tfixed) -> dict[str, float | bool | int]:
                 values: dict[str, float | bool | int] = dict(tfixed)
                 values.update(init(s))
                 return values
@@ -343,7 +373,7 @@ def build_system(path: pathlib.Path, pmap: Any, scn: Any, counts: Sequence[int])
     if own_extra:
         base_params = own_member.parameters
 
-        def with_targets(s: Any) -> dict[str, float | bool | int]:
+        def with_targets(s: Scenario) -> dict[str, float | bool | int]:
             values = dict(base_params(s))
             for f in own_extra:
                 values.update(f(s))
@@ -355,7 +385,6 @@ def build_system(path: pathlib.Path, pmap: Any, scn: Any, counts: Sequence[int])
 
 
 def _resolve(ref: str, base: pathlib.Path) -> pathlib.Path:
-    from cosim.portmap import resolve_fmu
 
     return resolve_fmu(ref, base)
 
@@ -374,9 +403,10 @@ class _Outputs:
         return list(self._index)
 
 
-def _vector(port: Any, dim: str, frame: Any, out: _Outputs) -> tuple[list[int], list[float]]:
+def _vector(
+    port: Scalar | Vector, dim: str, frame: Frame, out: _Outputs
+) -> tuple[list[int], list[float]]:
     """Indices and scales that give the ENU components of a vector port."""
-    from cosim.portmap import factors
 
     f = factors(port, dim)
     idx = [out(port.vars[frame.perm[i]]) for i in range(3)]
@@ -384,8 +414,7 @@ def _vector(port: Any, dim: str, frame: Any, out: _Outputs) -> tuple[list[int], 
     return idx, scale
 
 
-def _own_conversion(ports: Any, frame: Any, out: _Outputs) -> OwnConversion:
-    from cosim.portmap import factors
+def _own_conversion(ports: OwnPorts, frame: Frame, out: _Outputs) -> OwnConversion:
 
     idx = [0] * 9
     scale = [0.0] * 9
@@ -423,7 +452,7 @@ def _own_conversion(ports: Any, frame: Any, out: _Outputs) -> OwnConversion:
 
 
 def _target_conversion(
-    slots: Sequence[Any], frame: Any, out: _Outputs, first: int
+    slots: Sequence[TargetPorts], frame: Frame, out: _Outputs, first: int
 ) -> TargetConversion:
     idx: list[int] = []
     scale: list[float] = []
@@ -440,9 +469,10 @@ def _target_conversion(
     )
 
 
-def _to_fmu_vector(port: Any, dim: str, frame: Any, enu: np.ndarray) -> dict[str, float]:
+def _to_fmu_vector(
+    port: Scalar | Vector, dim: str, frame: Frame, enu: np.ndarray
+) -> dict[str, float]:
     """Parameter values of a vector port for an ENU vector (inverse of _vector)."""
-    from cosim.portmap import factors
 
     f = factors(port, dim)
     out = {}
@@ -452,9 +482,10 @@ def _to_fmu_vector(port: Any, dim: str, frame: Any, enu: np.ndarray) -> dict[str
     return out
 
 
-def _initial_values(initial: Any, dynamics: Any, frame: Any, scn: Any) -> dict[str, float]:
+def _initial_values(
+    initial: InitialPorts | None, dynamics: DynamicsPorts | None, frame: Frame, scn: Scenario
+) -> dict[str, float]:
     """The scenario's start state and lags as FMU parameter values."""
-    from cosim.portmap import factors
 
     values: dict[str, float] = {}
     if initial is not None:
@@ -488,9 +519,9 @@ def _initial_values(initial: Any, dynamics: Any, frame: Any, scn: Any) -> dict[s
 
 
 def _target_initial(
-    slots: Sequence[Any], frame: Any, first: int
-) -> Callable[[Any], dict[str, float]]:
-    def values(scn: Any) -> dict[str, float]:
+    slots: Sequence[TargetPorts], frame: Frame, first: int
+) -> Callable[[Scenario], dict[str, float]]:
+    def values(scn: Scenario) -> dict[str, float]:
         out: dict[str, float] = {}
         for k, slot in enumerate(slots):
             if slot.initial is None:
@@ -506,13 +537,9 @@ def _target_initial(
 
 
 def _builtin_member(
-    src: Any, scn: Any, first: int, count: int, prov: dict[str, str], number: int
+    src: TargetSource, scn: Scenario, first: int, count: int, prov: dict[str, str], number: int
 ) -> Member:
     """A built-in plant instance with its own UAV disabled, carrying ``count`` targets."""
-    from cosim.plantsys import builtin_parameters, sha256_of
-    from cosim.portmap import replace_targets
-    from cosim.slaves import FMUSlave, target_output_names
-    from plant.build import build_fmu
 
     version = src.fmi_version or scn.fmi_version
     path = build_fmu(fmi_version=version)
@@ -528,7 +555,7 @@ def _builtin_member(
         scale=np.ones(6 * count),
     )
 
-    def params(s: Any) -> dict[str, float | bool | int]:
+    def params(s: Scenario) -> dict[str, float | bool | int]:
         values = builtin_parameters(replace_targets(s, first, count))
         values["ownship_active"] = False
         return values

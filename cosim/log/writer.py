@@ -1,7 +1,7 @@
 """The MCAP log of a run, written with foxglove-sdk, read back with ``mcap``.
 
 One file a run; message log time is simulated time in nanoseconds. The per-step topics
-are fixed-layout CDR messages with ros2msg schemas (:mod:`cosim.codec`), ``/guidance`` is
+are fixed-layout CDR messages with ros2msg schemas (:mod:`cosim.log.layouts`), ``/guidance`` is
 JSON with a JSON Schema, ``/scene`` is Foxglove's own SceneUpdate:
 
 ``/ownship/state``   every step: t, x, y, z [m], vx, vy, vz [m/s], psi, theta, phi [rad], V_H
@@ -36,69 +36,24 @@ import numpy as np
 import yaml
 
 import guidance
-from cosim.codec import CdrLayout
 from cosim.errors import InputError
-from cosim.master import PHASES, GuidanceEvent, RunContext, Trace
+from cosim.log.layouts import (
+    CONTROL,
+    CONTROL_TOPIC,
+    GUIDANCE_SCHEMA,
+    GUIDANCE_TOPIC,
+    OWN,
+    OWN_TOPIC,
+    SCENE_TOPIC,
+    TARGET,
+    TARGET_PREFIX,
+    TIMING,
+    TIMING_TOPIC,
+    CdrLayout,
+)
+from cosim.observers import PHASES, GuidanceEvent, RunContext, Trace
 
-_UNITS = (
-    ("t", "s"),
-    ("x", "m"),
-    ("y", "m"),
-    ("z", "m"),
-    ("vx", "m/s"),
-    ("vy", "m/s"),
-    ("vz", "m/s"),
-    ("psi", "rad"),
-    ("theta", "rad"),
-    ("phi", "rad"),
-    ("V_H", "m/s"),
-    ("phi_com", "rad"),
-    ("theta_com", "rad"),
-    ("t_entry_s", "s, nan if none"),
-    ("t_exit_s", "s, nan if none"),
-    ("miss_distance_m", "m, negative inside"),
-    *((f"{p}_us", "us") for p in (*PHASES, "total", "late")),
-)
-
-OWN = CdrLayout(
-    "cosim/msg/OwnshipState",
-    ("t", "x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H"),
-    units=_UNITS,
-)
-CONTROL = CdrLayout("cosim/msg/Control", ("phi_com", "phi", "theta_com", "theta"), units=_UNITS)
-TARGET = CdrLayout(
-    "cosim/msg/Target",
-    ("x", "y", "z", "vx", "vy", "vz", "A", "B", "C", "t_entry_s", "t_exit_s", "miss_distance_m"),
-    ("known", "upcoming", "conflict"),
-    units=_UNITS,
-)
-TIMING = CdrLayout(
-    "cosim/msg/Timing", (*[f"{p}_us" for p in PHASES], "total_us", "late_us"), units=_UNITS
-)
-OWN_FIELDS = OWN.fields
-CONTROL_FIELDS = CONTROL.fields
-TARGET_FIELDS = TARGET.fields
-TIMING_FIELDS = TIMING.fields
-LAYOUTS = {"/ownship/state": OWN, "/control": CONTROL, "/timing": TIMING}
-
-GUIDANCE_SCHEMA = {
-    "title": "cosim.Guidance",
-    "type": "object",
-    "properties": {
-        "mode": {"type": "string"},
-        "status": {"type": "string", "description": "clear | avoiding | infeasible | blind"},
-        "direction": {
-            "type": "array",
-            "items": {"type": "number"},
-            "description": "desired unit velocity direction (ENU)",
-        },
-        "heading_cmd_rad": {"type": "number"},
-        "flight_path_cmd_rad": {"type": "number"},
-        "conflicting": {"type": "array", "items": {"type": "string"}},
-        "known": {"type": "array", "items": {"type": "string"}},
-        "t_entry_s": {"type": "object", "additionalProperties": {"type": ["number", "null"]}},
-    },
-}
+__all__ = ["McapObserver", "new_log_path", "versions"]
 
 
 def versions() -> dict[str, str]:
@@ -161,12 +116,12 @@ class McapObserver:
             schema = foxglove.Schema(name=layout.name, encoding="ros2msg", data=layout.schema)
             return foxglove.Channel(topic, schema=schema, message_encoding="cdr", context=ctx_).base
 
-        self.ch_own = channel("/ownship/state", OWN)
-        self.ch_ctl = channel("/control", CONTROL)
-        self.ch_tm = channel("/timing", TIMING)
-        self.ch_tg = [channel(f"/targets/{name}", TARGET) for name in self.names]
-        self.ch_gd = foxglove.Channel("/guidance", schema=GUIDANCE_SCHEMA, context=ctx_).base
-        self.ch_scene = SceneUpdateChannel("/scene", context=ctx_)
+        self.ch_own = channel(OWN_TOPIC, OWN)
+        self.ch_ctl = channel(CONTROL_TOPIC, CONTROL)
+        self.ch_tm = channel(TIMING_TOPIC, TIMING)
+        self.ch_tg = [channel(TARGET_PREFIX + name, TARGET) for name in self.names]
+        self.ch_gd = foxglove.Channel(GUIDANCE_TOPIC, schema=GUIDANCE_SCHEMA, context=ctx_).base
+        self.ch_scene = SceneUpdateChannel(SCENE_TOPIC, context=ctx_)
 
         self.trail: list = []  # foxglove Point3 of the current trail segment
         self.trail_id = 0

@@ -7,7 +7,13 @@ import json
 import pathlib
 import sys
 
-from cosim.errors import InputError
+from cosim.cli.common import check_output_file, write_output_file
+
+__all__ = [
+    "default_out_dir",
+    "main",
+    "register",
+]
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -51,8 +57,7 @@ def main(args: argparse.Namespace) -> int:
     from cosim.analysis import analyze_log, result_dict, write_figures
     from cosim.summary import format_table
 
-    if args.json is not None and args.json.is_dir():
-        raise InputError(f"--json {args.json}: is a directory; give a file path")
+    check_output_file(args.json, "--json")
     runlog, result = analyze_log(args.log)
     if runlog.truncated:
         print(
@@ -70,8 +75,5 @@ def main(args: argparse.Namespace) -> int:
             print(f"figure: {path}")
     if args.json is not None:
         text = json.dumps(result_dict(runlog, result), indent=2, allow_nan=False)
-        try:
-            args.json.write_text(text + "\n")
-        except OSError as exc:
-            raise InputError(f"--json {args.json}: cannot write ({exc.strerror})") from None
+        write_output_file(args.json, text + "\n", "--json")
     return 0

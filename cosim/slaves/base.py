@@ -1,10 +1,13 @@
-"""The plant as the master sees it: own-UAV state, target states, two commands.
+"""What the master steps: the Slave and Plant protocols, the roles, the built-in slots.
 
-The master needs a handful of roles, not variable names: the own state
-``x, y, z, vx, vy, vz, psi, theta, phi, V_H`` (SI, ENU, psi from +x counter-clockwise),
-the state of each scenario target ``x, y, z, vx, vy, vz``, and the commands
-``phi_com, theta_com``. A :class:`Plant` provides them from one or more slaves; the
-built-in FMU maps them one to one (:func:`builtin_plant`).
+A slave has named inputs and outputs chosen once with ``configure``; afterwards the
+master moves plain float arrays in that order (``read``, ``write``) and steps it with
+``do_step(t, h)``. A :class:`Plant` gives the master roles, not variable names: the own
+state ``x, y, z, vx, vy, vz, psi, theta, phi, V_H`` (SI, ENU, psi from +x
+counter-clockwise), the state of each scenario target ``x, y, z, vx, vy, vz``, and the
+commands ``phi_com, theta_com``. :class:`SlavePlant` takes every role from one slave
+whose variables carry the built-in plant's names (the built-in FMU, the in-process
+Python plant).
 """
 
 from __future__ import annotations
@@ -12,14 +15,63 @@ from __future__ import annotations
 import hashlib
 import math
 import pathlib
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Protocol
 
 import numpy as np
 
-from cosim.errors import InputError
 from cosim.scenario import Scenario
-from cosim.slaves import OWN_OUTPUTS, FMUSlave, PythonPlantSlave, Slave, target_output_names
+
+__all__ = [
+    "COMMAND_ROLES",
+    "N_TARGET_SLOTS",
+    "OWN_OUTPUTS",
+    "OWN_ROLES",
+    "TARGET_FIELDS",
+    "Plant",
+    "Slave",
+    "SlavePlant",
+    "builtin_parameters",
+    "sha256_of",
+    "target_output_names",
+]
+
+
+class Slave(Protocol):
+    """The interface the master needs from a simulator."""
+
+    name: str
+    input_names: tuple[str, ...]
+    output_names: tuple[str, ...]
+
+    def configure(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
+        """Choose which variables `write` sets and `read` returns, in that order."""
+
+    def setup(self, start_time: float, parameters: Mapping[str, float | bool]) -> None:
+        """Set parameters and initialise (instantiate on first use, reset afterwards)."""
+
+    def read(self) -> np.ndarray:
+        """Current values of the configured outputs (a buffer the next call overwrites)."""
+
+    def write(self, values: Sequence[float]) -> None:
+        """Set the configured inputs."""
+
+    def do_step(self, t: float, h: float) -> None:
+        """Advance from ``t`` to ``t + h``; raise RunError on failure."""
+
+    def terminate(self) -> None:
+        """Terminate and free the instance."""
+
+
+OWN_OUTPUTS = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")
+TARGET_FIELDS = ("x", "y", "z", "vx", "vy", "vz")
+N_TARGET_SLOTS = 16
+
+
+def target_output_names(k: int) -> tuple[str, ...]:
+    """Output names of built-in target slot ``k`` (1-based)."""
+    return tuple(f"target{k}_{f}" for f in TARGET_FIELDS)
+
 
 OWN_ROLES = OWN_OUTPUTS  # x, y, z, vx, vy, vz, psi, theta, phi, V_H
 COMMAND_ROLES = ("phi_com", "theta_com")
@@ -114,55 +166,3 @@ def sha256_of(path: pathlib.Path) -> str:
         for block in iter(lambda: f.read(1 << 16), b""):
             digest.update(block)
     return digest.hexdigest()
-
-
-def builtin_plant(scn: Scenario) -> SlavePlant:
-    """The built-in plant FMU (built on first use) for ``scn``'s FMI version."""
-    from plant.build import build_fmu
-
-    path = build_fmu(fmi_version=scn.fmi_version)
-    return fmu_plant(path, scn)
-
-
-def fmu_plant(path: pathlib.Path, scn: Scenario) -> SlavePlant:
-    """A plant from an FMU that offers the built-in plant's variable names."""
-    slave = FMUSlave(path, name="plant")
-    try:
-        plant = SlavePlant(slave, len(scn.targets), {})
-    except InputError as exc:
-        slave.terminate()
-        raise InputError(
-            f"{exc}\n{path}: without plant.map an FMU must offer the built-in plant's "
-            "variable names; for any other FMU give plant.map (README: 'Bring your own "
-            "plant FMU', or `cosim check-fmu` to list its variables)"
-        ) from None
-    plant.provenance = {
-        "fmu_path": str(path),
-        "fmu_sha256": sha256_of(path),
-        "fmu_guid": slave.guid,
-        "fmi_version": str(slave.fmi_version),
-        "generator": str(slave.model_description.generationTool),
-    }
-    return plant
-
-
-def python_plant(scn: Scenario) -> SlavePlant:
-    """The in-process Python copy of the plant (tests, no C compiler)."""
-    return SlavePlant(PythonPlantSlave(), len(scn.targets), {"fmu_path": "python-plant"})
-
-
-def make_plant(scn: Scenario) -> Plant:
-    """The plant a scenario asks for: the built-in FMU, or an FMU file with its map."""
-    if scn.fmu == "builtin":
-        return builtin_plant(scn)
-    if scn.fmu == "python":
-        return python_plant(scn)
-    base = scn.path.parent if scn.path is not None else pathlib.Path.cwd()
-    path = pathlib.Path(scn.fmu)
-    if not path.is_absolute():
-        path = base / path
-    if scn.port_map is not None:
-        from cosim.portmap import mapped_plant  # third-party FMUs (port maps)
-
-        return mapped_plant(path, scn)
-    return fmu_plant(path, scn)

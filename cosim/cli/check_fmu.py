@@ -5,6 +5,11 @@ from __future__ import annotations
 import argparse
 import pathlib
 
+__all__ = [
+    "main",
+    "register",
+]
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``check-fmu`` command."""
@@ -27,7 +32,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from cosim.fmucheck import check_fmu
+    from cosim.slaves.fmucheck import check_fmu
 
     report = check_fmu(args.fmu, args.map)
     print(report.format(variables=not args.no_variables))

@@ -1,0 +1,125 @@
+"""Helpers the sub-commands share: output-file checks and writes, the cluster options."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import pathlib
+import sys
+import tempfile
+
+from cosim.errors import InputError
+
+__all__ = [
+    "add_cluster_options",
+    "check_cluster_options",
+    "check_output_file",
+    "check_table_path",
+    "print_run",
+    "write_output_file",
+]
+
+
+def check_output_file(path: pathlib.Path | None, flag: str) -> None:
+    """Refuse an output file (``--json PATH``) that cannot be written, before any work.
+
+    The file need not exist; its folder must (or be creatable), be a folder and be
+    writable; the path itself must not be a folder.
+    """
+    if path is None:
+        return
+    if path.is_dir():
+        raise InputError(f"{flag} {path}: is a directory; give a file path")
+    probe = path.parent
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir():
+        raise InputError(f"{flag} {path}: {probe} is not a folder")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise InputError(f"{flag} {path}: the folder {probe} is not writable")
+    if path.exists() and not os.access(path, os.W_OK):
+        raise InputError(f"{flag} {path}: the file is not writable")
+
+
+def write_output_file(path: pathlib.Path, text: str, flag: str) -> None:
+    """Write ``text`` to ``path`` whole or not at all (a temporary file renamed over it)."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(text)
+            os.replace(tmp, path)
+        except BaseException:
+            pathlib.Path(tmp).unlink(missing_ok=True)
+            raise
+    except OSError as exc:
+        raise InputError(f"{flag} {path}: cannot write ({exc.strerror or exc})") from None
+
+
+def add_cluster_options(p: argparse.ArgumentParser) -> None:
+    """Options shared by ``sweep`` and ``encounters``: where cases run, how they report."""
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        default=None,
+        help="address of an existing Dask scheduler (tcp://host:8786); default: a "
+        "LocalCluster of one single-threaded worker process per core",
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        metavar="N",
+        help="worker processes of the local cluster (default: one per core)",
+    )
+    p.add_argument(
+        "--batch",
+        type=int,
+        default=None,
+        metavar="N",
+        help="cases per Dask task (default: chosen from the number of cases and workers)",
+    )
+    p.add_argument(
+        "--mcap",
+        type=pathlib.Path,
+        default=None,
+        metavar="DIR",
+        help="also write one MCAP log per case to DIR (default: no logs)",
+    )
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue an existing --out table: cases already in it are not run again",
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def check_cluster_options(args: argparse.Namespace) -> None:
+    if args.workers is not None and args.workers < 1:
+        raise InputError(f"--workers must be >= 1, got {args.workers}")
+    if args.batch is not None and args.batch < 1:
+        raise InputError(f"--batch must be >= 1, got {args.batch}")
+    if args.workers is not None and args.scheduler is not None:
+        raise InputError("--workers sizes a local cluster; it cannot be used with --scheduler")
+
+
+def check_table_path(out: pathlib.Path) -> None:
+    if out.suffix not in (".csv", ".parquet"):
+        raise InputError(f"--out {out}: the table must end in .csv or .parquet")
+    if out.is_dir():
+        raise InputError(f"--out {out}: is a directory; give a file path")
+
+
+def print_run(run, stream=None) -> None:
+    """One line: how many cases ran, how, in what time, on how many workers."""
+    stream = sys.stdout if stream is None else stream
+    counts = ", ".join(f"{v} {k}" for k, v in run.counts.items() if v)
+    done = len(run.rows) + run.skipped
+    state = "interrupted" if run.interrupted else "done"
+    extra = f", {run.skipped} already in the table" if run.skipped else ""
+    print(
+        f"{state}: {done}/{run.n_cases} cases ({counts or 'none run'}{extra}) in "
+        f"{run.wall_time_s:.1f} s on {run.n_workers} worker(s)",
+        file=stream,
+    )

@@ -1,0 +1,271 @@
+"""Whether an encounter's geometry can be resolved at all: the documented criterion.
+
+Used by ``cosim encounters`` and by every run's summary (``targets[].resolvable``).
+
+A geometry is *unresolvable* when no guidance could be expected to keep the own UAV out
+of a target's protected region, for one of these reasons (first that applies):
+
+``faster-target``
+    the target is not slower than the own UAV: at constant own speed it can always
+    catch up (the generator never draws one; the scenario loader refuses them).
+``late-detection``
+    the lag-limited escape fails: from the first guidance update after the target's
+    first report is delivered (``appear_s`` on the data-link sample grid, plus the
+    latency, rounded up to the guidance period), starting from the own UAV's state at
+    that moment, it flies each of the 8 hardest manoeuvres its lags allow (bank command
+    at 0 or +-limit combined with pitch command at 0 or +-limit, held, through the
+    first-order lags ``tau_phi``, ``tau_theta``, at constant speed), and every one of
+    them comes closer than ``1 + ESCAPE_GUARD`` (1.1) times the margined ellipsoid of
+    this target or of another one already known. Detection came later than the time
+    needed to turn clear of the region guidance protects, with a 10 % guard; the
+    closest normalised radius of the best escape is ``escape_rho`` (compare it with
+    ``1.1 * margin``).
+
+An encounter is unresolvable when the check fails for any target. In a sweep the own
+state at each reaction time is taken from the run itself (:class:`ReactionStates`), so a
+target that appears while the UAV is already turning away from another is judged from
+where the UAV really was; what guidance does after that moment plays no part. Before a
+run (``assess`` without states) each target is checked on its own from the straight
+start path: the pairwise criterion, blind to interactions between targets.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+import guidance
+
+__all__ = [
+    "ASSESS_COLUMNS",
+    "ESCAPE_GUARD",
+    "Assessment",
+    "G",
+    "ReactionStates",
+    "assess",
+    "escape_manoeuvres",
+    "escape_paths",
+    "reaction_time",
+    "straight_entry",
+    "straight_state",
+]
+
+G = 9.80665  # m/s^2, the plant's gravity
+
+
+# The best escape must clear the margined region with this much to spare (relative):
+# guidance flies the least deviation that grazes the margined region, not the hardest
+# escape, and loses in geometries where even the hardest one barely clears it
+# (docs/sweep.md: every such intrusion measured had escape_rho / margin <= 1.09).
+ESCAPE_GUARD = 0.1
+
+# Columns the assessment adds to an encounter table (after the labels).
+ASSESS_COLUMNS = (
+    "resolvable",
+    "unresolvable_reason",
+    "detect_lead_s",
+    "escape_rho",
+    "escape_miss_m",
+)
+
+
+def straight_entry(r0: np.ndarray, v_rel: np.ndarray, s: np.ndarray) -> float | None:
+    """Entry time of r0 + v_rel t into the ellipsoid with semi-axes s (None if never)."""
+    a = float(np.sum((v_rel / s) ** 2))
+    b = 2.0 * float(np.sum(r0 * v_rel / s**2))
+    c = float(np.sum((r0 / s) ** 2)) - 1.0
+    disc = b * b - 4 * a * c
+    if a <= 0 or disc <= 0:
+        return None
+    t1 = (-b - math.sqrt(disc)) / (2 * a)
+    t2 = (-b + math.sqrt(disc)) / (2 * a)
+    if t2 < 0:
+        return None
+    return max(t1, 0.0)
+
+
+@dataclass(frozen=True)
+class Assessment:
+    """Whether an encounter's geometry can be resolved (module notes)."""
+
+    resolvable: bool
+    reason: str  # "" when resolvable, else faster-target | late-detection
+    detect_lead_s: float  # min over targets: straight-path entry minus reaction time, s
+    escape_rho: float  # min over targets of the best escape's closest normalised radius
+    escape_miss_m: float  # min over targets of the best escape's miss distance (true), m
+
+    def as_columns(self) -> dict[str, Any]:
+        return {
+            "resolvable": self.resolvable,
+            "unresolvable_reason": self.reason,
+            "detect_lead_s": self.detect_lead_s,
+            "escape_rho": self.escape_rho,
+            "escape_miss_m": self.escape_miss_m,
+        }
+
+
+def reaction_time(scn, target_index: int) -> float | None:
+    """First guidance update that knows the target (straight flight until then), s.
+
+    The first data-link sample at or after ``appear_s`` (and within sensor range along
+    the straight paths), plus the latency, rounded up to the guidance period. None if
+    the target is never reported within the run.
+    """
+    h = scn.step_s
+    t0 = scn.start_s
+    tgt = scn.targets[target_index]
+    k_dl = scn.datalink_every
+    k = math.ceil((tgt.appear_s - t0) / h - 1e-9)
+    k = max(0, math.ceil(k / k_dl - 1e-9) * k_dl)
+    if scn.range_m is not None:
+        ks = np.arange(k, scn.n_steps + 1, k_dl)
+        t = ks * h
+        d = (scn.position - tgt.position) + np.outer(t, scn.velocity - tgt.velocity)
+        within = np.flatnonzero(np.linalg.norm(d, axis=1) <= scn.range_m)
+        if not within.size:
+            return None
+        k = int(ks[within[0]])
+    k += scn.latency_steps
+    g = scn.guidance_every
+    k = math.ceil(k / g - 1e-9) * g
+    if k > scn.n_steps:
+        return None
+    return t0 + k * h
+
+
+def escape_manoeuvres(scn) -> np.ndarray:
+    """The 8 hardest (bank, pitch) command pairs: 0 or +-limit each, not both 0."""
+    out = [
+        (b, p)
+        for b in (-scn.bank_limit_rad, 0.0, scn.bank_limit_rad)
+        for p in (-scn.pitch_limit_rad, 0.0, scn.pitch_limit_rad)
+        if (b, p) != (0.0, 0.0)
+    ]
+    return np.array(out)
+
+
+def straight_state(scn, t: float) -> np.ndarray:
+    """Own state (10,) at ``t`` along the unmodified straight start path."""
+    V = scn.speed
+    v0 = scn.velocity
+    p = scn.position + v0 * (t - scn.start_s)
+    psi = math.atan2(v0[1], v0[0])
+    theta = math.asin(max(-1.0, min(1.0, v0[2] / V)))
+    return np.array([*p, *v0, psi, theta, 0.0, V * math.cos(theta)])
+
+
+def escape_paths(
+    scn, t_react: float, state: np.ndarray | None = None, dt: float = 0.05
+) -> tuple[np.ndarray, np.ndarray]:
+    """Own positions (M, K, 3) of each escape manoeuvre from ``t_react`` on, and t (K,).
+
+    From ``state`` (the own state ``x, y, z, vx, vy, vz, psi, theta, phi, V_H`` at
+    ``t_react``; default: the straight start path) the bank and pitch commands are held
+    and followed through the first-order lags (closed form), the heading integrated from
+    ``psi' = g tan(phi) / (V cos(theta))`` and the position from the velocity
+    (trapezoidal, ``dt``), at constant speed V, to the end of the run.
+    """
+    V = scn.speed
+    if state is None:
+        state = straight_state(scn, t_react)
+    p0 = np.asarray(state[:3], float)
+    psi0, theta0, phi0 = float(state[6]), float(state[7]), float(state[8])
+    t_end = scn.start_s + scn.duration_s
+    t = np.arange(t_react, max(t_end, t_react) + 0.5 * dt, dt)
+    cmds = escape_manoeuvres(scn)
+    since = (t - t_react)[None, :]  # (1, K) time since the commands
+    phi_c = cmds[:, 0:1]
+    th_c = cmds[:, 1:2]
+    phi = phi_c + (phi0 - phi_c) * np.exp(-since / scn.tau_phi_s)
+    theta = th_c + (theta0 - th_c) * np.exp(-since / scn.tau_theta_s)
+    clamp = math.radians(85.0)
+    psi_dot = G * np.tan(np.clip(phi, -clamp, clamp)) / (V * np.cos(theta))
+    psi = psi0 + np.concatenate(
+        [np.zeros((len(cmds), 1)), np.cumsum(0.5 * (psi_dot[:, 1:] + psi_dot[:, :-1]) * dt, 1)],
+        axis=1,
+    )
+    vel = V * np.stack(
+        [np.cos(theta) * np.cos(psi), np.cos(theta) * np.sin(psi), np.sin(theta)], axis=-1
+    )
+    steps = 0.5 * (vel[:, 1:] + vel[:, :-1]) * dt
+    pos = p0 + np.concatenate([np.zeros((len(cmds), 1, 3)), np.cumsum(steps, axis=1)], axis=1)
+    return pos, t
+
+
+class ReactionStates:
+    """Observer: the own state at each target's reaction time (:func:`reaction_time`),
+    so :func:`assess` can start the escapes from where the UAV really was."""
+
+    def __init__(self, scn) -> None:
+        self.pending = sorted(
+            (t, i) for i in range(len(scn.targets)) if (t := reaction_time(scn, i)) is not None
+        )
+        self.states: dict[int, tuple[float, np.ndarray]] = {}
+
+    def simulation_initialized(self, ctx) -> None:
+        pass
+
+    def step_complete(self, rec) -> None:
+        while self.pending and rec.t >= self.pending[0][0] - 1e-9:
+            _, i = self.pending.pop(0)
+            self.states[i] = (float(rec.t), np.array(rec.own, dtype=float))
+
+    def simulation_finished(self, status: str, error: str | None) -> None:
+        pass
+
+
+def assess(
+    scn, margin: float, states: dict[int, tuple[float, np.ndarray]] | None = None
+) -> Assessment:
+    """Resolvability of a scenario's geometry for the guidance margin ``margin``.
+
+    For each target, at its reaction time, the 8 hardest escapes are flown from the own
+    state then (``states`` from :class:`ReactionStates` after a run; default: the
+    straight start path, checked against that target alone) and checked against every
+    target known by then, each scaled by ``margin``; the target's geometry is resolvable
+    when at least one escape keeps out of all of them (module notes).
+    """
+    V = scn.speed
+    if any(float(np.linalg.norm(t.velocity)) >= V for t in scn.targets):
+        return Assessment(False, "faster-target", math.nan, math.nan, math.nan)
+    n = len(scn.targets)
+    t_end = scn.start_s + scn.duration_s
+    react = [reaction_time(scn, i) for i in range(n)]
+    worst_rho, worst_miss, worst_lead = math.inf, math.inf, math.inf
+    for i, tgt in enumerate(scn.targets):
+        v_rel = scn.velocity - tgt.velocity
+        r0 = scn.position - tgt.position
+        t_entry = straight_entry(r0, v_rel, tgt.semi_axes * margin)
+        if t_entry is None:
+            continue  # the straight path never meets this target's margined region
+        t_i = react[i] if react[i] is not None else t_end
+        worst_lead = min(worst_lead, t_entry + scn.start_s - t_i)
+        state = None
+        if states is not None and i in states:
+            t_i, state = states[i]
+        pos, t = escape_paths(scn, t_i, state)
+        if state is None:  # no run: the straight path, this target on its own
+            known = [i]
+        else:
+            known = [j for j in range(n) if react[j] is not None and react[j] <= t_i + 1e-9]
+            known = known if i in known else [*known, i]
+        rho = np.full(len(pos), np.inf)  # per escape: closest approach / margin, all known
+        for j in known:
+            tj = scn.targets[j]
+            centre = tj.position + np.outer(t - scn.start_s, tj.velocity)
+            rel = (pos - centre[None]) / (tj.semi_axes * margin)
+            rho = np.minimum(rho, np.sqrt(np.min(np.sum(rel * rel, axis=-1), axis=1)))
+        best = int(np.argmax(rho))
+        worst_rho = min(worst_rho, float(rho[best]) * margin)
+        for j in known:  # miss distance (true ellipsoids) of the best escape
+            tj = scn.targets[j]
+            centre = tj.position + np.outer(t - scn.start_s, tj.velocity)
+            d = guidance.miss_distance(pos[best], centre, tj.semi_axes)
+            worst_miss = min(worst_miss, float(np.min(d)))
+    if not math.isfinite(worst_rho):
+        return Assessment(True, "", math.inf, math.inf, math.inf)
+    ok = worst_rho >= margin * (1.0 + ESCAPE_GUARD)
+    return Assessment(ok, "" if ok else "late-detection", worst_lead, worst_rho, worst_miss)

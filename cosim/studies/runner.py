@@ -1,0 +1,444 @@
+"""Run sweep cases on Dask: a LocalCluster (or an existing scheduler), batches of cases per task.
+
+Cases run on Dask distributed (a ``LocalCluster`` of one single-threaded worker process
+per core by default, or an existing cluster by scheduler address). Tasks carry a batch
+of cases each, to keep the scheduler's per-task cost (a few ms on this machine) small
+next to the simulations; every finished task's rows are appended to the table file at
+once, so an interrupted sweep keeps every row of every finished task (``--resume``
+continues it; Ctrl-C and SIGTERM are noticed within a fraction of a second). A case
+whose combination the loader rejects (a guidance rate that does not divide the step, a
+negative lag) becomes a row with status ``invalid`` and the loader's message; a case
+whose run fails, or whose task is lost with its worker, becomes ``failed``: neither
+stops the sweep.
+
+The runner knows no particular study: a :class:`CaseHook` adds observers to each case's
+run and columns to its row (``cosim encounters`` adds the resolvability assessment).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import time
+import uuid
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from cosim.errors import InputError
+from cosim.gains import study_gains
+from cosim.log.writer import new_log_path
+from cosim.margins import scenario_margin
+from cosim.master import Master
+from cosim.observers import Observer
+from cosim.paths import safe_name
+from cosim.run import run_observers
+from cosim.scenario import Scenario, parse_scenario
+from cosim.slaves.base import Plant
+from cosim.slaves.factory import fmu_plant, make_plant
+from cosim.studies.keys import Case, Sweep
+from cosim.summary import RunResult
+from plant.build import build_fmu
+
+__all__ = [
+    "CaseHook",
+    "SweepRun",
+    "WorkerOptions",
+    "auto_batch",
+    "default_workers",
+    "fly",
+    "prebuild_plants",
+    "run_batch",
+    "run_case",
+    "run_cases",
+    "run_sweep",
+]
+from cosim.studies.table import (
+    STATUSES,
+    TARGET_FIELDS,
+    TableWriter,
+    error_row,
+    result_row,
+    table_columns,
+)
+
+
+class CaseHook(Protocol):
+    """What a study adds to each case: observers on its run, columns in its row.
+
+    A hook is sent to the workers with the cases, so it must pickle (a module-level
+    class, as :class:`cosim.studies.encounters.AssessHook`).
+    """
+
+    columns: tuple[str, ...]  # the columns :meth:`row` adds, after the labels
+
+    def observers(self, scn: Scenario) -> list[Observer]:
+        """Observers to fly the case with (told after the summary and the log)."""
+
+    def row(self, scn: Scenario, margin: float, observers: list[Observer]) -> dict[str, Any]:
+        """The columns for this case, from the observers after the run (or a failed one)."""
+
+
+@dataclass(frozen=True)
+class WorkerOptions:
+    """What every task needs besides its cases."""
+
+    fmu_paths: dict[int, str] = field(default_factory=dict)  # FMI version -> built plant
+    mcap_dir: str | None = None
+    hook: CaseHook | None = None
+
+
+_PLANTS: dict[tuple[str, int], Plant] = {}
+
+
+def _plant_for(scn: Scenario, options: WorkerOptions) -> Plant | None:
+    """The built-in plant, loaded once per worker process and reused across cases."""
+    if scn.fmu != "builtin":
+        return None
+    path = options.fmu_paths.get(scn.fmi_version)
+    if path is None or not os.path.isfile(path):
+        path = str(build_fmu(fmi_version=scn.fmi_version))  # a remote worker builds (cached)
+    key = (path, len(scn.targets))
+    plant = _PLANTS.get(key)
+    if plant is None:
+        plant = _PLANTS[key] = fmu_plant(pathlib.Path(path), scn)
+    return plant
+
+
+def fly(
+    scn: Scenario,
+    margin: float,
+    *,
+    plant: Plant | None = None,
+    mcap_dir: str | None = None,
+    observers: Sequence[Observer] = (),
+) -> RunResult:
+    """Fly one case as ``cosim run`` does (the same observers, :func:`cosim.run.run_observers`),
+    with the gains shared across speeds (:func:`cosim.gains.study_gains`)."""
+    if plant is None:
+        plant = make_plant(scn)
+    log_path = None if mcap_dir is None else new_log_path(mcap_dir, scn.name)
+    summary, obs = run_observers(log_path=log_path, extra=observers)
+    Master(scn, plant, study_gains(scn), margin, obs).run()
+    assert summary.result is not None
+    return summary.result
+
+
+def run_case(case: Case, options: WorkerOptions) -> dict[str, Any]:
+    """Run one case; return its table row. Never raises for a bad case."""
+    t0 = time.perf_counter()
+    try:
+        overrides = dict(case.overrides)
+        if options.mcap_dir is not None:
+            base_name = overrides.get("name", case.scenario.get("name") or "sweep")
+            overrides["name"] = f"{base_name}-case{case.index:05d}"
+        scn = parse_scenario(case.scenario, origin=f"case {case.index}", overrides=overrides)
+        margin = scenario_margin(scn)
+    except InputError as exc:
+        return error_row(case, "invalid", str(exc), time.perf_counter() - t0)
+    except Exception as exc:  # a bug in a margin rule or loader: report it, keep going
+        return error_row(case, "failed", f"{type(exc).__name__}: {exc}", time.perf_counter() - t0)
+    hook = options.hook
+    watch = hook.observers(scn) if hook is not None else []
+    try:
+        res = fly(
+            scn, margin, plant=_plant_for(scn, options), mcap_dir=options.mcap_dir, observers=watch
+        )
+    except InputError as exc:
+        row = error_row(case, "invalid", str(exc), time.perf_counter() - t0)
+    except Exception as exc:
+        row = error_row(case, "failed", f"{type(exc).__name__}: {exc}", time.perf_counter() - t0)
+    else:
+        row = result_row(case, res, margin, time.perf_counter() - t0)
+    if hook is not None:
+        row.update(hook.row(scn, margin, watch))
+    return row
+
+
+def run_batch(cases: Sequence[Case], options: WorkerOptions) -> list[dict[str, Any]]:
+    """Run several cases in one task (the unit Dask schedules)."""
+    return [run_case(c, options) for c in cases]
+
+
+@dataclass
+class SweepRun:
+    """What a finished or interrupted sweep produced."""
+
+    table: pathlib.Path
+    rows: list[dict[str, Any]]
+    n_cases: int
+    skipped: int
+    interrupted: bool
+    wall_time_s: float
+    n_workers: int
+
+    @property
+    def counts(self) -> dict[str, int]:
+        out = dict.fromkeys(STATUSES, 0)
+        for r in self.rows:
+            out[r["status"]] = out.get(r["status"], 0) + 1
+        return out
+
+
+def default_workers() -> int:
+    """Worker processes for a local cluster: one per usable core."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover (not Linux)
+        return max(1, os.cpu_count() or 1)
+
+
+def auto_batch(n_cases: int, n_workers: int, tasks_per_worker: int = 16) -> int:
+    """Cases per task: about ``tasks_per_worker`` tasks per worker, at most 50 cases."""
+    return max(1, min(50, math.ceil(n_cases / (n_workers * tasks_per_worker))))
+
+
+def _batches(cases: Sequence[Case], size: int) -> Iterator[list[Case]]:
+    for i in range(0, len(cases), size):
+        yield list(cases[i : i + size])
+
+
+def prebuild_plants(cases: Sequence[Case]) -> dict[int, str]:
+    """Build (or find in the cache) the built-in plant FMU for every FMI version used."""
+    versions = set()
+    for c in cases:
+        plant = dict(c.scenario.get("plant") or {})
+        if c.overrides.get("plant.fmu", plant.get("fmu", "builtin")) != "builtin":
+            continue
+        versions.add(int(c.overrides.get("plant.fmi_version", plant.get("fmi_version", 2))))
+    return {v: str(build_fmu(fmi_version=v)) for v in sorted(versions)}
+
+
+def run_cases(
+    cases: Sequence[Case],
+    out: str | pathlib.Path,
+    *,
+    target_names: Sequence[str],
+    scheduler: str | None = None,
+    n_workers: int | None = None,
+    batch: int | None = None,
+    mcap_dir: str | pathlib.Path | None = None,
+    hook: CaseHook | None = None,
+    resume: bool = False,
+    progress: bool = True,
+    desc: str = "sweep",
+    on_rows: Callable[[list[dict[str, Any]]], None] | None = None,
+) -> SweepRun:
+    """Run cases on Dask and stream their rows to the table file ``out``.
+
+    Parameters
+    ----------
+    cases : sequence of Case
+        What to run (:meth:`Sweep.cases`, or encounters).
+    out : path
+        Table file (``.csv``, or ``.parquet`` with pyarrow).
+    target_names : sequence of str
+        Names used for the per-target columns (targets are matched by position).
+    scheduler : str, optional
+        Address of an existing Dask scheduler; default: a new ``LocalCluster``.
+    n_workers : int, optional
+        Workers of the local cluster (default: one per core); ignored with a scheduler.
+    batch : int, optional
+        Cases per task (default :func:`auto_batch`).
+    mcap_dir : path, optional
+        Write one MCAP log per case there.
+    hook : CaseHook, optional
+        Adds observers to every case's run and columns (``hook.columns``, after the
+        labels) to its row.
+    resume : bool
+        Continue an existing table: cases already in it are not run again.
+    progress : bool
+        Show a tqdm progress bar (stderr).
+    on_rows : callable, optional
+        Called on the client with each finished task's rows (after they are written).
+
+    Returns
+    -------
+    SweepRun
+        Also when interrupted (Ctrl-C): ``interrupted`` is set and every row of every
+        finished task is in the table.
+    """
+    labels: list[str] = []
+    for c in cases:
+        for k in c.labels:
+            if k not in labels:
+                labels.append(k)
+    if mcap_dir is not None:
+        try:
+            pathlib.Path(mcap_dir).mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise InputError(f"--mcap {mcap_dir}: cannot create the log folder ({exc})") from None
+    extra = hook.columns if hook is not None else ()
+    columns = table_columns([*labels, *extra], target_names)
+    writer = TableWriter(out, columns, resume=resume)
+    todo = [c for c in cases if c.index not in writer.done]
+    skipped = len(cases) - len(todo)
+    rename = {
+        f"#{i}.{f}": f"{name}.{f}" for i, name in enumerate(target_names) for f in TARGET_FIELDS
+    }
+    rows: list[dict[str, Any]] = []
+    t0 = time.perf_counter()
+    interrupted = False
+    workers = 0
+    try:
+        if todo:
+            fmu_paths = prebuild_plants(todo)
+            options = WorkerOptions(
+                fmu_paths=fmu_paths,
+                mcap_dir=None if mcap_dir is None else str(pathlib.Path(mcap_dir).resolve()),
+                hook=hook,
+            )
+            with _client(scheduler, n_workers) as client:
+                workers = max(1, len(client.scheduler_info(n_workers=-1)["workers"]))
+                size = batch or auto_batch(len(todo), workers)
+                interrupted = _stream(
+                    client, todo, size, options, writer, rows, rename, progress, desc, on_rows
+                )
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        writer.close()
+    rows.sort(key=lambda r: r["case"])
+    return SweepRun(
+        table=pathlib.Path(out),
+        rows=rows,
+        n_cases=len(cases),
+        skipped=skipped,
+        interrupted=interrupted,
+        wall_time_s=time.perf_counter() - t0,
+        n_workers=workers,
+    )
+
+
+def _stream(client, todo, size, options, writer, rows, rename, progress, desc, on_rows) -> bool:
+    """Submit the batches and write rows as tasks finish; True if interrupted.
+
+    SIGINT (Ctrl-C) and SIGTERM only set a flag here (in the main thread): the loop
+    polls for finished tasks, so it notices the flag within a fraction of a second
+    wherever Dask's client code happens to be, cancels what is left and returns.
+    """
+    from distributed import as_completed
+    from tqdm import tqdm
+
+    token = uuid.uuid4().hex[:8]  # keys unique on a shared scheduler
+    futures = []
+    batches: dict[str, list[Case]] = {}
+    for i, b in enumerate(_batches(todo, size)):
+        f = client.submit(run_batch, b, options, pure=False, key=f"{safe_name(desc)}-{token}-{i}")
+        futures.append(f)
+        batches[f.key] = b
+    bar = tqdm(total=len(todo), unit="case", desc=desc, disable=not progress, smoothing=0.1)
+    stop = _StopFlag()
+    try:
+        with stop:
+            pending = as_completed(futures)
+            while not pending.is_empty():
+                if stop.raised:
+                    raise KeyboardInterrupt
+                finished = pending.next_batch(block=False)
+                if not finished:
+                    time.sleep(0.05)
+                    continue
+                for fut in finished:
+                    batch_rows = _batch_rows(fut, batches[fut.key])
+                    fixed = [{rename.get(k, k): v for k, v in r.items()} for r in batch_rows]
+                    # a case with more targets than the header names keeps the first ones
+                    fixed = [{k: v for k, v in r.items() if not k.startswith("#")} for r in fixed]
+                    writer.write(fixed)
+                    rows.extend(fixed)
+                    bar.update(len(fixed))
+                    if on_rows is not None:
+                        on_rows(fixed)
+    except KeyboardInterrupt:
+        client.cancel(futures)
+        return True
+    finally:
+        bar.close()
+    return False
+
+
+def _batch_rows(fut, cases: Sequence[Case]) -> list[dict[str, Any]]:
+    """The rows a finished task returned; ``failed`` rows if the task itself failed
+    (a worker process that died, a result that could not be sent back)."""
+    if fut.status == "finished":
+        try:
+            return fut.result()
+        except Exception as exc:  # pragma: no cover (lost between status and result)
+            error = exc
+    else:
+        error = fut.exception()
+    message = f"task failed: {type(error).__name__}: {error}"
+    return [error_row(c, "failed", message, 0.0) for c in cases]
+
+
+class _StopFlag:
+    """While active (main thread only), SIGINT and SIGTERM set ``raised`` instead of
+    interrupting wherever the main thread is."""
+
+    def __init__(self) -> None:
+        self.raised = False
+        self._previous: dict[int, Any] = {}
+
+    def _handler(self, signum, frame) -> None:
+        self.raised = True
+
+    def __enter__(self) -> _StopFlag:
+        import signal
+        import threading
+
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                try:
+                    self._previous[sig] = signal.signal(sig, self._handler)
+                except (ValueError, OSError):  # pragma: no cover
+                    pass
+        return self
+
+    def __exit__(self, *exc) -> None:
+        import signal
+
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+        self._previous.clear()
+
+
+class _client:
+    """A Dask client on an existing scheduler, or on a fresh LocalCluster."""
+
+    def __init__(self, scheduler: str | None, n_workers: int | None) -> None:
+        self.scheduler = scheduler
+        self.n_workers = n_workers
+        self.cluster = None
+        self.client = None
+
+    def __enter__(self):
+        from distributed import Client, LocalCluster
+
+        if self.scheduler is not None:
+            try:
+                self.client = Client(self.scheduler, timeout="10s")
+            except (OSError, TimeoutError) as exc:
+                raise InputError(f"--scheduler {self.scheduler}: cannot connect ({exc})") from None
+            return self.client
+        self.cluster = LocalCluster(
+            n_workers=self.n_workers or default_workers(),
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address="127.0.0.1:0",
+        )
+        self.client = Client(self.cluster)
+        return self.client
+
+    def __exit__(self, *exc) -> None:
+        if self.client is not None:
+            self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+
+
+def run_sweep(sweep: Sweep, out: str | pathlib.Path, **kwargs: Any) -> SweepRun:
+    """Run every case of ``sweep`` (see :func:`run_cases` for the options)."""
+    base = parse_scenario(sweep.base, origin=sweep.origin, overrides=sweep.fixed or None)
+    kwargs.setdefault("desc", sweep.name)
+    return run_cases(sweep.cases(), out, target_names=[t.name for t in base.targets], **kwargs)

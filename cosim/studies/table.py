@@ -1,0 +1,254 @@
+"""The sweep table: one row per case, streamed to CSV (or Parquet when closed).
+
+Table columns, in order (:func:`table_columns`):
+
+``case``            index of the case in the grid (0-based, row-major over the axes)
+``status``          ok | invalid | failed (interrupted: a run stopped inside a worker;
+                    ``--resume`` runs it again)
+label columns       the varied values, one column per axis, named as given
+                    (encounter tables add their own, see cosim.studies.encounters)
+``min_miss_m``      smallest miss distance over all targets, m (negative: intrusion)
+``max_intrusion_m`` depth of the deepest intrusion over all targets, m (0 if none)
+``intruded``        any target's true region was entered
+``<target>.min_miss_m``, ``<target>.t_min_miss_s``, ``<target>.intrusion_m``
+                    per target, named after the base scenario's targets
+``path_deviation_m``, ``peak_bank_deg``
+                    as in the run summary (cosim.summary)
+``margin``          the semi-axis scale factor guidance used (``auto`` resolved)
+``steps``, ``wall_time_s``
+                    steps run and wall-clock time of the case on its worker, s
+``log``             the case's MCAP file, when per-case logs were asked for
+``error``           the loader's or the run's message for invalid and failed cases
+
+The table is CSV (streamed row by row) or Parquet (``.parquet``: streamed to a CSV
+beside it and converted when the sweep ends or is interrupted; needs pyarrow).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import pathlib
+import time
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+from cosim.errors import InputError
+from cosim.paths import safe_name
+from cosim.studies.keys import Case
+
+__all__ = [
+    "STATUSES",
+    "TARGET_FIELDS",
+    "TableWriter",
+    "cell",
+    "decode_cell",
+    "default_table_path",
+    "error_row",
+    "read_table",
+    "read_table_rows",
+    "result_row",
+    "table_columns",
+]
+
+STATUSES = ("ok", "invalid", "failed", "interrupted")
+STATUS_OF = {"complete": "ok"}  # RunResult.status -> table status
+
+OUTCOME_HEAD = ("min_miss_m", "max_intrusion_m", "intruded")
+TARGET_FIELDS = ("min_miss_m", "t_min_miss_s", "intrusion_m")
+OUTCOME_TAIL = ("path_deviation_m", "peak_bank_deg", "margin", "steps", "wall_time_s")
+
+
+def table_columns(labels: Sequence[str], target_names: Sequence[str]) -> list[str]:
+    """Column names of a table with these label columns and targets (module notes)."""
+    cols = ["case", "status", *labels, *OUTCOME_HEAD]
+    for name in target_names:
+        cols.extend(f"{name}.{f}" for f in TARGET_FIELDS)
+    cols.extend(OUTCOME_TAIL)
+    cols.extend(("log", "error"))
+    return cols
+
+
+def cell(value: Any) -> Any:
+    """A value as a table cell: lists and mappings as JSON text."""
+    if isinstance(value, (list, tuple, dict)):
+        return json.dumps(value)
+    return value
+
+
+def result_row(case: Case, res, margin: float | None, wall: float) -> dict[str, Any]:
+    """A table row from a case and its RunResult."""
+    row: dict[str, Any] = {"case": case.index, "status": STATUS_OF.get(res.status, res.status)}
+    row.update({k: cell(v) for k, v in case.labels.items()})
+    if res.targets:
+        row["min_miss_m"] = min(t.min_miss_distance_m for t in res.targets)
+        row["max_intrusion_m"] = max(t.max_intrusion_m for t in res.targets)
+        row["intruded"] = any(t.intruded for t in res.targets)
+    for i, t in enumerate(res.targets):
+        row[f"#{i}.min_miss_m"] = t.min_miss_distance_m
+        row[f"#{i}.t_min_miss_s"] = t.time_of_min_miss_s
+        row[f"#{i}.intrusion_m"] = t.max_intrusion_m
+    row["path_deviation_m"] = res.path_deviation_m
+    row["peak_bank_deg"] = res.peak_bank_deg
+    row["margin"] = margin
+    row["steps"] = res.steps
+    row["wall_time_s"] = wall
+    row["log"] = res.log
+    row["error"] = res.error
+    return row
+
+
+def error_row(case: Case, status: str, message: str, wall: float) -> dict[str, Any]:
+    row: dict[str, Any] = {"case": case.index, "status": status}
+    row.update({k: cell(v) for k, v in case.labels.items()})
+    row["wall_time_s"] = wall
+    row["error"] = message
+    return row
+
+
+class TableWriter:
+    """Appends rows to a CSV table as they arrive; converts to Parquet when closed.
+
+    ``path`` ending in ``.parquet`` streams to ``<path>.partial.csv`` and writes the
+    Parquet file (pyarrow) on :meth:`close`, interrupted or not; any other suffix is CSV.
+    With ``resume`` an existing table is continued (its header must match).
+    """
+
+    def __init__(
+        self, path: str | pathlib.Path, columns: Sequence[str], *, resume: bool = False
+    ) -> None:
+        self.path = pathlib.Path(path)
+        self.columns = list(columns)
+        self.parquet = self.path.suffix == ".parquet"
+        if self.parquet:
+            _require_pyarrow()
+            self.csv_path = self.path.with_name(self.path.name + ".partial.csv")
+        else:
+            self.csv_path = self.path
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.done: set[int] = set()
+        existing = self.csv_path if self.csv_path.exists() else None
+        if self.parquet and existing is None and self.path.exists():
+            existing = self.path
+        if existing is not None and not resume:
+            raise InputError(
+                f"{self.path}: the table exists; pass --resume to continue it, or choose "
+                "another --out"
+            )
+        mode = "w"
+        if existing is not None:
+            header, rows = read_table_rows(existing)
+            if header != self.columns:
+                raise InputError(
+                    f"{existing}: cannot resume: its columns differ from this sweep's "
+                    f"(found {len(header)} columns, expected {len(self.columns)}); is it "
+                    "the same sweep?"
+                )
+            # keep complete rows of finished cases (a killed writer may leave a cut line)
+            kept = [
+                r
+                for r in rows
+                if r.get(self.columns[-1]) is not None
+                and str(r.get("case", "")).isdigit()
+                and r.get("status") in ("ok", "invalid", "failed")
+            ]
+            self.done = {int(r["case"]) for r in kept}
+            _write_csv(self.csv_path, self.columns, kept)
+            mode = "a"
+        self._file = open(self.csv_path, mode, newline="", encoding="utf-8")
+        self._writer = csv.DictWriter(self._file, fieldnames=self.columns, restval="")
+        if mode == "w":
+            self._writer.writeheader()
+            self._file.flush()
+
+    def write(self, rows: Iterable[dict[str, Any]]) -> None:
+        for row in rows:
+            self._writer.writerow(row)
+            self.done.add(int(row["case"]))
+        self._file.flush()
+
+    def close(self) -> None:
+        """Close the file, rewritten in case order (every row kept); Parquet if asked."""
+        if self._file.closed:
+            return
+        self._file.close()
+        header, rows = read_table_rows(self.csv_path)
+        rows.sort(key=lambda r: int(r["case"]))
+        tmp = self.csv_path.with_name(self.csv_path.name + ".sorting")
+        _write_csv(tmp, header, rows)
+        os.replace(tmp, self.csv_path)
+        if self.parquet:
+            import pyarrow.csv as pacsv
+            import pyarrow.parquet as pq
+
+            table = pacsv.read_csv(self.csv_path)
+            pq.write_table(table, self.path)
+            self.csv_path.unlink()
+
+
+def _require_pyarrow() -> None:
+    try:
+        import pyarrow  # noqa: F401
+    except ImportError:
+        raise InputError(
+            "a .parquet table needs pyarrow, which is not installed; use a .csv table"
+        ) from None
+
+
+def _write_csv(path: pathlib.Path, columns: Sequence[str], rows: Iterable[dict]) -> None:
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        w = csv.DictWriter(f, fieldnames=list(columns), restval="")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+
+
+def read_table_rows(path: str | pathlib.Path) -> tuple[list[str], list[dict[str, str]]]:
+    """Header and rows (as strings) of a sweep table, CSV or Parquet."""
+    path = pathlib.Path(path)
+    if path.suffix == ".parquet":
+        _require_pyarrow()
+        import pyarrow.parquet as pq
+
+        table = pq.read_table(path)
+        cols = table.column_names
+        data = table.to_pylist()
+        return cols, [{k: "" if v is None else str(v) for k, v in r.items()} for r in data]
+    with open(path, newline="", encoding="utf-8") as f:
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        return list(reader.fieldnames or []), rows
+
+
+def read_table(path: str | pathlib.Path) -> list[dict[str, Any]]:
+    """Rows of a sweep table with numbers, booleans and blanks decoded."""
+    _, rows = read_table_rows(path)
+    return [{k: decode_cell(v) for k, v in r.items()} for r in rows]
+
+
+def decode_cell(text: str) -> Any:
+    """A table cell back as a Python value: '' -> None, numbers, True/False, text."""
+    if text == "":
+        return None
+    if text in ("True", "False", "true", "false"):
+        return text in ("True", "true")
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def default_table_path(
+    name: str, log_dir: str | pathlib.Path = "logs", suffix: str = ".csv", prefix: str = "sweep"
+) -> pathlib.Path:
+    """``logs/<prefix>-<name>-<UTC time>.csv``."""
+    stamp = time.strftime("%Y%m%dT%H%M%SZ", time.gmtime())
+    return pathlib.Path(log_dir) / f"{prefix}-{safe_name(name)}-{stamp}{suffix}"
+
+
+# --------------------------------------------------------------------------- plots
