@@ -19,6 +19,7 @@ Figures (PNG, echoing the paper's Figs. 6-10; positions and miss distances in km
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import pathlib
@@ -27,8 +28,9 @@ import numpy as np
 
 from cosim.errors import InputError
 from cosim.log.reader import RunLog, read_log
+from cosim.margins import scenario_margin
 from cosim.scenario import Scenario, parse_scenario, predicted_entries
-from cosim.summary import RunResult, outcome_from_arrays, path_deviation
+from cosim.summary import RunResult, run_result
 
 __all__ = [
     "FIGURE_DPI",
@@ -40,6 +42,7 @@ __all__ = [
 
 
 FIGURE_DPI = 120
+OWN_COLUMNS = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")  # the master's own
 _OWN_COLOR = "tab:blue"
 _TARGET_COLORS = ("tab:red", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:olive")
 
@@ -101,10 +104,6 @@ def analyze_log(path: str | pathlib.Path) -> tuple[RunLog, RunResult]:
     scn = log_scenario(runlog)
     axes, predicted = _target_table(runlog, scn)
     t = runlog.t
-    own_pos = runlog.own_pos
-    targets = outcome_from_arrays(
-        runlog.target_names, t, own_pos, runlog.target_pos, axes, predicted
-    )
     recorded = _recorded_summary(runlog)
     if recorded is not None and isinstance(recorded.get("wall_time_s"), int | float):
         wall = float(recorded["wall_time_s"])
@@ -112,12 +111,23 @@ def analyze_log(path: str | pathlib.Path) -> tuple[RunLog, RunResult]:
         wall = float(np.sum(runlog.timing["total_us"])) * 1e-6
     sim_time = float(t[-1] - t[0])
     name = runlog.metadata.get("provenance", {}).get("scenario") or scn.name
-    result = RunResult(
-        scenario=name,
+    own = np.column_stack([runlog.own[f] for f in OWN_COLUMNS])
+    known = np.column_stack(
+        [np.asarray(tg["known"], bool) for tg in runlog.targets.values()]
+    ).reshape(len(t), len(runlog.targets))
+    cmd = np.column_stack([runlog.control["phi_com"], runlog.control["theta_com"]])
+    result = run_result(
+        scn,
+        scenario_margin(scn),
+        runlog.target_names,
+        axes,
+        predicted,
+        t,
+        own,
+        runlog.target_pos,
+        known,
+        cmd,
         status=runlog.status,
-        targets=targets,
-        path_deviation_m=path_deviation(own_pos, scn.position, scn.nominal_direction),
-        peak_bank_deg=math.degrees(float(np.max(np.abs(runlog.own["phi"])))),
         steps=len(t) - 1,
         sim_time_s=sim_time,
         wall_time_s=wall,
@@ -125,6 +135,7 @@ def analyze_log(path: str | pathlib.Path) -> tuple[RunLog, RunResult]:
         log=str(runlog.path),
         error=runlog.error or None,
     )
+    result = dataclasses.replace(result, scenario=name)
     return runlog, result
 
 

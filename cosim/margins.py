@@ -81,3 +81,37 @@ def scenario_margin(scn: Scenario) -> float:
     if scn.margin == "auto":
         return auto_margin(scn)
     return float(scn.margin)
+
+
+def report_age_s(scn: Scenario) -> float:
+    """The oldest a target report can be when guidance uses it: the data-link latency
+    plus, when the link samples slower than every step, its period, s."""
+    h = scn.step_s
+    age = scn.latency_steps * h
+    if scn.datalink_every > 1:
+        age += scn.datalink_every * h
+    return age
+
+
+def scenario_warnings(scn: Scenario, margin: float) -> tuple[str, ...]:
+    """Configurations that are knowingly unsafe, one sentence each (the run's warnings).
+
+    Without dead-reckoning (``datalink.extrapolate: false``) guidance sees each target
+    where it was when reported; a target that moves farther than the margin's gap
+    ``(margin - 1) s_min`` during the report's age can be entered although guidance
+    keeps its old position clear.
+    """
+    out = []
+    age = report_age_s(scn)
+    if not scn.datalink_extrapolate and age > 0:
+        for tgt in scn.targets:
+            moved = float(math.hypot(*tgt.velocity)) * age
+            gap = (margin - 1.0) * float(min(tgt.semi_axes))
+            if moved > gap:
+                out.append(
+                    f"target {tgt.name}: its reports are up to {age:g} s old and it moves "
+                    f"{moved:.0f} m in that time, more than the margin's {gap:.0f} m, and "
+                    "datalink.extrapolate is false: set it true (dead-reckoning) or raise "
+                    "guidance.margin"
+                )
+    return tuple(out)

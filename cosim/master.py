@@ -63,6 +63,7 @@ class DataLink:
         self.reports = np.zeros((n, 6))
         self.report_t = np.full(n, np.nan)
         self.known = np.zeros(n, bool)
+        self.delivered_k = -1  # the last step a report was delivered on
         self.out = np.zeros((n, 6))
         if self.ideal:  # every target known from the start, reports are the true states
             self.known[:] = True
@@ -82,6 +83,8 @@ class DataLink:
             self.reports[visible] = states[visible]
             self.report_t[visible] = ts
             self.known |= visible
+            if visible.any():
+                self.delivered_k = k
         self.out[:] = self.reports
         if self.extrapolate and self.known.any():
             dt = np.where(self.known, t - self.report_t, 0.0)
@@ -110,6 +113,9 @@ class Master:
         self.datalink = DataLink(scn)
         self.semi_axes = np.array([t.semi_axes for t in scn.targets]).reshape(-1, 3)
         self.interrupted = False
+        self.goal_reached_k: int | None = None  # the step the goal was captured on
+        self._held: np.ndarray | None = None  # the nominal held after the goal
+        self._own_velocity = scn.velocity
 
     def context(self) -> RunContext:
         return RunContext(
@@ -122,13 +128,22 @@ class Master:
             provenance=dict(self.plant.provenance),
         )
 
-    def _nominal(self, p_own: np.ndarray) -> np.ndarray:
+    def _nominal(self, k: int, p_own: np.ndarray) -> np.ndarray:
+        """Where the UAV wants to fly: the fixed nominal, or towards the goal until it is
+        within ``goal_capture_m``, then on along the direction it had then (held)."""
         scn = self.scn
         if scn.goal is None:
             return scn.nominal_direction
+        if self._held is not None:
+            return self._held
         d = scn.goal - p_own
         norm = float(np.linalg.norm(d))
-        return scn.nominal_direction if norm < 1e-9 else d / norm
+        if norm <= scn.goal_capture_m:
+            self.goal_reached_k = k
+            own_v = self._own_velocity
+            self._held = own_v / float(np.linalg.norm(own_v))
+            return self._held
+        return d / norm
 
     def run(self) -> str:
         """Run to the end (or until interrupted); return "complete" or "interrupted".
@@ -191,6 +206,8 @@ class Master:
         rec.direction = direction
         d_xyz = direction.tolist()
         phi_com = theta_com = 0.0
+        last: guidance.Decision | None = None  # the previous guidance decision
+        last_k = -1
         for k in range(n + 1):
             c0 = clock()
             t = t0 + k * h
@@ -217,7 +234,9 @@ class Master:
             c2 = clock()
             if k % g_every == 0 and mode != "off" and not rec.final:
                 known = datalink.known
-                nominal = self._nominal(own[:3])
+                self._own_velocity = own[3:6]
+                reached = self.goal_reached_k
+                nominal = self._nominal(k, own[:3])
                 if known.any():
                     every = known.all()
                     rep = datalink.out if every else datalink.out[known]
@@ -233,6 +252,10 @@ class Master:
                 else:
                     dec = None
                     direction = nominal
+                rec.cause = _cause(
+                    dec, last, datalink.delivered_k > last_k, reached != self.goal_reached_k
+                )
+                last, last_k = dec, k
                 rec.decision = dec
                 rec.direction = direction
                 d_xyz = direction.tolist()
@@ -258,6 +281,29 @@ class Master:
             timing[5] = clock() - c5  # observers see the previous step's observer time
             if self.interrupted:
                 return
+
+
+def _cause(
+    dec: guidance.Decision | None, last: guidance.Decision | None, report: bool, goal: bool
+) -> str:
+    """Why guidance's command may have changed at this update (the log's /guidance cause).
+
+    ``goal``: the goal was reached (the nominal is held from now on); ``report``: a
+    data-link report arrived since the last update; then a change of status or of the
+    conflicting targets; else the same decision re-planned from the new state ("graze
+    refinement" while avoiding, "nominal" while clear).
+    """
+    if goal:
+        return "goal reached"
+    if report:
+        return "new report"
+    if dec is None or last is None:
+        return "start" if last is None else "no target known"
+    if dec.status != last.status:
+        return f"status {last.status} -> {dec.status}"
+    if dec.conflicting != last.conflicting:
+        return "conflict set changed"
+    return "nominal" if dec.status == "clear" else "graze refinement"
 
 
 def _with_recorder(observers: list) -> list:

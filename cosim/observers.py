@@ -52,6 +52,7 @@ class StepRecord:
     theta_com: float = 0.0
     direction: np.ndarray = field(default_factory=lambda: np.zeros(3))
     decision: guidance.Decision | None = None  # set on steps where guidance ran
+    cause: str = ""  # why the command may have changed (set with decision, master._cause)
     timing_ns: np.ndarray = field(default_factory=lambda: np.zeros(len(PHASES), np.int64))
     late_us: float = 0.0  # with --realtime: how far the step ended behind the wall clock
     final: bool = False
@@ -98,6 +99,7 @@ class GuidanceEvent:
     decision: guidance.Decision | None
     direction: np.ndarray  # (3,) desired unit direction from this step on
     known: np.ndarray  # (N,) bool: targets guidance knew at this step
+    cause: str = ""  # why the command may have changed (master._cause)
 
 
 class Trace:
@@ -155,7 +157,9 @@ class TraceRecorder:
         tr.late_us[i] = rec.late_us
         if rec.decision is not None or rec.k == 0:
             tr.guidance.append(
-                GuidanceEvent(rec.k, rec.t, rec.decision, rec.direction, rec.known.copy())
+                GuidanceEvent(
+                    rec.k, rec.t, rec.decision, rec.direction, rec.known.copy(), rec.cause
+                )
             )
         tr.n = i + 1
         if rec.final or tr.n == self.rows:

@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 
 import guidance
+from cosim.scenario import Scenario
 
 __all__ = [
     "ASSESS_COLUMNS",
@@ -45,7 +46,9 @@ __all__ = [
     "Assessment",
     "G",
     "ReactionStates",
+    "TargetAssessment",
     "assess",
+    "assess_targets",
     "escape_manoeuvres",
     "escape_paths",
     "reaction_time",
@@ -217,32 +220,54 @@ class ReactionStates:
         pass
 
 
-def assess(
-    scn, margin: float, states: dict[int, tuple[float, np.ndarray]] | None = None
-) -> Assessment:
-    """Resolvability of a scenario's geometry for the guidance margin ``margin``.
+@dataclass(frozen=True)
+class TargetAssessment:
+    """Whether one target's geometry can be resolved (module notes)."""
 
-    For each target, at its reaction time, the 8 hardest escapes are flown from the own
-    state then (``states`` from :class:`ReactionStates` after a run; default: the
-    straight start path, checked against that target alone) and checked against every
-    target known by then, each scaled by ``margin``; the target's geometry is resolvable
-    when at least one escape keeps out of all of them (module notes).
+    resolvable: bool
+    reason: str  # "" when resolvable, else faster-target | late-detection
+    detect_lead_s: float  # straight-path entry (margined) minus reaction time, s (inf: none)
+    escape_rho: float  # the best escape's closest normalised radius, times the margin
+    escape_miss_m: float  # the best escape's miss distance (true regions), m
+
+
+def assess_targets(
+    scn: Scenario,
+    margin: float,
+    states: dict[int, tuple[float, np.ndarray]] | None = None,
+    react: list[float | None] | None = None,
+) -> list[TargetAssessment]:
+    """Per target: can its geometry be resolved for the guidance margin ``margin``?
+
+    At the target's reaction time (``react``, default :func:`reaction_time`; or the time
+    in ``states``) the 8 hardest escapes are flown from the own state then (``states``,
+    as :class:`ReactionStates` records them; default: the straight start path, checked
+    against that target alone) and checked against every target known by then, each
+    scaled by ``margin``; the target is resolvable when at least one escape keeps out of
+    all of them with the guard ``ESCAPE_GUARD``. A target whose straight path never
+    meets its margined region is resolvable (lead and rho infinite).
     """
     V = scn.speed
-    if any(float(np.linalg.norm(t.velocity)) >= V for t in scn.targets):
-        return Assessment(False, "faster-target", math.nan, math.nan, math.nan)
     n = len(scn.targets)
+    speeds = [float(np.linalg.norm(t.velocity)) for t in scn.targets]
+    if any(s >= V for s in speeds):  # at constant own speed a target this fast catches up
+        nan = math.nan
+        return [
+            TargetAssessment(s < V, "" if s < V else "faster-target", nan, nan, nan) for s in speeds
+        ]
     t_end = scn.start_s + scn.duration_s
-    react = [reaction_time(scn, i) for i in range(n)]
-    worst_rho, worst_miss, worst_lead = math.inf, math.inf, math.inf
+    if react is None:
+        react = [reaction_time(scn, i) for i in range(n)]
+    out = []
     for i, tgt in enumerate(scn.targets):
         v_rel = scn.velocity - tgt.velocity
         r0 = scn.position - tgt.position
         t_entry = straight_entry(r0, v_rel, tgt.semi_axes * margin)
-        if t_entry is None:
-            continue  # the straight path never meets this target's margined region
+        if t_entry is None:  # the straight path never meets this target's margined region
+            out.append(TargetAssessment(True, "", math.inf, math.inf, math.inf))
+            continue
         t_i = react[i] if react[i] is not None else t_end
-        worst_lead = min(worst_lead, t_entry + scn.start_s - t_i)
+        lead = t_entry + scn.start_s - t_i
         state = None
         if states is not None and i in states:
             t_i, state = states[i]
@@ -259,13 +284,30 @@ def assess(
             rel = (pos - centre[None]) / (tj.semi_axes * margin)
             rho = np.minimum(rho, np.sqrt(np.min(np.sum(rel * rel, axis=-1), axis=1)))
         best = int(np.argmax(rho))
-        worst_rho = min(worst_rho, float(rho[best]) * margin)
+        best_rho = float(rho[best]) * margin
+        miss = math.inf
         for j in known:  # miss distance (true ellipsoids) of the best escape
             tj = scn.targets[j]
             centre = tj.position + np.outer(t - scn.start_s, tj.velocity)
             d = guidance.miss_distance(pos[best], centre, tj.semi_axes)
-            worst_miss = min(worst_miss, float(np.min(d)))
-    if not math.isfinite(worst_rho):
+            miss = min(miss, float(np.min(d)))
+        ok = best_rho >= margin * (1.0 + ESCAPE_GUARD)
+        out.append(TargetAssessment(ok, "" if ok else "late-detection", lead, best_rho, miss))
+    return out
+
+
+def assess(
+    scn: Scenario, margin: float, states: dict[int, tuple[float, np.ndarray]] | None = None
+) -> Assessment:
+    """Resolvability of a scenario's geometry for the guidance margin ``margin``: every
+    target's (:func:`assess_targets`), the worst one's figures."""
+    per = assess_targets(scn, margin, states)
+    if any(a.reason == "faster-target" for a in per):
+        return Assessment(False, "faster-target", math.nan, math.nan, math.nan)
+    rho = min((a.escape_rho for a in per), default=math.inf)
+    if not math.isfinite(rho):
         return Assessment(True, "", math.inf, math.inf, math.inf)
-    ok = worst_rho >= margin * (1.0 + ESCAPE_GUARD)
-    return Assessment(ok, "" if ok else "late-detection", worst_lead, worst_rho, worst_miss)
+    miss = min(a.escape_miss_m for a in per)
+    lead = min(a.detect_lead_s for a in per)
+    ok = rho >= margin * (1.0 + ESCAPE_GUARD)
+    return Assessment(ok, "" if ok else "late-detection", lead, rho, miss)

@@ -37,6 +37,7 @@ from pydantic import (
 
 import guidance
 from cosim.errors import InputError
+from guidance.design import G
 
 __all__ = [
     "MAX_LENGTH_M",
@@ -118,6 +119,7 @@ class OwnshipSpec(_Strict):
     bank_limit_deg: Annotated[float, Field(gt=0, lt=85)] = 60.0
     pitch_limit_deg: Annotated[float, Field(gt=0, lt=90)] = 45.0
     goal_m: Vec3 | None = None
+    goal_capture_m: Positive | None = None
     nominal_direction: Vec3 | None = None
 
     @field_validator("position_m", "velocity_mps", "goal_m", "nominal_direction")
@@ -141,6 +143,8 @@ class OwnshipSpec(_Strict):
             )
         if self.goal_m is not None and self.nominal_direction is not None:
             raise ValueError("give goal_m or nominal_direction, not both")
+        if self.goal_capture_m is not None and self.goal_m is None:
+            raise ValueError("goal_capture_m needs goal_m")
         if self.nominal_direction is not None and math.hypot(*self.nominal_direction) == 0:
             raise ValueError("nominal_direction: must not be the zero vector")
         return self
@@ -191,7 +195,7 @@ class TrackerSpec(_Strict):
 class DataLinkSpec(_Strict):
     rate_hz: Positive | None = None
     latency_s: NonNegative = 0.0
-    extrapolate: bool = False
+    extrapolate: bool = True
 
 
 class SimulationSpec(_Strict):
@@ -255,6 +259,7 @@ class Scenario:
     bank_limit_rad: float
     pitch_limit_rad: float
     goal: np.ndarray | None
+    goal_capture_m: float | None  # the goal counts as reached this close (None: no goal)
     nominal_direction: np.ndarray
     targets: tuple[Target, ...]
     # guidance
@@ -605,6 +610,12 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         nominal = velocity.copy()
     nominal = nominal / np.max(np.abs(nominal))  # scaled first: |1e-200 ...| stays > 0
     nominal = nominal / np.linalg.norm(nominal)
+    goal_capture = None
+    if goal is not None:
+        goal_capture = own.goal_capture_m
+        if goal_capture is None:  # the tightest turn's radius: closer, it cannot steer at it
+            speed = float(np.linalg.norm(velocity))
+            goal_capture = speed * speed / (G * math.tan(math.radians(own.bank_limit_deg)))
 
     names: set[str] = set()
     targets = []
@@ -666,6 +677,7 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         bank_limit_rad=math.radians(own.bank_limit_deg),
         pitch_limit_rad=math.radians(own.pitch_limit_deg),
         goal=goal,
+        goal_capture_m=goal_capture,
         nominal_direction=nominal,
         targets=tuple(targets),
         guidance_mode=gd.mode,
@@ -693,12 +705,14 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
 
 
 def predicted_entries(scn: Scenario) -> np.ndarray:
-    """Entry time of each target's ellipsoid along the unmodified straight path (s)."""
+    """Entry time of each target's ellipsoid along the unmodified straight path (s): at
+    the own speed along the nominal direction (towards the goal, when there is one)."""
     if not scn.targets:
         return np.zeros(0)
     p_t = np.array([t.position for t in scn.targets])
     v_t = np.array([t.velocity for t in scn.targets])
     axes = np.array([t.semi_axes for t in scn.targets])
-    data = guidance.conflicts(scn.position - p_t, scn.velocity - v_t, axes)
+    v_own = scn.speed * scn.nominal_direction
+    data = guidance.conflicts(scn.position - p_t, v_own - v_t, axes)
     t_entry = np.where(data.conflict & (data.t_exit >= 0), np.maximum(data.t_entry, 0.0), np.nan)
     return scn.start_s + t_entry

@@ -3,28 +3,46 @@
 Miss distance is the signed Euclidean distance from the own UAV to the nearest point of
 a target's true ellipsoid surface (negative inside), evaluated at every communication
 step. Path deviation is the largest distance of the flown path from the nominal straight
-line (start point along the nominal direction).
+line (start point along the nominal direction); with a goal, it and the peak bank
+describe the flight up to the goal's capture (the avoidance), and the goal's arrival is
+reported on its own.
+
+Per target, ``resolvable`` says whether the geometry could be resolved at all, by the
+criterion of :mod:`cosim.resolvability` (the one ``cosim encounters`` uses), judged
+from where the UAV was at the first guidance update that knew the target. The command
+figures read the tracker's output: the peak bank command, its sign reversals outside a
++-2 deg band (chatter), and the time spent with the bank or pitch command at its limit.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
+import time
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 import guidance
+from cosim.margins import scenario_warnings
 from cosim.observers import RunContext, Trace
+from cosim.resolvability import assess_targets
+from cosim.scenario import Scenario
 
 __all__ = [
+    "REVERSAL_BAND_DEG",
     "RunResult",
     "SummaryObserver",
     "TargetResult",
+    "command_metrics",
     "format_table",
     "outcome_from_arrays",
     "path_deviation",
+    "run_result",
 ]
+
+REVERSAL_BAND_DEG = 2.0  # bank command sign changes count only outside +-this band
 
 
 @dataclass(frozen=True)
@@ -37,6 +55,9 @@ class TargetResult:
     time_of_min_miss_s: float
     intruded: bool
     max_intrusion_m: float  # depth of the deepest intrusion, 0 if none
+    resolvable: bool | None = None  # could any guidance keep out (cosim.resolvability)
+    unresolvable_reason: str = ""  # faster-target | late-detection, "" when resolvable
+    known_from_s: float | None = None  # first guidance update that knew the target
 
 
 @dataclass(frozen=True)
@@ -54,11 +75,18 @@ class RunResult:
     realtime_factor: float
     log: str | None = None
     error: str | None = None
+    peak_bank_cmd_deg: float = 0.0  # largest |phi_com| (up to the goal, with one)
+    bank_cmd_reversals: int = 0  # sign changes of phi_com outside +-REVERSAL_BAND_DEG
+    time_at_limits_s: float = 0.0  # with |phi_com| or |theta_com| at its limit
+    goal_reached_s: float | None = None  # first time within ownship.goal_capture_m
+    goal_miss_m: float | None = None  # closest distance to the goal
+    warnings: tuple[str, ...] = ()  # configurations known to be unsafe (margins)
 
     def to_dict(self) -> dict:
         """Plain-JSON form (the keys `cosim run --json` writes)."""
         d = asdict(self)
         d["targets"] = [asdict(t) for t in self.targets]
+        d["warnings"] = list(self.warnings)
         return d
 
     def to_json(self) -> str:
@@ -103,6 +131,94 @@ def path_deviation(own_pos: np.ndarray, start: np.ndarray, nominal: np.ndarray) 
     return float(np.max(np.linalg.norm(perp, axis=1))) if len(rel) else 0.0
 
 
+def command_metrics(
+    cmd: np.ndarray, bank_limit_rad: float, pitch_limit_rad: float, step_s: float
+) -> tuple[float, int, float]:
+    """``(peak |phi_com| deg, reversals, time at the limits s)`` of commands (K, 2)."""
+    if not len(cmd):
+        return 0.0, 0, 0.0
+    phi = np.abs(cmd[:, 0])
+    big = cmd[np.degrees(phi) > REVERSAL_BAND_DEG, 0]
+    reversals = int(np.count_nonzero(np.signbit(big[1:]) != np.signbit(big[:-1])))
+    at = (phi >= bank_limit_rad * (1 - 1e-9)) | (np.abs(cmd[:, 1]) >= pitch_limit_rad * (1 - 1e-9))
+    return math.degrees(float(np.max(phi))), reversals, float(np.count_nonzero(at)) * step_s
+
+
+def _first_known(scn: Scenario, known: np.ndarray) -> list[int | None]:
+    """Per target: the first row that is a guidance update and knows it (None: never)."""
+    out: list[int | None] = []
+    g = scn.guidance_every
+    for i in range(known.shape[1]):
+        rows = np.flatnonzero(known[::g, i])
+        out.append(int(rows[0]) * g if rows.size else None)
+    return out
+
+
+def run_result(
+    scn: Scenario,
+    margin: float,
+    names: tuple[str, ...],
+    semi_axes: np.ndarray,
+    predicted: np.ndarray,
+    t: np.ndarray,
+    own: np.ndarray,
+    target_pos: np.ndarray,
+    known: np.ndarray,
+    cmd: np.ndarray,
+    **rest,
+) -> RunResult:
+    """The RunResult of a flown trajectory (shared by the run and `cosim analyze`).
+
+    ``t`` (K,), ``own`` (K, 10) as the master's own state, ``target_pos`` (K, N, 3),
+    ``known`` (K, N) what guidance knew, ``cmd`` (K, 2) ``phi_com, theta_com`` held over
+    each step (the final row's is not flown); ``rest``: status, steps, sim_time_s,
+    wall_time_s, realtime_factor, log, error.
+    """
+    m = len(t)
+    pos = own[:, :3]
+    targets = outcome_from_arrays(names, t, pos, target_pos, semi_axes, predicted) if m else ()
+    if targets:
+        rows = _first_known(scn, known)
+        react = [None if r is None else float(t[r]) for r in rows]
+        states = {i: (float(t[r]), own[r].copy()) for i, r in enumerate(rows) if r is not None}
+        verdicts = assess_targets(scn, margin, states, react)
+        targets = tuple(
+            dataclasses.replace(
+                tr,
+                resolvable=v.resolvable,
+                unresolvable_reason=v.reason,
+                known_from_s=react[i],
+            )
+            for i, (tr, v) in enumerate(zip(targets, verdicts, strict=True))
+        )
+    cut = m
+    goal_reached = goal_miss = None
+    if scn.goal is not None and m:
+        d = np.linalg.norm(pos - scn.goal, axis=1)
+        goal_miss = float(np.min(d))
+        inside = np.flatnonzero(d <= scn.goal_capture_m)
+        if inside.size:
+            cut = int(inside[0]) + 1
+            goal_reached = float(t[inside[0]])
+    flown = cmd[: max(min(cut, m - 1), 0)]
+    peak_cmd, reversals, at_limits = command_metrics(
+        flown, scn.bank_limit_rad, scn.pitch_limit_rad, scn.step_s
+    )
+    return RunResult(
+        scenario=scn.name,
+        targets=targets,
+        path_deviation_m=path_deviation(pos[:cut], scn.position, scn.nominal_direction),
+        peak_bank_deg=math.degrees(float(np.max(np.abs(own[:cut, 8])))) if m else 0.0,
+        peak_bank_cmd_deg=peak_cmd,
+        bank_cmd_reversals=reversals,
+        time_at_limits_s=at_limits,
+        goal_reached_s=goal_reached,
+        goal_miss_m=goal_miss,
+        warnings=scenario_warnings(scn, margin),
+        **rest,
+    )
+
+
 class SummaryObserver:
     """Keeps the trajectory in preallocated arrays and computes the RunResult at the end."""
 
@@ -115,42 +231,41 @@ class SummaryObserver:
         n = scn.n_steps + 1
         self.ctx = ctx
         self.t = np.empty(n)
-        self.own = np.empty((n, 3))
+        self.own = np.empty((n, 10))
         self.tgt = np.empty((n, len(scn.targets), 3))
-        self.phi = np.empty(n)
+        self.known = np.zeros((n, len(scn.targets)), bool)
+        self.cmd = np.zeros((n, 2))
         self.count = 0
-        import time
-
         self._wall0 = time.perf_counter()
 
     def steps_complete(self, trace: Trace) -> None:
         i, m = self.count, trace.n
         j = i + m
         self.t[i:j] = trace.t[:m]
-        self.own[i:j] = trace.own[:m, :3]
+        self.own[i:j] = trace.own[:m]
         self.tgt[i:j] = trace.targets[:m, :, :3]
-        self.phi[i:j] = trace.own[:m, 8]
+        self.known[i:j] = trace.known[:m]
+        self.cmd[i:j] = trace.cmd[:m]
         self.count = j
 
     def simulation_finished(self, status: str, error: str | None) -> None:
-        import time
-
         wall = time.perf_counter() - self._wall0
-        scn = self.ctx.scenario
+        ctx = self.ctx
         m = self.count
-        t, own, tgt = self.t[:m], self.own[:m], self.tgt[:m]
-        targets = ()
-        if m:
-            targets = outcome_from_arrays(
-                self.ctx.target_names, t, own, tgt, self.ctx.semi_axes, self.ctx.predicted_entry_s
-            )
+        t = self.t[:m]
         sim_time = float(t[-1] - t[0]) if m else 0.0
-        self.result = RunResult(
-            scenario=scn.name,
+        self.result = run_result(
+            ctx.scenario,
+            ctx.margin,
+            ctx.target_names,
+            ctx.semi_axes,
+            ctx.predicted_entry_s,
+            t,
+            self.own[:m],
+            self.tgt[:m],
+            self.known[:m],
+            self.cmd[:m],
             status=status,
-            targets=targets,
-            path_deviation_m=path_deviation(own, scn.position, scn.nominal_direction),
-            peak_bank_deg=math.degrees(float(np.max(np.abs(self.phi[:m])))) if m else 0.0,
             steps=max(m - 1, 0),
             sim_time_s=sim_time,
             wall_time_s=wall,
@@ -163,20 +278,45 @@ class SummaryObserver:
 def format_table(res: RunResult) -> str:
     """The terminal summary of a run."""
     lines = [f"{res.scenario}: {res.status}" + (f" ({res.error})" if res.error else "")]
-    header = f"{'target':<12} {'conflict@':>10} {'min miss':>11} {'at':>9} {'intruded':>9}"
+    header = (
+        f"{'target':<12} {'conflict@':>10} {'min miss':>11} {'at':>9} {'intruded':>9} "
+        f"{'resolvable':>11}"
+    )
     lines.append(header)
     lines.append("-" * len(header))
     for tr in res.targets:
         pred = "-" if tr.predicted_conflict_s is None else f"{tr.predicted_conflict_s:.1f} s"
         lines.append(
             f"{tr.name:<12} {pred:>10} {tr.min_miss_distance_m:>9.1f} m "
-            f"{tr.time_of_min_miss_s:>7.2f} s {'YES' if tr.intruded else 'no':>9}"
+            f"{tr.time_of_min_miss_s:>7.2f} s {'YES' if tr.intruded else 'no':>9} "
+            f"{_verdict(tr):>11}"
         )
     lines.append(
         f"path deviation {res.path_deviation_m:.1f} m, peak bank {res.peak_bank_deg:.1f} deg, "
         f"{res.steps} steps, {res.sim_time_s:.1f} s simulated in {res.wall_time_s:.2f} s "
         f"(real-time factor {res.realtime_factor:.0f})"
     )
+    lines.append(
+        f"bank command: peak {res.peak_bank_cmd_deg:.1f} deg, {res.bank_cmd_reversals} "
+        f"reversal(s), {res.time_at_limits_s:.2f} s at the bank or pitch limit"
+    )
+    if res.goal_miss_m is not None:
+        lines.append(
+            "goal: "
+            + (
+                f"reached at {res.goal_reached_s:.2f} s"
+                if res.goal_reached_s is not None
+                else "not reached"
+            )
+            + f", closest {res.goal_miss_m:.1f} m"
+        )
+    lines.extend(f"warning: {w}" for w in res.warnings)
     if res.log:
         lines.append(f"log: {res.log}")
     return "\n".join(lines)
+
+
+def _verdict(tr: TargetResult) -> str:
+    if tr.resolvable is None:
+        return "-"
+    return "yes" if tr.resolvable else f"NO ({tr.unresolvable_reason})"

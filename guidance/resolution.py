@@ -45,8 +45,13 @@ the sum stays on the line and u still conflicts with both, the direction is tilt
 of their plane by the larger deflection angle, to a side drawn from
 numpy.random.default_rng(seed): deterministic for a given seed.
 
-Already inside a protected region (C < 0), in either mode: the direction is the shortest
-way out of the deepest one (towards its nearest surface point), status "infeasible".
+Inside a margin surface but outside the true region (0 < C_true, C < 0), in either mode:
+the regions the own UAV is in are shrunk to pass just outside it, the decision is taken
+against them, and its direction is blended towards the shortest way out with a weight
+that grows from 0 on the margin surface to 1 on the true surface, status "recovering":
+a millimetre inside the margin gives (almost) the grazing answer, not a full deflection.
+Inside a true region: the direction is the shortest way out of the deepest margined
+one (towards its nearest surface point), status "infeasible".
 """
 
 from __future__ import annotations
@@ -97,12 +102,13 @@ class Decision:
         Unit own-velocity direction to fly. Never nan.
     status : str
         "clear": the nominal direction has no conflict within the look-ahead and is
-        returned. "avoiding": a direction that clears the targets was found (exact mode)
-        or the paper's iteration was applied (paper mode; see `clears`). "infeasible":
-        exact mode found no direction at the own speed that clears all targets within the
-        look-ahead (the direction is then the candidate whose first predicted entry is
-        latest), or the own UAV is already inside a protected region (the direction is the
-        shortest way out).
+        returned. "recovering": the own UAV is inside a margin surface but outside the
+        true region (module notes). "avoiding": a direction that clears the targets was
+        found (exact mode) or the paper's iteration was applied (paper mode; see
+        `clears`). "infeasible": exact mode found no direction at the own speed that
+        clears all targets within the look-ahead (the direction is then the candidate
+        whose first predicted entry is latest), or the own UAV is inside a true region
+        (the direction is the shortest way out).
     mode : str
         "exact" or "paper".
     conflicting : tuple of int
@@ -230,10 +236,10 @@ def resolve(
         S = np.repeat(S[None, :], k_all, axis=0)
     # the helpers below mask the special values they create (0/0, inf - inf) themselves
     with np.errstate(all="ignore"):
-        return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations)
+        return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, fm)
 
 
-def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations) -> Decision:
+def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin) -> Decision:
     r = p - P
     m = 1.0 / (S * S)
     cd = conflicts_arrays(r, V * n - VT, m, look)
@@ -245,10 +251,55 @@ def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations) -> Decision:
 
     inside = (cd.C < 0.0).nonzero()[0]
     if inside.size:
-        return _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look)
+        rho = np.sqrt(np.maximum(cd.C[inside] + 1.0, 0.0))  # 1 on the margin surface
+        if margin <= 1.0 or float(rho.min()) * margin <= 1.0:  # inside a true region
+            return _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look)
+        return _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, inside, rho)
     if mode == "paper":
         return _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry)
     return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry)
+
+
+def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, inside, rho):
+    """Inside a margin surface but outside the true region: degrade continuously.
+
+    The margined regions the own UAV is in are shrunk to pass (just) outside it, the
+    decision is taken against those, and its direction is blended towards the shortest
+    way out of the deepest region with the weight ``depth`` = 0 on the margin surface
+    (the grazing answer, as from outside) to 1 on the true surface (the way out, as
+    from inside a true region).
+    """
+    S2 = S.copy()
+    S2[inside] *= (rho * (1.0 - 1e-9))[:, None]
+    inner = _resolve(p, V, n, P, VT, S2, mode, look, cur, seed, iterations, 1.0)
+    j = int(np.argmin(rho))
+    k = int(inside[j])
+    depth = min(1.0, max(0.0, (1.0 - float(rho[j])) / (1.0 - 1.0 / margin)))
+    x, _ = closest_point(p[None, :], P[k][None, :], S[k][None, :])
+    out = x[0] - p
+    norm = float(np.linalg.norm(out))
+    u_out = out / norm if norm > 0.0 else _unit((p - P[k]) / (S[k] * S[k]))
+    u = _unit((1.0 - depth) * inner.direction + depth * u_out)
+    m = 1.0 / (S * S)
+    r = p - P
+    ok, cd = _clears(u, V, r, VT, m, look)
+    t_entry = np.where(cd.t_exit > 0.0, cd.t_entry, np.nan)
+    return Decision(
+        u,
+        "recovering",
+        mode,
+        inner.conflicting,
+        t_entry,
+        considered=tuple(sorted(set(inner.considered) | {int(i) for i in inside})),
+        active=inner.active,
+        clears=ok,
+        turn_rad=angle_between(n, u),
+        inside=tuple(int(i) for i in inside),
+        reason=(
+            f"inside the margin of target {k} ({depth:.0%} of the way to its true surface): "
+            f"{inner.reason}, blended towards the way out"
+        ),
+    )
 
 
 def _clears(u, V, r, VT, m, look) -> tuple[bool, np.ndarray]:

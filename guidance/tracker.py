@@ -33,18 +33,39 @@ Flight path (pitch command through the lag ``tau_theta``)::
 Anti-windup: an integrator is not advanced in a step whose command is clamped and
 whose increment would push it further into the limit (conditional integration).
 
-Reference rate (turn-rate feed-forward)
----------------------------------------
-`Tracker.command_angles` takes ``psi_ref_rate`` and ``gamma_ref_rate`` from the master
-when it knows them. Otherwise (``None``, and always in `Tracker.command`) the tracker
-estimates them from successive references: guidance updates its direction at a lower
-rate (10-50 Hz) and the master holds it in between, so a reference *change* after
-``n`` steps gives the rate ``delta / (n h)``. It is used, and the reference is
-extrapolated with it, for as many steps as that interval lasted; then, if no new change
-came, both fall back to the last reference and zero rate. A change is taken as a step
-rather than a rotation if it came more than ``rate_window_s`` after the previous one,
-or implies a heading rate beyond ``g tan(bank_limit) / V_H`` (or a flight-path rate
-beyond ``g / V_H``, one g of pull-up).
+Reference shaping (the path from guidance to the loops)
+-------------------------------------------------------
+Guidance updates its direction at a lower rate (10-50 Hz, or when a data-link report
+arrives) and the master holds it in between, so the raw reference is a staircase whose
+steps may be a few hundredths of a degree (a re-plan from a slightly different state)
+or tens of degrees (a target that pops up). The loops do not see it raw. Each angle
+goes through a rate-limited, critically damped second-order reference model that also
+takes a smoothed estimate ``w_hat`` of the reference's own rate::
+
+    u      = psi_ref + w_hat n h          (the held staircase extrapolated by w_hat)
+    r_f'   = w_n^2 wrap(u - psi_f) + 2 w_n (w_hat - r_f)     (r_f clamped to +-r_max)
+    psi_f' = r_f
+
+with ``w_n = 1 / T_ref``, ``T_ref = max(REFERENCE_TIME_MIN_S, tau_phi)`` (heading) or
+``max(REFERENCE_TIME_MIN_S, tau_theta)`` (flight path), ``r_max = g tan(bank_limit) /
+V_H`` for heading (the fastest coordinated turn) and ``g / V_H`` for flight path (one g
+of pull-up), ``n`` the steps since the reference last changed. A step of the raw
+reference (``w_hat = 0``) is followed without overshoot; a steadily rotating one (a
+grazing direction sliding along the ellipsoid) without lag, once ``w_hat`` has found its
+rate. ``w_hat`` is a first-order low-pass (time constant ``T_ref``) of the staircase's
+rate ``delta / (n h)``, taken when a change of ``delta`` comes ``n`` steps after the
+previous one, ``n h <= rate_window_s``, the same way as that one (a rotation, not a
+wobble) and at a plausible rate (a turn within ``r_max``); else the change is a step,
+and the raw rate is 0 from ``rate_window_s`` after the last change on. The staircase is
+extrapolated (``n`` above) only while it rotates.
+
+The loops track ``psi_f`` and take the smooth model rate ``r_f`` as the feed-forward:
+a step of ``delta`` gives a feed-forward rate of at most ``delta w_n / e`` (for 0.05 deg
+and ``w_n = 2`` rad/s at 187 m/s, 0.7 deg of bank), and a one-update wobble of the
+direction moves ``w_hat`` by a tenth of its raw rate, so a small change of direction
+gives a bank command of the size of the turn it asks for. The model starts at the
+aircraft's own heading and flight-path angle. ``command_angles`` with explicit rates
+bypasses the model (the caller then owns the reference path).
 """
 
 from __future__ import annotations
@@ -53,10 +74,19 @@ import math
 
 from guidance.design import G, TrackerGains
 
-__all__ = ["Tracker", "wrap_angle"]
+__all__ = ["REFERENCE_TIME_MIN_S", "Tracker", "reference_time_constants", "wrap_angle"]
 
 _TWO_PI = 2.0 * math.pi
 _MIN_SPEED = 1e-6  # m/s: below this the heading loop is left without gain
+REFERENCE_TIME_MIN_S = 1.0  # s: the fastest reference model (module notes)
+
+
+def reference_time_constants(gains: TrackerGains) -> tuple[float, float]:
+    """``(T_ref heading, T_ref flight path)``, s, of the reference model for ``gains``."""
+    return (
+        max(REFERENCE_TIME_MIN_S, float(gains.tau_phi_s)),
+        max(REFERENCE_TIME_MIN_S, float(gains.tau_theta_s)),
+    )
 
 
 def wrap_angle(angle: float) -> float:
@@ -79,21 +109,28 @@ class Tracker:
         Limit on ``|phi_com|``, rad, in (0, pi/2).
     pitch_limit_rad : float
         Limit on ``|theta_com|`` and on the flight-path reference, rad, in (0, pi/2).
+    shape_reference : bool, optional
+        Pass the references of `command` and `command_angles` (without explicit
+        rates) through the reference model (module notes). Default True; False gives
+        the raw reference with zero feed-forward (for comparisons).
     rate_window_s : float, optional
         Longest interval between two reference changes that still counts as a
-        rotating reference, s (module docstring); at least one step. Default 0.25 s
-        (guidance at 4 Hz or faster); 0 turns the estimation off.
+        rotating reference for ``w_hat``, s; at least one step. Default 0.25 s
+        (guidance at 4 Hz or faster); 0 turns the rate estimate off.
     """
 
     __slots__ = (
         "_bank_lim",
         "_d",
         "_g_int",
-        "_gamma_a",
+        "_gamma_d",
+        "_gamma_f",
+        "_gamma_last",
         "_gamma_rate",
+        "_gamma_raw",
+        "_gamma_w",
         "_h",
         "_has_mem",
-        "_interval",
         "_k_bank",
         "_k_bank_d",
         "_k_gamma",
@@ -104,14 +141,21 @@ class Tracker:
         "_n_since",
         "_p",
         "_pitch_lim",
-        "_psi_a",
+        "_psi_d",
+        "_psi_f",
         "_psi_int",
+        "_psi_last",
         "_psi_rate",
+        "_psi_raw",
+        "_psi_w",
         "_q",
+        "_shape",
         "_started",
         "_tan_bank_lim",
         "_tau_theta",
         "_window_steps",
+        "_wn_gamma",
+        "_wn_psi",
         "gains",
     )
 
@@ -121,6 +165,7 @@ class Tracker:
         bank_limit_rad: float,
         pitch_limit_rad: float,
         *,
+        shape_reference: bool = True,
         rate_window_s: float = 0.25,
     ) -> None:
         for name, value in (
@@ -129,8 +174,6 @@ class Tracker:
         ):
             if not (isinstance(value, int | float) and 0.0 < value < 0.5 * math.pi):
                 raise ValueError(f"{name} must be in (0, pi/2) rad, got {value!r}")
-        if not (isinstance(rate_window_s, int | float) and rate_window_s >= 0.0):
-            raise ValueError(f"rate_window_s must be >= 0 s, got {rate_window_s!r}")
         self.gains = gains
         self._bank_lim = float(bank_limit_rad)
         self._tan_bank_lim = math.tan(self._bank_lim)
@@ -147,10 +190,16 @@ class Tracker:
         self._k_pitch_d = tuple(float(k) for k in gains.k_pitch_delay)
         self._d = len(self._k_bank_d)
         self._has_mem = self._d > 0
+        if not (isinstance(rate_window_s, int | float) and rate_window_s >= 0.0):
+            raise ValueError(f"rate_window_s must be >= 0 s, got {rate_window_s!r}")
         # whole steps; at least one when on, as a master cannot update faster than h
         self._window_steps = (
             max(1, math.floor(rate_window_s / self._h + 1e-9)) if rate_window_s > 0 else 0
         )
+        t_psi, t_gamma = reference_time_constants(gains)
+        self._wn_psi = 1.0 / t_psi
+        self._wn_gamma = 1.0 / t_gamma
+        self._shape = bool(shape_reference)
         self._p = [0.0] * self._d
         self._q = [0.0] * self._d
         self.reset()
@@ -163,12 +212,15 @@ class Tracker:
             self._p[j] = 0.0
             self._q[j] = 0.0
         self._started = False
-        self._psi_a = 0.0
-        self._gamma_a = 0.0
+        self._psi_f = 0.0
+        self._gamma_f = 0.0
         self._psi_rate = 0.0
         self._gamma_rate = 0.0
+        self._psi_last = self._gamma_last = 0.0  # the raw references last seen
+        self._psi_raw = self._gamma_raw = 0.0  # the staircase's rates, rad/s
+        self._psi_d = self._gamma_d = 0.0  # the last changes (0 after a pause), rad
+        self._psi_w = self._gamma_w = 0.0  # their low-passed estimates w_hat, rad/s
         self._n_since = 0
-        self._interval = 0
 
     def command(
         self, direction, psi: float, theta: float, phi: float, V_H: float
@@ -190,7 +242,7 @@ class Tracker:
         if horiz > 0.0:
             psi_ref = math.atan2(dy, dx)
         elif self._started:
-            psi_ref = self._psi_a
+            psi_ref = self._psi_f
         else:
             psi_ref = psi
         gamma_ref = math.atan2(dz, horiz)
@@ -229,54 +281,76 @@ class Tracker:
         elif gamma_ref < -pitch_lim:
             gamma_ref = -pitch_lim
 
-        # Reference rate: given, or estimated from the changes of the reference.
-        if not self._started:
-            self._started = True
-            self._psi_a = psi_ref
-            self._gamma_a = gamma_ref
-            self._n_since = 0
-            self._interval = 0
-        elif psi_ref != self._psi_a or gamma_ref != self._gamma_a:
-            n = self._n_since + 1
-            dpsi = wrap_angle(psi_ref - self._psi_a)
-            if n <= self._window_steps:
-                t = n * self._h
-                w_psi = dpsi / t
-                w_gam = (gamma_ref - self._gamma_a) / t
-                if abs(w_psi) * V_H > G * self._tan_bank_lim:
-                    w_psi = 0.0
-                if abs(w_gam) * V_H > G:
-                    w_gam = 0.0
-                self._psi_rate = w_psi
-                self._gamma_rate = w_gam
-                self._interval = n
+        # Reference path: explicit rates as given, else the shaped reference.
+        if psi_ref_rate is None or gamma_ref_rate is None:
+            r_max = G * self._tan_bank_lim / V_H
+            g_max = G / V_H
+            if not self._started:
+                self._started = True
+                self._psi_f = psi
+                self._gamma_f = max(-pitch_lim, min(pitch_lim, theta))
+                self._psi_last, self._gamma_last = psi_ref, gamma_ref
+            elif psi_ref != self._psi_last or gamma_ref != self._gamma_last:
+                n = self._n_since + 1
+                d_psi = wrap_angle(psi_ref - self._psi_last)
+                d_gam = gamma_ref - self._gamma_last
+                raw_psi = raw_gam = 0.0
+                if n <= self._window_steps:
+                    # a rotation: a second change within the window, the same way
+                    if d_psi * self._psi_d > 0.0:
+                        raw_psi = d_psi / (n * self._h)
+                    if d_gam * self._gamma_d > 0.0:
+                        raw_gam = d_gam / (n * self._h)
+                    if abs(raw_psi) > r_max:  # faster than any turn: a step
+                        raw_psi = 0.0
+                    if abs(raw_gam) > g_max:
+                        raw_gam = 0.0
+                else:
+                    d_psi = d_gam = 0.0  # after a pause, a change is a step
+                self._psi_d, self._gamma_d = d_psi, d_gam
+                self._psi_raw, self._gamma_raw = raw_psi, raw_gam
+                self._psi_last, self._gamma_last = psi_ref, gamma_ref
+                self._n_since = 0
             else:
-                self._psi_rate = 0.0
-                self._gamma_rate = 0.0
-                self._interval = 0
-            self._psi_a = psi_ref
-            self._gamma_a = gamma_ref
-            self._n_since = 0
-        else:
-            self._n_since += 1
-        if psi_ref_rate is None:
-            n = self._n_since
-            if n < self._interval:
-                psi_ref_rate = self._psi_rate
-                psi_ref = psi_ref + psi_ref_rate * (n * self._h)
+                self._n_since += 1
+                if self._n_since > self._window_steps:
+                    self._psi_raw = self._gamma_raw = 0.0
+                    self._psi_d = self._gamma_d = 0.0
+            if self._shape:
+                held = self._n_since * self._h  # extrapolated only while rotating
+                psi_ref = self._psi_f
+                self._psi_w, self._psi_f, r = self._shaped(
+                    self._psi_last,
+                    self._psi_raw,
+                    self._psi_w,
+                    held if self._psi_raw else 0.0,
+                    psi_ref,
+                    self._psi_rate,
+                    self._wn_psi,
+                    r_max,
+                )
+                self._psi_rate = r
+                if psi_ref_rate is None:
+                    psi_ref_rate = r
+                gamma_ref = max(-pitch_lim, min(pitch_lim, self._gamma_f))
+                self._gamma_w, self._gamma_f, r = self._shaped(
+                    self._gamma_last,
+                    self._gamma_raw,
+                    self._gamma_w,
+                    held if self._gamma_raw else 0.0,
+                    gamma_ref,
+                    self._gamma_rate,
+                    self._wn_gamma,
+                    g_max,
+                )
+                self._gamma_rate = r
+                if gamma_ref_rate is None:
+                    gamma_ref_rate = r
             else:
-                psi_ref_rate = 0.0
-        if gamma_ref_rate is None:
-            n = self._n_since
-            if n < self._interval:
-                gamma_ref_rate = self._gamma_rate
-                gamma_ref = gamma_ref + gamma_ref_rate * (n * self._h)
-                if gamma_ref > pitch_lim:
-                    gamma_ref = pitch_lim
-                elif gamma_ref < -pitch_lim:
-                    gamma_ref = -pitch_lim
-            else:
-                gamma_ref_rate = 0.0
+                if psi_ref_rate is None:
+                    psi_ref_rate = 0.0
+                if gamma_ref_rate is None:
+                    gamma_ref_rate = 0.0
 
         # Heading loop, in w = tan(phi) units.
         tan_lim = self._tan_bank_lim
@@ -339,3 +413,28 @@ class Tracker:
             p[0] = u_sat
             q[0] = v_sat
         return phi_com, v_sat
+
+    def _shaped(
+        self,
+        ref: float,
+        raw: float,
+        w: float,
+        held: float,
+        y: float,
+        r: float,
+        wn: float,
+        r_max: float,
+    ) -> tuple[float, float, float]:
+        """One step ``h`` of the reference model (module notes): from the model state
+        ``(y, r)`` at this step, the raw reference ``ref`` held for ``held`` s and the
+        staircase rate ``raw``: ``(w_hat, y, r)`` at the next step. The loops use this
+        step's ``y`` and the new ``r`` (semi-implicit Euler)."""
+        h = self._h
+        w += (raw - w) * (h * wn)  # low-pass with time constant T_ref = 1 / wn
+        e = wrap_angle(ref + w * held - y)
+        r += (wn * wn * e + 2.0 * wn * (w - r)) * h
+        if r > r_max:
+            r = r_max
+        elif r < -r_max:
+            r = -r_max
+        return w, wrap_angle(y + r * h), r

@@ -136,7 +136,10 @@ GUIDANCE_SCHEMA = {
     "type": "object",
     "properties": {
         "mode": {"type": "string"},
-        "status": {"type": "string", "description": "clear | avoiding | infeasible | blind"},
+        "status": {
+            "type": "string",
+            "description": "clear | avoiding | recovering | infeasible | blind",
+        },
         "direction": {
             "type": "array",
             "items": {"type": "number"},
@@ -147,5 +150,11 @@ GUIDANCE_SCHEMA = {
         "conflicting": {"type": "array", "items": {"type": "string"}},
         "known": {"type": "array", "items": {"type": "string"}},
         "t_entry_s": {"type": "object", "additionalProperties": {"type": ["number", "null"]}},
+        "cause": {
+            "type": "string",
+            "description": "why the command may have changed: start | new report | status "
+            "A -> B | conflict set changed | graze refinement | nominal | goal reached",
+        },
+        "reason": {"type": "string", "description": "how guidance chose the direction"},
     },
 }

@@ -212,6 +212,8 @@ class McapObserver:
             "conflicting": conflicting,
             "known": [names[i] for i in idx],
             "t_entry_s": entries,
+            "cause": ev.cause,
+            "reason": "" if dec is None else dec.reason,
         }
         self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
 

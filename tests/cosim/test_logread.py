@@ -108,6 +108,7 @@ def write_log(
                 status="avoiding" if odd else "clear",
                 conflicting=[0] if n_t and odd else [],
                 t_entry_s=np.full(n_t, 95.5),
+                reason="synthetic",
             )
         rec.timing_ns[:] = 1000 * (1 + np.arange(len(PHASES))) + k % 7
         for obs in observers:

@@ -157,7 +157,7 @@ def test_commands_stay_within_the_limits():
 
 
 def test_flight_path_reference_is_limited_and_vertical_direction_keeps_heading(gains):
-    tr = Tracker(gains, BANK, PITCH)
+    tr = Tracker(gains, BANK, PITCH, shape_reference=False)
     phi_c, th_c = tr.command(_unit(0.3, 0.0), 0.3, 0.0, 0.0, V)
     assert phi_c == pytest.approx(0.0, abs=1e-12) and th_c == pytest.approx(0.0, abs=1e-12)
     phi_c, th_c = tr.command(np.array([0.0, 0.0, -1.0]), 0.3, PITCH * -1, 0.0, V)
@@ -260,10 +260,12 @@ def test_large_heading_and_flight_path_changes_settle_without_overshoot(tau, h):
 
 @pytest.mark.parametrize("tau", [0.1, 1.0, 2.0])
 def test_small_step_rise_time_matches_the_linear_prediction(tau):
+    # The feedback loop alone (the reference model off): what the design's linear model
+    # describes; the shaped reference is a block before it (test_reference_model_*).
     h = 0.02
     g = design_gains(tau, tau, h, V)
     rep = analyze_gains(g, tau, tau, h, V)
-    tr = Tracker(g, BANK, PITCH)
+    tr = Tracker(g, BANK, PITCH, shape_reference=False)
     step = 0.5 * DEG
     t, out = _fly(tr, lambda t: (step, step), tau_phi=tau, tau_theta=tau, h=h, t_end=40.0)
     for col, loop in ((0, rep.heading), (1, rep.flight_path)):
@@ -291,7 +293,7 @@ def test_integral_action_removes_a_trim_error_and_does_not_wind_up():
     integ = design_gains(tau, tau, h, V, spec=DesignSpec(flight_path_integral_time_s=2.0))
     ref = lambda t: (0.0, 5 * DEG)  # noqa: E731
     _, out_p = _fly(
-        Tracker(plain, BANK, PITCH),
+        Tracker(plain, BANK, PITCH, shape_reference=False),
         ref,
         tau_phi=tau,
         tau_theta=tau,
@@ -300,7 +302,7 @@ def test_integral_action_removes_a_trim_error_and_does_not_wind_up():
         pitch_bias=bias,
     )
     _, out_i = _fly(
-        Tracker(integ, BANK, PITCH),
+        Tracker(integ, BANK, PITCH, shape_reference=False),
         ref,
         tau_phi=tau,
         tau_theta=tau,
@@ -313,7 +315,7 @@ def test_integral_action_removes_a_trim_error_and_does_not_wind_up():
     # A 21 deg climb against a pitch limit of 12 deg: the command sits on the limit for
     # seconds; with conditional integration it leaves the limit without overshoot.
     slow = design_gains(tau, 2.0, h, V, spec=DesignSpec(flight_path_integral_time_s=2.0))
-    tight = Tracker(slow, BANK, 12 * DEG)
+    tight = Tracker(slow, BANK, 12 * DEG, shape_reference=False)
     _, out_w = _fly(
         tight,
         lambda t: (0.0, 10.0 * DEG),
@@ -351,3 +353,35 @@ def test_fixed_gains_overshoot_a_slow_actuator_where_designed_ones_do_not():
 def test_gains_are_frozen(gains):
     with pytest.raises(dataclasses.FrozenInstanceError):
         gains.k_psi = 1.0  # type: ignore[misc]
+
+
+# -------------------------------------------------------------------------------------
+# The reference model (the shaped path from guidance to the loops)
+
+
+def test_reference_model_step_has_no_overshoot_and_a_smooth_feed_forward(gains):
+    """A 10 deg heading step through the model: the model output rises without
+    overshoot, and the feed-forward bank never exceeds the turn the step asks for."""
+    h = gains.step_s
+    tr = Tracker(gains, BANK, PITCH)
+    kw = dict(tau_phi=gains.tau_phi_s, tau_theta=gains.tau_theta_s, h=h, t_end=30.0)
+    _, out = _fly(tr, lambda t: _unit(10 * DEG if t >= 1.0 else 0.0, 0.0), **kw)
+    psi = out[:, 0]
+    assert psi.max() <= 10 * DEG * 1.05
+    assert psi[-1] == pytest.approx(10 * DEG, abs=0.01 * DEG)
+    # the same step with the model off commands the bank limit at once
+    raw = Tracker(gains, BANK, PITCH, shape_reference=False)
+    _, out_raw = _fly(raw, lambda t: _unit(10 * DEG if t >= 1.0 else 0.0, 0.0), **kw)
+    assert np.max(np.abs(out[:, 3])) < np.max(np.abs(out_raw[:, 3]))
+
+
+def test_reference_model_turns_a_one_update_wobble_into_a_small_command(gains):
+    """Guidance re-plans a direction 0.08 deg off for one 0.1 s update and back."""
+    h = gains.step_s
+    tr = Tracker(gains, BANK, PITCH)
+    peak = 0.0
+    for k in range(400):
+        ref = 0.3 + (0.08 * DEG if 100 <= k * h * 100 < 110 else 0.0)
+        phi_c, _ = tr.command_angles(ref, 0.0, 0.3, 0.0, 0.0, V)
+        peak = max(peak, abs(phi_c))
+    assert peak < 0.5 * DEG

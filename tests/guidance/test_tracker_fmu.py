@@ -142,7 +142,7 @@ def test_small_step_rise_time_is_the_linear_prediction(plant, tau, h):
     report = analyze_gains(gains, tau, tau, h, V)
     step = 0.5 * DEG  # small: the bank command stays far from its limit
     t, out = plant.fly(
-        Tracker(gains, BANK, PITCH),
+        Tracker(gains, BANK, PITCH, shape_reference=False),
         lambda t: (step, step),
         tau_phi=tau,
         tau_theta=tau,
