@@ -76,11 +76,13 @@ __all__ = [
     "DesignSpec",
     "G",
     "GainsFormatError",
+    "LoopMargins",
     "LoopReport",
     "SpecNotMetWarning",
     "TrackerGains",
     "analyze_gains",
     "design_gains",
+    "loop_margins",
 ]
 
 
@@ -316,6 +318,17 @@ class TrackerGains:
 class LoopReport:
     """Linear analysis of one loop on its discrete model.
 
+    The margins are those of `loop_margins` on ``loop`` (see there for how they relate
+    to ``control.stability_margins``). In short: the gain margin of an undelayed loop
+    sits at the Nyquist frequency ``pi / h`` (``phase_crossover_rad_s == pi / h``,
+    `gain_margin_at_nyquist`), where the sampled loop transfer ``L(z = -1)`` is real
+    and negative: a loop gain ``1 / |L(-1)|`` puts a closed-loop pole at ``z = -1``,
+    a command alternating in sign every step. ``control.stability_margins`` and
+    ``control.margin`` search crossings only for ``0 <= angle(z) < pi`` and leave that
+    point out, so they return an infinite gain margin for the same loop. The phase
+    margin and the gain margins of crossings below ``pi / h`` (every loop with a delay)
+    agree.
+
     Attributes
     ----------
     poles : tuple of complex
@@ -328,11 +341,13 @@ class LoopReport:
     time_constant_s : float
         ``-1 / Re(s)`` of the slowest pole, s.
     gain_margin, gain_margin_db : float
-        Gain margin (factor, dB); inf if the phase never reaches -180 deg.
+        Gain margin (factor, dB), the Nyquist frequency included; inf if the loop
+        never crosses the negative real axis.
     phase_margin_deg : float
         Phase margin, deg; inf if the loop gain never crosses 1.
     phase_crossover_rad_s, gain_crossover_rad_s : float
-        Frequencies of the two margins, rad/s (nan if none).
+        Frequencies of the two margins, rad/s (nan if none); ``phase_crossover_rad_s``
+        is exactly ``pi / h`` for a gain margin at the Nyquist frequency.
     stability_margin : float
         Smallest distance of the Nyquist curve from -1.
     rise_time_s, settling_time_s, overshoot_pct : float
@@ -364,6 +379,15 @@ class LoopReport:
     loop: control.StateSpace = field(compare=False, repr=False)
     closed_loop: control.StateSpace = field(compare=False, repr=False)
 
+    @property
+    def gain_margin_at_nyquist(self) -> bool:
+        """Whether the gain margin sits at the Nyquist frequency ``pi / h``.
+
+        Then ``control.stability_margins(self.loop)`` reports an infinite gain margin
+        (it leaves ``z = -1`` out); the margin here is ``1 / |L(-1)|``.
+        """
+        return _is_nyquist(self.phase_crossover_rad_s, float(self.loop.dt))
+
     def meets(self, spec: DesignSpec) -> bool:
         """Whether this loop meets the damping and margin floors of ``spec``."""
         return (
@@ -390,13 +414,20 @@ class DesignReport:
         return self.heading.meets(spec) and self.flight_path.meets(spec)
 
     def rows(self) -> list[dict[str, float | str]]:
-        """One plain mapping per loop: the numbers a table or a YAML report shows."""
+        """One plain mapping per loop: the numbers a table or a YAML report shows.
+
+        ``phase_crossover_rad_s`` is the frequency of ``gain_margin_db``; where it equals
+        the Nyquist frequency ``pi / step_s`` (the undelayed loops), python-control's
+        ``stability_margins``/``margin`` report an infinite gain margin instead
+        (`LoopReport`, `loop_margins`).
+        """
         out = []
         for r in (self.heading, self.flight_path):
             out.append(
                 {
                     "loop": r.name,
                     "gain_margin_db": float(r.gain_margin_db),
+                    "phase_crossover_rad_s": float(r.phase_crossover_rad_s),
                     "phase_margin_deg": float(r.phase_margin_deg),
                     "gain_crossover_rad_s": float(r.gain_crossover_rad_s),
                     "damping_min": float(r.damping_min),
@@ -506,27 +537,94 @@ def _dlqr(loop: _Loop, q_error: float, q_integral: float) -> np.ndarray:
 # Analysis
 
 
-def _margins(loop_sys: control.StateSpace, h: float) -> tuple[float, float, float, float, float]:
-    """Gain margin, phase margin (deg), stability margin, phase and gain crossover.
+@dataclass(frozen=True)
+class LoopMargins:
+    """Margins of a discrete loop transfer, as `loop_margins` finds them.
 
-    `control.stability_margins` with the polynomial method (its default 'best' falls
-    back, with a warning, to interpolated frequency data that misses crossings), all
-    crossings returned, then three corrections:
+    Attributes
+    ----------
+    gain_margin, gain_margin_db : float
+        Gain margin (factor, dB) closest to 0 dB, the Nyquist frequency included; inf
+        if none. Below 1 (negative dB) it is a margin against a gain *decrease*.
+    phase_margin_deg : float
+        Phase margin closest to 0 deg, deg; inf if the loop gain never crosses 1.
+    stability_margin : float
+        Smallest distance of the Nyquist curve from -1.
+    phase_crossover_rad_s, gain_crossover_rad_s : float
+        Frequencies of the two margins, rad/s (nan if none).
+    nyquist_rad_s : float
+        ``pi / h``.
+    """
 
-    - frequencies below ``epsw`` are left out: the type-1 heading loop (infinite gain at
-      z = 1) would show a crossing at DC with a zero gain margin;
-    - the polynomial method leaves out the Nyquist frequency ``pi / h`` (z = -1), where
-      the phase of a sampled loop is exactly -180 deg: that crossing is added;
+    gain_margin: float
+    gain_margin_db: float
+    phase_margin_deg: float
+    stability_margin: float
+    phase_crossover_rad_s: float
+    gain_crossover_rad_s: float
+    nyquist_rad_s: float
+
+    @property
+    def gain_margin_at_nyquist(self) -> bool:
+        """Whether the gain margin sits at ``pi / h``, which python-control leaves out."""
+        return _is_nyquist(self.phase_crossover_rad_s, math.pi / self.nyquist_rad_s)
+
+
+def _is_nyquist(omega_rad_s: float, step_s: float) -> bool:
+    """Whether ``omega_rad_s`` is the Nyquist frequency ``pi / step_s`` (to 1e-9)."""
+    nyquist = math.pi / step_s
+    return bool(math.isfinite(omega_rad_s) and abs(omega_rad_s - nyquist) <= 1e-9 * nyquist)
+
+
+def loop_margins(open_loop: control.LTI) -> LoopMargins:
+    """Gain, phase and stability margins of a discrete SISO loop transfer.
+
+    ``open_loop`` is the loop broken at one point, negative feedback assumed (the
+    closed loop is ``1 / (1 + L)``): `LoopReport.loop`, or ``open_loop`` of a
+    `guidance.loops.TrackerLoop`. These are the margins `analyze_gains` reports.
+
+    How they relate to ``control.stability_margins(open_loop)`` (python-control
+    0.10): the crossings are found by its polynomial method, with four differences:
+
+    - ``method``: its default ``'best'`` falls back (with a ``UserWarning``) to
+      interpolated frequency data whenever the numerator coefficients are much smaller
+      than the denominator's -- which they are for any loop sampled fast compared with
+      its crossover (``L ~ h``) -- on a grid that starts a decade below the slowest
+      pole or zero other than ``z = 1`` and stops short of ``pi / h``. It then misses
+      crossings: the heading loop for ``tau_phi = 0.2 s, h = 0.01 s`` gets an infinite
+      phase margin for a real 89.6 deg. The polynomial method is used here.
+    - ``epsw``: the type-1 heading loop has a pole at ``z = 1``; without a lower
+      frequency bound the polynomial method returns a crossing at DC (a gain margin of
+      about 0, and a divide-by-zero warning). Frequencies below ``1e-6 / h`` are left
+      out here.
+    - the Nyquist frequency: python-control keeps real-axis crossings only for
+      ``0 <= angle(z) < pi``, so ``z = -1`` (``omega = pi / h``) is never a phase
+      crossover. ``L(-1)`` of a real-coefficient loop is real; if it is negative, the
+      Nyquist curve crosses the negative real axis there, and a gain ``1 / |L(-1)|``
+      puts a closed-loop pole at ``z = -1``. That crossing is counted here: it is the
+      only one, and so the gain margin, of every undelayed tracker loop (about 50 to 66
+      dB at ``h = 0.01 s``), where python-control reports inf.
     - a phase crossing counts only if scaling the loop gain through it changes the
-      closed-loop stability (a loop with integral action has phase near -180 deg near
-      DC and shows numerically found crossings there that are not margins).
+      closed-loop stability: a loop with integral action has phase near -180 deg near
+      DC, where the polynomial method finds crossings that are not margins.
 
-    The gain margin returned is the one closest to 1 (0 dB); below 1 it is a margin
-    against a gain *decrease*.
+    So ``control.stability_margins(open_loop, method="poly", epsw=1e-6 / h)`` gives the
+    same phase margin, stability margin and crossover frequencies, and the same gain
+    margin unless `LoopMargins.gain_margin_at_nyquist` (or the loop has integral
+    action).
+
+    Raises
+    ------
+    ValueError
+        ``open_loop`` is not discrete with a numeric step.
     """
     import control
 
-    tf = control.ss2tf(loop_sys)
+    dt = open_loop.dt
+    if isinstance(dt, bool) or not isinstance(dt, int | float) or not dt > 0:
+        raise ValueError(f"open_loop must be discrete with a step dt > 0, got dt={dt!r}")
+    h = float(dt)
+    tf = control.ss2tf(open_loop) if isinstance(open_loop, control.StateSpace) else open_loop
     epsw = 1e-6 / h
     gms, pms, sms, wpcs, wgcs, _ = control.stability_margins(
         tf, returnall=True, method="poly", epsw=epsw
@@ -534,13 +632,16 @@ def _margins(loop_sys: control.StateSpace, h: float) -> tuple[float, float, floa
     cands = [
         (float(g), float(w)) for g, w in zip(np.atleast_1d(gms), np.atleast_1d(wpcs), strict=True)
     ]
-    at_nyquist = complex(tf(-1.0))
+    at_nyquist = complex(np.squeeze(tf(-1.0)))
     if at_nyquist.real < 0.0 and abs(at_nyquist.imag) <= 1e-9 * (1.0 + abs(at_nyquist)):
         cands.append((1.0 / abs(at_nyquist.real), math.pi / h))
-    A, B, C = (np.asarray(m, dtype=float) for m in (loop_sys.A, loop_sys.B, loop_sys.C))
+    ss = control.ss(open_loop)
+    A, B, C, D = (np.asarray(m, dtype=float) for m in (ss.A, ss.B, ss.C, ss.D))
 
     def stable(c: float) -> bool:
-        return bool(np.max(np.abs(np.linalg.eigvals(A - c * (B @ C)))) < 1.0)
+        # u = -c y closes the loop: A - B c (1 + c D)^-1 C
+        closed = A - (c / (1.0 + c * D[0, 0])) * (B @ C)
+        return bool(np.max(np.abs(np.linalg.eigvals(closed))) < 1.0)
 
     genuine = [
         (g, w)
@@ -558,7 +659,15 @@ def _margins(loop_sys: control.StateSpace, h: float) -> tuple[float, float, floa
     else:
         pm, wgc = math.inf, math.nan
     sm = float(np.min(sms)) if np.size(sms) else math.inf
-    return gm, pm, sm, wpc, wgc
+    return LoopMargins(
+        gain_margin=gm,
+        gain_margin_db=20.0 * math.log10(gm) if gm > 0 else -math.inf,
+        phase_margin_deg=pm,
+        stability_margin=sm,
+        phase_crossover_rad_s=wpc,
+        gain_crossover_rad_s=wgc,
+        nyquist_rad_s=math.pi / h,
+    )
 
 
 def _loop_report(
@@ -596,7 +705,7 @@ def _loop_report(
     else:
         damping_min, time_constant = 1.0, 0.0
 
-    gm, pm, sm, wpc, wgc = _margins(loop_sys, h)
+    margins = loop_margins(loop_sys)
     stable = bool(np.all(np.abs(poles) < 1.0))
     nan = math.nan
     info = {"RiseTime": nan, "SettlingTime": nan, "Overshoot": nan}
@@ -615,12 +724,12 @@ def _loop_report(
         poles_s=tuple(complex(v) for v in s),
         damping_min=damping_min,
         time_constant_s=time_constant,
-        gain_margin=gm,
-        gain_margin_db=20.0 * math.log10(gm) if gm > 0 else -math.inf,
-        phase_margin_deg=pm,
-        phase_crossover_rad_s=wpc,
-        gain_crossover_rad_s=wgc,
-        stability_margin=sm,
+        gain_margin=margins.gain_margin,
+        gain_margin_db=margins.gain_margin_db,
+        phase_margin_deg=margins.phase_margin_deg,
+        phase_crossover_rad_s=margins.phase_crossover_rad_s,
+        gain_crossover_rad_s=margins.gain_crossover_rad_s,
+        stability_margin=margins.stability_margin,
         rise_time_s=float(info["RiseTime"]),
         settling_time_s=float(info["SettlingTime"]),
         overshoot_pct=float(info["Overshoot"]),
