@@ -689,8 +689,11 @@ def _loop_report(
         loop_sys = control.ss(loop.A0 - loop.Bm @ Kr, loop.Bp, -pick, [[0.0]], h)
     Acl = loop.A - loop.B @ Kr
     # Reference r: enters the command through ff plus the gain on the controlled angle,
-    # and the integrator through -h.
-    k_ref = ff + float(K[: loop.n] @ loop.C[0, : loop.n])
+    # and the integrator through -h. The tracker feeds the stored commands back as
+    # deviations from the feed-forward (``k_j (q_j - ff r)``), so ff enters through
+    # their gains too (without, a flight-path loop with memory had a DC gain below 1).
+    memory_gains = K[loop.n + (1 if loop.integral else 0) :]
+    k_ref = ff * (1.0 + float(np.sum(memory_gains))) + float(K[: loop.n] @ loop.C[0, : loop.n])
     Bcl = loop.B * k_ref + loop.E
     closed = control.ss(Acl, Bcl, loop.C, [[0.0]], h)
 
