@@ -4,8 +4,9 @@ Pure numerics on numpy/scipy/control: no I/O, no fmpy.
 """
 
 # detection, miss distance, grazing, resolution (issue 3); the tracker and its gains
-# (issue 4): python-control is imported only inside design_gains/analyze_gains
-from guidance.design import DesignSpec, TrackerGains, analyze_gains, design_gains
+# (issue 4): python-control is imported only inside design_gains/analyze_gains/loops;
+# the named loop models (issue 19) are guidance.design.loops, their classes guidance.tracker_loops
+from guidance.design import DesignSpec, TrackerGains, analyze_gains, design_gains, loops
 from guidance.detection import ConflictArrays, ConflictData, conflict, conflicts
 from guidance.distance import closest_point, miss_distance
 from guidance.grazing import (
@@ -39,6 +40,7 @@ __all__ = [
     "grazing_direction_at_speed",
     "grazing_directions",
     "lagrange_grazing",
+    "loops",
     "miss_distance",
     "resolve",
 ]

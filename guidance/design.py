@@ -69,6 +69,8 @@ import numpy as np
 if TYPE_CHECKING:
     import control
 
+    from guidance.tracker_loops import LoopSignals, TrackerLoops
+
 G = 9.80665  # m/s^2, standard gravity; the plant FMU's default ``g``
 
 __all__ = [
@@ -83,6 +85,7 @@ __all__ = [
     "analyze_gains",
     "design_gains",
     "loop_margins",
+    "loops",
 ]
 
 
@@ -584,7 +587,7 @@ def loop_margins(open_loop: control.LTI) -> LoopMargins:
 
     ``open_loop`` is the loop broken at one point, negative feedback assumed (the
     closed loop is ``1 / (1 + L)``): `LoopReport.loop`, or ``open_loop`` of a
-    `guidance.loops.TrackerLoop`. These are the margins `analyze_gains` reports.
+    `guidance.tracker_loops.TrackerLoop`. These are the margins `analyze_gains` reports.
 
     Method: the frequency response ``L(exp(j w h))`` is evaluated from the state-space
     model on ``w`` log-spaced from ``1e-6 / h`` to the Nyquist frequency ``pi / h``;
@@ -874,6 +877,222 @@ def analyze_gains(
         float(step_s),
         float(speed_mps),
         int(delay_steps),
+    )
+
+
+# --------------------------------------------------------------------------------------
+# Named loop models
+
+
+def loops(
+    gains: TrackerGains,
+    speed_mps: float | None = None,
+    *,
+    tau_phi_s: float | None = None,
+    tau_theta_s: float | None = None,
+    delay_steps: int | None = None,
+    rate_estimate: bool = True,
+) -> TrackerLoops:
+    """The tracker's two loops as named python-control systems.
+
+    Each loop (`guidance.tracker_loops.TrackerLoop`) holds its ``plant``, ``controller`` and
+    ``reference`` blocks and the ``open_loop`` (broken at the plant input) and
+    ``closed_loop`` (reference to controlled angle) that ``control.interconnect``
+    assembles from them by signal name; all are discrete with ``dt = gains.step_s``.
+    Signal and state names, the reference path and the cut are described in
+    `guidance.tracker_loops`. The heading loop is in ``w = tan(phi)``: its command is
+    ``w_com = tan(phi_com)``.
+
+    The plant may differ from the one the gains were designed for (as in
+    `analyze_gains`); by default it is that one. The heading-error gains are scheduled
+    with speed as the tracker does. Then ``open_loop`` has the transfer of
+    `LoopReport.loop`, ``loop.margins()`` the report's margins, and with
+    ``rate_estimate=False`` ``closed_loop`` the transfer of `LoopReport.closed_loop`.
+
+    Parameters
+    ----------
+    gains : TrackerGains
+        The gains of the controllers; ``gains.step_s`` is the step.
+    speed_mps : float, optional
+        Horizontal speed V_H of the plant, m/s; ``gains.speed_mps`` by default.
+    tau_phi_s, tau_theta_s : float, optional
+        Actuator lags of the plant, s; the design's by default.
+    delay_steps : int, optional
+        Data-path delay of the plant, whole steps; the design's by default.
+    rate_estimate : bool
+        Whether the reference blocks estimate the reference rate as `Tracker.command`
+        does for a reference updated every step (True), or give zero rate, as for the
+        references the tracker takes as steps (`guidance.tracker_loops.tracker_reference`).
+
+    Returns
+    -------
+    guidance.tracker_loops.TrackerLoops
+        ``.heading`` and ``.flight_path``.
+    """
+    from guidance.tracker_loops import (
+        FLIGHT_PATH_SIGNALS,
+        HEADING_SIGNALS,
+        TrackerLoop,
+        TrackerLoops,
+        tracker_reference,
+    )
+
+    V = gains.speed_mps if speed_mps is None else speed_mps
+    tau_phi = gains.tau_phi_s if tau_phi_s is None else tau_phi_s
+    tau_theta = gains.tau_theta_s if tau_theta_s is None else tau_theta_s
+    d = gains.delay_steps if delay_steps is None else delay_steps
+    for name, value in (("speed_mps", V), ("tau_phi_s", tau_phi), ("tau_theta_s", tau_theta)):
+        _check_positive(name, value)
+    _check_delay(d)
+    d = int(d)
+    h = float(gains.step_s)
+
+    # Heading: u = w_ff - k_psi s e - k_bank (w - w_ff) - k_psi_int s z - sum k_j (p_j - w_ff)
+    # with e = psi - psi_r, w_ff = psi_r_rate V_H / g, s = V_H / gains.speed_mps.
+    s = V / gains.speed_mps
+    k_psi = gains.k_psi * s
+    k_bank = gains.k_bank
+    mem_h = float(sum(gains.k_bank_delay))
+    heading_controller = _named_controller(
+        "heading_controller",
+        HEADING_SIGNALS,
+        feedthrough=[k_psi, (V / G) * (1.0 + k_bank + mem_h), -k_psi, -k_bank],
+        integral=("z_psi", gains.k_psi_int * s, [-h, 0.0, h, 0.0])
+        if _has_heading_integral(gains)
+        else None,
+        memory=("p", gains.k_bank_delay),
+        delay=d,
+        step_s=h,
+    )
+    heading_plant = _named_plant(
+        "heading_plant", _heading_plant(tau_phi, V), HEADING_SIGNALS, ("psi", "w"), h
+    )
+    heading = TrackerLoop.from_parts(
+        "heading",
+        HEADING_SIGNALS,
+        heading_plant,
+        heading_controller,
+        tracker_reference(HEADING_SIGNALS, h, rate_estimate=rate_estimate),
+    )
+
+    # Flight path: v = g_ff - k_gamma e - k_gamma_int z - sum k_j (q_j - g_ff)
+    # with e = theta - gamma_r, g_ff = gamma_r + tau_theta gamma_r_rate (the gains' tau).
+    k_gamma = gains.k_gamma
+    mem_f = float(sum(gains.k_pitch_delay))
+    flight_controller = _named_controller(
+        "flight_path_controller",
+        FLIGHT_PATH_SIGNALS,
+        feedthrough=[1.0 + mem_f + k_gamma, gains.tau_theta_s * (1.0 + mem_f), -k_gamma],
+        integral=("z_gamma", gains.k_gamma_int, [-h, 0.0, h])
+        if _has_pitch_integral(gains)
+        else None,
+        memory=("q", gains.k_pitch_delay),
+        delay=d,
+        step_s=h,
+    )
+    flight_plant = _named_plant(
+        "flight_path_plant", _flight_path_plant(tau_theta), FLIGHT_PATH_SIGNALS, ("theta",), h
+    )
+    flight_path = TrackerLoop.from_parts(
+        "flight_path",
+        FLIGHT_PATH_SIGNALS,
+        flight_plant,
+        flight_controller,
+        tracker_reference(FLIGHT_PATH_SIGNALS, h, rate_estimate=rate_estimate),
+    )
+    return TrackerLoops(
+        heading=heading,
+        flight_path=flight_path,
+        gains=gains,
+        tau_phi_s=float(tau_phi),
+        tau_theta_s=float(tau_theta),
+        step_s=h,
+        speed_mps=float(V),
+        delay_steps=d,
+        rate_estimate=bool(rate_estimate),
+    )
+
+
+def _named_plant(
+    name: str, plant: control.StateSpace, signals: LoopSignals, states: tuple[str, ...], h: float
+) -> control.StateSpace:
+    """``plant`` sampled with a zero-order hold at ``h``, every state an output."""
+    import control
+
+    sampled = control.c2d(plant, h, method="zoh")
+    n = sampled.nstates
+    return control.ss(
+        sampled.A,
+        sampled.B,
+        np.eye(n),
+        np.zeros((n, 1)),
+        h,
+        inputs=[signals.command],
+        outputs=list(states),
+        states=list(states),
+        name=name,
+    )
+
+
+def _named_controller(
+    name: str,
+    signals: LoopSignals,
+    *,
+    feedthrough: list[float],
+    integral: tuple[str, float, list[float]] | None,
+    memory: tuple[str, tuple[float, ...]],
+    delay: int,
+    step_s: float,
+) -> control.StateSpace:
+    """The tracker's law ``u = D inputs - k_int z - sum k_j m_j``, behind the data path.
+
+    ``integral`` is (state name, gain, row of ``z_{k+1} - z_k`` per input) and
+    ``memory`` (state prefix, gains of the stored commands). The states are ``z`` and
+    ``m_1 .. m_M``, the commands of the last ``M = max(len(gains), delay)`` steps; the
+    output is ``u`` itself or, with a ``delay``, ``m_delay``: the tracker's stored
+    commands and the data path hold the same values, so one chain serves both and the
+    loop keeps a minimal realisation (two chains would make ``delay`` pole-zero
+    cancellations at ``z = 0``, on which python-control's polynomial margins go wrong).
+    """
+    import control
+
+    prefix, k_mem = memory
+    ni = 0 if integral is None else 1
+    m = max(len(k_mem), delay)
+    N = ni + m
+    n_in = len(signals.controller_inputs)
+    D = np.array([feedthrough], dtype=float)
+    C = np.zeros((1, N))
+    A = np.zeros((N, N))
+    B = np.zeros((N, n_in))
+    names = []
+    if integral is not None:
+        z_name, k_int, z_row = integral
+        names.append(z_name)
+        C[0, 0] = -k_int
+        A[0, 0] = 1.0
+        B[0] = z_row
+    C[0, ni : ni + len(k_mem)] = -np.asarray(k_mem, dtype=float)
+    if m:
+        A[ni] = C[0]  # m_1 at the next step is today's command
+        B[ni] = D[0]
+        for j in range(1, m):
+            A[ni + j, ni + j - 1] = 1.0
+    names += [f"{prefix}_{j}" for j in range(1, m + 1)]
+    if delay:
+        C = np.zeros((1, N))
+        C[0, ni + delay - 1] = 1.0
+        D = np.zeros((1, n_in))
+    return control.ss(
+        A,
+        B,
+        C,
+        D,
+        step_s,
+        inputs=list(signals.controller_inputs),
+        outputs=[signals.command],
+        states=names,
+        name=name,
     )
 
 
