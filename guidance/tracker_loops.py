@@ -87,6 +87,7 @@ out (inf); the default ``method='best'`` warns and misses crossings
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import control
@@ -263,12 +264,7 @@ class TrackerLoop:
             ignore_inputs=[signals.tracked, signals.tracked_rate],
             name=f"{name}_open_loop",
         )
-        closed_loop = control.interconnect(
-            [reference, controller, plant],
-            inputs=[signals.reference],
-            outputs=[signals.output],
-            name=f"{name}_closed_loop",
-        )
+        closed_loop = _closed_loop(name, signals, plant, controller, reference)
         return cls(name, signals, plant, controller, reference, open_loop, closed_loop)
 
     def with_reference(self, reference: control.StateSpace) -> TrackerLoop:
@@ -278,9 +274,15 @@ class TrackerLoop:
         ``signals.reference`` and outputs ``signals.tracked, signals.tracked_rate``; the
         open loop does not change.
         """
-        return TrackerLoop.from_parts(
-            self.name, self.signals, self.plant, self.controller, reference
+        _check_part(
+            "reference",
+            reference,
+            self.plant.dt,
+            [self.signals.reference],
+            [self.signals.tracked, self.signals.tracked_rate],
         )
+        closed_loop = _closed_loop(self.name, self.signals, self.plant, self.controller, reference)
+        return dataclasses.replace(self, reference=reference, closed_loop=closed_loop)
 
     def margins(self) -> LoopMargins:
         """The margins of ``open_loop`` as `guidance.design.analyze_gains` reports them."""
@@ -326,6 +328,21 @@ def _loop_name(signals: LoopSignals) -> str:
     if signals == FLIGHT_PATH_SIGNALS:
         return "flight_path"
     return signals.output
+
+
+def _closed_loop(
+    name: str,
+    signals: LoopSignals,
+    plant: control.StateSpace,
+    controller: control.StateSpace,
+    reference: control.StateSpace,
+) -> control.StateSpace:
+    return control.interconnect(
+        [reference, controller, plant],
+        inputs=[signals.reference],
+        outputs=[signals.output],
+        name=f"{name}_closed_loop",
+    )
 
 
 def _check_part(role: str, sys: object, dt: object, inputs: object, outputs: object) -> None:
