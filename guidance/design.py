@@ -53,6 +53,15 @@ is lowered (a slower loop) until it meets them: the report gives what was achiev
 Runtime scheduling: the tracker multiplies the heading-error gains by ``V_H /
 speed_mps`` so that ``a * k_psi`` and hence the loop is the designed one at any
 speed and flight-path angle. `analyze_gains` models the same scheduling.
+
+Analysis and python-control
+---------------------------
+`analyze_gains` reports poles, margins (`loop_margins`, from the frequency response,
+the Nyquist frequency ``pi / h`` included) and step metrics of both loops. `loops`
+gives the same loops as named python-control systems (`guidance.tracker_loops`), for
+``control.bode_plot``, ``control.step_response``, ``control.stability_margins`` and
+further interconnection: the gain margin of an undelayed loop sits at ``pi / h``,
+which ``control.stability_margins`` leaves out (`loop_margins` says why).
 """
 
 from __future__ import annotations

@@ -10,8 +10,12 @@ the same signals -- a reference-shaping block in particular (`TrackerLoop.with_r
 Block diagram (heading; flight path in brackets)::
 
     psi_ref ->[reference]-> psi_r, psi_r_rate ->[controller]-> w_com ->[plant]-+-> psi
-   (gamma_ref)           (gamma_r, gamma_r_rate)            (theta_com)       |  (theta)
-                                                  ^-- psi, w (theta) ---------+
+   (gamma_ref)           (gamma_r, gamma_r_rate)    ^        (theta_com)      |  (theta)
+                                                    +--- psi, w (theta) ------+
+
+``controller`` is the tracker's law (and the data-path delay, if any), ``plant`` the
+ZOH-sampled actuator lag and kinematics, ``reference`` what the tracker makes of the
+reference before the law sees it.
 
 Signals (SI, rad and rad/s)
 ---------------------------
@@ -62,14 +66,29 @@ a change that comes later than that, or implies a heading rate beyond
 - ``rate_estimate=True``: a reference that guidance updates every step by changes
   below those limits: ``psi_r = psi_ref``, ``psi_r_rate = (psi_ref_k - psi_ref_{k-1})
   / h``, a backward difference (a ramp gets its exact rate; a small step a one-step
-  rate pulse);
-- ``rate_estimate=False``: references the tracker takes as steps (any step of more than
-  ``h g tan(bank_limit) / V_H`` rad of heading, about 3e-4 rad at 187 m/s and
-  h = 0.01 s; ``rate_window_s=0``): ``psi_r = psi_ref``, zero rate. The step metrics
-  of `guidance.design.analyze_gains` are this case.
+  rate pulse, which kicks the command). Exact while the changes keep coming every
+  step; the first change after a hold of ``n > 1`` steps gets ``delta / (n h)``, or
+  zero beyond ``rate_window_s``, where this block gives ``delta / h``;
+- ``rate_estimate=False``: references the tracker takes as steps -- a heading change
+  of more than ``h g tan(bank_limit) / V_H`` in one step (3.0e-4 rad at 187 m/s,
+  h = 0.01 s, a 30 deg bank limit), a flight-path change of more than ``h g / V_H``
+  (5.2e-4 rad), or any change with ``rate_window_s=0``: ``psi_r = psi_ref``, zero
+  rate. The step metrics of `guidance.design.analyze_gains` are this case.
 
 A guidance update slower than ``h`` (rate held and extrapolated over ``n`` steps) is
-multirate and in neither.
+multirate and in neither. Saturation (bank and pitch limits, the feed-forward's clamp)
+and the heading wrap are left out: the models are the small-signal tracker.
+
+Extending: a reference shaper
+-----------------------------
+Any discrete ``StateSpace`` on the same step with input ``psi_ref`` and outputs
+``psi_r, psi_r_rate`` (``gamma_ref`` -> ``gamma_r, gamma_r_rate``) replaces the
+reference block; the open loop does not change::
+
+    shaper = control.ss(A, B, C, D, h, inputs=["psi_ref"],
+                        outputs=["psi_r", "psi_r_rate"], name="heading_shaper")
+    heading = loops(gains).heading.with_reference(shaper)
+    control.step_response(heading.closed_loop).plot()
 
 Margins
 -------
