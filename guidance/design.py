@@ -337,9 +337,11 @@ class LoopReport:
     and negative: a loop gain ``1 / |L(-1)|`` puts a closed-loop pole at ``z = -1``,
     a command alternating in sign every step. ``control.stability_margins`` and
     ``control.margin`` search crossings only for ``0 <= angle(z) < pi`` and leave that
-    point out, so they return an infinite gain margin for the same loop. The phase
-    margin and the gain margins of crossings below ``pi / h`` (every loop with a delay)
-    agree.
+    point out, so they return an infinite gain margin for the same loop (and their
+    default method also misses crossings: pass ``method="poly", epsw=1e-6 / h``). With
+    those, the phase margins and the gain margins of crossings below ``pi / h`` (loops
+    with a delay) agree, as long as the polynomial method is accurate, which it is not
+    for every loop with stored commands and integral action (`loop_margins`).
 
     Attributes
     ----------
