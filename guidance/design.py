@@ -53,6 +53,15 @@ is lowered (a slower loop) until it meets them: the report gives what was achiev
 Runtime scheduling: the tracker multiplies the heading-error gains by ``V_H /
 speed_mps`` so that ``a * k_psi`` and hence the loop is the designed one at any
 speed and flight-path angle. `analyze_gains` models the same scheduling.
+
+Analysis and python-control
+---------------------------
+`analyze_gains` reports poles, margins (`loop_margins`, from the frequency response,
+the Nyquist frequency ``pi / h`` included) and step metrics of both loops. `loops`
+gives the same loops as named python-control systems (`guidance.tracker_loops`), for
+``control.bode_plot``, ``control.step_response``, ``control.stability_margins`` and
+further interconnection: the gain margin of an undelayed loop sits at ``pi / h``,
+which ``control.stability_margins`` leaves out (`loop_margins` says why).
 """
 
 from __future__ import annotations
@@ -69,6 +78,8 @@ import numpy as np
 if TYPE_CHECKING:
     import control
 
+    from guidance.tracker_loops import LoopSignals, TrackerLoops
+
 G = 9.80665  # m/s^2, standard gravity; the plant FMU's default ``g``
 
 __all__ = [
@@ -76,11 +87,14 @@ __all__ = [
     "DesignSpec",
     "G",
     "GainsFormatError",
+    "LoopMargins",
     "LoopReport",
     "SpecNotMetWarning",
     "TrackerGains",
     "analyze_gains",
     "design_gains",
+    "loop_margins",
+    "loops",
 ]
 
 
@@ -316,6 +330,19 @@ class TrackerGains:
 class LoopReport:
     """Linear analysis of one loop on its discrete model.
 
+    The margins are those of `loop_margins` on ``loop`` (see there for how they relate
+    to ``control.stability_margins``). In short: the gain margin of an undelayed loop
+    sits at the Nyquist frequency ``pi / h`` (``phase_crossover_rad_s == pi / h``,
+    `gain_margin_at_nyquist`), where the sampled loop transfer ``L(z = -1)`` is real
+    and negative: a loop gain ``1 / |L(-1)|`` puts a closed-loop pole at ``z = -1``,
+    a command alternating in sign every step. ``control.stability_margins`` and
+    ``control.margin`` search crossings only for ``0 <= angle(z) < pi`` and leave that
+    point out, so they return an infinite gain margin for the same loop (and their
+    default method also misses crossings: pass ``method="poly", epsw=1e-6 / h``). With
+    those, the phase margins and the gain margins of crossings below ``pi / h`` (loops
+    with a delay) agree, as long as the polynomial method is accurate, which it is not
+    for every loop with stored commands and integral action (`loop_margins`).
+
     Attributes
     ----------
     poles : tuple of complex
@@ -328,11 +355,13 @@ class LoopReport:
     time_constant_s : float
         ``-1 / Re(s)`` of the slowest pole, s.
     gain_margin, gain_margin_db : float
-        Gain margin (factor, dB); inf if the phase never reaches -180 deg.
+        Gain margin (factor, dB), the Nyquist frequency included; inf if the loop
+        never crosses the negative real axis.
     phase_margin_deg : float
         Phase margin, deg; inf if the loop gain never crosses 1.
     phase_crossover_rad_s, gain_crossover_rad_s : float
-        Frequencies of the two margins, rad/s (nan if none).
+        Frequencies of the two margins, rad/s (nan if none); ``phase_crossover_rad_s``
+        is exactly ``pi / h`` for a gain margin at the Nyquist frequency.
     stability_margin : float
         Smallest distance of the Nyquist curve from -1.
     rise_time_s, settling_time_s, overshoot_pct : float
@@ -364,6 +393,15 @@ class LoopReport:
     loop: control.StateSpace = field(compare=False, repr=False)
     closed_loop: control.StateSpace = field(compare=False, repr=False)
 
+    @property
+    def gain_margin_at_nyquist(self) -> bool:
+        """Whether the gain margin sits at the Nyquist frequency ``pi / h``.
+
+        Then ``control.stability_margins(self.loop)`` reports an infinite gain margin
+        (it leaves ``z = -1`` out); the margin here is ``1 / |L(-1)|``.
+        """
+        return _is_nyquist(self.phase_crossover_rad_s, float(self.loop.dt))
+
     def meets(self, spec: DesignSpec) -> bool:
         """Whether this loop meets the damping and margin floors of ``spec``."""
         return (
@@ -390,13 +428,20 @@ class DesignReport:
         return self.heading.meets(spec) and self.flight_path.meets(spec)
 
     def rows(self) -> list[dict[str, float | str]]:
-        """One plain mapping per loop: the numbers a table or a YAML report shows."""
+        """One plain mapping per loop: the numbers a table or a YAML report shows.
+
+        ``phase_crossover_rad_s`` is the frequency of ``gain_margin_db``; where it equals
+        the Nyquist frequency ``pi / step_s`` (the undelayed loops), python-control's
+        ``stability_margins``/``margin`` report an infinite gain margin instead
+        (`LoopReport`, `loop_margins`).
+        """
         out = []
         for r in (self.heading, self.flight_path):
             out.append(
                 {
                     "loop": r.name,
                     "gain_margin_db": float(r.gain_margin_db),
+                    "phase_crossover_rad_s": float(r.phase_crossover_rad_s),
                     "phase_margin_deg": float(r.phase_margin_deg),
                     "gain_crossover_rad_s": float(r.gain_crossover_rad_s),
                     "damping_min": float(r.damping_min),
@@ -506,59 +551,183 @@ def _dlqr(loop: _Loop, q_error: float, q_integral: float) -> np.ndarray:
 # Analysis
 
 
-def _margins(loop_sys: control.StateSpace, h: float) -> tuple[float, float, float, float, float]:
-    """Gain margin, phase margin (deg), stability margin, phase and gain crossover.
+@dataclass(frozen=True)
+class LoopMargins:
+    """Margins of a discrete loop transfer, as `loop_margins` finds them.
 
-    `control.stability_margins` with the polynomial method (its default 'best' falls
-    back, with a warning, to interpolated frequency data that misses crossings), all
-    crossings returned, then three corrections:
+    Attributes
+    ----------
+    gain_margin, gain_margin_db : float
+        Gain margin (factor, dB) closest to 0 dB, the Nyquist frequency included; inf
+        if none. Below 1 (negative dB) it is a margin against a gain *decrease*.
+    phase_margin_deg : float
+        Phase margin closest to 0 deg, deg; inf if the loop gain never crosses 1.
+    stability_margin : float
+        Smallest distance of the Nyquist curve from -1.
+    phase_crossover_rad_s, gain_crossover_rad_s : float
+        Frequencies of the two margins, rad/s (nan if none).
+    nyquist_rad_s : float
+        ``pi / h``.
+    """
 
-    - frequencies below ``epsw`` are left out: the type-1 heading loop (infinite gain at
-      z = 1) would show a crossing at DC with a zero gain margin;
-    - the polynomial method leaves out the Nyquist frequency ``pi / h`` (z = -1), where
-      the phase of a sampled loop is exactly -180 deg: that crossing is added;
-    - a phase crossing counts only if scaling the loop gain through it changes the
-      closed-loop stability (a loop with integral action has phase near -180 deg near
-      DC and shows numerically found crossings there that are not margins).
+    gain_margin: float
+    gain_margin_db: float
+    phase_margin_deg: float
+    stability_margin: float
+    phase_crossover_rad_s: float
+    gain_crossover_rad_s: float
+    nyquist_rad_s: float
 
-    The gain margin returned is the one closest to 1 (0 dB); below 1 it is a margin
-    against a gain *decrease*.
+    @property
+    def gain_margin_at_nyquist(self) -> bool:
+        """Whether the gain margin sits at ``pi / h``, which python-control leaves out."""
+        return _is_nyquist(self.phase_crossover_rad_s, math.pi / self.nyquist_rad_s)
+
+
+def _is_nyquist(omega_rad_s: float, step_s: float) -> bool:
+    """Whether ``omega_rad_s`` is the Nyquist frequency ``pi / step_s`` (to 1e-9)."""
+    nyquist = math.pi / step_s
+    return bool(math.isfinite(omega_rad_s) and abs(omega_rad_s - nyquist) <= 1e-9 * nyquist)
+
+
+_GRID_POINTS = 4000  # log-spaced frequencies from 1e-6 / h to pi / h (0.4 % apart)
+
+
+def loop_margins(open_loop: control.LTI) -> LoopMargins:
+    """Gain, phase and stability margins of a discrete SISO loop transfer.
+
+    ``open_loop`` is the loop broken at one point, negative feedback assumed (the
+    closed loop is ``1 / (1 + L)``): `LoopReport.loop`, or ``open_loop`` of a
+    `guidance.tracker_loops.TrackerLoop`. These are the margins `analyze_gains` reports.
+
+    Method: the frequency response ``L(exp(j w h))`` is evaluated from the state-space
+    model on ``w`` log-spaced from ``1e-6 / h`` to the Nyquist frequency ``pi / h``;
+    every sign change of ``|L| - 1`` (gain crossover) and of ``Im L`` with ``Re L < 0``
+    (phase crossover) is refined by bracketing, the point ``z = -1`` is added, and the
+    margins closest to 0 dB and 0 deg are returned. A phase crossing counts only if
+    scaling the loop gain through it changes the closed-loop stability.
+
+    How they relate to ``control.stability_margins(open_loop)`` (python-control 0.10):
+
+    - ``method``: its default ``'best'`` falls back (with a ``UserWarning``) to
+      interpolated frequency data whenever the numerator coefficients are much smaller
+      than the denominator's -- which they are for any loop sampled fast compared with
+      its crossover (``L ~ h``) -- on a grid that starts a decade below the slowest
+      pole or zero other than ``z = 1`` and stops short of ``pi / h``. It then misses
+      crossings: the heading loop for ``tau_phi = 0.2 s, h = 0.01 s`` gets an infinite
+      phase margin for a real 89.6 deg. Pass ``method="poly"``.
+    - ``epsw``: the type-1 heading loop has a pole at ``z = 1``; without a lower
+      frequency bound the polynomial method returns a crossing at DC (a gain margin of
+      about 0, and a divide-by-zero warning). Pass ``epsw=1e-6 / h``, the bound here.
+    - the Nyquist frequency: python-control keeps real-axis crossings only for
+      ``0 <= angle(z) < pi``, so ``z = -1`` (``omega = pi / h``) is never a phase
+      crossover. ``L(-1)`` of a real-coefficient loop is real; if it is negative, the
+      Nyquist curve crosses the negative real axis there, and a gain ``1 / |L(-1)|``
+      puts a closed-loop pole at ``z = -1``. That crossing is counted here: it is the
+      only one, and so the gain margin, of every undelayed tracker loop (about 50 to 66
+      dB at ``h = 0.01 s``), where python-control reports inf. This is a difference
+      of definition, not of accuracy.
+    - accuracy: the polynomial method finds the crossings as roots of polynomials in
+      ``z`` built from the transfer function's coefficients. With the pole at ``z = 1``,
+      an integrator's, and the stored commands' poles at ``z = 0`` those roots cluster,
+      and a gain crossover near ``z = 1`` can come out off the unit circle (dropped) or
+      displaced: with delay steps and integral action it misreports the phase margin by
+      up to about 20 deg, and finds phase crossings near DC that are not margins.
+
+    So ``control.stability_margins(open_loop, method="poly", epsw=1e-6 / h)`` gives
+    these phase and gain margins for the undelayed loops without integral action
+    (to 1e-6), except that its gain margin is inf where
+    `LoopMargins.gain_margin_at_nyquist`.
+
+    Raises
+    ------
+    ValueError
+        ``open_loop`` is not a discrete SISO system with a numeric step.
     """
     import control
+    from scipy import optimize
 
-    tf = control.ss2tf(loop_sys)
-    epsw = 1e-6 / h
-    gms, pms, sms, wpcs, wgcs, _ = control.stability_margins(
-        tf, returnall=True, method="poly", epsw=epsw
-    )
-    cands = [
-        (float(g), float(w)) for g, w in zip(np.atleast_1d(gms), np.atleast_1d(wpcs), strict=True)
-    ]
-    at_nyquist = complex(tf(-1.0))
-    if at_nyquist.real < 0.0 and abs(at_nyquist.imag) <= 1e-9 * (1.0 + abs(at_nyquist)):
-        cands.append((1.0 / abs(at_nyquist.real), math.pi / h))
-    A, B, C = (np.asarray(m, dtype=float) for m in (loop_sys.A, loop_sys.B, loop_sys.C))
+    dt = open_loop.dt
+    if isinstance(dt, bool) or not isinstance(dt, int | float) or not dt > 0:
+        raise ValueError(f"open_loop must be discrete with a step dt > 0, got dt={dt!r}")
+    if open_loop.ninputs != 1 or open_loop.noutputs != 1:
+        raise ValueError("open_loop must have one input and one output")
+    h = float(dt)
+    ss = control.ss(open_loop)
+    A, B, C, D = (np.asarray(m, dtype=float) for m in (ss.A, ss.B, ss.C, ss.D))
+    nyquist = math.pi / h
+    w = np.geomspace(1e-6 / h, nyquist, _GRID_POINTS)[:-1]  # pi / h on its own below
+    L = _siso_response(A, B, C, D, h, w)
+
+    def at(x: float) -> complex:
+        return complex(_siso_response(A, B, C, D, h, np.array([x]))[0])
+
+    wgcs = _sign_changes(lambda x: abs(at(x)) - 1.0, w, np.abs(L) - 1.0)
+    wpcs = _sign_changes(lambda x: at(x).imag, w, L.imag)
+    cands = [(1.0 / abs(v.real), x) for x in wpcs if (v := at(x)).real < 0.0]
+    at_nyquist = at(nyquist)
+    if at_nyquist.real < 0.0:
+        cands.append((1.0 / abs(at_nyquist.real), nyquist))
 
     def stable(c: float) -> bool:
-        return bool(np.max(np.abs(np.linalg.eigvals(A - c * (B @ C)))) < 1.0)
+        # u = -c y closes the loop: A - B c (1 + c D)^-1 C
+        closed = A - (c / (1.0 + c * D[0, 0])) * (B @ C)
+        return bool(np.max(np.abs(np.linalg.eigvals(closed))) < 1.0)
 
     genuine = [
-        (g, w)
-        for g, w in cands
+        (g, x)
+        for g, x in cands
         if math.isfinite(g) and g > 0.0 and stable(g * (1.0 - 1e-3)) != stable(g * (1.0 + 1e-3))
     ]
     if genuine:
         gm, wpc = min(genuine, key=lambda gw: abs(math.log(gw[0])))
     else:
         gm, wpc = math.inf, math.nan
-    pms = np.atleast_1d(pms)
-    if pms.size:
-        i = int(np.argmin(np.abs(pms)))
-        pm, wgc = float(pms[i]), float(np.atleast_1d(wgcs)[i])
+    pms = [(float(np.remainder(math.degrees(np.angle(at(x))), 360.0) - 180.0), x) for x in wgcs]
+    if pms:
+        pm, wgc = min(pms, key=lambda pw: abs(pw[0]))
     else:
         pm, wgc = math.inf, math.nan
-    sm = float(np.min(sms)) if np.size(sms) else math.inf
-    return gm, pm, sm, wpc, wgc
+    dist = np.abs(1.0 + np.append(L, at_nyquist))
+    k = int(np.argmin(dist))
+    sm = float(dist[k])
+    if 0 < k < w.size - 1:
+        res = optimize.minimize_scalar(
+            lambda x: abs(1.0 + at(x)), bounds=(w[k - 1], w[k + 1]), method="bounded"
+        )
+        sm = min(sm, float(res.fun))
+    return LoopMargins(
+        gain_margin=gm,
+        gain_margin_db=20.0 * math.log10(gm) if gm > 0 else -math.inf,
+        phase_margin_deg=pm,
+        stability_margin=sm,
+        phase_crossover_rad_s=wpc,
+        gain_crossover_rad_s=wgc,
+        nyquist_rad_s=nyquist,
+    )
+
+
+def _siso_response(
+    A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray, h: float, w: np.ndarray
+) -> np.ndarray:
+    """``C (zI - A)^-1 B + D`` at ``z = exp(j w h)`` for every ``w``."""
+    z = np.exp(1j * w * h)
+    if A.shape[0] == 0:
+        return np.full(w.shape, complex(D[0, 0]))
+    lhs = z[:, None, None] * np.eye(A.shape[0]) - A
+    rhs = np.broadcast_to(B.astype(complex), (w.size, *B.shape))
+    return (C @ np.linalg.solve(lhs, rhs))[:, 0, 0] + D[0, 0]
+
+
+def _sign_changes(f, x: np.ndarray, values: np.ndarray) -> list[float]:
+    """The roots of ``f`` between grid points where ``values`` changes sign, refined."""
+    from scipy import optimize
+
+    sign = np.sign(values)
+    roots = [float(x[i]) for i in np.nonzero(sign == 0.0)[0]]
+    for i in np.nonzero(sign[:-1] * sign[1:] < 0.0)[0]:
+        roots.append(optimize.brentq(f, x[i], x[i + 1], xtol=1e-13 * x[i + 1], rtol=1e-15))
+    return sorted(roots)
 
 
 def _loop_report(
@@ -580,8 +749,11 @@ def _loop_report(
         loop_sys = control.ss(loop.A0 - loop.Bm @ Kr, loop.Bp, -pick, [[0.0]], h)
     Acl = loop.A - loop.B @ Kr
     # Reference r: enters the command through ff plus the gain on the controlled angle,
-    # and the integrator through -h.
-    k_ref = ff + float(K[: loop.n] @ loop.C[0, : loop.n])
+    # and the integrator through -h. The tracker feeds the stored commands back as
+    # deviations from the feed-forward (``k_j (q_j - ff r)``), so ff enters through
+    # their gains too (without, a flight-path loop with memory had a DC gain below 1).
+    memory_gains = K[loop.n + (1 if loop.integral else 0) :]
+    k_ref = ff * (1.0 + float(np.sum(memory_gains))) + float(K[: loop.n] @ loop.C[0, : loop.n])
     Bcl = loop.B * k_ref + loop.E
     closed = control.ss(Acl, Bcl, loop.C, [[0.0]], h)
 
@@ -596,7 +768,7 @@ def _loop_report(
     else:
         damping_min, time_constant = 1.0, 0.0
 
-    gm, pm, sm, wpc, wgc = _margins(loop_sys, h)
+    margins = loop_margins(loop_sys)
     stable = bool(np.all(np.abs(poles) < 1.0))
     nan = math.nan
     info = {"RiseTime": nan, "SettlingTime": nan, "Overshoot": nan}
@@ -615,12 +787,12 @@ def _loop_report(
         poles_s=tuple(complex(v) for v in s),
         damping_min=damping_min,
         time_constant_s=time_constant,
-        gain_margin=gm,
-        gain_margin_db=20.0 * math.log10(gm) if gm > 0 else -math.inf,
-        phase_margin_deg=pm,
-        phase_crossover_rad_s=wpc,
-        gain_crossover_rad_s=wgc,
-        stability_margin=sm,
+        gain_margin=margins.gain_margin,
+        gain_margin_db=margins.gain_margin_db,
+        phase_margin_deg=margins.phase_margin_deg,
+        phase_crossover_rad_s=margins.phase_crossover_rad_s,
+        gain_crossover_rad_s=margins.gain_crossover_rad_s,
+        stability_margin=margins.stability_margin,
         rise_time_s=float(info["RiseTime"]),
         settling_time_s=float(info["SettlingTime"]),
         overshoot_pct=float(info["Overshoot"]),
@@ -716,6 +888,222 @@ def analyze_gains(
         float(step_s),
         float(speed_mps),
         int(delay_steps),
+    )
+
+
+# --------------------------------------------------------------------------------------
+# Named loop models
+
+
+def loops(
+    gains: TrackerGains,
+    speed_mps: float | None = None,
+    *,
+    tau_phi_s: float | None = None,
+    tau_theta_s: float | None = None,
+    delay_steps: int | None = None,
+    rate_estimate: bool = True,
+) -> TrackerLoops:
+    """The tracker's two loops as named python-control systems.
+
+    Each loop (`guidance.tracker_loops.TrackerLoop`) holds its ``plant``, ``controller`` and
+    ``reference`` blocks and the ``open_loop`` (broken at the plant input) and
+    ``closed_loop`` (reference to controlled angle) that ``control.interconnect``
+    assembles from them by signal name; all are discrete with ``dt = gains.step_s``.
+    Signal and state names, the reference path and the cut are described in
+    `guidance.tracker_loops`. The heading loop is in ``w = tan(phi)``: its command is
+    ``w_com = tan(phi_com)``.
+
+    The plant may differ from the one the gains were designed for (as in
+    `analyze_gains`); by default it is that one. The heading-error gains are scheduled
+    with speed as the tracker does. Then ``open_loop`` has the transfer of
+    `LoopReport.loop`, ``loop.margins()`` the report's margins, and with
+    ``rate_estimate=False`` ``closed_loop`` the transfer of `LoopReport.closed_loop`.
+
+    Parameters
+    ----------
+    gains : TrackerGains
+        The gains of the controllers; ``gains.step_s`` is the step.
+    speed_mps : float, optional
+        Horizontal speed V_H of the plant, m/s; ``gains.speed_mps`` by default.
+    tau_phi_s, tau_theta_s : float, optional
+        Actuator lags of the plant, s; the design's by default.
+    delay_steps : int, optional
+        Data-path delay of the plant, whole steps; the design's by default.
+    rate_estimate : bool
+        Whether the reference blocks estimate the reference rate as `Tracker.command`
+        does for a reference updated every step (True), or give zero rate, as for the
+        references the tracker takes as steps (`guidance.tracker_loops.tracker_reference`).
+
+    Returns
+    -------
+    guidance.tracker_loops.TrackerLoops
+        ``.heading`` and ``.flight_path``.
+    """
+    from guidance.tracker_loops import (
+        FLIGHT_PATH_SIGNALS,
+        HEADING_SIGNALS,
+        TrackerLoop,
+        TrackerLoops,
+        tracker_reference,
+    )
+
+    V = gains.speed_mps if speed_mps is None else speed_mps
+    tau_phi = gains.tau_phi_s if tau_phi_s is None else tau_phi_s
+    tau_theta = gains.tau_theta_s if tau_theta_s is None else tau_theta_s
+    d = gains.delay_steps if delay_steps is None else delay_steps
+    for name, value in (("speed_mps", V), ("tau_phi_s", tau_phi), ("tau_theta_s", tau_theta)):
+        _check_positive(name, value)
+    _check_delay(d)
+    d = int(d)
+    h = float(gains.step_s)
+
+    # Heading: u = w_ff - k_psi s e - k_bank (w - w_ff) - k_psi_int s z - sum k_j (p_j - w_ff)
+    # with e = psi - psi_r, w_ff = psi_r_rate V_H / g, s = V_H / gains.speed_mps.
+    s = V / gains.speed_mps
+    k_psi = gains.k_psi * s
+    k_bank = gains.k_bank
+    mem_h = float(sum(gains.k_bank_delay))
+    heading_controller = _named_controller(
+        "heading_controller",
+        HEADING_SIGNALS,
+        feedthrough=[k_psi, (V / G) * (1.0 + k_bank + mem_h), -k_psi, -k_bank],
+        integral=("z_psi", gains.k_psi_int * s, [-h, 0.0, h, 0.0])
+        if _has_heading_integral(gains)
+        else None,
+        memory=("p", gains.k_bank_delay),
+        delay=d,
+        step_s=h,
+    )
+    heading_plant = _named_plant(
+        "heading_plant", _heading_plant(tau_phi, V), HEADING_SIGNALS, ("psi", "w"), h
+    )
+    heading = TrackerLoop.from_parts(
+        "heading",
+        HEADING_SIGNALS,
+        heading_plant,
+        heading_controller,
+        tracker_reference(HEADING_SIGNALS, h, rate_estimate=rate_estimate),
+    )
+
+    # Flight path: v = g_ff - k_gamma e - k_gamma_int z - sum k_j (q_j - g_ff)
+    # with e = theta - gamma_r, g_ff = gamma_r + tau_theta gamma_r_rate (the gains' tau).
+    k_gamma = gains.k_gamma
+    mem_f = float(sum(gains.k_pitch_delay))
+    flight_controller = _named_controller(
+        "flight_path_controller",
+        FLIGHT_PATH_SIGNALS,
+        feedthrough=[1.0 + mem_f + k_gamma, gains.tau_theta_s * (1.0 + mem_f), -k_gamma],
+        integral=("z_gamma", gains.k_gamma_int, [-h, 0.0, h])
+        if _has_pitch_integral(gains)
+        else None,
+        memory=("q", gains.k_pitch_delay),
+        delay=d,
+        step_s=h,
+    )
+    flight_plant = _named_plant(
+        "flight_path_plant", _flight_path_plant(tau_theta), FLIGHT_PATH_SIGNALS, ("theta",), h
+    )
+    flight_path = TrackerLoop.from_parts(
+        "flight_path",
+        FLIGHT_PATH_SIGNALS,
+        flight_plant,
+        flight_controller,
+        tracker_reference(FLIGHT_PATH_SIGNALS, h, rate_estimate=rate_estimate),
+    )
+    return TrackerLoops(
+        heading=heading,
+        flight_path=flight_path,
+        gains=gains,
+        tau_phi_s=float(tau_phi),
+        tau_theta_s=float(tau_theta),
+        step_s=h,
+        speed_mps=float(V),
+        delay_steps=d,
+        rate_estimate=bool(rate_estimate),
+    )
+
+
+def _named_plant(
+    name: str, plant: control.StateSpace, signals: LoopSignals, states: tuple[str, ...], h: float
+) -> control.StateSpace:
+    """``plant`` sampled with a zero-order hold at ``h``, every state an output."""
+    import control
+
+    sampled = control.c2d(plant, h, method="zoh")
+    n = sampled.nstates
+    return control.ss(
+        sampled.A,
+        sampled.B,
+        np.eye(n),
+        np.zeros((n, 1)),
+        h,
+        inputs=[signals.command],
+        outputs=list(states),
+        states=list(states),
+        name=name,
+    )
+
+
+def _named_controller(
+    name: str,
+    signals: LoopSignals,
+    *,
+    feedthrough: list[float],
+    integral: tuple[str, float, list[float]] | None,
+    memory: tuple[str, tuple[float, ...]],
+    delay: int,
+    step_s: float,
+) -> control.StateSpace:
+    """The tracker's law ``u = D inputs - k_int z - sum k_j m_j``, behind the data path.
+
+    ``integral`` is (state name, gain, row of ``z_{k+1} - z_k`` per input) and
+    ``memory`` (state prefix, gains of the stored commands). The states are ``z`` and
+    ``m_1 .. m_M``, the commands of the last ``M = max(len(gains), delay)`` steps; the
+    output is ``u`` itself or, with a ``delay``, ``m_delay``: the tracker's stored
+    commands and the data path hold the same values, so one chain serves both and the
+    loop keeps a minimal realisation (two chains would make ``delay`` pole-zero
+    cancellations at ``z = 0``, on which python-control's polynomial margins go wrong).
+    """
+    import control
+
+    prefix, k_mem = memory
+    ni = 0 if integral is None else 1
+    m = max(len(k_mem), delay)
+    N = ni + m
+    n_in = len(signals.controller_inputs)
+    D = np.array([feedthrough], dtype=float)
+    C = np.zeros((1, N))
+    A = np.zeros((N, N))
+    B = np.zeros((N, n_in))
+    names = []
+    if integral is not None:
+        z_name, k_int, z_row = integral
+        names.append(z_name)
+        C[0, 0] = -k_int
+        A[0, 0] = 1.0
+        B[0] = z_row
+    C[0, ni : ni + len(k_mem)] = -np.asarray(k_mem, dtype=float)
+    if m:
+        A[ni] = C[0]  # m_1 at the next step is today's command
+        B[ni] = D[0]
+        for j in range(1, m):
+            A[ni + j, ni + j - 1] = 1.0
+    names += [f"{prefix}_{j}" for j in range(1, m + 1)]
+    if delay:
+        C = np.zeros((1, N))
+        C[0, ni + delay - 1] = 1.0
+        D = np.zeros((1, n_in))
+    return control.ss(
+        A,
+        B,
+        C,
+        D,
+        step_s,
+        inputs=list(signals.controller_inputs),
+        outputs=[signals.command],
+        states=names,
+        name=name,
     )
 
 
