@@ -68,19 +68,36 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+
+from guidance.design_report import DesignReport, LoopReport
+from guidance.gains import (
+    DesignSpec,
+    G,
+    GainsFormatError,
+    SpecNotMetWarning,
+    TrackerGains,
+    check_delay_steps,
+    check_positive,
+)
+from guidance.loop_margins import LoopMargins, loop_margins
+from guidance.tracker import reference_time_constants
+from guidance.tracker_loops import (
+    FLIGHT_PATH_SIGNALS,
+    HEADING_SIGNALS,
+    LoopSignals,
+    TrackerLoop,
+    TrackerLoops,
+    tracker_reference,
+)
 
 # python-control is imported inside the functions that use it: it takes about 0.7 s to
 # load, and the tracker and the gains-file reader, which import this module, need none of it.
 if TYPE_CHECKING:
     import control
-
-    from guidance.tracker_loops import LoopSignals, TrackerLoops
-
-G = 9.80665  # m/s^2, standard gravity; the plant FMU's default ``g``
 
 __all__ = [
     "DesignReport",
@@ -96,362 +113,6 @@ __all__ = [
     "loop_margins",
     "loops",
 ]
-
-
-class GainsFormatError(ValueError):
-    """A gains mapping has a missing or bad entry; ``key`` names it."""
-
-    def __init__(self, key: str, message: str) -> None:
-        super().__init__(f"{key}: {message}")
-        self.key = key
-
-
-class SpecNotMetWarning(UserWarning):
-    """The design had to slow a loop down to meet the damping and margin floors."""
-
-
-@dataclass(frozen=True)
-class DesignSpec:
-    """Physical specs the gain design aims for.
-
-    Parameters
-    ----------
-    heading_time_constant_s : float
-        T_psi, s. Time constant with which a small heading error decays when the bank
-        actuator is fast; it sets the LQR weight on heading error (module docstring).
-        With a slow bank actuator LQR makes the two heading poles a well-damped pair
-        near ``1 / sqrt(tau_phi T_psi)`` rad/s instead.
-    flight_path_time_constant_s : float
-        T_gamma, s. Likewise for a flight-path error; the loop is never slower than
-        the pitch actuator itself (``tau_theta``).
-    damping_min : float
-        Floor on the damping ratio of every closed-loop pole of both loops (poles
-        mapped to ``s = ln(z) / h``). 0.8 keeps the linear step overshoot near 1.5 %.
-    phase_margin_min_deg : float
-        Floor on the phase margin of both loops, deg, broken at the plant input.
-    gain_margin_min_db : float
-        Floor on the gain margin of both loops, dB.
-    heading_integral_time_s, flight_path_integral_time_s : float or None
-        T_i, s. If set, the loop integrates its tracking error and the LQR weighs the
-        integral ``z`` (rad s) by ``(1 / (c T_i))^2``: a smaller ``T_i`` removes a steady
-        error (from a plant whose trim differs from the model) faster. Off by default:
-        the built-in plant needs none (the heading loop is type 1, the flight-path
-        loop has unit DC gain and a reference feed-forward), and an integrator makes a
-        step overshoot, since its state must return to zero.
-    """
-
-    heading_time_constant_s: float = 2.0
-    flight_path_time_constant_s: float = 1.0
-    damping_min: float = 0.8
-    phase_margin_min_deg: float = 50.0
-    gain_margin_min_db: float = 8.0
-    heading_integral_time_s: float | None = None
-    flight_path_integral_time_s: float | None = None
-
-    def __post_init__(self) -> None:
-        for name in ("heading_time_constant_s", "flight_path_time_constant_s"):
-            _check_positive(name, getattr(self, name))
-        for name in ("heading_integral_time_s", "flight_path_integral_time_s"):
-            value = getattr(self, name)
-            if value is not None:
-                _check_positive(name, value)
-        if not 0.0 <= self.damping_min < 1.0:
-            raise ValueError(f"damping_min must be in [0, 1), got {self.damping_min!r}")
-        if not 0.0 <= self.phase_margin_min_deg < 90.0:
-            raise ValueError(
-                f"phase_margin_min_deg must be in [0, 90), got {self.phase_margin_min_deg!r}"
-            )
-        if not self.gain_margin_min_db >= 0.0:
-            raise ValueError(f"gain_margin_min_db must be >= 0, got {self.gain_margin_min_db!r}")
-
-    def to_dict(self) -> dict[str, float | None]:
-        """Return the spec as a plain mapping (floats or None)."""
-        return {k: (None if v is None else float(v)) for k, v in asdict(self).items()}
-
-    @classmethod
-    def from_dict(cls, data: dict) -> DesignSpec:
-        """Build a spec from `to_dict` output; unknown keys raise `GainsFormatError`."""
-        known = {f.name for f in fields(cls)}
-        for key in data:
-            if key not in known:
-                raise GainsFormatError(
-                    f"design_spec.{key}", f"unknown key; expected one of {sorted(known)}"
-                )
-        kwargs = {}
-        for key, value in data.items():
-            if value is None and key.endswith("integral_time_s"):
-                kwargs[key] = None
-            else:
-                kwargs[key] = _as_float(f"design_spec.{key}", value)
-        try:
-            return cls(**kwargs)
-        except ValueError as exc:
-            raise GainsFormatError("design_spec", str(exc)) from None
-
-
-@dataclass(frozen=True)
-class TrackerGains:
-    """Gains of the tracker and what they were designed for.
-
-    The loop inputs are ``u = tan(phi_com)`` (heading) and ``theta_com`` (flight
-    path); errors are measured minus reference (``e_psi`` wrapped to (-pi, pi]).
-
-    Parameters
-    ----------
-    k_psi : float
-        Bank-tangent command per rad of heading error at ``speed_mps``; the tracker
-        scales it by ``V_H / speed_mps``.
-    k_bank : float
-        Per unit of ``tan(phi)`` deviation from the feed-forward bank.
-    k_psi_int : float
-        Per rad s of integrated heading error (scaled like ``k_psi``); 0 when off.
-    k_bank_delay : tuple of float
-        Per unit of each stored past bank command ``u_{k-1} .. u_{k-d}``.
-    k_gamma : float
-        Pitch command (rad) per rad of flight-path error, on top of the reference.
-    k_gamma_int : float
-        Per rad s of integrated flight-path error; 0 when off.
-    k_pitch_delay : tuple of float
-        Per rad of each stored past pitch command.
-    tau_phi_s, tau_theta_s, step_s, speed_mps : float
-        The plant lags, communication step and speed the gains were designed for.
-    delay_steps : int
-        Extra whole-step delay the design assumed.
-    spec : DesignSpec
-        The specs they were designed to.
-    """
-
-    k_psi: float
-    k_bank: float
-    k_gamma: float
-    tau_phi_s: float
-    tau_theta_s: float
-    step_s: float
-    speed_mps: float
-    delay_steps: int = 0
-    k_psi_int: float = 0.0
-    k_gamma_int: float = 0.0
-    k_bank_delay: tuple[float, ...] = ()
-    k_pitch_delay: tuple[float, ...] = ()
-    spec: DesignSpec = field(default_factory=DesignSpec)
-
-    def __post_init__(self) -> None:
-        for name in ("tau_phi_s", "tau_theta_s", "step_s", "speed_mps"):
-            _check_positive(name, getattr(self, name))
-        for name in ("k_psi", "k_bank", "k_gamma", "k_psi_int", "k_gamma_int"):
-            if not math.isfinite(getattr(self, name)):
-                raise ValueError(f"{name} must be finite, got {getattr(self, name)!r}")
-        if isinstance(self.delay_steps, bool) or not isinstance(self.delay_steps, int):
-            raise ValueError(f"delay_steps must be an int, got {self.delay_steps!r}")
-        if self.delay_steps < 0:
-            raise ValueError(f"delay_steps must be >= 0, got {self.delay_steps}")
-        if len(self.k_bank_delay) != len(self.k_pitch_delay):
-            raise ValueError("k_bank_delay and k_pitch_delay must have the same length")
-
-    @property
-    def memory_steps(self) -> int:
-        """Number of past commands per loop the tracker keeps."""
-        return len(self.k_bank_delay)
-
-    def to_dict(self) -> dict:
-        """Return the gains as plain floats, ints and lists (for YAML)."""
-        return {
-            "k_psi": float(self.k_psi),
-            "k_bank": float(self.k_bank),
-            "k_psi_int": float(self.k_psi_int),
-            "k_bank_delay": [float(k) for k in self.k_bank_delay],
-            "k_gamma": float(self.k_gamma),
-            "k_gamma_int": float(self.k_gamma_int),
-            "k_pitch_delay": [float(k) for k in self.k_pitch_delay],
-            "tau_phi_s": float(self.tau_phi_s),
-            "tau_theta_s": float(self.tau_theta_s),
-            "step_s": float(self.step_s),
-            "speed_mps": float(self.speed_mps),
-            "delay_steps": int(self.delay_steps),
-            "design_spec": self.spec.to_dict(),
-        }
-
-    @classmethod
-    def from_dict(cls, data: dict) -> TrackerGains:
-        """Build gains from a `to_dict` mapping.
-
-        Raises
-        ------
-        GainsFormatError
-            Naming the first missing, unknown or malformed key.
-        """
-        if not isinstance(data, dict):
-            raise GainsFormatError("<top>", f"expected a mapping, got {type(data).__name__}")
-        required = ("k_psi", "k_bank", "k_gamma", "tau_phi_s", "tau_theta_s", "step_s", "speed_mps")
-        optional = (
-            "k_psi_int",
-            "k_gamma_int",
-            "k_bank_delay",
-            "k_pitch_delay",
-            "delay_steps",
-            "design_spec",
-        )
-        for key in data:
-            if key not in required + optional:
-                raise GainsFormatError(
-                    key, f"unknown key; expected one of {sorted(required + optional)}"
-                )
-        for key in required:
-            if key not in data:
-                raise GainsFormatError(key, "missing")
-        kw: dict = {key: _as_float(key, data[key]) for key in required}
-        for key in ("k_psi_int", "k_gamma_int"):
-            if key in data:
-                kw[key] = _as_float(key, data[key])
-        for key in ("k_bank_delay", "k_pitch_delay"):
-            if key in data:
-                seq = data[key]
-                if not isinstance(seq, list | tuple):
-                    raise GainsFormatError(key, f"expected a list of numbers, got {seq!r}")
-                kw[key] = tuple(_as_float(f"{key}[{i}]", v) for i, v in enumerate(seq))
-        if "delay_steps" in data:
-            d = data["delay_steps"]
-            if isinstance(d, bool) or not isinstance(d, int) or d < 0:
-                raise GainsFormatError("delay_steps", f"expected an integer >= 0, got {d!r}")
-            kw["delay_steps"] = d
-        if "design_spec" in data:
-            spec = data["design_spec"]
-            if not isinstance(spec, dict):
-                raise GainsFormatError("design_spec", f"expected a mapping, got {spec!r}")
-            kw["spec"] = DesignSpec.from_dict(spec)
-        try:
-            return cls(**kw)
-        except ValueError as exc:
-            key = str(exc).split(" ", 1)[0]
-            raise GainsFormatError(key, str(exc)) from None
-
-
-@dataclass(frozen=True)
-class LoopReport:
-    """Linear analysis of one loop on its discrete model.
-
-    The margins are those of `loop_margins` on ``loop`` (see there for how they relate
-    to ``control.stability_margins``). In short: the gain margin of an undelayed loop
-    sits at the Nyquist frequency ``pi / h`` (``phase_crossover_rad_s == pi / h``,
-    `gain_margin_at_nyquist`), where the sampled loop transfer ``L(z = -1)`` is real
-    and negative: a loop gain ``1 / |L(-1)|`` puts a closed-loop pole at ``z = -1``,
-    a command alternating in sign every step. ``control.stability_margins`` and
-    ``control.margin`` search crossings only for ``0 <= angle(z) < pi`` and leave that
-    point out, so they return an infinite gain margin for the same loop (and their
-    default method also misses crossings: pass ``method="poly", epsw=1e-6 / h``). With
-    those, the phase margins and the gain margins of crossings below ``pi / h`` (loops
-    with a delay) agree, as long as the polynomial method is accurate, which it is not
-    for every loop with stored commands and integral action (`loop_margins`).
-
-    Attributes
-    ----------
-    poles : tuple of complex
-        Closed-loop poles in the z-plane.
-    poles_s : tuple of complex
-        Their continuous equivalents ``ln(z) / h``, 1/s (poles at z = 0, the stored
-        commands of a deadbeat design, are left out).
-    damping_min : float
-        Smallest damping ratio among ``poles_s``.
-    time_constant_s : float
-        ``-1 / Re(s)`` of the slowest pole, s.
-    gain_margin, gain_margin_db : float
-        Gain margin (factor, dB), the Nyquist frequency included; inf if the loop
-        never crosses the negative real axis.
-    phase_margin_deg : float
-        Phase margin, deg; inf if the loop gain never crosses 1.
-    phase_crossover_rad_s, gain_crossover_rad_s : float
-        Frequencies of the two margins, rad/s (nan if none); ``phase_crossover_rad_s``
-        is exactly ``pi / h`` for a gain margin at the Nyquist frequency.
-    stability_margin : float
-        Smallest distance of the Nyquist curve from -1.
-    rise_time_s, settling_time_s, overshoot_pct : float
-        `control.step_info` metrics of the response to a small reference step (10-90 %
-        rise, 2 % settling).
-    step_info : dict
-        All `control.step_info` entries.
-    loop : control.StateSpace
-        Loop transfer broken at the plant input (discrete, ``dt = h``), for Bode plots.
-    closed_loop : control.StateSpace
-        Reference to controlled angle (psi or theta), for step plots.
-    """
-
-    name: str
-    poles: tuple[complex, ...]
-    poles_s: tuple[complex, ...]
-    damping_min: float
-    time_constant_s: float
-    gain_margin: float
-    gain_margin_db: float
-    phase_margin_deg: float
-    phase_crossover_rad_s: float
-    gain_crossover_rad_s: float
-    stability_margin: float
-    rise_time_s: float
-    settling_time_s: float
-    overshoot_pct: float
-    step_info: dict = field(compare=False, repr=False)
-    loop: control.StateSpace = field(compare=False, repr=False)
-    closed_loop: control.StateSpace = field(compare=False, repr=False)
-
-    @property
-    def gain_margin_at_nyquist(self) -> bool:
-        """Whether the gain margin sits at the Nyquist frequency ``pi / h``.
-
-        Then ``control.stability_margins(self.loop)`` reports an infinite gain margin
-        (it leaves ``z = -1`` out); the margin here is ``1 / |L(-1)|``.
-        """
-        return _is_nyquist(self.phase_crossover_rad_s, float(self.loop.dt))
-
-    def meets(self, spec: DesignSpec) -> bool:
-        """Whether this loop meets the damping and margin floors of ``spec``."""
-        return (
-            self.damping_min >= spec.damping_min - 1e-9
-            and self.phase_margin_deg >= spec.phase_margin_min_deg
-            and self.gain_margin_db >= spec.gain_margin_min_db
-        )
-
-
-@dataclass(frozen=True)
-class DesignReport:
-    """Linear analysis of a gain set on a plant (both loops)."""
-
-    heading: LoopReport
-    flight_path: LoopReport
-    tau_phi_s: float
-    tau_theta_s: float
-    step_s: float
-    speed_mps: float
-    delay_steps: int
-
-    def meets(self, spec: DesignSpec) -> bool:
-        """Whether both loops meet the damping and margin floors of ``spec``."""
-        return self.heading.meets(spec) and self.flight_path.meets(spec)
-
-    def rows(self) -> list[dict[str, float | str]]:
-        """One plain mapping per loop: the numbers a table or a YAML report shows.
-
-        ``phase_crossover_rad_s`` is the frequency of ``gain_margin_db``; where it equals
-        the Nyquist frequency ``pi / step_s`` (the undelayed loops), python-control's
-        ``stability_margins``/``margin`` report an infinite gain margin instead
-        (`LoopReport`, `loop_margins`).
-        """
-        out = []
-        for r in (self.heading, self.flight_path):
-            out.append(
-                {
-                    "loop": r.name,
-                    "gain_margin_db": float(r.gain_margin_db),
-                    "phase_crossover_rad_s": float(r.phase_crossover_rad_s),
-                    "phase_margin_deg": float(r.phase_margin_deg),
-                    "gain_crossover_rad_s": float(r.gain_crossover_rad_s),
-                    "damping_min": float(r.damping_min),
-                    "time_constant_s": float(r.time_constant_s),
-                    "rise_time_s": float(r.rise_time_s),
-                    "settling_time_s": float(r.settling_time_s),
-                    "overshoot_pct": float(r.overshoot_pct),
-                }
-            )
-        return out
 
 
 # --------------------------------------------------------------------------------------
@@ -549,185 +210,6 @@ def _dlqr(loop: _Loop, q_error: float, q_integral: float) -> np.ndarray:
 
 # --------------------------------------------------------------------------------------
 # Analysis
-
-
-@dataclass(frozen=True)
-class LoopMargins:
-    """Margins of a discrete loop transfer, as `loop_margins` finds them.
-
-    Attributes
-    ----------
-    gain_margin, gain_margin_db : float
-        Gain margin (factor, dB) closest to 0 dB, the Nyquist frequency included; inf
-        if none. Below 1 (negative dB) it is a margin against a gain *decrease*.
-    phase_margin_deg : float
-        Phase margin closest to 0 deg, deg; inf if the loop gain never crosses 1.
-    stability_margin : float
-        Smallest distance of the Nyquist curve from -1.
-    phase_crossover_rad_s, gain_crossover_rad_s : float
-        Frequencies of the two margins, rad/s (nan if none).
-    nyquist_rad_s : float
-        ``pi / h``.
-    """
-
-    gain_margin: float
-    gain_margin_db: float
-    phase_margin_deg: float
-    stability_margin: float
-    phase_crossover_rad_s: float
-    gain_crossover_rad_s: float
-    nyquist_rad_s: float
-
-    @property
-    def gain_margin_at_nyquist(self) -> bool:
-        """Whether the gain margin sits at ``pi / h``, which python-control leaves out."""
-        return _is_nyquist(self.phase_crossover_rad_s, math.pi / self.nyquist_rad_s)
-
-
-def _is_nyquist(omega_rad_s: float, step_s: float) -> bool:
-    """Whether ``omega_rad_s`` is the Nyquist frequency ``pi / step_s`` (to 1e-9)."""
-    nyquist = math.pi / step_s
-    return bool(math.isfinite(omega_rad_s) and abs(omega_rad_s - nyquist) <= 1e-9 * nyquist)
-
-
-_GRID_POINTS = 4000  # log-spaced frequencies from 1e-6 / h to pi / h (0.4 % apart)
-
-
-def loop_margins(open_loop: control.LTI) -> LoopMargins:
-    """Gain, phase and stability margins of a discrete SISO loop transfer.
-
-    ``open_loop`` is the loop broken at one point, negative feedback assumed (the
-    closed loop is ``1 / (1 + L)``): `LoopReport.loop`, or ``open_loop`` of a
-    `guidance.tracker_loops.TrackerLoop`. These are the margins `analyze_gains` reports.
-
-    Method: the frequency response ``L(exp(j w h))`` is evaluated from the state-space
-    model on ``w`` log-spaced from ``1e-6 / h`` to the Nyquist frequency ``pi / h``;
-    every sign change of ``|L| - 1`` (gain crossover) and of ``Im L`` with ``Re L < 0``
-    (phase crossover) is refined by bracketing, the point ``z = -1`` is added, and the
-    margins closest to 0 dB and 0 deg are returned. A phase crossing counts only if
-    scaling the loop gain through it changes the closed-loop stability.
-
-    How they relate to ``control.stability_margins(open_loop)`` (python-control 0.10):
-
-    - ``method``: its default ``'best'`` falls back (with a ``UserWarning``) to
-      interpolated frequency data whenever the numerator coefficients are much smaller
-      than the denominator's -- which they are for any loop sampled fast compared with
-      its crossover (``L ~ h``) -- on a grid that starts a decade below the slowest
-      pole or zero other than ``z = 1`` and stops short of ``pi / h``. It then misses
-      crossings: the heading loop for ``tau_phi = 0.2 s, h = 0.01 s`` gets an infinite
-      phase margin for a real 89.6 deg. Pass ``method="poly"``.
-    - ``epsw``: the type-1 heading loop has a pole at ``z = 1``; without a lower
-      frequency bound the polynomial method returns a crossing at DC (a gain margin of
-      about 0, and a divide-by-zero warning). Pass ``epsw=1e-6 / h``, the bound here.
-    - the Nyquist frequency: python-control keeps real-axis crossings only for
-      ``0 <= angle(z) < pi``, so ``z = -1`` (``omega = pi / h``) is never a phase
-      crossover. ``L(-1)`` of a real-coefficient loop is real; if it is negative, the
-      Nyquist curve crosses the negative real axis there, and a gain ``1 / |L(-1)|``
-      puts a closed-loop pole at ``z = -1``. That crossing is counted here: it is the
-      only one, and so the gain margin, of every undelayed tracker loop (about 50 to 66
-      dB at ``h = 0.01 s``), where python-control reports inf. This is a difference
-      of definition, not of accuracy.
-    - accuracy: the polynomial method finds the crossings as roots of polynomials in
-      ``z`` built from the transfer function's coefficients. With the pole at ``z = 1``,
-      an integrator's, and the stored commands' poles at ``z = 0`` those roots cluster,
-      and a gain crossover near ``z = 1`` can come out off the unit circle (dropped) or
-      displaced: with delay steps and integral action it misreports the phase margin by
-      up to about 20 deg, and finds phase crossings near DC that are not margins.
-
-    So ``control.stability_margins(open_loop, method="poly", epsw=1e-6 / h)`` gives
-    these phase and gain margins for the undelayed loops without integral action
-    (to 1e-6), except that its gain margin is inf where
-    `LoopMargins.gain_margin_at_nyquist`.
-
-    Raises
-    ------
-    ValueError
-        ``open_loop`` is not a discrete SISO system with a numeric step.
-    """
-    import control
-    from scipy import optimize
-
-    dt = open_loop.dt
-    if isinstance(dt, bool) or not isinstance(dt, int | float) or not dt > 0:
-        raise ValueError(f"open_loop must be discrete with a step dt > 0, got dt={dt!r}")
-    if open_loop.ninputs != 1 or open_loop.noutputs != 1:
-        raise ValueError("open_loop must have one input and one output")
-    h = float(dt)
-    ss = control.ss(open_loop)
-    A, B, C, D = (np.asarray(m, dtype=float) for m in (ss.A, ss.B, ss.C, ss.D))
-    nyquist = math.pi / h
-    w = np.geomspace(1e-6 / h, nyquist, _GRID_POINTS)[:-1]  # pi / h on its own below
-    L = _siso_response(A, B, C, D, h, w)
-
-    def at(x: float) -> complex:
-        return complex(_siso_response(A, B, C, D, h, np.array([x]))[0])
-
-    wgcs = _sign_changes(lambda x: abs(at(x)) - 1.0, w, np.abs(L) - 1.0)
-    wpcs = _sign_changes(lambda x: at(x).imag, w, L.imag)
-    cands = [(1.0 / abs(v.real), x) for x in wpcs if (v := at(x)).real < 0.0]
-    at_nyquist = at(nyquist)
-    if at_nyquist.real < 0.0:
-        cands.append((1.0 / abs(at_nyquist.real), nyquist))
-
-    def stable(c: float) -> bool:
-        # u = -c y closes the loop: A - B c (1 + c D)^-1 C
-        closed = A - (c / (1.0 + c * D[0, 0])) * (B @ C)
-        return bool(np.max(np.abs(np.linalg.eigvals(closed))) < 1.0)
-
-    genuine = [
-        (g, x)
-        for g, x in cands
-        if math.isfinite(g) and g > 0.0 and stable(g * (1.0 - 1e-3)) != stable(g * (1.0 + 1e-3))
-    ]
-    if genuine:
-        gm, wpc = min(genuine, key=lambda gw: abs(math.log(gw[0])))
-    else:
-        gm, wpc = math.inf, math.nan
-    pms = [(float(np.remainder(math.degrees(np.angle(at(x))), 360.0) - 180.0), x) for x in wgcs]
-    if pms:
-        pm, wgc = min(pms, key=lambda pw: abs(pw[0]))
-    else:
-        pm, wgc = math.inf, math.nan
-    dist = np.abs(1.0 + np.append(L, at_nyquist))
-    k = int(np.argmin(dist))
-    sm = float(dist[k])
-    if 0 < k < w.size - 1:
-        res = optimize.minimize_scalar(
-            lambda x: abs(1.0 + at(x)), bounds=(w[k - 1], w[k + 1]), method="bounded"
-        )
-        sm = min(sm, float(res.fun))
-    return LoopMargins(
-        gain_margin=gm,
-        gain_margin_db=20.0 * math.log10(gm) if gm > 0 else -math.inf,
-        phase_margin_deg=pm,
-        stability_margin=sm,
-        phase_crossover_rad_s=wpc,
-        gain_crossover_rad_s=wgc,
-        nyquist_rad_s=nyquist,
-    )
-
-
-def _siso_response(
-    A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray, h: float, w: np.ndarray
-) -> np.ndarray:
-    """``C (zI - A)^-1 B + D`` at ``z = exp(j w h)`` for every ``w``."""
-    z = np.exp(1j * w * h)
-    if A.shape[0] == 0:
-        return np.full(w.shape, complex(D[0, 0]))
-    lhs = z[:, None, None] * np.eye(A.shape[0]) - A
-    rhs = np.broadcast_to(B.astype(complex), (w.size, *B.shape))
-    return (C @ np.linalg.solve(lhs, rhs))[:, 0, 0] + D[0, 0]
-
-
-def _sign_changes(f, x: np.ndarray, values: np.ndarray) -> list[float]:
-    """The roots of ``f`` between grid points where ``values`` changes sign, refined."""
-    from scipy import optimize
-
-    sign = np.sign(values)
-    roots = [float(x[i]) for i in np.nonzero(sign == 0.0)[0]]
-    for i in np.nonzero(sign[:-1] * sign[1:] < 0.0)[0]:
-        roots.append(optimize.brentq(f, x[i], x[i + 1], xtol=1e-13 * x[i + 1], rtol=1e-15))
-    return sorted(roots)
 
 
 def _loop_report(
@@ -865,8 +347,8 @@ def analyze_gains(
         ("step_s", step_s),
         ("speed_mps", speed_mps),
     ):
-        _check_positive(name, value)
-    _check_delay(delay_steps)
+        check_positive(name, value)
+    check_delay_steps(delay_steps)
     memory = max(gains.memory_steps, delay_steps)
     hl = _augment(
         _heading_plant(tau_phi_s, speed_mps),
@@ -940,21 +422,14 @@ def loops(
     guidance.tracker_loops.TrackerLoops
         ``.heading`` and ``.flight_path``.
     """
-    from guidance.tracker_loops import (
-        FLIGHT_PATH_SIGNALS,
-        HEADING_SIGNALS,
-        TrackerLoop,
-        TrackerLoops,
-        tracker_reference,
-    )
-
     V = gains.speed_mps if speed_mps is None else speed_mps
+    t_ref = reference_time_constants(gains)  # what the tracker shapes its references with
     tau_phi = gains.tau_phi_s if tau_phi_s is None else tau_phi_s
     tau_theta = gains.tau_theta_s if tau_theta_s is None else tau_theta_s
     d = gains.delay_steps if delay_steps is None else delay_steps
     for name, value in (("speed_mps", V), ("tau_phi_s", tau_phi), ("tau_theta_s", tau_theta)):
-        _check_positive(name, value)
-    _check_delay(d)
+        check_positive(name, value)
+    check_delay_steps(d)
     d = int(d)
     h = float(gains.step_s)
 
@@ -983,7 +458,9 @@ def loops(
         HEADING_SIGNALS,
         heading_plant,
         heading_controller,
-        tracker_reference(HEADING_SIGNALS, h, rate_estimate=rate_estimate),
+        tracker_reference(
+            HEADING_SIGNALS, h, time_constant_s=t_ref[0], rate_estimate=rate_estimate
+        ),
     )
 
     # Flight path: v = g_ff - k_gamma e - k_gamma_int z - sum k_j (q_j - g_ff)
@@ -1009,7 +486,9 @@ def loops(
         FLIGHT_PATH_SIGNALS,
         flight_plant,
         flight_controller,
-        tracker_reference(FLIGHT_PATH_SIGNALS, h, rate_estimate=rate_estimate),
+        tracker_reference(
+            FLIGHT_PATH_SIGNALS, h, time_constant_s=t_ref[1], rate_estimate=rate_estimate
+        ),
     )
     return TrackerLoops(
         heading=heading,
@@ -1193,8 +672,8 @@ def design_gains(
         ("step_s", step_s),
         ("speed_mps", speed_mps),
     ):
-        _check_positive(name, value)
-    _check_delay(delay_steps)
+        check_positive(name, value)
+    check_delay_steps(delay_steps)
     d = delay_steps
     a = G / speed_mps
     hl = _augment(
@@ -1228,26 +707,3 @@ def design_gains(
 
 # --------------------------------------------------------------------------------------
 # Checks
-
-
-def _check_positive(name: str, value: object) -> None:
-    if isinstance(value, bool) or not isinstance(value, int | float | np.floating):
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    if not (math.isfinite(value) and value > 0.0):
-        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
-
-
-def _check_delay(delay_steps: object) -> None:
-    if isinstance(delay_steps, bool) or not isinstance(delay_steps, int | np.integer):
-        raise ValueError(f"delay_steps must be an int >= 0, got {delay_steps!r}")
-    if delay_steps < 0:
-        raise ValueError(f"delay_steps must be an int >= 0, got {delay_steps!r}")
-
-
-def _as_float(key: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise GainsFormatError(key, f"expected a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise GainsFormatError(key, f"expected a finite number, got {value!r}")
-    return value

@@ -72,7 +72,7 @@ from __future__ import annotations
 
 import math
 
-from guidance.design import G, TrackerGains
+from guidance.gains import G, TrackerGains
 
 __all__ = ["REFERENCE_TIME_MIN_S", "Tracker", "reference_time_constants", "wrap_angle"]
 

@@ -108,11 +108,15 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
-from guidance.design import LoopMargins, TrackerGains, loop_margins
+from guidance.gains import TrackerGains
+from guidance.loop_margins import LoopMargins, loop_margins
+
+if TYPE_CHECKING:
+    import control
 
 __all__ = [
     "FLIGHT_PATH_SIGNALS",
@@ -120,6 +124,7 @@ __all__ = [
     "LoopSignals",
     "TrackerLoop",
     "TrackerLoops",
+    "passthrough_reference",
     "tracker_reference",
 ]
 
@@ -168,9 +173,19 @@ FLIGHT_PATH_SIGNALS = LoopSignals(
 
 
 def tracker_reference(
-    signals: LoopSignals, step_s: float, *, rate_estimate: bool = True, name: str | None = None
+    signals: LoopSignals,
+    step_s: float,
+    *,
+    time_constant_s: float,
+    rate_estimate: bool = True,
+    name: str | None = None,
 ) -> control.StateSpace:
-    """The reference block of ``tracker.py`` for one loop (module docstring).
+    """The reference model of ``tracker.py`` for one loop, linear (module docstring).
+
+    The critically damped model ``r_f' = w_n^2 (u - y) + 2 w_n (w_hat - r_f)``,
+    ``y' = r_f`` with ``w_n = 1 / time_constant_s``, discretised as the tracker does
+    (semi-implicit Euler: ``r`` first, then ``y``; the loops get this step's ``y`` and
+    the new ``r``), without its rate clamp.
 
     Parameters
     ----------
@@ -178,10 +193,13 @@ def tracker_reference(
         `HEADING_SIGNALS` or `FLIGHT_PATH_SIGNALS`.
     step_s : float
         Communication step h, s (the block's ``dt``).
+    time_constant_s : float
+        ``T_ref`` (`guidance.tracker.reference_time_constants`), s.
     rate_estimate : bool
-        True: rate by backward difference, as the tracker estimates it for a reference
-        updated every step by small changes. False: zero rate, as for a reference the
-        tracker takes as steps.
+        True: ``w_hat`` is the tracker's low-pass (time constant ``T_ref``) of the
+        reference's backward difference, as for a reference that rotates and is updated
+        every step. False: ``w_hat = 0``, as for references the tracker takes as steps
+        (the first change after a pause, a wobble, a change faster than any turn).
     name : str, optional
         System name; ``"<loop>_reference"`` by default.
 
@@ -189,27 +207,66 @@ def tracker_reference(
     -------
     control.StateSpace
         Input ``signals.reference``; outputs ``signals.tracked, signals.tracked_rate``;
-        one state ``<reference>_prev`` (the previous reference) with the rate estimate.
+        states ``<reference>_y``, ``<reference>_r`` and, with the rate estimate,
+        ``<reference>_w`` and ``<reference>_prev``.
     """
+    import control
+
     h = float(step_s)
+    wn = 1.0 / float(time_constant_s)
     if name is None:
         name = f"{_loop_name(signals)}_reference"
-    kw = {
-        "inputs": [signals.reference],
-        "outputs": [signals.tracked, signals.tracked_rate],
-        "name": name,
-    }
-    if rate_estimate:
-        return control.ss(
-            [[0.0]],
-            [[1.0]],
-            [[0.0], [-1.0 / h]],
-            [[1.0], [1.0 / h]],
-            h,
-            states=[f"{signals.reference}_prev"],
-            **kw,
-        )
-    return control.ss(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((2, 0)), [[1.0], [0.0]], h, **kw)
+    ref = signals.reference
+    kw = {"inputs": [ref], "outputs": [signals.tracked, signals.tracked_rate], "name": name}
+    a = h * wn * wn  # r gain on (u - y)
+    c = 1.0 - 2.0 * wn * h  # r gain on r
+    if not rate_estimate:
+        # X = [y, r]; r+ = c r + a (u - y); y+ = y + h r+
+        A = [[1.0 - h * a, h * c], [-a, c]]
+        B = [[h * a], [a]]
+        C = [[1.0, 0.0], [-a, c]]
+        D = [[0.0], [a]]
+        return control.ss(A, B, C, D, h, states=[f"{ref}_y", f"{ref}_r"], **kw)
+    # X = [y, r, w, u_prev]; w+ = (1 - b) w + (b / h) (u - u_prev), b = h wn;
+    # r+ = c r + a (u - y) + 2 wn h w+;  y+ = y + h r+;  u_prev+ = u
+    b = h * wn
+    m = 2.0 * wn * h  # r gain on w+
+    w_row = [0.0, 0.0, 1.0 - b, -b / h]  # w+ in terms of X ...
+    w_u = b / h  # ... and of u
+    r_row = [-a + m * w_row[0], c + m * w_row[1], m * w_row[2], m * w_row[3]]
+    r_u = a + m * w_u
+    A = [
+        [1.0 + h * r_row[0], h * r_row[1], h * r_row[2], h * r_row[3]],
+        r_row,
+        w_row,
+        [0.0, 0.0, 0.0, 0.0],
+    ]
+    B = [[h * r_u], [r_u], [w_u], [1.0]]
+    C = [[1.0, 0.0, 0.0, 0.0], r_row]
+    D = [[0.0], [r_u]]
+    states = [f"{ref}_y", f"{ref}_r", f"{ref}_w", f"{ref}_prev"]
+    return control.ss(A, B, C, D, h, states=states, **kw)
+
+
+def passthrough_reference(
+    signals: LoopSignals, step_s: float, *, name: str | None = None
+) -> control.StateSpace:
+    """A reference block with no shaping and no rate: ``psi_r = psi_ref``, zero rate
+    (the feedback loop alone, as the design report's step metrics describe it)."""
+    import control
+
+    if name is None:
+        name = f"{_loop_name(signals)}_passthrough"
+    return control.ss(
+        np.zeros((0, 0)),
+        np.zeros((0, 1)),
+        np.zeros((2, 0)),
+        [[1.0], [0.0]],
+        float(step_s),
+        inputs=[signals.reference],
+        outputs=[signals.tracked, signals.tracked_rate],
+        name=name,
+    )
 
 
 @dataclass(frozen=True, eq=False)
@@ -265,6 +322,8 @@ class TrackerLoop:
             A part is not a discrete ``StateSpace`` on the plant's step, or lacks the
             inputs and outputs ``signals`` names.
         """
+        import control
+
         dt = plant.dt
         _check_part("plant", plant, dt, [signals.command], signals.measured)
         _check_part("controller", controller, dt, signals.controller_inputs, [signals.command])
@@ -356,6 +415,8 @@ def _closed_loop(
     controller: control.StateSpace,
     reference: control.StateSpace,
 ) -> control.StateSpace:
+    import control
+
     return control.interconnect(
         [reference, controller, plant],
         inputs=[signals.reference],
@@ -365,6 +426,8 @@ def _closed_loop(
 
 
 def _check_part(role: str, sys: object, dt: object, inputs: object, outputs: object) -> None:
+    import control
+
     if not isinstance(sys, control.StateSpace):
         raise ValueError(f"{role} must be a control.StateSpace, got {type(sys).__name__}")
     if isinstance(dt, bool) or not isinstance(dt, int | float) or not dt > 0:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 import json
 import math
@@ -308,5 +309,13 @@ def test_real_run_cut_at_60_percent(real_run, tmp_path):
     want = outcome_from_arrays(
         full.target_names, full.t[:k], full.own_pos[:k], full.target_pos[:k], axes, predicted
     )
-    assert got.targets == want
+    # the outcome of the complete steps; the verdict is the whole run's (known from t0)
+    verdict = ("resolvable", "unresolvable_reason", "known_from_s")
+    assert [
+        dataclasses.replace(g, **{f: getattr(w, f) for f in verdict})
+        for g, w in zip(got.targets, want, strict=True)
+    ] == list(want)
+    assert [(g.resolvable, g.known_from_s) for g in got.targets] == [
+        (w.resolvable, w.known_from_s) for w in whole.targets
+    ]
     assert math.isclose(got.sim_time_s, float(full.t[k - 1] - full.t[0]))

@@ -10,12 +10,13 @@ import numpy as np
 import pytest
 
 from guidance.design import DesignSpec, G, analyze_gains, design_gains, loops
-from guidance.tracker import Tracker
+from guidance.tracker import Tracker, reference_time_constants
 from guidance.tracker_loops import (
     FLIGHT_PATH_SIGNALS,
     HEADING_SIGNALS,
     TrackerLoop,
     TrackerLoops,
+    passthrough_reference,
     tracker_reference,
 )
 
@@ -62,13 +63,16 @@ def test_parts_are_named_discrete_python_control_systems(tau):
     assert hd.controller.output_labels == ["w_com"]
     assert hd.reference.input_labels == ["psi_ref"]
     assert hd.reference.output_labels == ["psi_r", "psi_r_rate"]
-    assert hd.reference.state_labels == ["psi_ref_prev"]
+    assert hd.reference.state_labels == ["psi_ref_y", "psi_ref_r", "psi_ref_w", "psi_ref_prev"]
     assert hd.open_loop.input_labels == ["w_com"]
     assert hd.open_loop.output_labels == ["w_com_fb"]
     assert hd.open_loop.state_labels == ["heading_plant_psi", "heading_plant_w"]
     assert hd.closed_loop.input_labels == ["psi_ref"]
     assert hd.closed_loop.output_labels == ["psi"]
     assert set(hd.closed_loop.state_labels) == {
+        "heading_reference_psi_ref_y",
+        "heading_reference_psi_ref_r",
+        "heading_reference_psi_ref_w",
         "heading_reference_psi_ref_prev",
         "heading_plant_psi",
         "heading_plant_w",
@@ -180,12 +184,15 @@ def test_closed_loop_follows_the_reference_without_steady_error(tau, delay, spec
         assert y[-1] == pytest.approx(1.0, abs=2e-3), loop.name
 
 
-def test_without_rate_estimate_the_closed_loop_is_the_reports():
+def test_with_a_pass_through_reference_the_closed_loop_is_the_reports():
+    """The report's step metrics are the feedback loop's: the reference model off."""
     for delay, spec in ((0, None), (2, None), (1, INTEGRAL)):
         g, report = _designed(0.5, delay_steps=delay, spec=spec)
         T = np.arange(3000) * H
         reports = (report.heading, report.flight_path)
         for loop, rep in zip(loops(g, rate_estimate=False), reports, strict=True):
+            sig = HEADING_SIGNALS if loop.name == "heading" else FLIGHT_PATH_SIGNALS
+            loop = loop.with_reference(passthrough_reference(sig, H))
             ours = np.squeeze(control.step_response(loop.closed_loop, T).outputs)
             theirs = np.squeeze(control.step_response(rep.closed_loop, T).outputs)
             assert np.max(np.abs(ours - theirs)) < 1e-9, (loop.name, delay)
@@ -218,11 +225,14 @@ def _run_tracker(g, lp: TrackerLoops, psi_ref, gamma_ref, *, rate_window_s):
 @pytest.mark.parametrize("rate_estimate", [True, False])
 @pytest.mark.parametrize("shape", ["step", "ramp"])
 def test_closed_loop_is_what_the_tracker_does(delay, spec, rate_estimate, shape):
-    """Small references, updated every step: the tracker's rate estimate is a backward
-    difference (rate_window_s > 0), or off (rate_window_s = 0, every change a step)."""
+    """Small references, updated every step, through the tracker's reference model: a
+    step is a step for the tracker (its first change after a pause sets no rate), so
+    it is the model without the rate estimate, exactly; a ramp with the rate estimate
+    (rate_window_s > 0) is the model with it once the tracker has seen two changes the
+    same way (compared after the start transient), without it (rate_window_s = 0) exactly."""
     g, _ = _designed(0.5, delay_steps=delay, spec=spec)
-    lp = loops(g, rate_estimate=rate_estimate)
-    n = 800
+    lp = loops(g, rate_estimate=rate_estimate and shape == "ramp")
+    n = 800 if shape == "step" or not rate_estimate else 4000
     k = np.arange(n)
     if shape == "step":  # below h g tan(bank_limit) / V_H: taken as a rotation
         psi_ref = np.where(k >= 1, 1e-4, 0.0)
@@ -230,7 +240,7 @@ def test_closed_loop_is_what_the_tracker_does(delay, spec, rate_estimate, shape)
     else:  # a 0.01 rad/s turn and climb, changing from the first step on (a first
         # change after a hold longer than rate_window_s would be taken as a step)
         psi_ref = 0.01 * H * k
-        gamma_ref = 0.01 * H * k
+        gamma_ref = 0.002 * H * k  # below the pitch limit over the longest run
     psi, theta = _run_tracker(
         g, lp, psi_ref, gamma_ref, rate_window_s=0.25 if rate_estimate else 0.0
     )
@@ -240,6 +250,11 @@ def test_closed_loop_is_what_the_tracker_does(delay, spec, rate_estimate, shape)
         control.forced_response(lp.flight_path.closed_loop, T, gamma_ref).outputs
     )
     scale = np.max(np.abs(psi_ref))
+    if shape == "ramp" and rate_estimate:  # after the start transient (30 s)
+        late = T >= 30.0
+        assert np.max(np.abs(lin_psi - psi)[late]) < 1e-6 * scale
+        assert np.max(np.abs(lin_theta - theta)[late]) < 1e-6 * scale
+        return
     assert np.max(np.abs(lin_psi - psi)) < 1e-9 * scale
     assert np.max(np.abs(lin_theta - theta)) < 1e-9 * scale
 
@@ -300,13 +315,23 @@ def test_a_reference_shaper_can_replace_the_reference_block():
     assert y[100] < y_raw[100]
 
 
-def test_tracker_reference_is_a_backward_difference_or_a_pass_through():
-    est = tracker_reference(HEADING_SIGNALS, H)
-    r = np.array([0.0, 1.0, 3.0, 3.0])
-    out = control.forced_response(est, np.arange(4) * H, r).outputs
-    assert out[0] == pytest.approx(r)
-    assert out[1] == pytest.approx([0.0, 1.0 / H, 2.0 / H, 0.0])
-    plain = tracker_reference(FLIGHT_PATH_SIGNALS, H, rate_estimate=False)
+def test_tracker_reference_is_the_trackers_reference_model():
+    """The linear block: a step without overshoot (no rate estimate) and a ramp without
+    lag (with it); `test_closed_loop_is_what_the_tracker_does` checks it against the
+    real Tracker."""
+    g = design_gains(0.5, 0.5, H, V)
+    t_ref = reference_time_constants(g)[0]
+    steps = np.arange(3000)
+    # the model output is what the tracker tracks: check the step response shape
+    block = tracker_reference(HEADING_SIGNALS, H, time_constant_s=t_ref, rate_estimate=False)
+    y = np.squeeze(control.step_response(block, steps * H).outputs[0])
+    assert y.max() <= 1.0 + 1e-9  # critically damped: no overshoot
+    assert y[-1] == pytest.approx(1.0, abs=1e-6)
+    ramp = tracker_reference(HEADING_SIGNALS, H, time_constant_s=t_ref, rate_estimate=True)
+    out = control.forced_response(ramp, steps * H, H * steps).outputs
+    assert out[0][-1] == pytest.approx(H * steps[-1], abs=1e-6)  # no lag on a ramp
+    assert out[1][-1] == pytest.approx(1.0, abs=1e-6)  # its rate, the feed-forward
+    plain = passthrough_reference(FLIGHT_PATH_SIGNALS, H)
     assert plain.nstates == 0 and plain.output_labels == ["gamma_r", "gamma_r_rate"]
     assert np.squeeze(plain.D) == pytest.approx([1.0, 0.0])
 
@@ -314,11 +339,11 @@ def test_tracker_reference_is_a_backward_difference_or_a_pass_through():
 def test_bad_parts_are_rejected():
     g = design_gains(0.5, 0.5, H, V)
     hd = loops(g).heading
-    wrong_names = tracker_reference(FLIGHT_PATH_SIGNALS, H)
+    wrong_names = passthrough_reference(FLIGHT_PATH_SIGNALS, H)
     with pytest.raises(ValueError, match="reference inputs"):
         hd.with_reference(wrong_names)
     with pytest.raises(ValueError, match="dt"):
-        hd.with_reference(tracker_reference(HEADING_SIGNALS, 2 * H))
+        hd.with_reference(passthrough_reference(HEADING_SIGNALS, 2 * H))
     with pytest.raises(ValueError, match=r"must be a control\.StateSpace"):
         hd.with_reference(control.tf([1], [1, 0], H))
     with pytest.raises(ValueError, match="tau_phi_s"):

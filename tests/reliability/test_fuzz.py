@@ -389,7 +389,7 @@ def test_resolve_never_gives_nan(enc, mode, look_ahead, margin, current, seed):
         return
     _unit_finite(dec.direction)
     assert math.isfinite(dec.turn_rad) and 0.0 <= dec.turn_rad <= math.pi + 1e-12
-    assert dec.status in ("clear", "avoiding", "infeasible")
+    assert dec.status in ("clear", "avoiding", "recovering", "infeasible")
     assert dec.t_entry_s.shape == (P.shape[0],)
     assert not np.isinf(dec.t_entry_s[~np.isnan(dec.t_entry_s)]).any() or dec.inside
 
