@@ -33,39 +33,32 @@ Flight path (pitch command through the lag ``tau_theta``)::
 Anti-windup: an integrator is not advanced in a step whose command is clamped and
 whose increment would push it further into the limit (conditional integration).
 
-Reference shaping (the path from guidance to the loops)
--------------------------------------------------------
+Reference path (from guidance to the loops)
+-------------------------------------------
 Guidance updates its direction at a lower rate (10-50 Hz, or when a data-link report
 arrives) and the master holds it in between, so the raw reference is a staircase whose
 steps may be a few hundredths of a degree (a re-plan from a slightly different state)
-or tens of degrees (a target that pops up). The loops do not see it raw. Each angle
-goes through a rate-limited, critically damped second-order reference model that also
-takes a smoothed estimate ``w_hat`` of the reference's own rate::
+or tens of degrees (a target that pops up). A step is flown by the designed feedback
+loop (its step response is the design's: no feed-forward pulse). The feed-forward rate
+is a smoothed estimate ``w_hat`` of the reference's own rate, which only a sustained
+rotation sets::
 
-    u      = psi_ref + w_hat n h          (the held staircase extrapolated by w_hat)
-    r_f'   = w_n^2 wrap(u - psi_f) + 2 w_n (w_hat - r_f)     (r_f clamped to +-r_max)
-    psi_f' = r_f
+    w_hat <- w_hat + (w_raw - w_hat) h / T_w          (clamped to +-r_max)
+    psi_ref used = psi_ref + w_hat n h  while the reference rotates
 
-with ``w_n = 1 / T_ref``, ``T_ref = max(REFERENCE_TIME_MIN_S, tau_phi)`` (heading) or
-``max(REFERENCE_TIME_MIN_S, tau_theta)`` (flight path), ``r_max = g tan(bank_limit) /
-V_H`` for heading (the fastest coordinated turn) and ``g / V_H`` for flight path (one g
-of pull-up), ``n`` the steps since the reference last changed. A step of the raw
-reference (``w_hat = 0``) is followed without overshoot; a steadily rotating one (a
-grazing direction sliding along the ellipsoid) without lag, once ``w_hat`` has found its
-rate. ``w_hat`` is a first-order low-pass (time constant ``T_ref``) of the staircase's
-rate ``delta / (n h)``, taken when a change of ``delta`` comes ``n`` steps after the
+``w_raw = delta / (n h)`` when a change of ``delta`` comes ``n`` steps after the
 previous one, ``n h <= rate_window_s``, the same way as that one (a rotation, not a
 wobble) and at a plausible rate (a turn within ``r_max``); else the change is a step,
-and the raw rate is 0 from ``rate_window_s`` after the last change on. The staircase is
-extrapolated (``n`` above) only while it rotates.
-
-The loops track ``psi_f`` and take the smooth model rate ``r_f`` as the feed-forward:
-a step of ``delta`` gives a feed-forward rate of at most ``delta w_n / e`` (for 0.05 deg
-and ``w_n = 2`` rad/s at 187 m/s, 0.7 deg of bank), and a one-update wobble of the
-direction moves ``w_hat`` by a tenth of its raw rate, so a small change of direction
-gives a bank command of the size of the turn it asks for. The model starts at the
-aircraft's own heading and flight-path angle. ``command_angles`` with explicit rates
-bypasses the model (the caller then owns the reference path).
+and ``w_raw`` is 0 from ``rate_window_s`` after the last change on. ``T_w =
+max(REFERENCE_TIME_MIN_S, tau_phi)`` (heading) or ``max(REFERENCE_TIME_MIN_S,
+tau_theta)`` (flight path); ``r_max = g tan(bank_limit) / V_H`` for heading (the
+fastest coordinated turn), ``g / V_H`` for flight path (one g of pull-up). A steadily
+rotating reference (a grazing direction sliding along the ellipsoid) is followed
+without lag once ``w_hat`` has found its rate; a one-update wobble of the direction, or
+a new data-link report, gives no feed-forward at all, so a small change of direction
+gives a bank command of the size of the turn it asks for (the feedback's), where the
+staircase's raw differences gave pulses of tens of degrees. ``command_angles`` with
+explicit rates bypasses the estimate (the caller then owns the reference path).
 """
 
 from __future__ import annotations
@@ -78,11 +71,11 @@ __all__ = ["REFERENCE_TIME_MIN_S", "Tracker", "reference_time_constants", "wrap_
 
 _TWO_PI = 2.0 * math.pi
 _MIN_SPEED = 1e-6  # m/s: below this the heading loop is left without gain
-REFERENCE_TIME_MIN_S = 1.0  # s: the fastest reference model (module notes)
+REFERENCE_TIME_MIN_S = 1.0  # s: the shortest time constant of the rate estimate
 
 
 def reference_time_constants(gains: TrackerGains) -> tuple[float, float]:
-    """``(T_ref heading, T_ref flight path)``, s, of the reference model for ``gains``."""
+    """``(T_w heading, T_w flight path)``, s: the rate estimate's low-pass for ``gains``."""
     return (
         max(REFERENCE_TIME_MIN_S, float(gains.tau_phi_s)),
         max(REFERENCE_TIME_MIN_S, float(gains.tau_theta_s)),
@@ -110,9 +103,8 @@ class Tracker:
     pitch_limit_rad : float
         Limit on ``|theta_com|`` and on the flight-path reference, rad, in (0, pi/2).
     shape_reference : bool, optional
-        Pass the references of `command` and `command_angles` (without explicit
-        rates) through the reference model (module notes). Default True; False gives
-        the raw reference with zero feed-forward (for comparisons).
+        Estimate the reference rate for the feed-forward (module notes). Default
+        True; False gives the raw reference with zero feed-forward.
     rate_window_s : float, optional
         Longest interval between two reference changes that still counts as a
         rotating reference for ``w_hat``, s; at least one step. Default 0.25 s
@@ -124,9 +116,7 @@ class Tracker:
         "_d",
         "_g_int",
         "_gamma_d",
-        "_gamma_f",
         "_gamma_last",
-        "_gamma_rate",
         "_gamma_raw",
         "_gamma_w",
         "_h",
@@ -142,10 +132,8 @@ class Tracker:
         "_p",
         "_pitch_lim",
         "_psi_d",
-        "_psi_f",
         "_psi_int",
         "_psi_last",
-        "_psi_rate",
         "_psi_raw",
         "_psi_w",
         "_q",
@@ -212,10 +200,6 @@ class Tracker:
             self._p[j] = 0.0
             self._q[j] = 0.0
         self._started = False
-        self._psi_f = 0.0
-        self._gamma_f = 0.0
-        self._psi_rate = 0.0
-        self._gamma_rate = 0.0
         self._psi_last = self._gamma_last = 0.0  # the raw references last seen
         self._psi_raw = self._gamma_raw = 0.0  # the staircase's rates, rad/s
         self._psi_d = self._gamma_d = 0.0  # the last changes (0 after a pause), rad
@@ -242,7 +226,7 @@ class Tracker:
         if horiz > 0.0:
             psi_ref = math.atan2(dy, dx)
         elif self._started:
-            psi_ref = self._psi_f
+            psi_ref = self._psi_last
         else:
             psi_ref = psi
         gamma_ref = math.atan2(dz, horiz)
@@ -287,8 +271,6 @@ class Tracker:
             g_max = G / V_H
             if not self._started:
                 self._started = True
-                self._psi_f = psi
-                self._gamma_f = max(-pitch_lim, min(pitch_lim, theta))
                 self._psi_last, self._gamma_last = psi_ref, gamma_ref
             elif psi_ref != self._psi_last or gamma_ref != self._gamma_last:
                 n = self._n_since + 1
@@ -317,35 +299,20 @@ class Tracker:
                     self._psi_raw = self._gamma_raw = 0.0
                     self._psi_d = self._gamma_d = 0.0
             if self._shape:
-                held = self._n_since * self._h  # extrapolated only while rotating
-                psi_ref = self._psi_f
-                self._psi_w, self._psi_f, r = self._shaped(
-                    self._psi_last,
-                    self._psi_raw,
-                    self._psi_w,
-                    held if self._psi_raw else 0.0,
-                    psi_ref,
-                    self._psi_rate,
-                    self._wn_psi,
-                    r_max,
-                )
-                self._psi_rate = r
+                held = self._n_since * self._h
+                h = self._h
+                self._psi_w += (self._psi_raw - self._psi_w) * (h * self._wn_psi)
+                self._gamma_w += (self._gamma_raw - self._gamma_w) * (h * self._wn_gamma)
+                w_psi = max(-r_max, min(r_max, self._psi_w))
+                w_gam = max(-g_max, min(g_max, self._gamma_w))
+                if self._psi_raw:
+                    psi_ref = self._psi_last + w_psi * held
+                if self._gamma_raw:
+                    gamma_ref = max(-pitch_lim, min(pitch_lim, self._gamma_last + w_gam * held))
                 if psi_ref_rate is None:
-                    psi_ref_rate = r
-                gamma_ref = max(-pitch_lim, min(pitch_lim, self._gamma_f))
-                self._gamma_w, self._gamma_f, r = self._shaped(
-                    self._gamma_last,
-                    self._gamma_raw,
-                    self._gamma_w,
-                    held if self._gamma_raw else 0.0,
-                    gamma_ref,
-                    self._gamma_rate,
-                    self._wn_gamma,
-                    g_max,
-                )
-                self._gamma_rate = r
+                    psi_ref_rate = w_psi
                 if gamma_ref_rate is None:
-                    gamma_ref_rate = r
+                    gamma_ref_rate = w_gam
             else:
                 if psi_ref_rate is None:
                     psi_ref_rate = 0.0
@@ -413,28 +380,3 @@ class Tracker:
             p[0] = u_sat
             q[0] = v_sat
         return phi_com, v_sat
-
-    def _shaped(
-        self,
-        ref: float,
-        raw: float,
-        w: float,
-        held: float,
-        y: float,
-        r: float,
-        wn: float,
-        r_max: float,
-    ) -> tuple[float, float, float]:
-        """One step ``h`` of the reference model (module notes): from the model state
-        ``(y, r)`` at this step, the raw reference ``ref`` held for ``held`` s and the
-        staircase rate ``raw``: ``(w_hat, y, r)`` at the next step. The loops use this
-        step's ``y`` and the new ``r`` (semi-implicit Euler)."""
-        h = self._h
-        w += (raw - w) * (h * wn)  # low-pass with time constant T_ref = 1 / wn
-        e = wrap_angle(ref + w * held - y)
-        r += (wn * wn * e + 2.0 * wn * (w - r)) * h
-        if r > r_max:
-            r = r_max
-        elif r < -r_max:
-            r = -r_max
-        return w, wrap_angle(y + r * h), r

@@ -180,12 +180,13 @@ def tracker_reference(
     rate_estimate: bool = True,
     name: str | None = None,
 ) -> control.StateSpace:
-    """The reference model of ``tracker.py`` for one loop, linear (module docstring).
+    """The reference path of ``tracker.py`` for one loop, linear (module docstring).
 
-    The critically damped model ``r_f' = w_n^2 (u - y) + 2 w_n (w_hat - r_f)``,
-    ``y' = r_f`` with ``w_n = 1 / time_constant_s``, discretised as the tracker does
-    (semi-implicit Euler: ``r`` first, then ``y``; the loops get this step's ``y`` and
-    the new ``r``), without its rate clamp.
+    The reference passes as it is; its rate for the feed-forward is the tracker's
+    low-pass ``w_hat`` (time constant ``time_constant_s``) of the backward difference,
+    as for a reference that rotates and is updated every step (``rate_estimate``), or 0,
+    as for the references the tracker takes as steps (the first change after a pause, a
+    wobble, a change faster than any turn). The rate clamp is left out.
 
     Parameters
     ----------
@@ -194,12 +195,9 @@ def tracker_reference(
     step_s : float
         Communication step h, s (the block's ``dt``).
     time_constant_s : float
-        ``T_ref`` (`guidance.tracker.reference_time_constants`), s.
+        ``T_w`` (`guidance.tracker.reference_time_constants`), s.
     rate_estimate : bool
-        True: ``w_hat`` is the tracker's low-pass (time constant ``T_ref``) of the
-        reference's backward difference, as for a reference that rotates and is updated
-        every step. False: ``w_hat = 0``, as for references the tracker takes as steps
-        (the first change after a pause, a wobble, a change faster than any turn).
+        With the rate estimate (True) or without (False: a pass-through).
     name : str, optional
         System name; ``"<loop>_reference"`` by default.
 
@@ -207,45 +205,34 @@ def tracker_reference(
     -------
     control.StateSpace
         Input ``signals.reference``; outputs ``signals.tracked, signals.tracked_rate``;
-        states ``<reference>_y``, ``<reference>_r`` and, with the rate estimate,
-        ``<reference>_w`` and ``<reference>_prev``.
+        states ``<reference>_w`` (the estimate) and ``<reference>_prev`` with the rate
+        estimate, none without.
     """
     import control
 
     h = float(step_s)
-    wn = 1.0 / float(time_constant_s)
     if name is None:
         name = f"{_loop_name(signals)}_reference"
-    ref = signals.reference
-    kw = {"inputs": [ref], "outputs": [signals.tracked, signals.tracked_rate], "name": name}
-    a = h * wn * wn  # r gain on (u - y)
-    c = 1.0 - 2.0 * wn * h  # r gain on r
     if not rate_estimate:
-        # X = [y, r]; r+ = c r + a (u - y); y+ = y + h r+
-        A = [[1.0 - h * a, h * c], [-a, c]]
-        B = [[h * a], [a]]
-        C = [[1.0, 0.0], [-a, c]]
-        D = [[0.0], [a]]
-        return control.ss(A, B, C, D, h, states=[f"{ref}_y", f"{ref}_r"], **kw)
-    # X = [y, r, w, u_prev]; w+ = (1 - b) w + (b / h) (u - u_prev), b = h wn;
-    # r+ = c r + a (u - y) + 2 wn h w+;  y+ = y + h r+;  u_prev+ = u
-    b = h * wn
-    m = 2.0 * wn * h  # r gain on w+
-    w_row = [0.0, 0.0, 1.0 - b, -b / h]  # w+ in terms of X ...
-    w_u = b / h  # ... and of u
-    r_row = [-a + m * w_row[0], c + m * w_row[1], m * w_row[2], m * w_row[3]]
-    r_u = a + m * w_u
-    A = [
-        [1.0 + h * r_row[0], h * r_row[1], h * r_row[2], h * r_row[3]],
-        r_row,
-        w_row,
-        [0.0, 0.0, 0.0, 0.0],
-    ]
-    B = [[h * r_u], [r_u], [w_u], [1.0]]
-    C = [[1.0, 0.0, 0.0, 0.0], r_row]
-    D = [[0.0], [r_u]]
-    states = [f"{ref}_y", f"{ref}_r", f"{ref}_w", f"{ref}_prev"]
-    return control.ss(A, B, C, D, h, states=states, **kw)
+        return passthrough_reference(signals, h, name=name)
+    ref = signals.reference
+    b = h / float(time_constant_s)
+    # X = [w, u_prev]; w+ = (1 - b) w + (b / h) (u - u_prev); outputs u and w+
+    A = [[1.0 - b, -b / h], [0.0, 0.0]]
+    B = [[b / h], [1.0]]
+    C = [[0.0, 0.0], [1.0 - b, -b / h]]
+    D = [[1.0], [b / h]]
+    return control.ss(
+        A,
+        B,
+        C,
+        D,
+        h,
+        states=[f"{ref}_w", f"{ref}_prev"],
+        inputs=[ref],
+        outputs=[signals.tracked, signals.tracked_rate],
+        name=name,
+    )
 
 
 def passthrough_reference(

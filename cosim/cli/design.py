@@ -77,6 +77,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="DIR",
         help="write step.png and bode.png to DIR",
     )
+    p.add_argument(
+        "--fmu",
+        action="store_true",
+        help="with --plots: fly the same step on the built-in plant FMU with the real "
+        "tracker and draw it next to the linear one (builds the FMU on first use)",
+    )
     spec = p.add_argument_group("specs (guidance.design.DesignSpec)")
     spec.add_argument(
         "--heading-time-constant",
@@ -184,8 +190,10 @@ def main(args: argparse.Namespace) -> int:
             command += f" --delay-steps {args.delay_steps}"
         path = write_gains_yaml(args.out, gains, report, comment=command)
         print(f"gains: {path}")
+    if args.fmu and args.plots is None:
+        raise InputError("--fmu draws into the step plot: give --plots DIR as well")
     if args.plots is not None:
-        for path in write_plots(report, args.plots):
+        for path in write_plots(report, args.plots, gains=gains, fmu=args.fmu):
             print(f"plot: {path}")
     return 0
 
@@ -267,8 +275,15 @@ def _fmt_complex(z: complex) -> str:
     return f"{z.real:.5g}{sign}{abs(z.imag):.4g}j"
 
 
-def write_plots(report, out_dir: pathlib.Path) -> list[pathlib.Path]:
-    """Write ``step.png`` and ``bode.png`` for ``report`` to ``out_dir``; return the paths."""
+def write_plots(
+    report, out_dir: pathlib.Path, *, gains=None, fmu: bool = False
+) -> list[pathlib.Path]:
+    """Write ``step.png`` and ``bode.png`` for ``report`` to ``out_dir``; return the paths.
+
+    The step plot shows the loop's linear step (the report's metrics) and, with ``fmu``
+    and the ``gains``, the same step flown on the built-in plant FMU by the real tracker
+    (a guidance step: the tracker's rate estimate gives it no feed-forward).
+    """
     import control
     import numpy as np
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -285,16 +300,30 @@ def write_plots(report, out_dir: pathlib.Path) -> list[pathlib.Path]:
         f"h {h:g} s, V {report.speed_mps:g} m/s, delay {report.delay_steps}"
     )
 
+    flown = None
+    if gains is not None and fmu:
+        from cosim.stepresponse import fmu_step_response
+
+        t_end = max(
+            40.0, *(5.0 * r.settling_time_s for r in loops if math.isfinite(r.settling_time_s))
+        )
+        small = math.radians(2.0)  # small: far from the bank and pitch limits
+        flown = fmu_step_response(gains, step_rad=small, duration_s=t_end)
+
     fig = Figure(figsize=(9, 4.5), layout="constrained")
     FigureCanvasAgg(fig)
     axes = fig.subplots(1, 2)
-    for ax, r in zip(axes, loops, strict=True):
+    for col, (ax, r) in enumerate(zip(axes, loops, strict=True)):
         t_end = max(
             5.0 * r.settling_time_s if math.isfinite(r.settling_time_s) else 0.0, 40.0 * h, 1.0
         )
         T = np.arange(math.ceil(t_end / h) + 1) * h
         y = np.squeeze(control.step_response(r.closed_loop, T).outputs)
         ax.step(T, y, where="post", label="linear, sampled")
+        if flown is not None:
+            yf = (flown.psi if col == 0 else flown.theta) / math.radians(2.0)
+            keep = flown.t <= T[-1]
+            ax.plot(flown.t[keep], yf[keep], "--", label="plant FMU + tracker (2 deg step)")
         ax.axhline(1.0, color="0.5", lw=0.8)
         ax.axhspan(0.98, 1.02, color="0.9", zorder=0, label="2 % band")
         if math.isfinite(r.rise_time_s):

@@ -221,3 +221,49 @@ def test_missing_file_and_bad_yaml_are_input_errors(tmp_path):
     scalar.write_text("3.5\n")
     with pytest.raises(InputError, match="is a mapping"):
         read_gains_yaml(scalar)
+
+
+def test_design_plots_the_fmu_step_next_to_the_linear_one(tmp_path, capsys):
+    from cosim.cli import main
+
+    code = main(
+        [
+            "design",
+            "--tau-phi",
+            "0.5",
+            "--tau-theta",
+            "0.5",
+            "--step",
+            "0.05",
+            "--plots",
+            str(tmp_path),
+            "--fmu",
+        ]
+    )
+    assert code == 0
+    assert (tmp_path / "step.png").stat().st_size > 10_000
+
+
+def test_design_fmu_needs_plots(capsys):
+    from cosim.cli import main
+
+    code = main(["design", "--tau-phi", "0.5", "--tau-theta", "0.5", "--step", "0.05", "--fmu"])
+    assert code == 2
+    assert "--plots" in capsys.readouterr().err
+
+
+def test_fmu_step_matches_the_linear_loops():
+    """The tracker on the real plant FMU flies the step the linear loops predict."""
+    import math
+
+    import numpy as np
+
+    from cosim.stepresponse import fmu_step_response, linear_step_response
+    from guidance.design import design_gains
+
+    gains = design_gains(0.5, 0.5, 0.02, 150.0)
+    step = math.radians(1.0)
+    lin = linear_step_response(gains, step_rad=step, duration_s=15.0)
+    fmu = fmu_step_response(gains, step_rad=step, duration_s=15.0)
+    assert np.max(np.abs(lin.psi - fmu.psi)) < 0.01 * step
+    assert np.max(np.abs(lin.theta - fmu.theta)) < 0.01 * step

@@ -63,15 +63,13 @@ def test_parts_are_named_discrete_python_control_systems(tau):
     assert hd.controller.output_labels == ["w_com"]
     assert hd.reference.input_labels == ["psi_ref"]
     assert hd.reference.output_labels == ["psi_r", "psi_r_rate"]
-    assert hd.reference.state_labels == ["psi_ref_y", "psi_ref_r", "psi_ref_w", "psi_ref_prev"]
+    assert hd.reference.state_labels == ["psi_ref_w", "psi_ref_prev"]
     assert hd.open_loop.input_labels == ["w_com"]
     assert hd.open_loop.output_labels == ["w_com_fb"]
     assert hd.open_loop.state_labels == ["heading_plant_psi", "heading_plant_w"]
     assert hd.closed_loop.input_labels == ["psi_ref"]
     assert hd.closed_loop.output_labels == ["psi"]
     assert set(hd.closed_loop.state_labels) == {
-        "heading_reference_psi_ref_y",
-        "heading_reference_psi_ref_r",
         "heading_reference_psi_ref_w",
         "heading_reference_psi_ref_prev",
         "heading_plant_psi",
@@ -252,8 +250,8 @@ def test_closed_loop_is_what_the_tracker_does(delay, spec, rate_estimate, shape)
     scale = np.max(np.abs(psi_ref))
     if shape == "ramp" and rate_estimate:  # after the start transient (30 s)
         late = T >= 30.0
-        assert np.max(np.abs(lin_psi - psi)[late]) < 1e-6 * scale
-        assert np.max(np.abs(lin_theta - theta)[late]) < 1e-6 * scale
+        assert np.max(np.abs(lin_psi - psi)[late]) < 1e-5 * scale
+        assert np.max(np.abs(lin_theta - theta)[late]) < 1e-5 * scale
         return
     assert np.max(np.abs(lin_psi - psi)) < 1e-9 * scale
     assert np.max(np.abs(lin_theta - theta)) < 1e-9 * scale
@@ -315,22 +313,18 @@ def test_a_reference_shaper_can_replace_the_reference_block():
     assert y[100] < y_raw[100]
 
 
-def test_tracker_reference_is_the_trackers_reference_model():
-    """The linear block: a step without overshoot (no rate estimate) and a ramp without
-    lag (with it); `test_closed_loop_is_what_the_tracker_does` checks it against the
-    real Tracker."""
+def test_tracker_reference_is_the_trackers_reference_path():
+    """The linear block: the reference as it is, and the low-passed rate of a ramp (the
+    feed-forward) that converges to the ramp's rate; a pass-through without it.
+    `test_closed_loop_is_what_the_tracker_does` checks it against the real Tracker."""
     g = design_gains(0.5, 0.5, H, V)
-    t_ref = reference_time_constants(g)[0]
+    t_w = reference_time_constants(g)[0]
     steps = np.arange(3000)
-    # the model output is what the tracker tracks: check the step response shape
-    block = tracker_reference(HEADING_SIGNALS, H, time_constant_s=t_ref, rate_estimate=False)
-    y = np.squeeze(control.step_response(block, steps * H).outputs[0])
-    assert y.max() <= 1.0 + 1e-9  # critically damped: no overshoot
-    assert y[-1] == pytest.approx(1.0, abs=1e-6)
-    ramp = tracker_reference(HEADING_SIGNALS, H, time_constant_s=t_ref, rate_estimate=True)
+    ramp = tracker_reference(HEADING_SIGNALS, H, time_constant_s=t_w, rate_estimate=True)
     out = control.forced_response(ramp, steps * H, H * steps).outputs
-    assert out[0][-1] == pytest.approx(H * steps[-1], abs=1e-6)  # no lag on a ramp
+    assert out[0] == pytest.approx(H * steps)  # the reference as it is
     assert out[1][-1] == pytest.approx(1.0, abs=1e-6)  # its rate, the feed-forward
+    assert out[1][100] == pytest.approx(1.0 - math.exp(-100 * H / t_w), abs=2e-2)
     plain = passthrough_reference(FLIGHT_PATH_SIGNALS, H)
     assert plain.nstates == 0 and plain.output_labels == ["gamma_r", "gamma_r_rate"]
     assert np.squeeze(plain.D) == pytest.approx([1.0, 0.0])

@@ -359,20 +359,17 @@ def test_gains_are_frozen(gains):
 # The reference model (the shaped path from guidance to the loops)
 
 
-def test_reference_model_step_has_no_overshoot_and_a_smooth_feed_forward(gains):
-    """A 10 deg heading step through the model: the model output rises without
-    overshoot, and the feed-forward bank never exceeds the turn the step asks for."""
+def test_a_reference_step_is_the_feedback_step_with_no_feed_forward_pulse(gains):
+    """A 10 deg heading step: the rate estimate sets no feed-forward for a step, so the
+    response is the designed feedback loop's (the same as with the estimate off)."""
     h = gains.step_s
-    tr = Tracker(gains, BANK, PITCH)
     kw = dict(tau_phi=gains.tau_phi_s, tau_theta=gains.tau_theta_s, h=h, t_end=30.0)
+    tr = Tracker(gains, BANK, PITCH)
     _, out = _fly(tr, lambda t: _unit(10 * DEG if t >= 1.0 else 0.0, 0.0), **kw)
-    psi = out[:, 0]
-    assert psi.max() <= 10 * DEG * 1.05
-    assert psi[-1] == pytest.approx(10 * DEG, abs=0.01 * DEG)
-    # the same step with the model off commands the bank limit at once
     raw = Tracker(gains, BANK, PITCH, shape_reference=False)
     _, out_raw = _fly(raw, lambda t: _unit(10 * DEG if t >= 1.0 else 0.0, 0.0), **kw)
-    assert np.max(np.abs(out[:, 3])) < np.max(np.abs(out_raw[:, 3]))
+    np.testing.assert_array_equal(out, out_raw)
+    assert out[:, 0].max() <= 10 * DEG * 1.05
 
 
 def test_reference_model_turns_a_one_update_wobble_into_a_small_command(gains):
@@ -381,7 +378,7 @@ def test_reference_model_turns_a_one_update_wobble_into_a_small_command(gains):
     tr = Tracker(gains, BANK, PITCH)
     peak = 0.0
     for k in range(400):
-        ref = 0.3 + (0.08 * DEG if 100 <= k * h * 100 < 110 else 0.0)
+        ref = 0.3 + (0.08 * DEG if 1.0 <= k * h < 1.1 else 0.0)
         phi_c, _ = tr.command_angles(ref, 0.0, 0.3, 0.0, 0.0, V)
         peak = max(peak, abs(phi_c))
-    assert peak < 0.5 * DEG
+    assert peak < 1.0 * DEG  # the feedback's answer to 0.08 deg; no feed-forward pulse
