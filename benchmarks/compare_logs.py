@@ -6,9 +6,16 @@ run every scenario before and after the change into two folders, then
     python benchmarks/compare_logs.py OLD_DIR NEW_DIR
 
 Logs are paired by scenario name (the file name without its UTC time stamp). For each
-pair every message of every topic is compared, log time and bytes, except the wall-clock
-topic ``/timing`` (no other topic carries wall-clock time). Exit code 0 when all pairs
+pair every message of every topic is compared, log time and bytes, except three topics,
+skipped and said so: the wall-clock topic ``/timing`` (no other topic carries
+wall-clock time), and the viewing topics ``/scene`` and ``/tf`` (the 3D view: how it is
+drawn changes without any result changing; ``/tf`` is new). Exit code 0 when all pairs
 agree, 1 otherwise.
+
+The field lists of the ros2msg schemas are compared too, after mapping the field names
+of logs written before the ROS 2 rename to today's (``V_H`` -> ``v_h``, ``A``, ``B``,
+``C`` -> ``a_vv``, ``b_rv``, ``c_rr``: ``cosim.log.layouts.LEGACY_FIELDS``); the
+renamed fields sit at the same place in the same bytes, so such logs compare equal.
 
 One difference in bytes is not one in results: the sign and payload bits of a NaN
 ("none", in ``t_entry_s`` and ``t_exit_s``). CDR messages whose bytes differ are decoded
@@ -28,20 +35,30 @@ from mcap.reader import make_reader
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from cosim.log.layouts import CONTROL, OWN, TARGET  # noqa: E402
+from cosim.log.layouts import CONTROL, LEGACY_FIELDS, OWN, TARGET, schema_fields  # noqa: E402
 
-SKIP = {"/timing"}
+SKIP = {"/timing": "wall clock", "/scene": "viewing", "/tf": "viewing"}
 LAYOUTS = {layout.name: layout for layout in (OWN, CONTROL, TARGET)}
 
 
-def messages(path: pathlib.Path) -> dict[str, list[tuple[int, bytes, str]]]:
+def messages(
+    path: pathlib.Path,
+) -> tuple[dict[str, list[tuple[int, bytes, str]]], dict[str, tuple[str, ...]]]:
+    """Messages by topic (log time, bytes, schema name), and each ros2msg topic's fields
+    under today's names."""
     out: dict[str, list[tuple[int, bytes, str]]] = {}
+    fields: dict[str, tuple[str, ...]] = {}
     with open(path, "rb") as f:
         for schema, channel, msg in make_reader(f).iter_messages(log_time_order=True):
             if channel.topic not in SKIP:
                 name = schema.name if schema is not None else ""
                 out.setdefault(channel.topic, []).append((msg.log_time, msg.data, name))
-    return out
+                if schema is not None and schema.encoding == "ros2msg":
+                    fields.setdefault(
+                        channel.topic,
+                        tuple(LEGACY_FIELDS.get(x, x) for x in schema_fields(schema.data)),
+                    )
+    return out, fields
 
 
 def same_but_nan_bits(a: bytes, b: bytes, schema: str) -> bool:
@@ -62,8 +79,11 @@ def scenario_of(path: pathlib.Path) -> str:
 
 def compare(old: pathlib.Path, new: pathlib.Path) -> tuple[list[str], int]:
     """The differences between two logs, and how many messages differ in NaN bits only."""
-    a, b = messages(old), messages(new)
+    (a, fa), (b, fb) = messages(old), messages(new)
     problems, nan_only = [], 0
+    for topic in sorted(set(fa) & set(fb)):
+        if fa[topic] != fb[topic]:
+            problems.append(f"{topic}: schema fields {fa[topic]} before, {fb[topic]} after")
     for topic in sorted(set(a) | set(b)):
         ma, mb = a.get(topic, []), b.get(topic, [])
         if len(ma) != len(mb):
@@ -87,6 +107,7 @@ def main(argv: list[str]) -> int:
     old = {scenario_of(p): p for p in sorted(pathlib.Path(argv[0]).glob("*.mcap"))}
     new = {scenario_of(p): p for p in sorted(pathlib.Path(argv[1]).glob("*.mcap"))}
     bad = 0
+    print("skipped: " + ", ".join(f"{t} ({why})" for t, why in SKIP.items()))
     for name in sorted(set(old) | set(new)):
         if name not in old or name not in new:
             print(f"{name}: only in {'the old' if name in old else 'the new'} folder")

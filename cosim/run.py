@@ -1,8 +1,8 @@
 """Run a scenario: the importable core of ``cosim run``.
 
 :func:`run_observers` is the one place that assembles a run's observers (the summary,
-the pacer, the MCAP log, the progress bar, then any more), for ``cosim run`` and for
-every sweep case alike.
+the pacer, the live view, the MCAP log, the progress bar, then any more), for
+``cosim run`` and for every sweep case alike.
 """
 
 from __future__ import annotations
@@ -12,10 +12,11 @@ import os
 import pathlib
 import signal
 import threading
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from cosim.errors import InputError, RunError
 from cosim.gains import scenario_gains
+from cosim.log.live import LiveObserver
 from cosim.log.writer import McapObserver, new_log_path
 from cosim.margins import scenario_margin
 from cosim.master import Master
@@ -34,17 +35,25 @@ def run_observers(
     realtime: float | None = None,
     progress: bool = False,
     extra: Sequence[Observer] = (),
+    live_port: int | None = None,
+    live_host: str = "127.0.0.1",
+    announce: Callable[[str], None] | None = None,
 ) -> tuple[SummaryObserver, list[Observer]]:
     """The observers of a run, in the order they must be told, and its summary.
 
     The summary comes first; the pacer (``realtime``) before the log, which records how
-    late each step ended; the log (``log_path``, an MCAP file that does not exist yet);
-    the progress bar; then ``extra``, which see every step already logged.
+    late each step ended; the live view (``live_port``: a Foxglove WebSocket server on
+    ``live_host``, which calls ``announce`` with its address) after the pacer and before
+    the log, so a port that is taken stops the run before the log file is created; the
+    log (``log_path``, an MCAP file that does not exist yet); the progress bar; then
+    ``extra``, which see every step already logged.
     """
     summary = SummaryObserver()
     obs: list[Observer] = [summary]
     if realtime is not None:
         obs.append(Pacer(realtime))
+    if live_port is not None:
+        obs.append(LiveObserver(live_port, host=live_host, realtime=realtime, announce=announce))
     if log_path is not None:
         summary.log_path = str(log_path)
         obs.append(McapObserver(log_path, summary=summary))
@@ -63,6 +72,9 @@ def run_scenario(
     observers: Sequence[Observer] = (),
     progress: bool = False,
     realtime: float | None = None,
+    live_port: int | None = None,
+    live_host: str = "127.0.0.1",
+    announce: Callable[[str], None] | None = None,
 ) -> RunResult:
     """Run one scenario to the end and return its result.
 
@@ -83,6 +95,14 @@ def run_scenario(
         Show a progress bar (on a terminal, for runs longer than about a second).
     realtime : float, optional
         Pace the run at this multiple of real time.
+    live_port : int, optional
+        Also serve the run live to Foxglove on this port (0: any free port), over the
+        Foxglove WebSocket protocol, with the log's topics (:mod:`cosim.log.live`); pair
+        it with ``realtime`` to watch it at the pace of the wall clock.
+    live_host : str
+        The address the live server binds (default loopback only).
+    announce : callable, optional
+        Called with the live server's ``ws://`` address once it listens.
     """
     scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     logging = scn.log_mcap if log is None else log
@@ -99,7 +119,13 @@ def run_scenario(
         except OSError as exc:
             raise InputError(f"{log_dir}: cannot use the log folder ({exc})") from None
     summary, obs = run_observers(
-        log_path=log_path, realtime=realtime, progress=progress, extra=observers
+        log_path=log_path,
+        realtime=realtime,
+        progress=progress,
+        extra=observers,
+        live_port=live_port,
+        live_host=live_host,
+        announce=announce,
     )
     master = Master(scn, plant, gains, margin, obs)
     with _interrupt_to_flag(master):

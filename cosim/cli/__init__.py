@@ -20,6 +20,7 @@ __all__ = ["build_parser", "main"]
 COMMAND_MODULES = (
     "cosim.cli.run",
     "cosim.cli.analyze",
+    "cosim.cli.layout",
     "cosim.cli.design",
     "cosim.cli.sweep",
     "cosim.cli.encounters",

@@ -52,8 +52,49 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="FACTOR",
         help="pace the run at FACTOR x real time (default 1)",
     )
+    p.add_argument(
+        "--live",
+        type=_port,
+        nargs="?",
+        const=LIVE_PORT,
+        default=None,
+        metavar="PORT",
+        help=f"also serve the run live to Foxglove over its WebSocket protocol on PORT "
+        f"(default {LIVE_PORT}; 0: any free port), with the log's topics; paced at real "
+        "time unless --realtime says otherwise; the MCAP log is still written",
+    )
+    p.add_argument(
+        "--live-host",
+        default="127.0.0.1",
+        metavar="HOST",
+        help="address the live server binds (default 127.0.0.1, this machine only)",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=main)
+
+
+LIVE_PORT = 8765
+
+
+def _port(text: str) -> int:
+    """argparse type of --live: a TCP port (a usage error, exit 2, otherwise)."""
+    try:
+        port = int(text)
+    except ValueError:
+        port = -1
+    if not 0 <= port <= 65535:
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not a TCP port; give 0-65535 (0: any free port)"
+        )
+    return port
+
+
+def _announce(url: str) -> None:
+    print(
+        f"cosim: live on {url} (Foxglove: Open connection, Foxglove WebSocket)",
+        file=sys.stderr,
+        flush=True,
+    )
 
 
 def main(args: argparse.Namespace) -> int:
@@ -63,12 +104,18 @@ def main(args: argparse.Namespace) -> int:
     check_output_file(args.json, "--json")
     if args.realtime is not None and not 0 < args.realtime < float("inf"):
         raise InputError(f"--realtime: factor must be > 0 and finite, got {args.realtime}")
+    realtime = args.realtime
+    if args.live is not None and realtime is None:
+        realtime = 1.0  # a live run goes at the pace of the wall clock
     result = run_scenario(
         args.scenario,
         log_dir=args.log_dir,
         log=False if args.no_log else None,
         progress=not args.no_progress and sys.stderr.isatty(),
-        realtime=args.realtime,
+        realtime=realtime,
+        live_port=args.live,
+        live_host=args.live_host,
+        announce=_announce,
     )
     print(format_table(result))
     if args.json is not None:

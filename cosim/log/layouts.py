@@ -7,10 +7,25 @@ A message is the 4-byte CDR little-endian encapsulation header followed by the
 ``bool`` fields (one byte each). Every message of a topic has the same size, so a batch
 of rows is one numpy structured array, encoded with one ``tobytes`` and decoded with one
 ``frombuffer``.
+
+Field names follow ROS 2's rule (:data:`FIELD_NAME`: lower case, digits and single
+underscores, starting with a letter, not ending with ``_``), which ``mcap-ros2-support``
+and Foxglove enforce on the whole schema; :class:`CdrLayout` refuses any other name.
+Logs written before the rename used ``V_H`` (own horizontal speed) and ``A``, ``B``,
+``C`` (a target's conflict coefficients); :data:`LEGACY_FIELDS` maps them to today's
+``v_h``, ``a_vv``, ``b_rv``, ``c_rr``, so those logs are still read. With ``r`` the own
+position minus the target's, ``v`` the own velocity minus the target's and ``s`` the
+target's semi-axes, the conflict coefficients of the entry/exit quadratic
+``a_vv t^2 + 2 b_rv t + c_rr = 0`` are::
+
+    a_vv = sum_i v_i^2 / s_i^2          [1/s^2]
+    b_rv = sum_i v_i r_i / s_i^2        [1/s]
+    c_rr = sum_i r_i^2 / s_i^2 - 1      [1]   (negative inside the ellipsoid)
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,18 +36,24 @@ __all__ = [
     "CDR_LE_HEADER",
     "CONTROL",
     "CONTROL_TOPIC",
-    "GUIDANCE_SCHEMA",
+    "FIELD_NAME",
+    "GUIDANCE_PROPERTIES",
     "GUIDANCE_TOPIC",
     "LAYOUTS",
+    "LEGACY_FIELDS",
     "OWN",
     "OWN_TOPIC",
     "REQUIRED_TOPICS",
     "SCENE_TOPIC",
     "TARGET",
     "TARGET_PREFIX",
+    "TF_TOPIC",
     "TIMING",
     "TIMING_TOPIC",
+    "TYPE_NAME",
     "CdrLayout",
+    "guidance_schema",
+    "schema_fields",
 ]
 
 OWN_TOPIC = "/ownship/state"
@@ -40,20 +61,51 @@ CONTROL_TOPIC = "/control"
 TIMING_TOPIC = "/timing"
 GUIDANCE_TOPIC = "/guidance"
 SCENE_TOPIC = "/scene"
+TF_TOPIC = "/tf"
 TARGET_PREFIX = "/targets/"
 REQUIRED_TOPICS = (OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC)
 
 CDR_LE_HEADER = b"\x00\x01\x00\x00"
 
+# ROS 2 field names (rosidl): lower case, digits and underscores, a letter first, no
+# "__", no trailing "_"; the pattern mcap-ros2-support checks every field against.
+FIELD_NAME = re.compile(r"^(?!.*__)(?!.*_$)[a-z][a-z0-9_]*$")
+# ROS 2 message type names: package/msg/Type, the package like a field, the type CamelCase.
+TYPE_NAME = re.compile(r"^(?!.*__)(?!.*_/)[a-z][a-z0-9_]*/msg/[A-Z][A-Za-z0-9]*$")
+
+# Field names of logs written before the ROS 2 rename -> today's names.
+LEGACY_FIELDS = {"V_H": "v_h", "A": "a_vv", "B": "b_rv", "C": "c_rr"}
+
 
 @dataclass(frozen=True)
 class CdrLayout:
-    """One topic's message: its name, float64 fields with units, and bool fields."""
+    """One topic's message: its name, float64 fields with units, and bool fields.
+
+    Raises ValueError at construction for a type name or a field name that ROS 2
+    parsers refuse, or a field named twice.
+    """
 
     name: str  # ros2msg type name, package/msg/Type
     floats: tuple[str, ...]
     bools: tuple[str, ...] = ()
     units: tuple[tuple[str, str], ...] = ()
+
+    def __post_init__(self) -> None:
+        if not TYPE_NAME.match(self.name):
+            raise ValueError(
+                f"CdrLayout {self.name!r}: not a ROS 2 message type name "
+                "(package/msg/Type: package lower case, Type CamelCase)"
+            )
+        bad = [f for f in self.fields if not FIELD_NAME.match(f)]
+        if bad:
+            raise ValueError(
+                f"CdrLayout {self.name}: {', '.join(map(repr, bad))} not ROS 2 field "
+                f"name(s); accepted: {FIELD_NAME.pattern} (lower case, digits, single "
+                "underscores, a letter first, no trailing underscore)"
+            )
+        twice = sorted({f for f in self.fields if self.fields.count(f) > 1})
+        if twice:
+            raise ValueError(f"CdrLayout {self.name}: field(s) {', '.join(twice)} named twice")
 
     @property
     def fields(self) -> tuple[str, ...]:
@@ -105,9 +157,12 @@ _UNITS = (
     ("psi", "rad"),
     ("theta", "rad"),
     ("phi", "rad"),
-    ("V_H", "m/s"),
+    ("v_h", "m/s, horizontal speed"),
     ("phi_com", "rad"),
     ("theta_com", "rad"),
+    ("a_vv", "1/s^2, sum v_i^2/s_i^2"),
+    ("b_rv", "1/s, sum v_i r_i/s_i^2, <= 0 closing"),
+    ("c_rr", "1, sum r_i^2/s_i^2 - 1, < 0 inside"),
     ("t_entry_s", "s, nan if none"),
     ("t_exit_s", "s, nan if none"),
     ("miss_distance_m", "m, negative inside"),
@@ -116,13 +171,16 @@ _UNITS = (
 
 OWN = CdrLayout(
     "cosim/msg/OwnshipState",
-    ("t", "x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H"),
+    ("t", "x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "v_h"),
     units=_UNITS,
 )
 CONTROL = CdrLayout("cosim/msg/Control", ("phi_com", "phi", "theta_com", "theta"), units=_UNITS)
 TARGET = CdrLayout(
     "cosim/msg/Target",
-    ("x", "y", "z", "vx", "vy", "vz", "A", "B", "C", "t_entry_s", "t_exit_s", "miss_distance_m"),
+    (
+        *("x", "y", "z", "vx", "vy", "vz"),
+        *("a_vv", "b_rv", "c_rr", "t_entry_s", "t_exit_s", "miss_distance_m"),
+    ),
     ("known", "upcoming", "conflict"),
     units=_UNITS,
 )
@@ -131,21 +189,47 @@ TIMING = CdrLayout(
 )
 LAYOUTS = {OWN_TOPIC: OWN, CONTROL_TOPIC: CONTROL, TIMING_TOPIC: TIMING}
 
-GUIDANCE_SCHEMA = {
-    "title": "cosim.Guidance",
-    "type": "object",
-    "properties": {
-        "mode": {"type": "string"},
-        "status": {"type": "string", "description": "clear | avoiding | infeasible | blind"},
-        "direction": {
-            "type": "array",
-            "items": {"type": "number"},
-            "description": "desired unit velocity direction (ENU)",
-        },
-        "heading_cmd_rad": {"type": "number"},
-        "flight_path_cmd_rad": {"type": "number"},
-        "conflicting": {"type": "array", "items": {"type": "string"}},
-        "known": {"type": "array", "items": {"type": "string"}},
-        "t_entry_s": {"type": "object", "additionalProperties": {"type": ["number", "null"]}},
+# /guidance's fields, one line each: a new field is one more line here (and its value
+# where the message is made, cosim.log.topics). t_entry_s is filled per run from the
+# target names, since Foxglove derives its message definition from "properties".
+GUIDANCE_PROPERTIES: dict[str, dict] = {
+    "mode": {"type": "string"},
+    "status": {"type": "string", "description": "clear | avoiding | infeasible | blind"},
+    "direction": {
+        "type": "array",
+        "items": {"type": "number"},
+        "description": "desired unit velocity direction (ENU)",
+    },
+    "heading_cmd_rad": {"type": "number"},
+    "flight_path_cmd_rad": {"type": "number"},
+    "conflicting": {"type": "array", "items": {"type": "string"}},
+    "known": {"type": "array", "items": {"type": "string"}},
+    "t_entry_s": {
+        "type": "object",
+        "description": "predicted entry time along the nominal direction [s] of each known "
+        "target, null if none",
     },
 }
+
+
+def guidance_schema(target_names: tuple[str, ...] | list[str]) -> dict:
+    """The JSON Schema of /guidance for a run with these targets."""
+    props = {k: dict(v) for k, v in GUIDANCE_PROPERTIES.items()}
+    props["t_entry_s"]["properties"] = {name: {"type": ["number", "null"]} for name in target_names}
+    props["t_entry_s"]["additionalProperties"] = False
+    return {"title": "cosim.Guidance", "type": "object", "properties": props}
+
+
+def schema_fields(text: str | bytes) -> tuple[str, ...]:
+    """The field names of a ros2msg definition (comments and constants skipped)."""
+    if isinstance(text, bytes):
+        text = text.decode("utf-8", errors="replace")
+    out = []
+    for line in text.splitlines():
+        line = line.split("#", 1)[0].strip()
+        if line.startswith("=" * 8):  # a dependency's definition follows
+            break
+        parts = line.split()
+        if len(parts) >= 2 and "=" not in line:
+            out.append(parts[1])
+    return tuple(out)

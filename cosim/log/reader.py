@@ -9,7 +9,10 @@ may have a few more own-state rows than target rows, and those rows are dropped.
 Foxglove ``/scene`` topic is skipped (it is for viewing, not analysis).
 
 The per-step topics are fixed-layout CDR messages (:mod:`cosim.log.layouts`), decoded with
-one ``numpy.frombuffer`` per topic; ``/guidance`` is JSON.
+one ``numpy.frombuffer`` per topic; ``/guidance`` is JSON. Each per-step topic's ros2msg
+schema in the file is checked against the layout, field by field; logs written before
+the ROS 2 rename (``V_H``, ``A``, ``B``, ``C``) are read with their fields under
+today's names (``v_h``, ``a_vv``, ``b_rv``, ``c_rr``: :data:`cosim.log.layouts.LEGACY_FIELDS`).
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from cosim.log.layouts import (
     CONTROL,
     CONTROL_TOPIC,
     GUIDANCE_TOPIC,
+    LEGACY_FIELDS,
     OWN,
     OWN_TOPIC,
     REQUIRED_TOPICS,
@@ -34,6 +38,7 @@ from cosim.log.layouts import (
     TIMING,
     TIMING_TOPIC,
     CdrLayout,
+    schema_fields,
 )
 
 __all__ = ["RunLog", "read_log"]
@@ -54,12 +59,13 @@ class RunLog:
         Simulated time of each logged step [s].
     own : dict of str to ndarray (K,)
         Own state columns ``x, y, z`` [m], ``vx, vy, vz`` [m/s], ``psi, theta, phi`` [rad],
-        ``V_H`` [m/s].
+        ``v_h`` [m/s] (``V_H`` in logs written before the ROS 2 rename).
     control : dict of str to ndarray (K,)
         ``phi_com, phi, theta_com, theta`` [rad]: commanded against achieved.
     targets : dict of str to dict of str to ndarray (K,)
         Per target name: true ``x, y, z, vx, vy, vz``, ``known``, conflict data
-        ``A, B, C, upcoming, conflict, t_entry_s, t_exit_s`` (nan where none) and the signed
+        ``a_vv, b_rv, c_rr, upcoming, conflict, t_entry_s, t_exit_s`` (nan where none;
+        ``A, B, C`` in logs written before the ROS 2 rename) and the signed
         ``miss_distance_m`` logged by the run.
     timing : dict of str to ndarray (K,)
         Wall-clock time of each phase of each step, ``<phase>_us`` and ``total_us`` [us].
@@ -161,7 +167,7 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         cosim topics (or no complete step of them).
     """
     from mcap.exceptions import InvalidMagic, RecordLengthLimitExceeded
-    from mcap.records import Attachment, Channel, Chunk, Footer, Message, Metadata
+    from mcap.records import Attachment, Channel, Chunk, Footer, Message, Metadata, Schema
 
     path = pathlib.Path(path)
     try:
@@ -174,6 +180,8 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         raise InputError(f"{path}: cannot read log file ({exc.strerror or exc})") from None
 
     topics: dict[int, str] = {}
+    schemas: dict[int, int] = {}  # channel id -> schema id
+    defs: dict[int, bytes] = {}  # schema id -> data
     bodies: dict[int, list[bytes]] = {}
     times: dict[int, list[int]] = {}
     metadata: dict[str, dict[str, str]] = {}
@@ -187,6 +195,9 @@ def read_log(path: str | pathlib.Path) -> RunLog:
             times.setdefault(rec.channel_id, []).append(rec.log_time)
         elif isinstance(rec, Channel):
             topics[rec.id] = rec.topic
+            schemas[rec.id] = rec.schema_id
+        elif isinstance(rec, Schema):
+            defs[rec.id] = rec.data
 
     try:
         size = path.stat().st_size
@@ -195,8 +206,8 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         try:
             for rec in records:
                 if isinstance(rec, Chunk):
-                    _chunk_messages(rec, path, topics, bodies, times)
-                elif isinstance(rec, Message | Channel):
+                    _chunk_messages(rec, path, topics, bodies, times, schemas, defs)
+                elif isinstance(rec, Message | Channel | Schema):
                     take(rec)
                 elif isinstance(rec, Metadata):
                     metadata[rec.name] = dict(rec.metadata)
@@ -283,13 +294,18 @@ def read_log(path: str | pathlib.Path) -> RunLog:
                 "the per-step topics of a cosim log share their step times"
             )
 
-    own_all = _decode(OWN, bodies[by_topic[OWN_TOPIC]][:n], path, OWN_TOPIC)
+    def decode(layout: CdrLayout, topic: str) -> dict[str, np.ndarray]:
+        cid = by_topic[topic]
+        _check_fields(layout, defs.get(schemas.get(cid, 0)), path, topic)
+        return _decode(layout, bodies[cid][:n], path, topic)
+
+    own_all = decode(OWN, OWN_TOPIC)
     t = own_all.pop("t")
-    control = _decode(CONTROL, bodies[by_topic[CONTROL_TOPIC]][:n], path, CONTROL_TOPIC)
-    timing = _decode(TIMING, bodies[by_topic[TIMING_TOPIC]][:n], path, TIMING_TOPIC)
+    control = decode(CONTROL, CONTROL_TOPIC)
+    timing = decode(TIMING, TIMING_TOPIC)
     targets = {}
     for tp in target_topics:
-        targets[tp[len(TARGET_PREFIX) :]] = _decode(TARGET, bodies[by_topic[tp]][:n], path, tp)
+        targets[tp[len(TARGET_PREFIX) :]] = decode(TARGET, tp)
 
     guidance: list[dict] = []
     if GUIDANCE_TOPIC in by_topic:
@@ -331,8 +347,10 @@ def _chunk_messages(
     topics: dict[int, str],
     bodies: dict[int, list[bytes]],
     times: dict[int, list[int]],
+    schemas: dict[int, int],
+    defs: dict[int, bytes],
 ) -> None:
-    """Collect the channels and messages of one complete chunk.
+    """Collect the schemas, channels and messages of one complete chunk.
 
     The chunk's records are parsed here with ``struct`` rather than through the mcap
     reader's per-field stream (five times faster on a 100,000-message log).
@@ -342,7 +360,7 @@ def _chunk_messages(
 
     from mcap.data_stream import ReadDataStream
     from mcap.opcode import Opcode
-    from mcap.records import Channel
+    from mcap.records import Channel, Schema
 
     if chunk.compression == "zstd":
         import zstandard
@@ -363,7 +381,7 @@ def _chunk_messages(
     if chunk.uncompressed_crc and zlib.crc32(data) != chunk.uncompressed_crc:
         raise _CorruptChunk("a chunk fails its CRC check")
     head, msg_head = _RECORD_HEAD.unpack_from, _MESSAGE_HEAD.unpack_from
-    message, channel = Opcode.MESSAGE, Opcode.CHANNEL
+    message, channel, schema = Opcode.MESSAGE, Opcode.CHANNEL, Opcode.SCHEMA
     end = len(data)
     i = 0
     while i < end:
@@ -384,6 +402,10 @@ def _chunk_messages(
         elif opcode == channel:
             rec = Channel.read(ReadDataStream(BytesIO(data[i : i + length])))
             topics[rec.id] = rec.topic
+            schemas[rec.id] = rec.schema_id
+        elif opcode == schema:
+            rec = Schema.read(ReadDataStream(BytesIO(data[i : i + length])))
+            defs[rec.id] = rec.data
         i += length
 
 
@@ -397,6 +419,18 @@ def _stream_reader(fh):
 def _frozen(a: np.ndarray) -> np.ndarray:
     a.flags.writeable = False
     return a
+
+
+def _check_fields(layout: CdrLayout, schema: bytes | None, path: pathlib.Path, topic: str) -> None:
+    """The topic's ros2msg schema names the layout's fields (under a legacy name or not)."""
+    if schema is None:  # no schema record read (the layout's byte size is checked anyway)
+        return
+    fields = tuple(LEGACY_FIELDS.get(f, f) for f in schema_fields(schema))
+    if fields != layout.fields:
+        raise InputError(
+            f"{path}: topic {topic}: its schema has the fields {', '.join(fields) or 'none'}; "
+            f"this cosim reads {', '.join(layout.fields)}; is it a log of this cosim version?"
+        )
 
 
 def _decode(

@@ -178,7 +178,7 @@ def test_finished_log_round_trips_every_column(finished, full):
     t = np.array([scn.time(k) for k in range(n)])
     np.testing.assert_array_equal(log.t, t)  # floats survive JSON exactly (repr)
     own = np.array([own_state(scn, x) for x in t])
-    for j, name in enumerate(("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")):
+    for j, name in enumerate(("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "v_h")):
         np.testing.assert_array_equal(log.own[name], own[:, j], err_msg=name)
     np.testing.assert_array_equal(log.own_pos, own[:, :3])
     np.testing.assert_array_equal(log.control["phi"], own[:, 8])
@@ -214,7 +214,7 @@ def test_none_is_one_nan_in_the_target_topics(tmp_path):
     log = read_log(path)
     assert log.steps % TRACE_ROWS == 1  # the last batch is one step
     for name in log.target_names:
-        closing = log.targets[name]["B"] <= 0.0
+        closing = log.targets[name]["b_rv"] <= 0.0
         assert closing.any() and not closing.all()  # closing, then opening
     canonical = np.array(np.nan).view(np.uint64)
     for name in log.target_names:

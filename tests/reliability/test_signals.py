@@ -152,7 +152,7 @@ def test_sigkill_leaves_a_truncated_but_readable_log(running, tmp_path, cosim_co
     run_scenario(scn, plant=builtin_plant(scn), log=False, observers=[Keep()])
     again = np.array(again)
     assert again.shape[0] == k
-    for j, name in enumerate(("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")):
+    for j, name in enumerate(("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "v_h")):
         np.testing.assert_array_equal(runlog.own[name], again[:, j], err_msg=name)
 
     # cosim analyze reads it and says it is truncated (a real process, as a user would)

@@ -1,0 +1,223 @@
+"""The run's topics on one foxglove ``Context``: its channels and every message of a trace.
+
+One :class:`RunTopics` makes the messages of a run and logs them to the channels of a
+foxglove context; whatever sinks that context has receive them: the MCAP file
+(:class:`cosim.log.writer.McapObserver`) or the WebSocket server of a live view
+(:class:`cosim.log.live.LiveObserver`). The two share this code, so a live client sees
+the same topics, schemas and bytes as the log.
+
+``/ownship/state``   every step: t, x, y, z [m], vx, vy, vz [m/s], psi, theta, phi [rad],
+                     v_h [m/s]
+``/control``         every step: phi_com, phi, theta_com, theta [rad] (commanded vs achieved)
+``/guidance``        each guidance update: mode, status, desired direction, heading and
+                     flight-path commands, conflicting and known targets, predicted entries
+``/targets/<name>``  every step: true position and velocity, whether guidance knows it,
+                     conflict data (a_vv, b_rv, c_rr, upcoming, conflict, t_entry_s,
+                     t_exit_s) of the current own velocity against the true ellipsoid,
+                     signed miss distance
+``/timing``          every step: wall-clock microseconds of each phase of the step
+``/scene``           foxglove.SceneUpdate at ``log.scene_rate_hz`` (:mod:`cosim.log.scene`)
+``/tf``              foxglove.FrameTransforms with each scene: world -> uav, world -> <target>
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+import guidance
+from cosim.log.layouts import (
+    CONTROL,
+    CONTROL_TOPIC,
+    GUIDANCE_TOPIC,
+    OWN,
+    OWN_TOPIC,
+    SCENE_TOPIC,
+    TARGET,
+    TARGET_PREFIX,
+    TF_TOPIC,
+    TIMING,
+    TIMING_TOPIC,
+    CdrLayout,
+    guidance_schema,
+)
+from cosim.log.scene import SceneBuilder
+from cosim.observers import PHASES, GuidanceEvent, RunContext, Trace
+
+__all__ = ["CONFLICT_FIELDS", "RunTopics", "guidance_message"]
+
+# guidance.ConflictArrays fields -> /targets/<name> fields
+CONFLICT_FIELDS = {
+    "A": "a_vv",
+    "B": "b_rv",
+    "C": "c_rr",
+    "t_entry": "t_entry_s",
+    "t_exit": "t_exit_s",
+    "upcoming": "upcoming",
+    "conflict": "conflict",
+}
+
+
+def guidance_message(
+    ev: GuidanceEvent, names: tuple[str, ...], mode: str
+) -> tuple[dict, list[int]]:
+    """The /guidance message of a guidance event, and the indices of its conflicting targets."""
+    dec = ev.decision
+    d = ev.direction.tolist()
+    idx = [i for i, kn in enumerate(ev.known.tolist()) if kn]  # the targets it knew
+    if dec is None:
+        status, conflicting, entries = "blind" if names else "clear", [], {}
+    else:
+        status = dec.status
+        conflicting = [idx[j] for j in dec.conflicting]
+        entries = {
+            names[idx[j]]: (v if math.isfinite(v) else None)
+            for j, v in enumerate(np.asarray(dec.t_entry_s, dtype=float).tolist())
+        }
+    msg = {
+        "mode": mode,
+        "status": status,
+        "direction": d,
+        "heading_cmd_rad": math.atan2(d[1], d[0]),
+        "flight_path_cmd_rad": math.asin(max(-1.0, min(1.0, d[2]))),
+        "conflicting": [names[i] for i in conflicting],
+        "known": [names[i] for i in idx],
+        "t_entry_s": entries,
+    }
+    return msg, conflicting
+
+
+class RunTopics:
+    """The channels of a run on ``context``, and the messages of each trace logged to them."""
+
+    def __init__(self, ctx: RunContext, context) -> None:
+        import foxglove
+        from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
+
+        self.ctx = ctx
+        self.names = ctx.target_names
+        self.mode = ctx.scenario.guidance_mode
+        self.scene_every = ctx.scenario.scene_every
+
+        def channel(topic: str, layout: CdrLayout):
+            schema = foxglove.Schema(name=layout.name, encoding="ros2msg", data=layout.schema)
+            return foxglove.Channel(
+                topic, schema=schema, message_encoding="cdr", context=context
+            ).base
+
+        self.ch_own = channel(OWN_TOPIC, OWN)
+        self.ch_ctl = channel(CONTROL_TOPIC, CONTROL)
+        self.ch_tm = channel(TIMING_TOPIC, TIMING)
+        self.ch_tg = [channel(TARGET_PREFIX + name, TARGET) for name in self.names]
+        self.ch_gd = foxglove.Channel(
+            GUIDANCE_TOPIC, schema=guidance_schema(self.names), context=context
+        ).base
+        self.ch_scene = SceneUpdateChannel(SCENE_TOPIC, context=context)
+        self.ch_tf = FrameTransformsChannel(TF_TOPIC, context=context)
+        self.scene = SceneBuilder(ctx)
+        scn = ctx.scenario
+        self.conflicting = np.zeros(len(self.names), bool)  # as of the latest decision
+        self.direction = scn.velocity / scn.speed
+        self.last_t = scn.start_s  # simulated time of the last step logged [s]
+
+    def log(self, trace: Trace) -> None:
+        """Log every step of ``trace``: in step order, as they happened, the guidance
+        update and the scene of a step, then the per-step topics of the whole batch."""
+        m, k0, every = trace.n, trace.k0, self.scene_every
+        if m == 0:
+            return
+        scenes = list(range(-k0 % every, m, every))
+        if trace.final and (not scenes or scenes[-1] != m - 1):
+            scenes.append(m - 1)
+        events = iter(trace.guidance)
+        ev = next(events, None)
+        for row in scenes:
+            while ev is not None and ev.k <= k0 + row:
+                self._log_guidance(ev)
+                ev = next(events, None)
+            t = float(trace.t[row])
+            scene, tf = self.scene.update(
+                t,
+                trace.own[row],
+                trace.targets[row],
+                trace.known[row],
+                self.conflicting,
+                self.direction,
+            )
+            ns = _ns(t)
+            self.ch_scene.log(scene, log_time=ns)
+            self.ch_tf.log(tf, log_time=ns)
+        while ev is not None:
+            self._log_guidance(ev)
+            ev = next(events, None)
+        self._drain(trace)
+        self.last_t = float(trace.t[m - 1])
+
+    def _log_guidance(self, ev: GuidanceEvent) -> None:
+        msg, conflicting = guidance_message(ev, self.names, self.mode)
+        self.conflicting[:] = False
+        self.conflicting[conflicting] = True
+        self.direction = ev.direction.copy()
+        self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
+
+    def _drain(self, trace: Trace) -> None:
+        m = trace.n
+        t = trace.t[:m]
+        own = trace.own[:m]
+        times = np.rint(t * 1e9).astype(np.int64).tolist()  # = _ns of each, vectorised
+        rows = OWN.empty(m)
+        rows["t"] = t
+        for j, f in enumerate(OWN.floats[1:]):
+            rows[f] = own[:, j]
+        _log_rows(self.ch_own.log, rows, times)
+        rows = CONTROL.empty(m)
+        cmd = trace.cmd[:m]  # commanded; achieved from the own state
+        for f, col in zip(
+            CONTROL.floats, (cmd[:, 0], own[:, 8], cmd[:, 1], own[:, 7]), strict=True
+        ):
+            rows[f] = col
+        _log_rows(self.ch_ctl.log, rows, times)
+        tm = trace.timing_ns[:m] / 1000.0
+        rows = TIMING.empty(m)
+        for j, p in enumerate(PHASES):
+            rows[f"{p}_us"] = tm[:, j]
+        rows["total_us"] = tm.sum(axis=1)
+        rows["late_us"] = trace.late_us[:m]
+        _log_rows(self.ch_tm.log, rows, times)
+        if not self.ch_tg:
+            return
+        # every target's conflict data and miss distance in one vectorised call each
+        # (each row is computed on its own: the same values as one target at a time)
+        tg = trace.targets[:m]  # (m, N, 6)
+        axes = self.ctx.semi_axes  # (N, 3)
+        r = own[:, None, :3] - tg[:, :, :3]
+        v = own[:, None, 3:6] - tg[:, :, 3:]
+        shape = r.shape[:2]
+        cd = guidance.conflicts(
+            r.reshape(-1, 3), v.reshape(-1, 3), np.broadcast_to(axes, r.shape).reshape(-1, 3)
+        )
+        cols = {f: getattr(cd, f).reshape(shape) for f in CONFLICT_FIELDS}
+        miss = guidance.miss_distance(own[:, None, :3], tg[:, :, :3], axes)  # (m, N)
+        for i, ch in enumerate(self.ch_tg):
+            rows = TARGET.empty(m)
+            for j, f in enumerate(("x", "y", "z", "vx", "vy", "vz")):
+                rows[f] = tg[:, i, j]
+            for f, name in CONFLICT_FIELDS.items():
+                rows[name] = cols[f][:, i]
+            rows["miss_distance_m"] = miss[:, i]
+            rows["known"] = trace.known[:m, i]
+            _log_rows(ch.log, rows, times)
+
+
+def _ns(t: float) -> int:
+    return round(t * 1e9)
+
+
+def _log_rows(log, rows: np.ndarray, times: list[int]) -> None:
+    """Log each row of a CDR batch as one message at its time."""
+    raw = rows.tobytes()
+    size = rows.itemsize
+    for j, ns in enumerate(times):
+        log(raw[j * size : (j + 1) * size], ns)
