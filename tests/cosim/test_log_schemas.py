@@ -476,6 +476,7 @@ def _write_old_format(new: pathlib.Path, old: pathlib.Path) -> None:
 
 
 def test_logs_before_the_rename_are_read_with_todays_names(runs, tmp_path):
+    import importlib.util
     import sys
 
     from cosim.analysis import analyze_log
@@ -498,12 +499,17 @@ def test_logs_before_the_rename_are_read_with_todays_names(runs, tmp_path):
     summaries = [json.loads(analyze_log(p)[1].to_json()) for p in (old, result.log)]
     assert summaries[0].pop("log") != summaries[1].pop("log")
     assert summaries[0] == summaries[1]
-    # compare_logs maps the old names too: old and new compare equal
-    sys.path.insert(0, str(ROOT / "benchmarks"))
+    # compare_logs maps the old names too: old and new compare equal (loaded from its
+    # file, sys.path as it was: benchmarks/ must not shadow the guidance package)
+    saved = list(sys.path)
     try:
-        import compare_logs
+        spec = importlib.util.spec_from_file_location(
+            "compare_logs", ROOT / "benchmarks" / "compare_logs.py"
+        )
+        compare_logs = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(compare_logs)
     finally:
-        sys.path.pop(0)
+        sys.path[:] = saved
     assert compare_logs.compare(old, result.log) == ([], 0)
     assert set(LEGACY_FIELDS) == {"V_H", "A", "B", "C"}
 
