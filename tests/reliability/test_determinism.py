@@ -5,8 +5,9 @@ Two runs in this process and one in a fresh ``cosim run`` process fly the same s
 and their MCAP files are compared message by message: every topic but ``/timing``
 (wall-clock microseconds) must hold the same bytes at the same log and publish times
 with the same sequence numbers, and the channels, schemas, metadata and attachments must
-be equal once the wall-clock fields are removed: ``provenance.started_utc``, and in the
-summary ``wall_time_s``, ``realtime_factor`` and ``log`` (the file name holds the UTC time).
+be equal once the wall-clock fields are removed: ``provenance.started_utc``,
+``run.finished_utc``, and in the summary ``wall_time_s``, ``realtime_factor`` and ``log``
+(the file name holds the UTC time).
 The scenario is named by the same path each time (it is recorded in the provenance).
 """
 
@@ -45,6 +46,7 @@ seed: 7
 WALL_TOPICS = {"/timing"}
 WALL_SUMMARY_KEYS = ("wall_time_s", "realtime_factor", "log")
 WALL_PROVENANCE_KEYS = ("started_utc",)
+WALL_RUN_KEYS = ("finished_utc",)
 
 
 def _summary(text: str) -> dict:
@@ -96,6 +98,9 @@ def log_content(path) -> dict:
                 fields = _provenance(fields)
             elif md.name == "run":
                 fields["summary"] = _summary(fields["summary"])
+                for key in WALL_RUN_KEYS:
+                    assert key in fields
+                    fields.pop(key)
             metadata[md.name] = fields
         attachments = {}
         for att in reader.iter_attachments():
