@@ -42,7 +42,7 @@ __all__ = [
 
 
 FIGURE_DPI = 120
-OWN_COLUMNS = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")  # the master's own
+OWN_COLUMNS = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "v_h")  # the master's own
 _OWN_COLOR = "tab:blue"
 _TARGET_COLORS = ("tab:red", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:olive")
 
