@@ -366,14 +366,6 @@
   - plant.max_substep_s = 0.01 s
   - ownship.tau_phi_s = 0.001 s
   - 0.0005 s
-- id: step_too_small_for_design
-  what: a step no tracker gains can be designed for
-  file: step_too_small_for_design.yaml
-  expect:
-  - step_too_small_for_design.yaml
-  - cannot design tracker gains
-  - simulation.step_s = 1e-06 s
-  - tracker.gains
 - id: start_inside_target
   what: the own UAV starts inside the target's ellipsoid
   file: start_inside_target.yaml

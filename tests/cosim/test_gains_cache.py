@@ -45,3 +45,26 @@ def test_a_damaged_entry_is_designed_again():
     entry.write_text("k_psi: [not, a, number\n")
     assert designed_gains(*args) == good
     assert "[not, a, number" not in entry.read_text()  # replaced by the new design
+
+
+def test_a_design_that_meets_no_floor_is_an_input_error(tmp_path, monkeypatch, capsys):
+    """Since the margins come from the frequency response, every lag and step of the
+    loader's range designs (a 1 us step included, which used to fail on round-off);
+    the error path stays: the message names the keys and the way out."""
+    import cosim.gains
+    from cosim.cli import main
+
+    def no_design(*args):
+        raise ValueError("heading loop: no LQR weight meets the floors")
+
+    cosim.gains.memo_designed_gains.cache_clear()
+    monkeypatch.setattr(cosim.gains, "memo_designed_gains", no_design)
+    scn = tmp_path / "s.yaml"
+    scn.write_text(
+        "name: s\nownship: {position_m: [0, 0, 1000], velocity_mps: [60, 0, 0]}\n"
+        "simulation: {step_s: 0.01, duration_s: 1}\n"
+    )
+    assert main(["run", str(scn), "--no-log"]) == 2
+    err = capsys.readouterr().err
+    assert "cannot design tracker gains" in err and "simulation.step_s = 0.01 s" in err
+    assert "tracker.gains" in err and "Traceback" not in err
