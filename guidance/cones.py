@@ -44,8 +44,10 @@ __all__ = [
     "cone_function",
     "cone_function_of",
     "cone_function_pairs",
+    "loop_maxima",
     "make_cones",
     "neighbours",
+    "one_loop",
 ]
 
 _EYE = np.eye(3)
@@ -94,6 +96,19 @@ def circle(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     for a in (phi, c, s):
         a.flags.writeable = False
     return phi, c, s
+
+
+@lru_cache(maxsize=16)
+def _trig_basis(m: int) -> np.ndarray:
+    """(6, m): 1, cos, sin, cos**2, sin**2, cos*sin of the m angles of `circle`."""
+    _, c, s = circle(m)
+    basis = np.stack([np.ones(m), c, s, c * c, s * s, c * s])
+    basis.flags.writeable = False
+    return basis
+
+
+def _dot(a, b) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 @lru_cache(maxsize=16)
@@ -203,6 +218,11 @@ class Curves:
         lower = None if self.branches == 1 else (np.arange(2) == 1)[None, :, None]
         return self._points(d, vt, cc, lower)
 
+    def sample_f(self, n: np.ndarray, m: int):
+        """`sample(m)` and f = u . n at the samples (-inf where not valid)."""
+        u, valid = self.sample(m)
+        return u, valid, np.where(valid, u @ n, -np.inf)
+
     def at(self, k: np.ndarray, branch: np.ndarray, phi: np.ndarray):
         """Points at arbitrary (k, branch, phi), arrays of shape (L,): u (L, 3), valid (L,)."""
         return self.along(k, branch)(phi)
@@ -234,8 +254,7 @@ class Curves:
         Returns k, branch, phi, f, u for the L maxima found (arrays of length L), and the
         samples u (K, B, m, 3), valid (K, B, m), f (K, B, m) (-inf where not valid).
         """
-        u, valid = self.sample(m)
-        f = np.where(valid, u @ n, -np.inf)
+        u, valid, f = self.sample_f(n, m)
         prv, nxt = neighbours(m)
         left, right = f[:, :, prv], f[:, :, nxt]
         k, b, i = np.nonzero(valid & (f >= left) & (f > right))
@@ -273,6 +292,27 @@ class Curves:
                 fc = np.where(ok, ff, 0.0)
                 fr = np.where(ok, ff3[2 * L :], 0.0)  # zero curvature: delta = 0
         return k, b, best_phi, best_f, best_u, (u, valid, f)
+
+    def peaks(self, n: np.ndarray, m: int):
+        """`maxima(n, m, 1)` when every curve is one loop (branches == 1), cheaper.
+
+        The same m samples, discrete local maxima and parabolic step (`loop_maxima`);
+        equal to rounding (checked against `maxima` in the tests). Returns k, branch,
+        phi, f (L,) and u (L, 3) as `maxima` does, without the samples.
+        """
+        if self.branches != 1:
+            raise ValueError("peaks needs every curve to be one loop (all targets slower)")
+        loops = zip(
+            self.c0s.tolist(),
+            self.e1s.tolist(),
+            self.e2s.tolist(),
+            self.cones.v_t.tolist(),
+            self.cc.tolist(),
+            strict=True,
+        )
+        k, phi, f, u = loop_maxima(list(loops), self.speed, n.tolist(), m)
+        k = np.array(k, dtype=np.intp)
+        return k, np.zeros_like(k), np.array(phi), np.array(f), np.array(u).reshape(-1, 3)
 
     def _refine(self, k, b, n, phi, fc, uc, fl, fr, h, rounds):
         """Bracketed refinement of maxima of u . n at phi (L,), neighbours at phi -+ h.
@@ -315,3 +355,101 @@ class Curves:
                 phi, fc, uc = keep(left_better, phi - h, fl, ul, phi, fc, uc)
                 phi, fc, uc = keep(right_better, phi + h, fr, ur, phi, fc, uc)
         return phi, fc, uc
+
+
+def one_loop(r: list[float], s: list[float], v_t: list[float], speed: float) -> tuple:
+    """The curve Gamma of one cone as plain floats: (c0, e1, e2, v_t, cc) of `Curves`.
+
+    The same operations as `make_cones` and `Curves` for one target (r, s, v_t lists of
+    3; s already inflated), about 50x cheaper than those numpy calls for one row.
+    """
+    q = [r[0] / s[0], r[1] / s[1], r[2] / s[2]]
+    nq = math.sqrt(_dot(q, q))
+    qh = [q[0] / nq, q[1] / nq, q[2] / nq]
+    sin_a = 1.0 / nq
+    cos_a = math.sqrt(max(0.0, (nq - 1.0) * (nq + 1.0))) / nq
+    mags = [abs(x) for x in qh]
+    j = mags.index(min(mags))  # the first smallest, as numpy.argmin
+    e1 = [-qh[j] * x for x in qh]  # a - (a . qh) qh with a the unit axis j
+    e1[j] += 1.0
+    ne = math.sqrt(_dot(e1, e1))
+    e1 = [x / ne for x in e1]
+    e2 = [
+        qh[1] * e1[2] - qh[2] * e1[1],
+        qh[2] * e1[0] - qh[0] * e1[2],
+        qh[0] * e1[1] - qh[1] * e1[0],
+    ]
+    c0 = [-cos_a * qh[i] * s[i] for i in range(3)]
+    e1s = [sin_a * e1[i] * s[i] for i in range(3)]
+    e2s = [sin_a * e2[i] * s[i] for i in range(3)]
+    return c0, e1s, e2s, list(v_t), speed * speed - _dot(v_t, v_t)
+
+
+def loop_maxima(loops: list[tuple], speed: float, n: list[float], m: int):
+    """Local maxima of u . n along closed curves (cc > 0), as `Curves.maxima(n, m, 1)`.
+
+    `loops` holds (c0, e1, e2, v_t, cc) per curve (plain floats, `one_loop`). Along a
+    curve, with the ray d(phi) = c0 + cos(phi) e1 + sin(phi) e2,
+
+        |d|**2 = a0 + a1 c + a2 s + a3 c**2 + a4 s**2 + a5 c s,
+        d . v_t = b0 + b1 c + b2 s,      d . n = n0 + n1 c + n2 s,
+
+    so rho and f = (v_t . n + rho d . n) / V at the m angles of `circle` come from three
+    rows of scalars per curve (one product with `_trig_basis`) instead of (m, 3)
+    points. Each discrete local maximum (f >= left neighbour, f > right) takes one
+    parabolic step through its neighbours, kept if better, evaluated in plain floats.
+
+    Returns lists k, phi, f and u (3 floats each) of the maxima found.
+    """
+    w = 1.0 / speed
+    rows = []
+    for c0, e1, e2, vt, _ in loops:
+        rows.append([_dot(c0, c0), 2.0 * _dot(c0, e1), 2.0 * _dot(c0, e2)])
+        rows[-1] += [_dot(e1, e1), _dot(e2, e2), 2.0 * _dot(e1, e2)]
+        rows.append([_dot(c0, vt), _dot(e1, vt), _dot(e2, vt), 0.0, 0.0, 0.0])
+        rows.append([w * _dot(c0, n), w * _dot(e1, n), w * _dot(e2, n), 0.0, 0.0, 0.0])
+    q = np.array(rows) @ _trig_basis(m)  # (3K, m): |d|**2, d . v_t, d . n / V
+    a, b, dn = q[0::3], q[1::3], q[2::3]
+    if len(loops) == 1:  # plain floats broadcast for free
+        cc, vn = loops[0][4], w * _dot(loops[0][3], n)
+    else:
+        cc = np.array([lp[4] for lp in loops])[:, None]
+        vn = np.array([w * _dot(lp[3], n) for lp in loops])[:, None]
+    sq = np.sqrt(b * b + a * cc)  # the roots of `Curves._points`, branch 0 (a, cc > 0)
+    rho = np.where(b <= 0.0, (sq - b) / a, cc / (b + sq))
+    f = rho * dn + vn  # (K, m)
+    prv, nxt = neighbours(m)
+    left, right = f[:, prv], f[:, nxt]
+    found = np.flatnonzero((f >= left) & (f > right)).tolist()  # flat: k * m + i
+    h = 2.0 * math.pi / m
+    ks, phis, fs, us = [], [], [], []
+    for j in found:
+        k, i = divmod(j, m)
+        fl, fc, fr = left.item(j), f.item(j), right.item(j)
+        c0, e1, e2, vt, ccf = loops[k]
+        phi = i * h
+        u = _point(c0, e1, e2, vt, ccf, speed, phi)  # the sample itself
+        den = fl - 2.0 * fc + fr
+        delta = 0.5 * (fl - fr) / den if den < 0.0 else 0.0
+        x = phi + (delta if abs(delta) <= 0.5 else 0.0) * h
+        ux = _point(c0, e1, e2, vt, ccf, speed, x)
+        fx = _dot(ux, n)
+        if fx > fc:
+            phi, fc, u = x, fx, ux
+        ks.append(k)
+        phis.append(phi)
+        fs.append(fc)
+        us.append(u)
+    return ks, phis, fs, us
+
+
+def _point(c0, e1, e2, vt, cc, V, phi) -> list[float]:
+    """`Curves._points` of branch 0 for one ray at phi, in plain floats."""
+    c, s = math.cos(phi), math.sin(phi)
+    d = [c0[0] + c * e1[0] + s * e2[0], c0[1] + c * e1[1] + s * e2[1]]
+    d.append(c0[2] + c * e1[2] + s * e2[2])
+    a, b = _dot(d, d), _dot(d, vt)
+    sq = math.sqrt(b * b + a * cc)
+    rho = (sq - b) / a if b <= 0.0 else cc / (b + sq)
+    w = 1.0 / V
+    return [(vt[0] + rho * d[0]) * w, (vt[1] + rho * d[1]) * w, (vt[2] + rho * d[2]) * w]

@@ -75,14 +75,16 @@ from guidance.cones import (
     circle,
     cone_function,
     cone_function_of,
+    loop_maxima,
     make_cones,
     neighbours,
+    one_loop,
 )
 from guidance.detection import conflicts_arrays
 from guidance.distance import closest_point
 from guidance.grazing import global_grazing_one, speed_grazing_maxima
 
-__all__ = ["Decision", "resolve"]
+__all__ = ["FAST_PATHS", "Decision", "resolve", "tie_rests_on_rounding"]
 
 FEASIBILITY_TOL = 1e-9  # rad (scaled-space angle, kappa / sin(alpha)) counted as grazing
 INFLATE = 1e-7  # resolution works on semi-axes this much larger (relative), so that a
@@ -90,6 +92,10 @@ INFLATE = 1e-7  # resolution works on semi-axes this much larger (relative), so 
 _TIE = 1e-9  # candidates this close in u . n are ties, broken towards `current`
 _ILLINOIS_STEPS = 4
 _ROUNDS = 1  # parabolic refinements of curve maxima (error in u . n about 1e-10)
+#: Exact mode takes its cheaper paths (`_exact_one` for one target in plain floats,
+#: `Curves.peaks` for the maxima of closed curves); False runs the reference numpy code
+#: they are tested against (tests/guidance/test_fast_paths.py). Same answers to rounding.
+FAST_PATHS = True
 
 
 @dataclass(frozen=True)
@@ -408,14 +414,61 @@ def _any_perpendicular(u: np.ndarray) -> np.ndarray:
 
 def _samples_for(S: np.ndarray) -> int:
     """Samples per curve: more for elongated ellipsoids (the curve's speed varies more)."""
-    ratio = max(max(row) / min(row) for row in S.tolist())
+    return _samples_for_rows(S.tolist())
+
+
+def _samples_for_rows(rows: list[list[float]]) -> int:
+    ratio = max(max(row) / min(row) for row in rows)
     m = 128
     while m < 1024 and m < 48.0 * ratio:
         m *= 2
     return m
 
 
-def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
+def _exact_one(r, V, n, vt, s, cur, considered, conflicting, t_entry) -> Decision | None:
+    """`_exact` for one considered target slower than the own UAV, in plain floats.
+
+    Its curve Gamma is one closed loop and each of its points grazes the only cone, so
+    step 1 of `_exact` always decides: the best local maximum of u . n along Gamma
+    (`loop_maxima`: the samples and parabolic step of `Curves.maxima`), ties within _TIE
+    going to the one closest to `current`. The same answer as `_exact` to rounding
+    (tests/guidance/test_fast_paths.py); None when no discrete maximum exists (f
+    constant along Gamma) or when the tie-break between its maxima rests on rounding
+    (`tie_rests_on_rounding`), left to the reference code.
+    """
+    loop = one_loop(r, [x * (1.0 + INFLATE) for x in s], vt, V)
+    nl, cl = n.tolist(), cur.tolist()
+    M = _samples_for_rows([s])
+    _, _, _, us = loop_maxima([loop], V, nl, M)
+    if not us:
+        return None
+    if len(us) == 1:
+        uu = np.array(us[0])
+    else:
+        if tie_rests_on_rounding(us, nl, cl):
+            return None
+        f = [u[0] * nl[0] + u[1] * nl[1] + u[2] * nl[2] for u in us]
+        top = max(f) - _TIE
+        tied = [i for i, fi in enumerate(f) if fi >= top]  # pick_closest, in plain floats
+        close = [us[i][0] * cl[0] + us[i][1] * cl[1] + us[i][2] * cl[2] for i in tied]
+        uu = np.array(us[tied[close.index(max(close))]])
+    return Decision(
+        uu,
+        "avoiding",
+        "exact",
+        conflicting,
+        t_entry,
+        considered=considered,
+        active=considered,
+        clears=True,
+        turn_rad=angle_between(n, uu),
+        reason=f"single-cone optimum of target {considered[0]}",
+    )
+
+
+def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=None) -> Decision:
+    """Exact mode (module notes); `fast` (default FAST_PATHS) allows the cheaper paths."""
+    fast = FAST_PATHS if fast is None else fast
     k_all = r.shape[0]
     rel = np.arange(k_all)
     rc, VTc, Sc = r, VT, S  # the considered targets
@@ -427,6 +480,15 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
             rel = near.nonzero()[0]
             rc, VTc, Sc = r[rel], VT[rel], S[rel]
     considered = tuple(rel.tolist())
+    if fast and len(considered) == 1:
+        vt = VTc[0].tolist()
+        if V * V - (vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]) > 0.0:  # a slower target
+            one = _exact_one(
+                rc[0].tolist(), V, n, vt, Sc[0].tolist(), cur, considered, conflicting, t_entry
+            )
+            if one is not None:
+                return one
+            return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=False)
     cones = make_cones(rc, Sc * (1.0 + INFLATE), VTc)
     curves = Curves(cones, V)
     M = _samples_for(Sc)
@@ -442,6 +504,8 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     def decide(U, kap, own, other):
         # verified against every considered cone (inflated), and the others cannot be
         # reached within the look-ahead: the direction clears every target
+        if fast and U.shape[0] > 1 and tie_rests_on_rounding(U.tolist(), n.tolist(), cur.tolist()):
+            return None  # the reference's candidates decide, to the bit
         i = pick_closest(U, n, cur)
         uu = U[i]
         act = {int(rel[own[i]])}
@@ -464,19 +528,22 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
 
     # 1. local maxima of u . n along every curve; if the best feasible one is the best of
     #    all curves, nothing on the boundary of the feasible set can beat it.
-    k, _, _, fmax, umax, (u, valid, f) = curves.maxima(n, M, _ROUNDS)
+    if fast and curves.branches == 1:  # the same maxima, without the samples
+        k, _, _, fmax, umax = curves.peaks(n, M)
+    else:
+        k, _, _, fmax, umax, _ = curves.maxima(n, M, _ROUNDS)
     ok, kap_max = verify(umax, k)
     best_f = float(fmax[ok].max()) if ok.any() else -math.inf
     if ok.any() and best_f >= float(fmax.max()) - 1e-12:
-        if ok.all():
-            return decide(umax, kap_max, k, np.full(ok.size, -1))
         sel = ok.nonzero()[0]
-        return decide(umax[sel], kap_max[sel], k[sel], np.full(sel.size, -1))
+        dec = decide(umax[sel], kap_max[sel], k[sel], np.full(sel.size, -1))
+        return dec or _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=False)
 
     # 2. vertices: kappa_j changes sign between neighbouring samples of curve k. Each
     #    vertex lies on both curves; it is looked for on curve min(k, j) only, and only in
     #    cells where f could exceed the best feasible maximum (endpoints plus a curvature
     #    allowance from second differences).
+    u, valid, f = curves.sample_f(n, M)
     kap = cone_function(cones, V * u)  # (K, B, M, K)
     own = np.arange(K)
     kap[own, :, :, own] = 0.0
@@ -517,10 +584,13 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
         okc, kapc = verify(U, CK)
         if okc.any():
             sel = np.flatnonzero(okc)
-            return decide(U[sel], kapc[sel], CK[sel], CJ[sel])
+            dec = decide(U[sel], kapc[sel], CK[sel], CJ[sel])
+            return dec or _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=False)
 
     # 3. No direction clears every whole cone: test the conflicts within the look-ahead
     #    only, over the candidates, all curve samples and a fixed set of probe directions.
+    if fast:  # rare: the reference code, so that its candidates are the pool's, to the bit
+        return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=False)
     pool = np.concatenate([U, u[valid], _fibonacci(256), n[None, :]])
     clear = ~conflicts_many(pool, V, r, VT, m, look).any(axis=1)
     if clear.any():
@@ -591,6 +661,30 @@ def _illinois(curves: Curves, k, b, j, ia, ib, kap, u, h, V):
         gb = np.where(ok, gx, gb)
         ub = np.where(ok[:, None], ux, ub)
     return ua, ub
+
+
+def tie_rests_on_rounding(U: list[list[float]], n: list[float], cur: list[float]) -> bool:
+    """Whether `pick_closest` over the rows U could change with rounding of U.
+
+    True when some u . n lies within 1e-12 of the tie threshold (best - _TIE), or when
+    the two best u . cur among the tied rows are within 1e-12 (a symmetric encounter:
+    up or down, left or right, is then decided by the last bits). The cheaper paths
+    hand such calls to the reference code, whose choice they would otherwise not
+    reproduce.
+    """
+    f = [u[0] * n[0] + u[1] * n[1] + u[2] * n[2] for u in U]
+    top = max(f) - _TIE
+    if any(abs(fi - top) <= 1e-12 for fi in f):
+        return True
+    close = sorted(
+        (
+            U[i][0] * cur[0] + U[i][1] * cur[1] + U[i][2] * cur[2]
+            for i, fi in enumerate(f)
+            if fi >= top
+        ),
+        reverse=True,
+    )
+    return len(close) > 1 and close[0] - close[1] <= 1e-12
 
 
 def pick_closest(U: np.ndarray, n: np.ndarray, cur: np.ndarray) -> int:
