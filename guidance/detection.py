@@ -37,7 +37,7 @@ import numpy as np
 
 from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector
 
-__all__ = ["ConflictArrays", "ConflictData", "conflict", "conflicts"]
+__all__ = ["ConflictArrays", "ConflictData", "conflict", "conflict_fields", "conflicts"]
 
 _ROUNDING = 8.0 * float(np.finfo(float).eps)
 _FEW = 8  # up to this many targets, `conflicts_arrays` computes in plain floats
@@ -131,11 +131,13 @@ def conflict(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictData
     v = as_vector(v, "v")
     s = as_semi_axes(semi_axes)
     look = as_positive_scalar(look_ahead_s, "look_ahead_s", allow_inf=True)
-    return ConflictData(*_one(r.tolist(), v.tolist(), (1.0 / (s * s)).tolist(), look))
+    return ConflictData(*conflict_fields(r.tolist(), v.tolist(), (1.0 / (s * s)).tolist(), look))
 
 
-def _one(r: list[float], v: list[float], m: list[float], look: float) -> tuple:
-    """The fields of `ConflictData` for one target in plain floats; m is 1/s**2."""
+def conflict_fields(r: list[float], v: list[float], m: list[float], look: float) -> tuple:
+    """The fields of `ConflictData` for one target in plain floats; m is 1/s**2.
+
+    The same operations as `conflicts_arrays`, so the same bits."""
     rx, ry, rz = r
     vx, vy, vz = v
     ia, ib, ic = m
@@ -186,13 +188,15 @@ def conflicts_arrays(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -
     bit-identical results. The caller ignores floating-point warnings (np.errstate): the
     special values of A == 0 and D < 0 are replaced below.
 
-    A few targets go through `_one` in plain floats (the same operations, a fraction of
+    A few targets go through `conflict_fields` in plain floats (the same operations, a fraction of
     the numpy calls' overhead); many at once through numpy.
     """
     if 0 < r.shape[0] <= _FEW:
         ml = m.tolist()
         ms = [ml] * r.shape[0] if m.ndim == 1 else ml
-        rows = zip(*map(_one, r.tolist(), v.tolist(), ms, [look] * r.shape[0]), strict=True)
+        rows = zip(
+            *map(conflict_fields, r.tolist(), v.tolist(), ms, [look] * r.shape[0]), strict=True
+        )
         return ConflictArrays(*(np.array(col) for col in rows))
     vm = v * v * m  # (vx * vx) * ia, ... as in `conflict`
     rm = v * r * m

@@ -80,7 +80,7 @@ from guidance.cones import (
     neighbours,
     one_loop,
 )
-from guidance.detection import conflicts_arrays
+from guidance.detection import conflict_fields, conflicts_arrays
 from guidance.distance import closest_point
 from guidance.grazing import global_grazing_one, speed_grazing_maxima
 
@@ -96,6 +96,7 @@ _ROUNDS = 1  # parabolic refinements of curve maxima (error in u . n about 1e-10
 #: `Curves.peaks` for the maxima of closed curves); False runs the reference numpy code
 #: they are tested against (tests/guidance/test_fast_paths.py). Same answers to rounding.
 FAST_PATHS = True
+_FEW_TARGETS = 8  # up to this many, exact mode starts in plain floats (`_few_exact`)
 
 
 @dataclass(frozen=True)
@@ -246,6 +247,10 @@ def resolve(
 
 
 def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin) -> Decision:
+    if FAST_PATHS and mode == "exact" and 0 < P.shape[0] <= _FEW_TARGETS:
+        dec = _few_exact(p, V, n, P, VT, S, look, cur)
+        if dec is not None:
+            return dec
     r = p - P
     m = 1.0 / (S * S)
     cd = conflicts_arrays(r, V * n - VT, m, look)
@@ -264,6 +269,45 @@ def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin) -> De
     if mode == "paper":
         return _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry)
     return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry)
+
+
+def _few_exact(p, V, n, P, VT, S, look, cur) -> Decision | None:
+    """`_resolve` in exact mode for a few targets, all outside their margins: its steps
+    up to `_exact` in plain floats (the same operations, elementwise, so the same bits:
+    tests/guidance/test_fast_paths.py). None when the own UAV is inside a margin (the
+    general code decides)."""
+    pl, nl = p.tolist(), n.tolist()
+    Pl, VTl, Sl = P.tolist(), VT.tolist(), S.tolist()
+    rl = [[pl[0] - q[0], pl[1] - q[1], pl[2] - q[2]] for q in Pl]
+    vl = [[V * nl[0] - w[0], V * nl[1] - w[1], V * nl[2] - w[2]] for w in VTl]
+    ml = [[1.0 / (a[0] * a[0]), 1.0 / (a[1] * a[1]), 1.0 / (a[2] * a[2])] for a in Sl]
+    fields = [conflict_fields(*x, look) for x in zip(rl, vl, ml, strict=True)]
+    if any(c[5] for c in fields):  # inside a margin: _recover or _escape
+        return None
+    # t_entry where the line leaves the region in the future, as in `_resolve`
+    t_entry = np.array([c[7] if c[8] > 0.0 else math.nan for c in fields])
+    hit = [i for i, c in enumerate(fields) if c[6]]
+    if not hit:
+        return Decision(n, "clear", "exact", (), t_entry, reason="nominal direction conflict-free")
+    conflicting = tuple(sorted(hit, key=lambda i: fields[i][7]))  # stable, as argsort's
+    if len(Pl) == 1:  # the usual pairwise case: no arrays at all up to the answer
+        dec = _one_target(rl[0], V, n, VTl[0], Sl[0], look, cur, conflicting, t_entry)
+        if dec is not None:
+            return dec
+    r = p - P
+    return _exact(r, V, n, VT, S, 1.0 / (S * S), look, cur, conflicting, t_entry)
+
+
+def _one_target(r, V, n, vt, s, look, cur, conflicting, t_entry) -> Decision | None:
+    """`_exact`'s look-ahead test and `_exact_one` for one target (lists of 3 floats)."""
+    if math.isfinite(look):
+        gap = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - max(s)
+        reach = (V + math.sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2])) * look
+        if not gap <= reach:  # out of reach: _exact considers no target
+            return None
+    if not V * V - (vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]) > 0.0:
+        return None  # a faster target: two branches
+    return _exact_one(r, V, n, vt, s, cur, (0,), conflicting, t_entry)
 
 
 def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, inside, rho):
