@@ -85,6 +85,9 @@ def as_semi_axes(x, name: str = "semi_axes", shape: tuple[int, ...] | None = Non
         x0, x1, x2 = a.tolist()
         if 0.0 < x0 < math.inf and 0.0 < x1 < math.inf and 0.0 < x2 < math.inf:
             return a
+    elif a.size <= 24:  # a few rows: plain floats beat three numpy calls (nan fails)
+        if all(0.0 < x < math.inf for x in a.ravel().tolist()):
+            return a
     elif ((a > 0.0) & (a < math.inf)).all():  # the usual case in one pass (nan fails)
         return a
     _check_finite(a, name)

@@ -428,14 +428,15 @@ def loop_maxima(loops: list[tuple], speed: float, n: list[float], m: int):
         fl, fc, fr = left.item(j), f.item(j), right.item(j)
         c0, e1, e2, vt, ccf = loops[k]
         phi = i * h
-        u = _point(c0, e1, e2, vt, ccf, speed, phi)  # the sample itself
         den = fl - 2.0 * fc + fr
         delta = 0.5 * (fl - fr) / den if den < 0.0 else 0.0
         x = phi + (delta if abs(delta) <= 0.5 else 0.0) * h
-        ux = _point(c0, e1, e2, vt, ccf, speed, x)
-        fx = _dot(ux, n)
+        u = _point(c0, e1, e2, vt, ccf, speed, x)
+        fx = _dot(u, n)
         if fx > fc:
-            phi, fc, u = x, fx, ux
+            phi, fc = x, fx
+        else:  # the sample itself
+            u = _point(c0, e1, e2, vt, ccf, speed, phi)
         ks.append(k)
         phis.append(phi)
         fs.append(fc)

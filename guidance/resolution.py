@@ -241,16 +241,16 @@ def resolve(
     S = S * fm
     if S.ndim == 1:
         S = np.repeat(S[None, :], k_all, axis=0)
+    if FAST_PATHS and mode == "exact" and 0 < k_all <= _FEW_TARGETS:
+        dec = _few_exact(p, V, n, P, VT, S, look, cur)  # enters np.errstate where it needs
+        if dec is not None:
+            return dec
     # the helpers below mask the special values they create (0/0, inf - inf) themselves
     with np.errstate(all="ignore"):
         return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, fm)
 
 
 def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin) -> Decision:
-    if FAST_PATHS and mode == "exact" and 0 < P.shape[0] <= _FEW_TARGETS:
-        dec = _few_exact(p, V, n, P, VT, S, look, cur)
-        if dec is not None:
-            return dec
     r = p - P
     m = 1.0 / (S * S)
     cd = conflicts_arrays(r, V * n - VT, m, look)
@@ -275,9 +275,12 @@ def _few_exact(p, V, n, P, VT, S, look, cur) -> Decision | None:
     """`_resolve` in exact mode for a few targets, all outside their margins: its steps
     up to `_exact` in plain floats (the same operations, elementwise, so the same bits:
     tests/guidance/test_fast_paths.py). None when the own UAV is inside a margin (the
-    general code decides)."""
+    general code decides). Plain floats raise no numpy warnings: only the call of
+    `_exact` needs `resolve`'s np.errstate."""
     pl, nl = p.tolist(), n.tolist()
     Pl, VTl, Sl = P.tolist(), VT.tolist(), S.tolist()
+    if min(min(a) for a in Sl) < 1e-100:  # 1 / s**2 would overflow a Python float
+        return None
     rl = [[pl[0] - q[0], pl[1] - q[1], pl[2] - q[2]] for q in Pl]
     vl = [[V * nl[0] - w[0], V * nl[1] - w[1], V * nl[2] - w[2]] for w in VTl]
     ml = [[1.0 / (a[0] * a[0]), 1.0 / (a[1] * a[1]), 1.0 / (a[2] * a[2])] for a in Sl]
@@ -294,8 +297,8 @@ def _few_exact(p, V, n, P, VT, S, look, cur) -> Decision | None:
         dec = _one_target(rl[0], V, n, VTl[0], Sl[0], look, cur, conflicting, t_entry)
         if dec is not None:
             return dec
-    r = p - P
-    return _exact(r, V, n, VT, S, 1.0 / (S * S), look, cur, conflicting, t_entry)
+    with np.errstate(all="ignore"):  # as in `resolve`
+        return _exact(p - P, V, n, VT, S, 1.0 / (S * S), look, cur, conflicting, t_entry)
 
 
 def _one_target(r, V, n, vt, s, look, cur, conflicting, t_entry) -> Decision | None:
