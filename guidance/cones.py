@@ -111,6 +111,17 @@ def _dot(a, b) -> float:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
+@lru_cache(maxsize=64)
+def _cyclic_neighbours(k: int, m: int) -> tuple[np.ndarray, np.ndarray]:
+    """`neighbours` of k curves of m samples each, laid end to end (flat indices)."""
+    prv, nxt = neighbours(m)
+    base = (np.arange(k) * m)[:, None]
+    prv, nxt = (base + prv).ravel(), (base + nxt).ravel()
+    prv.flags.writeable = False
+    nxt.flags.writeable = False
+    return prv, nxt
+
+
 @lru_cache(maxsize=16)
 def neighbours(m: int) -> tuple[np.ndarray, np.ndarray]:
     """Indices of the previous and the next of m cyclic samples."""
@@ -402,30 +413,31 @@ def loop_maxima(loops: list[tuple], speed: float, n: list[float], m: int):
     Returns lists k, phi, f and u (3 floats each) of the maxima found.
     """
     w = 1.0 / speed
-    rows = []
-    for c0, e1, e2, vt, _ in loops:
-        rows.append([_dot(c0, c0), 2.0 * _dot(c0, e1), 2.0 * _dot(c0, e2)])
-        rows[-1] += [_dot(e1, e1), _dot(e2, e2), 2.0 * _dot(e1, e2)]
-        rows.append([_dot(c0, vt), _dot(e1, vt), _dot(e2, vt), 0.0, 0.0, 0.0])
-        rows.append([w * _dot(c0, n), w * _dot(e1, n), w * _dot(e2, n), 0.0, 0.0, 0.0])
-    q = np.array(rows) @ _trig_basis(m)  # (3K, m): |d|**2, d . v_t, d . n / V
-    a, b, dn = q[0::3], q[1::3], q[2::3]
-    if len(loops) == 1:  # plain floats broadcast for free
+    K = len(loops)
+    rows = [[] for _ in range(3 * K)]  # |d|**2 rows, then d . v_t rows, then d . n / V
+    for k, (c0, e1, e2, vt, _) in enumerate(loops):
+        rows[k] = [_dot(c0, c0), 2.0 * _dot(c0, e1), 2.0 * _dot(c0, e2)]
+        rows[k] += [_dot(e1, e1), _dot(e2, e2), 2.0 * _dot(e1, e2)]
+        rows[K + k] = [_dot(c0, vt), _dot(e1, vt), _dot(e2, vt), 0.0, 0.0, 0.0]
+        rows[2 * K + k] = [w * _dot(c0, n), w * _dot(e1, n), w * _dot(e2, n), 0.0, 0.0, 0.0]
+    q = np.array(rows) @ _trig_basis(m)  # (3K, m)
+    a, b, dn = q[:K], q[K : 2 * K], q[2 * K :]
+    if K == 1:  # plain floats broadcast for free
         cc, vn = loops[0][4], w * _dot(loops[0][3], n)
     else:
         cc = np.array([lp[4] for lp in loops])[:, None]
         vn = np.array([w * _dot(lp[3], n) for lp in loops])[:, None]
     sq = np.sqrt(b * b + a * cc)  # the roots of `Curves._points`, branch 0 (a, cc > 0)
     rho = np.where(b <= 0.0, (sq - b) / a, cc / (b + sq))
-    f = rho * dn + vn  # (K, m)
-    prv, nxt = neighbours(m)
-    left, right = f[:, prv], f[:, nxt]
-    found = np.flatnonzero((f >= left) & (f > right)).tolist()  # flat: k * m + i
+    f = (rho * dn + vn).ravel()  # curve k at [k m, (k + 1) m)
+    prv, nxt = _cyclic_neighbours(K, m)
+    gt = f > f[nxt]  # f[i] > f[i + 1]; and f[i] >= f[i - 1] is "not gt[i - 1]"
+    found = np.flatnonzero(gt > gt[prv]).tolist()
     h = 2.0 * math.pi / m
     ks, phis, fs, us = [], [], [], []
     for j in found:
         k, i = divmod(j, m)
-        fl, fc, fr = left.item(j), f.item(j), right.item(j)
+        fl, fc, fr = f.item(prv.item(j)), f.item(j), f.item(nxt.item(j))
         c0, e1, e2, vt, ccf = loops[k]
         phi = i * h
         den = fl - 2.0 * fc + fr

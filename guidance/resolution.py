@@ -711,27 +711,22 @@ def _illinois(curves: Curves, k, b, j, ia, ib, kap, u, h, V):
 
 
 def tie_rests_on_rounding(U: list[list[float]], n: list[float], cur: list[float]) -> bool:
-    """Whether `pick_closest` over the rows U could change with rounding of U.
+    """Whether `pick_closest` over the rows U could pick a different direction under
+    rounding of U (a symmetric encounter: up or down, left or right, decided by the last
+    bits).
 
-    True when some u . n lies within 1e-12 of the tie threshold (best - _TIE), or when
-    the two best u . cur among the tied rows are within 1e-12 (a symmetric encounter:
-    up or down, left or right, is then decided by the last bits). The cheaper paths
-    hand such calls to the reference code, whose choice they would otherwise not
-    reproduce.
+    A row could win if its u . n is within 1e-12 of the tie threshold (best - _TIE) or
+    above, and its u . cur within 1e-12 of the best u . cur among the rows surely tied;
+    True when such rows are more than 1e-9 apart. The cheaper paths hand such calls to
+    the reference code, whose choice they would otherwise not reproduce.
     """
+    eps = 1e-12
     f = [u[0] * n[0] + u[1] * n[1] + u[2] * n[2] for u in U]
+    c = [u[0] * cur[0] + u[1] * cur[1] + u[2] * cur[2] for u in U]
     top = max(f) - _TIE
-    if any(abs(fi - top) <= 1e-12 for fi in f):
-        return True
-    close = sorted(
-        (
-            U[i][0] * cur[0] + U[i][1] * cur[1] + U[i][2] * cur[2]
-            for i, fi in enumerate(f)
-            if fi >= top
-        ),
-        reverse=True,
-    )
-    return len(close) > 1 and close[0] - close[1] <= 1e-12
+    best = max(ci for fi, ci in zip(f, c, strict=True) if fi >= top + eps)
+    can = [U[i] for i in range(len(U)) if f[i] >= top - eps and c[i] >= best - eps]
+    return any(max(abs(a - b) for a, b in zip(u, can[0], strict=True)) > 1e-9 for u in can)
 
 
 def pick_closest(U: np.ndarray, n: np.ndarray, cur: np.ndarray) -> int:
