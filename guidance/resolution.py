@@ -486,9 +486,12 @@ def _exact_one(r, V, n, vt, s, cur, considered, conflicting, t_entry) -> Decisio
     loop = one_loop(r, [x * (1.0 + INFLATE) for x in s], vt, V)
     nl, cl = n.tolist(), cur.tolist()
     M = _samples_for_rows([s])
-    _, _, _, us = loop_maxima([loop], V, nl, M)
+    _, _, fs, us = loop_maxima([loop], V, nl, M)
     if not us:
         return None
+    if len(us) > 1:  # maxima that cannot tie with the best (fs is u . n to rounding)
+        low = max(fs) - _TIE - 1e-9
+        us = [u for u, fi in zip(us, fs, strict=True) if fi >= low]
     if len(us) == 1:
         uu = np.array(us[0])
     else:
