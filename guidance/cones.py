@@ -405,29 +405,35 @@ def loop_maxima(loops: list[tuple], speed: float, n: list[float], m: int):
         |d|**2 = a0 + a1 c + a2 s + a3 c**2 + a4 s**2 + a5 c s,
         d . v_t = b0 + b1 c + b2 s,      d . n = n0 + n1 c + n2 s,
 
-    so rho and f = (v_t . n + rho d . n) / V at the m angles of `circle` come from three
-    rows of scalars per curve (one product with `_trig_basis`) instead of (m, 3)
-    points. Each discrete local maximum (f >= left neighbour, f > right) takes one
-    parabolic step through its neighbours, kept if better, evaluated in plain floats.
+    and so is the discriminant (d . v_t)**2 + |d|**2 cc: rho and f = (v_t . n + rho d . n)
+    / V at the m angles of `circle` come from four rows of scalars per curve (one
+    product with `_trig_basis`) instead of (m, 3) points. Each discrete local maximum
+    (f >= left neighbour, f > right) takes one parabolic step through its neighbours,
+    kept if better, evaluated in plain floats.
 
     Returns lists k, phi, f and u (3 floats each) of the maxima found.
     """
     w = 1.0 / speed
     K = len(loops)
-    rows = [[] for _ in range(3 * K)]  # |d|**2 rows, then d . v_t rows, then d . n / V
-    for k, (c0, e1, e2, vt, _) in enumerate(loops):
-        rows[k] = [_dot(c0, c0), 2.0 * _dot(c0, e1), 2.0 * _dot(c0, e2)]
-        rows[k] += [_dot(e1, e1), _dot(e2, e2), 2.0 * _dot(e1, e2)]
-        rows[K + k] = [_dot(c0, vt), _dot(e1, vt), _dot(e2, vt), 0.0, 0.0, 0.0]
+    rows = [[] for _ in range(4 * K)]  # per curve: |d|**2, d . v_t, d . n / V, disc
+    for k, (c0, e1, e2, vt, cc) in enumerate(loops):
+        a = [_dot(c0, c0), 2.0 * _dot(c0, e1), 2.0 * _dot(c0, e2)]
+        a += [_dot(e1, e1), _dot(e2, e2), 2.0 * _dot(e1, e2)]
+        b0, b1, b2 = _dot(c0, vt), _dot(e1, vt), _dot(e2, vt)
+        rows[k] = a
+        rows[K + k] = [b0, b1, b2, 0.0, 0.0, 0.0]
         rows[2 * K + k] = [w * _dot(c0, n), w * _dot(e1, n), w * _dot(e2, n), 0.0, 0.0, 0.0]
-    q = np.array(rows) @ _trig_basis(m)  # (3K, m)
-    a, b, dn = q[:K], q[K : 2 * K], q[2 * K :]
+        # disc = (d . v_t)**2 + |d|**2 cc is in the same basis
+        bb = [b0 * b0, 2.0 * b0 * b1, 2.0 * b0 * b2, b1 * b1, b2 * b2, 2.0 * b1 * b2]
+        rows[3 * K + k] = [x + y * cc for x, y in zip(bb, a, strict=True)]
+    q = np.array(rows) @ _trig_basis(m)  # (4K, m)
+    a, b, dn, disc = q[:K], q[K : 2 * K], q[2 * K : 3 * K], q[3 * K :]
     if K == 1:  # plain floats broadcast for free
         cc, vn = loops[0][4], w * _dot(loops[0][3], n)
     else:
         cc = np.array([lp[4] for lp in loops])[:, None]
         vn = np.array([w * _dot(lp[3], n) for lp in loops])[:, None]
-    sq = np.sqrt(b * b + a * cc)  # the roots of `Curves._points`, branch 0 (a, cc > 0)
+    sq = np.sqrt(disc)  # the roots of `Curves._points`, branch 0 (a, cc > 0)
     rho = np.where(b <= 0.0, (sq - b) / a, cc / (b + sq))
     f = (rho * dn + vn).ravel()  # curve k at [k m, (k + 1) m)
     prv, nxt = _cyclic_neighbours(K, m)
