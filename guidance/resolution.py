@@ -166,7 +166,10 @@ def _cross(a, b) -> list[float]:
 
 def angle_between(a: np.ndarray, b: np.ndarray) -> float:
     """Angle between two vectors, rad (accurate for small and large angles)."""
-    al, bl = a.tolist(), b.tolist()
+    return _angle(a.tolist(), b.tolist())
+
+
+def _angle(al: list[float], bl: list[float]) -> float:
     return math.atan2(math.hypot(*_cross(al, bl)), al[0] * bl[0] + al[1] * bl[1] + al[2] * bl[2])
 
 
@@ -493,7 +496,7 @@ def _exact_one(r, V, n, vt, s, cur, considered, conflicting, t_entry) -> Decisio
         low = max(fs) - _TIE - 1e-9
         us = [u for u, fi in zip(us, fs, strict=True) if fi >= low]
     if len(us) == 1:
-        uu = np.array(us[0])
+        best = us[0]
     else:
         if tie_rests_on_rounding(us, nl, cl):
             return None
@@ -501,9 +504,9 @@ def _exact_one(r, V, n, vt, s, cur, considered, conflicting, t_entry) -> Decisio
         top = max(f) - _TIE
         tied = [i for i, fi in enumerate(f) if fi >= top]  # pick_closest, in plain floats
         close = [us[i][0] * cl[0] + us[i][1] * cl[1] + us[i][2] * cl[2] for i in tied]
-        uu = np.array(us[tied[close.index(max(close))]])
+        best = us[tied[close.index(max(close))]]
     return Decision(
-        uu,
+        np.array(best),
         "avoiding",
         "exact",
         conflicting,
@@ -511,7 +514,7 @@ def _exact_one(r, V, n, vt, s, cur, considered, conflicting, t_entry) -> Decisio
         considered=considered,
         active=considered,
         clears=True,
-        turn_rad=angle_between(n, uu),
+        turn_rad=_angle(nl, best),
         reason=f"single-cone optimum of target {considered[0]}",
     )
 
