@@ -229,11 +229,6 @@ class Curves:
         lower = None if self.branches == 1 else (np.arange(2) == 1)[None, :, None]
         return self._points(d, vt, cc, lower)
 
-    def sample_f(self, n: np.ndarray, m: int):
-        """`sample(m)` and f = u . n at the samples (-inf where not valid)."""
-        u, valid = self.sample(m)
-        return u, valid, np.where(valid, u @ n, -np.inf)
-
     def at(self, k: np.ndarray, branch: np.ndarray, phi: np.ndarray):
         """Points at arbitrary (k, branch, phi), arrays of shape (L,): u (L, 3), valid (L,)."""
         return self.along(k, branch)(phi)
@@ -265,7 +260,8 @@ class Curves:
         Returns k, branch, phi, f, u for the L maxima found (arrays of length L), and the
         samples u (K, B, m, 3), valid (K, B, m), f (K, B, m) (-inf where not valid).
         """
-        u, valid, f = self.sample_f(n, m)
+        u, valid = self.sample(m)
+        f = np.where(valid, u @ n, -np.inf)
         prv, nxt = neighbours(m)
         left, right = f[:, :, prv], f[:, :, nxt]
         k, b, i = np.nonzero(valid & (f >= left) & (f > right))
@@ -303,27 +299,6 @@ class Curves:
                 fc = np.where(ok, ff, 0.0)
                 fr = np.where(ok, ff3[2 * L :], 0.0)  # zero curvature: delta = 0
         return k, b, best_phi, best_f, best_u, (u, valid, f)
-
-    def peaks(self, n: np.ndarray, m: int):
-        """`maxima(n, m, 1)` when every curve is one loop (branches == 1), cheaper.
-
-        The same m samples, discrete local maxima and parabolic step (`loop_maxima`);
-        equal to rounding (checked against `maxima` in the tests). Returns k, branch,
-        phi, f (L,) and u (L, 3) as `maxima` does, without the samples.
-        """
-        if self.branches != 1:
-            raise ValueError("peaks needs every curve to be one loop (all targets slower)")
-        loops = zip(
-            self.c0s.tolist(),
-            self.e1s.tolist(),
-            self.e2s.tolist(),
-            self.cones.v_t.tolist(),
-            self.cc.tolist(),
-            strict=True,
-        )
-        k, phi, f, u = loop_maxima(list(loops), self.speed, n.tolist(), m)
-        k = np.array(k, dtype=np.intp)
-        return k, np.zeros_like(k), np.array(phi), np.array(f), np.array(u).reshape(-1, 3)
 
     def _refine(self, k, b, n, phi, fc, uc, fl, fr, h, rounds):
         """Bracketed refinement of maxima of u . n at phi (L,), neighbours at phi -+ h.
@@ -434,7 +409,12 @@ def loop_maxima(loops: list[tuple], speed: float, n: list[float], m: int):
         cc = np.array([lp[4] for lp in loops])[:, None]
         vn = np.array([w * _dot(lp[3], n) for lp in loops])[:, None]
     sq = np.sqrt(disc)  # the roots of `Curves._points`, branch 0 (a, cc > 0)
-    rho = np.where(b <= 0.0, (sq - b) / a, cc / (b + sq))
+    if all(lp[4] >= _dot(lp[3], lp[3]) for lp in loops):  # |v_t|**2 <= V**2 / 2
+        # then a cc >= (d . v_t)**2, sq >= sqrt(2) |b|: b + sq cancels a factor 2.4 at
+        # most, and one form serves every sample (a few ulps, as the two forms below)
+        rho = cc / (b + sq)
+    else:
+        rho = np.where(b <= 0.0, (sq - b) / a, cc / (b + sq))
     f = (rho * dn + vn).ravel()  # curve k at [k m, (k + 1) m)
     prv, nxt = _cyclic_neighbours(K, m)
     gt = f > f[nxt]  # f[i] > f[i + 1]; and f[i] >= f[i - 1] is "not gt[i - 1]"

@@ -92,9 +92,10 @@ INFLATE = 1e-7  # resolution works on semi-axes this much larger (relative), so 
 _TIE = 1e-9  # candidates this close in u . n are ties, broken towards `current`
 _ILLINOIS_STEPS = 4
 _ROUNDS = 1  # parabolic refinements of curve maxima (error in u . n about 1e-10)
-#: Exact mode takes its cheaper paths (`_exact_one` for one target in plain floats,
-#: `Curves.peaks` for the maxima of closed curves); False runs the reference numpy code
-#: they are tested against (tests/guidance/test_fast_paths.py). Same answers to rounding.
+#: Exact mode takes its cheaper paths (`_few_exact`: a few targets start in plain
+#: floats; `_exact_one`: one target to the answer, its curve's maxima by
+#: `guidance.cones.loop_maxima`); False runs the reference numpy code they are tested
+#: against (tests/guidance/test_fast_paths.py). Same answers to rounding.
 FAST_PATHS = True
 _FEW_TARGETS = 8  # up to this many, exact mode starts in plain floats (`_few_exact`)
 
@@ -519,9 +520,8 @@ def _exact_one(r, V, n, vt, s, cur, considered, conflicting, t_entry) -> Decisio
     )
 
 
-def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=None) -> Decision:
-    """Exact mode (module notes); `fast` (default FAST_PATHS) allows the cheaper paths."""
-    fast = FAST_PATHS if fast is None else fast
+def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
+    """Exact mode (module notes)."""
     k_all = r.shape[0]
     rel = np.arange(k_all)
     rc, VTc, Sc = r, VT, S  # the considered targets
@@ -533,7 +533,7 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=None) -> Dec
             rel = near.nonzero()[0]
             rc, VTc, Sc = r[rel], VT[rel], S[rel]
     considered = tuple(rel.tolist())
-    if fast and len(considered) == 1:
+    if FAST_PATHS and len(considered) == 1:  # else, or if it declines: the code below
         vt = VTc[0].tolist()
         if V * V - (vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]) > 0.0:  # a slower target
             one = _exact_one(
@@ -541,7 +541,6 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=None) -> Dec
             )
             if one is not None:
                 return one
-            return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=False)
     cones = make_cones(rc, Sc * (1.0 + INFLATE), VTc)
     curves = Curves(cones, V)
     M = _samples_for(Sc)
@@ -557,8 +556,6 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=None) -> Dec
     def decide(U, kap, own, other):
         # verified against every considered cone (inflated), and the others cannot be
         # reached within the look-ahead: the direction clears every target
-        if fast and U.shape[0] > 1 and tie_rests_on_rounding(U.tolist(), n.tolist(), cur.tolist()):
-            return None  # the reference's candidates decide, to the bit
         i = pick_closest(U, n, cur)
         uu = U[i]
         act = {int(rel[own[i]])}
@@ -581,22 +578,19 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=None) -> Dec
 
     # 1. local maxima of u . n along every curve; if the best feasible one is the best of
     #    all curves, nothing on the boundary of the feasible set can beat it.
-    if fast and curves.branches == 1:  # the same maxima, without the samples
-        k, _, _, fmax, umax = curves.peaks(n, M)
-    else:
-        k, _, _, fmax, umax, _ = curves.maxima(n, M, _ROUNDS)
+    k, _, _, fmax, umax, (u, valid, f) = curves.maxima(n, M, _ROUNDS)
     ok, kap_max = verify(umax, k)
     best_f = float(fmax[ok].max()) if ok.any() else -math.inf
     if ok.any() and best_f >= float(fmax.max()) - 1e-12:
+        if ok.all():
+            return decide(umax, kap_max, k, np.full(ok.size, -1))
         sel = ok.nonzero()[0]
-        dec = decide(umax[sel], kap_max[sel], k[sel], np.full(sel.size, -1))
-        return dec or _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=False)
+        return decide(umax[sel], kap_max[sel], k[sel], np.full(sel.size, -1))
 
     # 2. vertices: kappa_j changes sign between neighbouring samples of curve k. Each
     #    vertex lies on both curves; it is looked for on curve min(k, j) only, and only in
     #    cells where f could exceed the best feasible maximum (endpoints plus a curvature
     #    allowance from second differences).
-    u, valid, f = curves.sample_f(n, M)
     kap = cone_function(cones, V * u)  # (K, B, M, K)
     own = np.arange(K)
     kap[own, :, :, own] = 0.0
@@ -637,13 +631,10 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=None) -> Dec
         okc, kapc = verify(U, CK)
         if okc.any():
             sel = np.flatnonzero(okc)
-            dec = decide(U[sel], kapc[sel], CK[sel], CJ[sel])
-            return dec or _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=False)
+            return decide(U[sel], kapc[sel], CK[sel], CJ[sel])
 
     # 3. No direction clears every whole cone: test the conflicts within the look-ahead
     #    only, over the candidates, all curve samples and a fixed set of probe directions.
-    if fast:  # rare: the reference code, so that its candidates are the pool's, to the bit
-        return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, fast=False)
     pool = np.concatenate([U, u[valid], _fibonacci(256), n[None, :]])
     clear = ~conflicts_many(pool, V, r, VT, m, look).any(axis=1)
     if clear.any():

@@ -1,9 +1,10 @@
 """The exact mode's cheaper paths against the reference numpy code they replace.
 
-`guidance.resolution.FAST_PATHS` switches between them: `_exact_one` (one target in
-plain floats) and `Curves.peaks` (curve maxima from a trig basis) must give the
-reference's decisions, and its directions to rounding; where the reference's tie-break
-rests on the last bits (a symmetric encounter) they must give its answer bit for bit.
+`guidance.resolution.FAST_PATHS` switches between them: the plain-float start for a few
+targets, and one target to the answer with its curve maxima from a trig basis
+(`guidance.cones.loop_maxima`), must give the reference's decisions, and its directions
+to rounding; where the reference's tie-break rests on the last bits (a symmetric
+encounter) they must give its answer bit for bit.
 """
 
 from __future__ import annotations
@@ -93,28 +94,25 @@ def test_one_loop_is_make_cones_and_curves_for_one_target():
 
 
 @pytest.mark.parametrize("m", [128, 256, 1024])
-def test_peaks_are_the_maxima_of_maxima(m):
-    rng = np.random.default_rng(m)
+@pytest.mark.parametrize("vmax", [40.0, 140.0])  # one form of rho, or both
+def test_loop_maxima_are_the_curve_maxima(m, vmax):
+    rng = np.random.default_rng(m + int(vmax))
     for _ in range(30):
         K = int(rng.integers(1, 5))
         s = rng.uniform(200.0, 3000.0, (K, 3))
         r = rng.normal(size=(K, 3)) * s * rng.uniform(1.1, 10.0, (K, 1))
-        vt = rng.normal(size=(K, 3)) * 40.0
+        vt = rng.normal(size=(K, 3))
+        vt *= rng.uniform(0.0, vmax, (K, 1)) / np.linalg.norm(vt, axis=1)[:, None]
         n = rng.normal(size=3)
         n /= np.linalg.norm(n)
         curves = Curves(make_cones(r, s, vt), V)
-        k0, b0, phi0, f0, u0, _ = curves.maxima(n, m, 1)
-        k1, b1, phi1, f1, u1 = curves.peaks(n, m)
-        np.testing.assert_array_equal(k0, k1)
-        np.testing.assert_array_equal(b0, b1)
+        k0, _, phi0, f0, u0, _ = curves.maxima(n, m, 1)
+        loops = [one_loop(r[i].tolist(), s[i].tolist(), vt[i].tolist(), V) for i in range(K)]
+        k1, phi1, f1, u1 = loop_maxima(loops, V, n.tolist(), m)
+        assert k1 == k0.tolist()
         np.testing.assert_allclose(phi1, phi0, rtol=0.0, atol=1e-9)
         np.testing.assert_allclose(f1, f0, rtol=0.0, atol=1e-12)
-        np.testing.assert_allclose(u1, u0, rtol=0.0, atol=1e-9)
-        # loop_maxima on the plain-float curves gives the same
-        loops = [one_loop(r[i].tolist(), s[i].tolist(), vt[i].tolist(), V) for i in range(K)]
-        k2, _, f2, _ = loop_maxima(loops, V, n.tolist(), m)
-        assert k2 == k0.tolist()
-        np.testing.assert_allclose(f2, f0, rtol=0.0, atol=1e-12)
+        np.testing.assert_allclose(np.reshape(u1, (-1, 3)), u0, rtol=0.0, atol=1e-9)
 
 
 def test_a_symmetric_tie_is_broken_as_the_reference_does(monkeypatch):
@@ -137,3 +135,24 @@ def test_fast_path_is_deterministic():
         b = resolve(*args, look_ahead_s=120.0, margin=1.05, current=cur)
         assert a.direction.tobytes() == b.direction.tobytes()
         assert math.isclose(a.turn_rad, b.turn_rad, rel_tol=0.0, abs_tol=0.0)
+
+
+def test_clear_and_inside_the_margin_are_the_references_to_the_bit(monkeypatch):
+    """The plain-float start gives the same bits on the way to "clear", and hands a UAV
+    inside a margin (recovering, or the way out of a true region) to the general code."""
+    P = np.array([[6000.0, 0.0, 0.0], [0.0, 9000.0, 0.0]])
+    S = np.array([[1000.0, 1000.0, 800.0], [900.0, 700.0, 600.0]])
+    VT = np.array([[-40.0, 5.0, 0.0], [0.0, -20.0, 3.0]])
+    n = np.array([1.0, 0.0, 0.0])
+    own = (
+        np.zeros(3),  # conflicts ahead
+        np.array([0.0, 0.0, 5000.0]),  # clear
+        np.array([4970.0, 0.0, 0.0]),  # inside target 0's margin (1.05), not its region
+        np.array([5500.0, 0.0, 0.0]),  # inside target 0's true region
+    )
+    for p in own:
+        for k in (1, 2):
+            fast, ref = _both(monkeypatch, p, V, n, P[:k], VT[:k], S[:k], n)
+            _same_decision(fast, ref, tol=1e-12)
+            if ref.status != "avoiding":
+                assert fast.direction.tobytes() == ref.direction.tobytes()
