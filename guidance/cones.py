@@ -347,7 +347,8 @@ def one_loop(r: list[float], s: list[float], v_t: list[float], speed: float) -> 
     """The curve Gamma of one cone as plain floats: (c0, e1, e2, v_t, cc) of `Curves`.
 
     The same operations as `make_cones` and `Curves` for one target (r, s, v_t lists of
-    3; s already inflated), about 50x cheaper than those numpy calls for one row.
+    3; s already inflated), an order of magnitude cheaper than those numpy calls for
+    one row.
     """
     q = [r[0] / s[0], r[1] / s[1], r[2] / s[2]]
     nq = math.sqrt(_dot(q, q))
@@ -418,7 +419,7 @@ def loop_maxima(loops: list[tuple], speed: float, n: list[float], m: int):
     f = (rho * dn + vn).ravel()  # curve k at [k m, (k + 1) m)
     prv, nxt = _cyclic_neighbours(K, m)
     gt = f > f[nxt]  # f[i] > f[i + 1]; and f[i] >= f[i - 1] is "not gt[i - 1]"
-    found = np.flatnonzero(gt > gt[prv]).tolist()
+    found = (gt > gt[prv]).nonzero()[0].tolist()  # 1-D: flatnonzero without its wrapper
     h = 2.0 * math.pi / m
     ks, phis, fs, us = [], [], [], []
     for j in found:
