@@ -44,8 +44,10 @@ __all__ = [
     "cone_function",
     "cone_function_of",
     "cone_function_pairs",
+    "loop_maxima",
     "make_cones",
     "neighbours",
+    "one_loop",
 ]
 
 _EYE = np.eye(3)
@@ -94,6 +96,30 @@ def circle(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     for a in (phi, c, s):
         a.flags.writeable = False
     return phi, c, s
+
+
+@lru_cache(maxsize=16)
+def _trig_basis(m: int) -> np.ndarray:
+    """(6, m): 1, cos, sin, cos**2, sin**2, cos*sin of the m angles of `circle`."""
+    _, c, s = circle(m)
+    basis = np.stack([np.ones(m), c, s, c * c, s * s, c * s])
+    basis.flags.writeable = False
+    return basis
+
+
+def _dot(a, b) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+@lru_cache(maxsize=64)
+def _cyclic_neighbours(k: int, m: int) -> tuple[np.ndarray, np.ndarray]:
+    """`neighbours` of k curves of m samples each, laid end to end (flat indices)."""
+    prv, nxt = neighbours(m)
+    base = (np.arange(k) * m)[:, None]
+    prv, nxt = (base + prv).ravel(), (base + nxt).ravel()
+    prv.flags.writeable = False
+    nxt.flags.writeable = False
+    return prv, nxt
 
 
 @lru_cache(maxsize=16)
@@ -315,3 +341,115 @@ class Curves:
                 phi, fc, uc = keep(left_better, phi - h, fl, ul, phi, fc, uc)
                 phi, fc, uc = keep(right_better, phi + h, fr, ur, phi, fc, uc)
         return phi, fc, uc
+
+
+def one_loop(r: list[float], s: list[float], v_t: list[float], speed: float) -> tuple:
+    """The curve Gamma of one cone as plain floats: (c0, e1, e2, v_t, cc) of `Curves`.
+
+    The same operations as `make_cones` and `Curves` for one target (r, s, v_t lists of
+    3; s already inflated), an order of magnitude cheaper than those numpy calls for
+    one row.
+    """
+    q = [r[0] / s[0], r[1] / s[1], r[2] / s[2]]
+    nq = math.sqrt(_dot(q, q))
+    qh = [q[0] / nq, q[1] / nq, q[2] / nq]
+    sin_a = 1.0 / nq
+    cos_a = math.sqrt(max(0.0, (nq - 1.0) * (nq + 1.0))) / nq
+    mags = [abs(x) for x in qh]
+    j = mags.index(min(mags))  # the first smallest, as numpy.argmin
+    e1 = [-qh[j] * x for x in qh]  # a - (a . qh) qh with a the unit axis j
+    e1[j] += 1.0
+    ne = math.sqrt(_dot(e1, e1))
+    e1 = [x / ne for x in e1]
+    e2 = [
+        qh[1] * e1[2] - qh[2] * e1[1],
+        qh[2] * e1[0] - qh[0] * e1[2],
+        qh[0] * e1[1] - qh[1] * e1[0],
+    ]
+    c0 = [-cos_a * qh[i] * s[i] for i in range(3)]
+    e1s = [sin_a * e1[i] * s[i] for i in range(3)]
+    e2s = [sin_a * e2[i] * s[i] for i in range(3)]
+    return c0, e1s, e2s, list(v_t), speed * speed - _dot(v_t, v_t)
+
+
+def loop_maxima(loops: list[tuple], speed: float, n: list[float], m: int):
+    """Local maxima of u . n along closed curves (cc > 0), as `Curves.maxima(n, m, 1)`.
+
+    `loops` holds (c0, e1, e2, v_t, cc) per curve (plain floats, `one_loop`). Along a
+    curve, with the ray d(phi) = c0 + cos(phi) e1 + sin(phi) e2,
+
+        |d|**2 = a0 + a1 c + a2 s + a3 c**2 + a4 s**2 + a5 c s,
+        d . v_t = b0 + b1 c + b2 s,      d . n = n0 + n1 c + n2 s,
+
+    and so is the discriminant (d . v_t)**2 + |d|**2 cc: rho and f = (v_t . n + rho d . n)
+    / V at the m angles of `circle` come from four rows of scalars per curve (one
+    product with `_trig_basis`) instead of (m, 3) points. Each discrete local maximum
+    (f >= left neighbour, f > right) takes one parabolic step through its neighbours,
+    kept if better, evaluated in plain floats.
+
+    Returns lists k, phi, f and u (3 floats each) of the maxima found.
+    """
+    w = 1.0 / speed
+    K = len(loops)
+    rows = [[] for _ in range(4 * K)]  # per curve: |d|**2, d . v_t, d . n / V, disc
+    for k, (c0, e1, e2, vt, cc) in enumerate(loops):
+        a = [_dot(c0, c0), 2.0 * _dot(c0, e1), 2.0 * _dot(c0, e2)]
+        a += [_dot(e1, e1), _dot(e2, e2), 2.0 * _dot(e1, e2)]
+        b0, b1, b2 = _dot(c0, vt), _dot(e1, vt), _dot(e2, vt)
+        rows[k] = a
+        rows[K + k] = [b0, b1, b2, 0.0, 0.0, 0.0]
+        rows[2 * K + k] = [w * _dot(c0, n), w * _dot(e1, n), w * _dot(e2, n), 0.0, 0.0, 0.0]
+        # disc = (d . v_t)**2 + |d|**2 cc is in the same basis
+        bb = [b0 * b0, 2.0 * b0 * b1, 2.0 * b0 * b2, b1 * b1, b2 * b2, 2.0 * b1 * b2]
+        rows[3 * K + k] = [x + y * cc for x, y in zip(bb, a, strict=True)]
+    q = np.array(rows) @ _trig_basis(m)  # (4K, m)
+    a, b, dn, disc = q[:K], q[K : 2 * K], q[2 * K : 3 * K], q[3 * K :]
+    if K == 1:  # plain floats broadcast for free
+        cc, vn = loops[0][4], w * _dot(loops[0][3], n)
+    else:
+        cc = np.array([lp[4] for lp in loops])[:, None]
+        vn = np.array([w * _dot(lp[3], n) for lp in loops])[:, None]
+    sq = np.sqrt(disc)  # the roots of `Curves._points`, branch 0 (a, cc > 0)
+    if all(lp[4] >= _dot(lp[3], lp[3]) for lp in loops):  # |v_t|**2 <= V**2 / 2
+        # then a cc >= (d . v_t)**2, sq >= sqrt(2) |b|: b + sq cancels a factor 2.4 at
+        # most, and one form serves every sample (a few ulps, as the two forms below)
+        rho = cc / (b + sq)
+    else:
+        rho = np.where(b <= 0.0, (sq - b) / a, cc / (b + sq))
+    f = (rho * dn + vn).ravel()  # curve k at [k m, (k + 1) m)
+    prv, nxt = _cyclic_neighbours(K, m)
+    gt = f > f[nxt]  # f[i] > f[i + 1]; and f[i] >= f[i - 1] is "not gt[i - 1]"
+    found = (gt > gt[prv]).nonzero()[0].tolist()  # 1-D: flatnonzero without its wrapper
+    h = 2.0 * math.pi / m
+    ks, phis, fs, us = [], [], [], []
+    for j in found:
+        k, i = divmod(j, m)
+        fl, fc, fr = f.item(prv.item(j)), f.item(j), f.item(nxt.item(j))
+        c0, e1, e2, vt, ccf = loops[k]
+        phi = i * h
+        den = fl - 2.0 * fc + fr
+        delta = 0.5 * (fl - fr) / den if den < 0.0 else 0.0
+        x = phi + (delta if abs(delta) <= 0.5 else 0.0) * h
+        u = _point(c0, e1, e2, vt, ccf, speed, x)
+        fx = _dot(u, n)
+        if fx > fc:
+            phi, fc = x, fx
+        else:  # the sample itself
+            u = _point(c0, e1, e2, vt, ccf, speed, phi)
+        ks.append(k)
+        phis.append(phi)
+        fs.append(fc)
+        us.append(u)
+    return ks, phis, fs, us
+
+
+def _point(c0, e1, e2, vt, cc, V, phi) -> list[float]:
+    """`Curves._points` of branch 0 for one ray at phi, in plain floats."""
+    c, s = math.cos(phi), math.sin(phi)
+    d = [c0[0] + c * e1[0] + s * e2[0], c0[1] + c * e1[1] + s * e2[1]]
+    d.append(c0[2] + c * e1[2] + s * e2[2])
+    a, b = _dot(d, d), _dot(d, vt)
+    sq = math.sqrt(b * b + a * cc)
+    rho = (sq - b) / a if b <= 0.0 else cc / (b + sq)
+    w = 1.0 / V
+    return [(vt[0] + rho * d[0]) * w, (vt[1] + rho * d[1]) * w, (vt[2] + rho * d[2]) * w]

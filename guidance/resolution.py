@@ -75,14 +75,16 @@ from guidance.cones import (
     circle,
     cone_function,
     cone_function_of,
+    loop_maxima,
     make_cones,
     neighbours,
+    one_loop,
 )
-from guidance.detection import conflicts_arrays
+from guidance.detection import conflict_fields, conflicts_arrays
 from guidance.distance import closest_point
 from guidance.grazing import global_grazing_one, speed_grazing_maxima
 
-__all__ = ["Decision", "resolve"]
+__all__ = ["FAST_PATHS", "Decision", "resolve", "tie_rests_on_rounding"]
 
 FEASIBILITY_TOL = 1e-9  # rad (scaled-space angle, kappa / sin(alpha)) counted as grazing
 INFLATE = 1e-7  # resolution works on semi-axes this much larger (relative), so that a
@@ -90,6 +92,12 @@ INFLATE = 1e-7  # resolution works on semi-axes this much larger (relative), so 
 _TIE = 1e-9  # candidates this close in u . n are ties, broken towards `current`
 _ILLINOIS_STEPS = 4
 _ROUNDS = 1  # parabolic refinements of curve maxima (error in u . n about 1e-10)
+#: Exact mode takes its cheaper paths (`_few_exact`: a few targets start in plain
+#: floats; `_exact_one`: one target to the answer, its curve's maxima by
+#: `guidance.cones.loop_maxima`); False runs the reference numpy code they are tested
+#: against (tests/guidance/test_fast_paths.py). Same answers to rounding.
+FAST_PATHS = True
+_FEW_TARGETS = 8  # up to this many, exact mode starts in plain floats (`_few_exact`)
 
 
 @dataclass(frozen=True)
@@ -159,7 +167,10 @@ def _cross(a, b) -> list[float]:
 
 def angle_between(a: np.ndarray, b: np.ndarray) -> float:
     """Angle between two vectors, rad (accurate for small and large angles)."""
-    al, bl = a.tolist(), b.tolist()
+    return _angle(a.tolist(), b.tolist())
+
+
+def _angle(al: list[float], bl: list[float]) -> float:
     return math.atan2(math.hypot(*_cross(al, bl)), al[0] * bl[0] + al[1] * bl[1] + al[2] * bl[2])
 
 
@@ -234,6 +245,10 @@ def resolve(
     S = S * fm
     if S.ndim == 1:
         S = np.repeat(S[None, :], k_all, axis=0)
+    if FAST_PATHS and mode == "exact" and 0 < k_all <= _FEW_TARGETS:
+        dec = _few_exact(p, V, n, P, VT, S, look, cur)  # enters np.errstate where it needs
+        if dec is not None:
+            return dec
     # the helpers below mask the special values they create (0/0, inf - inf) themselves
     with np.errstate(all="ignore"):
         return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, fm)
@@ -258,6 +273,48 @@ def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin) -> De
     if mode == "paper":
         return _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry)
     return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry)
+
+
+def _few_exact(p, V, n, P, VT, S, look, cur) -> Decision | None:
+    """`_resolve` in exact mode for a few targets, all outside their margins: its steps
+    up to `_exact` in plain floats (the same operations, elementwise, so the same bits:
+    tests/guidance/test_fast_paths.py). None when the own UAV is inside a margin (the
+    general code decides). Plain floats raise no numpy warnings: only the call of
+    `_exact` needs `resolve`'s np.errstate."""
+    pl, nl = p.tolist(), n.tolist()
+    Pl, VTl, Sl = P.tolist(), VT.tolist(), S.tolist()
+    if min(min(a) for a in Sl) < 1e-100:  # 1 / s**2 would overflow a Python float
+        return None
+    rl = [[pl[0] - q[0], pl[1] - q[1], pl[2] - q[2]] for q in Pl]
+    vl = [[V * nl[0] - w[0], V * nl[1] - w[1], V * nl[2] - w[2]] for w in VTl]
+    ml = [[1.0 / (a[0] * a[0]), 1.0 / (a[1] * a[1]), 1.0 / (a[2] * a[2])] for a in Sl]
+    fields = [conflict_fields(*x, look) for x in zip(rl, vl, ml, strict=True)]
+    if any(c[5] for c in fields):  # inside a margin: _recover or _escape
+        return None
+    # t_entry where the line leaves the region in the future, as in `_resolve`
+    t_entry = np.array([c[7] if c[8] > 0.0 else math.nan for c in fields])
+    hit = [i for i, c in enumerate(fields) if c[6]]
+    if not hit:
+        return Decision(n, "clear", "exact", (), t_entry, reason="nominal direction conflict-free")
+    conflicting = tuple(sorted(hit, key=lambda i: fields[i][7]))  # stable, as argsort's
+    if len(Pl) == 1:  # the usual pairwise case: no arrays at all up to the answer
+        dec = _one_target(rl[0], V, n, VTl[0], Sl[0], look, cur, conflicting, t_entry)
+        if dec is not None:
+            return dec
+    with np.errstate(all="ignore"):  # as in `resolve`
+        return _exact(p - P, V, n, VT, S, 1.0 / (S * S), look, cur, conflicting, t_entry)
+
+
+def _one_target(r, V, n, vt, s, look, cur, conflicting, t_entry) -> Decision | None:
+    """`_exact`'s look-ahead test and `_exact_one` for one target (lists of 3 floats)."""
+    if math.isfinite(look):
+        gap = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - max(s)
+        reach = (V + math.sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2])) * look
+        if not gap <= reach:  # out of reach: _exact considers no target
+            return None
+    if not V * V - (vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]) > 0.0:
+        return None  # a faster target: two branches
+    return _exact_one(r, V, n, vt, s, cur, (0,), conflicting, t_entry)
 
 
 def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, inside, rho):
@@ -408,14 +465,63 @@ def _any_perpendicular(u: np.ndarray) -> np.ndarray:
 
 def _samples_for(S: np.ndarray) -> int:
     """Samples per curve: more for elongated ellipsoids (the curve's speed varies more)."""
-    ratio = max(max(row) / min(row) for row in S.tolist())
+    return _samples_for_rows(S.tolist())
+
+
+def _samples_for_rows(rows: list[list[float]]) -> int:
+    ratio = max(max(row) / min(row) for row in rows)
     m = 128
     while m < 1024 and m < 48.0 * ratio:
         m *= 2
     return m
 
 
+def _exact_one(r, V, n, vt, s, cur, considered, conflicting, t_entry) -> Decision | None:
+    """`_exact` for one considered target slower than the own UAV, in plain floats.
+
+    Its curve Gamma is one closed loop and each of its points grazes the only cone, so
+    step 1 of `_exact` always decides: the best local maximum of u . n along Gamma
+    (`loop_maxima`: the samples and parabolic step of `Curves.maxima`), ties within _TIE
+    going to the one closest to `current`. The same answer as `_exact` to rounding
+    (tests/guidance/test_fast_paths.py); None when no discrete maximum exists (f
+    constant along Gamma) or when the tie-break between its maxima rests on rounding
+    (`tie_rests_on_rounding`), left to the reference code.
+    """
+    loop = one_loop(r, [x * (1.0 + INFLATE) for x in s], vt, V)
+    nl, cl = n.tolist(), cur.tolist()
+    M = _samples_for_rows([s])
+    _, _, fs, us = loop_maxima([loop], V, nl, M)
+    if not us:
+        return None
+    if len(us) > 1:  # maxima that cannot tie with the best (fs is u . n to rounding)
+        low = max(fs) - _TIE - 1e-9
+        us = [u for u, fi in zip(us, fs, strict=True) if fi >= low]
+    if len(us) == 1:
+        best = us[0]
+    else:
+        if tie_rests_on_rounding(us, nl, cl):
+            return None
+        f = [u[0] * nl[0] + u[1] * nl[1] + u[2] * nl[2] for u in us]
+        top = max(f) - _TIE
+        tied = [i for i, fi in enumerate(f) if fi >= top]  # pick_closest, in plain floats
+        close = [us[i][0] * cl[0] + us[i][1] * cl[1] + us[i][2] * cl[2] for i in tied]
+        best = us[tied[close.index(max(close))]]
+    return Decision(
+        np.array(best),
+        "avoiding",
+        "exact",
+        conflicting,
+        t_entry,
+        considered=considered,
+        active=considered,
+        clears=True,
+        turn_rad=_angle(nl, best),
+        reason=f"single-cone optimum of target {considered[0]}",
+    )
+
+
 def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
+    """Exact mode (module notes)."""
     k_all = r.shape[0]
     rel = np.arange(k_all)
     rc, VTc, Sc = r, VT, S  # the considered targets
@@ -427,6 +533,14 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
             rel = near.nonzero()[0]
             rc, VTc, Sc = r[rel], VT[rel], S[rel]
     considered = tuple(rel.tolist())
+    if FAST_PATHS and len(considered) == 1:  # else, or if it declines: the code below
+        vt = VTc[0].tolist()
+        if V * V - (vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]) > 0.0:  # a slower target
+            one = _exact_one(
+                rc[0].tolist(), V, n, vt, Sc[0].tolist(), cur, considered, conflicting, t_entry
+            )
+            if one is not None:
+                return one
     cones = make_cones(rc, Sc * (1.0 + INFLATE), VTc)
     curves = Curves(cones, V)
     M = _samples_for(Sc)
@@ -591,6 +705,25 @@ def _illinois(curves: Curves, k, b, j, ia, ib, kap, u, h, V):
         gb = np.where(ok, gx, gb)
         ub = np.where(ok[:, None], ux, ub)
     return ua, ub
+
+
+def tie_rests_on_rounding(U: list[list[float]], n: list[float], cur: list[float]) -> bool:
+    """Whether `pick_closest` over the rows U could pick a different direction under
+    rounding of U (a symmetric encounter: up or down, left or right, decided by the last
+    bits).
+
+    A row could win if its u . n is within 1e-12 of the tie threshold (best - _TIE) or
+    above, and its u . cur within 1e-12 of the best u . cur among the rows surely tied;
+    True when such rows are more than 1e-9 apart. The cheaper paths hand such calls to
+    the reference code, whose choice they would otherwise not reproduce.
+    """
+    eps = 1e-12
+    f = [u[0] * n[0] + u[1] * n[1] + u[2] * n[2] for u in U]
+    c = [u[0] * cur[0] + u[1] * cur[1] + u[2] * cur[2] for u in U]
+    top = max(f) - _TIE
+    best = max(ci for fi, ci in zip(f, c, strict=True) if fi >= top + eps)
+    can = [U[i] for i in range(len(U)) if f[i] >= top - eps and c[i] >= best - eps]
+    return any(max(abs(a - b) for a, b in zip(u, can[0], strict=True)) > 1e-9 for u in can)
 
 
 def pick_closest(U: np.ndarray, n: np.ndarray, cur: np.ndarray) -> int:
