@@ -1,5 +1,13 @@
 """Check that two sets of runs logged the same results: every message equal, byte for byte.
 
+    python benchmarks/compare_logs.py OLD_DIR NEW_DIR               # byte for byte
+    python benchmarks/compare_logs.py --tolerance OLD_DIR NEW_DIR   # to the stated tolerance
+
+``--tolerance`` applies the rule of ``benchmarks/tolerance.py`` instead (miss distances
+within 1 mm, their times within a step, conflict times within 1 ms, the own track within
+1 mm at every step, every verdict and guidance status identical) and says where the
+largest difference is.
+
 Used to prove that a performance change did not change any result (issue 9's rule):
 run every scenario before and after the change into two folders, then
 
@@ -101,6 +109,18 @@ def compare(old: pathlib.Path, new: pathlib.Path) -> tuple[list[str], int]:
 
 
 def main(argv: list[str]) -> int:
+    if argv[:1] == ["--tolerance"]:  # results to the stated tolerance (benchmarks/tolerance.py)
+        if len(argv) != 3:
+            print(__doc__, file=sys.stderr)
+            return 2
+        import importlib.util
+
+        spec = importlib.util.spec_from_file_location(
+            "tolerance", pathlib.Path(__file__).with_name("tolerance.py")
+        )
+        tolerance = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(tolerance)
+        return tolerance.main(argv[1], argv[2])
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2
