@@ -5,8 +5,9 @@ time ``t = t0 + k h``, never summed):
 
 1. read the plant outputs at ``t``;
 2. manipulators act: scenario events and the data link decide what guidance knows of
-   each target; guidance runs every ``guidance_every`` steps; the tracker turns the
-   desired direction into ``phi_com, theta_com`` and writes them to the plant;
+   each target; the controller (:mod:`cosim.controller`: the built-in guidance and
+   tracker, or a controller FMU) runs guidance every ``guidance_every`` steps and turns
+   the desired direction into ``phi_com, theta_com``, which are written to the plant;
 3. the plant does its step from ``t`` to ``t + h`` (commands held over the step);
 4. every observer sees ``step_complete`` with the step's record.
 
@@ -29,11 +30,12 @@ from collections import deque
 import numpy as np
 
 import guidance
+from cosim.controller.base import Controller
+from cosim.controller.factory import make_controller
 from cosim.errors import RunError
 from cosim.observers import Observer, RunContext, StepRecord, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
 from cosim.slaves.base import OWN_ROLES, Plant
-from guidance.envelope import constrain_flight_path
 
 __all__ = [
     "DataLink",
@@ -92,7 +94,11 @@ class DataLink:
 
 
 class Master:
-    """Runs one scenario on one plant with guidance and tracker in the loop."""
+    """Runs one scenario on one plant with a controller (guidance and tracker) in the loop.
+
+    ``controller`` defaults to what the scenario asks for (`make_controller`): the
+    built-in guidance and tracker with ``gains`` and ``margin``, or its controller FMU.
+    """
 
     def __init__(
         self,
@@ -101,21 +107,19 @@ class Master:
         gains: object,
         margin: float,
         observers: list[Observer] | None = None,
+        controller: Controller | None = None,
     ) -> None:
-        from guidance.tracker import Tracker
-
         self.scn = scn
         self.plant = plant
         self.gains = gains
         self.margin = margin
         self.observers = _with_recorder(list(observers or []))
-        self.tracker = Tracker(gains, scn.bank_limit_rad, scn.pitch_limit_rad)
+        self.controller = (
+            controller if controller is not None else make_controller(scn, gains, margin)
+        )
         self.datalink = DataLink(scn)
         self.semi_axes = np.array([t.semi_axes for t in scn.targets]).reshape(-1, 3)
         self.interrupted = False
-        self.goal_reached_k: int | None = None  # the step the goal was captured on
-        self._held: np.ndarray | None = None  # the nominal held after the goal
-        self._own_velocity = scn.velocity
 
     def context(self) -> RunContext:
         return RunContext(
@@ -125,25 +129,9 @@ class Master:
             target_names=tuple(t.name for t in self.scn.targets),
             semi_axes=self.semi_axes,
             predicted_entry_s=predicted_entries(self.scn),
-            provenance=dict(self.plant.provenance),
+            provenance={**self.plant.provenance, **self.controller.provenance},
+            guidance_note=self.controller.guidance_note,
         )
-
-    def _nominal(self, k: int, p_own: np.ndarray) -> np.ndarray:
-        """Where the UAV wants to fly: the fixed nominal, or towards the goal until it is
-        within ``goal_capture_m``, then on along the direction it had then (held)."""
-        scn = self.scn
-        if scn.goal is None:
-            return scn.nominal_direction
-        if self._held is not None:
-            return self._held
-        d = scn.goal - p_own
-        norm = float(np.linalg.norm(d))
-        if norm <= scn.goal_capture_m:
-            self.goal_reached_k = k
-            own_v = self._own_velocity
-            self._held = own_v / float(np.linalg.norm(own_v))
-            return self._held
-        return d / norm
 
     def run(self) -> str:
         """Run to the end (or until interrupted); return "complete" or "interrupted".
@@ -154,10 +142,12 @@ class Master:
         plant = self.plant
         plant.setup(scn)
         try:
+            self.controller.setup(scn)
             ctx = self.context()
             for obs in self.observers:
                 obs.simulation_initialized(ctx)
         except BaseException:  # e.g. the log file cannot be created: no run, no leftovers
+            self.controller.terminate()
             plant.terminate()
             raise
         status, error = "complete", None
@@ -176,22 +166,16 @@ class Master:
         finally:
             for obs in self.observers:
                 obs.simulation_finished(status, error)
+            self.controller.terminate()
             plant.terminate()
         return status
 
     def _loop(self) -> None:
         scn = self.scn
-        plant, tracker, datalink = self.plant, self.tracker, self.datalink
+        plant, controller, datalink = self.plant, self.controller, self.datalink
         observers = self.observers
         n, h, t0 = scn.n_steps, scn.step_s, scn.start_s
-        g_every = scn.guidance_every
-        mode = scn.guidance_mode
         speed = scn.speed
-        axes = self.semi_axes
-        margin = self.margin
-        look_ahead = scn.look_ahead_s
-        seed = scn.seed
-        pitch_limit = scn.pitch_limit_rad
         n_t = len(scn.targets)
         few = n_t <= 8
         clock = time.perf_counter_ns
@@ -204,7 +188,6 @@ class Master:
         timing = rec.timing_ns
         direction = scn.velocity / speed
         rec.direction = direction
-        d_xyz = direction.tolist()
         phi_com = theta_com = 0.0
         last: guidance.Decision | None = None  # the previous guidance decision
         last_k = -1
@@ -232,36 +215,17 @@ class Master:
                 datalink.update(k, t, own, targets)
                 rec.reports = datalink.out
             c2 = clock()
-            if k % g_every == 0 and mode != "off" and not rec.final:
-                known = datalink.known
-                self._own_velocity = own[3:6]
-                reached = self.goal_reached_k
-                nominal = self._nominal(k, own[:3])
-                if known.any():
-                    every = known.all()
-                    rep = datalink.out if every else datalink.out[known]
-                    args = (own[:3], speed, nominal, rep[:, :3], rep[:, 3:])
-                    args += (axes if every else axes[known],)
-                    common = dict(look_ahead_s=look_ahead, margin=margin, current=own[3:6] / speed)
-                    dec = guidance.resolve(*args, mode=mode, seed=seed, **common)
-                    if mode == "exact":  # fly only what the pitch limit lets it hold
-                        dec = constrain_flight_path(
-                            dec, *args, max_flight_path_rad=pitch_limit, **common
-                        )
-                    direction = dec.direction
-                else:
-                    dec = None
-                    direction = nominal
-                rec.cause = _cause(
-                    dec, last, datalink.delivered_k > last_k, reached != self.goal_reached_k
-                )
+            # the controller seam (cosim.controller): guidance, then the commands
+            upd = None if rec.final else controller.guide(k, t, own, datalink.out, datalink.known)
+            if upd is not None:
+                dec, direction, goal = upd
+                rec.cause = _cause(dec, last, datalink.delivered_k > last_k, goal)
                 last, last_k = dec, k
                 rec.decision = dec
                 rec.direction = direction
-                d_xyz = direction.tolist()
             c3 = clock()
             if not rec.final:
-                phi_com, theta_com = tracker.command(d_xyz, x[6], x[7], x[8], x[9])
+                phi_com, theta_com = controller.command(x)
                 rec.phi_com, rec.theta_com = phi_com, theta_com
                 plant.write(phi_com, theta_com)
             c4 = clock()

@@ -69,6 +69,9 @@ class RunContext:
     semi_axes: np.ndarray  # (N, 3) true semi-axes
     predicted_entry_s: np.ndarray  # (N,) along the unmodified straight path, nan if none
     provenance: dict[str, str]
+    # why there are no guidance decisions to log (a controller FMU without guidance
+    # outputs); None: the controller reports its decisions
+    guidance_note: str | None = None
 
 
 class Observer(Protocol):

@@ -88,7 +88,8 @@ def run_scenario(
     logging = scn.log_mcap if log is None else log
     if logging:
         log_dir = check_log_dir(log_dir if log_dir is not None else scn.log_dir)
-    gains = scenario_gains(scn)
+    # a controller FMU brings its own tracker: no gains to design or read
+    gains = scenario_gains(scn) if scn.controller_fmu is None else None
     margin = scenario_margin(scn)
     if plant is None:
         plant = make_plant(scn)

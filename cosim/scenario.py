@@ -44,6 +44,7 @@ __all__ = [
     "MAX_SPEED_MPS",
     "MAX_STEPS",
     "MIN_SEMI_AXIS_M",
+    "ControllerSpec",
     "DataLinkSpec",
     "GuidanceSpec",
     "LogSpec",
@@ -192,6 +193,11 @@ class TrackerSpec(_Strict):
     gains: str | None = None
 
 
+class ControllerSpec(_Strict):
+    fmu: Annotated[str, Field(min_length=1)]
+    map: str | None = None
+
+
 class DataLinkSpec(_Strict):
     rate_hz: Positive | None = None
     latency_s: NonNegative = 0.0
@@ -218,10 +224,20 @@ class ScenarioSpec(_Strict):
     targets: list[TargetSpec] = Field(default_factory=list, max_length=16)
     guidance: GuidanceSpec = Field(default_factory=GuidanceSpec)
     tracker: TrackerSpec = Field(default_factory=TrackerSpec)
+    controller: ControllerSpec | None = None
     datalink: DataLinkSpec = Field(default_factory=DataLinkSpec)
     simulation: SimulationSpec
     log: LogSpec = Field(default_factory=LogSpec)
     seed: Annotated[int, Field(ge=0)] = 0
+
+    @model_validator(mode="after")
+    def _one_tracker(self) -> ScenarioSpec:
+        if self.controller is not None and self.tracker.gains is not None:
+            raise ValueError(
+                "tracker.gains applies to the built-in controller; with controller.fmu the "
+                "controller FMU brings its own tracker: give one of them"
+            )
+        return self
 
 
 # --------------------------------------------------------------------------- SI form
@@ -270,6 +286,9 @@ class Scenario:
     range_m: float | None
     # tracker
     gains_path: str | None
+    # an external controller FMU in place of guidance and tracker (None: built in)
+    controller_fmu: str | None
+    controller_map: str | None
     # data link
     datalink_rate_hz: float | None
     datalink_latency_s: float
@@ -686,6 +705,8 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         margin=gd.margin,
         range_m=gd.range_m,
         gains_path=spec.tracker.gains,
+        controller_fmu=None if spec.controller is None else spec.controller.fmu,
+        controller_map=None if spec.controller is None else spec.controller.map,
         datalink_rate_hz=dl.rate_hz,
         datalink_latency_s=dl.latency_s,
         datalink_extrapolate=dl.extrapolate,

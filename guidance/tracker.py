@@ -222,6 +222,17 @@ class Tracker:
         self._psi_w = self._gamma_w = 0.0  # their low-passed estimates w_hat, rad/s
         self._n_since = 0
 
+    def prime(self, phi_com: float, theta_com: float) -> None:
+        """Take ``(phi_com, theta_com)``, rad, as the commands already sent in every
+        stored step: the delay memory of gains with ``delay_steps > 0`` (a master that
+        applies the commands a step late flies these until the first new one arrives).
+        Without delay memory it changes nothing."""
+        u = math.tan(max(-self._bank_lim, min(self._bank_lim, float(phi_com))))
+        v = max(-self._pitch_lim, min(self._pitch_lim, float(theta_com)))
+        for j in range(self._d):
+            self._p[j] = u
+            self._q[j] = v
+
     def command(
         self, direction, psi: float, theta: float, phi: float, V_H: float
     ) -> tuple[float, float]:

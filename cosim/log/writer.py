@@ -8,6 +8,9 @@ JSON with a JSON Schema, ``/scene`` is Foxglove's own SceneUpdate:
 ``/control``         every step: phi_com, phi, theta_com, theta [rad] (commanded vs achieved)
 ``/guidance``        each guidance update: mode, status, desired direction, heading and
                      flight-path commands, conflicting and known targets, predicted entries
+                     (a controller FMU: its status code as the status name and its
+                     direction; absent when it has neither, metadata
+                     ``provenance/controller.guidance`` says so)
 ``/targets/<name>``  every step: true position and velocity, whether guidance knows it,
                      conflict data (A, B, C, upcoming, conflict, t_entry_s, t_exit_s) of the
                      current own velocity against the true ellipsoid, signed miss distance
@@ -120,7 +123,10 @@ class McapObserver:
         self.ch_ctl = channel(CONTROL_TOPIC, CONTROL)
         self.ch_tm = channel(TIMING_TOPIC, TIMING)
         self.ch_tg = [channel(TARGET_PREFIX + name, TARGET) for name in self.names]
-        self.ch_gd = foxglove.Channel(GUIDANCE_TOPIC, schema=GUIDANCE_SCHEMA, context=ctx_).base
+        # no /guidance when the controller has no guidance outputs (provenance says why)
+        self.ch_gd = None
+        if ctx.guidance_note is None:
+            self.ch_gd = foxglove.Channel(GUIDANCE_TOPIC, schema=GUIDANCE_SCHEMA, context=ctx_).base
         self.ch_scene = SceneUpdateChannel(SCENE_TOPIC, context=ctx_)
 
         self.trail: list = []  # foxglove Point3 of the current trail segment
@@ -135,7 +141,11 @@ class McapObserver:
             "seed": str(scn.seed),
             "started_utc": _dt.datetime.now(_dt.UTC).isoformat(),
             "margin": repr(ctx.margin),
-            **{f"plant.{k}": v for k, v in ctx.provenance.items()},
+            **{
+                (k if k.startswith("controller.") else f"plant.{k}"): v
+                for k, v in ctx.provenance.items()
+            },
+            **({"controller.guidance": ctx.guidance_note} if ctx.guidance_note else {}),
             **{f"version.{k}": v for k, v in versions().items()},
         }
         self.writer.write_metadata("provenance", prov)
@@ -190,6 +200,8 @@ class McapObserver:
             self.writer.flush()
 
     def _log_guidance(self, ev: GuidanceEvent) -> None:
+        if self.ch_gd is None:
+            return
         dec = ev.decision
         d = ev.direction.tolist()
         names = self.names

@@ -1,7 +1,9 @@
 """The FMU slave: an FMI 2.0 or 3.0 co-simulation FMU driven through fmpy.
 
 Value references are resolved once; the per-step calls go straight to the FMU's C
-functions.
+functions. Reals are what a plant exchanges; a controller FMU also takes Boolean
+inputs (the known flags) and gives an Integer output (its status), configured with
+``bool_inputs`` and ``int_outputs``.
 """
 
 from __future__ import annotations
@@ -62,10 +64,18 @@ class FMUSlave:
         self._fatal = False  # a call returned Fatal: the FMI standard allows no further call
         self.input_names: tuple[str, ...] = ()
         self.output_names: tuple[str, ...] = ()
+        self.bool_input_names: tuple[str, ...] = ()
+        self.int_output_names: tuple[str, ...] = ()
 
     # -- set-up ------------------------------------------------------------------
 
-    def _check_names(self, names: Sequence[str], causalities: set[str], what: str) -> list[str]:
+    def _check_names(
+        self,
+        names: Sequence[str],
+        causalities: set[str],
+        what: str,
+        types: tuple[str, ...] = ("Real", "Float64", "Float32"),
+    ) -> list[str]:
         import difflib
 
         problems = []
@@ -80,15 +90,30 @@ class FMUSlave:
                     f"{what} '{n}' has causality '{v.causality}', expected "
                     f"{' or '.join(sorted(causalities))}"
                 )
-            elif v.type not in ("Real", "Float64", "Float32"):
-                problems.append(f"{what} '{n}' has type {v.type}, expected a real (Float64)")
+            elif v.type not in types:
+                want = "a real (Float64)" if "Real" in types else " or ".join(types)
+                problems.append(f"{what} '{n}' has type {v.type}, expected {want}")
         return problems
 
-    def configure(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
-        """Resolve the value references of ``inputs`` and ``outputs`` once."""
+    def configure(
+        self,
+        inputs: Sequence[str],
+        outputs: Sequence[str],
+        bool_inputs: Sequence[str] = (),
+        int_outputs: Sequence[str] = (),
+    ) -> None:
+        """Resolve the value references of ``inputs`` and ``outputs`` (Reals) and of
+        ``bool_inputs`` and ``int_outputs`` (`write_bools`, `read_ints`) once."""
         problems = self._check_names(inputs, {"input", "parameter"}, "input")
         problems += self._check_names(
             outputs, {"output", "local", "parameter", "calculatedParameter"}, "output"
+        )
+        problems += self._check_names(bool_inputs, {"input"}, "input", ("Boolean",))
+        problems += self._check_names(
+            int_outputs,
+            {"output", "local"},
+            "output",
+            ("Integer", "Int32", "Enumeration"),
         )
         if problems:
             raise InputError(f"{self.path}: " + "; ".join(problems))
@@ -102,6 +127,17 @@ class FMUSlave:
         self._out = np.frombuffer(self._out_buf, dtype=np.float64)
         self._n_in = len(inputs)
         self._n_out = len(outputs)
+        self.bool_input_names = tuple(bool_inputs)
+        self.int_output_names = tuple(int_outputs)
+        self._bin_vr = (vr_t * len(bool_inputs))(
+            *[self.variables[n].valueReference for n in bool_inputs]
+        )
+        self._iout_vr = (vr_t * len(int_outputs))(
+            *[self.variables[n].valueReference for n in int_outputs]
+        )
+        b_t = ctypes.c_int if self.fmi_version == 2 else ctypes.c_bool
+        self._bin_buf = (b_t * len(bool_inputs))()
+        self._iout_buf = (ctypes.c_int32 * len(int_outputs))()
 
     def _instantiate(self) -> None:
         from fmpy import extract
@@ -140,6 +176,8 @@ class FMUSlave:
             self._c_do_step = f["fmi2DoStep"]
             self._c_get = f["fmi2GetReal"]
             self._c_set = f["fmi2SetReal"]
+            self._c_set_bool = f["fmi2SetBoolean"]
+            self._c_get_int = f["fmi2GetInteger"]
         else:
             from fmpy.fmi3 import FMU3Slave
 
@@ -153,6 +191,8 @@ class FMUSlave:
             self._c_do_step = f["fmi3DoStep"]
             self._c_get = f["fmi3GetFloat64"]
             self._c_set = f["fmi3SetFloat64"]
+            self._c_set_bool = f["fmi3SetBoolean"]
+            self._c_get_int = f["fmi3GetInt32"]
             self._ev = ctypes.c_bool()
             self._term = ctypes.c_bool()
             self._early = ctypes.c_bool()
@@ -237,6 +277,33 @@ class FMUSlave:
             status = self._c_set(self._comp, self._in_vr, self._n_in, buf, self._n_in)
         if status > 1:
             raise self._fail(f"set inputs returned {_STATUS.get(status, status)}", status)
+
+    def write_bools(self, values: Sequence[bool]) -> None:
+        """Set the configured Boolean inputs, in order."""
+        n = len(self.bool_input_names)
+        if not n:
+            return
+        buf = self._bin_buf
+        buf[:] = [bool(v) for v in values]
+        if self.fmi_version == 2:
+            status = self._c_set_bool(self._comp, self._bin_vr, n, buf)
+        else:
+            status = self._c_set_bool(self._comp, self._bin_vr, n, buf, n)
+        if status > 1:
+            raise self._fail(f"set Boolean inputs returned {_STATUS.get(status, status)}", status)
+
+    def read_ints(self) -> list[int]:
+        """Current values of the configured Integer outputs."""
+        n = len(self.int_output_names)
+        if not n:
+            return []
+        if self.fmi_version == 2:
+            status = self._c_get_int(self._comp, self._iout_vr, n, self._iout_buf)
+        else:
+            status = self._c_get_int(self._comp, self._iout_vr, n, self._iout_buf, n)
+        if status > 1:
+            raise self._fail(f"get Integer outputs returned {_STATUS.get(status, status)}", status)
+        return list(self._iout_buf)
 
     def do_step(self, t: float, h: float) -> None:
         """Advance from ``t`` to ``t + h`` (one ``doStep`` call)."""

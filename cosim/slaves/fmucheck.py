@@ -1,4 +1,4 @@
-"""Check an FMU, and a port map against it, before anything is instantiated.
+"""Check an FMU, and a port map or a controller map against it, before anything runs.
 
 :func:`check_fmu` validates the FMU with ``fmpy.validation.validate_fmu`` (its findings
 are warnings: pythonfmu FMUs, for one, draw a ModelStructure/InitialUnknowns warning
@@ -6,6 +6,10 @@ and run), lists its variables, and checks every variable a port map names: that 
 exists (else the closest names the FMU has), that its causality and type fit the role,
 and that the unit the FMU declares is the one the map says. Every problem is collected;
 ``cosim check-fmu`` prints them and ``cosim run`` refuses to start while there are any.
+A controller map (:mod:`cosim.controller.portmap`; told apart by its ``kind`` or its
+top-level keys, `cosim.slaves.portmap.map_kind`) is checked the same way, with the
+directions reversed: the own state and the target reports are inputs, the commands,
+the status (an Integer) and the direction outputs, the known flags Boolean inputs.
 """
 
 from __future__ import annotations
@@ -16,6 +20,14 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
+import yaml
+
+from cosim.controller.portmap import (
+    COMMAND_ROLES,
+    INPUT_ROLES,
+    ControllerMap,
+    load_controller_map,
+)
 from cosim.errors import InputError
 from cosim.slaves.portmap import (
     DYNAMICS_ROLES,
@@ -26,6 +38,7 @@ from cosim.slaves.portmap import (
     PortMap,
     fmu_unit,
     load_port_map,
+    map_kind,
     resolve_fmu,
     unit_of,
 )
@@ -35,8 +48,11 @@ __all__ = [
     "PARAMETER_CAUSALITIES",
     "REAL_TYPES",
     "FmuReport",
+    "VariableChecker",
     "VariableRow",
     "check_fmu",
+    "controller_map_problems",
+    "load_any_map",
     "map_problems",
     "read_fmu",
 ]
@@ -73,15 +89,20 @@ class FmuReport:
     variables: tuple[VariableRow, ...]
     problems: tuple[str, ...]
     map_path: pathlib.Path | None = None
+    map_kind: str = "plant"  # or "controller"
 
     @property
     def ok(self) -> bool:
         return not self.problems
 
+    @property
+    def map_word(self) -> str:
+        return "controller map" if self.map_kind == "controller" else "port map"
+
     def problem_text(self) -> str:
         """All map problems as one message (the text of the InputError ``cosim run`` raises)."""
         where = f"{self.map_path}" if self.map_path is not None else str(self.path)
-        head = f"{where}: the port map does not fit {self.path.name}"
+        head = f"{where}: the {self.map_word} does not fit {self.path.name}"
         if len(self.problems) == 1:
             return f"{head}: {self.problems[0]}"
         body = "\n".join(f"  - {p}" for p in self.problems)
@@ -106,10 +127,10 @@ class FmuReport:
         if self.map_path is None:
             lines.append("no port map given (--map MAP.yaml checks one)")
         elif self.problems:
-            lines.append(f"port map {self.map_path}: {len(self.problems)} problem(s):")
+            lines.append(f"{self.map_word} {self.map_path}: {len(self.problems)} problem(s):")
             lines += [f"  - {p}" for p in self.problems]
         else:
-            lines.append(f"port map {self.map_path}: every mapped variable fits")
+            lines.append(f"{self.map_word} {self.map_path}: every mapped variable fits")
         return "\n".join(lines)
 
 
@@ -142,8 +163,22 @@ def read_fmu(path: pathlib.Path) -> Any:
     return md
 
 
+def load_any_map(path: str | pathlib.Path) -> PortMap | ControllerMap:
+    """A plant's port map or a controller map, by its ``kind`` or its top-level keys."""
+    path = pathlib.Path(path)
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        data = None  # the loaders below say what is wrong, with the line
+    try:
+        kind = map_kind(data)
+    except InputError as exc:
+        raise InputError(f"{path}: {exc}") from None
+    return load_controller_map(path) if kind == "controller" else load_port_map(path)
+
+
 def check_fmu(
-    path: str | pathlib.Path, map: str | pathlib.Path | PortMap | None = None
+    path: str | pathlib.Path, map: str | pathlib.Path | PortMap | ControllerMap | None = None
 ) -> FmuReport:
     """Validate an FMU, list its variables and check a port map against it.
 
@@ -151,8 +186,9 @@ def check_fmu(
     ----------
     path : str or pathlib.Path
         The ``.fmu`` file.
-    map : path or PortMap, optional
-        A port map (file or loaded); the FMUs of its target sources are checked too.
+    map : path, PortMap or ControllerMap, optional
+        A plant's port map (file or loaded; the FMUs of its target sources are checked
+        too) or a controller map (a file is told apart by `load_any_map`).
 
     Returns
     -------
@@ -183,7 +219,10 @@ def check_fmu(
     pmap = None
     problems: list[str] = []
     if map is not None:
-        pmap = map if isinstance(map, PortMap) else load_port_map(map)
+        pmap = map if isinstance(map, PortMap | ControllerMap) else load_any_map(map)
+    if isinstance(pmap, ControllerMap):
+        problems = controller_map_problems(md, pmap, path.name)
+    elif pmap is not None:
         problems = map_problems(md, pmap, path.name)
         extra_warnings = []
         for i, src in enumerate(pmap.spec.targets):
@@ -208,6 +247,7 @@ def check_fmu(
         variables=rows,
         problems=tuple(problems),
         map_path=None if pmap is None else pmap.path or pathlib.Path("<map>"),
+        map_kind="controller" if isinstance(pmap, ControllerMap) else "plant",
     )
 
 
@@ -215,7 +255,7 @@ def _declared_unit(v: Any) -> str | None:
     return v.unit or (v.declaredType.unit if v.declaredType is not None else None)
 
 
-class _Checker:
+class VariableChecker:
     """Checks names against one model description, collecting problems."""
 
     def __init__(self, md: Any, fmu_name: str) -> None:
@@ -249,7 +289,7 @@ class _Checker:
         pool = [n for n in self._eligible(causalities, types) if n != name]
         if not pool:
             return (
-                f"; {self.fmu_name} has no {'/'.join(types)} variable with causality "
+                f"; {self.fmu_name} has no {_type_label(types)} variable with causality "
                 f"{' or '.join(causalities)}"
             )
         return f" (closest: {', '.join(self._closest(name, pool, role))})"
@@ -262,29 +302,31 @@ class _Checker:
         dimension: str | None,
         unit: str | None,
         what: str,
+        types: tuple[str, ...] = REAL_TYPES,
     ) -> None:
-        """Check one mapped Real variable: existence, causality, type, unit."""
+        """Check one mapped variable: existence, causality, type (a Real by default),
+        unit (Real variables with a ``dimension``)."""
         if self.fmi2:  # FMI 2.0 has no structural parameters
             causalities = tuple(c for c in causalities if c != "structuralParameter")
         role = _role_of(key)
         v = self.vars.get(name)
         if v is None:
             pool = list(self.vars)
-            close = self._closest(name, self._eligible(causalities, REAL_TYPES) or pool, role)
+            close = self._closest(name, self._eligible(causalities, types) or pool, role)
             hint = f" (closest: {', '.join(close)})" if close else ""
             self.problems.append(f"{key}: '{name}' is not a variable of {self.fmu_name}{hint}")
             return
         if v.causality not in causalities:
             self.problems.append(
                 f"{key}: '{name}' has causality '{v.causality}', the {what} needs "
-                f"{' or '.join(causalities)}{self._hint(name, causalities, REAL_TYPES, role)}"
+                f"{' or '.join(causalities)}{self._hint(name, causalities, types, role)}"
             )
             return
-        if v.type not in REAL_TYPES:
+        if v.type not in types:
             extra = " (the master exchanges Float64 only)" if v.type == "Float32" else ""
             self.problems.append(
-                f"{key}: '{name}' has type {v.type}, the {what} needs a Real/Float64{extra}"
-                f"{self._hint(name, causalities, REAL_TYPES, role)}"
+                f"{key}: '{name}' has type {v.type}, the {what} needs a {_type_label(types)}"
+                f"{extra}{self._hint(name, causalities, types, role)}"
             )
             return
         if dimension is not None:
@@ -336,6 +378,11 @@ class _Checker:
             )
 
 
+def _type_label(types: tuple[str, ...]) -> str:
+    """``Real/Float64``, ``Integer`` (any integer type), ``Boolean``."""
+    return "Integer" if "Integer" in types else "/".join(types)
+
+
 def _role_of(key: str) -> str | None:
     """The role a map key names: ``ownship.bank.var`` -> ``bank``."""
     parts = key.split(".")
@@ -347,7 +394,7 @@ _ALL_TYPES = (*REAL_TYPES, "Boolean", *_INT_TYPES, "Enumeration")
 
 
 def _ports(
-    c: _Checker,
+    c: VariableChecker,
     section: str,
     ports: Any,
     roles: dict[str, str],
@@ -369,7 +416,7 @@ def _ports(
 def map_problems(md: Any, pmap: PortMap, fmu_name: str = "the FMU") -> list[str]:
     """Every problem of a port map against the plant FMU's model description."""
     spec = pmap.spec
-    c = _Checker(md, fmu_name)
+    c = VariableChecker(md, fmu_name)
     own = spec.ownship
     inputs = {r: p for r, p in own.ports().items() if r in ("bank_cmd", "pitch_cmd")}
     outputs = {r: p for r, p in own.ports().items() if r not in inputs}
@@ -392,11 +439,11 @@ def map_problems(md: Any, pmap: PortMap, fmu_name: str = "the FMU") -> list[str]
         c.parameter_value(f"parameters.{name}", name, value)
     for i, src in enumerate(spec.targets):
         if src.fmu == "same":
-            c.problems += _slot_problems(_Checker(md, fmu_name), src, f"targets[{i}]")
+            c.problems += _slot_problems(VariableChecker(md, fmu_name), src, f"targets[{i}]")
     return c.problems
 
 
-def _slot_problems(c: _Checker, src: Any, key: str) -> list[str]:
+def _slot_problems(c: VariableChecker, src: Any, key: str) -> list[str]:
     for k, slot in enumerate(src.slots):
         base = f"{key}.slots[{k}]"
         for role in ("position", "velocity"):
@@ -423,7 +470,76 @@ def _slot_problems(c: _Checker, src: Any, key: str) -> list[str]:
 
 
 def _source_problems(md: Any, src: Any, key: str, fmu_name: str) -> list[str]:
-    c = _Checker(md, fmu_name)
+    c = VariableChecker(md, fmu_name)
     for name, value in src.parameters.items():
         c.parameter_value(f"{key}.parameters.{name}", name, value)
     return _slot_problems(c, src, key)
+
+
+_STATUS_TYPES = (*_INT_TYPES, "Enumeration")
+
+
+def controller_map_problems(md: Any, cmap: ControllerMap, fmu_name: str = "the FMU") -> list[str]:
+    """Every problem of a controller map against the controller FMU's model description:
+    each named variable exists and has the causality, type and unit its role needs, no
+    input is written by two roles, the parameters fit."""
+    spec = cmap.spec
+    c = VariableChecker(md, fmu_name)
+    written: dict[str, str] = {}  # input variable -> the first key that writes it
+
+    def inputs(key: str, port: Any, dim: str | None, what: str, types=REAL_TYPES) -> None:
+        units = port.units()
+        for j, name in enumerate(port.names()):
+            k = f"{key}." + (f"vars[{j}]" if hasattr(port, "vars") else "var")
+            c.variable(k, name, ("input",), dim, units[j], what, types)
+            if name in written:
+                c.problems.append(f"{k}: '{name}' is written by {written[name]} already")
+            written.setdefault(name, k)
+
+    for role, port in spec.ownship.ports().items():
+        inputs(f"ownship.{role}", port, INPUT_ROLES[role], "own-state input")
+    cmds = spec.commands
+    for role, port in cmds.ports().items():
+        c.variable(
+            f"commands.{role}.var",
+            port.var,
+            OUTPUT_CAUSALITIES,
+            COMMAND_ROLES[role],
+            port.unit,
+            "command output",
+        )
+    if cmds.bank_cmd.var == cmds.pitch_cmd.var:
+        c.problems.append(
+            f"commands: bank_cmd and pitch_cmd both name '{cmds.bank_cmd.var}'; "
+            "they need two outputs"
+        )
+    gd = spec.guidance
+    if gd.status is not None:
+        c.variable(
+            "guidance.status.var",
+            gd.status.var,
+            OUTPUT_CAUSALITIES,
+            None,
+            None,
+            "status output",
+            _STATUS_TYPES,
+        )
+    if gd.direction is not None:
+        for j, name in enumerate(gd.direction.vars):
+            c.variable(
+                f"guidance.direction.vars[{j}]",
+                name,
+                OUTPUT_CAUSALITIES,
+                None,
+                None,
+                "direction output",
+            )
+    for i, slot in enumerate(spec.targets):
+        base = f"targets[{i}]"
+        inputs(f"{base}.position", slot.position, "length", "target-report input")
+        inputs(f"{base}.velocity", slot.velocity, "speed", "target-report input")
+        if slot.known is not None:
+            inputs(f"{base}.known", slot.known, None, "known-flag input", ("Boolean",))
+    for name, value in spec.parameters.items():
+        c.parameter_value(f"parameters.{name}", name, value)
+    return c.problems

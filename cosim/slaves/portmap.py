@@ -49,11 +49,13 @@ from cosim.errors import InputError
 from cosim.scenario import describe_error, yaml_line
 
 __all__ = [
+    "CONTROLLER_KEYS",
     "DEG",
     "DYNAMICS_ROLES",
     "FT",
     "INITIAL_ROLES",
     "INPUT_ROLES",
+    "KINDS",
     "OWN_ROLES",
     "SI_UNIT",
     "TARGET_ROLES",
@@ -65,7 +67,9 @@ __all__ = [
     "MapSpec",
     "OwnPorts",
     "PortMap",
+    "RolePorts",
     "Scalar",
+    "StrictModel",
     "TargetInitialPorts",
     "TargetPorts",
     "TargetSource",
@@ -74,6 +78,7 @@ __all__ = [
     "fmu_unit",
     "frame_of",
     "load_port_map",
+    "map_kind",
     "parse_port_map",
     "replace_targets",
     "resolve_fmu",
@@ -187,7 +192,9 @@ DYNAMICS_ROLES = {"tau_bank": "time", "tau_pitch": "time", "max_substep": "time"
 TARGET_ROLES = {"position": "length", "velocity": "speed"}
 
 
-class _Strict(BaseModel):
+class StrictModel(BaseModel):
+    """A frozen pydantic model that refuses unknown keys (every map section)."""
+
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
@@ -200,7 +207,7 @@ def _shorthand(value: Any, key: str) -> Any:
     return value
 
 
-class Scalar(_Strict):
+class Scalar(StrictModel):
     """One variable: ``{var: NAME, unit: UNIT}`` (unit default: SI)."""
 
     var: Annotated[str, Field(min_length=1)]
@@ -218,7 +225,7 @@ class Scalar(_Strict):
         return (self.var,)
 
 
-class Vector(_Strict):
+class Vector(StrictModel):
     """Three variables in the map's frame: ``{vars: [A, B, C], unit: U or [U, U, U]}``."""
 
     vars: Annotated[list[Annotated[str, Field(min_length=1)]], Field(min_length=3, max_length=3)]
@@ -252,7 +259,9 @@ def _check_units(port: Scalar | Vector | None, dim: str) -> None:
             )
 
 
-class _Ports(_Strict):
+class RolePorts(StrictModel):
+    """A map section of ports, each checked against its role's dimension (``roles``)."""
+
     roles: ClassVar[dict[str, str]] = {}
 
     @field_validator("*")
@@ -268,7 +277,7 @@ class _Ports(_Strict):
         return {k: v for k in type(self).model_fields if (v := getattr(self, k)) is not None}
 
 
-class OwnPorts(_Ports):
+class OwnPorts(RolePorts):
     """The own-UAV roles: commands in, state out."""
 
     roles = OWN_ROLES
@@ -298,7 +307,7 @@ class OwnPorts(_Ports):
         return self
 
 
-class InitialPorts(_Ports):
+class InitialPorts(RolePorts):
     """FMU parameters that receive the scenario's start state."""
 
     roles = INITIAL_ROLES
@@ -311,7 +320,7 @@ class InitialPorts(_Ports):
     pitch: Scalar | None = None
 
 
-class DynamicsPorts(_Ports):
+class DynamicsPorts(RolePorts):
     """FMU parameters that receive the scenario's lags and RK4 sub-step."""
 
     roles = DYNAMICS_ROLES
@@ -320,7 +329,7 @@ class DynamicsPorts(_Ports):
     max_substep: Scalar | None = None
 
 
-class TargetInitialPorts(_Ports):
+class TargetInitialPorts(RolePorts):
     """FMU parameters that receive a scenario target's start state."""
 
     roles = TARGET_ROLES
@@ -328,7 +337,7 @@ class TargetInitialPorts(_Ports):
     velocity: Vector | None = None
 
 
-class TargetPorts(_Ports):
+class TargetPorts(RolePorts):
     """One scenario target from an FMU: its position and velocity."""
 
     roles = TARGET_ROLES
@@ -340,7 +349,7 @@ class TargetPorts(_Ports):
 ParamValue = bool | int | float
 
 
-class TargetSource(_Strict):
+class TargetSource(StrictModel):
     """Where some of the scenario's targets come from.
 
     ``fmu``: ``builtin`` (a second instance of the built-in plant with its own UAV
@@ -384,9 +393,11 @@ class TargetSource(_Strict):
         return self
 
 
-class MapSpec(_Strict):
-    """A port map file."""
+class MapSpec(StrictModel):
+    """A port map file (``kind: plant`` may be given; controller maps are
+    cosim.controller.portmap's)."""
 
+    kind: Literal["plant"] = "plant"
     frame: Literal["ENU", "NED"] = "ENU"
     heading_convention: Literal["east_ccw", "north_cw"] | None = None
     ownship: OwnPorts
@@ -409,6 +420,31 @@ class MapSpec(_Strict):
 
 
 # --------------------------------------------------------------------------- loading
+
+
+#: the kinds of map: a plant's port map, or a controller map (cosim.controller.portmap)
+KINDS = ("plant", "controller")
+#: top-level keys only a controller map has
+CONTROLLER_KEYS = ("commands", "guidance", "status_codes")
+
+
+def map_kind(data: Any) -> str:
+    """``plant`` or ``controller``: the ``kind`` key, else a controller-only top-level key
+    (``commands``, ``guidance``, ``status_codes``) makes it a controller map.
+
+    Raises
+    ------
+    cosim.errors.InputError
+        ``kind`` is neither.
+    """
+    if not isinstance(data, dict):
+        return "plant"
+    kind = data.get("kind")
+    if kind is None:
+        return "controller" if any(k in data for k in CONTROLLER_KEYS) else "plant"
+    if kind not in KINDS:
+        raise InputError(f"kind: {kind!r} is not a map kind; accepted: {', '.join(KINDS)}")
+    return str(kind)
 
 
 @dataclass(frozen=True)
@@ -488,6 +524,11 @@ def parse_port_map(
         raise InputError(
             f"{origin}: a port map must be a YAML mapping (frame, ownship, initial, "
             f"dynamics, parameters, targets), got {type(data).__name__}"
+        )
+    if map_kind(data) == "controller":
+        raise InputError(
+            f"{origin}: this is a controller map (kind: controller, or a commands/guidance "
+            "key): give it as controller.map, not plant.map"
         )
     try:
         spec = MapSpec.model_validate(data)

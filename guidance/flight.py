@@ -1,0 +1,190 @@
+"""The flight computer: guidance and the tracker of one UAV, as a master steps them.
+
+One object holds everything between the own state and the commands: where the UAV
+wants to fly (a fixed nominal direction, or towards a goal until it is captured, then
+on along the direction it had), conflict resolution against the known targets
+(`guidance.resolve`, the exact mode confined to the flight-path envelope) every
+``guidance_every`` steps, and the tracker that turns the held direction into
+``phi_com, theta_com`` every step. Pure numerics (no I/O): the built-in controller of
+the cosim master (``cosim.controller.builtin``) and the exported controller FMU
+(``cosim.controller.fmu_model``, which carries a copy of this package) both run it, so
+the two fly the same code.
+
+Timing (SI; module notes of guidance.tracker). Step ``k`` at ``t_k = t0 + k h``:
+``guide(k, ...)`` with the own state and the target reports at ``t_k`` (a no-op except
+every ``guidance_every`` steps), then ``command(psi, theta, phi, V_H)`` with the same
+state. The command is meant to be applied over ``[t_{k+d}, t_{k+d+1})`` with ``d`` the
+``delay_steps`` the tracker's gains were designed for (`guidance.design.design_gains`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from guidance.envelope import constrain_flight_path
+from guidance.gains import TrackerGains
+from guidance.resolution import Decision, resolve
+from guidance.tracker import Tracker
+
+__all__ = ["MODES", "STATUS_CODES", "STATUS_NAMES", "FlightComputer", "status_name"]
+
+MODES = ("exact", "paper", "off")
+
+#: The guidance status as an integer (the controller FMU's ``status`` output): a
+#: `Decision.status`, "blind" (targets exist but none is known yet: flying the nominal)
+#: or "off" (guidance mode off: flying the start direction). "clear" also when there
+#: are no target slots at all.
+STATUS_CODES = {"clear": 0, "avoiding": 1, "recovering": 2, "infeasible": 3, "blind": 4, "off": 5}
+STATUS_NAMES = {code: name for name, code in STATUS_CODES.items()}
+
+
+def status_name(code: int) -> str:
+    """The status name of a code of `STATUS_CODES` ("unknown <code>" for any other)."""
+    return STATUS_NAMES.get(int(code), f"unknown {int(code)}")
+
+
+class FlightComputer:
+    """Guidance and tracker of one UAV for a stepped master.
+
+    Parameters
+    ----------
+    gains : TrackerGains
+        Tracker gains; ``gains.step_s`` is the master's communication step.
+    speed_mps : float
+        The own constant speed V, m/s (guidance holds it).
+    semi_axes : array_like, shape (N, 3)
+        True semi-axes of each target slot's ellipsoid, m (the margin is applied here).
+    margin : float
+        Semi-axis scale factor guidance uses (>= 1; ``auto`` resolved by the caller).
+    mode : {"exact", "paper", "off"}
+        Guidance mode; "off" flies the start direction.
+    guidance_every : int
+        Guidance runs on the steps ``k`` with ``k % guidance_every == 0``.
+    look_ahead_s : float
+        Conflicts entered later than this are ignored, s.
+    bank_limit_rad, pitch_limit_rad : float
+        Command limits, rad; the pitch limit also bounds the flight path (exact mode).
+    nominal_direction : array_like, shape (3,)
+        Fixed nominal unit direction when there is no goal (used as given).
+    start_velocity : array_like, shape (3,)
+        The start velocity: the direction flown until guidance first runs.
+    goal : array_like, shape (3,), optional
+        Fly towards this point (m) until within ``goal_capture_m``, then hold the
+        direction flown at that moment.
+    goal_capture_m : float, optional
+        Capture distance of the goal, m (required with a goal).
+    seed : int
+        Seed of the paper mode's perturbation.
+    """
+
+    def __init__(
+        self,
+        gains: TrackerGains,
+        *,
+        speed_mps: float,
+        semi_axes,
+        margin: float,
+        mode: str,
+        guidance_every: int,
+        look_ahead_s: float,
+        bank_limit_rad: float,
+        pitch_limit_rad: float,
+        nominal_direction,
+        start_velocity,
+        goal=None,
+        goal_capture_m: float | None = None,
+        seed: int = 0,
+    ) -> None:
+        if mode not in MODES:
+            raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
+        if isinstance(guidance_every, bool) or not isinstance(guidance_every, int):
+            raise ValueError(f"guidance_every must be an integer >= 1, got {guidance_every!r}")
+        if guidance_every < 1:
+            raise ValueError(f"guidance_every must be an integer >= 1, got {guidance_every!r}")
+        if goal is not None and not (goal_capture_m is not None and goal_capture_m > 0):
+            raise ValueError(f"a goal needs goal_capture_m > 0, got {goal_capture_m!r}")
+        self.tracker = Tracker(gains, bank_limit_rad, pitch_limit_rad)
+        self.speed = float(speed_mps)
+        self.axes = np.asarray(semi_axes, float).reshape(-1, 3)
+        self.margin = float(margin)
+        self.mode = mode
+        self.every = guidance_every
+        self.look_ahead = float(look_ahead_s)
+        self.pitch_limit = float(pitch_limit_rad)
+        self.seed = int(seed)
+        self.nominal = np.asarray(nominal_direction, float)  # as given: a unit vector
+        self.goal = None if goal is None else np.asarray(goal, float)
+        self.goal_capture = None if goal_capture_m is None else float(goal_capture_m)
+        v0 = np.asarray(start_velocity, float)
+        self.direction = v0 / float(np.linalg.norm(v0))
+        self._d = self.direction.tolist()
+        self.decision: Decision | None = None  # the latest decision (None: no target known)
+        self.goal_reached_k: int | None = None  # the step the goal was captured on
+        self._held: np.ndarray | None = None  # the nominal held after the goal
+        self._own_velocity = v0
+
+    def nominal_at(self, k: int, p_own: np.ndarray) -> np.ndarray:
+        """Where the UAV wants to fly at step ``k``: the fixed nominal, or towards the goal
+        until it is within ``goal_capture_m``, then on along the direction it had then."""
+        if self.goal is None:
+            return self.nominal
+        if self._held is not None:
+            return self._held
+        d = self.goal - p_own
+        norm = float(np.linalg.norm(d))
+        if norm <= self.goal_capture:
+            self.goal_reached_k = k
+            own_v = self._own_velocity
+            self._held = own_v / float(np.linalg.norm(own_v))
+            return self._held
+        return d / norm
+
+    def guide(self, k: int, own: np.ndarray, reports: np.ndarray, known: np.ndarray) -> bool:
+        """Run guidance if step ``k`` is a guidance step; True if it ran.
+
+        ``own`` (10,): x, y, z, vx, vy, vz, psi, theta, phi, V_H (SI, ENU); ``reports``
+        (N, 6): each slot's reported position and velocity; ``known`` (N,) bool: which
+        slots guidance may use. After a run, ``direction`` is the new desired unit
+        direction and ``decision`` the `Decision` (None when no target is known: the
+        direction is then the nominal one).
+        """
+        if self.mode == "off" or k % self.every:
+            return False
+        speed = self.speed
+        axes = self.axes
+        self._own_velocity = own[3:6]
+        nominal = self.nominal_at(k, own[:3])
+        if known.any():
+            every = known.all()
+            rep = reports if every else reports[known]
+            args = (own[:3], speed, nominal, rep[:, :3], rep[:, 3:])
+            args += (axes if every else axes[known],)
+            common = dict(
+                look_ahead_s=self.look_ahead, margin=self.margin, current=own[3:6] / speed
+            )
+            dec = resolve(*args, mode=self.mode, seed=self.seed, **common)
+            if self.mode == "exact":  # fly only what the pitch limit lets it hold
+                dec = constrain_flight_path(
+                    dec, *args, max_flight_path_rad=self.pitch_limit, **common
+                )
+            direction = dec.direction
+        else:
+            dec = None
+            direction = nominal
+        self.decision = dec
+        self.direction = direction
+        self._d = direction.tolist()
+        return True
+
+    @property
+    def status(self) -> str:
+        """The latest guidance status (a name of `STATUS_CODES`)."""
+        if self.mode == "off":
+            return "off"
+        if self.decision is None:
+            return "blind" if len(self.axes) else "clear"
+        return self.decision.status
+
+    def command(self, psi: float, theta: float, phi: float, V_H: float) -> tuple[float, float]:
+        """``(phi_com, theta_com)``, rad, to fly the held direction from this state."""
+        return self.tracker.command(self._d, psi, theta, phi, V_H)
