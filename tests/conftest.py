@@ -82,6 +82,13 @@ def ned_traffic_fmu(tmp_path_factory: pytest.TempPathFactory) -> pathlib.Path:
     return _pythonfmu("ned_traffic.py", tmp_path_factory)
 
 
+@pytest.fixture(scope="session")
+def fixed_turn_fmu(tmp_path_factory: pytest.TempPathFactory) -> pathlib.Path:
+    """FixedTurnController.fmu (tests/models/fixed_turn_controller.py): a controller FMU
+    that ignores the targets and flies a fixed turn, exported for this session."""
+    return _pythonfmu("fixed_turn_controller.py", tmp_path_factory)
+
+
 class _Trace:
     """Observer that keeps every step's own state, target states and commands."""
 

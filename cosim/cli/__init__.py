@@ -25,6 +25,7 @@ COMMAND_MODULES = (
     "cosim.cli.encounters",
     "cosim.cli.check_fmu",
     "cosim.cli.plant",
+    "cosim.cli.controller",
 )
 
 

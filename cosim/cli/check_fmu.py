@@ -15,17 +15,22 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``check-fmu`` command."""
     p = subparsers.add_parser(
         "check-fmu",
-        help="validate an FMU, list its variables, check a port map against it",
+        help="validate an FMU, list its variables, check a port or controller map against it",
         description=(
             "Validate an FMU with fmpy (findings are warnings), list its variables (name, "
-            "causality, type, unit) and, with --map, check every variable the port map "
-            "names: missing (with the closest names), wrong causality, wrong type, unit "
-            "mismatch. Exit code 2 when the map has any problem."
+            "causality, type, unit) and, with --map, check every variable the map names: "
+            "missing (with the closest names), wrong causality, wrong type, unit mismatch. "
+            "The map is a plant's port map or a controller map (kind: controller, or a "
+            "commands/guidance key). Exit code 2 when the map has any problem."
         ),
     )
     p.add_argument("fmu", type=pathlib.Path, help="the .fmu file")
     p.add_argument(
-        "--map", type=pathlib.Path, default=None, metavar="MAP.yaml", help="port map to check"
+        "--map",
+        type=pathlib.Path,
+        default=None,
+        metavar="MAP.yaml",
+        help="port map or controller map to check",
     )
     p.add_argument("--no-variables", action="store_true", help="do not list the FMU's variables")
     p.set_defaults(func=main)

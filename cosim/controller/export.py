@@ -203,6 +203,7 @@ def _source_digest(config_text: str) -> str:
         digest.update(path.relative_to(root).as_posix().encode())
         digest.update(path.read_bytes())
     digest.update(_SCRIPT.read_bytes())
+    digest.update(pathlib.Path(__file__).read_bytes())  # the build options and the map
     try:
         digest.update(importlib.metadata.version("pythonfmu").encode())
     except importlib.metadata.PackageNotFoundError:  # pragma: no cover - a dependency

@@ -72,21 +72,24 @@ class FMUController:
 
     def __init__(self, path: pathlib.Path, cmap: ControllerMap, scn: Scenario) -> None:
         spec = cmap.spec
+        slots = spec.targets
         n_t = len(scn.targets)
-        if len(spec.targets) < n_t:
+        if slots is None:  # a controller that takes no target reports
+            slots, n_t = [], 0
+        elif len(slots) < n_t:
             raise InputError(
-                f"{cmap.origin}: targets: the controller map has {len(spec.targets)} target "
+                f"{cmap.origin}: targets: the controller map has {len(slots)} target "
                 f"slot(s) but the scenario has {n_t} target(s); map one slot per scenario "
                 "target, in the scenario's order"
             )
-        extra = [i for i in range(n_t, len(spec.targets)) if spec.targets[i].known is None]
+        extra = [i for i in range(n_t, len(slots)) if slots[i].known is None]
         if extra:
             raise InputError(
                 f"{cmap.origin}: targets[{extra[0]}]: the scenario has no target for this "
                 "slot and the slot has no 'known' flag to tell the controller so; map a "
                 "known flag or remove the slot"
             )
-        silent = [i for i in range(n_t) if spec.targets[i].known is None]
+        silent = [i for i in range(n_t) if slots[i].known is None]
         always = scn.datalink_every == 1 and scn.latency_steps == 0 and scn.range_m is None
         always = always and not any(t.appear_s > scn.start_s for t in scn.targets)
         if silent and not always:
@@ -100,7 +103,8 @@ class FMUController:
         self.path = path
         self.cmap = cmap
         self.scn = scn
-        self.slave = FMUSlave(path, name="controller")
+        # logging on: a pythonfmu controller says why it failed (its exception text)
+        self.slave = FMUSlave(path, name="controller", logging_on=True)
         frame = frame_of(spec.frame, spec.heading_convention)
         self._frame = frame
         self._hs = frame.heading_sign
@@ -128,12 +132,12 @@ class FMUController:
                 plan.append((port.var, -1, idx[0], facs[0] * self._hs, "lin"))
             else:
                 plan.append((port.var, -1, idx[0], facs[0], "lin"))
-        for i, slot in enumerate(spec.targets[:n_t]):
+        for i, slot in enumerate(slots[:n_t]):
             vector(slot.position.vars, i, (0, 1, 2), factors(slot.position, ""))
             vector(slot.velocity.vars, i, (3, 4, 5), factors(slot.velocity, ""))
         self._plan = plan
         self._known_slots = [
-            (i, slot.known.var) for i, slot in enumerate(spec.targets) if slot.known is not None
+            (i, slot.known.var) for i, slot in enumerate(slots) if slot.known is not None
         ]
         cmds = spec.commands
         outputs = [cmds.bank_cmd.var, cmds.pitch_cmd.var]
@@ -183,6 +187,16 @@ class FMUController:
         except InputError as exc:
             raise InputError(f"controller {exc}") from None
         self._cmd = (0.0, 0.0)
+        var = self.slave.variables.get("design_step")  # an exported UavController
+        if var is not None and var.type in ("Real", "Float64"):
+            (h,) = self.slave.get_reals(["design_step"])
+            if abs(h - scenario.step_s) > 1e-9 * scenario.step_s:
+                raise InputError(
+                    f"{self.path}: the controller FMU's tracker was designed for a "
+                    f"communication step of {h:g} s (design_step) but the scenario's "
+                    f"simulation.step_s is {scenario.step_s:g} s (rebuild it with "
+                    "`cosim controller build` from a scenario with this step)"
+                )
 
     def guide(
         self, k: int, t: float, own: np.ndarray, reports: np.ndarray, known: np.ndarray

@@ -48,7 +48,7 @@ from pythonfmu.enums import Fmi2Initial
 from guidance.flight import STATUS_CODES, FlightComputer
 from guidance.gains import TrackerGains
 
-__all__ = ["CONFIG_FILE", "MODE_CODES", "UavController"]
+__all__ = ["CONFIG_FILE", "DESCRIPTION", "MODE_CODES", "UavController"]
 
 CONFIG_FILE = "controller.json"
 MODE_CODES = {"off": 0, "exact": 1, "paper": 2}
@@ -60,12 +60,11 @@ FIELD_UNITS = ("m", "m", "m", "m/s", "m/s", "m/s")
 UNITS = {"m": {"m": 1}, "m/s": {"m": 1, "s": -1}, "rad": {"rad": 1}, "s": {"s": 1}}
 
 
+DESCRIPTION = "UAV collision-avoidance guidance and bank/pitch tracker (uav-cosim)"
+
+
 class UavController(Fmi2Slave):
-    author = "uav-cosim"
-    description = (
-        "UAV collision-avoidance guidance and bank/pitch tracker (uav-cosim), "
-        "designed for one scenario's settings and communication step"
-    )
+    author = "uav-cosim"  # (no class-level description: pythonfmu would prefer it)
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
@@ -75,7 +74,7 @@ class UavController(Fmi2Slave):
         n = len(cfg["semi_axes"])
         self.n_slots = n
         self.description = (
-            f"{UavController.description}: scenario {cfg['scenario']}, designed for a fixed "
+            f"{DESCRIPTION}: scenario {cfg['scenario']}, designed for a fixed "
             f"communication step of {cfg['step_s']:g} s (delay_steps 0: stepped before the "
             "plant, as cosim's master does; 1: stepped with the plant, as libcosim does)"
         )

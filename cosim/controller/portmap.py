@@ -22,7 +22,8 @@ optionally its guidance status and desired direction, from its outputs.
     guidance:                      # outputs; optional (logged on /guidance)
       status: status               # an Integer output, codes as guidance.flight.STATUS_CODES
       direction: {vars: [dir_x, dir_y, dir_z]}
-    targets:                       # one slot per scenario target, in order (inputs)
+    targets:                       # one slot per scenario target, in order (inputs);
+                                   # leave it out for a controller that takes none
       - position: {vars: [target1_x, target1_y, target1_z], unit: m}
         velocity: {vars: [target1_vx, target1_vy, target1_vz], unit: m/s}
         known: target1_known       # a Boolean input: guidance may use the slot
@@ -142,7 +143,8 @@ class ControllerMapSpec(StrictModel):
     ownship: StatePorts = Field(default_factory=StatePorts)
     commands: CommandPorts
     guidance: GuidancePorts = Field(default_factory=GuidancePorts)
-    targets: list[ControllerTargetPorts] = Field(default_factory=list, max_length=16)
+    # None: the controller takes no target reports; a list: one slot per scenario target
+    targets: list[ControllerTargetPorts] | None = Field(default=None, max_length=16)
     parameters: dict[str, ParamValue] = Field(default_factory=dict)
     status_codes: dict[int, str] = Field(default_factory=lambda: dict(_DEFAULT_NAMES))
 

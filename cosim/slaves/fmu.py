@@ -31,14 +31,20 @@ class FMUSlave:
         The ``.fmu`` file.
     name : str
         Instance name (also used in messages).
+    logging_on : bool
+        Instantiate with logging on: the FMU's own messages (a pythonfmu FMU's exception
+        text, for one) reach the error messages. Default False.
     """
 
-    def __init__(self, path: str | pathlib.Path, name: str = "plant") -> None:
+    def __init__(
+        self, path: str | pathlib.Path, name: str = "plant", *, logging_on: bool = False
+    ) -> None:
         import fmpy
         from fmpy.model_description import ModelDescription
 
         self.path = pathlib.Path(path)
         self.name = name
+        self.logging_on = bool(logging_on)
         if not self.path.is_file():
             raise InputError(f"{self.path}: FMU file not found")
         try:
@@ -171,7 +177,7 @@ class FMUSlave:
             # No fmpy.logging.addLoggerProxy: it is process-global and would route every
             # instance's messages to the last one registered. Messages arrive unformatted.
             self._callbacks = cb
-            fmu.instantiate(callbacks=cb, loggingOn=False)
+            fmu.instantiate(callbacks=cb, loggingOn=self.logging_on)
             f = fmu._functions
             self._c_do_step = f["fmi2DoStep"]
             self._c_get = f["fmi2GetReal"]
@@ -186,7 +192,7 @@ class FMUSlave:
             def log_message(env, status, category, message):
                 self._log(status, category, message)
 
-            fmu.instantiate(logMessage=log_message, loggingOn=False)
+            fmu.instantiate(logMessage=log_message, loggingOn=self.logging_on)
             f = fmu._functions
             self._c_do_step = f["fmi3DoStep"]
             self._c_get = f["fmi3GetFloat64"]
@@ -249,6 +255,8 @@ class FMUSlave:
                 fmu.enterInitializationMode()
             fmu.exitInitializationMode()
         except FMICallException as exc:
+            # after Fatal no further call (pythonfmu FMUs crash the process on one)
+            self._fatal = self._fatal or getattr(exc, "status", 0) == 4
             raise InputError(
                 f"{self.path}: the FMU refused its parameters ({exc})"
                 + (f": {'; '.join(self.messages)}" if self.messages else "")
@@ -277,6 +285,13 @@ class FMUSlave:
             status = self._c_set(self._comp, self._in_vr, self._n_in, buf, self._n_in)
         if status > 1:
             raise self._fail(f"set inputs returned {_STATUS.get(status, status)}", status)
+
+    def get_reals(self, names: Sequence[str]) -> list[float]:
+        """Values of any Real variables by name, now (a slow path: for checks, not steps)."""
+        vrs = [self.variables[n].valueReference for n in names]
+        if self.fmi_version == 2:
+            return list(self._fmu.getReal(vrs))
+        return list(self._fmu.getFloat64(vrs))
 
     def write_bools(self, values: Sequence[bool]) -> None:
         """Set the configured Boolean inputs, in order."""

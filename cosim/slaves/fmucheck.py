@@ -325,7 +325,7 @@ class VariableChecker:
         if v.type not in types:
             extra = " (the master exchanges Float64 only)" if v.type == "Float32" else ""
             self.problems.append(
-                f"{key}: '{name}' has type {v.type}, the {what} needs a {_type_label(types)}"
+                f"{key}: '{name}' has type {v.type}, the {what} needs {_a(_type_label(types))}"
                 f"{extra}{self._hint(name, causalities, types, role)}"
             )
             return
@@ -376,6 +376,10 @@ class VariableChecker:
             self.problems.append(
                 f"{key}: '{name}' has type {v.type}, the map gives {type(value).__name__} {value!r}"
             )
+
+
+def _a(label: str) -> str:
+    return ("an " if label[:1] in "AEIOU" else "a ") + label
 
 
 def _type_label(types: tuple[str, ...]) -> str:
@@ -534,7 +538,7 @@ def controller_map_problems(md: Any, cmap: ControllerMap, fmu_name: str = "the F
                 None,
                 "direction output",
             )
-    for i, slot in enumerate(spec.targets):
+    for i, slot in enumerate(spec.targets or ()):
         base = f"targets[{i}]"
         inputs(f"{base}.position", slot.position, "length", "target-report input")
         inputs(f"{base}.velocity", slot.velocity, "speed", "target-report input")
