@@ -481,6 +481,7 @@ def _source_problems(md: Any, src: Any, key: str, fmu_name: str) -> list[str]:
 
 
 _STATUS_TYPES = (*_INT_TYPES, "Enumeration")
+_CONTROLLER_OUTPUTS = ("output", "local")  # a command is an output, never a parameter
 
 
 def controller_map_problems(md: Any, cmap: ControllerMap, fmu_name: str = "the FMU") -> list[str]:
@@ -507,7 +508,7 @@ def controller_map_problems(md: Any, cmap: ControllerMap, fmu_name: str = "the F
         c.variable(
             f"commands.{role}.var",
             port.var,
-            OUTPUT_CAUSALITIES,
+            _CONTROLLER_OUTPUTS,
             COMMAND_ROLES[role],
             port.unit,
             "command output",
@@ -522,7 +523,7 @@ def controller_map_problems(md: Any, cmap: ControllerMap, fmu_name: str = "the F
         c.variable(
             "guidance.status.var",
             gd.status.var,
-            OUTPUT_CAUSALITIES,
+            _CONTROLLER_OUTPUTS,
             None,
             None,
             "status output",
@@ -533,7 +534,7 @@ def controller_map_problems(md: Any, cmap: ControllerMap, fmu_name: str = "the F
             c.variable(
                 f"guidance.direction.vars[{j}]",
                 name,
-                OUTPUT_CAUSALITIES,
+                _CONTROLLER_OUTPUTS,
                 None,
                 None,
                 "direction output",

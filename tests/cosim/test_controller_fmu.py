@@ -56,9 +56,9 @@ def built():
 
 
 @pytest.fixture(scope="module")
-def reference():
+def reference(python_controller_runs):
     """cosim run with the built-in Python controller."""
-    return {p.stem: run_scenario(scenario(p)) for p in (PAIRWISE, TWO_TARGETS)}
+    return {name: res for name, (res, _) in python_controller_runs.items()}
 
 
 def assert_same_flight(ref, res):
@@ -196,6 +196,31 @@ def test_cosim_run_with_the_exported_controller_flies_like_python(name, built, r
     )
     assert res.status == "complete"
     assert_same_flight(reference[name], res)
+
+
+def test_delay_steps_selects_the_tracker_design(built, trace):
+    """delay_steps 0 (what cosim's master sets) flies the Python controller's commands bit
+    for bit; 1, the design for a master that delivers them a step late, commands others."""
+    b = built["pairwise"]
+    short = {"simulation.duration_s": 3}
+    runs = {}
+    for label, over in (
+        ("python", {}),
+        ("fmu0", {"controller.fmu": str(b.path)}),
+        ("fmu1", {"controller.fmu": str(b.path), "controller.map": str(b.map_path)}),
+    ):
+        obs = trace()
+        scn = scenario(PAIRWISE, **short, **over)
+        if label == "fmu1":  # the map's parameters, with delay_steps 1
+            data = yaml.safe_load(b.map_path.read_text())
+            data["parameters"]["delay_steps"] = 1
+            path = b.map_path.with_name("delay1.map.yaml")
+            path.write_text(yaml.safe_dump(data))
+            scn = scenario(PAIRWISE, **short, **{**over, "controller.map": str(path)})
+        run_scenario(scn, observers=[obs])
+        runs[label] = obs.cmd[:-1]
+    np.testing.assert_array_equal(runs["fmu0"], runs["python"])
+    assert np.max(np.abs(runs["fmu1"] - runs["python"])) > 1e-6
 
 
 def test_controller_fmu_log_and_analyze(built, reference, tmp_path):
