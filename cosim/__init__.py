@@ -9,7 +9,8 @@ The package root is the API::
 
 The core modules are flat (errors, scenario, gains, margins, observers, master, run,
 summary, analysis, resolvability); the wings are sub-packages with faces of their own:
-:mod:`cosim.slaves` (the FMU side), :mod:`cosim.log` (MCAP writer and reader),
+:mod:`cosim.slaves` (the FMU side), :mod:`cosim.controller` (guidance and tracker
+behind one seam, the controller FMU), :mod:`cosim.log` (MCAP writer and reader),
 :mod:`cosim.studies` (sweeps, encounters, calibration) and :mod:`cosim.cli` (the
 command line). Names are imported on first use, so ``cosim --help`` stays fast.
 """

@@ -3,6 +3,10 @@
 - :mod:`cosim.controller.base`: the :class:`Controller` protocol and `GuidanceUpdate`;
 - :mod:`cosim.controller.builtin`: :class:`PythonController`, guidance and the tracker in
   Python (`guidance.flight.FlightComputer`);
+- :mod:`cosim.controller.portmap`: controller maps (pure: the schema);
+- :mod:`cosim.controller.fmu`: :class:`FMUController`, a controller FMU through its map;
+- :mod:`cosim.controller.export`: :func:`build_controller_fmu`, ``cosim controller build``
+  (its FMU's model is :mod:`cosim.controller.fmu_model`, run inside the FMU only);
 - :mod:`cosim.controller.factory`: :func:`make_controller`, from a scenario.
 """
 
@@ -12,16 +16,26 @@ from cosim._face import lazy_face
 
 __all__ = [
     "Controller",
+    "ControllerMap",
+    "FMUController",
     "GuidanceUpdate",
     "PythonController",
+    "build_controller_fmu",
+    "load_controller_map",
     "make_controller",
+    "parse_controller_map",
 ]
 
 _WHERE = {
     "Controller": "cosim.controller.base",
+    "ControllerMap": "cosim.controller.portmap",
+    "FMUController": "cosim.controller.fmu",
     "GuidanceUpdate": "cosim.controller.base",
     "PythonController": "cosim.controller.builtin",
+    "build_controller_fmu": "cosim.controller.export",
+    "load_controller_map": "cosim.controller.portmap",
     "make_controller": "cosim.controller.factory",
+    "parse_controller_map": "cosim.controller.portmap",
 }
 
 __getattr__, __dir__ = lazy_face(__name__, _WHERE)

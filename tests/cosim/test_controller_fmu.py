@@ -72,6 +72,13 @@ def assert_same_flight(ref, res):
 # --------------------------------------------------------------------------- the build
 
 
+def test_the_controller_face():
+    import cosim.controller
+
+    for name in cosim.controller.__all__:
+        assert getattr(cosim.controller, name) is not None, name
+
+
 def test_build_writes_a_valid_fmu_that_says_its_timing(built, tmp_path, capsys):
     b = built["pairwise"]
     # the one known pythonfmu finding, reported (not hidden)
