@@ -26,6 +26,7 @@ COMMAND_MODULES = (
     "cosim.cli.encounters",
     "cosim.cli.check_fmu",
     "cosim.cli.plant",
+    "cosim.cli.controller",
 )
 
 

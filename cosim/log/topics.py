@@ -113,9 +113,12 @@ class RunTopics:
         self.ch_ctl = channel(CONTROL_TOPIC, CONTROL)
         self.ch_tm = channel(TIMING_TOPIC, TIMING)
         self.ch_tg = [channel(TARGET_PREFIX + name, TARGET) for name in self.names]
-        self.ch_gd = foxglove.Channel(
-            GUIDANCE_TOPIC, schema=guidance_schema(self.names), context=context
-        ).base
+        # no /guidance when the controller has no guidance outputs (the provenance says why)
+        self.ch_gd = None
+        if ctx.guidance_note is None:
+            self.ch_gd = foxglove.Channel(
+                GUIDANCE_TOPIC, schema=guidance_schema(self.names), context=context
+            ).base
         self.ch_scene = SceneUpdateChannel(SCENE_TOPIC, context=context)
         self.ch_tf = FrameTransformsChannel(TF_TOPIC, context=context)
         self.scene = SceneBuilder(ctx)
@@ -162,7 +165,8 @@ class RunTopics:
         self.conflicting[:] = False
         self.conflicting[conflicting] = True
         self.direction = ev.direction.copy()
-        self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
+        if self.ch_gd is not None:
+            self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
 
     def _drain(self, trace: Trace) -> None:
         m = trace.n

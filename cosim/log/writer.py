@@ -98,7 +98,11 @@ class McapObserver:
             "started_utc": _dt.datetime.now(_dt.UTC).isoformat(),
             "log_time_ns": str(t0),
             "margin": repr(ctx.margin),
-            **{f"plant.{k}": v for k, v in ctx.provenance.items()},
+            **{
+                (k if k.startswith("controller.") else f"plant.{k}"): v
+                for k, v in ctx.provenance.items()
+            },
+            **({"controller.guidance": ctx.guidance_note} if ctx.guidance_note else {}),
             **{f"version.{k}": v for k, v in versions().items()},
         }
         self.writer.write_metadata("provenance", prov)
