@@ -8,6 +8,7 @@ import pathlib
 import sys
 
 from cosim.cli.common import check_output_file, write_output_file
+from cosim.paths import inside
 
 __all__ = [
     "default_out_dir",
@@ -48,9 +49,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def default_out_dir(log: pathlib.Path) -> pathlib.Path:
-    """``logs/run.mcap`` -> ``logs/run/``: the figures go beside the log."""
-    out = log.parent / log.stem
-    return out if out != log else log.parent / f"{log.name}.figures"
+    """``logs/run.mcap`` -> ``logs/run/``: the figures go beside the log (the folder name
+    made safe: a log named ``...mcap`` does not send them to ``logs/..``)."""
+    out = inside(log.parent, log.stem, "the figure folder")
+    return out if out != log else inside(log.parent, f"{log.name}.figures", "the figure folder")
 
 
 def main(args: argparse.Namespace) -> int:

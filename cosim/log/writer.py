@@ -52,6 +52,7 @@ from cosim.log.layouts import (
     CdrLayout,
 )
 from cosim.observers import PHASES, GuidanceEvent, RunContext, Trace
+from cosim.paths import inside, safe_name
 
 __all__ = ["McapObserver", "new_log_path", "versions"]
 
@@ -68,19 +69,20 @@ def versions() -> dict[str, str]:
 
 
 def new_log_path(log_dir: str | pathlib.Path, scenario: str) -> pathlib.Path:
-    """A fresh file name ``<scenario>-<UTC time>.mcap`` that does not exist yet.
+    """A fresh file name ``<scenario>-<UTC time>.mcap`` that does not exist yet, inside
+    ``log_dir`` whatever the scenario's name holds (:func:`cosim.paths.safe_name`).
 
     Nothing is created here: the observer creates the folder and the file when the run
     starts, so a run refused before its first step leaves nothing behind.
     """
     log_dir = pathlib.Path(log_dir)
     stamp = _dt.datetime.now(_dt.UTC).strftime("%Y%m%dT%H%M%SZ")
-    base = f"{scenario}-{stamp}"
-    path = log_dir / f"{base}.mcap"
+    base = f"{safe_name(scenario)}-{stamp}"  # the scenario's name is input: one component
+    path = inside(log_dir, base, "the log folder", ".mcap")
     i = 1
     while path.exists():
         i += 1
-        path = log_dir / f"{base}-{i}.mcap"
+        path = inside(log_dir, f"{base}-{i}", "the log folder", ".mcap")
     return path
 
 

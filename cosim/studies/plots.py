@@ -50,6 +50,7 @@ def plot_sweep(
     from matplotlib.colors import TwoSlopeNorm
 
     out_dir = pathlib.Path(out_dir)
+    stem = slug(stem)  # a sweep's name is input: one file-name component
     out_dir.mkdir(parents=True, exist_ok=True)
     ok = [r for r in rows if r.get("status") == "ok" and r.get(metric) is not None]
     written: list[pathlib.Path] = []
@@ -175,6 +176,7 @@ def plot_encounters(
     import matplotlib.pyplot as plt
 
     out_dir = pathlib.Path(out_dir)
+    stem = slug(stem)  # a sweep's name is input: one file-name component
     out_dir.mkdir(parents=True, exist_ok=True)
     ok = [r for r in rows if r.get("status") == "ok" and r.get("min_miss_m") is not None]
     written = []
