@@ -27,6 +27,7 @@ import yaml
 
 import guidance.design
 from cosim.errors import InputError
+from cosim.inputs import load_yaml, read_input_text, short_repr
 from cosim.scenario import Scenario
 from guidance.design import DesignReport, GainsFormatError, TrackerGains, design_gains
 from plant.build import cache_dir
@@ -107,21 +108,12 @@ def read_gains_yaml(path: str | os.PathLike) -> TrackerGains:
         Naming the file and, for bad content, the key and what would be accepted.
     """
     path = pathlib.Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
+    if not path.exists() and not path.is_symlink():
         raise InputError(
             f"{path}: gains file not found (write one with `cosim design ... --out {path}`)"
-        ) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read the gains file: {exc}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" line {mark.line + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise InputError(f"{path}:{where}: not valid YAML: {problem}") from None
+        )
+    text = read_input_text(path, "gains")
+    data, _ = load_yaml(text, str(path))
     if not isinstance(data, dict):
         raise InputError(
             f"{path}: a gains file is a mapping of k_psi, k_bank, k_gamma, tau_phi_s, ...; "
@@ -130,14 +122,18 @@ def read_gains_yaml(path: str | os.PathLike) -> TrackerGains:
     data = dict(data)
     report = data.pop(_REPORT_KEY, None)
     if report is not None and not isinstance(report, dict):
-        raise InputError(f"{path}: key '{_REPORT_KEY}': expected a mapping, got {report!r}")
+        raise InputError(
+            f"{path}: key '{_REPORT_KEY}': expected a mapping, got {short_repr(report)}"
+        )
     for key in data:
         if not isinstance(key, str):
-            raise InputError(f"{path}: key {key!r}: keys must be strings")
+            raise InputError(f"{path}: key {short_repr(key)}: keys must be strings")
     try:
         gains = TrackerGains.from_dict(data)
     except GainsFormatError as exc:
         detail = str(exc).split(": ", 1)[1] if ": " in str(exc) else str(exc)
+        if len(detail) > 200:  # guidance quotes the value whole
+            detail = detail[:196] + " ..."
         raise InputError(f"{path}: key '{exc.key}': {detail}") from None
     _check_plausible(path, gains)
     return gains
@@ -182,10 +178,10 @@ def designed_gains(
     """
     path = cache_dir() / "gains" / f"{design_key(tau_phi_s, tau_theta_s, step_s, speed_mps)}.yaml"
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data, _ = load_yaml(read_input_text(path, "cached gains"), str(path))
         data.pop(_REPORT_KEY, None)
         return TrackerGains.from_dict(data)
-    except (OSError, yaml.YAMLError, AttributeError, GainsFormatError, TypeError, ValueError):
+    except (InputError, AttributeError, GainsFormatError, TypeError, ValueError):
         pass  # not cached yet, or a damaged entry: design again
     gains = design_gains(tau_phi_s, tau_theta_s, step_s, speed_mps)
     try:

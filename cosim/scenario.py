@@ -37,11 +37,13 @@ from pydantic import (
 
 import guidance
 from cosim.errors import InputError
+from cosim.inputs import key_path, load_yaml, read_input_text, short_repr
 
 __all__ = [
     "MAX_LENGTH_M",
     "MAX_SPEED_MPS",
     "MAX_STEPS",
+    "MAX_TIME_S",
     "MIN_SEMI_AXIS_M",
     "DataLinkSpec",
     "GuidanceSpec",
@@ -75,11 +77,20 @@ MAX_STEPS = 10_000_000
 MAX_LENGTH_M = 1e9
 MIN_SEMI_AXIS_M = 1e-3
 MAX_SPEED_MPS = 1e6
+# Latest simulated time a run may reach (start_s + duration_s, and every other time):
+# about 31.7 years, far inside the log's uint64 nanoseconds (584 years) and where a
+# float still resolves a microsecond.
+MAX_TIME_S = 1e9
 
-Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
-Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
-Finite = Annotated[float, Field(allow_inf_nan=False)]
+# Numbers are strict: a boolean is not a number (YAML `true` would fly as 1) and a
+# quoted "2.0" is text, not a number. Integers are accepted where floats are.
+Number = Annotated[float, Field(strict=True)]
+Vec3 = Annotated[list[Number], Field(min_length=3, max_length=3)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False, strict=True)]
+NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False, strict=True)]
+Time = Annotated[float, Field(gt=0, le=MAX_TIME_S, allow_inf_nan=False, strict=True)]
+TimeOrZero = Annotated[float, Field(ge=0, le=MAX_TIME_S, allow_inf_nan=False, strict=True)]
+Flag = Annotated[bool, Field(strict=True)]
 
 
 def _check_vector(value: list[float], name: str) -> None:
@@ -115,8 +126,8 @@ class OwnshipSpec(_Strict):
     velocity_mps: Vec3
     tau_phi_s: Positive = 0.5
     tau_theta_s: Positive = 0.5
-    bank_limit_deg: Annotated[float, Field(gt=0, lt=85)] = 60.0
-    pitch_limit_deg: Annotated[float, Field(gt=0, lt=90)] = 45.0
+    bank_limit_deg: Annotated[float, Field(gt=0, lt=85, strict=True)] = 60.0
+    pitch_limit_deg: Annotated[float, Field(gt=0, lt=90, strict=True)] = 45.0
     goal_m: Vec3 | None = None
     nominal_direction: Vec3 | None = None
 
@@ -151,7 +162,7 @@ class TargetSpec(_Strict):
     position_m: Vec3
     velocity_mps: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
     semi_axes_m: Vec3
-    appear_s: NonNegative = 0.0
+    appear_s: TimeOrZero = 0.0
 
     @field_validator("position_m", "velocity_mps")
     @classmethod
@@ -173,9 +184,9 @@ class TargetSpec(_Strict):
 class GuidanceSpec(_Strict):
     mode: Literal["exact", "paper", "off"] = "exact"
     rate_hz: Positive = 10.0
-    look_ahead_s: Positive = 120.0
-    margin: Annotated[float, Field(ge=1.0, le=10.0)] | Literal["auto"] = 1.05
-    range_m: Positive | None = None
+    look_ahead_s: Time = 120.0
+    margin: Annotated[float, Field(ge=1.0, le=10.0, strict=True)] | Literal["auto"] = 1.05
+    range_m: Annotated[float, Field(gt=0, le=MAX_LENGTH_M, strict=True)] | None = None
 
     @field_validator("mode", mode="before")
     @classmethod
@@ -190,19 +201,28 @@ class TrackerSpec(_Strict):
 
 class DataLinkSpec(_Strict):
     rate_hz: Positive | None = None
-    latency_s: NonNegative = 0.0
-    extrapolate: bool = False
+    latency_s: TimeOrZero = 0.0
+    extrapolate: Flag = False
 
 
 class SimulationSpec(_Strict):
-    step_s: Positive = 0.01
-    duration_s: Positive
-    start_s: NonNegative = 0.0
+    step_s: Time = 0.01
+    duration_s: Time
+    start_s: TimeOrZero = 0.0
+
+    @model_validator(mode="after")
+    def _end_in_range(self) -> SimulationSpec:
+        if not self.start_s + self.duration_s <= MAX_TIME_S:
+            raise ValueError(
+                f"start_s + duration_s = {self.start_s + self.duration_s:g} s is past the "
+                f"latest time a run may reach, {MAX_TIME_S:g} s (about 31 years)"
+            )
+        return self
 
 
 class LogSpec(_Strict):
     dir: str = "logs"
-    mcap: bool = True
+    mcap: Flag = True
     scene_rate_hz: Positive = 5.0
 
 
@@ -217,7 +237,7 @@ class ScenarioSpec(_Strict):
     datalink: DataLinkSpec = Field(default_factory=DataLinkSpec)
     simulation: SimulationSpec
     log: LogSpec = Field(default_factory=LogSpec)
-    seed: Annotated[int, Field(ge=0)] = 0
+    seed: Annotated[int, Field(ge=0, le=2**63 - 1, strict=True)] = 0
 
 
 # --------------------------------------------------------------------------- SI form
@@ -297,16 +317,6 @@ class Scenario:
 # --------------------------------------------------------------------------- errors
 
 
-def _where(source: str, loc: tuple[Any, ...]) -> str:
-    parts: list[str] = []
-    for item in loc:
-        if isinstance(item, int):
-            parts.append(f"[{item}]")
-        else:
-            parts.append(("." if parts else "") + str(item))
-    return "".join(parts) or "(top level)"
-
-
 def model_at(root: type[BaseModel], loc: tuple[Any, ...]) -> type[BaseModel] | None:
     """The pydantic model class under ``root`` that owns the last key of ``loc``."""
     model: Any = root
@@ -372,43 +382,24 @@ def describe_error(err: dict[str, Any], root: type[BaseModel]) -> str:
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
     if kind == "literal_error":
-        return f"{msg} (got {_short(err.get('input'))})"
+        return f"{msg} (got {short_repr(err.get('input'))})"
     if "input" in err and kind not in ("value_error",):
-        return f"{msg} (got {_short(err['input'])})"
+        value = err["input"]
+        hint = ""
+        if kind in ("float_type", "int_type") and isinstance(value, bool):
+            hint = ": a boolean is not a number"
+        elif kind in ("float_type", "int_type") and isinstance(value, str) and _numeric(value):
+            hint = ": a quoted number is text; write it without quotes"
+        return f"{msg} (got {short_repr(value)}){hint}"
     return msg
 
 
-def _short(value: Any, limit: int = 80) -> str:
-    """``repr(value)``, cut to ``limit`` characters: a message quotes, it does not dump."""
-    text = repr(value)
-    return text if len(text) <= limit else text[: limit - 4] + " ..."
-
-
-def _duplicate_keys(node: yaml.Node, loc: tuple[Any, ...] = (), seen=None) -> list[str]:
-    """Keys given twice in one mapping (YAML itself keeps the last one silently)."""
-    seen = set() if seen is None else seen
-    if id(node) in seen:  # an alias: already walked
-        return []
-    seen.add(id(node))
-    problems: list[str] = []
-    if isinstance(node, yaml.MappingNode):
-        first: dict[Any, int] = {}
-        for key, value in node.value:
-            name = getattr(key, "value", None)
-            if isinstance(key, yaml.ScalarNode) and name != "<<":
-                line = key.start_mark.line + 1
-                if name in first:
-                    problems.append(
-                        f"{_where('', (*loc, name))} (line {line}): duplicate key (first given "
-                        f"on line {first[name]}); give each key once"
-                    )
-                else:
-                    first[name] = line
-            problems += _duplicate_keys(value, (*loc, name), seen)
-    elif isinstance(node, yaml.SequenceNode):
-        for i, item in enumerate(node.value):
-            problems += _duplicate_keys(item, (*loc, i), seen)
-    return problems
+def _numeric(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 def _fail(origin: str, problems: list[str]) -> InputError:
@@ -436,12 +427,7 @@ def load_scenario(path: str | pathlib.Path) -> Scenario:
         names the file, the key and its line.
     """
     path = pathlib.Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{path}: scenario file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read scenario file ({exc})") from None
+    text = read_input_text(path, "scenario")
     return parse_scenario(text, origin=str(path), path=path)
 
 
@@ -460,23 +446,7 @@ def parse_scenario(
     node = None
     if isinstance(text, str):
         source = text
-        try:
-            node = yaml.compose(text, Loader=yaml.SafeLoader)
-            data = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-            problem = getattr(exc, "problem", None) or str(exc)
-            context, start = getattr(exc, "context", None), getattr(exc, "context_mark", None)
-            if context and start is not None and (mark is None or start.line != mark.line):
-                problem += f" ({context} that starts on line {start.line + 1})"
-            raise InputError(f"{origin}:{where}: YAML syntax error: {problem}") from None
-        except RecursionError:
-            raise InputError(f"{origin}: YAML nested too deeply to be a scenario") from None
-        if node is not None:
-            duplicates = _duplicate_keys(node)
-            if duplicates:
-                raise _fail(origin, duplicates)
+        data, node = load_yaml(text, origin)
     else:
         data = text
         source = yaml.safe_dump(text, sort_keys=False)
@@ -513,7 +483,7 @@ def parse_scenario(
                 continue
             line = yaml_line(node, loc) if node is not None else None
             at = f" (line {line})" if line else ""
-            problems.append(f"{_where(source, loc)}{at}: {describe_error(err, ScenarioSpec)}")
+            problems.append(f"{key_path(loc)}{at}: {describe_error(err, ScenarioSpec)}")
         raise _fail(origin, problems) from None
     return _to_si(spec, source=source, origin=origin, path=path)
 
@@ -590,7 +560,14 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
     latency_steps = 0
     if dl.latency_s > 0:
         latency_steps = _whole(dl.latency_s, h, "datalink.latency_s", origin)
-    scene_every = max(1, round(1.0 / (spec.log.scene_rate_hz * h)))
+    scenes_per_step = spec.log.scene_rate_hz * h
+    if not scenes_per_step * MAX_STEPS >= 1.0:  # tiny rates underflow or overflow 1 / (r h)
+        raise InputError(
+            f"{origin}: log.scene_rate_hz = {spec.log.scene_rate_hz:g} Hz is one scene every "
+            f"more than {MAX_STEPS:,} steps of simulation.step_s = {h:g} s (accepted: at "
+            f"least {1.0 / (MAX_STEPS * h):.3g} Hz)"
+        )
+    scene_every = max(1, round(1.0 / scenes_per_step))
 
     position = np.array(own.position_m, dtype=float)
     velocity = np.array(own.velocity_mps, dtype=float)

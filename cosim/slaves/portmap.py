@@ -46,6 +46,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from cosim.errors import InputError
+from cosim.inputs import load_yaml, read_input_text
 from cosim.scenario import describe_error, yaml_line
 
 __all__ = [
@@ -337,7 +338,12 @@ class TargetPorts(_Ports):
     initial: TargetInitialPorts | None = None
 
 
-ParamValue = bool | int | float
+# strict: a quoted "2.0" is text, not a number, and a boolean is not a number
+ParamValue = (
+    Annotated[bool, Field(strict=True)]
+    | Annotated[int, Field(strict=True)]
+    | Annotated[float, Field(strict=True)]
+)
 
 
 class TargetSource(_Strict):
@@ -351,7 +357,7 @@ class TargetSource(_Strict):
 
     fmu: Annotated[str, Field(min_length=1)]
     fmi_version: Literal[2, 3] | None = None
-    count: Annotated[int, Field(ge=1, le=16)] | None = None
+    count: Annotated[int, Field(ge=1, le=16, strict=True)] | None = None
     frame: Literal["ENU", "NED"] | None = None
     heading_convention: Literal["east_ccw", "north_cw"] | None = None
     parameters: dict[str, ParamValue] = Field(default_factory=dict)
@@ -393,7 +399,7 @@ class MapSpec(_Strict):
     initial: InitialPorts | None = None
     dynamics: DynamicsPorts | None = None
     parameters: dict[str, ParamValue] = Field(default_factory=dict)
-    check_start: bool = True
+    check_start: Annotated[bool, Field(strict=True)] = True
     targets: list[TargetSource] = Field(default_factory=lambda: [TargetSource(fmu="builtin")])
 
     @field_validator("targets", mode="before")
@@ -473,14 +479,7 @@ def parse_port_map(
     node = None
     if isinstance(text, str):
         source = text
-        try:
-            node = yaml.compose(text, Loader=yaml.SafeLoader)
-            data = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-            problem = getattr(exc, "problem", None) or str(exc)
-            raise InputError(f"{origin}:{where}: YAML syntax error: {problem}") from None
+        data, node = load_yaml(text, origin)
     else:
         data = text
         source = yaml.safe_dump(text, sort_keys=False)
@@ -503,12 +502,7 @@ def parse_port_map(
 def load_port_map(path: str | pathlib.Path) -> PortMap:
     """Load and validate a port map file (format in README.md, "Bring your own plant FMU")."""
     path = pathlib.Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{path}: port map file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read port map file ({exc})") from None
+    text = read_input_text(path, "port map")
     return parse_port_map(text, origin=str(path), path=path)
 
 

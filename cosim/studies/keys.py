@@ -26,6 +26,7 @@ from typing import Any
 import yaml
 
 from cosim.errors import InputError
+from cosim.inputs import SafeLoader, load_yaml, read_input_text, short_repr
 from cosim.scenario import ScenarioSpec, parse_scenario
 
 __all__ = [
@@ -161,7 +162,7 @@ class Axis:
 
 def _parse_values(text: str, origin: str) -> list[Any]:
     try:
-        values = yaml.safe_load(f"[{text}]")
+        values = yaml.load(f"[{text}]", Loader=SafeLoader)
     except yaml.YAMLError as exc:
         raise InputError(f"{origin}: cannot read the values '{text}' ({exc})") from None
     if not values or any(v is None for v in values):
@@ -190,7 +191,7 @@ def make_axis(name: str, values: Sequence[Any], base: dict[str, Any], *, origin:
     for key in keys:
         check_key(key, base, origin=origin)
     if len({json.dumps(v, sort_keys=True) for v in values}) != len(values):
-        raise InputError(f"{origin}: '{name}' lists a value twice ({values})")
+        raise InputError(f"{origin}: '{name}' lists a value twice ({short_repr(values)})")
     return Axis(name=name, keys=keys, values=tuple(values))
 
 
@@ -198,11 +199,17 @@ def _linspace(spec: dict[str, Any], origin: str) -> list[float]:
     unknown = set(spec) - {"start", "stop", "num"}
     if unknown or not {"start", "stop", "num"} <= set(spec):
         raise InputError(
-            f"{origin}: a value range is a mapping with start, stop and num, got {spec}"
+            f"{origin}: a value range is a mapping with start, stop and num, got {short_repr(spec)}"
         )
     num = spec["num"]
-    if not isinstance(num, int) or num < 1:
-        raise InputError(f"{origin}: num must be a whole number >= 1, got {num!r}")
+    if isinstance(num, bool) or not isinstance(num, int) or not 1 <= num <= 100_000:
+        raise InputError(
+            f"{origin}: num must be a whole number from 1 to 100,000, got {short_repr(num)}"
+        )
+    for key in ("start", "stop"):
+        v = spec[key]
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+            raise InputError(f"{origin}: {key} must be a finite number, got {short_repr(v)}")
     start, stop = float(spec["start"]), float(spec["stop"])
     if num == 1:
         return [start]
@@ -252,16 +259,7 @@ class Sweep:
 
 
 def _read_yaml_mapping(path: pathlib.Path, what: str) -> dict[str, Any]:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{path}: {what} file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read {what} file ({exc})") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise InputError(f"{path}: YAML syntax error: {exc}") from None
+    data, _ = load_yaml(read_input_text(path, what), str(path))
     if not isinstance(data, dict):
         raise InputError(f"{path}: a {what} must be a YAML mapping")
     return data

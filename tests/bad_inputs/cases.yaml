@@ -669,3 +669,171 @@
   expect:
   - gone.mcap
   - log file not found
+# -- bounded YAML: alias bombs, deep nesting (issue 18, item 2) -------------------------
+- id: yaml_alias_bomb
+  what: nine levels of anchors and aliases under description (792 bytes, 10^9 values)
+  file: yaml_alias_bomb.yaml
+  expect:
+  - yaml_alias_bomb.yaml
+  - line 3
+  - expand to more than 100,000 values
+- id: yaml_nested_too_deep
+  what: a list nested 5,000 levels deep (past the YAML parser's recursion)
+  file: yaml_nested_too_deep.yaml
+  expect:
+  - yaml_nested_too_deep.yaml
+  - nested too deeply
+- id: yaml_nested_deep_map
+  what: a mapping nested 40 levels deep
+  file: yaml_nested_deep_map.yaml
+  expect:
+  - yaml_nested_deep_map.yaml
+  - nested too deeply
+  - more than 32 levels
+- id: map_alias_bomb
+  what: a port map holding an alias bomb
+  file: map_alias_bomb.yaml
+  make:
+    bomb.map.yaml: alias_bomb_map
+  expect:
+  - bomb.map.yaml
+  - expand to more than 100,000 values
+- id: gains_alias_bomb
+  what: a gains file holding an alias bomb
+  file: gains_alias_bomb.yaml
+  make:
+    bomb.gains.yaml: alias_bomb_gains
+  expect:
+  - bomb.gains.yaml
+  - expand to more than 100,000 values
+- id: sweep_alias_bomb
+  what: a sweep file whose vary values are an alias bomb
+  args:
+  - sweep
+  - '{tmp}/bomb.sweep.yaml'
+  - --no-progress
+  - --out
+  - '{tmp}/table.csv'
+  make:
+    bomb.sweep.yaml: alias_bomb_sweep
+  expect:
+  - bomb.sweep.yaml
+  - expand to more than 100,000 values
+# -- bounded reads (item 3) -------------------------------------------------------------
+- id: scenario_dev_zero
+  what: the scenario is /dev/zero (endless zeros)
+  args:
+  - run
+  - /dev/zero
+  - --log-dir
+  - '{logs}'
+  expect:
+  - /dev/zero
+  - scenario file is larger than the limit of 1 MiB
+- id: scenario_dev_urandom
+  what: the scenario is /dev/urandom (endless random bytes)
+  args:
+  - run
+  - /dev/urandom
+  - --log-dir
+  - '{logs}'
+  expect:
+  - /dev/urandom
+  - larger than the limit of 1 MiB
+- id: gains_dev_zero
+  what: tracker.gains pointing at /dev/zero
+  file: gains_dev_zero.yaml
+  expect:
+  - /dev/zero
+  - gains file is larger than the limit
+- id: map_dev_urandom
+  what: plant.map pointing at /dev/urandom
+  file: map_dev_urandom.yaml
+  expect:
+  - /dev/urandom
+  - port map file is larger than the limit
+- id: sweep_dev_zero
+  what: cosim sweep on /dev/zero
+  args:
+  - sweep
+  - /dev/zero
+  - --vary
+  - tau=1
+  - --no-progress
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - /dev/zero
+  - larger than the limit
+- id: analyze_dev_urandom
+  what: cosim analyze on /dev/urandom
+  args:
+  - analyze
+  - /dev/urandom
+  - --no-figures
+  expect:
+  - /dev/urandom
+  - not an MCAP file
+# -- strict numbers (item 15) -------------------------------------------------------------
+- id: type_position_booleans
+  what: '[true, false, 1000] as a position (it flew from [1, 0, 1000])'
+  file: type_position_booleans.yaml
+  expect:
+  - type_position_booleans.yaml
+  - ownship.position_m[0] (line 4)
+  - ownship.position_m[1] (line 4)
+  - a boolean is not a number
+- id: type_quoted_number
+  what: '"0.05" (text) as the step (it became a number)'
+  file: type_quoted_number.yaml
+  expect:
+  - type_quoted_number.yaml
+  - simulation.step_s (line 12)
+  - valid number
+  - a quoted number is text
+- id: type_quoted_speed
+  what: quoted numbers in a velocity
+  file: type_quoted_speed.yaml
+  expect:
+  - type_quoted_speed.yaml
+  - ownship.velocity_mps[0] (line 5)
+  - a quoted number is text
+- id: type_boolean_seed
+  what: 'seed: true'
+  file: type_boolean_seed.yaml
+  expect:
+  - type_boolean_seed.yaml
+  - seed (line 3)
+  - valid integer
+# -- numeric edges (item 9) -----------------------------------------------------------------
+- id: scene_rate_tiny
+  what: 'log.scene_rate_hz: 1e-310 (1 / (rate step) overflowed: OverflowError)'
+  file: scene_rate_tiny.yaml
+  expect:
+  - scene_rate_tiny.yaml
+  - log.scene_rate_hz = 1e-310 Hz
+  - accepted
+- id: scene_rate_denormal
+  what: 'log.scene_rate_hz: 5e-324 (rate step underflowed to 0: ZeroDivisionError)'
+  file: scene_rate_denormal.yaml
+  expect:
+  - scene_rate_denormal.yaml
+  - log.scene_rate_hz
+  - accepted
+- id: start_time_huge
+  what: 'simulation.start_s: 1e11 (log times overflowed uint64 after the file was made)'
+  file: start_time_huge.yaml
+  expect:
+  - start_time_huge.yaml
+  - simulation.start_s (line 14)
+  - less than or equal to 1000000000
+# -- port maps (item 11) -------------------------------------------------------------------
+- id: map_duplicate_key
+  what: a port map giving ownship.bank_cmd twice (scenarios refuse this, maps kept the last)
+  file: map_duplicate_key.yaml
+  make:
+    dup.map.yaml: duplicate_map
+  expect:
+  - dup.map.yaml
+  - ownship.bank_cmd (line 5)
+  - duplicate key (first given on line 3)

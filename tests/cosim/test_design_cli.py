@@ -215,7 +215,7 @@ def test_missing_file_and_bad_yaml_are_input_errors(tmp_path):
         read_gains_yaml(tmp_path / "nope.yaml")
     bad = tmp_path / "bad.yaml"
     bad.write_text("k_psi: [1, 2\nk_bank: 3\n")
-    with pytest.raises(InputError, match=r"bad\.yaml: line \d+: not valid YAML"):
+    with pytest.raises(InputError, match=r"bad\.yaml: line \d+, column \d+: YAML syntax error"):
         read_gains_yaml(bad)
     scalar = tmp_path / "scalar.yaml"
     scalar.write_text("3.5\n")

@@ -14,6 +14,7 @@ import os
 import pathlib
 import re
 import shutil
+import time
 import zipfile
 
 import pytest
@@ -58,6 +59,28 @@ _FMI1_XML = """<?xml version="1.0" encoding="UTF-8"?>
     </CoSimulation_StandAlone>
   </Implementation>
 </fmiModelDescription>
+"""
+
+
+def _alias_bomb(levels: int = 9) -> str:
+    """A flow list of nine levels of anchors, each aliased nine times: about 600 bytes
+    that expand to 10^9 values (a 'billion laughs')."""
+    text = "&i1 [x, x, x, x, x, x, x, x, x, x]"
+    for i in range(2, levels + 1):
+        text = f"&i{i} [{text}" + f", *i{i - 1}" * 9 + "]"
+    return text
+
+
+_DUPLICATE_MAP = """\
+frame: NED
+ownship:
+  bank_cmd: {var: bank_cmd_deg, unit: deg}
+  pitch_cmd: {var: pitch_cmd_deg, unit: deg}
+  bank_cmd: {var: pitch_cmd_deg, unit: deg}
+  position: {vars: [n, e, d], unit: ft}
+  velocity: {vars: [vn, ve, vd], unit: kt}
+  bank: bank_deg
+  pitch: pitch_deg
 """
 
 
@@ -121,6 +144,14 @@ def make(kind: str, path: pathlib.Path, request) -> None:
         _zip(path, {"modelDescription.xml": _ME_ONLY_XML})
     elif kind == "fmi1":
         _zip(path, {"modelDescription.xml": _FMI1_XML})
+    elif kind == "alias_bomb_map":
+        path.write_text(f"frame: NED\nparameters:\n  mass_kg: {_alias_bomb()}\n")
+    elif kind == "alias_bomb_gains":
+        path.write_text(f"k_psi: 1.0\nreport: {_alias_bomb()}\n")
+    elif kind == "alias_bomb_sweep":
+        path.write_text(f"scenario: nowhere.yaml\nvary:\n  tau: {_alias_bomb()}\n")
+    elif kind == "duplicate_map":
+        path.write_text(_DUPLICATE_MAP)
     elif kind.startswith("gains:"):
         from cosim.gains import write_gains_yaml
         from guidance.design import design_gains
@@ -200,8 +231,11 @@ def test_bad_input_gives_one_clear_message(case, case_dir, request, cli, clean_e
     argv, logs = prepare(case, case_dir, request)
     before = _snapshot(logs)
     listing = sorted(os.listdir(case_dir))
+    start = time.monotonic()
     code, out, err = cli(argv)
+    elapsed = time.monotonic() - start
     message = clean_error(code, err)
+    assert elapsed < 10.0, f"the answer took {elapsed:.1f} s"
     for fragment in case["expect"]:
         assert fragment in message, f"{fragment!r} not in {message!r}"
     assert _snapshot(logs) == before, "the log folder changed"

@@ -49,7 +49,7 @@ def test_scenario_name_never_leaves_the_log_folder(name, tmp_path, cli):
     scn = tmp_path / "s.yaml"
     scn.write_text(SCENARIO.format(name=name))
     logs = tmp_path / "x" / "a" / "b" / "logs"
-    code, out, err = cli(["run", scn, "--log-dir", logs])
+    code, _, err = cli(["run", scn, "--log-dir", logs])
     assert code == 0, err
     files = _files(tmp_path)
     assert len(files) == 2, files  # the scenario and one log, nothing else anywhere

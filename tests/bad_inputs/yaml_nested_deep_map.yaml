@@ -1,0 +1,14 @@
+# Bad input: a mapping nested 40 levels deep (below the parser's own limit).
+name: deep
+description: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: {a: 1}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}}
+ownship:
+  position_m: [0, 0, 1000]
+  velocity_mps: [60, 0, 0]
+targets:
+  - name: ahead
+    position_m: [3000, 0, 1000]
+    velocity_mps: [-20, 0, 0]
+    semi_axes_m: [300, 300, 150]
+simulation:
+  step_s: 0.05
+  duration_s: 2
