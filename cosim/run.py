@@ -8,7 +8,6 @@ every sweep case alike.
 from __future__ import annotations
 
 import contextlib
-import os
 import pathlib
 import signal
 import threading
@@ -20,12 +19,13 @@ from cosim.log.writer import McapObserver, new_log_path
 from cosim.margins import scenario_margin
 from cosim.master import Master
 from cosim.observers import Observer, Pacer, ProgressObserver
+from cosim.paths import check_writable_folder, nearest_existing
 from cosim.scenario import Scenario, load_scenario
 from cosim.slaves.base import Plant
 from cosim.slaves.factory import make_plant
 from cosim.summary import RunResult, SummaryObserver
 
-__all__ = ["check_log_dir", "run_observers", "run_scenario"]
+__all__ = ["check_log_dir", "log_write_error", "run_observers", "run_scenario"]
 
 
 def run_observers(
@@ -102,32 +102,45 @@ def run_scenario(
         log_path=log_path, realtime=realtime, progress=progress, extra=observers
     )
     master = Master(scn, plant, gains, margin, obs)
-    with _interrupt_to_flag(master):
-        try:
-            master.run()
-        except RunError as exc:
-            if summary.log_path is None:
-                raise
-            raise RunError(f"{exc} (the log up to the fault: {summary.log_path})") from exc
+    try:
+        with _interrupt_to_flag(master):
+            try:
+                master.run()
+            except RunError as exc:
+                full = log_write_error(obs)
+                if summary.log_path is None or str(exc) == full:
+                    raise
+                raise RunError(f"{exc} (the log up to the fault: {summary.log_path})") from exc
+    finally:
+        plant.terminate()  # again: the master skips it when the set-up itself fails
+    full = log_write_error(obs)
+    if full is not None:  # the disk filled while the last steps were written
+        raise RunError(full)
     assert summary.result is not None
     return summary.result
 
 
-def check_log_dir(log_dir: str | pathlib.Path) -> pathlib.Path:
-    """The log folder, checked before anything runs: a folder, or creatable as one.
+def log_write_error(observers: Sequence[Observer]) -> str | None:
+    """Why a run's MCAP log could not be written (a full disk), or None."""
+    for obs in observers:
+        if isinstance(obs, McapObserver) and obs.write_error is not None:
+            return obs.write_error
+    return None
 
-    Nothing is created here; the log file itself is created (exclusively, never over an
-    existing file) when the run starts.
+
+def check_log_dir(log_dir: str | pathlib.Path) -> pathlib.Path:
+    """The log folder, checked before anything runs: a folder, or creatable as one, that
+    can be written (a real probe: a file created and removed) and has space.
+
+    Nothing is left behind here; the log file itself is created (exclusively, never over
+    an existing file) when the run starts.
     """
     log_dir = pathlib.Path(log_dir)
-    probe = log_dir
-    while not probe.exists() and probe != probe.parent:
-        probe = probe.parent
+    probe = nearest_existing(log_dir)
     if not probe.is_dir():
         what = "the log folder" if probe == log_dir else f"the log folder {log_dir}: its parent"
         raise InputError(f"{probe}: {what} (--log-dir, or log.dir in the scenario) is not a folder")
-    if not os.access(probe, os.W_OK | os.X_OK):
-        raise InputError(f"{probe}: the log folder is not writable (--log-dir, or log.dir)")
+    check_writable_folder(log_dir, "the log folder (--log-dir, or log.dir in the scenario)")
     return log_dir
 
 

@@ -7,7 +7,7 @@ import json
 import pathlib
 import sys
 
-from cosim.cli.common import check_output_file, write_output_file
+from cosim.cli.common import check_output_dir, check_output_file, write_output_file
 from cosim.paths import inside
 
 __all__ = [
@@ -60,6 +60,10 @@ def main(args: argparse.Namespace) -> int:
     from cosim.summary import format_table
 
     check_output_file(args.json, "--json")
+    out = None
+    if not args.no_figures:
+        out = args.out if args.out is not None else default_out_dir(args.log)
+        check_output_dir(out, "--out" if args.out is not None else "the figure folder")
     runlog, result = analyze_log(args.log)
     if runlog.truncated:
         print(
@@ -71,8 +75,7 @@ def main(args: argparse.Namespace) -> int:
         why = f": {runlog.error}" if runlog.error else ""
         print(f"cosim: warning: the run in {args.log} was {runlog.status}{why}", file=sys.stderr)
     print(format_table(result))
-    if not args.no_figures:
-        out = args.out if args.out is not None else default_out_dir(args.log)
+    if out is not None:
         for path in write_figures(runlog, out):
             print(f"figure: {path}")
     if args.json is not None:

@@ -8,11 +8,13 @@ import pathlib
 import sys
 import tempfile
 
-from cosim.errors import InputError
+from cosim.errors import InputError, RunError
+from cosim.paths import NO_SPACE, check_writable_folder
 
 __all__ = [
     "add_cluster_options",
     "check_cluster_options",
+    "check_output_dir",
     "check_output_file",
     "check_table_path",
     "print_run",
@@ -23,38 +25,53 @@ __all__ = [
 def check_output_file(path: pathlib.Path | None, flag: str) -> None:
     """Refuse an output file (``--json PATH``) that cannot be written, before any work.
 
-    The file need not exist; its folder must (or be creatable), be a folder and be
-    writable; the path itself must not be a folder.
+    The file need not exist; its folder must (or be creatable), be a folder, be writable
+    (a file is created there and removed: ``os.access`` says yes to root even on
+    ``/proc``) and have space; the path itself must not be a folder.
     """
     if path is None:
         return
     if path.is_dir():
         raise InputError(f"{flag} {path}: is a directory; give a file path")
-    probe = path.parent
-    while not probe.exists() and probe != probe.parent:
-        probe = probe.parent
-    if not probe.is_dir():
-        raise InputError(f"{flag} {path}: {probe} is not a folder")
-    if not os.access(probe, os.W_OK | os.X_OK):
-        raise InputError(f"{flag} {path}: the folder {probe} is not writable")
+    if path.exists() and not path.is_file():
+        raise InputError(f"{flag} {path}: not a regular file; give a file path")
+    check_writable_folder(path.parent, flag, shown=path)
     if path.exists() and not os.access(path, os.W_OK):
         raise InputError(f"{flag} {path}: the file is not writable")
 
 
+def check_output_dir(path: pathlib.Path | None, flag: str) -> None:
+    """Refuse an output folder (``--plots DIR``) that cannot be written, before any work."""
+    if path is None:
+        return
+    if path.exists() and not path.is_dir():
+        raise InputError(f"{flag} {path}: is a file; give a folder")
+    check_writable_folder(path, flag)
+
+
 def write_output_file(path: pathlib.Path, text: str, flag: str) -> None:
-    """Write ``text`` to ``path`` whole or not at all (a temporary file renamed over it)."""
+    """Write ``text`` to ``path`` whole or not at all: a temporary file beside it, synced
+    to the disk, then renamed over it; on a full disk the old file (if any) stays and
+    nothing else is left."""
+    tmp = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                f.write(text)
-            os.replace(tmp, path)
-        except BaseException:
-            pathlib.Path(tmp).unlink(missing_ok=True)
-            raise
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+        tmp = None
     except OSError as exc:
+        if exc.errno in NO_SPACE:
+            raise RunError(
+                f"{flag} {path}: cannot write: no space left on device (nothing was written)"
+            ) from None
         raise InputError(f"{flag} {path}: cannot write ({exc.strerror or exc})") from None
+    finally:
+        if tmp is not None:
+            pathlib.Path(tmp).unlink(missing_ok=True)
 
 
 def add_cluster_options(p: argparse.ArgumentParser) -> None:
@@ -107,8 +124,7 @@ def check_cluster_options(args: argparse.Namespace) -> None:
 def check_table_path(out: pathlib.Path) -> None:
     if out.suffix not in (".csv", ".parquet"):
         raise InputError(f"--out {out}: the table must end in .csv or .parquet")
-    if out.is_dir():
-        raise InputError(f"--out {out}: is a directory; give a file path")
+    check_output_file(out, "--out")
 
 
 def print_run(run, stream=None) -> None:

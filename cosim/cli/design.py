@@ -12,6 +12,7 @@ import math
 import pathlib
 import warnings
 
+from cosim.cli.common import check_output_dir, check_output_file
 from cosim.errors import InputError
 
 __all__ = ["DEFAULT_SPEED_MPS", "format_report", "main", "register", "write_plots"]
@@ -149,6 +150,8 @@ def main(args: argparse.Namespace) -> int:
             raise InputError(f"--damping: expected a number in [0, 1), got {args.damping!r}")
         overrides["damping_min"] = args.damping
     spec = DesignSpec(**overrides)
+    check_output_file(args.out, "--out")
+    check_output_dir(args.plots, "--plots")
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpecNotMetWarning)

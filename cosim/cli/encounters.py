@@ -11,6 +11,7 @@ import sys
 from cosim.cli.common import (
     add_cluster_options,
     check_cluster_options,
+    check_output_dir,
     check_output_file,
     check_table_path,
     print_run,
@@ -194,6 +195,9 @@ def main(args: argparse.Namespace) -> int:
     out = args.out or default_table_path(name, prefix="encounters")
     check_table_path(out)
     check_output_file(args.json, "--json")
+    if not args.no_plots:
+        check_output_dir(args.plots or out.with_suffix(""), "--plots")
+    check_output_dir(args.mcap, "--mcap")
     n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
     print(
         f"encounters: {len(encounters)}"

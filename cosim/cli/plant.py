@@ -6,7 +6,9 @@ import argparse
 import pathlib
 import sys
 
+from cosim.cli.common import check_output_dir
 from cosim.errors import InputError, RunError
+from cosim.paths import NO_SPACE
 
 __all__ = [
     "register",
@@ -54,9 +56,15 @@ def _build(args: argparse.Namespace) -> int:
 
     if args.out is not None and args.out.exists() and not args.out.is_dir():
         raise InputError(f"--out {args.out}: is a file; give a directory for the FMU")
+    check_output_dir(args.out, "--out")
     try:
         path = build_fmu(args.fmi, args.out, force=args.force)
     except PlantBuildError as exc:
         raise RunError(str(exc)) from exc
+    except OSError as exc:  # the cache or --out could not be written after all
+        where = exc.filename or args.out or "the FMU cache"
+        if exc.errno in NO_SPACE:
+            raise RunError(f"{where}: no space left on device while building the FMU") from None
+        raise InputError(f"--out {where}: cannot write the FMU ({exc.strerror or exc})") from None
     print(path)
     return 0

@@ -6,7 +6,13 @@ import argparse
 import pathlib
 import sys
 
-from cosim.cli.common import add_cluster_options, check_cluster_options, check_table_path, print_run
+from cosim.cli.common import (
+    add_cluster_options,
+    check_cluster_options,
+    check_output_dir,
+    check_table_path,
+    print_run,
+)
 
 __all__ = [
     "format_rows",
@@ -97,6 +103,9 @@ def main(args: argparse.Namespace) -> int:
     sweep = load_sweep(args.scenario, vary=args.vary, sets=args.sets)
     out = args.out or default_table_path(sweep.name)
     check_table_path(out)
+    if not args.no_plots:
+        check_output_dir(args.plots or out.with_suffix(""), "--plots")
+    check_output_dir(args.mcap, "--mcap")
     print(
         f"sweep {sweep.name}: {sweep.n_cases} cases over "
         + " x ".join(f"{a.name} ({len(a.values)})" for a in sweep.axes),
