@@ -36,7 +36,8 @@ import numpy as np
 import yaml
 
 import guidance
-from cosim.errors import InputError
+from cosim.errors import InputError, RunError
+from cosim.log.guard import open_guarded
 from cosim.log.layouts import (
     CONTROL,
     CONTROL_TOPIC,
@@ -108,7 +109,7 @@ class McapObserver:
         # Exclusive create: never overwrite an existing log.
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._file = open(self.path, "xb")
+            self._file = open_guarded(self.path)  # a full disk: one RunError, see guard.py
         except OSError as exc:
             raise InputError(f"{self.path}: cannot create the log file ({exc})") from None
         self.writer = foxglove.open_mcap(self._file, context=self.context)
@@ -190,6 +191,14 @@ class McapObserver:
         if self.steps_since_flush >= self.flush_every:
             self.steps_since_flush = 0
             self.writer.flush()
+        if self._file.raw.failed and not trace.final:  # the final batch: run.py says it
+            raise RunError(self._file.raw.message())
+
+    @property
+    def write_error(self) -> str | None:
+        """Why the log could not be written (a full disk), or None."""
+        f = getattr(self, "_file", None)
+        return f.raw.message() if f is not None and f.raw.failed else None
 
     def _log_guidance(self, ev: GuidanceEvent) -> None:
         dec = ev.decision
