@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import pathlib
 
+from cosim.errors import InputError
+
 __all__ = [
     "main",
     "register",
@@ -20,7 +22,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "Validate an FMU with fmpy (findings are warnings), list its variables (name, "
             "causality, type, unit) and, with --map, check every variable the port map "
             "names: missing (with the closest names), wrong causality, wrong type, unit "
-            "mismatch. Exit code 2 when the map has any problem."
+            "mismatch. Unsafe archives (absolute or backslashed entry names, more than "
+            "1 GiB unpacked) are refused, and an FMU without a binary for this platform is "
+            "a problem. Exit code 2 when there is any problem."
         ),
     )
     p.add_argument("fmu", type=pathlib.Path, help="the .fmu file")
@@ -36,4 +40,6 @@ def main(args: argparse.Namespace) -> int:
 
     report = check_fmu(args.fmu, args.map)
     print(report.format(variables=not args.no_variables))
-    return 2 if report.problems else 0
+    if not report.ok:  # the report above lists them; one error line says so
+        raise InputError(report.problem_text())
+    return 0

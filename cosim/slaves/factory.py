@@ -55,7 +55,7 @@ def mapped_plant(path: pathlib.Path, scn: Scenario) -> SystemPlant:
     base = scn.path.parent if scn.path is not None else pathlib.Path.cwd()
     pmap = load_port_map(resolve_fmu(scn.port_map, base))
     report = check_fmu(path, pmap)
-    if report.problems:
+    if not report.ok:
         raise InputError(report.problem_text())
     counts = target_counts(pmap, len(scn.targets))
     return build_system(path, pmap, scn, counts)

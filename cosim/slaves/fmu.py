@@ -7,13 +7,14 @@ functions.
 from __future__ import annotations
 
 import ctypes
+import os
 import pathlib
-import shutil
 from collections.abc import Mapping, Sequence
 
 import numpy as np
 
 from cosim.errors import InputError, RunError
+from cosim.slaves.unpack import binary_problem, check_archive, extract_fmu, remove_extraction
 
 __all__ = ["FMUSlave"]
 
@@ -39,6 +40,7 @@ class FMUSlave:
         self.name = name
         if not self.path.is_file():
             raise InputError(f"{self.path}: FMU file not found")
+        check_archive(self.path)  # unsafe entry names, zip bombs: before fmpy reads it
         try:
             md: ModelDescription = fmpy.read_model_description(str(self.path))
         except Exception as exc:  # fmpy raises plain Exceptions for bad archives
@@ -52,11 +54,15 @@ class FMUSlave:
         self.fmi_version = int(md.fmiVersion.split(".")[0])
         if self.fmi_version not in (2, 3):
             raise InputError(f"{self.path}: FMI version {md.fmiVersion} is not supported (2 or 3)")
+        missing = binary_problem(self.path, md)
+        if missing is not None:
+            raise InputError(f"{self.path}: FMU '{name}' cannot be instantiated: {missing}")
         self.guid = md.guid
         self.variables = {v.name: v for v in md.modelVariables}
         self.messages: list[str] = []
         self._unzipdir: str | None = None
         self._fmu = None
+        self._fmu_loading = None
         self._instantiated = False
         self._initialised = False
         self._fatal = False  # a call returned Fatal: the FMI standard allows no further call
@@ -104,9 +110,43 @@ class FMUSlave:
         self._n_out = len(outputs)
 
     def _instantiate(self) -> None:
-        from fmpy import extract
+        """Unpack (bounded, see cosim.slaves.unpack), load and instantiate the FMU.
 
-        self._unzipdir = extract(str(self.path))
+        Anything that goes wrong (a library that does not load, a constructor that
+        fails) is an InputError naming the FMU and the reason; the unpacked folder is
+        removed and the working directory restored (fmpy leaves it in the binaries
+        folder when loading fails).
+        """
+        cwd = os.getcwd()
+        self._unzipdir = str(extract_fmu(self.path))
+        try:
+            self._load_and_instantiate()
+        except BaseException as exc:
+            fmu, self._fmu = getattr(self, "_fmu_loading", None), None
+            if fmu is not None and getattr(fmu, "component", None) is None:
+                try:
+                    fmu.freeLibrary()
+                except Exception:
+                    pass
+            os.chdir(cwd)
+            unzipped, self._unzipdir = self._unzipdir, None
+            remove_extraction(unzipped)
+            if not isinstance(exc, Exception) or isinstance(exc, InputError):
+                raise
+            tail = f": {'; '.join(self.messages[-3:])}" if self.messages else ""
+            # paths inside the unpacked folder, as the archive names them
+            reason = str(exc).replace(f"{unzipped}{os.sep}", "") or type(exc).__name__
+            if reason == "Failed to instantiate model":
+                reason += (
+                    f" ({'fmi2' if self.fmi_version == 2 else 'fmi3'}Instantiate returned none)"
+                )
+            raise InputError(
+                f"{self.path}: FMU '{self.name}' cannot be instantiated: {reason}{tail}"
+            ) from None
+        finally:
+            self._fmu_loading = None
+
+    def _load_and_instantiate(self) -> None:
         md = self.model_description
         kwargs = dict(
             guid=md.guid,
@@ -123,7 +163,7 @@ class FMUSlave:
                 fmi2CallbackLoggerTYPE,
             )
 
-            fmu = FMU2Slave(**kwargs)
+            fmu = self._fmu_loading = FMU2Slave(**kwargs)
 
             def logger(env, instance, status, category, message):
                 self._log(status, category, message)
@@ -143,7 +183,7 @@ class FMUSlave:
         else:
             from fmpy.fmi3 import FMU3Slave
 
-            fmu = FMU3Slave(**kwargs)
+            fmu = self._fmu_loading = FMU3Slave(**kwargs)
 
             def log_message(env, status, category, message):
                 self._log(status, category, message)
@@ -276,7 +316,7 @@ class FMUSlave:
                 pass
             self._fmu = None
         if self._unzipdir:
-            shutil.rmtree(self._unzipdir, ignore_errors=True)
+            remove_extraction(self._unzipdir)
             self._unzipdir = None
         self._instantiated = self._initialised = False
 

@@ -27,8 +27,10 @@ from cosim.slaves.portmap import (
     fmu_unit,
     load_port_map,
     resolve_fmu,
+    role_conflicts,
     unit_of,
 )
+from cosim.slaves.unpack import binary_problem, check_archive
 
 __all__ = [
     "OUTPUT_CAUSALITIES",
@@ -73,13 +75,16 @@ class FmuReport:
     variables: tuple[VariableRow, ...]
     problems: tuple[str, ...]
     map_path: pathlib.Path | None = None
+    fmu_problems: tuple[str, ...] = ()  # the FMU cannot run here (no binary for it)
 
     @property
     def ok(self) -> bool:
-        return not self.problems
+        return not self.problems and not self.fmu_problems
 
     def problem_text(self) -> str:
-        """All map problems as one message (the text of the InputError ``cosim run`` raises)."""
+        """All problems as one message (the text of the InputError ``cosim run`` raises)."""
+        if self.fmu_problems:
+            return f"{self.path}: " + "; ".join(self.fmu_problems)
         where = f"{self.map_path}" if self.map_path is not None else str(self.path)
         head = f"{where}: the port map does not fit {self.path.name}"
         if len(self.problems) == 1:
@@ -103,6 +108,8 @@ class FmuReport:
             lines.append("")
             lines += _table(self.variables)
         lines.append("")
+        for p in self.fmu_problems:
+            lines.append(f"problem: {p}")
         if self.map_path is None:
             lines.append("no port map given (--map MAP.yaml checks one)")
         elif self.problems:
@@ -128,6 +135,7 @@ def read_fmu(path: pathlib.Path) -> Any:
 
     if not path.is_file():
         raise InputError(f"{path}: FMU file not found")
+    check_archive(path)  # unsafe entry names, zip bombs: before fmpy reads it
     try:
         md = fmpy.read_model_description(str(path), validate=False)
     except Exception as exc:  # fmpy raises plain Exceptions for bad archives
@@ -169,6 +177,7 @@ def check_fmu(
     path = pathlib.Path(path)
     md = read_fmu(path)
     warnings = tuple(validate_fmu(str(path)))
+    fmu_problems = [p for p in (binary_problem(path, md),) if p is not None]
     rows = tuple(
         VariableRow(
             name=v.name,
@@ -197,6 +206,9 @@ def check_fmu(
                 problems.append(f"{key}.fmu: {exc}")
                 continue
             extra_warnings += [f"{tpath.name}: {w}" for w in validate_fmu(str(tpath))]
+            missing = binary_problem(tpath, tmd)
+            if missing is not None:
+                problems.append(f"{key}.fmu: {tpath.name}: {missing}")
             problems += _source_problems(tmd, src, key, tpath.name)
         warnings += tuple(extra_warnings)
     return FmuReport(
@@ -208,6 +220,7 @@ def check_fmu(
         variables=rows,
         problems=tuple(problems),
         map_path=None if pmap is None else pmap.path or pathlib.Path("<map>"),
+        fmu_problems=tuple(fmu_problems),
     )
 
 
@@ -393,7 +406,7 @@ def map_problems(md: Any, pmap: PortMap, fmu_name: str = "the FMU") -> list[str]
     for i, src in enumerate(spec.targets):
         if src.fmu == "same":
             c.problems += _slot_problems(_Checker(md, fmu_name), src, f"targets[{i}]")
-    return c.problems
+    return c.problems + role_conflicts(spec)
 
 
 def _slot_problems(c: _Checker, src: Any, key: str) -> list[str]:

@@ -837,3 +837,120 @@
   - dup.map.yaml
   - ownship.bank_cmd (line 5)
   - duplicate key (first given on line 3)
+# -- FMUs that cannot be instantiated, unsafe archives (item 6) ----------------------------
+- id: fmu_no_binary_for_platform
+  what: an FMU with a binary for win64 only (it gave an internal error)
+  file: fmu_no_binary_for_platform.yaml
+  make:
+    win64_only.fmu: builtin_platform:win64
+  expect:
+  - win64_only.fmu
+  - cannot be instantiated
+  - no binary for this platform
+  - binaries/linux64/UAVPlant.so
+  - 'it has binaries for: win64'
+- id: check_fmu_no_binary_for_platform
+  what: cosim check-fmu on an FMU without a binary for this platform (it said OK)
+  args:
+  - check-fmu
+  - '{tmp}/win64_only.fmu'
+  - --no-variables
+  make:
+    win64_only.fmu: builtin_platform:win64
+  expect:
+  - win64_only.fmu
+  - no binary for this platform
+- id: fmu_corrupt_library
+  what: an FMU whose shared library is garbage
+  file: fmu_corrupt_library.yaml
+  make:
+    corrupt_so.fmu: builtin_corrupt_library
+  expect:
+  - corrupt_so.fmu
+  - cannot be instantiated
+  - binaries/linux64/UAVPlant.so
+- id: fmu_constructor_raises
+  what: a pythonfmu FMU whose model constructor raises (fmi2Instantiate returns NULL)
+  file: fmu_constructor_raises.yaml
+  make:
+    construct.fmu: faulty:construct
+  expect:
+  - construct.fmu
+  - FMU 'plant' cannot be instantiated
+  - Failed to instantiate
+- id: fmu_absolute_entry
+  what: an FMU with a zip entry at an absolute path
+  file: fmu_absolute_entry.yaml
+  make:
+    absolute.fmu: builtin_extra:/tmp/cosim-evil.txt
+  expect:
+  - absolute.fmu
+  - not a safe FMU
+  - '/tmp/cosim-evil.txt'
+  - absolute path
+- id: check_fmu_absolute_entry
+  what: cosim check-fmu on an FMU with an absolute zip entry (it said OK)
+  args:
+  - check-fmu
+  - '{tmp}/absolute.fmu'
+  make:
+    absolute.fmu: builtin_extra:/tmp/cosim-evil.txt
+  expect:
+  - absolute.fmu
+  - not a safe FMU
+  - absolute path
+- id: fmu_backslash_entry
+  what: an FMU with a zip entry named with backslashes
+  file: fmu_backslash_entry.yaml
+  make:
+    backslash.fmu: builtin_extra:resources\evil.txt
+  expect:
+  - backslash.fmu
+  - not a safe FMU
+  - backslash
+- id: fmu_parent_entry
+  what: an FMU with a zip entry that climbs out of the archive
+  file: fmu_parent_entry.yaml
+  make:
+    parent.fmu: builtin_extra:resources/../../evil.txt
+  expect:
+  - parent.fmu
+  - not a safe FMU
+  - "'..'"
+- id: fmu_zip_bomb
+  what: an FMU of 6 MB that unpacks to 1.1 GiB of zeros
+  file: fmu_zip_bomb.yaml
+  make:
+    bomb.fmu: zip_bomb
+  expect:
+  - bomb.fmu
+  - unpacks to 1,120 MiB
+  - limit of 1,024 MiB
+- id: map_two_roles
+  what: one variable for two roles (psi0 as initial.heading and initial.bank)
+  file: map_two_roles.yaml
+  make:
+    Plant.fmu: builtin_copy
+    two_roles.map.yaml: map:two_roles
+  expect:
+  - two_roles.map.yaml
+  - the port map does not fit Plant.fmu
+  - "initial.bank.var: 'psi0' is also initial.heading.var"
+- id: map_start_check
+  what: a map without the start state; the start check named neither the map nor the key
+  file: map_start_check.yaml
+  make:
+    Plant.fmu: builtin_copy
+    no_initial.map.yaml: map:no_initial
+  expect:
+  - no_initial.map.yaml
+  - does not start where the scenario does
+  - 'initial.position (not mapped): own UAV (Plant.fmu): starts at'
+- id: map_nested_too_deep
+  what: a port map nested 5,000 levels deep (it gave a RecursionError)
+  file: map_nested_too_deep.yaml
+  make:
+    deep.map.yaml: deep_map
+  expect:
+  - deep.map.yaml
+  - nested too deeply

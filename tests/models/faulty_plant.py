@@ -11,12 +11,17 @@ coordinated turn, first-order lags, RK4 in ``ceil(h / max_substep)`` sub-steps).
 The fault is read from ``resources/fault.json`` when the FMU is instantiated (a test
 rewrites that one file in a copy of the built FMU, so one build gives every variant)::
 
-    {"mode": "error" | "discard" | "nan" | "none", "at_s": 1.5, "output": "y"}
+    {"mode": "error" | "discard" | "nan" | "huge" | "sleep" | "construct" | "none",
+     "at_s": 1.5, "output": "y", "sleep_s": 30}
 
 - ``error``: ``doStep`` raises from the first step that starts at ``t >= at_s``;
   pythonfmu turns that into ``fmi2Error``.
 - ``discard``: ``doStep`` returns False there; pythonfmu turns that into ``fmi2Discard``.
 - ``nan``: from the first step that ends at ``t >= at_s``, ``output`` reads NaN.
+- ``huge``: from there, ``output`` reads 1e300 (finite, but no physical value).
+- ``sleep``: the first step that starts at ``t >= at_s`` sleeps ``sleep_s`` seconds
+  first (a stalled doStep), then steps as usual.
+- ``construct``: the model's constructor raises, so ``fmi2Instantiate`` fails.
 
 Parameters ``fault_mode`` (0 none, 1 error, 2 discard, 3 nan) and ``fault_at_s`` exist
 too, so a caller that can set parameters may choose the fault that way.
@@ -28,12 +33,13 @@ standard library is used inside the FMU.
 import json
 import math
 import os
+import time
 
 from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
 
 N_SLOTS = 4
 OWN_OUTPUTS = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")
-MODES = {"none": 0, "error": 1, "discard": 2, "nan": 3}
+MODES = {"none": 0, "error": 1, "discard": 2, "nan": 3, "huge": 4, "sleep": 5, "construct": 6}
 
 
 class FaultyPlant(Fmi2Slave):
@@ -57,6 +63,8 @@ class FaultyPlant(Fmi2Slave):
         self.fault_mode = 0
         self.fault_at_s = 1e300  # never (the XML needs a finite start value)
         self.fault_output = "y"
+        self.fault_sleep_s = 30.0
+        self._slept = False
         self._read_fault_file()
         for name in ("phi_com", "theta_com"):
             self.register_variable(
@@ -133,6 +141,9 @@ class FaultyPlant(Fmi2Slave):
         self.fault_mode = MODES[cfg.get("mode", "none")]
         self.fault_at_s = float(cfg.get("at_s", 1e300))
         self.fault_output = str(cfg.get("output", "y"))
+        self.fault_sleep_s = float(cfg.get("sleep_s", 30.0))
+        if self.fault_mode == MODES["construct"]:
+            raise RuntimeError("injected fault: the model cannot be constructed")
 
     # -- simulation -------------------------------------------------------------------
 
@@ -160,6 +171,9 @@ class FaultyPlant(Fmi2Slave):
                 raise RuntimeError(f"injected fault: doStep error at t = {current_time:.6f} s")
             if self.fault_mode == 2:
                 return False  # pythonfmu answers fmi2Discard
+            if self.fault_mode == 5 and not self._slept:
+                self._slept = True
+                time.sleep(self.fault_sleep_s)
         n = max(1, math.ceil(step_size / self.max_substep - 1e-9))
         dt = step_size / n
         s = list(self._s)
@@ -189,3 +203,5 @@ class FaultyPlant(Fmi2Slave):
                 setattr(self, f"target{k}_v{axis}", v)
         if self.fault_mode == 3 and t >= self.fault_at_s - 1e-9:
             setattr(self, self.fault_output, math.nan)
+        if self.fault_mode == 4 and t >= self.fault_at_s - 1e-9:
+            setattr(self, self.fault_output, 1e300)

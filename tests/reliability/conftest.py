@@ -79,10 +79,15 @@ def faulty_fmu(tmp_path_factory) -> pathlib.Path:
 
 
 def fault_variant(
-    base: pathlib.Path, dest: pathlib.Path, mode: str, at_s: float = 1.0, output: str = "y"
+    base: pathlib.Path,
+    dest: pathlib.Path,
+    mode: str,
+    at_s: float = 1.0,
+    output: str = "y",
+    **extra,
 ) -> pathlib.Path:
     """A copy of the FaultyPlant FMU whose resources/fault.json asks for ``mode``."""
-    cfg = json.dumps({"mode": mode, "at_s": at_s, "output": output}).encode()
+    cfg = json.dumps({"mode": mode, "at_s": at_s, "output": output, **extra}).encode()
     with zipfile.ZipFile(base) as src, zipfile.ZipFile(dest, "w", zipfile.ZIP_DEFLATED) as out:
         for item in src.infolist():
             data = src.read(item.filename)
@@ -116,7 +121,8 @@ def clean_error():
 
 @pytest.fixture
 def make_fault_variant(faulty_fmu):
-    """``make_fault_variant(dest, mode, at_s=1.0, output="y") -> path`` of a FaultyPlant copy."""
-    return lambda dest, mode, at_s=1.0, output="y": fault_variant(
-        faulty_fmu, dest, mode, at_s, output
+    """``make_fault_variant(dest, mode, at_s=1.0, output="y", **extra) -> path`` of a
+    FaultyPlant copy (``extra``: more fault.json entries, such as ``sleep_s``)."""
+    return lambda dest, mode, at_s=1.0, output="y", **extra: fault_variant(
+        faulty_fmu, dest, mode, at_s, output, **extra
     )

@@ -84,6 +84,45 @@ ownship:
 """
 
 
+def _identity_map() -> dict:
+    """The built-in plant's own variables as a port map (ENU, SI), one target slot."""
+    return {
+        "frame": "ENU",
+        "ownship": {
+            "bank_cmd": "phi_com",
+            "pitch_cmd": "theta_com",
+            "position": ["x", "y", "z"],
+            "velocity": ["vx", "vy", "vz"],
+            "heading": "psi",
+            "bank": "phi",
+            "pitch": "theta",
+        },
+        "initial": {
+            "position": ["x0", "y0", "z0"],
+            "heading": "psi0",
+            "flight_path": "theta0",
+            "speed": "V",
+        },
+        "dynamics": {"tau_bank": "tau_phi", "tau_pitch": "tau_theta", "max_substep": "max_substep"},
+        "parameters": {"target1_active": True},
+        "targets": [
+            {
+                "fmu": "same",
+                "slots": [
+                    {
+                        "position": ["target1_x", "target1_y", "target1_z"],
+                        "velocity": ["target1_vx", "target1_vy", "target1_vz"],
+                        "initial": {
+                            "position": ["target1_x0", "target1_y0", "target1_z0"],
+                            "velocity": ["target1_vx0", "target1_vy0", "target1_vz0"],
+                        },
+                    }
+                ],
+            }
+        ],
+    }
+
+
 def _zip(path: pathlib.Path, files: dict[str, bytes | str]) -> None:
     with zipfile.ZipFile(path, "w") as zf:
         for name, data in files.items():
@@ -98,6 +137,24 @@ def _rewrite_builtin(path: pathlib.Path, builtin: pathlib.Path, edit) -> None:
             if item.filename == "modelDescription.xml":
                 data = edit(data.decode("utf-8")).encode("utf-8")
             out.writestr(item, data)
+
+
+def _repack_builtin(path: pathlib.Path, builtin: pathlib.Path, kind: str) -> None:
+    """A copy of the built-in plant FMU with its binary moved to another platform's
+    folder, its library replaced by garbage, or an extra entry of a given name."""
+    what, _, arg = kind.partition(":")
+    with zipfile.ZipFile(builtin) as src, zipfile.ZipFile(path, "w") as out:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            name = item.filename
+            if name.startswith("binaries/"):
+                if what == "builtin_platform":
+                    name = name.replace("binaries/linux64/", f"binaries/{arg}/")
+                elif what == "builtin_corrupt_library":
+                    data = b"\x7fELF this is not a shared library" + b"\0" * 64
+            out.writestr(name, data)
+        if what == "builtin_extra":
+            out.writestr(zipfile.ZipInfo(arg), b"an entry no FMU should have")
 
 
 def _as_model_exchange(xml: str) -> str:
@@ -152,11 +209,28 @@ def make(kind: str, path: pathlib.Path, request) -> None:
         path.write_text(f"scenario: nowhere.yaml\nvary:\n  tau: {_alias_bomb()}\n")
     elif kind == "duplicate_map":
         path.write_text(_DUPLICATE_MAP)
+    elif kind == "deep_map":
+        path.write_text("frame: ENU\nownship: " + "[" * 5000 + "]" * 5000 + "\n")
+    elif kind.startswith("map:"):
+        data = _identity_map()
+        if kind == "map:two_roles":
+            data["initial"]["bank"] = "psi0"
+        elif kind == "map:no_initial":
+            del data["initial"]
+        path.write_text(yaml.safe_dump(data, sort_keys=False))
+    elif kind == "builtin_copy":
+        shutil.copyfile(request.getfixturevalue("plant_fmu2"), path)
     elif kind.startswith("gains:"):
         from cosim.gains import write_gains_yaml
         from guidance.design import design_gains
 
         write_gains_yaml(path, design_gains(0.5, 0.5, float(kind.split(":")[1]), 60.0))
+    elif kind.startswith("faulty:"):
+        request.getfixturevalue("make_fault_variant")(path, kind.split(":", 1)[1])
+    elif kind == "zip_bomb":
+        shutil.copyfile(request.getfixturevalue("zip_bomb_fmu"), path)
+    elif kind.startswith(("builtin_platform:", "builtin_corrupt_library", "builtin_extra:")):
+        _repack_builtin(path, request.getfixturevalue("plant_fmu2"), kind)
     elif kind.startswith("builtin"):
         builtin = request.getfixturevalue("plant_fmu2")
         what, _, arg = kind.partition(":")
@@ -205,11 +279,33 @@ def prepare(case: dict, tmp: pathlib.Path, request) -> tuple[list[str], pathlib.
 
 @pytest.fixture
 def case_dir(tmp_path, monkeypatch):
-    """A fresh folder, also the current directory (so a default ``logs/`` lands there)."""
+    """A fresh folder, also the current directory (so a default ``logs/`` lands there);
+    FMUs are unpacked in ``tmp_path/unpack``, which must be empty after each case."""
     folder = tmp_path / "case"
     folder.mkdir()
     monkeypatch.chdir(folder)
+    monkeypatch.setenv("COSIM_FMU_UNPACK_DIR", str(tmp_path / "unpack"))
     return folder
+
+
+def _left_unpacked(case_dir: pathlib.Path) -> list[str]:
+    unpack = case_dir.parent / "unpack"
+    return sorted(os.listdir(unpack)) if unpack.exists() else []
+
+
+@pytest.fixture(scope="session")
+def zip_bomb_fmu(plant_fmu2, tmp_path_factory) -> pathlib.Path:
+    """The built-in plant FMU with 1.1 GiB of zeros in resources/: a 6 MB zip bomb."""
+    path = tmp_path_factory.mktemp("zip-bomb") / "bomb.fmu"
+    with zipfile.ZipFile(plant_fmu2) as src, zipfile.ZipFile(path, "w") as out:
+        for item in src.infolist():
+            out.writestr(item, src.read(item.filename))
+    with zipfile.ZipFile(path, "a", zipfile.ZIP_DEFLATED, compresslevel=1) as out:
+        with out.open("resources/zeros.bin", "w", force_zip64=True) as f:
+            block = b"\0" * (1 << 24)
+            for _ in range(70):
+                f.write(block)
+    return path
 
 
 # -- the corpus --------------------------------------------------------------------------
@@ -235,11 +331,14 @@ def test_bad_input_gives_one_clear_message(case, case_dir, request, cli, clean_e
     code, out, err = cli(argv)
     elapsed = time.monotonic() - start
     message = clean_error(code, err)
+    if os.environ.get("COSIM_SHOW_MESSAGES"):
+        print(f"\n[{case['id']}] {elapsed:.2f} s {message}")
     assert elapsed < 10.0, f"the answer took {elapsed:.1f} s"
     for fragment in case["expect"]:
         assert fragment in message, f"{fragment!r} not in {message!r}"
     assert _snapshot(logs) == before, "the log folder changed"
     assert sorted(os.listdir(case_dir)) == listing, "a file appeared"
+    assert _left_unpacked(case_dir) == [], "an unpacked FMU was left behind"
     assert "log:" not in out
 
 

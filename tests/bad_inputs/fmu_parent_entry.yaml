@@ -1,0 +1,15 @@
+# Bad input: an FMU with a zip entry that climbs out with ...
+name: bad
+plant:
+  fmu: parent.fmu
+ownship:
+  position_m: [0, 0, 1000]
+  velocity_mps: [60, 0, 0]
+targets:
+  - name: ahead
+    position_m: [3000, 0, 1000]
+    velocity_mps: [-20, 0, 0]
+    semi_axes_m: [300, 300, 150]
+simulation:
+  step_s: 0.05
+  duration_s: 2
