@@ -78,6 +78,7 @@ __all__ = [
     "parse_port_map",
     "replace_targets",
     "resolve_fmu",
+    "role_conflicts",
     "target_counts",
     "unit_of",
 ]
@@ -497,6 +498,72 @@ def parse_port_map(
         body = "\n".join(f"  - {p}" for p in problems)
         raise InputError(f"{origin}: {len(problems)} problems:\n{body}") from None
     return PortMap(spec=spec, path=path, source=source)
+
+
+def _quantity(key: str) -> tuple[str, str]:
+    """What a map key stands for, whichever section names it: ``ownship.speed.var`` and
+    ``initial.speed.var`` are both the speed (a constant-speed parameter is set and read
+    back), and pitch is the flight-path angle for a point-mass model."""
+    *head, role, comp = key.split(".")
+    role = "flight_path" if role == "pitch" else role
+    slot = ".".join(h for h in head if h.startswith("slots[") or h.startswith("targets["))
+    return f"{slot}.{role}", comp
+
+
+def _port_keys(section: str, ports: Any) -> list[tuple[str, str]]:
+    if ports is None:
+        return []
+    out = []
+    for role, port in ports.ports().items():
+        if isinstance(port, Vector):
+            out += [(f"{section}.{role}.vars[{j}]", v) for j, v in enumerate(port.vars)]
+        elif isinstance(port, Scalar):
+            out.append((f"{section}.{role}.var", port.var))
+    return out
+
+
+def _slot_keys(src: TargetSource, i: int) -> list[tuple[str, str]]:
+    out = []
+    for k, slot in enumerate(src.slots):
+        base = f"targets[{i}].slots[{k}]"
+        out += _port_keys(base, slot)
+        out += _port_keys(f"{base}.initial", slot.initial)
+    return out
+
+
+def _conflicts(entries: list[tuple[str, str]]) -> list[str]:
+    by_var: dict[str, list[str]] = {}
+    for key, var in entries:
+        by_var.setdefault(var, []).append(key)
+    out = []
+    for var, keys in by_var.items():
+        if len({_quantity(k) for k in keys}) < 2:
+            continue
+        out.append(
+            f"{keys[1]}: '{var}' is also {', '.join(keys[:1] + keys[2:])}; a variable plays "
+            "one role (an output and the parameter that sets its start may share one, and "
+            "pitch and flight_path may)"
+        )
+    return out
+
+
+def role_conflicts(spec: MapSpec) -> list[str]:
+    """Variables a map gives two roles (an input read back as a state, a parameter set
+    to two values, one output for two components), per FMU; one problem per variable."""
+    entries = _port_keys("ownship", spec.ownship)
+    entries += _port_keys("initial", spec.initial)
+    entries += _port_keys("dynamics", spec.dynamics)
+    entries += [(f"parameters.{name}", name) for name in spec.parameters]
+    problems = []
+    for i, src in enumerate(spec.targets):
+        if src.fmu == "same":
+            entries += _slot_keys(src, i)
+        elif src.fmu != "builtin":  # another FMU: its own variables
+            own = _slot_keys(src, i) + [
+                (f"targets[{i}].parameters.{name}", name) for name in src.parameters
+            ]
+            problems += _conflicts(own)
+    return _conflicts(entries) + problems
 
 
 def load_port_map(path: str | pathlib.Path) -> PortMap:

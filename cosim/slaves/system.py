@@ -107,6 +107,9 @@ class Member:
     targets: list[TargetConversion] = field(default_factory=list)
     label: str = ""
     check_start: bool = True
+    # the map keys that set the start state: own (position, velocity) and per target row
+    start_keys: tuple[str, str] = ("initial.position", "initial.velocity")
+    target_keys: dict[int, tuple[str, str]] = field(default_factory=dict)
 
 
 class SystemPlant:
@@ -124,8 +127,13 @@ class SystemPlant:
     """
 
     def __init__(
-        self, members: Sequence[Member], n_targets: int, provenance: Mapping[str, str]
+        self,
+        members: Sequence[Member],
+        n_targets: int,
+        provenance: Mapping[str, str],
+        origin: str = "the port map",
     ) -> None:
+        self.origin = origin
         owners = [m for m in members if m.own is not None]
         if len(owners) != 1:
             raise ValueError(f"exactly one member must provide the own UAV, got {len(owners)}")
@@ -170,9 +178,10 @@ class SystemPlant:
     def _check_start(self, scn: Scenario) -> None:
         own, targets = self.read()
         problems = []
-        if self._own_member.check_start:
+        m = self._own_member
+        if m.check_start:
             problems += _compare(
-                "own UAV", self._own_member.label, own[:3], scn.position, own[3:6], scn.velocity
+                "own UAV", m.label, own[:3], scn.position, own[3:6], scn.velocity, m.start_keys
             )
         if scn.start_s == 0.0:  # the built-in plant places targets at p0 + v t
             for m in self.members:
@@ -188,12 +197,13 @@ class SystemPlant:
                             tgt.position,
                             targets[r, 3:],
                             tgt.velocity,
+                            m.target_keys.get(r, (f"targets (row {r})",) * 2),
                         )
         if problems:
             raise InputError(
-                "the plant does not start where the scenario does (map the start state "
-                "in the port map's 'initial' section, or set the FMU's parameters to it):\n"
-                + "\n".join(f"  - {p}" for p in problems)
+                f"{self.origin}: the plant does not start where the scenario does (map the "
+                "start state under the keys named below, set the FMU's parameters to it, or "
+                "give check_start: false):\n" + "\n".join(f"  - {p}" for p in problems)
             )
 
     # -- per step ----------------------------------------------------------------------
@@ -271,22 +281,30 @@ def _compare(
     p_want: np.ndarray,
     v: np.ndarray,
     v_want: np.ndarray,
+    keys: tuple[str, str] = ("initial.position", "initial.velocity"),
 ) -> list[str]:
+    """Start-state problems, each led by the map key that sets that part of the state."""
     out = []
     where = f" ({label})" if label else ""
     dp = float(np.linalg.norm(p - p_want))
     if not dp <= START_TOL_M + START_TOL_REL * float(np.linalg.norm(p_want)):
         out.append(
-            f"{what}{where}: starts at {_fmt(p)} m, the scenario at {_fmt(p_want)} m "
-            f"({dp:.3g} m apart)"
+            f"{keys[0]}: {what}{where}: starts at {_fmt(p)} m, the scenario at "
+            f"{_fmt(p_want)} m ({dp:.3g} m apart)"
         )
     dv = float(np.linalg.norm(v - v_want))
     if not dv <= START_TOL_MPS + START_TOL_REL * float(np.linalg.norm(v_want)):
         out.append(
-            f"{what}{where}: starts with velocity {_fmt(v)} m/s, the scenario with "
-            f"{_fmt(v_want)} m/s ({dv:.3g} m/s apart)"
+            f"{keys[1]}: {what}{where}: starts with velocity {_fmt(v)} m/s, the scenario "
+            f"with {_fmt(v_want)} m/s ({dv:.3g} m/s apart)"
         )
     return out
+
+
+def _start_key(section: object, role: str, key: str) -> str:
+    """``initial.position`` (or ``... (not mapped)`` when the map leaves it out)."""
+    mapped = section is not None and getattr(section, role, None) is not None
+    return key if mapped else f"{key} (not mapped)"
 
 
 def _fmt(x: np.ndarray) -> str:
@@ -328,6 +346,11 @@ def build_system(
         "port_map_sha256": pmap.sha256(),
         "port_map_yaml": pmap.source,
     }
+    ini = spec.initial
+    if ini is not None and ini.velocity is None and ini.heading is not None:
+        vel_key = "initial.heading, initial.flight_path, initial.speed"
+    else:
+        vel_key = _start_key(ini, "velocity", "initial.velocity")
     own_member = Member(
         own_slave,
         inputs,
@@ -336,6 +359,7 @@ def build_system(
         own=own_conv,
         label=path.name,
         check_start=spec.check_start,
+        start_keys=(_start_key(ini, "position", "initial.position"), vel_key),
     )
     members = [own_member]
     own_extra: list[Callable[[Scenario], Mapping[str, float | bool | int]]] = []
@@ -349,6 +373,7 @@ def build_system(
         elif src.fmu == "same":
             conv = _target_conversion(src.slots, frame, own_out, first)
             own_member.targets.append(conv)
+            own_member.target_keys.update(_slot_keys(src, i, first))
             own_extra.append(_target_initial(src.slots, frame, first))
         else:
             tpath = _resolve(src.fmu, pmap.base)
@@ -366,7 +391,17 @@ def build_system(
                 values.update(init(s))
                 return values
 
-            members.append(Member(slave, [], outs.names, params, targets=[conv], label=tpath.name))
+            members.append(
+                Member(
+                    slave,
+                    [],
+                    outs.names,
+                    params,
+                    targets=[conv],
+                    label=tpath.name,
+                    target_keys=_slot_keys(src, i, first),
+                )
+            )
             prov[f"{key}_fmu_path"] = str(tpath)
             prov[f"{key}_fmu_sha256"] = sha256_of(tpath)
         first += count
@@ -381,7 +416,19 @@ def build_system(
 
         own_member.parameters = with_targets
     own_member.outputs = own_out.names
-    return SystemPlant(members, len(scn.targets), prov)
+    return SystemPlant(members, len(scn.targets), prov, origin=pmap.origin)
+
+
+def _slot_keys(src: TargetSource, i: int, first: int) -> dict[int, tuple[str, str]]:
+    """Target row -> the map keys of its slot's start position and velocity."""
+    out = {}
+    for k, slot in enumerate(src.slots):
+        base = f"targets[{i}].slots[{k}].initial"
+        out[first + k] = (
+            _start_key(slot.initial, "position", f"{base}.position"),
+            _start_key(slot.initial, "velocity", f"{base}.velocity"),
+        )
+    return out
 
 
 def _resolve(ref: str, base: pathlib.Path) -> pathlib.Path:

@@ -58,6 +58,9 @@ BAD_MAP_PROBLEMS = (
     "parameter (closest: ",
     "parameters.mass_kg: 'mass_kg' has type Real, the map gives bool True",
     "parameters.gear_dwn: 'gear_dwn' is not a variable of NedAircraft.fmu (closest: gear_down",
+    # one variable for two roles (issue 18, item 11)
+    "ownship.pitch.var: 'pitch_deg' is also ownship.pitch_cmd.var; a variable plays one role",
+    "initial.speed.var: 'vel_north_kt' is also ownship.velocity.vars[0]; a variable plays one",
 )
 
 
@@ -98,13 +101,13 @@ def test_the_shipped_map_fits(ned_aircraft_fmu):
 def test_every_problem_of_a_map_is_reported_at_once(tmp_path, ned_aircraft_fmu):
     report = check_fmu(ned_aircraft_fmu, bad_map(tmp_path))
     assert not report.ok
-    assert len(report.problems) == 10, "\n".join(report.problems)  # 3 position components
+    assert len(report.problems) == 12, "\n".join(report.problems)  # 3 position components
     for expected in BAD_MAP_PROBLEMS:
         assert any(p.startswith(expected) for p in report.problems), expected
     # the closest Real outputs to a mistyped bank include the bank itself
     (bank,) = [p for p in report.problems if p.startswith("ownship.bank.var")]
     assert "bank_deg" in bank.split("closest:")[1]
-    (speed,) = [p for p in report.problems if p.startswith("initial.speed.var")]
+    (speed,) = [p for p in report.problems if p.startswith("initial.speed.var") and "closest" in p]
     assert "airspeed_kt" in speed.split("closest:")[1]
 
 
@@ -225,7 +228,7 @@ def test_check_fmu_command_reports_every_problem_and_exits_2(tmp_path, ned_aircr
         "check-fmu", str(ned_aircraft_fmu), "--map", str(bad_map(tmp_path)), "--no-variables"
     )
     assert out.returncode == 2, out.stderr
-    assert "10 problem(s):" in out.stdout
+    assert "12 problem(s):" in out.stdout
     for expected in BAD_MAP_PROBLEMS:
         assert expected in out.stdout
     assert "bank_cmd_deg   input" not in out.stdout  # --no-variables
