@@ -25,6 +25,7 @@ from cosim.scenario import Scenario
 __all__ = [
     "COMMAND_ROLES",
     "N_TARGET_SLOTS",
+    "OUTPUT_BOUND",
     "OWN_OUTPUTS",
     "OWN_ROLES",
     "TARGET_FIELDS",
@@ -64,6 +65,10 @@ class Slave(Protocol):
 
 
 OWN_OUTPUTS = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")
+#: Largest magnitude a plant output may have, in any unit: beyond any physical value
+#: (1e12 m is 7 astronomical units), small enough that guidance's squares stay finite.
+#: An FMU output past it is a fault of the model (it has diverged), not a state.
+OUTPUT_BOUND = 1e12
 TARGET_FIELDS = ("x", "y", "z", "vx", "vy", "vz")
 N_TARGET_SLOTS = 16
 

@@ -14,6 +14,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from cosim.errors import InputError, RunError
+from cosim.slaves.base import OUTPUT_BOUND
 from cosim.slaves.unpack import binary_problem, check_archive, extract_fmu, remove_extraction
 
 __all__ = ["FMUSlave"]
@@ -63,6 +64,7 @@ class FMUSlave:
         self._unzipdir: str | None = None
         self._fmu = None
         self._fmu_loading = None
+        self._k, self._t = 0, 0.0
         self._instantiated = False
         self._initialised = False
         self._fatal = False  # a call returned Fatal: the FMI standard allows no further call
@@ -254,6 +256,7 @@ class FMUSlave:
                 + (f": {'; '.join(self.messages)}" if self.messages else "")
             ) from None
         self._initialised = True
+        self._k, self._t = 0, start_time
 
     # -- per step ------------------------------------------------------------------
 
@@ -265,7 +268,29 @@ class FMUSlave:
             status = self._c_get(self._comp, self._out_vr, self._n_out, self._out_buf, self._n_out)
         if status > 1:
             raise self._fail(f"get outputs returned {_STATUS.get(status, status)}", status)
-        return self._out
+        y = self._out
+        # |y| <= OUTPUT_BOUND: the cheapest test measured (about 1 us for 16 outputs);
+        # no arithmetic that could overflow; NaN is left to the master, which reports
+        # non-finite outputs in its own words
+        v = y.tolist()
+        if v and not (-OUTPUT_BOUND <= min(v) and max(v) <= OUTPUT_BOUND):
+            self._beyond_bound(y)
+        return y
+
+    def _beyond_bound(self, y: np.ndarray) -> None:
+        """Raise RunError for outputs beyond any physical value (finite ones only)."""
+        if not np.isfinite(y).all():
+            return  # the master reports non-finite outputs with its own message
+        bad = [
+            f"{name} = {value:.6g}"
+            for name, value in zip(self.output_names, y.tolist(), strict=True)
+            if abs(value) > OUTPUT_BOUND
+        ]
+        raise RunError(
+            f"FMU '{self.name}' ({self.path.name}): output {', '.join(bad)} at step {self._k} "
+            f"(t = {self._t:.6f} s) is beyond any physical value (|value| > "
+            f"{OUTPUT_BOUND:g} in any unit): the model has diverged"
+        )
 
     def write(self, values: Sequence[float]) -> None:
         """Set the configured inputs, in order."""
@@ -297,6 +322,8 @@ class FMUSlave:
             raise self._fail(
                 f"doStep at t = {t:.6f} s returned {_STATUS.get(status, status)}", status
             )
+        self._k += 1  # where the outputs read next are, for messages
+        self._t = t + h
 
     def terminate(self) -> None:
         """Terminate, free the instance and remove the extracted files."""

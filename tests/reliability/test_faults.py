@@ -68,6 +68,8 @@ FMU_FAULTS = [
     ("error", r"doStep at t = 1\.000000 s returned (Error|Fatal)"),
     ("discard", r"doStep at t = 1\.000000 s returned Discard"),
     ("nan", r"non-finite outputs at step 20 \(t = 1\.000000 s\): y"),
+    # finite but no physical value: overflow warnings and an internal JSON error before
+    ("huge", r"output y = 1e\+300 at step 20 \(t = 1\.000000 s\) is beyond any physical"),
 ]
 
 
@@ -92,6 +94,20 @@ def test_faulty_fmu_stops_the_run(mode, said, tmp_path, make_fault_variant, cli,
     assert code == 0, err
     assert "was failed" in err and f"step {FAULT_STEP}" in err
     assert "faulty: failed" in out
+
+
+def test_huge_target_output_is_a_fault(tmp_path, make_fault_variant, cli, clean_error):
+    """1e300 in a target's position: a fault naming the variable and the step."""
+    make_fault_variant(tmp_path / "huge.fmu", "huge", at_s=FAULT_AT, output="target1_x")
+    scn = tmp_path / "faulty.yaml"
+    scn.write_text(scenario_text("huge.fmu"))
+    logs = tmp_path / "logs"
+    code, out, err = cli(["run", scn, "--log-dir", logs])
+    message = clean_error(code, err, expected_code=1)
+    assert "output target1_x = 1e+300 at step 20 (t = 1.000000 s)" in message
+    assert "Warning" not in err and out == ""
+    path, runlog = the_log(logs)
+    check_failed_log(path, runlog, "beyond any physical value")
 
 
 def test_nan_in_a_target_output_is_caught(tmp_path, make_fault_variant, cli, clean_error):
