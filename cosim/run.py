@@ -23,7 +23,9 @@ from cosim.paths import check_writable_folder, nearest_existing
 from cosim.scenario import Scenario, load_scenario
 from cosim.slaves.base import Plant
 from cosim.slaves.factory import make_plant
+from cosim.slaves.unpack import remove_all_extractions
 from cosim.summary import RunResult, SummaryObserver
+from cosim.watchdog import Watchdog
 
 __all__ = ["check_log_dir", "log_write_error", "run_observers", "run_scenario"]
 
@@ -63,6 +65,8 @@ def run_scenario(
     observers: Sequence[Observer] = (),
     progress: bool = False,
     realtime: float | None = None,
+    step_timeout_s: float | None = None,
+    hard_stop: bool = False,
 ) -> RunResult:
     """Run one scenario to the end and return its result.
 
@@ -83,6 +87,13 @@ def run_scenario(
         Show a progress bar (on a terminal, for runs longer than about a second).
     realtime : float, optional
         Pace the run at this multiple of real time.
+    step_timeout_s : float, optional
+        Longest an FMU's ``doStep`` may take (default: the scenario's
+        ``simulation.step_timeout_s``); a longer one is a RunError once it returns.
+    hard_stop : bool
+        ``cosim run``: also watch from a thread (:mod:`cosim.watchdog`), which ends the
+        process, the log finalised, when a ``doStep`` overruns the timeout or a second
+        SIGINT comes during one. Never for a run inside another program.
     """
     scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     logging = scn.log_mcap if log is None else log
@@ -102,8 +113,15 @@ def run_scenario(
         log_path=log_path, realtime=realtime, progress=progress, extra=observers
     )
     master = Master(scn, plant, gains, margin, obs)
+    source = "--step-timeout" if step_timeout_s is not None else "simulation.step_timeout_s"
+    timeout = step_timeout_s if step_timeout_s is not None else scn.step_timeout_s
+    watch = None
+    if timeout is not None or hard_stop:
+        watch = Watchdog(
+            timeout, source=source, start_s=scn.start_s, step_s=scn.step_s, n_steps=scn.n_steps
+        )
     try:
-        with _interrupt_to_flag(master):
+        with _interrupt_to_flag(master), _watching(watch, master, summary, hard_stop):
             try:
                 master.run()
             except RunError as exc:
@@ -118,6 +136,32 @@ def run_scenario(
         raise RunError(full)
     assert summary.result is not None
     return summary.result
+
+
+@contextlib.contextmanager
+def _watching(watch: Watchdog | None, master: Master, summary: SummaryObserver, hard: bool):
+    """Time the plant's doStep calls with ``watch`` (and, ``hard``, from its thread)."""
+    if watch is None:
+        yield
+        return
+    slaves = [s for s in getattr(master.plant, "slaves", ()) if hasattr(s, "watch")]
+    for s in slaves:
+        s.watch = watch
+
+    def finalise(status: str, message: str) -> str | None:
+        observers, master.observers = master.observers, []  # told once, here
+        for obs in observers:
+            obs.simulation_finished(status, message)
+        return summary.log_path
+
+    if hard:
+        watch.start(finalise, remove_all_extractions)
+    try:
+        yield
+    finally:
+        watch.stop()
+        for s in slaves:
+            s.watch = None
 
 
 def log_write_error(observers: Sequence[Observer]) -> str | None:

@@ -209,6 +209,7 @@ class SimulationSpec(_Strict):
     step_s: Time = 0.01
     duration_s: Time
     start_s: TimeOrZero = 0.0
+    step_timeout_s: Time | None = None
 
     @model_validator(mode="after")
     def _end_in_range(self) -> SimulationSpec:
@@ -293,6 +294,7 @@ class Scenario:
     step_s: float
     duration_s: float
     start_s: float
+    step_timeout_s: float | None
     n_steps: int
     guidance_every: int
     datalink_every: int
@@ -657,6 +659,7 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         step_s=h,
         duration_s=sim.duration_s,
         start_s=sim.start_s,
+        step_timeout_s=sim.step_timeout_s,
         n_steps=n_steps,
         guidance_every=guidance_every,
         datalink_every=datalink_every,

@@ -25,7 +25,10 @@ def register(sub: argparse._SubParsersAction) -> None:
             "discard or fatal status, or non-finite outputs: the message gives the step and "
             "time, and the log, closed and readable, records the error); 2 bad input (the "
             "message names the file and the key or variable); 130 interrupted by SIGINT or "
-            "SIGTERM (the run stops at a step boundary and its log is marked interrupted)."
+            "SIGTERM (the run stops at a step boundary and its log is marked interrupted; a "
+            "second SIGINT during a doStep that does not return ends it at once, the log "
+            "finalised). A doStep longer than --step-timeout (or simulation.step_timeout_s) "
+            "is a fault (exit 1), even one that never returns."
         ),
     )
     p.add_argument("scenario", type=pathlib.Path, help="scenario YAML file")
@@ -52,6 +55,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="FACTOR",
         help="pace the run at FACTOR x real time (default 1)",
     )
+    p.add_argument(
+        "--step-timeout",
+        type=float,
+        default=None,
+        metavar="S",
+        help="longest an FMU's doStep may take, s (default: the scenario's "
+        "simulation.step_timeout_s; none); a stalled doStep ends the run as a fault",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=main)
 
@@ -63,12 +74,16 @@ def main(args: argparse.Namespace) -> int:
     check_output_file(args.json, "--json")
     if args.realtime is not None and not 0 < args.realtime < float("inf"):
         raise InputError(f"--realtime: factor must be > 0 and finite, got {args.realtime}")
+    if args.step_timeout is not None and not 0 < args.step_timeout <= 1e9:
+        raise InputError(f"--step-timeout: seconds must be > 0 and finite, got {args.step_timeout}")
     result = run_scenario(
         args.scenario,
         log_dir=args.log_dir,
         log=False if args.no_log else None,
         progress=not args.no_progress and sys.stderr.isatty(),
         realtime=args.realtime,
+        step_timeout_s=args.step_timeout,
+        hard_stop=True,
     )
     print(format_table(result))
     if args.json is not None:

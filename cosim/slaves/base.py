@@ -163,6 +163,11 @@ class SlavePlant:
     def terminate(self) -> None:
         self.slave.terminate()
 
+    @property
+    def slaves(self) -> tuple[Slave, ...]:
+        """The slaves this plant steps (one)."""
+        return (self.slave,)
+
 
 def sha256_of(path: pathlib.Path) -> str:
     """SHA-256 of a file, hex."""

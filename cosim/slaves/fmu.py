@@ -9,6 +9,7 @@ from __future__ import annotations
 import ctypes
 import os
 import pathlib
+import time
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -19,6 +20,7 @@ from cosim.slaves.unpack import binary_problem, check_archive, extract_fmu, remo
 
 __all__ = ["FMUSlave"]
 
+_monotonic = time.monotonic
 _STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
 
 
@@ -65,6 +67,7 @@ class FMUSlave:
         self._fmu = None
         self._fmu_loading = None
         self._k, self._t = 0, 0.0
+        self.watch = None  # a cosim.watchdog.Watchdog timing each doStep, or None
         self._instantiated = False
         self._initialised = False
         self._fatal = False  # a call returned Fatal: the FMI standard allows no further call
@@ -304,7 +307,13 @@ class FMUSlave:
             raise self._fail(f"set inputs returned {_STATUS.get(status, status)}", status)
 
     def do_step(self, t: float, h: float) -> None:
-        """Advance from ``t`` to ``t + h`` (one ``doStep`` call)."""
+        """Advance from ``t`` to ``t + h`` (one ``doStep`` call), timed by ``watch``
+        (a :class:`cosim.watchdog.Watchdog`) when one is set."""
+        w = self.watch
+        if w is not None:  # Watchdog.begin, inlined: it runs every step
+            w.slave = self
+            w.t = t
+            w.since = _monotonic()
         if self.fmi_version == 2:
             status = self._c_do_step(self._comp, t, h, 1)
         else:
@@ -318,6 +327,8 @@ class FMUSlave:
                 ctypes.byref(self._early),
                 ctypes.byref(self._last),
             )
+        if w is not None:
+            w.done()  # a RunError if the step took longer than the timeout
         if status > 1:
             raise self._fail(
                 f"doStep at t = {t:.6f} s returned {_STATUS.get(status, status)}", status

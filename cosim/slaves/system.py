@@ -256,6 +256,11 @@ class SystemPlant:
         for slave in self._slaves:
             slave.do_step(t, h)
 
+    @property
+    def slaves(self) -> tuple[Slave, ...]:
+        """The slaves this plant steps, in stepping order."""
+        return tuple(self._slaves)
+
     def terminate(self) -> None:
         """Terminate every slave, even if one of them fails to."""
         errors = []

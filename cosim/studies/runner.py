@@ -39,6 +39,7 @@ from cosim.slaves.base import Plant
 from cosim.slaves.factory import fmu_plant, make_plant
 from cosim.studies.keys import Case, Sweep
 from cosim.summary import RunResult
+from cosim.watchdog import Watchdog
 from plant.build import build_fmu
 
 __all__ = [
@@ -118,6 +119,14 @@ def fly(
     with the gains shared across speeds (:func:`cosim.gains.study_gains`)."""
     if plant is None:
         plant = make_plant(scn)
+    watch = None  # a doStep longer than simulation.step_timeout_s fails the case once it returns
+    if scn.step_timeout_s is not None:
+        watch = Watchdog(
+            scn.step_timeout_s, start_s=scn.start_s, step_s=scn.step_s, n_steps=scn.n_steps
+        )
+    for slave in getattr(plant, "slaves", ()):
+        if hasattr(slave, "watch"):
+            slave.watch = watch
     log_path = None if mcap_dir is None else new_log_path(mcap_dir, scn.name)
     summary, obs = run_observers(log_path=log_path, extra=observers)
     Master(scn, plant, study_gains(scn), margin, obs).run()

@@ -954,3 +954,24 @@
   expect:
   - deep.map.yaml
   - nested too deeply
+# -- the doStep watchdog (item 8) -----------------------------------------------------------
+- id: step_timeout_zero
+  what: 'simulation.step_timeout_s: 0'
+  file: step_timeout_zero.yaml
+  expect:
+  - step_timeout_zero.yaml
+  - simulation.step_timeout_s (line 14)
+  - greater than 0
+- id: step_timeout_flag_negative
+  what: --step-timeout -1
+  file: step_timeout_zero.yaml
+  args:
+  - run
+  - '{file}'
+  - --log-dir
+  - '{logs}'
+  - --step-timeout
+  - '-1'
+  expect:
+  - --step-timeout
+  - '> 0'
