@@ -11,6 +11,7 @@ __all__ = [
     "CosimError",
     "InputError",
     "RunError",
+    "Terminated",
 ]
 
 
@@ -30,3 +31,8 @@ class RunError(CosimError, RuntimeError):
     """A fault during a run: the FMU failed, returned NaN, or the run was interrupted."""
 
     exit_code = 1
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM outside the stepping loop, raised like Ctrl-C's KeyboardInterrupt so that
+    every ``finally`` runs (temporary folders go); the CLI exits with 143."""

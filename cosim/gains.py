@@ -88,14 +88,19 @@ def write_gains_yaml(
     if comment:
         header += "".join(f"# {line}\n" for line in comment.splitlines())
     text = header + yaml.safe_dump(data, sort_keys=False, default_flow_style=None)
+    tmp = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
         os.replace(tmp, path)
+        tmp = None
     except OSError as exc:
         raise InputError(f"{path}: cannot write the gains file: {exc.strerror or exc}") from None
+    finally:  # an error or a signal between the two: no temporary file left behind
+        if tmp is not None:
+            pathlib.Path(tmp).unlink(missing_ok=True)
     return path
 
 

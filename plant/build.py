@@ -31,6 +31,7 @@ __all__ = [
     "MODEL_IDENTIFIER",
     "PLANT_DIR",
     "SRC_DIR",
+    "STALE_BUILD_S",
     "TOKEN_PLACEHOLDER",
     "PlantBuildError",
     "build_fmu",
@@ -219,6 +220,23 @@ def _zip_fmu(fmi_version: int, library: pathlib.Path, token: str, out: pathlib.P
             zf.writestr(info, data)
 
 
+#: A build folder older than this was left by a killed build (a build takes seconds).
+STALE_BUILD_S = 3600.0
+
+
+def _remove_stale_builds(cache: pathlib.Path) -> None:
+    """Remove ``.build-*`` folders a killed build (SIGKILL) left in the cache."""
+    import time
+
+    now = time.time()
+    for entry in cache.glob(".build-*"):
+        try:
+            if now - entry.stat().st_mtime > STALE_BUILD_S:
+                shutil.rmtree(entry, ignore_errors=True)
+        except OSError:
+            pass
+
+
 def _atomic_copy(src: pathlib.Path, dst: pathlib.Path) -> None:
     fd, tmp = tempfile.mkstemp(dir=dst.parent, prefix=f".{dst.name}.", suffix=".tmp")
     os.close(fd)
@@ -265,6 +283,8 @@ def build_fmu(
 
     if force or not cached.is_file():
         token = instantiation_token(digest)
+        _remove_stale_builds(cache)
+        # removed on any exception, KeyboardInterrupt and SIGTERM (as cosim raises it) too
         with tempfile.TemporaryDirectory(dir=cache, prefix=".build-") as tmp:
             library = pathlib.Path(tmp) / _library_name()
             _compile(fmi_version, compiler, token, library)

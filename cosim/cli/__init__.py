@@ -8,11 +8,15 @@ parsed arguments and returning an exit code.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import signal
 import sys
+import threading
 import traceback
+from signal import SIGINT, SIGTERM
 
-from cosim.errors import CosimError
+from cosim.errors import CosimError, Terminated
 
 __all__ = ["build_parser", "main"]
 
@@ -49,8 +53,45 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+@contextlib.contextmanager
+def _signals_as_exceptions():
+    """SIGINT raises KeyboardInterrupt and SIGTERM raises Terminated, whatever the
+    process inherited (a background job starts with SIGINT ignored, and SIGTERM's
+    default kills at once): every ``finally`` runs, nothing half-made is left in the
+    caches, and the command ends with one line and 130 or 143. The stepping loop puts
+    its own handlers over these (cosim.run): there a signal stops at a step boundary."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def on_int(signum, frame):
+        raise KeyboardInterrupt
+
+    def on_term(signum, frame):
+        raise Terminated
+
+    previous = {sig: signal.signal(sig, h) for sig, h in ((SIGINT, on_int), (SIGTERM, on_term))}
+    try:
+        yield
+    finally:
+        for sig, old in previous.items():
+            signal.signal(sig, old)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the process exit code."""
+    with _signals_as_exceptions():
+        try:
+            return _main(argv)
+        except Terminated:  # while parsing, or while printing the error of another
+            print("cosim: terminated by SIGTERM", file=sys.stderr)
+            return 143
+        except KeyboardInterrupt:
+            print("cosim: interrupted by SIGINT", file=sys.stderr)
+            return 130
+
+
+def _main(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
@@ -63,9 +104,13 @@ def main(argv: list[str] | None = None) -> int:
             traceback.print_exc()
         print(f"cosim: error: {exc}", file=sys.stderr)
         return exc.exit_code
-    except KeyboardInterrupt:
-        print("cosim: interrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as exc:
+        if args.debug:
+            traceback.print_exc()
+        term = isinstance(exc, Terminated)
+        what = "terminated by SIGTERM" if term else "interrupted by SIGINT"
+        print(f"cosim: {what} ({args.command} stopped)", file=sys.stderr)
+        return 143 if term else 130
     except Exception as exc:  # a bug: say so in one line; --debug shows where
         if args.debug:
             traceback.print_exc()
