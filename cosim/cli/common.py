@@ -16,6 +16,7 @@ __all__ = [
     "check_cluster_options",
     "check_output_dir",
     "check_output_file",
+    "check_scheduler_address",
     "check_table_path",
     "print_run",
     "write_output_file",
@@ -113,12 +114,29 @@ def add_cluster_options(p: argparse.ArgumentParser) -> None:
 
 
 def check_cluster_options(args: argparse.Namespace) -> None:
-    if args.workers is not None and args.workers < 1:
-        raise InputError(f"--workers must be >= 1, got {args.workers}")
-    if args.batch is not None and args.batch < 1:
-        raise InputError(f"--batch must be >= 1, got {args.batch}")
+    if args.workers is not None and not 1 <= args.workers <= 512:
+        raise InputError(f"--workers must be from 1 to 512, got {args.workers}")
+    if args.batch is not None and not 1 <= args.batch <= 100_000:
+        raise InputError(f"--batch must be from 1 to 100,000, got {args.batch}")
     if args.workers is not None and args.scheduler is not None:
         raise InputError("--workers sizes a local cluster; it cannot be used with --scheduler")
+    if args.scheduler is not None:
+        check_scheduler_address(args.scheduler)
+
+
+def check_scheduler_address(address: str) -> None:
+    """Refuse, before anything runs, a --scheduler that is no Dask address."""
+    from distributed.comm.addressing import parse_address, parse_host_port
+
+    try:
+        scheme, location = parse_address(address)
+        if scheme in ("tcp", "tls", "ws", "wss"):
+            parse_host_port(location)
+    except (ValueError, TypeError) as exc:
+        raise InputError(
+            f"--scheduler {address!r}: not a Dask scheduler address ({exc}); give "
+            "tcp://HOST:PORT, as `dask scheduler` prints it"
+        ) from None
 
 
 def check_table_path(out: pathlib.Path) -> None:

@@ -134,14 +134,33 @@ def register(sub: argparse._SubParsersAction) -> None:
 def build(args: argparse.Namespace):
     """Encounters, fixed overrides and axes from the parsed arguments (checked)."""
     from cosim.scenario import parse_scenario
-    from cosim.studies.encounters import EncounterConfig, generate_many, parse_kinds
-    from cosim.studies.keys import check_key, expand_key, make_axis, parse_assignment
+    from cosim.studies.encounters import (
+        MAX_ENCOUNTERS,
+        EncounterConfig,
+        generate_many,
+        parse_kinds,
+    )
+    from cosim.studies.keys import MAX_CASES, check_key, expand_key, make_axis, parse_assignment
 
     kinds = parse_kinds(args.kind)
-    if args.n < 1:
-        raise InputError(f"--n must be >= 1, got {args.n}")
-    if not args.duration > 0 or not args.step > 0:
-        raise InputError("--duration and --step must be > 0")
+    if not 1 <= args.n <= MAX_ENCOUNTERS:  # before generating: --n 1e9 took minutes silently
+        raise InputError(f"--n must be from 1 to {MAX_ENCOUNTERS:,}, got {args.n:,}")
+    if not 0 <= args.seed < 2**63:
+        raise InputError(f"--seed must be a whole number from 0 to 2**63 - 1, got {args.seed}")
+    if not 0 < args.duration <= 1e9 or not 0 < args.step <= args.duration:
+        raise InputError(
+            f"--duration and --step must be > 0 and finite, the step no longer than the "
+            f"duration (got {args.duration:g} and {args.step:g})"
+        )
+    axes_cases = 1
+    for text in args.vary:
+        _, values = parse_assignment(text, option="--vary")
+        axes_cases *= len(values)
+    if args.n * axes_cases > MAX_CASES:
+        raise InputError(
+            f"--n {args.n:,} x the --vary grid ({axes_cases:,}) = {args.n * axes_cases:,} "
+            f"cases, more than the {MAX_CASES:,} one command may run"
+        )
     cfg = EncounterConfig(
         duration_s=args.duration,
         step_s=args.step,

@@ -52,6 +52,7 @@ from cosim.studies.runner import run_cases
 __all__ = [
     "KINDS",
     "LABEL_COLUMNS",
+    "MAX_ENCOUNTERS",
     "PAIR_KINDS",
     "AssessHook",
     "Encounter",
@@ -67,6 +68,8 @@ __all__ = [
 ]
 
 PAIR_KINDS = ("head-on", "crossing", "overtaking", "vertical")
+#: Most encounters one command may generate (about 0.2 ms each, and each is a run).
+MAX_ENCOUNTERS = 100_000
 KINDS = (*PAIR_KINDS, "multi")
 
 # Label columns of an encounter table (before any varied keys).
@@ -125,10 +128,18 @@ class EncounterConfig:
     altitude_m: float = 3000.0
 
     def check(self) -> None:
-        for name in ("speed_mps", "semi_axis_m", "cpa_fraction", "lead_s"):
+        for name, flag, top in (
+            ("speed_mps", "--speed", 1e4),
+            ("semi_axis_m", "--semi-axis", 1e6),
+            ("cpa_fraction", "--cpa", 1.0),
+            ("lead_s", "--lead", 1e6),
+        ):
             lo, hi = getattr(self, name)
-            if not (0 <= lo <= hi and math.isfinite(hi)):
-                raise InputError(f"encounters: {name} must be 0 <= low <= high, got {lo}, {hi}")
+            if not (0 <= lo <= hi <= top):
+                raise InputError(
+                    f"encounters: {flag} ({name}) must be 0 <= LOW <= HIGH <= {top:g}, "
+                    f"got {lo}, {hi}"
+                )
         for name in ("speed_mps", "semi_axis_m"):
             if not getattr(self, name)[0] > 0:
                 raise InputError(f"encounters: {name} must be > 0, got {getattr(self, name)}")
@@ -273,8 +284,10 @@ def generate_many(
     kinds: Sequence[str], n: int, seed: int, cfg: EncounterConfig = EncounterConfig()
 ) -> list[Encounter]:
     """``n`` encounters; with several kinds, encounter ``i`` is of ``kinds[i % len]``."""
-    if n < 1:
-        raise InputError(f"--n must be >= 1, got {n}")
+    if not 1 <= n <= MAX_ENCOUNTERS:
+        raise InputError(f"--n must be from 1 to {MAX_ENCOUNTERS:,}, got {n:,}")
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
+        raise InputError(f"--seed must be a whole number from 0 to 2**63 - 1, got {seed}")
     cfg.check()
     return [generate(kinds[i % len(kinds)], i, seed, cfg) for i in range(n)]
 

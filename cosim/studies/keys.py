@@ -31,6 +31,7 @@ from cosim.scenario import ScenarioSpec, parse_scenario
 
 __all__ = [
     "ALIASES",
+    "MAX_CASES",
     "SWEEP_KEYS",
     "Axis",
     "Case",
@@ -58,6 +59,11 @@ ALIASES: dict[str, tuple[str, ...]] = {
     "bank_limit": ("ownship.bank_limit_deg",),
     "duration": ("simulation.duration_s",),
 }
+
+
+#: Most cases one sweep (or encounter study) may have: each is a simulation, and the
+#: list of cases is built before the first runs.
+MAX_CASES = 100_000
 
 
 def aliases_help() -> str:
@@ -351,6 +357,12 @@ def load_sweep(
     if both:
         raise InputError(f"--set: {', '.join(both)} is also varied; give it once")
     sweep = Sweep(name=name, base=base, origin=origin, axes=axes, fixed=fixed)
+    if sweep.n_cases > MAX_CASES:
+        grid = " x ".join(f"{a.name} ({len(a.values)})" for a in axes)
+        raise InputError(
+            f"{path}: the grid {grid} is {sweep.n_cases:,} cases, more than the "
+            f"{MAX_CASES:,} one sweep may run; vary fewer values"
+        )
     # the base itself must load (with the fixed overrides): otherwise every case is invalid
     parse_scenario(base, origin=origin, overrides=fixed or None)
     return sweep

@@ -429,6 +429,10 @@ class _client:
                 self.client = Client(self.scheduler, timeout="10s")
             except (OSError, TimeoutError) as exc:
                 raise InputError(f"--scheduler {self.scheduler}: cannot connect ({exc})") from None
+            except (ValueError, TypeError) as exc:  # not an address (the CLI checks first)
+                raise InputError(
+                    f"--scheduler {self.scheduler!r}: not a Dask scheduler address ({exc})"
+                ) from None
             return self.client
         self.cluster = LocalCluster(
             n_workers=self.n_workers or default_workers(),

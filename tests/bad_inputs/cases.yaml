@@ -5,7 +5,8 @@
 # file    the scenario file in this folder; it is copied into a fresh folder first
 # args    the command line after `cosim` (default: run {file} --log-dir {logs});
 #         {file} is the copied file, {tmp} its folder, {logs} a log folder that already
-#         holds one earlier log (which must come out untouched)
+#         holds one earlier log (which must come out untouched), {values} the numbers
+#         1,2,...,1000 (a long --vary list)
 # make    files to create in {tmp} first, name: kind (tests/reliability/test_bad_inputs.py,
 #         MAKERS): broken FMUs, folders, other encodings, gains files
 # expect  fragments that must all appear in the error message
@@ -975,3 +976,84 @@
   expect:
   - --step-timeout
   - '> 0'
+# -- bad flags (item 14) -------------------------------------------------------------------
+- id: scheduler_not_an_address
+  what: --scheduler "not a url" (an internal ValueError)
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=0.5,1
+  - --scheduler
+  - not a url
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - --scheduler 'not a url'
+  - not a Dask scheduler address
+  - tcp://HOST:PORT
+- id: encounters_negative_seed
+  what: encounters --seed -5 (an internal ValueError from numpy)
+  args:
+  - encounters
+  - --n
+  - '2'
+  - --seed
+  - '-5'
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - --seed
+  - from 0 to 2**63 - 1
+  - got -5
+- id: encounters_n_huge
+  what: encounters --n 1000000000 (it built the whole list first, silently, for minutes)
+  args:
+  - encounters
+  - --n
+  - '1000000000'
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - --n
+  - from 1 to 100,000
+  - 1,000,000,000
+- id: encounters_grid_huge
+  what: encounters --n 1000 crossed with a 1,000-value --vary grid
+  args:
+  - encounters
+  - --n
+  - '1000'
+  - --vary
+  - 'guidance.look_ahead_s={values}'
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - 1,000,000 cases
+  - more than the 100,000
+- id: sweep_grid_huge
+  what: a sweep grid of 1,000,000 cases
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - 'tau={values}'
+  - --vary
+  - 'ownship.bank_limit_deg={values}'
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - 1,000,000 cases
+  - more than the 100,000
+- id: plant_build_out_in_proc
+  what: plant build --out /proc/pb (an internal OSError after the build)
+  args:
+  - plant
+  - build
+  - --out
+  - /proc/pb
+  expect:
+  - --out /proc/pb
+  - cannot write in /proc

@@ -272,7 +272,8 @@ def prepare(case: dict, tmp: pathlib.Path, request) -> tuple[list[str], pathlib.
         shutil.copyfile(CORPUS / case["file"], file)
     for name, kind in (case.get("make") or {}).items():
         make(kind, tmp / name, request)
-    subs = {"file": str(file), "tmp": str(tmp), "logs": str(logs)}
+    values = ",".join(str(i) for i in range(1, 1001))
+    subs = {"file": str(file), "tmp": str(tmp), "logs": str(logs), "values": values}
     argv = [a.format(**subs) for a in case.get("args", DEFAULT_ARGS)]
     return argv, logs
 
