@@ -140,7 +140,14 @@ def build(args: argparse.Namespace):
         generate_many,
         parse_kinds,
     )
-    from cosim.studies.keys import MAX_CASES, check_key, expand_key, make_axis, parse_assignment
+    from cosim.studies.keys import (
+        MAX_CASES,
+        check_axes_apart,
+        check_key,
+        expand_key,
+        make_axis,
+        parse_assignment,
+    )
 
     kinds = parse_kinds(args.kind)
     if not 1 <= args.n <= MAX_ENCOUNTERS:  # before generating: --n 1e9 took minutes silently
@@ -174,17 +181,24 @@ def build(args: argparse.Namespace):
     fixed: dict = {}
     margin = args.margin if args.margin == "auto" else _margin(args.margin)
     fixed["guidance.margin"] = margin
+    given: set[str] = set()
     for text in args.sets:
         key, values = parse_assignment(text, option="--set")
         if len(values) != 1:
             raise InputError(f"--set {text!r}: give one value (use --vary for several)")
+        if key in given:
+            raise InputError(f"--set {key}: given twice; give each key once")
+        given.add(key)
         for k in expand_key(key):
             check_key(k, base, origin="--set")
             fixed[k] = values[0]
     axes = []
     for text in args.vary:
         key, values = parse_assignment(text, option="--vary")
+        if any(a.name == key for a in axes):  # the last one silently won
+            raise InputError(f"--vary {key}: given twice; give each key once, with all its values")
         axes.append(make_axis(key, values, base, origin="--vary"))
+    check_axes_apart(axes)
     both = sorted({k for a in axes for k in a.keys} & set(fixed))
     if both:
         raise InputError(f"{', '.join(both)} is both set and varied; give it once")
@@ -249,6 +263,11 @@ def main(args: argparse.Namespace) -> int:
     bad = [r for r in rows if r["status"] in ("invalid", "failed")]
     for r in bad[:10]:
         print(f"case {r['case']} {r['status']}: {r['error']}", file=sys.stderr)
+    if rows and all(r["status"] == "invalid" for r in rows):  # every case refused
+        raise InputError(
+            f"encounters: none of the {len(rows):,} cases is valid (the loader refused each "
+            f"one; case {rows[0]['case']}: {rows[0]['error']})"
+        )
     if args.json is not None:
         doc = {
             "seed": args.seed,

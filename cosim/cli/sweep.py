@@ -13,6 +13,7 @@ from cosim.cli.common import (
     check_table_path,
     print_run,
 )
+from cosim.errors import InputError
 
 __all__ = [
     "format_rows",
@@ -130,6 +131,11 @@ def main(args: argparse.Namespace) -> int:
     for r in rows:
         if r["status"] in ("invalid", "failed"):
             print(f"case {r['case']} {r['status']}: {r['error']}", file=sys.stderr)
+    if rows and all(r["status"] == "invalid" for r in rows):  # every case refused
+        raise InputError(
+            f"{args.scenario}: none of the {len(rows):,} cases is valid (the loader refused "
+            f"each one; case {rows[0]['case']}: {rows[0]['error']})"
+        )
     if not args.no_plots and rows:
         plots = args.plots or run.table.with_suffix("")
         for path in plot_sweep(rows, sweep.axes, plots, sweep.name):

@@ -37,6 +37,7 @@ __all__ = [
     "Case",
     "Sweep",
     "aliases_help",
+    "check_axes_apart",
     "check_key",
     "expand_key",
     "load_sweep",
@@ -201,6 +202,19 @@ def make_axis(name: str, values: Sequence[Any], base: dict[str, Any], *, origin:
     return Axis(name=name, keys=keys, values=tuple(values))
 
 
+def check_axes_apart(axes: Sequence[Axis], origin: str = "--vary") -> None:
+    """Refuse two axes that set the same scenario key (``tau`` and ``tau_phi`` both set
+    ``ownship.tau_phi_s``: one would silently overwrite the other in every case)."""
+    owner: dict[str, str] = {}
+    for axis in axes:
+        for key in axis.keys:
+            if key in owner:
+                raise InputError(
+                    f"{origin}: '{axis.name}' and '{owner[key]}' both set {key}; vary it once"
+                )
+            owner[key] = axis.name
+
+
 def _linspace(spec: dict[str, Any], origin: str) -> list[float]:
     unknown = set(spec) - {"start", "stop", "num"}
     if unknown or not {"start", "stop", "num"} <= set(spec):
@@ -330,14 +344,22 @@ def load_sweep(
         name = str(data.get("name") or path.stem)
 
     axes_values = dict(file_axes)
+    given: set[str] = set()
     for text in vary:
         key, values = parse_assignment(text, option="--vary")
+        if key in given:  # the last one silently won
+            raise InputError(f"--vary {key}: given twice; give each key once, with all its values")
+        given.add(key)
         axes_values[key] = values
     fixed_values = dict(file_set)
+    given = set()
     for text in sets:
         key, values = parse_assignment(text, option="--set")
         if len(values) != 1:
             raise InputError(f"--set {text!r}: give one value (use --vary for several)")
+        if key in given:
+            raise InputError(f"--set {key}: given twice; give each key once")
+        given.add(key)
         fixed_values[key] = values[0]
     if not axes_values:
         raise InputError(
@@ -347,6 +369,7 @@ def load_sweep(
         make_axis(k, v, base, origin="--vary" if k not in file_axes else f"{path}: vary")
         for k, v in axes_values.items()
     )
+    check_axes_apart(axes)
     fixed: dict[str, Any] = {}
     for key, value in fixed_values.items():
         for k in expand_key(key):

@@ -48,6 +48,7 @@ __all__ = [
     "WorkerOptions",
     "auto_batch",
     "default_workers",
+    "first_valid_case",
     "fly",
     "prebuild_plants",
     "run_batch",
@@ -233,6 +234,7 @@ def run_cases(
     progress: bool = True,
     desc: str = "sweep",
     on_rows: Callable[[list[dict[str, Any]]], None] | None = None,
+    origin: str | None = None,
 ) -> SweepRun:
     """Run cases on Dask and stream their rows to the table file ``out``.
 
@@ -261,6 +263,13 @@ def run_cases(
         Show a tqdm progress bar (stderr).
     on_rows : callable, optional
         Called on the client with each finished task's rows (after they are written).
+    origin : str, optional
+        The scenario or sweep file, for messages (default ``desc``).
+
+    Raises
+    ------
+    cosim.errors.InputError
+        When the loader refuses every case (:func:`first_valid_case`): nothing runs.
 
     Returns
     -------
@@ -280,6 +289,7 @@ def run_cases(
             raise InputError(f"--mcap {mcap_dir}: cannot create the log folder ({exc})") from None
     extra = hook.columns if hook is not None else ()
     columns = table_columns([*labels, *extra], target_names)
+    first_valid_case(cases, origin or desc)
     writer = TableWriter(out, columns, resume=resume)
     todo = [c for c in cases if c.index not in writer.done]
     skipped = len(cases) - len(todo)
@@ -318,6 +328,32 @@ def run_cases(
         wall_time_s=time.perf_counter() - t0,
         n_workers=workers,
     )
+
+
+#: Cases the client validates, at most, looking for one the loader accepts.
+PRECHECK_CASES = 10_000
+
+
+def first_valid_case(cases: Sequence[Case], origin: str) -> int | None:
+    """The index of the first case the loader accepts (of the first ``PRECHECK_CASES``).
+
+    Raises InputError when none of them is valid and they are all there is: a sweep
+    whose every case is invalid used to run them all on the cluster and exit 0.
+    """
+    first_error = None
+    for case in cases[:PRECHECK_CASES]:
+        try:
+            parse_scenario(case.scenario, origin=f"case {case.index}", overrides=case.overrides)
+        except InputError as exc:
+            first_error = first_error or str(exc)
+            continue
+        return case.index
+    if cases and len(cases) <= PRECHECK_CASES:
+        raise InputError(
+            f"{origin}: none of the {len(cases):,} cases is valid: the loader refuses every "
+            f"one (the first: {first_error})"
+        )
+    return None
 
 
 def _stream(client, todo, size, options, writer, rows, rename, progress, desc, on_rows) -> bool:
@@ -454,4 +490,5 @@ def run_sweep(sweep: Sweep, out: str | pathlib.Path, **kwargs: Any) -> SweepRun:
     """Run every case of ``sweep`` (see :func:`run_cases` for the options)."""
     base = parse_scenario(sweep.base, origin=sweep.origin, overrides=sweep.fixed or None)
     kwargs.setdefault("desc", sweep.name)
+    kwargs.setdefault("origin", sweep.origin)
     return run_cases(sweep.cases(), out, target_names=[t.name for t in base.targets], **kwargs)

@@ -1057,3 +1057,77 @@
   expect:
   - --out /proc/pb
   - cannot write in /proc
+# -- sweeps (item 15) ----------------------------------------------------------------------
+- id: sweep_every_case_invalid
+  what: a sweep whose every case the loader refuses (it ran them all and exited 0)
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=-1,0
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - json_is_directory.yaml
+  - none of the 2 cases is valid
+  - 'case 0: 2 problems'
+  - 'ownship.tau_phi_s: Input should be greater than 0 (got -1)'
+- id: sweep_vary_twice
+  what: the same --vary key twice (the last one silently won)
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=0.5
+  - --vary
+  - tau=1,2
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - '--vary tau: given twice'
+- id: sweep_vary_overlapping_aliases
+  what: two axes setting the same key (tau and tau_phi both set ownship.tau_phi_s)
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=0.5,1
+  - --vary
+  - tau_phi=1,2
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - both set ownship.tau_phi_s
+- id: sweep_set_twice
+  what: the same --set key twice
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=0.5,1
+  - --set
+  - guidance.margin=1.1
+  - --set
+  - guidance.margin=1.2
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - '--set guidance.margin: given twice'
+- id: encounters_vary_twice
+  what: the same --vary key twice in encounters
+  args:
+  - encounters
+  - --n
+  - '2'
+  - --vary
+  - tau=0.5
+  - --vary
+  - tau=1
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - '--vary tau: given twice'
