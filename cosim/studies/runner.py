@@ -62,6 +62,7 @@ from cosim.studies.table import (
     TableWriter,
     error_row,
     result_row,
+    sweep_fingerprint,
     table_columns,
 )
 
@@ -290,7 +291,8 @@ def run_cases(
     extra = hook.columns if hook is not None else ()
     columns = table_columns([*labels, *extra], target_names)
     first_valid_case(cases, origin or desc)
-    writer = TableWriter(out, columns, resume=resume)
+    fingerprint = sweep_fingerprint(cases, columns)
+    writer = TableWriter(out, columns, resume=resume, fingerprint=fingerprint)
     todo = [c for c in cases if c.index not in writer.done]
     skipped = len(cases) - len(todo)
     rename = {

@@ -22,11 +22,18 @@ label columns       the varied values, one column per axis, named as given
 
 The table is CSV (streamed row by row) or Parquet (``.parquet``: streamed to a CSV
 beside it and converted when the sweep ends or is interrupted; needs pyarrow).
+
+Beside the table, ``<table>.sweep.json`` holds the sweep's fingerprint
+(:func:`sweep_fingerprint`: a SHA-256 of every case's scenario, overrides and labels,
+and of the columns); a Parquet table carries it in its metadata too. ``--resume``
+continues a table only when the fingerprint is the same: a changed scenario or changed
+axes would append rows of another sweep to the old table.
 """
 
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import os
 import pathlib
@@ -39,6 +46,7 @@ from cosim.paths import safe_name
 from cosim.studies.keys import Case
 
 __all__ = [
+    "FINGERPRINT_KEY",
     "STATUSES",
     "TARGET_FIELDS",
     "TableWriter",
@@ -46,9 +54,12 @@ __all__ = [
     "decode_cell",
     "default_table_path",
     "error_row",
+    "fingerprint_path",
+    "read_fingerprint",
     "read_table",
     "read_table_rows",
     "result_row",
+    "sweep_fingerprint",
     "table_columns",
 ]
 
@@ -107,19 +118,85 @@ def error_row(case: Case, status: str, message: str, wall: float) -> dict[str, A
     return row
 
 
+FINGERPRINT_KEY = b"uav-cosim.sweep.fingerprint"
+
+
+def sweep_fingerprint(cases: Iterable[Case], columns: Sequence[str]) -> str:
+    """SHA-256 (hex) of what a sweep runs: the columns and every case's index, scenario,
+    overrides and labels (each distinct scenario mapping serialised once)."""
+    digest = hashlib.sha256(json.dumps(list(columns)).encode())
+    seen: dict[int, str] = {}
+    for case in cases:
+        key = id(case.scenario)
+        if key not in seen:
+            text = json.dumps(case.scenario, sort_keys=True, default=str)
+            seen[key] = hashlib.sha256(text.encode()).hexdigest()
+        item = [case.index, seen[key], case.overrides, case.labels]
+        digest.update(json.dumps(item, sort_keys=True, default=str).encode())
+    return digest.hexdigest()
+
+
+def fingerprint_path(table: str | pathlib.Path) -> pathlib.Path:
+    """``<table>.sweep.json``: where a table's fingerprint is kept."""
+    table = pathlib.Path(table)
+    return table.with_name(table.name + ".sweep.json")
+
+
+def read_fingerprint(table: str | pathlib.Path) -> str | None:
+    """The fingerprint stored for a table (beside it, or in a Parquet file's metadata)."""
+    table = pathlib.Path(table)
+    side = fingerprint_path(table)
+    if side.is_file():
+        try:
+            data = json.loads(side.read_text(encoding="utf-8")[:100_000])
+            return str(data["fingerprint"])
+        except (OSError, ValueError, KeyError, TypeError):
+            raise InputError(f"{side}: not a sweep fingerprint file (it is damaged)") from None
+    if table.suffix == ".parquet" and table.is_file():
+        _require_pyarrow()
+        import pyarrow.parquet as pq
+
+        try:
+            meta = pq.read_schema(table).metadata or {}
+        except Exception as exc:  # pyarrow raises its own kinds for damaged files
+            raise InputError(f"{table}: cannot resume: not a Parquet table ({exc})") from None
+        value = meta.get(FINGERPRINT_KEY)
+        return value.decode() if value else None
+    return None
+
+
+def _write_fingerprint(table: pathlib.Path, fingerprint: str) -> None:
+    side = fingerprint_path(table)
+    tmp = side.with_name(side.name + ".tmp")
+    doc = {"fingerprint": fingerprint, "table": table.name, "written_utc": _utc()}
+    tmp.write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
+    os.replace(tmp, side)
+
+
+def _utc() -> str:
+    return time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
+
+
 class TableWriter:
     """Appends rows to a CSV table as they arrive; converts to Parquet when closed.
 
     ``path`` ending in ``.parquet`` streams to ``<path>.partial.csv`` and writes the
     Parquet file (pyarrow) on :meth:`close`, interrupted or not; any other suffix is CSV.
-    With ``resume`` an existing table is continued (its header must match).
+    With ``resume`` an existing table is continued: its header must match and, when
+    ``fingerprint`` is given, its stored fingerprint (:func:`sweep_fingerprint`) too.
     """
 
     def __init__(
-        self, path: str | pathlib.Path, columns: Sequence[str], *, resume: bool = False
+        self,
+        path: str | pathlib.Path,
+        columns: Sequence[str],
+        *,
+        resume: bool = False,
+        fingerprint: str | None = None,
     ) -> None:
         self.path = pathlib.Path(path)
         self.columns = list(columns)
+        self.fingerprint = fingerprint
         self.parquet = self.path.suffix == ".parquet"
         if self.parquet:
             _require_pyarrow()
@@ -137,6 +214,21 @@ class TableWriter:
                 "another --out"
             )
         mode = "w"
+        if existing is not None and fingerprint is not None:
+            stored = read_fingerprint(self.path)
+            if stored is None:
+                raise InputError(
+                    f"{self.path}: cannot resume: the table has no sweep fingerprint "
+                    f"({fingerprint_path(self.path).name} is missing), so it cannot be told "
+                    "to come from this sweep; run into a new --out"
+                )
+            if stored != fingerprint:
+                raise InputError(
+                    f"{self.path}: cannot resume: the table was written by another sweep (its "
+                    f"fingerprint {stored[:12]} is not this sweep's {fingerprint[:12]}: the "
+                    "scenario, the varied keys or their values changed); run this sweep into "
+                    "a new --out"
+                )
         if existing is not None:
             header, rows = read_table_rows(existing)
             if header != self.columns:
@@ -161,6 +253,8 @@ class TableWriter:
         if mode == "w":
             self._writer.writeheader()
             self._file.flush()
+            if fingerprint is not None:
+                _write_fingerprint(self.path, fingerprint)
 
     def write(self, rows: Iterable[dict[str, Any]]) -> None:
         for row in rows:
@@ -183,6 +277,10 @@ class TableWriter:
             import pyarrow.parquet as pq
 
             table = pacsv.read_csv(self.csv_path)
+            if self.fingerprint is not None:
+                meta = dict(table.schema.metadata or {})
+                meta[FINGERPRINT_KEY] = self.fingerprint.encode()
+                table = table.replace_schema_metadata(meta)
             pq.write_table(table, self.path)
             self.csv_path.unlink()
 
@@ -211,14 +309,31 @@ def read_table_rows(path: str | pathlib.Path) -> tuple[list[str], list[dict[str,
         _require_pyarrow()
         import pyarrow.parquet as pq
 
-        table = pq.read_table(path)
+        try:
+            table = pq.read_table(path)
+        except Exception as exc:  # pyarrow raises its own kinds for damaged files
+            raise InputError(f"{path}: not a readable sweep table ({exc})") from None
         cols = table.column_names
         data = table.to_pylist()
         return cols, [{k: "" if v is None else str(v) for k, v in r.items()} for r in data]
-    with open(path, newline="", encoding="utf-8") as f:
-        reader = csv.DictReader(f)
-        rows = list(reader)
-        return list(reader.fieldnames or []), rows
+    reader = None
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            reader = csv.DictReader(f)
+            rows = list(reader)
+            header = list(reader.fieldnames or [])
+    except UnicodeDecodeError as exc:
+        raise InputError(
+            f"{path}: not a sweep table (it is not UTF-8 text: byte {exc.start})"
+        ) from None
+    except csv.Error as exc:
+        line = reader.line_num if reader is not None else 0
+        raise InputError(f"{path}: not a sweep table (line {line}: {exc})") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read the table ({exc.strerror or exc})") from None
+    if header[:2] != ["case", "status"]:
+        raise InputError(f"{path}: not a sweep table (its first columns are not case and status)")
+    return header, rows
 
 
 def read_table(path: str | pathlib.Path) -> list[dict[str, Any]]:
