@@ -8,7 +8,6 @@ the pacer, the live view, the MCAP log, the progress bar, then any more), for
 from __future__ import annotations
 
 import contextlib
-import os
 import pathlib
 import signal
 import threading
@@ -21,12 +20,15 @@ from cosim.log.writer import McapObserver, new_log_path
 from cosim.margins import scenario_margin
 from cosim.master import Master
 from cosim.observers import Observer, Pacer, ProgressObserver
+from cosim.paths import check_writable_folder, nearest_existing
 from cosim.scenario import Scenario, load_scenario
 from cosim.slaves.base import Plant
 from cosim.slaves.factory import make_plant
+from cosim.slaves.unpack import remove_all_extractions
 from cosim.summary import RunResult, SummaryObserver
+from cosim.watchdog import Watchdog
 
-__all__ = ["check_log_dir", "run_observers", "run_scenario"]
+__all__ = ["check_log_dir", "log_write_error", "run_observers", "run_scenario"]
 
 
 def run_observers(
@@ -75,6 +77,8 @@ def run_scenario(
     live_port: int | None = None,
     live_host: str = "127.0.0.1",
     announce: Callable[[str], None] | None = None,
+    step_timeout_s: float | None = None,
+    hard_stop: bool = False,
 ) -> RunResult:
     """Run one scenario to the end and return its result.
 
@@ -103,6 +107,13 @@ def run_scenario(
         The address the live server binds (default loopback only).
     announce : callable, optional
         Called with the live server's ``ws://`` address once it listens.
+    step_timeout_s : float, optional
+        Longest an FMU's ``doStep`` may take (default: the scenario's
+        ``simulation.step_timeout_s``); a longer one is a RunError once it returns.
+    hard_stop : bool
+        ``cosim run``: also watch from a thread (:mod:`cosim.watchdog`), which ends the
+        process, the log finalised, when a ``doStep`` overruns the timeout or a second
+        SIGINT comes during one. Never for a run inside another program.
     """
     scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     logging = scn.log_mcap if log is None else log
@@ -129,32 +140,78 @@ def run_scenario(
         announce=announce,
     )
     master = Master(scn, plant, gains, margin, obs)
-    with _interrupt_to_flag(master):
-        try:
-            master.run()
-        except RunError as exc:
-            if summary.log_path is None:
-                raise
-            raise RunError(f"{exc} (the log up to the fault: {summary.log_path})") from exc
+    source = "--step-timeout" if step_timeout_s is not None else "simulation.step_timeout_s"
+    timeout = step_timeout_s if step_timeout_s is not None else scn.step_timeout_s
+    watch = None
+    if timeout is not None or hard_stop:
+        watch = Watchdog(
+            timeout, source=source, start_s=scn.start_s, step_s=scn.step_s, n_steps=scn.n_steps
+        )
+    try:
+        with _interrupt_to_flag(master), _watching(watch, master, summary, hard_stop):
+            try:
+                master.run()
+            except RunError as exc:
+                full = log_write_error(obs)
+                if summary.log_path is None or str(exc) == full:
+                    raise
+                raise RunError(f"{exc} (the log up to the fault: {summary.log_path})") from exc
+    finally:
+        plant.terminate()  # again: the master skips it when the set-up itself fails
+    full = log_write_error(obs)
+    if full is not None:  # the disk filled while the last steps were written
+        raise RunError(full)
     assert summary.result is not None
     return summary.result
 
 
-def check_log_dir(log_dir: str | pathlib.Path) -> pathlib.Path:
-    """The log folder, checked before anything runs: a folder, or creatable as one.
+@contextlib.contextmanager
+def _watching(watch: Watchdog | None, master: Master, summary: SummaryObserver, hard: bool):
+    """Time the plant's doStep calls with ``watch`` (and, ``hard``, from its thread)."""
+    if watch is None:
+        yield
+        return
+    slaves = [s for s in getattr(master.plant, "slaves", ()) if hasattr(s, "watch")]
+    for s in slaves:
+        s.watch = watch
 
-    Nothing is created here; the log file itself is created (exclusively, never over an
-    existing file) when the run starts.
+    def finalise(status: str, message: str) -> str | None:
+        observers, master.observers = master.observers, []  # told once, here
+        for obs in observers:
+            obs.simulation_finished(status, message)
+        return summary.log_path
+
+    if hard:
+        watch.start(finalise, remove_all_extractions)
+    try:
+        yield
+    finally:
+        watch.stop()
+        for s in slaves:
+            s.watch = None
+
+
+def log_write_error(observers: Sequence[Observer]) -> str | None:
+    """Why a run's MCAP log could not be written (a full disk), or None."""
+    for obs in observers:
+        if isinstance(obs, McapObserver) and obs.write_error is not None:
+            return obs.write_error
+    return None
+
+
+def check_log_dir(log_dir: str | pathlib.Path) -> pathlib.Path:
+    """The log folder, checked before anything runs: a folder, or creatable as one, that
+    can be written (a real probe: a file created and removed) and has space.
+
+    Nothing is left behind here; the log file itself is created (exclusively, never over
+    an existing file) when the run starts.
     """
     log_dir = pathlib.Path(log_dir)
-    probe = log_dir
-    while not probe.exists() and probe != probe.parent:
-        probe = probe.parent
+    probe = nearest_existing(log_dir)
     if not probe.is_dir():
         what = "the log folder" if probe == log_dir else f"the log folder {log_dir}: its parent"
         raise InputError(f"{probe}: {what} (--log-dir, or log.dir in the scenario) is not a folder")
-    if not os.access(probe, os.W_OK | os.X_OK):
-        raise InputError(f"{probe}: the log folder is not writable (--log-dir, or log.dir)")
+    check_writable_folder(log_dir, "the log folder (--log-dir, or log.dir in the scenario)")
     return log_dir
 
 

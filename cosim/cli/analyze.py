@@ -7,7 +7,8 @@ import json
 import pathlib
 import sys
 
-from cosim.cli.common import check_output_file, write_output_file
+from cosim.cli.common import check_output_dir, check_output_file, write_output_file
+from cosim.paths import inside
 
 __all__ = [
     "default_out_dir",
@@ -48,9 +49,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def default_out_dir(log: pathlib.Path) -> pathlib.Path:
-    """``logs/run.mcap`` -> ``logs/run/``: the figures go beside the log."""
-    out = log.parent / log.stem
-    return out if out != log else log.parent / f"{log.name}.figures"
+    """``logs/run.mcap`` -> ``logs/run/``: the figures go beside the log (the folder name
+    made safe: a log named ``...mcap`` does not send them to ``logs/..``)."""
+    out = inside(log.parent, log.stem, "the figure folder")
+    return out if out != log else inside(log.parent, f"{log.name}.figures", "the figure folder")
 
 
 def main(args: argparse.Namespace) -> int:
@@ -58,6 +60,10 @@ def main(args: argparse.Namespace) -> int:
     from cosim.summary import format_table
 
     check_output_file(args.json, "--json")
+    out = None
+    if not args.no_figures:
+        out = args.out if args.out is not None else default_out_dir(args.log)
+        check_output_dir(out, "--out" if args.out is not None else "the figure folder")
     runlog, result = analyze_log(args.log)
     if runlog.truncated:
         print(
@@ -69,8 +75,7 @@ def main(args: argparse.Namespace) -> int:
         why = f": {runlog.error}" if runlog.error else ""
         print(f"cosim: warning: the run in {args.log} was {runlog.status}{why}", file=sys.stderr)
     print(format_table(result))
-    if not args.no_figures:
-        out = args.out if args.out is not None else default_out_dir(args.log)
+    if out is not None:
         for path in write_figures(runlog, out):
             print(f"figure: {path}")
     if args.json is not None:

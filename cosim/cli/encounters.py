@@ -11,6 +11,7 @@ import sys
 from cosim.cli.common import (
     add_cluster_options,
     check_cluster_options,
+    check_output_dir,
     check_output_file,
     check_table_path,
     print_run,
@@ -133,14 +134,40 @@ def register(sub: argparse._SubParsersAction) -> None:
 def build(args: argparse.Namespace):
     """Encounters, fixed overrides and axes from the parsed arguments (checked)."""
     from cosim.scenario import parse_scenario
-    from cosim.studies.encounters import EncounterConfig, generate_many, parse_kinds
-    from cosim.studies.keys import check_key, expand_key, make_axis, parse_assignment
+    from cosim.studies.encounters import (
+        MAX_ENCOUNTERS,
+        EncounterConfig,
+        generate_many,
+        parse_kinds,
+    )
+    from cosim.studies.keys import (
+        MAX_CASES,
+        check_axes_apart,
+        check_key,
+        expand_key,
+        make_axis,
+        parse_assignment,
+    )
 
     kinds = parse_kinds(args.kind)
-    if args.n < 1:
-        raise InputError(f"--n must be >= 1, got {args.n}")
-    if not args.duration > 0 or not args.step > 0:
-        raise InputError("--duration and --step must be > 0")
+    if not 1 <= args.n <= MAX_ENCOUNTERS:  # before generating: --n 1e9 took minutes silently
+        raise InputError(f"--n must be from 1 to {MAX_ENCOUNTERS:,}, got {args.n:,}")
+    if not 0 <= args.seed < 2**63:
+        raise InputError(f"--seed must be a whole number from 0 to 2**63 - 1, got {args.seed}")
+    if not 0 < args.duration <= 1e9 or not 0 < args.step <= args.duration:
+        raise InputError(
+            f"--duration and --step must be > 0 and finite, the step no longer than the "
+            f"duration (got {args.duration:g} and {args.step:g})"
+        )
+    axes_cases = 1
+    for text in args.vary:
+        _, values = parse_assignment(text, option="--vary")
+        axes_cases *= len(values)
+    if args.n * axes_cases > MAX_CASES:
+        raise InputError(
+            f"--n {args.n:,} x the --vary grid ({axes_cases:,}) = {args.n * axes_cases:,} "
+            f"cases, more than the {MAX_CASES:,} one command may run"
+        )
     cfg = EncounterConfig(
         duration_s=args.duration,
         step_s=args.step,
@@ -154,17 +181,24 @@ def build(args: argparse.Namespace):
     fixed: dict = {}
     margin = args.margin if args.margin == "auto" else _margin(args.margin)
     fixed["guidance.margin"] = margin
+    given: set[str] = set()
     for text in args.sets:
         key, values = parse_assignment(text, option="--set")
         if len(values) != 1:
             raise InputError(f"--set {text!r}: give one value (use --vary for several)")
+        if key in given:
+            raise InputError(f"--set {key}: given twice; give each key once")
+        given.add(key)
         for k in expand_key(key):
             check_key(k, base, origin="--set")
             fixed[k] = values[0]
     axes = []
     for text in args.vary:
         key, values = parse_assignment(text, option="--vary")
+        if any(a.name == key for a in axes):  # the last one silently won
+            raise InputError(f"--vary {key}: given twice; give each key once, with all its values")
         axes.append(make_axis(key, values, base, origin="--vary"))
+    check_axes_apart(axes)
     both = sorted({k for a in axes for k in a.keys} & set(fixed))
     if both:
         raise InputError(f"{', '.join(both)} is both set and varied; give it once")
@@ -194,6 +228,9 @@ def main(args: argparse.Namespace) -> int:
     out = args.out or default_table_path(name, prefix="encounters")
     check_table_path(out)
     check_output_file(args.json, "--json")
+    if not args.no_plots:
+        check_output_dir(args.plots or out.with_suffix(""), "--plots")
+    check_output_dir(args.mcap, "--mcap")
     n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
     print(
         f"encounters: {len(encounters)}"
@@ -226,6 +263,11 @@ def main(args: argparse.Namespace) -> int:
     bad = [r for r in rows if r["status"] in ("invalid", "failed")]
     for r in bad[:10]:
         print(f"case {r['case']} {r['status']}: {r['error']}", file=sys.stderr)
+    if rows and all(r["status"] == "invalid" for r in rows):  # every case refused
+        raise InputError(
+            f"encounters: none of the {len(rows):,} cases is valid (the loader refused each "
+            f"one; case {rows[0]['case']}: {rows[0]['error']})"
+        )
     if args.json is not None:
         doc = {
             "seed": args.seed,

@@ -6,7 +6,14 @@ import argparse
 import pathlib
 import sys
 
-from cosim.cli.common import add_cluster_options, check_cluster_options, check_table_path, print_run
+from cosim.cli.common import (
+    add_cluster_options,
+    check_cluster_options,
+    check_output_dir,
+    check_table_path,
+    print_run,
+)
+from cosim.errors import InputError
 
 __all__ = [
     "format_rows",
@@ -97,6 +104,9 @@ def main(args: argparse.Namespace) -> int:
     sweep = load_sweep(args.scenario, vary=args.vary, sets=args.sets)
     out = args.out or default_table_path(sweep.name)
     check_table_path(out)
+    if not args.no_plots:
+        check_output_dir(args.plots or out.with_suffix(""), "--plots")
+    check_output_dir(args.mcap, "--mcap")
     print(
         f"sweep {sweep.name}: {sweep.n_cases} cases over "
         + " x ".join(f"{a.name} ({len(a.values)})" for a in sweep.axes),
@@ -121,6 +131,11 @@ def main(args: argparse.Namespace) -> int:
     for r in rows:
         if r["status"] in ("invalid", "failed"):
             print(f"case {r['case']} {r['status']}: {r['error']}", file=sys.stderr)
+    if rows and all(r["status"] == "invalid" for r in rows):  # every case refused
+        raise InputError(
+            f"{args.scenario}: none of the {len(rows):,} cases is valid (the loader refused "
+            f"each one; case {rows[0]['case']}: {rows[0]['error']})"
+        )
     if not args.no_plots and rows:
         plots = args.plots or run.table.with_suffix("")
         for path in plot_sweep(rows, sweep.axes, plots, sweep.name):

@@ -30,9 +30,11 @@ from importlib import metadata as _md
 
 import yaml
 
-from cosim.errors import InputError
+from cosim.errors import InputError, RunError
+from cosim.log.guard import open_guarded
 from cosim.log.topics import RunTopics
 from cosim.observers import RunContext, Trace
+from cosim.paths import inside, safe_name
 
 __all__ = ["McapObserver", "new_log_path", "versions"]
 
@@ -49,19 +51,20 @@ def versions() -> dict[str, str]:
 
 
 def new_log_path(log_dir: str | pathlib.Path, scenario: str) -> pathlib.Path:
-    """A fresh file name ``<scenario>-<UTC time>.mcap`` that does not exist yet.
+    """A fresh file name ``<scenario>-<UTC time>.mcap`` that does not exist yet, inside
+    ``log_dir`` whatever the scenario's name holds (:func:`cosim.paths.safe_name`).
 
     Nothing is created here: the observer creates the folder and the file when the run
     starts, so a run refused before its first step leaves nothing behind.
     """
     log_dir = pathlib.Path(log_dir)
     stamp = _dt.datetime.now(_dt.UTC).strftime("%Y%m%dT%H%M%SZ")
-    base = f"{scenario}-{stamp}"
-    path = log_dir / f"{base}.mcap"
+    base = f"{safe_name(scenario)}-{stamp}"  # the scenario's name is input: one component
+    path = inside(log_dir, base, "the log folder", ".mcap")
     i = 1
     while path.exists():
         i += 1
-        path = log_dir / f"{base}-{i}.mcap"
+        path = inside(log_dir, f"{base}-{i}", "the log folder", ".mcap")
     return path
 
 
@@ -83,7 +86,7 @@ class McapObserver:
         # Exclusive create: never overwrite an existing log.
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._file = open(self.path, "xb")
+            self._file = open_guarded(self.path)  # a full disk: one RunError, see guard.py
         except OSError as exc:
             raise InputError(f"{self.path}: cannot create the log file ({exc})") from None
         self.writer = foxglove.open_mcap(self._file, context=self.context)
@@ -122,6 +125,14 @@ class McapObserver:
         if self.steps_since_flush >= self.flush_every:
             self.steps_since_flush = 0
             self.writer.flush()
+        if self._file.raw.failed and not trace.final:  # the final batch: run.py says it
+            raise RunError(self._file.raw.message())
+
+    @property
+    def write_error(self) -> str | None:
+        """Why the log could not be written (a full disk), or None."""
+        f = getattr(self, "_file", None)
+        return f.raw.message() if f is not None and f.raw.failed else None
 
     def simulation_finished(self, status: str, error: str | None) -> None:
         if self.writer is None:

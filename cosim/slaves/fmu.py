@@ -9,16 +9,20 @@ inputs (the known flags) and gives an Integer output (its status), configured wi
 from __future__ import annotations
 
 import ctypes
+import os
 import pathlib
-import shutil
+import time
 from collections.abc import Mapping, Sequence
 
 import numpy as np
 
 from cosim.errors import InputError, RunError
+from cosim.slaves.base import OUTPUT_BOUND
+from cosim.slaves.unpack import binary_problem, check_archive, extract_fmu, remove_extraction
 
 __all__ = ["FMUSlave"]
 
+_monotonic = time.monotonic
 _STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
 
 
@@ -47,6 +51,7 @@ class FMUSlave:
         self.logging_on = bool(logging_on)
         if not self.path.is_file():
             raise InputError(f"{self.path}: FMU file not found")
+        check_archive(self.path)  # unsafe entry names, zip bombs: before fmpy reads it
         try:
             md: ModelDescription = fmpy.read_model_description(str(self.path))
         except Exception as exc:  # fmpy raises plain Exceptions for bad archives
@@ -60,11 +65,17 @@ class FMUSlave:
         self.fmi_version = int(md.fmiVersion.split(".")[0])
         if self.fmi_version not in (2, 3):
             raise InputError(f"{self.path}: FMI version {md.fmiVersion} is not supported (2 or 3)")
+        missing = binary_problem(self.path, md)
+        if missing is not None:
+            raise InputError(f"{self.path}: FMU '{name}' cannot be instantiated: {missing}")
         self.guid = md.guid
         self.variables = {v.name: v for v in md.modelVariables}
         self.messages: list[str] = []
         self._unzipdir: str | None = None
         self._fmu = None
+        self._fmu_loading = None
+        self._k, self._t = 0, 0.0
+        self.watch = None  # a cosim.watchdog.Watchdog timing each doStep, or None
         self._instantiated = False
         self._initialised = False
         self._fatal = False  # a call returned Fatal: the FMI standard allows no further call
@@ -146,9 +157,43 @@ class FMUSlave:
         self._iout_buf = (ctypes.c_int32 * len(int_outputs))()
 
     def _instantiate(self) -> None:
-        from fmpy import extract
+        """Unpack (bounded, see cosim.slaves.unpack), load and instantiate the FMU.
 
-        self._unzipdir = extract(str(self.path))
+        Anything that goes wrong (a library that does not load, a constructor that
+        fails) is an InputError naming the FMU and the reason; the unpacked folder is
+        removed and the working directory restored (fmpy leaves it in the binaries
+        folder when loading fails).
+        """
+        cwd = os.getcwd()
+        self._unzipdir = str(extract_fmu(self.path))
+        try:
+            self._load_and_instantiate()
+        except BaseException as exc:
+            fmu, self._fmu = getattr(self, "_fmu_loading", None), None
+            if fmu is not None and getattr(fmu, "component", None) is None:
+                try:
+                    fmu.freeLibrary()
+                except Exception:
+                    pass
+            os.chdir(cwd)
+            unzipped, self._unzipdir = self._unzipdir, None
+            remove_extraction(unzipped)
+            if not isinstance(exc, Exception) or isinstance(exc, InputError):
+                raise
+            tail = f": {'; '.join(self.messages[-3:])}" if self.messages else ""
+            # paths inside the unpacked folder, as the archive names them
+            reason = str(exc).replace(f"{unzipped}{os.sep}", "") or type(exc).__name__
+            if reason == "Failed to instantiate model":
+                reason += (
+                    f" ({'fmi2' if self.fmi_version == 2 else 'fmi3'}Instantiate returned none)"
+                )
+            raise InputError(
+                f"{self.path}: FMU '{self.name}' cannot be instantiated: {reason}{tail}"
+            ) from None
+        finally:
+            self._fmu_loading = None
+
+    def _load_and_instantiate(self) -> None:
         md = self.model_description
         kwargs = dict(
             guid=md.guid,
@@ -165,7 +210,7 @@ class FMUSlave:
                 fmi2CallbackLoggerTYPE,
             )
 
-            fmu = FMU2Slave(**kwargs)
+            fmu = self._fmu_loading = FMU2Slave(**kwargs)
 
             def logger(env, instance, status, category, message):
                 self._log(status, category, message)
@@ -187,7 +232,7 @@ class FMUSlave:
         else:
             from fmpy.fmi3 import FMU3Slave
 
-            fmu = FMU3Slave(**kwargs)
+            fmu = self._fmu_loading = FMU3Slave(**kwargs)
 
             def log_message(env, status, category, message):
                 self._log(status, category, message)
@@ -262,6 +307,7 @@ class FMUSlave:
                 + (f": {'; '.join(self.messages)}" if self.messages else "")
             ) from None
         self._initialised = True
+        self._k, self._t = 0, start_time
 
     # -- per step ------------------------------------------------------------------
 
@@ -273,7 +319,29 @@ class FMUSlave:
             status = self._c_get(self._comp, self._out_vr, self._n_out, self._out_buf, self._n_out)
         if status > 1:
             raise self._fail(f"get outputs returned {_STATUS.get(status, status)}", status)
-        return self._out
+        y = self._out
+        # |y| <= OUTPUT_BOUND: the cheapest test measured (about 1 us for 16 outputs);
+        # no arithmetic that could overflow; NaN is left to the master, which reports
+        # non-finite outputs in its own words
+        v = y.tolist()
+        if v and not (-OUTPUT_BOUND <= min(v) and max(v) <= OUTPUT_BOUND):
+            self._beyond_bound(y)
+        return y
+
+    def _beyond_bound(self, y: np.ndarray) -> None:
+        """Raise RunError for outputs beyond any physical value (finite ones only)."""
+        if not np.isfinite(y).all():
+            return  # the master reports non-finite outputs with its own message
+        bad = [
+            f"{name} = {value:.6g}"
+            for name, value in zip(self.output_names, y.tolist(), strict=True)
+            if abs(value) > OUTPUT_BOUND
+        ]
+        raise RunError(
+            f"FMU '{self.name}' ({self.path.name}): output {', '.join(bad)} at step {self._k} "
+            f"(t = {self._t:.6f} s) is beyond any physical value (|value| > "
+            f"{OUTPUT_BOUND:g} in any unit): the model has diverged"
+        )
 
     def write(self, values: Sequence[float]) -> None:
         """Set the configured inputs, in order."""
@@ -321,7 +389,13 @@ class FMUSlave:
         return list(self._iout_buf)
 
     def do_step(self, t: float, h: float) -> None:
-        """Advance from ``t`` to ``t + h`` (one ``doStep`` call)."""
+        """Advance from ``t`` to ``t + h`` (one ``doStep`` call), timed by ``watch``
+        (a :class:`cosim.watchdog.Watchdog`) when one is set."""
+        w = self.watch
+        if w is not None:  # Watchdog.begin, inlined: it runs every step
+            w.slave = self
+            w.t = t
+            w.since = _monotonic()
         if self.fmi_version == 2:
             status = self._c_do_step(self._comp, t, h, 1)
         else:
@@ -335,10 +409,14 @@ class FMUSlave:
                 ctypes.byref(self._early),
                 ctypes.byref(self._last),
             )
+        if w is not None:
+            w.done()  # a RunError if the step took longer than the timeout
         if status > 1:
             raise self._fail(
                 f"doStep at t = {t:.6f} s returned {_STATUS.get(status, status)}", status
             )
+        self._k += 1  # where the outputs read next are, for messages
+        self._t = t + h
 
     def terminate(self) -> None:
         """Terminate, free the instance and remove the extracted files."""
@@ -358,7 +436,7 @@ class FMUSlave:
                 pass
             self._fmu = None
         if self._unzipdir:
-            shutil.rmtree(self._unzipdir, ignore_errors=True)
+            remove_extraction(self._unzipdir)
             self._unzipdir = None
         self._instantiated = self._initialised = False
 

@@ -46,6 +46,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from cosim.errors import InputError
+from cosim.inputs import load_yaml, read_input_text
 from cosim.scenario import describe_error, yaml_line
 
 __all__ = [
@@ -82,6 +83,7 @@ __all__ = [
     "parse_port_map",
     "replace_targets",
     "resolve_fmu",
+    "role_conflicts",
     "target_counts",
     "unit_of",
 ]
@@ -346,7 +348,12 @@ class TargetPorts(RolePorts):
     initial: TargetInitialPorts | None = None
 
 
-ParamValue = bool | int | float
+# strict: a quoted "2.0" is text, not a number, and a boolean is not a number
+ParamValue = (
+    Annotated[bool, Field(strict=True)]
+    | Annotated[int, Field(strict=True)]
+    | Annotated[float, Field(strict=True)]
+)
 
 
 class TargetSource(StrictModel):
@@ -360,7 +367,7 @@ class TargetSource(StrictModel):
 
     fmu: Annotated[str, Field(min_length=1)]
     fmi_version: Literal[2, 3] | None = None
-    count: Annotated[int, Field(ge=1, le=16)] | None = None
+    count: Annotated[int, Field(ge=1, le=16, strict=True)] | None = None
     frame: Literal["ENU", "NED"] | None = None
     heading_convention: Literal["east_ccw", "north_cw"] | None = None
     parameters: dict[str, ParamValue] = Field(default_factory=dict)
@@ -404,7 +411,7 @@ class MapSpec(StrictModel):
     initial: InitialPorts | None = None
     dynamics: DynamicsPorts | None = None
     parameters: dict[str, ParamValue] = Field(default_factory=dict)
-    check_start: bool = True
+    check_start: Annotated[bool, Field(strict=True)] = True
     targets: list[TargetSource] = Field(default_factory=lambda: [TargetSource(fmu="builtin")])
 
     @field_validator("targets", mode="before")
@@ -509,14 +516,7 @@ def parse_port_map(
     node = None
     if isinstance(text, str):
         source = text
-        try:
-            node = yaml.compose(text, Loader=yaml.SafeLoader)
-            data = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-            problem = getattr(exc, "problem", None) or str(exc)
-            raise InputError(f"{origin}:{where}: YAML syntax error: {problem}") from None
+        data, node = load_yaml(text, origin)
     else:
         data = text
         source = yaml.safe_dump(text, sort_keys=False)
@@ -541,15 +541,76 @@ def parse_port_map(
     return PortMap(spec=spec, path=path, source=source)
 
 
+def _quantity(key: str) -> tuple[str, str]:
+    """What a map key stands for, whichever section names it: ``ownship.speed.var`` and
+    ``initial.speed.var`` are both the speed (a constant-speed parameter is set and read
+    back), and pitch is the flight-path angle for a point-mass model."""
+    *head, role, comp = key.split(".")
+    role = "flight_path" if role == "pitch" else role
+    slot = ".".join(h for h in head if h.startswith("slots[") or h.startswith("targets["))
+    return f"{slot}.{role}", comp
+
+
+def _port_keys(section: str, ports: Any) -> list[tuple[str, str]]:
+    if ports is None:
+        return []
+    out = []
+    for role, port in ports.ports().items():
+        if isinstance(port, Vector):
+            out += [(f"{section}.{role}.vars[{j}]", v) for j, v in enumerate(port.vars)]
+        elif isinstance(port, Scalar):
+            out.append((f"{section}.{role}.var", port.var))
+    return out
+
+
+def _slot_keys(src: TargetSource, i: int) -> list[tuple[str, str]]:
+    out = []
+    for k, slot in enumerate(src.slots):
+        base = f"targets[{i}].slots[{k}]"
+        out += _port_keys(base, slot)
+        out += _port_keys(f"{base}.initial", slot.initial)
+    return out
+
+
+def _conflicts(entries: list[tuple[str, str]]) -> list[str]:
+    by_var: dict[str, list[str]] = {}
+    for key, var in entries:
+        by_var.setdefault(var, []).append(key)
+    out = []
+    for var, keys in by_var.items():
+        if len({_quantity(k) for k in keys}) < 2:
+            continue
+        out.append(
+            f"{keys[1]}: '{var}' is also {', '.join(keys[:1] + keys[2:])}; a variable plays "
+            "one role (an output and the parameter that sets its start may share one, and "
+            "pitch and flight_path may)"
+        )
+    return out
+
+
+def role_conflicts(spec: MapSpec) -> list[str]:
+    """Variables a map gives two roles (an input read back as a state, a parameter set
+    to two values, one output for two components), per FMU; one problem per variable."""
+    entries = _port_keys("ownship", spec.ownship)
+    entries += _port_keys("initial", spec.initial)
+    entries += _port_keys("dynamics", spec.dynamics)
+    entries += [(f"parameters.{name}", name) for name in spec.parameters]
+    problems = []
+    for i, src in enumerate(spec.targets):
+        if src.fmu == "same":
+            entries += _slot_keys(src, i)
+        elif src.fmu != "builtin":  # another FMU: its own variables
+            own = _slot_keys(src, i) + [
+                (f"targets[{i}].parameters.{name}", name) for name in src.parameters
+            ]
+            problems += _conflicts(own)
+    return _conflicts(entries) + problems
+
+
 def load_port_map(path: str | pathlib.Path) -> PortMap:
     """Load and validate a port map file (format in README.md, "Bring your own plant FMU")."""
     path = pathlib.Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{path}: port map file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read port map file ({exc})") from None
+    text = read_input_text(path, "port map")
     return parse_port_map(text, origin=str(path), path=path)
 
 

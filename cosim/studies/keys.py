@@ -26,15 +26,18 @@ from typing import Any
 import yaml
 
 from cosim.errors import InputError
+from cosim.inputs import SafeLoader, load_yaml, read_input_text, short_repr
 from cosim.scenario import ScenarioSpec, parse_scenario
 
 __all__ = [
     "ALIASES",
+    "MAX_CASES",
     "SWEEP_KEYS",
     "Axis",
     "Case",
     "Sweep",
     "aliases_help",
+    "check_axes_apart",
     "check_key",
     "expand_key",
     "load_sweep",
@@ -57,6 +60,11 @@ ALIASES: dict[str, tuple[str, ...]] = {
     "bank_limit": ("ownship.bank_limit_deg",),
     "duration": ("simulation.duration_s",),
 }
+
+
+#: Most cases one sweep (or encounter study) may have: each is a simulation, and the
+#: list of cases is built before the first runs.
+MAX_CASES = 100_000
 
 
 def aliases_help() -> str:
@@ -161,7 +169,7 @@ class Axis:
 
 def _parse_values(text: str, origin: str) -> list[Any]:
     try:
-        values = yaml.safe_load(f"[{text}]")
+        values = yaml.load(f"[{text}]", Loader=SafeLoader)
     except yaml.YAMLError as exc:
         raise InputError(f"{origin}: cannot read the values '{text}' ({exc})") from None
     if not values or any(v is None for v in values):
@@ -190,19 +198,38 @@ def make_axis(name: str, values: Sequence[Any], base: dict[str, Any], *, origin:
     for key in keys:
         check_key(key, base, origin=origin)
     if len({json.dumps(v, sort_keys=True) for v in values}) != len(values):
-        raise InputError(f"{origin}: '{name}' lists a value twice ({values})")
+        raise InputError(f"{origin}: '{name}' lists a value twice ({short_repr(values)})")
     return Axis(name=name, keys=keys, values=tuple(values))
+
+
+def check_axes_apart(axes: Sequence[Axis], origin: str = "--vary") -> None:
+    """Refuse two axes that set the same scenario key (``tau`` and ``tau_phi`` both set
+    ``ownship.tau_phi_s``: one would silently overwrite the other in every case)."""
+    owner: dict[str, str] = {}
+    for axis in axes:
+        for key in axis.keys:
+            if key in owner:
+                raise InputError(
+                    f"{origin}: '{axis.name}' and '{owner[key]}' both set {key}; vary it once"
+                )
+            owner[key] = axis.name
 
 
 def _linspace(spec: dict[str, Any], origin: str) -> list[float]:
     unknown = set(spec) - {"start", "stop", "num"}
     if unknown or not {"start", "stop", "num"} <= set(spec):
         raise InputError(
-            f"{origin}: a value range is a mapping with start, stop and num, got {spec}"
+            f"{origin}: a value range is a mapping with start, stop and num, got {short_repr(spec)}"
         )
     num = spec["num"]
-    if not isinstance(num, int) or num < 1:
-        raise InputError(f"{origin}: num must be a whole number >= 1, got {num!r}")
+    if isinstance(num, bool) or not isinstance(num, int) or not 1 <= num <= 100_000:
+        raise InputError(
+            f"{origin}: num must be a whole number from 1 to 100,000, got {short_repr(num)}"
+        )
+    for key in ("start", "stop"):
+        v = spec[key]
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+            raise InputError(f"{origin}: {key} must be a finite number, got {short_repr(v)}")
     start, stop = float(spec["start"]), float(spec["stop"])
     if num == 1:
         return [start]
@@ -252,16 +279,7 @@ class Sweep:
 
 
 def _read_yaml_mapping(path: pathlib.Path, what: str) -> dict[str, Any]:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{path}: {what} file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read {what} file ({exc})") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise InputError(f"{path}: YAML syntax error: {exc}") from None
+    data, _ = load_yaml(read_input_text(path, what), str(path))
     if not isinstance(data, dict):
         raise InputError(f"{path}: a {what} must be a YAML mapping")
     return data
@@ -326,14 +344,22 @@ def load_sweep(
         name = str(data.get("name") or path.stem)
 
     axes_values = dict(file_axes)
+    given: set[str] = set()
     for text in vary:
         key, values = parse_assignment(text, option="--vary")
+        if key in given:  # the last one silently won
+            raise InputError(f"--vary {key}: given twice; give each key once, with all its values")
+        given.add(key)
         axes_values[key] = values
     fixed_values = dict(file_set)
+    given = set()
     for text in sets:
         key, values = parse_assignment(text, option="--set")
         if len(values) != 1:
             raise InputError(f"--set {text!r}: give one value (use --vary for several)")
+        if key in given:
+            raise InputError(f"--set {key}: given twice; give each key once")
+        given.add(key)
         fixed_values[key] = values[0]
     if not axes_values:
         raise InputError(
@@ -343,6 +369,7 @@ def load_sweep(
         make_axis(k, v, base, origin="--vary" if k not in file_axes else f"{path}: vary")
         for k, v in axes_values.items()
     )
+    check_axes_apart(axes)
     fixed: dict[str, Any] = {}
     for key, value in fixed_values.items():
         for k in expand_key(key):
@@ -353,6 +380,12 @@ def load_sweep(
     if both:
         raise InputError(f"--set: {', '.join(both)} is also varied; give it once")
     sweep = Sweep(name=name, base=base, origin=origin, axes=axes, fixed=fixed)
+    if sweep.n_cases > MAX_CASES:
+        grid = " x ".join(f"{a.name} ({len(a.values)})" for a in axes)
+        raise InputError(
+            f"{path}: the grid {grid} is {sweep.n_cases:,} cases, more than the "
+            f"{MAX_CASES:,} one sweep may run; vary fewer values"
+        )
     # the base itself must load (with the fixed overrides): otherwise every case is invalid
     parse_scenario(base, origin=origin, overrides=fixed or None)
     return sweep

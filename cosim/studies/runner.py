@@ -39,6 +39,7 @@ from cosim.slaves.base import Plant
 from cosim.slaves.factory import fmu_plant, make_plant
 from cosim.studies.keys import Case, Sweep
 from cosim.summary import RunResult
+from cosim.watchdog import Watchdog
 from plant.build import build_fmu
 
 __all__ = [
@@ -47,6 +48,7 @@ __all__ = [
     "WorkerOptions",
     "auto_batch",
     "default_workers",
+    "first_valid_case",
     "fly",
     "prebuild_plants",
     "run_batch",
@@ -60,6 +62,7 @@ from cosim.studies.table import (
     TableWriter,
     error_row,
     result_row,
+    sweep_fingerprint,
     table_columns,
 )
 
@@ -118,6 +121,14 @@ def fly(
     with the gains shared across speeds (:func:`cosim.gains.study_gains`)."""
     if plant is None:
         plant = make_plant(scn)
+    watch = None  # a doStep longer than simulation.step_timeout_s fails the case once it returns
+    if scn.step_timeout_s is not None:
+        watch = Watchdog(
+            scn.step_timeout_s, start_s=scn.start_s, step_s=scn.step_s, n_steps=scn.n_steps
+        )
+    for slave in getattr(plant, "slaves", ()):
+        if hasattr(slave, "watch"):
+            slave.watch = watch
     log_path = None if mcap_dir is None else new_log_path(mcap_dir, scn.name)
     summary, obs = run_observers(log_path=log_path, extra=observers)
     Master(scn, plant, study_gains(scn), margin, obs).run()
@@ -224,6 +235,7 @@ def run_cases(
     progress: bool = True,
     desc: str = "sweep",
     on_rows: Callable[[list[dict[str, Any]]], None] | None = None,
+    origin: str | None = None,
 ) -> SweepRun:
     """Run cases on Dask and stream their rows to the table file ``out``.
 
@@ -252,6 +264,13 @@ def run_cases(
         Show a tqdm progress bar (stderr).
     on_rows : callable, optional
         Called on the client with each finished task's rows (after they are written).
+    origin : str, optional
+        The scenario or sweep file, for messages (default ``desc``).
+
+    Raises
+    ------
+    cosim.errors.InputError
+        When the loader refuses every case (:func:`first_valid_case`): nothing runs.
 
     Returns
     -------
@@ -271,7 +290,9 @@ def run_cases(
             raise InputError(f"--mcap {mcap_dir}: cannot create the log folder ({exc})") from None
     extra = hook.columns if hook is not None else ()
     columns = table_columns([*labels, *extra], target_names)
-    writer = TableWriter(out, columns, resume=resume)
+    first_valid_case(cases, origin or desc)
+    fingerprint = sweep_fingerprint(cases, columns)
+    writer = TableWriter(out, columns, resume=resume, fingerprint=fingerprint)
     todo = [c for c in cases if c.index not in writer.done]
     skipped = len(cases) - len(todo)
     rename = {
@@ -309,6 +330,32 @@ def run_cases(
         wall_time_s=time.perf_counter() - t0,
         n_workers=workers,
     )
+
+
+#: Cases the client validates, at most, looking for one the loader accepts.
+PRECHECK_CASES = 10_000
+
+
+def first_valid_case(cases: Sequence[Case], origin: str) -> int | None:
+    """The index of the first case the loader accepts (of the first ``PRECHECK_CASES``).
+
+    Raises InputError when none of them is valid and they are all there is: a sweep
+    whose every case is invalid used to run them all on the cluster and exit 0.
+    """
+    first_error = None
+    for case in cases[:PRECHECK_CASES]:
+        try:
+            parse_scenario(case.scenario, origin=f"case {case.index}", overrides=case.overrides)
+        except InputError as exc:
+            first_error = first_error or str(exc)
+            continue
+        return case.index
+    if cases and len(cases) <= PRECHECK_CASES:
+        raise InputError(
+            f"{origin}: none of the {len(cases):,} cases is valid: the loader refuses every "
+            f"one (the first: {first_error})"
+        )
+    return None
 
 
 def _stream(client, todo, size, options, writer, rows, rename, progress, desc, on_rows) -> bool:
@@ -420,6 +467,10 @@ class _client:
                 self.client = Client(self.scheduler, timeout="10s")
             except (OSError, TimeoutError) as exc:
                 raise InputError(f"--scheduler {self.scheduler}: cannot connect ({exc})") from None
+            except (ValueError, TypeError) as exc:  # not an address (the CLI checks first)
+                raise InputError(
+                    f"--scheduler {self.scheduler!r}: not a Dask scheduler address ({exc})"
+                ) from None
             return self.client
         self.cluster = LocalCluster(
             n_workers=self.n_workers or default_workers(),
@@ -441,4 +492,5 @@ def run_sweep(sweep: Sweep, out: str | pathlib.Path, **kwargs: Any) -> SweepRun:
     """Run every case of ``sweep`` (see :func:`run_cases` for the options)."""
     base = parse_scenario(sweep.base, origin=sweep.origin, overrides=sweep.fixed or None)
     kwargs.setdefault("desc", sweep.name)
+    kwargs.setdefault("origin", sweep.origin)
     return run_cases(sweep.cases(), out, target_names=[t.name for t in base.targets], **kwargs)

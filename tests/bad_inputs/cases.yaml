@@ -5,7 +5,8 @@
 # file    the scenario file in this folder; it is copied into a fresh folder first
 # args    the command line after `cosim` (default: run {file} --log-dir {logs});
 #         {file} is the copied file, {tmp} its folder, {logs} a log folder that already
-#         holds one earlier log (which must come out untouched)
+#         holds one earlier log (which must come out untouched), {values} the numbers
+#         1,2,...,1000 (a long --vary list)
 # make    files to create in {tmp} first, name: kind (tests/reliability/test_bad_inputs.py,
 #         MAKERS): broken FMUs, folders, other encodings, gains files
 # expect  fragments that must all appear in the error message
@@ -661,3 +662,464 @@
   expect:
   - gone.mcap
   - log file not found
+# -- bounded YAML: alias bombs, deep nesting (issue 18, item 2) -------------------------
+- id: yaml_alias_bomb
+  what: nine levels of anchors and aliases under description (792 bytes, 10^9 values)
+  file: yaml_alias_bomb.yaml
+  expect:
+  - yaml_alias_bomb.yaml
+  - line 3
+  - expand to more than 100,000 values
+- id: yaml_nested_too_deep
+  what: a list nested 5,000 levels deep (past the YAML parser's recursion)
+  file: yaml_nested_too_deep.yaml
+  expect:
+  - yaml_nested_too_deep.yaml
+  - nested too deeply
+- id: yaml_nested_deep_map
+  what: a mapping nested 40 levels deep
+  file: yaml_nested_deep_map.yaml
+  expect:
+  - yaml_nested_deep_map.yaml
+  - nested too deeply
+  - more than 32 levels
+- id: map_alias_bomb
+  what: a port map holding an alias bomb
+  file: map_alias_bomb.yaml
+  make:
+    bomb.map.yaml: alias_bomb_map
+  expect:
+  - bomb.map.yaml
+  - expand to more than 100,000 values
+- id: gains_alias_bomb
+  what: a gains file holding an alias bomb
+  file: gains_alias_bomb.yaml
+  make:
+    bomb.gains.yaml: alias_bomb_gains
+  expect:
+  - bomb.gains.yaml
+  - expand to more than 100,000 values
+- id: sweep_alias_bomb
+  what: a sweep file whose vary values are an alias bomb
+  args:
+  - sweep
+  - '{tmp}/bomb.sweep.yaml'
+  - --no-progress
+  - --out
+  - '{tmp}/table.csv'
+  make:
+    bomb.sweep.yaml: alias_bomb_sweep
+  expect:
+  - bomb.sweep.yaml
+  - expand to more than 100,000 values
+# -- bounded reads (item 3) -------------------------------------------------------------
+- id: scenario_dev_zero
+  what: the scenario is /dev/zero (endless zeros)
+  args:
+  - run
+  - /dev/zero
+  - --log-dir
+  - '{logs}'
+  expect:
+  - /dev/zero
+  - scenario file is larger than the limit of 1 MiB
+- id: scenario_dev_urandom
+  what: the scenario is /dev/urandom (endless random bytes)
+  args:
+  - run
+  - /dev/urandom
+  - --log-dir
+  - '{logs}'
+  expect:
+  - /dev/urandom
+  - larger than the limit of 1 MiB
+- id: gains_dev_zero
+  what: tracker.gains pointing at /dev/zero
+  file: gains_dev_zero.yaml
+  expect:
+  - /dev/zero
+  - gains file is larger than the limit
+- id: map_dev_urandom
+  what: plant.map pointing at /dev/urandom
+  file: map_dev_urandom.yaml
+  expect:
+  - /dev/urandom
+  - port map file is larger than the limit
+- id: sweep_dev_zero
+  what: cosim sweep on /dev/zero
+  args:
+  - sweep
+  - /dev/zero
+  - --vary
+  - tau=1
+  - --no-progress
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - /dev/zero
+  - larger than the limit
+- id: analyze_dev_urandom
+  what: cosim analyze on /dev/urandom
+  args:
+  - analyze
+  - /dev/urandom
+  - --no-figures
+  expect:
+  - /dev/urandom
+  - not an MCAP file
+# -- strict numbers (item 15) -------------------------------------------------------------
+- id: type_position_booleans
+  what: '[true, false, 1000] as a position (it flew from [1, 0, 1000])'
+  file: type_position_booleans.yaml
+  expect:
+  - type_position_booleans.yaml
+  - ownship.position_m[0] (line 4)
+  - ownship.position_m[1] (line 4)
+  - a boolean is not a number
+- id: type_quoted_number
+  what: '"0.05" (text) as the step (it became a number)'
+  file: type_quoted_number.yaml
+  expect:
+  - type_quoted_number.yaml
+  - simulation.step_s (line 12)
+  - valid number
+  - a quoted number is text
+- id: type_quoted_speed
+  what: quoted numbers in a velocity
+  file: type_quoted_speed.yaml
+  expect:
+  - type_quoted_speed.yaml
+  - ownship.velocity_mps[0] (line 5)
+  - a quoted number is text
+- id: type_boolean_seed
+  what: 'seed: true'
+  file: type_boolean_seed.yaml
+  expect:
+  - type_boolean_seed.yaml
+  - seed (line 3)
+  - valid integer
+# -- numeric edges (item 9) -----------------------------------------------------------------
+- id: scene_rate_tiny
+  what: 'log.scene_rate_hz: 1e-310 (1 / (rate step) overflowed: OverflowError)'
+  file: scene_rate_tiny.yaml
+  expect:
+  - scene_rate_tiny.yaml
+  - log.scene_rate_hz = 1e-310 Hz
+  - accepted
+- id: scene_rate_denormal
+  what: 'log.scene_rate_hz: 5e-324 (rate step underflowed to 0: ZeroDivisionError)'
+  file: scene_rate_denormal.yaml
+  expect:
+  - scene_rate_denormal.yaml
+  - log.scene_rate_hz
+  - accepted
+- id: start_time_huge
+  what: 'simulation.start_s: 1e11 (log times overflowed uint64 after the file was made)'
+  file: start_time_huge.yaml
+  expect:
+  - start_time_huge.yaml
+  - simulation.start_s (line 14)
+  - less than or equal to 1000000000
+# -- port maps (item 11) -------------------------------------------------------------------
+- id: map_duplicate_key
+  what: a port map giving ownship.bank_cmd twice (scenarios refuse this, maps kept the last)
+  file: map_duplicate_key.yaml
+  make:
+    dup.map.yaml: duplicate_map
+  expect:
+  - dup.map.yaml
+  - ownship.bank_cmd (line 5)
+  - duplicate key (first given on line 3)
+# -- FMUs that cannot be instantiated, unsafe archives (item 6) ----------------------------
+- id: fmu_no_binary_for_platform
+  what: an FMU with a binary for win64 only (it gave an internal error)
+  file: fmu_no_binary_for_platform.yaml
+  make:
+    win64_only.fmu: builtin_platform:win64
+  expect:
+  - win64_only.fmu
+  - cannot be instantiated
+  - no binary for this platform
+  - binaries/linux64/UAVPlant.so
+  - 'it has binaries for: win64'
+- id: check_fmu_no_binary_for_platform
+  what: cosim check-fmu on an FMU without a binary for this platform (it said OK)
+  args:
+  - check-fmu
+  - '{tmp}/win64_only.fmu'
+  - --no-variables
+  make:
+    win64_only.fmu: builtin_platform:win64
+  expect:
+  - win64_only.fmu
+  - no binary for this platform
+- id: fmu_corrupt_library
+  what: an FMU whose shared library is garbage
+  file: fmu_corrupt_library.yaml
+  make:
+    corrupt_so.fmu: builtin_corrupt_library
+  expect:
+  - corrupt_so.fmu
+  - cannot be instantiated
+  - binaries/linux64/UAVPlant.so
+- id: fmu_constructor_raises
+  what: a pythonfmu FMU whose model constructor raises (fmi2Instantiate returns NULL)
+  file: fmu_constructor_raises.yaml
+  make:
+    construct.fmu: faulty:construct
+  expect:
+  - construct.fmu
+  - FMU 'plant' cannot be instantiated
+  - Failed to instantiate
+- id: fmu_absolute_entry
+  what: an FMU with a zip entry at an absolute path
+  file: fmu_absolute_entry.yaml
+  make:
+    absolute.fmu: builtin_extra:/tmp/cosim-evil.txt
+  expect:
+  - absolute.fmu
+  - not a safe FMU
+  - '/tmp/cosim-evil.txt'
+  - absolute path
+- id: check_fmu_absolute_entry
+  what: cosim check-fmu on an FMU with an absolute zip entry (it said OK)
+  args:
+  - check-fmu
+  - '{tmp}/absolute.fmu'
+  make:
+    absolute.fmu: builtin_extra:/tmp/cosim-evil.txt
+  expect:
+  - absolute.fmu
+  - not a safe FMU
+  - absolute path
+- id: fmu_backslash_entry
+  what: an FMU with a zip entry named with backslashes
+  file: fmu_backslash_entry.yaml
+  make:
+    backslash.fmu: builtin_extra:resources\evil.txt
+  expect:
+  - backslash.fmu
+  - not a safe FMU
+  - backslash
+- id: fmu_parent_entry
+  what: an FMU with a zip entry that climbs out of the archive
+  file: fmu_parent_entry.yaml
+  make:
+    parent.fmu: builtin_extra:resources/../../evil.txt
+  expect:
+  - parent.fmu
+  - not a safe FMU
+  - "'..'"
+- id: fmu_zip_bomb
+  what: an FMU of 6 MB that unpacks to 1.1 GiB of zeros
+  file: fmu_zip_bomb.yaml
+  make:
+    bomb.fmu: zip_bomb
+  expect:
+  - bomb.fmu
+  - unpacks to 1,120 MiB
+  - limit of 1,024 MiB
+- id: map_two_roles
+  what: one variable for two roles (psi0 as initial.heading and initial.bank)
+  file: map_two_roles.yaml
+  make:
+    Plant.fmu: builtin_copy
+    two_roles.map.yaml: map:two_roles
+  expect:
+  - two_roles.map.yaml
+  - the port map does not fit Plant.fmu
+  - "initial.bank.var: 'psi0' is also initial.heading.var"
+- id: map_start_check
+  what: a map without the start state; the start check named neither the map nor the key
+  file: map_start_check.yaml
+  make:
+    Plant.fmu: builtin_copy
+    no_initial.map.yaml: map:no_initial
+  expect:
+  - no_initial.map.yaml
+  - does not start where the scenario does
+  - 'initial.position (not mapped): own UAV (Plant.fmu): starts at'
+- id: map_nested_too_deep
+  what: a port map nested 5,000 levels deep (it gave a RecursionError)
+  file: map_nested_too_deep.yaml
+  make:
+    deep.map.yaml: deep_map
+  expect:
+  - deep.map.yaml
+  - nested too deeply
+# -- the doStep watchdog (item 8) -----------------------------------------------------------
+- id: step_timeout_zero
+  what: 'simulation.step_timeout_s: 0'
+  file: step_timeout_zero.yaml
+  expect:
+  - step_timeout_zero.yaml
+  - simulation.step_timeout_s (line 14)
+  - greater than 0
+- id: step_timeout_flag_negative
+  what: --step-timeout -1
+  file: step_timeout_zero.yaml
+  args:
+  - run
+  - '{file}'
+  - --log-dir
+  - '{logs}'
+  - --step-timeout
+  - '-1'
+  expect:
+  - --step-timeout
+  - '> 0'
+# -- bad flags (item 14) -------------------------------------------------------------------
+- id: scheduler_not_an_address
+  what: --scheduler "not a url" (an internal ValueError)
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=0.5,1
+  - --scheduler
+  - not a url
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - --scheduler 'not a url'
+  - not a Dask scheduler address
+  - tcp://HOST:PORT
+- id: encounters_negative_seed
+  what: encounters --seed -5 (an internal ValueError from numpy)
+  args:
+  - encounters
+  - --n
+  - '2'
+  - --seed
+  - '-5'
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - --seed
+  - from 0 to 2**63 - 1
+  - got -5
+- id: encounters_n_huge
+  what: encounters --n 1000000000 (it built the whole list first, silently, for minutes)
+  args:
+  - encounters
+  - --n
+  - '1000000000'
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - --n
+  - from 1 to 100,000
+  - 1,000,000,000
+- id: encounters_grid_huge
+  what: encounters --n 1000 crossed with a 1,000-value --vary grid
+  args:
+  - encounters
+  - --n
+  - '1000'
+  - --vary
+  - 'guidance.look_ahead_s={values}'
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - 1,000,000 cases
+  - more than the 100,000
+- id: sweep_grid_huge
+  what: a sweep grid of 1,000,000 cases
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - 'tau={values}'
+  - --vary
+  - 'ownship.bank_limit_deg={values}'
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - 1,000,000 cases
+  - more than the 100,000
+- id: plant_build_out_in_proc
+  what: plant build --out /proc/pb (an internal OSError after the build)
+  args:
+  - plant
+  - build
+  - --out
+  - /proc/pb
+  expect:
+  - --out /proc/pb
+  - cannot write in /proc
+# -- sweeps (item 15) ----------------------------------------------------------------------
+- id: sweep_every_case_invalid
+  what: a sweep whose every case the loader refuses (it ran them all and exited 0)
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=-1,0
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - json_is_directory.yaml
+  - none of the 2 cases is valid
+  - 'case 0: 2 problems'
+  - 'ownship.tau_phi_s: Input should be greater than 0 (got -1)'
+- id: sweep_vary_twice
+  what: the same --vary key twice (the last one silently won)
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=0.5
+  - --vary
+  - tau=1,2
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - '--vary tau: given twice'
+- id: sweep_vary_overlapping_aliases
+  what: two axes setting the same key (tau and tau_phi both set ownship.tau_phi_s)
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=0.5,1
+  - --vary
+  - tau_phi=1,2
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - both set ownship.tau_phi_s
+- id: sweep_set_twice
+  what: the same --set key twice
+  file: json_is_directory.yaml
+  args:
+  - sweep
+  - '{file}'
+  - --vary
+  - tau=0.5,1
+  - --set
+  - guidance.margin=1.1
+  - --set
+  - guidance.margin=1.2
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - '--set guidance.margin: given twice'
+- id: encounters_vary_twice
+  what: the same --vary key twice in encounters
+  args:
+  - encounters
+  - --n
+  - '2'
+  - --vary
+  - tau=0.5
+  - --vary
+  - tau=1
+  - --out
+  - '{tmp}/table.csv'
+  expect:
+  - '--vary tau: given twice'
