@@ -35,6 +35,7 @@ __all__ = [
     "analyze_log",
     "log_scenario",
     "result_dict",
+    "summary_differences",
     "write_figures",
 ]
 
@@ -130,15 +131,68 @@ def analyze_log(path: str | pathlib.Path) -> tuple[RunLog, RunResult]:
 
 def result_dict(runlog: RunLog, result: RunResult) -> dict:
     """The JSON form `cosim analyze --json` writes: `cosim run --json`'s keys plus
-    ``truncated`` (and ``note``, why, when it is)."""
+    ``truncated`` (and ``note``, why, when it is), ``corrupt`` (the damaged chunks) and
+    ``lost_steps``, and ``summary_attachment``: whether the run's own summary, attached
+    to the log, agrees with the one recomputed (``agrees``: true, false, or null when
+    there is none or steps are lost; ``differences``)."""
     d = result.to_dict()
     d["status"] = runlog.status
     d["truncated"] = runlog.truncated
     if runlog.truncated:
         d["note"] = runlog.note
+    d["corrupt"] = list(runlog.corrupt)
+    d["lost_steps"] = runlog.lost_steps
+    diffs = summary_differences(runlog, result)
+    d["summary_attachment"] = {
+        "agrees": None if diffs is None else not diffs,
+        "differences": diffs or [],
+    }
     if not math.isfinite(d["realtime_factor"]):
         d["realtime_factor"] = None
     return d
+
+
+#: Tolerance when comparing the attached summary with the recomputed one
+_SUMMARY_RTOL = 1e-6
+_SUMMARY_FIELDS = ("status", "steps", "sim_time_s", "path_deviation_m", "peak_bank_deg")
+_TARGET_FIELDS = (
+    "predicted_conflict_s",
+    "min_miss_distance_m",
+    "time_of_min_miss_s",
+    "intruded",
+    "max_intrusion_m",
+)
+
+
+def summary_differences(runlog: RunLog, result: RunResult) -> list[str] | None:
+    """Where the ``summary.json`` attached to the log disagrees with ``result``, the
+    summary recomputed from the logged steps; None when there is nothing to compare
+    (no attachment, or a log missing steps: truncated or corrupt)."""
+    attached = _recorded_summary(runlog)
+    if attached is None or runlog.truncated or runlog.lost_steps or runlog.corrupt:
+        return None
+    mine = result.to_dict()
+    out = [d for f in _SUMMARY_FIELDS if (d := _differs(f, attached.get(f), mine[f]))]
+    theirs = attached.get("targets")
+    if not isinstance(theirs, list) or len(theirs) != len(mine["targets"]):
+        n = len(theirs) if isinstance(theirs, list) else "no"
+        return [*out, f"targets: attached {n} targets, recomputed {len(mine['targets'])}"]
+    for i, (a, b) in enumerate(zip(theirs, mine["targets"], strict=True)):
+        a = a if isinstance(a, dict) else {}
+        if a.get("name") != b["name"]:
+            out.append(f"targets[{i}].name: attached {a.get('name')!r}, recomputed {b['name']!r}")
+        out += [d for f in _TARGET_FIELDS if (d := _differs(f"targets[{i}].{f}", a.get(f), b[f]))]
+    return out
+
+
+def _differs(key: str, attached, recomputed) -> str | None:
+    if isinstance(recomputed, bool) or not isinstance(recomputed, int | float):
+        same = attached == recomputed
+    elif isinstance(attached, bool) or not isinstance(attached, int | float):
+        same = attached is None and recomputed is None
+    else:
+        same = math.isclose(attached, recomputed, rel_tol=_SUMMARY_RTOL, abs_tol=_SUMMARY_RTOL)
+    return None if same else f"{key}: attached {attached!r}, recomputed {recomputed!r}"
 
 
 # --------------------------------------------------------------------------- figures

@@ -8,6 +8,7 @@ import pathlib
 import sys
 
 from cosim.cli.common import check_output_dir, check_output_file, write_output_file
+from cosim.errors import RunError
 from cosim.paths import inside
 
 __all__ = [
@@ -56,7 +57,7 @@ def default_out_dir(log: pathlib.Path) -> pathlib.Path:
 
 
 def main(args: argparse.Namespace) -> int:
-    from cosim.analysis import analyze_log, result_dict, write_figures
+    from cosim.analysis import analyze_log, result_dict, summary_differences, write_figures
     from cosim.summary import format_table
 
     check_output_file(args.json, "--json")
@@ -74,6 +75,11 @@ def main(args: argparse.Namespace) -> int:
     if runlog.status in ("interrupted", "failed"):
         why = f": {runlog.error}" if runlog.error else ""
         print(f"cosim: warning: the run in {args.log} was {runlog.status}{why}", file=sys.stderr)
+    for what in runlog.corrupt:
+        print(f"cosim: warning: {args.log}: {what}", file=sys.stderr)
+    diffs = summary_differences(runlog, result)
+    for d in diffs or []:
+        print(f"cosim: warning: {args.log}: summary.json disagrees: {d}", file=sys.stderr)
     print(format_table(result))
     if out is not None:
         for path in write_figures(runlog, out):
@@ -81,4 +87,17 @@ def main(args: argparse.Namespace) -> int:
     if args.json is not None:
         text = json.dumps(result_dict(runlog, result), indent=2, allow_nan=False)
         write_output_file(args.json, text + "\n", "--json")
+    # what could be read is above; a damaged or altered log is still a fault (exit 1)
+    if runlog.corrupt:
+        lost = f"{runlog.lost_steps:,} steps lost" if runlog.lost_steps else "no step lost"
+        raise RunError(
+            f"{args.log}: the log is corrupt: {len(runlog.corrupt)} damaged part(s), {lost}; "
+            f"the summary above is of the {runlog.steps:,} steps that could be read"
+        )
+    if diffs:
+        raise RunError(
+            f"{args.log}: summary.json, the summary the run attached, disagrees with the "
+            f"one recomputed from its steps in {len(diffs)} value(s) (the first: {diffs[0]}); "
+            "the attachment was altered, or the steps were"
+        )
     return 0

@@ -79,6 +79,13 @@ class RunLog:
         The run's error message from its metadata, or ``""``.
     note : str
         Why the file counts as truncated (empty when it is not).
+    corrupt : tuple of str
+        The chunks that could not be decoded (a failed CRC, damaged compressed data),
+        one description each; the chunks after them were read all the same (through
+        the MCAP index when the damage broke the record stream).
+    lost_steps : int
+        Steps missing because of those chunks (counted against the file's statistics
+        when it has them, else against the step grid between the first and last step).
     """
 
     path: pathlib.Path
@@ -94,6 +101,8 @@ class RunLog:
     status: str
     error: str = ""
     note: str = ""
+    corrupt: tuple[str, ...] = ()
+    lost_steps: int = 0
 
     @property
     def steps(self) -> int:
@@ -180,6 +189,7 @@ def read_log(path: str | pathlib.Path) -> RunLog:
     attachments: dict[str, bytes] = {}
     footer = False
     note = ""
+    corrupt: list[str] = []
 
     def take(rec) -> None:
         if isinstance(rec, Message):
@@ -194,8 +204,8 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         records = reader.records
         try:
             for rec in records:
-                if isinstance(rec, Chunk):
-                    _chunk_messages(rec, path, topics, bodies, times)
+                if isinstance(rec, Chunk):  # a damaged one is skipped, the rest read on
+                    _take_chunk(rec, path, topics, bodies, times, corrupt)
                 elif isinstance(rec, Message | Channel):
                     take(rec)
                 elif isinstance(rec, Metadata):
@@ -231,6 +241,16 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         fh.close()
     if not footer and not note:  # pragma: no cover - the reader stops at a footer or an error
         note = _NO_FOOTER
+    expected = None
+    if note or corrupt:  # a file damaged in the middle may still have its index at the end
+        indexed = _read_by_index(path)
+        if indexed is not None:
+            topics, bodies, times, metadata, attachments, corrupt, expected = indexed
+            if note:  # the index got past where the record stream broke off
+                corrupt.insert(
+                    0, "a damaged record breaks its record stream off; read on by its index"
+                )
+            note = ""
     truncated = bool(note)
 
     by_topic = {topic: cid for cid, topic in topics.items()}
@@ -269,6 +289,9 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         key=lambda tp: by_topic[tp],  # channel order = scenario order
     )
     per_step += target_topics
+    lost = 0
+    if corrupt:  # steps are missing in the middle: keep those every per-step topic has
+        lost = _align_by_time(by_topic, bodies, times, per_step, expected)
     n = min(len(bodies.get(by_topic[tp], [])) for tp in per_step)
     if n == 0:
         raise InputError(
@@ -314,6 +337,8 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         status=status,
         error=run.get("error", ""),
         note=note,
+        corrupt=tuple(corrupt),
+        lost_steps=lost,
     )
 
 
@@ -385,6 +410,108 @@ def _chunk_messages(
             rec = Channel.read(ReadDataStream(BytesIO(data[i : i + length])))
             topics[rec.id] = rec.topic
         i += length
+
+
+def _take_chunk(chunk, path, topics, bodies, times, corrupt: list[str]) -> None:
+    """Collect a chunk's messages, or none of them: a chunk that cannot be decoded is
+    noted in ``corrupt`` and whatever it had added is taken back."""
+    sizes = {cid: len(b) for cid, b in bodies.items()}
+    try:
+        _chunk_messages(chunk, path, topics, bodies, times)
+    except InputError:
+        raise
+    except (_CorruptChunk, *_truncation_errors(), ValueError, struct.error) as exc:
+        for cid in list(bodies):
+            keep = sizes.get(cid, 0)
+            del bodies[cid][keep:], times[cid][keep:]
+        t0, t1 = chunk.message_start_time / 1e9, chunk.message_end_time / 1e9
+        why = str(exc) if isinstance(exc, _CorruptChunk) else f"{type(exc).__name__}: {exc}"
+        corrupt.append(f"the chunk of t = {t0:g} to {t1:g} s is corrupt ({why})")
+
+
+def _read_by_index(path: pathlib.Path):
+    """Every chunk, attachment and metadata record read through the file's summary
+    section (its index), each on its own: how a file damaged in the middle is read past
+    the damage. None when the file has no readable summary (a killed run's log)."""
+    from io import BytesIO
+
+    from mcap.data_stream import ReadDataStream
+    from mcap.reader import SeekingReader
+    from mcap.records import Attachment, Chunk, Metadata
+
+    def record(fh, offset: int, length: int, cls):
+        fh.seek(offset)
+        data = fh.read(length)
+        if len(data) != length or length < 9:
+            raise _CorruptChunk("the record is cut short")
+        return cls.read(ReadDataStream(BytesIO(data[9:])))  # past opcode and length
+
+    try:
+        with open(path, "rb") as fh:
+            try:
+                summary = SeekingReader(fh, record_size_limit=2**31).get_summary()
+            except Exception:  # no footer, a damaged summary: nothing to index from
+                return None
+            if summary is None or not summary.chunk_indexes:
+                return None
+            topics = {cid: ch.topic for cid, ch in summary.channels.items()}
+            bodies: dict[int, list[bytes]] = {}
+            times: dict[int, list[int]] = {}
+            corrupt: list[str] = []
+            for ci in sorted(summary.chunk_indexes, key=lambda c: c.chunk_start_offset):
+                try:
+                    chunk = record(fh, ci.chunk_start_offset, ci.chunk_length, Chunk)
+                except Exception as exc:
+                    t0, t1 = ci.message_start_time / 1e9, ci.message_end_time / 1e9
+                    corrupt.append(f"the chunk of t = {t0:g} to {t1:g} s is unreadable ({exc})")
+                    continue
+                _take_chunk(chunk, path, topics, bodies, times, corrupt)
+            attachments: dict[str, bytes] = {}
+            for ai in summary.attachment_indexes:
+                try:
+                    att = record(fh, ai.offset, ai.length, Attachment)
+                except Exception:
+                    corrupt.append(f"the attachment {ai.name} is unreadable")
+                    continue
+                attachments[att.name] = att.data
+            metadata: dict[str, dict[str, str]] = {}
+            for mi in summary.metadata_indexes:
+                try:
+                    meta = record(fh, mi.offset, mi.length, Metadata)
+                except Exception:
+                    corrupt.append(f"the metadata record {mi.name} is unreadable")
+                    continue
+                metadata[meta.name] = dict(meta.metadata)
+            stats = summary.statistics
+            counts = dict(stats.channel_message_counts) if stats is not None else {}
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read log file ({exc.strerror or exc})") from None
+    own = [cid for cid, tp in topics.items() if tp == OWN_TOPIC]
+    expected = counts.get(own[0]) if own else None
+    return topics, bodies, times, metadata, attachments, corrupt, expected
+
+
+def _align_by_time(by_topic, bodies, times, per_step, expected: int | None) -> int:
+    """Keep, in every per-step topic, the steps all of them have (a lost chunk may cut
+    the topics at different steps); return how many steps are lost."""
+    kept = None
+    for tp in per_step:
+        t = np.asarray(times.get(by_topic[tp], []), dtype=np.int64)
+        kept = t if kept is None else np.intersect1d(kept, t)
+    kept = np.unique(kept) if kept is not None else np.zeros(0, np.int64)
+    for tp in per_step:
+        cid = by_topic[tp]
+        t = np.asarray(times.get(cid, []), dtype=np.int64)
+        _, first = np.unique(t, return_index=True)  # one message per step
+        keep = first[np.isin(t[first], kept)]
+        bodies[cid] = [bodies[cid][i] for i in keep.tolist()]
+        times[cid] = t[keep].tolist()
+    if expected is not None:
+        return max(int(expected) - len(kept), 0)
+    if len(kept) < 2:
+        return 0
+    h = int(np.median(np.diff(kept)))
+    return max(round((int(kept[-1]) - int(kept[0])) / h) + 1 - len(kept), 0) if h else 0
 
 
 def _stream_reader(fh):
