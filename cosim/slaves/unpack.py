@@ -4,7 +4,8 @@ An FMU is a zip file, and every zip is input: :func:`check_archive` refuses, bef
 fmpy reads a byte of it, an archive whose entries have absolute paths, drive letters,
 backslashes or ``..`` components, are symbolic links, number more than ``MAX_ENTRIES``
 or unpack to more than ``MAX_UNPACKED_BYTES`` (an FMU of 2.7 MB can hold 1.9 GB of
-zeros); :func:`binary_problem` says when it has no binary for this platform.
+zeros), or whose modelDescription.xml is over ``MAX_XML_BYTES``; :func:`binary_problem`
+says when it has no binary for this platform.
 :func:`extract_fmu` unpacks it (counting the bytes as they come, whatever the headers
 claim) into a folder of its own under :func:`extraction_root` named after this
 process, removed by :func:`remove_extraction` when the instance is freed, on any
@@ -32,6 +33,7 @@ __all__ = [
     "EXTRACT_PREFIX",
     "MAX_ENTRIES",
     "MAX_UNPACKED_BYTES",
+    "MAX_XML_BYTES",
     "binary_path",
     "binary_problem",
     "check_archive",
@@ -47,6 +49,8 @@ __all__ = [
 MAX_UNPACKED_BYTES = 1 << 30
 #: Most entries an FMU archive may have.
 MAX_ENTRIES = 100_000
+#: Largest modelDescription.xml read (fmpy parses it whole, in memory).
+MAX_XML_BYTES = 64 << 20
 #: Extraction folders are ``<root>/<prefix><pid>-<random>``.
 EXTRACT_PREFIX = "fmu-"
 
@@ -101,6 +105,13 @@ def check_archive(path: pathlib.Path) -> None:
             raise InputError(
                 f"{path}: not a safe FMU: the zip entry {info.filename!r} {why}; an FMU's "
                 "entries are relative paths with forward slashes inside the archive"
+            )
+    for info in infos:
+        if info.filename == "modelDescription.xml" and info.file_size > MAX_XML_BYTES:
+            raise InputError(
+                f"{path}: not a usable FMU: its modelDescription.xml is "
+                f"{info.file_size / (1 << 20):,.0f} MiB, more than the limit of "
+                f"{MAX_XML_BYTES >> 20} MiB (fmpy reads it whole)"
             )
     total = sum(i.file_size for i in infos)
     if total > MAX_UNPACKED_BYTES:

@@ -197,3 +197,14 @@ def test_sigkill_leaves_a_folder_the_next_extraction_removes(tmp_path, root, pla
     finally:
         unpack.remove_extraction(folder)
     assert _left(root) == []
+
+
+def test_an_oversized_model_description_is_refused_before_fmpy_reads_it(tmp_path, monkeypatch):
+    import zipfile
+
+    monkeypatch.setattr(unpack, "MAX_XML_BYTES", 1000)
+    fmu = tmp_path / "xml.fmu"
+    with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("modelDescription.xml", "<" + " " * 5000 + "/>")
+    with pytest.raises(InputError, match=r"modelDescription\.xml is 0 MiB, more than the limit"):
+        unpack.check_archive(fmu)
