@@ -43,6 +43,7 @@ __all__ = [
     "MAX_LENGTH_M",
     "MAX_SPEED_MPS",
     "MAX_STEPS",
+    "MAX_SUBSTEPS",
     "MAX_TIME_S",
     "MIN_SEMI_AXIS_M",
     "DataLinkSpec",
@@ -81,6 +82,8 @@ MAX_SPEED_MPS = 1e6
 # about 31.7 years, far inside the log's uint64 nanoseconds (584 years) and where a
 # float still resolves a microsecond.
 MAX_TIME_S = 1e9
+# Most RK4 sub-steps one communication step may take (step_s / plant.max_substep_s).
+MAX_SUBSTEPS = 10_000
 
 # Numbers are strict: a boolean is not a number (YAML `true` would fly as 1) and a
 # quoted "2.0" is text, not a number. Integers are accepted where floats are.
@@ -90,6 +93,8 @@ Positive = Annotated[float, Field(gt=0, allow_inf_nan=False, strict=True)]
 NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False, strict=True)]
 Time = Annotated[float, Field(gt=0, le=MAX_TIME_S, allow_inf_nan=False, strict=True)]
 TimeOrZero = Annotated[float, Field(ge=0, le=MAX_TIME_S, allow_inf_nan=False, strict=True)]
+# An actuator lag: beyond 1000 s no aircraft, and the gain design overflows.
+Lag = Annotated[float, Field(gt=0, le=1000.0, allow_inf_nan=False, strict=True)]
 Flag = Annotated[bool, Field(strict=True)]
 
 
@@ -124,10 +129,10 @@ class PlantSpec(_Strict):
 class OwnshipSpec(_Strict):
     position_m: Vec3
     velocity_mps: Vec3
-    tau_phi_s: Positive = 0.5
-    tau_theta_s: Positive = 0.5
-    bank_limit_deg: Annotated[float, Field(gt=0, lt=85, strict=True)] = 60.0
-    pitch_limit_deg: Annotated[float, Field(gt=0, lt=90, strict=True)] = 45.0
+    tau_phi_s: Lag = 0.5
+    tau_theta_s: Lag = 0.5
+    bank_limit_deg: Annotated[float, Field(ge=0.1, lt=85, strict=True)] = 60.0
+    pitch_limit_deg: Annotated[float, Field(ge=0.1, lt=90, strict=True)] = 45.0
     goal_m: Vec3 | None = None
     nominal_direction: Vec3 | None = None
 
@@ -209,7 +214,7 @@ class SimulationSpec(_Strict):
     step_s: Time = 0.01
     duration_s: Time
     start_s: TimeOrZero = 0.0
-    step_timeout_s: Time | None = None
+    step_timeout_s: Annotated[float, Field(ge=0.001, le=MAX_TIME_S, strict=True)] | None = None
 
     @model_validator(mode="after")
     def _end_in_range(self) -> SimulationSpec:
@@ -562,6 +567,13 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
     latency_steps = 0
     if dl.latency_s > 0:
         latency_steps = _whole(dl.latency_s, h, "datalink.latency_s", origin)
+    if h / spec.plant.max_substep_s > MAX_SUBSTEPS:
+        raise InputError(
+            f"{origin}: plant.max_substep_s = {spec.plant.max_substep_s:g} s is "
+            f"{h / spec.plant.max_substep_s:.3g} RK4 sub-steps per step of simulation.step_s = "
+            f"{h:g} s, more than the {MAX_SUBSTEPS:,} a step may have (accepted: at least "
+            f"{h / MAX_SUBSTEPS:.3g} s)"
+        )
     scenes_per_step = spec.log.scene_rate_hz * h
     if not scenes_per_step * MAX_STEPS >= 1.0:  # tiny rates underflow or overflow 1 / (r h)
         raise InputError(

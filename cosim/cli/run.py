@@ -74,8 +74,10 @@ def main(args: argparse.Namespace) -> int:
     check_output_file(args.json, "--json")
     if args.realtime is not None and not 0 < args.realtime < float("inf"):
         raise InputError(f"--realtime: factor must be > 0 and finite, got {args.realtime}")
-    if args.step_timeout is not None and not 0 < args.step_timeout <= 1e9:
-        raise InputError(f"--step-timeout: seconds must be > 0 and finite, got {args.step_timeout}")
+    if args.step_timeout is not None and not 0.001 <= args.step_timeout <= 1e9:
+        raise InputError(
+            f"--step-timeout: seconds must be from 0.001 (> 0) to 1e9, got {args.step_timeout}"
+        )
     result = run_scenario(
         args.scenario,
         log_dir=args.log_dir,

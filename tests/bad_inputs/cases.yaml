@@ -962,7 +962,7 @@
   expect:
   - step_timeout_zero.yaml
   - simulation.step_timeout_s (line 14)
-  - greater than 0
+  - greater than or equal to 0.001
 - id: step_timeout_flag_negative
   what: --step-timeout -1
   file: step_timeout_zero.yaml
