@@ -27,8 +27,9 @@ def register(sub: argparse._SubParsersAction) -> None:
             "message names the file and the key or variable); 130 interrupted by SIGINT or "
             "SIGTERM (the run stops at a step boundary and its log is marked interrupted; a "
             "second SIGINT during a doStep that does not return ends it at once, the log "
-            "finalised). A doStep longer than --step-timeout (or simulation.step_timeout_s) "
-            "is a fault (exit 1), even one that never returns."
+            "finalised; SIGINT or SIGTERM before the run starts: 130 or 143). A doStep "
+            "longer than --step-timeout (or simulation.step_timeout_s) is a fault (exit 1), "
+            "even one that never returns; so are a full disk and FMU outputs beyond 1e12."
         ),
     )
     p.add_argument("scenario", type=pathlib.Path, help="scenario YAML file")
