@@ -53,6 +53,11 @@ def test_example_runs_and_writes_pngs(script, tmp_path):
 def test_example_writes_to_a_fresh_temp_folder_by_default(script, tmp_path):
     proc = _run(script, tmpdir=tmp_path)
     assert proc.returncode == 0, proc.stderr
-    folders = [p for p in tmp_path.iterdir() if p.is_dir() and p.name != "mplconfig"]
+    # uav-cosim-<uid>: where FMUs unpack (cosim/slaves/unpack.py), left empty after a run
+    unpack = [p for p in tmp_path.glob("uav-cosim-*") if p.is_dir()]
+    assert all(not any(p.iterdir()) for p in unpack), [list(p.iterdir()) for p in unpack]
+    folders = [
+        p for p in tmp_path.iterdir() if p.is_dir() and p.name != "mplconfig" and p not in unpack
+    ]
     assert len(folders) == 1, folders
     assert sorted(folders[0].glob("*.png"))
