@@ -33,6 +33,7 @@ from cosim.errors import RunError
 from cosim.observers import Observer, RunContext, StepRecord, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
 from cosim.slaves.base import OWN_ROLES, Plant
+from cosim.verify import make_verifier
 from guidance.envelope import constrain_flight_path
 
 __all__ = [
@@ -110,6 +111,8 @@ class Master:
         self.margin = margin
         self.observers = _with_recorder(list(observers or []))
         self.tracker = Tracker(gains, scn.bank_limit_rad, scn.pitch_limit_rad)
+        # guidance.verify: the plant-verified look-ahead (cosim/verify.py); None when off
+        self.verifier = make_verifier(scn, plant, self.tracker, margin)
         self.datalink = DataLink(scn)
         self.semi_axes = np.array([t.semi_axes for t in scn.targets]).reshape(-1, 3)
         self.interrupted = False
@@ -126,6 +129,8 @@ class Master:
             semi_axes=self.semi_axes,
             predicted_entry_s=predicted_entries(self.scn),
             provenance=dict(self.plant.provenance),
+            verify="off" if self.verifier is None else self.verifier.mode,
+            notes=() if self.verifier is None else self.verifier.notes,
         )
 
     def _nominal(self, k: int, p_own: np.ndarray) -> np.ndarray:
@@ -196,6 +201,7 @@ class Master:
         few = n_t <= 8
         clock = time.perf_counter_ns
         isfinite = math.isfinite
+        verifier = self.verifier
 
         own0, tg0 = plant.read()
         rec = StepRecord(
@@ -225,7 +231,7 @@ class Master:
                     f"(t = {t:.6f} s): {', '.join(bad) or 'target states'}"
                 )
             rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
-            rec.decision = None
+            rec.decision = rec.verify = None
             rec.final = k == n
             c1 = clock()
             if n_t:
@@ -242,11 +248,17 @@ class Master:
                     rep = datalink.out if every else datalink.out[known]
                     args = (own[:3], speed, nominal, rep[:, :3], rep[:, 3:])
                     args += (axes if every else axes[known],)
+                    if verifier is not None:  # the margin the last verification chose
+                        margin = verifier.margin
                     common = dict(look_ahead_s=look_ahead, margin=margin, current=own[3:6] / speed)
                     dec = guidance.resolve(*args, mode=mode, seed=seed, **common)
                     if mode == "exact":  # fly only what the pitch limit lets it hold
                         dec = constrain_flight_path(
                             dec, *args, max_flight_path_rad=pitch_limit, **common
+                        )
+                    if verifier is not None:  # fly the plan ahead first (cosim/verify.py)
+                        dec, rec.verify = verifier.check(
+                            k, t, x, dec, args, common, datalink, self._held
                         )
                     direction = dec.direction
                 else:

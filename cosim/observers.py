@@ -53,6 +53,7 @@ class StepRecord:
     direction: np.ndarray = field(default_factory=lambda: np.zeros(3))
     decision: guidance.Decision | None = None  # set on steps where guidance ran
     cause: str = ""  # why the command may have changed (set with decision, master._cause)
+    verify: object | None = None  # cosim.verify.VerifyReport on steps that verified a plan
     timing_ns: np.ndarray = field(default_factory=lambda: np.zeros(len(PHASES), np.int64))
     late_us: float = 0.0  # with --realtime: how far the step ended behind the wall clock
     final: bool = False
@@ -69,6 +70,8 @@ class RunContext:
     semi_axes: np.ndarray  # (N, 3) true semi-axes
     predicted_entry_s: np.ndarray  # (N,) along the unmodified straight path, nan if none
     provenance: dict[str, str]
+    verify: str = "off"  # the look-ahead flown: plant | model | off (cosim.verify)
+    notes: tuple[str, ...] = ()  # what the run chose differently from the scenario, and why
 
 
 class Observer(Protocol):
@@ -100,6 +103,7 @@ class GuidanceEvent:
     direction: np.ndarray  # (3,) desired unit direction from this step on
     known: np.ndarray  # (N,) bool: targets guidance knew at this step
     cause: str = ""  # why the command may have changed (master._cause)
+    verify: object | None = None  # cosim.verify.VerifyReport when the plan was verified
 
 
 class Trace:
@@ -158,7 +162,13 @@ class TraceRecorder:
         if rec.decision is not None or rec.k == 0:
             tr.guidance.append(
                 GuidanceEvent(
-                    rec.k, rec.t, rec.decision, rec.direction, rec.known.copy(), rec.cause
+                    rec.k,
+                    rec.t,
+                    rec.decision,
+                    rec.direction,
+                    rec.known.copy(),
+                    rec.cause,
+                    rec.verify,
                 )
             )
         tr.n = i + 1

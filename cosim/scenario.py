@@ -180,8 +180,9 @@ class GuidanceSpec(_Strict):
     look_ahead_s: Positive = 120.0
     margin: Annotated[float, Field(ge=1.0, le=10.0)] | Literal["auto"] = 1.05
     range_m: Positive | None = None
+    verify: Literal["plant", "model", "off"] = "off"
 
-    @field_validator("mode", mode="before")
+    @field_validator("mode", "verify", mode="before")
     @classmethod
     def _yaml_off(cls, value: Any) -> Any:
         # YAML 1.1 reads a bare `off` as false; it means the mode "off" here.
@@ -268,6 +269,7 @@ class Scenario:
     look_ahead_s: float
     margin: float | str
     range_m: float | None
+    verify: str  # plant | model | off: the plant-verified look-ahead (cosim.verify)
     # tracker
     gains_path: str | None
     # data link
@@ -685,6 +687,7 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         look_ahead_s=gd.look_ahead_s,
         margin=gd.margin,
         range_m=gd.range_m,
+        verify=gd.verify,
         gains_path=spec.tracker.gains,
         datalink_rate_hz=dl.rate_hz,
         datalink_latency_s=dl.latency_s,

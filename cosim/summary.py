@@ -273,6 +273,9 @@ class SummaryObserver:
             log=self.log_path,
             error=error,
         )
+        if ctx.notes:  # e.g. the look-ahead flown on the model, not the plant (cosim.verify)
+            warnings = self.result.warnings + tuple(ctx.notes)
+            self.result = dataclasses.replace(self.result, warnings=warnings)
 
 
 def format_table(res: RunResult) -> str:

@@ -204,13 +204,24 @@ class Tracker:
         self._q = [0.0] * self._d
         self.reset()
 
-    def reset(self) -> None:
-        """Forget integrators, stored commands and the reference history."""
-        self._psi_int = 0.0
-        self._g_int = 0.0
-        for j in range(self._d):
-            self._p[j] = 0.0
-            self._q[j] = 0.0
+    @property
+    def shape_reference(self) -> bool:
+        """Whether references pass through the reference model (module notes). Set it
+        False to track the raw reference (zero feed-forward: the loops alone, as fast as
+        the limits let them); set it True again and the model restarts from the
+        aircraft's own heading and flight-path angle at the next command."""
+        return self._shape
+
+    @shape_reference.setter
+    def shape_reference(self, on: bool) -> None:
+        on = bool(on)
+        if on and not self._shape:
+            self.restart_reference()
+        self._shape = on
+
+    def restart_reference(self) -> None:
+        """Forget the reference history only (not integrators or stored commands): the
+        reference model starts again from the aircraft's state at the next command."""
         self._started = False
         self._psi_f = 0.0
         self._gamma_f = 0.0
@@ -221,6 +232,80 @@ class Tracker:
         self._psi_d = self._gamma_d = 0.0  # the last changes (0 after a pause), rad
         self._psi_w = self._gamma_w = 0.0  # their low-passed estimates w_hat, rad/s
         self._n_since = 0
+
+    def reset(self) -> None:
+        """Forget integrators, stored commands and the reference history."""
+        self._psi_int = 0.0
+        self._g_int = 0.0
+        for j in range(self._d):
+            self._p[j] = 0.0
+            self._q[j] = 0.0
+        self.restart_reference()
+
+    def snapshot(self) -> tuple:
+        """The tracker's whole state as plain values (integrators, stored commands, the
+        reference model and its rate estimate): `restore` it into this tracker or into
+        another with the same gains and limits, and the commands that follow are the
+        same, bit for bit. Cheap (one tuple); what a fly-ahead copies (cosim.verify)."""
+        return (
+            self._psi_int,
+            self._g_int,
+            tuple(self._p),
+            tuple(self._q),
+            self._started,
+            self._psi_f,
+            self._gamma_f,
+            self._psi_rate,
+            self._gamma_rate,
+            self._psi_last,
+            self._gamma_last,
+            self._psi_raw,
+            self._gamma_raw,
+            self._psi_d,
+            self._gamma_d,
+            self._psi_w,
+            self._gamma_w,
+            self._n_since,
+            self._shape,
+        )
+
+    def restore(self, state: tuple) -> None:
+        """Set the state `snapshot` returned (of a tracker with the same gains)."""
+        (
+            self._psi_int,
+            self._g_int,
+            p,
+            q,
+            self._started,
+            self._psi_f,
+            self._gamma_f,
+            self._psi_rate,
+            self._gamma_rate,
+            self._psi_last,
+            self._gamma_last,
+            self._psi_raw,
+            self._gamma_raw,
+            self._psi_d,
+            self._gamma_d,
+            self._psi_w,
+            self._gamma_w,
+            self._n_since,
+            self._shape,
+        ) = state
+        if len(p) != self._d or len(q) != self._d:
+            raise ValueError(
+                f"the state has {len(p)} stored commands, this tracker's gains {self._d}"
+            )
+        self._p[:] = p
+        self._q[:] = q
+
+    def copy(self) -> Tracker:
+        """A new tracker with the same gains, limits, options and state."""
+        other = Tracker.__new__(Tracker)
+        for name in Tracker.__slots__:
+            value = getattr(self, name)
+            setattr(other, name, list(value) if isinstance(value, list) else value)
+        return other
 
     def command(
         self, direction, psi: float, theta: float, phi: float, V_H: float

@@ -52,6 +52,7 @@ from cosim.log.layouts import (
     CdrLayout,
 )
 from cosim.observers import PHASES, GuidanceEvent, RunContext, Trace
+from cosim.verify import VERIFY_SCHEMA, VERIFY_TOPIC, verify_message
 
 __all__ = ["McapObserver", "new_log_path", "versions"]
 
@@ -122,6 +123,9 @@ class McapObserver:
         self.ch_tg = [channel(TARGET_PREFIX + name, TARGET) for name in self.names]
         self.ch_gd = foxglove.Channel(GUIDANCE_TOPIC, schema=GUIDANCE_SCHEMA, context=ctx_).base
         self.ch_scene = SceneUpdateChannel(SCENE_TOPIC, context=ctx_)
+        self.ch_vf = None  # /guidance/verify: only when the look-ahead is on (cosim.verify)
+        if ctx.verify != "off":
+            self.ch_vf = foxglove.Channel(VERIFY_TOPIC, schema=VERIFY_SCHEMA, context=ctx_).base
 
         self.trail: list = []  # foxglove Point3 of the current trail segment
         self.trail_id = 0
@@ -135,6 +139,8 @@ class McapObserver:
             "seed": str(scn.seed),
             "started_utc": _dt.datetime.now(_dt.UTC).isoformat(),
             "margin": repr(ctx.margin),
+            "verify": ctx.verify,
+            **({"notes": " | ".join(ctx.notes)} if ctx.notes else {}),
             **{f"plant.{k}": v for k, v in ctx.provenance.items()},
             **{f"version.{k}": v for k, v in versions().items()},
         }
@@ -216,6 +222,8 @@ class McapObserver:
             "reason": "" if dec is None else dec.reason,
         }
         self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
+        if ev.verify is not None and self.ch_vf is not None:
+            self.ch_vf.log(verify_message(ev.verify, names), _ns(ev.t))
 
     def _drain(self, trace: Trace) -> None:
         m = trace.n

@@ -94,6 +94,10 @@ class Plant(Protocol):
     def do_step(self, t: float, h: float) -> None: ...
     def terminate(self) -> None: ...
 
+    # Optional (the plant-verified look-ahead, cosim.verify): a plant whose
+    # ``can_save_state`` is true has ``save_state()`` (every slave's state into one slot)
+    # and ``restore_state()`` (back to it, as often as needed).
+
 
 def builtin_parameters(scn: Scenario) -> dict[str, float | bool]:
     """Parameters of the built-in plant FMU for a scenario (SI)."""
@@ -154,6 +158,17 @@ class SlavePlant:
 
     def do_step(self, t: float, h: float) -> None:
         self.slave.do_step(t, h)
+
+    @property
+    def can_save_state(self) -> bool:
+        """Whether the slave can save and restore its state (cosim.verify)."""
+        return bool(getattr(self.slave, "can_save_state", False))
+
+    def save_state(self) -> None:
+        self.slave.save_state()
+
+    def restore_state(self) -> None:
+        self.slave.restore_state()
 
     def terminate(self) -> None:
         self.slave.terminate()

@@ -1,7 +1,10 @@
 """The FMU slave: an FMI 2.0 or 3.0 co-simulation FMU driven through fmpy.
 
 Value references are resolved once; the per-step calls go straight to the FMU's C
-functions.
+functions. An FMU that declares ``canGetAndSetFMUstate`` (FMI 2.0) or
+``canGetAndSetFMUState`` (FMI 3.0) can save its state into one slot and go back to it
+(`FMUSlave.save_state`, `FMUSlave.restore_state`): the plant-verified look-ahead
+(cosim.verify) flies ahead on the FMU itself and then restores it.
 """
 
 from __future__ import annotations
@@ -54,6 +57,9 @@ class FMUSlave:
             raise InputError(f"{self.path}: FMI version {md.fmiVersion} is not supported (2 or 3)")
         self.guid = md.guid
         self.variables = {v.name: v for v in md.modelVariables}
+        #: the FMU declares that it can save and restore its state (fmi2GetFMUstate ...)
+        self.can_save_state = bool(getattr(md.coSimulation, "canGetAndSetFMUstate", False))
+        self._state: ctypes.c_void_p | None = None  # the one saved FMU state
         self.messages: list[str] = []
         self._unzipdir: str | None = None
         self._fmu = None
@@ -140,6 +146,7 @@ class FMUSlave:
             self._c_do_step = f["fmi2DoStep"]
             self._c_get = f["fmi2GetReal"]
             self._c_set = f["fmi2SetReal"]
+            names = ("fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate")
         else:
             from fmpy.fmi3 import FMU3Slave
 
@@ -153,10 +160,13 @@ class FMUSlave:
             self._c_do_step = f["fmi3DoStep"]
             self._c_get = f["fmi3GetFloat64"]
             self._c_set = f["fmi3SetFloat64"]
+            names = ("fmi3GetFMUState", "fmi3SetFMUState", "fmi3FreeFMUState")
             self._ev = ctypes.c_bool()
             self._term = ctypes.c_bool()
             self._early = ctypes.c_bool()
             self._last = ctypes.c_double()
+        # state functions: looked up only when the FMU says it has them
+        self._c_state = tuple(f.get(n) for n in names) if self.can_save_state else ()
         self._fmu = fmu
         self._comp = fmu.component
         self._instantiated = True
@@ -258,12 +268,48 @@ class FMUSlave:
                 f"doStep at t = {t:.6f} s returned {_STATUS.get(status, status)}", status
             )
 
+    # -- saving and restoring the state -------------------------------------------------
+
+    def save_state(self) -> None:
+        """Save the FMU's current state in this slave's slot (fmi2GetFMUstate /
+        fmi3GetFMUState), replacing the one saved before. RunError if the FMU cannot."""
+        if not self._c_state or None in self._c_state:
+            raise RunError(
+                f"FMU '{self.name}' ({self.path.name}) cannot save its state "
+                "(canGetAndSetFMUstate is not true)"
+            )
+        get, _, free = self._c_state
+        if self._state is not None:  # freed, not passed back: not every FMU reuses it
+            free(self._comp, ctypes.byref(self._state))
+            self._state = None
+        state = ctypes.c_void_p()
+        status = get(self._comp, ctypes.byref(state))
+        if status > 1:
+            raise self._fail(f"get FMU state returned {_STATUS.get(status, status)}", status)
+        self._state = state
+
+    def restore_state(self) -> None:
+        """Go back to the state `save_state` saved (fmi2SetFMUstate / fmi3SetFMUState);
+        the state stays saved, so it can be restored again."""
+        if self._state is None:
+            raise RunError(f"FMU '{self.name}' ({self.path.name}): no saved state to restore")
+        status = self._c_state[1](self._comp, self._state)
+        if status > 1:
+            raise self._fail(f"set FMU state returned {_STATUS.get(status, status)}", status)
+
     def terminate(self) -> None:
         """Terminate, free the instance and remove the extracted files."""
         if self._fatal:  # after Fatal, no call at all (pythonfmu FMUs crash the process)
             self._fmu = None
             self._fatal = False
+            self._state = None
         if self._fmu is not None:
+            if self._state is not None:
+                try:
+                    self._c_state[2](self._comp, ctypes.byref(self._state))
+                except Exception:
+                    pass
+                self._state = None
             try:
                 if self._initialised:
                     self._fmu.terminate()

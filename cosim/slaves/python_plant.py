@@ -18,7 +18,9 @@ class PythonPlantSlave:
     """The built-in plant's equations in Python, behind the same interface as FMUSlave.
 
     Used by tests of the master so they need no C compiler; RK4 with the same sub-step
-    rule as the C model (n = ceil(h / max_substep) equal sub-steps).
+    rule as the C model (n = ceil(h / max_substep) equal sub-steps). It can save and
+    restore its state like an FMU (``can_save_state``; a test sets it False to play an
+    FMU that cannot).
     """
 
     def __init__(self, name: str = "plant") -> None:
@@ -26,6 +28,8 @@ class PythonPlantSlave:
         self.input_names: tuple[str, ...] = ()
         self.output_names: tuple[str, ...] = ()
         self.fail_at: float | None = None  # for fault-injection tests
+        self.can_save_state = True
+        self._saved: tuple | None = None
 
     def configure(self, inputs: Sequence[str], outputs: Sequence[str]) -> None:
         known = {"phi_com", "theta_com"}
@@ -136,8 +140,19 @@ class PythonPlantSlave:
         self.s = s
         self.t = t + h
 
+    def save_state(self) -> None:
+        if not self.can_save_state:
+            raise RunError(f"python plant '{self.name}' cannot save its state")
+        self._saved = (self.s.copy(), self.u.copy(), self.t)
+
+    def restore_state(self) -> None:
+        if self._saved is None:
+            raise RunError(f"python plant '{self.name}': no saved state to restore")
+        s, u, self.t = self._saved
+        self.s, self.u = s.copy(), u.copy()
+
     def terminate(self) -> None:
-        pass
+        self._saved = None
 
 
 def python_plant(scn: Scenario) -> SlavePlant:

@@ -246,6 +246,21 @@ class SystemPlant:
         for slave in self._slaves:
             slave.do_step(t, h)
 
+    @property
+    def can_save_state(self) -> bool:
+        """Whether every member can save and restore its state (cosim.verify)."""
+        return all(getattr(s, "can_save_state", False) for s in self._slaves)
+
+    def save_state(self) -> None:
+        """Save every member's state."""
+        for slave in self._slaves:
+            slave.save_state()
+
+    def restore_state(self) -> None:
+        """Restore every member's saved state."""
+        for slave in self._slaves:
+            slave.restore_state()
+
     def terminate(self) -> None:
         """Terminate every slave, even if one of them fails to."""
         errors = []

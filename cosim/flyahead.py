@@ -1,0 +1,332 @@
+"""Fly a guidance plan ahead: the engines (the plant itself, or its equations) and the loop.
+
+The plant-verified look-ahead (:mod:`cosim.verify`) asks "if guidance flies with this
+margin from now on, how close does the real UAV come to each target?". :func:`fly`
+answers it by running the master's loop ahead of time, with everything the real loop has
+except the observers:
+
+- the same tracker (a scratch copy, its state restored from the master's), the command
+  held over each step ``h``, guidance re-planning every ``guidance_every`` steps (the
+  direction held in between) with the same mode, margin, look-ahead, seed, pitch-limit
+  envelope and nominal (the goal included);
+- the targets as guidance predicts them from its reports, ``p + v (t_j - t)`` from what
+  it uses now (never the plant's own target states), both for its re-plans and for the
+  clearance;
+- the own UAV from an :class:`PlantEngine` (the plant itself: its state saved first and
+  restored after, FMI ``GetFMUstate`` / ``SetFMUstate``) or a :class:`ModelEngine` (the
+  project's own equations of the plant, docs/method.md section 2, seeded with the own
+  state: for FMUs that cannot save their state).
+
+It flies until guidance is clear again and every target that conflicted on the way
+(those of the first plan and of every re-plan) is past its closest approach (``B > 0`` in
+the metric scaled by the semi-axes), at least ``MIN_FLY_S``, and then ``TAIL_S`` longer;
+or until the horizon or the end of the run. Plain floats in the loop, no logging: it is the hot path
+(``benchmarks/verify.py``). Time is ``t0 + j h``, never summed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+import guidance
+from cosim.errors import RunError
+from cosim.scenario import Scenario
+from guidance.envelope import constrain_flight_path
+from guidance.tracker import Tracker
+
+__all__ = [
+    "BAIL_RHO",
+    "MIN_FLY_S",
+    "TAIL_S",
+    "Flight",
+    "FlightSetup",
+    "G",
+    "ModelEngine",
+    "PlantEngine",
+    "clearances",
+    "fly",
+    "plan",
+]
+
+G = 9.80665  # m/s^2, the built-in plant's gravity
+MIN_FLY_S = 3.0  # s: fly at least this long (the turn a new plan starts)
+TAIL_S = 2.0  # s: and this long after the last conflicting target is past its CPA
+BAIL_RHO = 0.95  # a bailing flight stops this deep inside a true region (normalised radius)
+_PHI_CLAMP = math.radians(85.0)  # the built-in plant's bank command clamp
+_TAU = 2.0 * math.pi
+
+
+def plan(mode: str, seed: int, pitch_limit: float, args: tuple, common: dict) -> guidance.Decision:
+    """Guidance's decision as the master takes it: ``resolve``, then in exact mode the
+    flight-path envelope. ``args`` and ``common`` are the master's arguments."""
+    dec = guidance.resolve(*args, mode=mode, seed=seed, **common)
+    if mode == "exact":
+        dec = constrain_flight_path(dec, *args, max_flight_path_rad=pitch_limit, **common)
+    return dec
+
+
+class PlantEngine:
+    """The plant itself: saved before a fly-ahead, restored after each try.
+
+    The plant's read buffers are overwritten while it flies ahead; `finish` restores the
+    state and reads it again, so the master's views of them hold the values of now.
+    """
+
+    kind = "plant"
+
+    def __init__(self, plant, scn: Scenario) -> None:
+        self.plant = plant
+        self.h = scn.step_s
+        self.t0 = scn.start_s
+
+    def begin(self, x: list[float]) -> None:
+        self.plant.save_state()
+        self._fresh = True
+
+    def rewind(self) -> None:
+        if not self._fresh:
+            self.plant.restore_state()
+        self._fresh = False
+
+    def step(self, j: int, phi_com: float, theta_com: float) -> list[float]:
+        plant = self.plant
+        plant.write(phi_com, theta_com)
+        plant.do_step(self.t0 + j * self.h, self.h)
+        own, _ = plant.read()
+        x = own.tolist()
+        if not math.isfinite(sum(x)):
+            raise RunError(
+                f"the plant returned non-finite outputs at t = {self.t0 + (j + 1) * self.h:.6f} s"
+            )
+        return x
+
+    def finish(self) -> None:
+        self.plant.restore_state()
+        self.plant.read()
+
+
+class ModelEngine:
+    """The built-in plant's equations in plain floats (docs/method.md section 2): constant
+    speed ``V``, coordinated turn, first-order bank and pitch lags, the bank command
+    clamped at 85 deg, RK4 in ``ceil(h / max_substep)`` equal sub-steps, as the C model.
+    Seeded with the own state ``x, y, z, psi, phi, theta`` as the plant reports it."""
+
+    kind = "model"
+
+    def __init__(self, scn: Scenario) -> None:
+        self.h = scn.step_s
+        self.t0 = scn.start_s
+        self.V = scn.speed
+        self.tau_phi = scn.tau_phi_s
+        self.tau_theta = scn.tau_theta_s
+        self.n = max(1, math.ceil(self.h / scn.max_substep_s - 1e-9))
+
+    def begin(self, x: list[float]) -> None:
+        self.seed = (x[0], x[1], x[2], x[6], x[8], x[7])
+
+    def rewind(self) -> None:
+        self.s = self.seed
+
+    def step(self, j: int, phi_com: float, theta_com: float) -> list[float]:
+        V, tp, tt = self.V, self.tau_phi, self.tau_theta
+        pc = max(-_PHI_CLAMP, min(_PHI_CLAMP, phi_com))
+        cos, sin, tan = math.cos, math.sin, math.tan
+        x, y, z, psi, phi, th = self.s
+        dt = self.h / self.n
+        h2 = 0.5 * dt
+        for _ in range(self.n):
+            vh = V * cos(th)
+            a = (vh * cos(psi), vh * sin(psi), V * sin(th), G * tan(phi) / vh)
+            a4, a5 = (pc - phi) / tp, (theta_com - th) / tt
+            ps, ph, t_ = psi + h2 * a[3], phi + h2 * a4, th + h2 * a5
+            vh = V * cos(t_)
+            b = (vh * cos(ps), vh * sin(ps), V * sin(t_), G * tan(ph) / vh)
+            b4, b5 = (pc - ph) / tp, (theta_com - t_) / tt
+            ps, ph, t_ = psi + h2 * b[3], phi + h2 * b4, th + h2 * b5
+            vh = V * cos(t_)
+            c = (vh * cos(ps), vh * sin(ps), V * sin(t_), G * tan(ph) / vh)
+            c4, c5 = (pc - ph) / tp, (theta_com - t_) / tt
+            ps, ph, t_ = psi + dt * c[3], phi + dt * c4, th + dt * c5
+            vh = V * cos(t_)
+            d = (vh * cos(ps), vh * sin(ps), V * sin(t_), G * tan(ph) / vh)
+            d4, d5 = (pc - ph) / tp, (theta_com - t_) / tt
+            w = dt / 6.0
+            x += w * (a[0] + 2.0 * b[0] + 2.0 * c[0] + d[0])
+            y += w * (a[1] + 2.0 * b[1] + 2.0 * c[1] + d[1])
+            z += w * (a[2] + 2.0 * b[2] + 2.0 * c[2] + d[2])
+            psi += w * (a[3] + 2.0 * b[3] + 2.0 * c[3] + d[3])
+            phi += w * (a4 + 2.0 * b4 + 2.0 * c4 + d4)
+            th += w * (a5 + 2.0 * b5 + 2.0 * c5 + d5)
+        self.s = (x, y, z, psi, phi, th)
+        vh = V * cos(th)
+        return [
+            x,
+            y,
+            z,
+            vh * cos(psi),
+            vh * sin(psi),
+            V * sin(th),
+            math.remainder(psi, _TAU),
+            th,
+            phi,
+            vh,
+        ]
+
+    def finish(self) -> None:
+        pass
+
+
+@dataclass
+class FlightSetup:
+    """What every try of one verification shares: the scenario's timing and guidance
+    settings, and the known targets as guidance predicts them (``P0 + V (t_j - t)``)."""
+
+    scn: Scenario
+    k: int  # the step of the decision
+    k_end: int  # the last step a fly-ahead may reach
+    P0: np.ndarray  # (n, 3) positions guidance uses at step k
+    VT: np.ndarray  # (n, 3) velocities
+    axes: np.ndarray  # (n, 3) true semi-axes of the known targets
+    held: np.ndarray | None  # the nominal the master holds after the goal (or None)
+    near: tuple[int, ...] = ()  # targets to fly past besides the conflicting ones
+
+
+@dataclass
+class Flight:
+    """One fly-ahead: the track (own state lists, steps k .. k + len - 1), guidance's
+    decision at each of its updates, and the targets that conflicted on the way."""
+
+    margin: float
+    track: list[list[float]]
+    decisions: dict[int, guidance.Decision] = field(default_factory=dict)
+    relevant: set[int] = field(default_factory=set)  # indices into the known targets
+    bailed: bool = False  # stopped early, deep inside a region (fly's ``bail``)
+
+
+def _nominal(scn: Scenario, x: list[float], held: np.ndarray | None):
+    """The master's nominal (cosim.master.Master._nominal) without its side effects;
+    returns ``(nominal, held)``."""
+    if scn.goal is None:
+        return scn.nominal_direction, held
+    if held is not None:
+        return held, held
+    d = scn.goal - np.array(x[:3])
+    norm = float(np.linalg.norm(d))
+    if norm <= scn.goal_capture_m:
+        v = np.array(x[3:6])
+        held = v / float(np.linalg.norm(v))
+        return held, held
+    return d / norm, held
+
+
+def _past(x: list[float], P: np.ndarray, VT: np.ndarray, axes: np.ndarray, idx) -> bool:
+    """Whether every target in ``idx`` is past its closest approach (B > 0, scaled)."""
+    for i in idx:
+        p, v, s = P[i].tolist(), VT[i].tolist(), axes[i].tolist()
+        b = sum((x[a] - p[a]) * (x[3 + a] - v[a]) / (s[a] * s[a]) for a in range(3))
+        if b <= 0.0:
+            return False
+    return True
+
+
+def fly(
+    engine,
+    tracker: Tracker,
+    setup: FlightSetup,
+    first: guidance.Decision,
+    x: list[float],
+    margin: float,
+    bail: bool = False,
+) -> Flight:
+    """Fly guidance's plan ahead from step ``setup.k`` (own state ``x``, decision ``first``
+    taken there at ``margin``); the tracker must hold the master's state of step k (and
+    the plan's reference shaping). With ``bail`` the flight stops at the first guidance
+    update found deeper than ``BAIL_RHO`` inside a true region (the try has failed)."""
+    scn = setup.scn
+    h, t0, k = scn.step_s, scn.start_s, setup.k
+    g_every = scn.guidance_every
+    mode, seed, pitch = scn.guidance_mode, scn.seed, scn.pitch_limit_rad
+    speed = scn.speed
+    P0, VT, axes = setup.P0, setup.VT, setup.axes
+    t_k = t0 + k * h
+    look = scn.look_ahead_s
+    held = setup.held
+    min_steps = math.ceil(MIN_FLY_S / h - 1e-9)
+    tail = math.ceil(TAIL_S / h - 1e-9)
+    fl = Flight(margin, [x])
+    fl.decisions[k] = first
+    fl.relevant.update(first.conflicting, first.inside, first.active, setup.near)
+    command, step = tracker.command, engine.step
+    d = first.direction.tolist()
+    end = setup.k_end
+    stopping = False
+    track = fl.track
+    for j in range(k, setup.k_end):
+        if j >= end:
+            break
+        if j > k and (j - k) % g_every == 0:
+            P = P0 + VT * ((t0 + j * h) - t_k)
+            nominal, held = _nominal(scn, x, held)
+            v = np.array(x[3:6])
+            args = (np.array(x[:3]), speed, nominal, P, VT, axes)
+            common = {"look_ahead_s": look, "margin": margin, "current": v / speed}
+            dec = plan(mode, seed, pitch, args, common)
+            fl.decisions[j] = dec
+            fl.relevant.update(dec.conflicting, dec.inside)
+            d = dec.direction.tolist()
+            if bail:
+                q = (np.array(x[:3]) - P) / axes
+                if float(np.min(np.einsum("ij,ij->i", q, q))) < BAIL_RHO * BAIL_RHO:
+                    fl.bailed = True
+                    break
+            if (
+                not stopping
+                and j - k >= min_steps
+                and dec.status == "clear"
+                and _past(x, P, VT, axes, fl.relevant)
+            ):
+                stopping = True
+                end = min(end, j + tail)
+        phi_com, theta_com = command(d, x[6], x[7], x[8], x[9])
+        x = step(j, phi_com, theta_com)
+        track.append(x)
+    return fl
+
+
+def clearances(fl: Flight, setup: FlightSetup) -> list[tuple[float, int]]:
+    """Per known target: the smallest true miss distance of the flown track from the
+    target as guidance predicts it (m, negative inside) and the step where it occurs.
+
+    The closest sample in the metric scaled by the semi-axes is found for all of them at
+    once; the Euclidean distance is then taken there and followed downhill to its
+    smallest sample (a step apart, a few metres: far below what the guard resolves).
+    """
+    scn = setup.scn
+    X = np.array(fl.track)[:, :3]  # (K, 3)
+    K = len(X)
+    h, t0 = scn.step_s, scn.start_s
+    dt = (t0 + (setup.k + np.arange(K)) * h) - (t0 + setup.k * h)  # as fly's t_j - t_k
+    C = setup.P0[None, :, :] + setup.VT[None, :, :] * dt[:, None, None]  # (K, n, 3)
+    q = (X[:, None, :] - C) / setup.axes[None]
+    rho2 = np.einsum("kni,kni->kn", q, q)
+    out = []
+    for i in range(len(setup.P0)):
+        j = int(np.argmin(rho2[:, i]))
+
+        def dist(j, i=i):
+            return float(guidance.miss_distance(X[j], C[j, i], setup.axes[i]))
+
+        best = dist(j)
+        for sign in (-1, 1):
+            jj = j + sign
+            while 0 <= jj < K:
+                dj = dist(jj)
+                if dj >= best:
+                    break
+                best, j = dj, jj
+                jj += sign
+        out.append((best, setup.k + j))
+    return out

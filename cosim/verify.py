@@ -1,0 +1,484 @@
+"""Plant-verified look-ahead (``guidance.verify``): fly guidance's plan ahead before flying it.
+
+Guidance plans on a lag-free straight-line model; the real UAV lags (``tau_phi``,
+``tau_theta``), reacts late (the step, the guidance period, the link) and cuts into the
+region while it turns. ``margin: auto`` (:mod:`cosim.margins`) covers that with a rule
+fitted to sweeps. Verification instead asks the plant: at a guidance decision that
+changes the plan, the master flies the plan ahead (:func:`cosim.flyahead.fly`: the same
+tracker state, command timing and re-planning, the targets as guidance predicts them
+from its reports), measures how close the flown track comes to each target's true
+region, and if it comes closer than ``GUARD_M`` raises the margin for this decision and
+tries again, at most ``MAX_TRIES`` times.
+
+Modes
+-----
+``plant``  the plant itself flies ahead: its state is saved (``fmi2GetFMUstate`` /
+           ``fmi3GetFMUState``, every FMU of a multi-FMU system) and restored after each
+           try, so the main run goes on exactly where it was.
+``model``  the project's own equations of the plant (docs/method.md section 2), seeded
+           with the own state: for FMUs that cannot save their state
+           (``canGetAndSetFMUstate`` false, as many exported FMUs). ``plant`` falls back
+           to it, with a note in the run's warnings and provenance.
+``off``    (default) no verification: every result as before.
+
+When
+----
+A verified plan comes with its prediction: guidance's decision at each update of the
+fly-ahead. A later update is verified again only if it departs from that prediction
+(another status, other conflicting or grazed targets, or a direction more than
+``TURN_DEG`` away), if the set of known targets changed, or after the prediction ends.
+In plant mode with constant-velocity targets the prediction is the run itself (to
+rounding), so a plan is verified once and then only when something new happens. A
+"clear" decision with no target near its straight path needs no fly-ahead (and puts the
+margin back to the scenario's).
+
+Margin search
+-------------
+Try 0 is the scenario's margin (guidance's own decision, unchanged when it clears: a run
+whose predictions were never needed is the run without verification). A try that comes
+closer than ``GUARD_M`` to a true region raises the margin by ``GAIN`` times the
+deficit over the region's radius there, at least ``MIN_STEP``; the first try that clears
+is flown, else the one that came closest to clearing. Its margin holds for the re-plans
+until the next verification. Each verification is logged on ``/guidance/verify``
+(:data:`VERIFY_SCHEMA`): why, every try's margin and predicted clearance, and the chosen
+track as a polyline.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+import guidance
+from cosim.errors import RunError
+from cosim.flyahead import FlightSetup, ModelEngine, PlantEngine, clearances, fly, plan
+from cosim.margins import MAX_MARGIN
+from cosim.scenario import Scenario
+from guidance.resolution import angle_between
+from guidance.tracker import Tracker
+
+__all__ = [
+    "AIM_M",
+    "GAIN",
+    "GUARD_M",
+    "HORIZON_S",
+    "MAX_TRIES",
+    "MIN_STEP",
+    "NEAR_RHO",
+    "POLYLINE_S",
+    "SHAPED_DEFICIT_M",
+    "TURN_DEG",
+    "VERIFY_MODES",
+    "VERIFY_SCHEMA",
+    "VERIFY_TOPIC",
+    "Try",
+    "Verifier",
+    "VerifyReport",
+    "make_verifier",
+    "plant_verify_mode",
+    "verify_message",
+]
+
+VERIFY_MODES = ("plant", "model", "off")
+VERIFY_TOPIC = "/guidance/verify"
+GUARD_M = 2.0  # m: the flown track must stay this far outside every true region
+AIM_M = 3.0  # m: the clearance a raised margin aims at (above the guard: a raise falls short)
+MAX_TRIES = 4  # fly-aheads per verification at most
+GAIN = 1.5  # margin raise per unit shortfall / region radius
+MIN_STEP = 0.01  # smallest margin raise between tries
+SHAPED_DEFICIT_M = 6.0  # m: a shortfall up to this is met by a larger margin with the
+# shaped reference (a slow slide); a larger one (a late turn) by tracking the raw reference
+TURN_DEG = 1.0  # a decision this far off the prediction is verified again
+HORIZON_S = 60.0  # s: the longest fly-ahead (also bounded by the look-ahead and the run)
+NEAR_RHO = 1.5  # a clear plan is flown ahead when a closing target's straight-line CPA
+# is within this many semi-axes (times the margin)
+POLYLINE_S = 0.5  # s between logged points of the chosen track
+
+
+def plant_verify_mode(plant) -> str:
+    """The verification a plant supports: ``plant`` if it can save and restore its state
+    (every FMU of it), else ``model``."""
+    return "plant" if getattr(plant, "can_save_state", False) else "model"
+
+
+def make_verifier(scn: Scenario, plant, tracker: Tracker, margin: float) -> Verifier | None:
+    """The verifier a scenario asks for (None with ``guidance.verify: off`` or guidance off)."""
+    if scn.verify == "off" or scn.guidance_mode == "off":
+        return None
+    mode, notes = scn.verify, ()
+    if mode == "plant" and plant_verify_mode(plant) != "plant":
+        mode = "model"
+        notes = (
+            "guidance.verify: plant, but the plant cannot save and restore its state "
+            "(the FMU's canGetAndSetFMUstate is false): the plan is flown ahead on the "
+            "plant's equations instead (verify: model)",
+        )
+    return Verifier(scn, plant, tracker, margin, mode, notes)
+
+
+@dataclass(frozen=True)
+class Try:
+    """One fly-ahead of a verification."""
+
+    margin: float
+    shaped: bool  # the tracker's reference model on (False: raw tracking, cosim.verify)
+    status: str  # guidance's decision at this margin, now
+    direction: tuple[float, float, float]
+    clearance_m: float  # smallest predicted true miss distance over the known targets
+    closest: int  # the target it belongs to (scenario index)
+    t_closest_s: float
+    steps: int  # steps flown ahead
+    cleared: bool  # clearance_m >= GUARD_M
+
+
+@dataclass(frozen=True)
+class VerifyReport:
+    """What one verification tried and chose (logged on /guidance/verify)."""
+
+    k: int
+    t: float
+    mode: str  # plant | model
+    trigger: str  # why this decision was verified
+    tries: tuple[Try, ...]
+    chosen: int  # index into tries
+    margin: float  # the margin flown from now on
+    cleared: bool
+    clearance_m: tuple[tuple[int, float], ...]  # chosen try: (target index, clearance)
+    polyline: tuple[tuple[float, float, float], ...]  # chosen try's track
+    horizon_s: float  # how far ahead the chosen try flew
+
+
+class Verifier:
+    """The look-ahead of one run (module notes); the master calls `check` at each
+    guidance decision and flies the decision it returns, at `margin` until the next."""
+
+    def __init__(
+        self,
+        scn: Scenario,
+        plant,
+        tracker: Tracker,
+        margin: float,
+        mode: str,
+        notes: tuple[str, ...] = (),
+    ) -> None:
+        if mode not in ("plant", "model"):
+            raise ValueError(f"verify mode must be plant or model, got {mode!r}")
+        self.scn = scn
+        self.mode = mode
+        self.notes = tuple(notes)
+        self.base = float(margin)
+        self.margin = float(margin)  # the margin the master re-plans with
+        self.tracker = tracker  # the master's
+        self._scratch = tracker.copy()
+        self.engine = PlantEngine(plant, scn) if mode == "plant" else ModelEngine(scn)
+        self._pred: dict[int, tuple] | None = None  # step -> predicted decision
+        self._pred_end = -1
+        self._known: tuple[int, ...] | None = None  # the known targets of the prediction
+        # cost counters (benchmarks/verify.py): fly-aheads, steps flown, wall seconds
+        self.flights = 0
+        self.steps_flown = 0
+        self.wall_s = 0.0
+
+    # -- the master's call -------------------------------------------------------------
+
+    def check(
+        self,
+        k: int,
+        t: float,
+        x: list[float],
+        dec: guidance.Decision,
+        args: tuple,
+        common: dict,
+        datalink,
+        held: np.ndarray | None,
+    ) -> tuple[guidance.Decision, VerifyReport | None]:
+        """The decision to fly at step ``k`` and the report of its verification (None
+        when this decision needed none). ``dec`` was taken with ``args`` and ``common``
+        (the master's, at `margin`); ``x`` is the own state, ``held`` the master's held
+        nominal. Raises RunError, naming the step, if the plant fails while flying ahead."""
+        known = tuple(np.flatnonzero(datalink.known).tolist())
+        trigger = self._trigger(k, dec, known)
+        if trigger is None:
+            return dec, None
+        near = self._near(x, args)
+        if dec.status == "clear" and not near:
+            self._pred, self._known = None, known
+            self.tracker.shape_reference = True  # nothing to protect: back to the plain plan
+            if self.margin != self.base:
+                self.margin = self.base
+                dec = self._decide(args, common, self.base)
+            return dec, None
+        c0 = time.perf_counter()
+        try:
+            out = self._verify(k, t, x, dec, args, common, held, known, trigger, near)
+        except RunError as exc:
+            scn = self.scn
+            raise RunError(
+                f"step {k} of {scn.n_steps} (t = {t:.6f} s): verifying guidance's plan "
+                f"(flying ahead on the {'plant' if self.mode == 'plant' else 'model'}): {exc}"
+            ) from exc
+        finally:
+            self.wall_s += time.perf_counter() - c0
+        return out
+
+    # -- when ----------------------------------------------------------------------------
+
+    def _trigger(self, k: int, dec: guidance.Decision, known: tuple[int, ...]) -> str | None:
+        if known != self._known:
+            if self._known is None:
+                return "first plan"
+            return "known targets changed"
+        if self._pred is None:
+            return "new plan"
+        if k > self._pred_end:
+            return "prediction ended"
+        p = self._pred.get(k)
+        if p is None:
+            return "no prediction for this update"
+        status, conflicting, active, d = p
+        if dec.status != status:
+            return f"status {dec.status}, predicted {status}"
+        if set(dec.conflicting) != conflicting or set(dec.active) != active:
+            return "conflicting or grazed targets differ from the prediction"
+        off = angle_between(dec.direction, d)
+        if off > math.radians(TURN_DEG):
+            return f"direction {math.degrees(off):.2f} deg off the prediction"
+        return None
+
+    def _near(self, x: list[float], args: tuple) -> tuple[int, ...]:
+        """The known targets (indices among them) closing on the own UAV whose
+        straight-line CPA is within ``NEAR_RHO`` margined semi-axes and the horizon."""
+        P, VT, S = np.asarray(args[3]), np.asarray(args[4]), np.asarray(args[5])
+        S = np.broadcast_to(S, P.shape)
+        r = (np.array(x[:3]) - P) / S
+        v = (np.array(x[3:6]) - VT) / S
+        a = np.einsum("ij,ij->i", v, v)
+        b = np.einsum("ij,ij->i", r, v)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t_cpa = np.where(a > 0, -b / a, np.inf)
+            rho2 = np.einsum("ij,ij->i", r, r) - np.where(a > 0, b * b / a, 0.0)
+        near = (b < 0) & (t_cpa <= HORIZON_S) & (rho2 <= (NEAR_RHO * self.base) ** 2)
+        return tuple(np.flatnonzero(near).tolist())
+
+    # -- what ----------------------------------------------------------------------------
+
+    def _decide(self, args: tuple, common: dict, margin: float) -> guidance.Decision:
+        scn = self.scn
+        return plan(
+            scn.guidance_mode, scn.seed, scn.pitch_limit_rad, args, {**common, "margin": margin}
+        )
+
+    def _verify(self, k, t, x, dec, args, common, held, known, trigger, near):
+        scn = self.scn
+        # the master's arguments may be views of the plant's buffers, which flying ahead
+        # overwrites: copies (the same values, so the same decisions)
+        args = tuple(np.array(a, float) if isinstance(a, np.ndarray) else a for a in args)
+        common = {
+            key: (np.array(v) if isinstance(v, np.ndarray) else v) for key, v in common.items()
+        }
+        horizon = min(scn.look_ahead_s, HORIZON_S)
+        k_end = min(scn.n_steps, k + math.ceil(horizon / scn.step_s - 1e-9))
+        setup = FlightSetup(
+            scn=scn,
+            k=k,
+            k_end=k_end,
+            P0=np.asarray(args[3], float),
+            VT=np.asarray(args[4], float),
+            axes=np.broadcast_to(np.asarray(args[5], float), np.shape(args[3])).copy(),
+            held=held,
+            near=near,
+        )
+        engine = self.engine
+        engine.begin(x)
+        state = self.tracker.snapshot()
+        tries: list[Try] = []
+        flights = []
+        # no `finally`: after a fault the FMU may not be called again (FMI: after Fatal)
+        # first the plan in force (at first guidance's own: the scenario's margin, shaped)
+        shaped, margin = self.tracker.shape_reference, self.margin
+        raised_shaped = 0
+        for _ in range(MAX_TRIES):
+            d_i = dec if margin == self.margin else self._decide(args, common, margin)
+            engine.rewind()
+            scratch = self._scratch
+            scratch.restore(state)
+            scratch.shape_reference = shaped
+            fl = fly(engine, scratch, setup, d_i, x, margin, bail=shaped)
+            self.flights += 1
+            self.steps_flown += len(fl.track) - 1
+            clr = clearances(fl, setup)
+            worst = min(range(len(clr)), key=lambda i: clr[i][0])
+            c_min, k_min = clr[worst]
+            ok = c_min >= GUARD_M
+            tries.append(
+                Try(
+                    margin=margin,
+                    shaped=shaped,
+                    status=d_i.status,
+                    direction=tuple(d_i.direction.tolist()),
+                    clearance_m=c_min,
+                    closest=known[worst],
+                    t_closest_s=scn.start_s + k_min * scn.step_s,
+                    steps=len(fl.track) - 1,
+                    cleared=ok,
+                )
+            )
+            flights.append((d_i, fl, clr))
+            if ok:
+                break
+            radius = self._radius(fl, setup, worst, k_min)
+            step = max(MIN_STEP, GAIN * (AIM_M - c_min) / radius)
+            gained = (
+                len(tries) > 1
+                and tries[-2].shaped
+                and shaped
+                and (c_min - tries[-2].clearance_m >= 0.5 * (GUARD_M - tries[-2].clearance_m))
+            )
+            if (
+                shaped
+                and not fl.bailed
+                and GUARD_M - c_min <= SHAPED_DEFICIT_M
+                and (raised_shaped == 0 or (raised_shaped == 1 and gained))
+            ):  # a small shortfall: the same plan with a larger margin
+                margin = min(MAX_MARGIN, margin + step)
+                raised_shaped += 1
+            elif shaped:  # the reference model turns too slowly for it: track raw, with
+                # the margin that clears a perfect graze by AIM_M
+                shaped = False
+                margin = min(MAX_MARGIN, self.base + max(MIN_STEP, GAIN * AIM_M / radius))
+            elif margin >= MAX_MARGIN or (
+                len(tries) > 1 and not tries[-2].shaped and c_min <= tries[-2].clearance_m
+            ):
+                break  # raw tracking at a larger margin got no closer to clearing
+            else:
+                margin = min(MAX_MARGIN, margin + step)
+        engine.finish()
+        chosen = next((i for i, tr in enumerate(tries) if tr.cleared), None)
+        if chosen is None:
+            chosen = max(range(len(tries)), key=lambda i: tries[i].clearance_m)
+        d_c, fl, clr = flights[chosen]
+        self.margin = tries[chosen].margin
+        self.tracker.shape_reference = tries[chosen].shaped
+        self._known = known
+        self._pred = {
+            j: (dj.status, set(dj.conflicting), set(dj.active), dj.direction)
+            for j, dj in fl.decisions.items()
+        }
+        self._pred_end = max(fl.decisions)
+        every = max(1, round(POLYLINE_S / scn.step_s))
+        pts = fl.track[::every]
+        if (len(fl.track) - 1) % every:
+            pts = [*pts, fl.track[-1]]
+        report = VerifyReport(
+            k=k,
+            t=t,
+            mode=self.mode,
+            trigger=trigger,
+            tries=tuple(tries),
+            chosen=chosen,
+            margin=self.margin,
+            cleared=tries[chosen].cleared,
+            clearance_m=tuple((known[i], c) for i, (c, _) in enumerate(clr)),
+            polyline=tuple((p[0], p[1], p[2]) for p in pts),
+            horizon_s=(len(fl.track) - 1) * scn.step_s,
+        )
+        return d_c, report
+
+    @staticmethod
+    def _radius(fl, setup, i, k_min) -> float:
+        """Target ``i``'s true radius along the direction from its (predicted) centre to
+        the track's closest point, m: how far a margin of 1 moves its surface there."""
+        scn = setup.scn
+        j = k_min - setup.k
+        p = np.array(fl.track[j][:3])
+        dt = (scn.start_s + k_min * scn.step_s) - (scn.start_s + setup.k * scn.step_s)
+        e = p - (setup.P0[i] + setup.VT[i] * dt)
+        norm = float(np.linalg.norm(e))
+        s = setup.axes[i]
+        return float(np.min(s)) if norm == 0.0 else 1.0 / float(np.linalg.norm(e / norm / s))
+
+
+# --------------------------------------------------------------------------- the log
+
+VERIFY_SCHEMA = {
+    "title": "cosim.GuidanceVerify",
+    "description": "One plant-verified look-ahead (cosim.verify): the tries and the choice",
+    "type": "object",
+    "properties": {
+        "mode": {"type": "string", "description": "plant | model"},
+        "trigger": {"type": "string", "description": "why this decision was verified"},
+        "guard_m": {"type": "number", "description": "clearance a try must keep, m"},
+        "tries": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "margin": {"type": "number"},
+                    "shaped": {
+                        "type": "boolean",
+                        "description": "tracked through the reference model (else raw)",
+                    },
+                    "status": {"type": "string"},
+                    "direction": {"type": "array", "items": {"type": "number"}},
+                    "clearance_m": {
+                        "type": "number",
+                        "description": "smallest predicted true miss distance, m",
+                    },
+                    "closest": {"type": "string", "description": "the target it is of"},
+                    "t_closest_s": {"type": "number"},
+                    "steps": {"type": "integer", "description": "steps flown ahead"},
+                    "cleared": {"type": "boolean"},
+                },
+            },
+        },
+        "chosen": {"type": "integer", "description": "index of the try flown"},
+        "margin": {"type": "number", "description": "the margin flown from now on"},
+        "cleared": {"type": "boolean"},
+        "clearance_m": {
+            "type": "object",
+            "description": "the chosen try's predicted clearance of each known target, m",
+            "additionalProperties": {"type": "number"},
+        },
+        "horizon_s": {"type": "number", "description": "how far ahead it flew, s"},
+        "polyline": {
+            "type": "array",
+            "description": "the chosen try's flown track [x, y, z] m, every 0.5 s",
+            "items": {"type": "array", "items": {"type": "number"}},
+        },
+    },
+}
+
+
+def verify_message(report: VerifyReport, names: tuple[str, ...]) -> bytes:
+    """The /guidance/verify JSON of a report (target names for the indices)."""
+    import json
+
+    msg = {
+        "mode": report.mode,
+        "trigger": report.trigger,
+        "guard_m": GUARD_M,
+        "tries": [
+            {
+                "margin": tr.margin,
+                "shaped": tr.shaped,
+                "status": tr.status,
+                "direction": list(tr.direction),
+                "clearance_m": tr.clearance_m,
+                "closest": names[tr.closest],
+                "t_closest_s": tr.t_closest_s,
+                "steps": tr.steps,
+                "cleared": tr.cleared,
+            }
+            for tr in report.tries
+        ],
+        "chosen": report.chosen,
+        "margin": report.margin,
+        "cleared": report.cleared,
+        "clearance_m": {names[i]: c for i, c in report.clearance_m},
+        "horizon_s": report.horizon_s,
+        "polyline": [list(p) for p in report.polyline],
+    }
+    return json.dumps(msg).encode()
