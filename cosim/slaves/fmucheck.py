@@ -73,6 +73,14 @@ class FmuReport:
     variables: tuple[VariableRow, ...]
     problems: tuple[str, ...]
     map_path: pathlib.Path | None = None
+    #: FMUs that cannot save and restore their state (canGetAndSetFMUstate false): the
+    #: FMU itself and any target FMU of the map; empty when guidance.verify: plant works
+    no_state: tuple[str, ...] = ()
+
+    @property
+    def verify_mode(self) -> str:
+        """The look-ahead this plant supports (cosim.verify): ``plant`` or ``model``."""
+        return "model" if self.no_state else "plant"
 
     @property
     def ok(self) -> bool:
@@ -99,6 +107,17 @@ class FmuReport:
             lines += [f"  - {w}" for w in self.warnings]
         else:
             lines.append("validation: no findings")
+        if self.no_state:
+            lines.append(
+                "guidance.verify: model (cannot save and restore its state, "
+                f"canGetAndSetFMUstate false: {', '.join(self.no_state)}; verify: plant "
+                "falls back to the plant's equations)"
+            )
+        else:
+            lines.append(
+                "guidance.verify: plant (the FMU saves and restores its state: the plan is "
+                "flown ahead on the FMU itself)"
+            )
         if variables:
             lines.append("")
             lines += _table(self.variables)
@@ -182,6 +201,7 @@ def check_fmu(
     )
     pmap = None
     problems: list[str] = []
+    no_state = [] if md.coSimulation.canGetAndSetFMUstate else [path.name]
     if map is not None:
         pmap = map if isinstance(map, PortMap) else load_port_map(map)
         problems = map_problems(md, pmap, path.name)
@@ -197,6 +217,8 @@ def check_fmu(
                 problems.append(f"{key}.fmu: {exc}")
                 continue
             extra_warnings += [f"{tpath.name}: {w}" for w in validate_fmu(str(tpath))]
+            if not tmd.coSimulation.canGetAndSetFMUstate:
+                no_state.append(tpath.name)
             problems += _source_problems(tmd, src, key, tpath.name)
         warnings += tuple(extra_warnings)
     return FmuReport(
@@ -208,6 +230,7 @@ def check_fmu(
         variables=rows,
         problems=tuple(problems),
         map_path=None if pmap is None else pmap.path or pathlib.Path("<map>"),
+        no_state=tuple(no_state),
     )
 
 

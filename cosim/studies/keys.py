@@ -53,6 +53,7 @@ ALIASES: dict[str, tuple[str, ...]] = {
     "latency": ("datalink.latency_s",),
     "datalink_rate": ("datalink.rate_hz",),
     "margin": ("guidance.margin",),
+    "verify": ("guidance.verify",),
     "look_ahead": ("guidance.look_ahead_s",),
     "bank_limit": ("ownship.bank_limit_deg",),
     "duration": ("simulation.duration_s",),
@@ -189,6 +190,8 @@ def make_axis(name: str, values: Sequence[Any], base: dict[str, Any], *, origin:
     keys = expand_key(name)
     for key in keys:
         check_key(key, base, origin=origin)
+    if {"guidance.mode", "guidance.verify"} & set(keys):  # YAML 1.1 reads a bare off as false
+        values = ["off" if v is False else v for v in values]
     if len({json.dumps(v, sort_keys=True) for v in values}) != len(values):
         raise InputError(f"{origin}: '{name}' lists a value twice ({values})")
     return Axis(name=name, keys=keys, values=tuple(values))
