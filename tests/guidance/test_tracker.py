@@ -385,3 +385,45 @@ def test_reference_model_turns_a_one_update_wobble_into_a_small_command(gains):
         phi_c, _ = tr.command_angles(ref, 0.0, 0.3, 0.0, 0.0, V)
         peak = max(peak, abs(phi_c))
     assert peak < 0.5 * DEG
+
+
+# --------------------------------------------------------------------------- state (issue 16)
+
+
+def _commands(tracker, k0: int, n: int) -> list[tuple[float, float]]:
+    """Commands for a rotating direction seen from a drifting state, steps k0 .. k0 + n."""
+    out = []
+    for k in range(k0, k0 + n):
+        d = _unit(0.02 * (k // 5), 0.1 * math.sin(0.01 * (k // 5)))
+        out.append(tracker.command(d, 0.01 * k, 0.0005 * k, 0.001 * k, V))
+    return out
+
+
+@pytest.mark.parametrize("delay", [0, 2])
+def test_snapshot_restore_and_copy_repeat_the_commands_bit_for_bit(delay):
+    spec = DesignSpec(heading_integral_time_s=30.0)  # every kind of state: integrators too
+    gains = design_gains(0.5, 0.5, 0.02, V, delay_steps=delay, spec=spec)
+    tr = Tracker(gains, BANK, PITCH)
+    _commands(tr, 0, 37)
+    state = tr.snapshot()
+    twin = tr.copy()
+    first = _commands(tr, 37, 80)
+    assert _commands(twin, 37, 80) == first  # a copy carries the whole state
+    tr.restore(state)
+    assert _commands(tr, 37, 80) == first  # so does a snapshot, into the same tracker
+    other = Tracker(gains, BANK, PITCH)
+    other.restore(state)
+    assert _commands(other, 37, 80) == first  # or into another with the same gains
+
+
+def test_switching_the_reference_model_off_and_on():
+    gains = design_gains(0.5, 0.5, 0.02, V)
+    shaped, raw = Tracker(gains, BANK, PITCH), Tracker(gains, BANK, PITCH, shape_reference=False)
+    tr = Tracker(gains, BANK, PITCH)
+    tr.shape_reference = False
+    assert not tr.shape_reference
+    assert _commands(tr, 0, 20) == _commands(raw, 0, 20)  # raw: the loops alone
+    tr.shape_reference = True  # on again: the model restarts from the aircraft's state
+    fresh = Tracker(gains, BANK, PITCH)
+    assert _commands(tr, 20, 30) == _commands(fresh, 20, 30)
+    assert _commands(shaped, 0, 20) != _commands(raw, 0, 20)

@@ -22,7 +22,10 @@ Parameters ``fault_mode`` (0 none, 1 error, 2 discard, 3 nan) and ``fault_at_s``
 too, so a caller that can set parameters may choose the fault that way.
 
 Built with ``pythonfmu build -f faulty_plant.py --project-files fault.json``; only the
-standard library is used inside the FMU.
+standard library is used inside the FMU. Its state can be saved and restored (the
+integrator's state included) although the default build declares
+``canGetAndSetFMUstate="false"``: a test that needs it sets the flag in a copy
+(``--handle-state`` at build time does the same).
 """
 
 import json
@@ -116,6 +119,12 @@ class FaultyPlant(Fmi2Slave):
                 )
         self._s = [0.0] * 6
         self._t = 0.0
+
+    def _get_fmu_state(self):
+        # pythonfmu saves the registered variables; the integrator's state is not one
+        state = super()._get_fmu_state()
+        state["_s"] = list(self._s)
+        return state
 
     def _param(self, name):
         self.register_variable(
