@@ -201,9 +201,11 @@ class Flight:
 
     margin: float
     track: list[list[float]]
-    decisions: dict[int, guidance.Decision] = field(default_factory=dict)
+    decisions: dict[int, guidance.Decision | None] = field(default_factory=dict)  # None:
+    # the escape's commands were held there
     relevant: set[int] = field(default_factory=set)  # indices into the known targets
     bailed: bool = False  # stopped early, deep inside a region (fly's ``bail``)
+    hand_back: int | None = None  # the step guidance took over from a held escape
 
 
 def _nominal(scn: Scenario, x: list[float], held: np.ndarray | None):
@@ -240,11 +242,18 @@ def fly(
     x: list[float],
     margin: float,
     bail: bool = False,
+    hold: tuple[float, float] | None = None,
+    screen: bool = False,
 ) -> Flight:
     """Fly guidance's plan ahead from step ``setup.k`` (own state ``x``, decision ``first``
     taken there at ``margin``); the tracker must hold the master's state of step k (and
     the plan's reference shaping). With ``bail`` the flight stops at the first guidance
-    update found deeper than ``BAIL_RHO`` inside a true region (the try has failed)."""
+    update found deeper than ``BAIL_RHO`` inside a true region (the try has failed).
+
+    With ``hold`` (an escape manoeuvre: bank and pitch commands) those commands are held
+    instead, until a guidance update finds every conflicting target past its closest
+    approach; there guidance takes over (the tracker's reference model restarted from the
+    aircraft's state), or with ``screen`` the flight ends."""
     scn = setup.scn
     h, t0, k = scn.step_s, scn.start_s, setup.k
     g_every = scn.guidance_every
@@ -257,18 +266,29 @@ def fly(
     min_steps = math.ceil(MIN_FLY_S / h - 1e-9)
     tail = math.ceil(TAIL_S / h - 1e-9)
     fl = Flight(margin, [x])
-    fl.decisions[k] = first
+    fl.decisions[k] = None if hold is not None else first
     fl.relevant.update(first.conflicting, first.inside, first.active, setup.near)
     command, step = tracker.command, engine.step
     d = first.direction.tolist()
     end = setup.k_end
     stopping = False
     track = fl.track
+    holding = hold is not None
     for j in range(k, setup.k_end):
         if j >= end:
             break
         if j > k and (j - k) % g_every == 0:
             P = P0 + VT * ((t0 + j * h) - t_k)
+            if holding:
+                if not _past(x, P, VT, axes, fl.relevant):
+                    fl.decisions[j] = None  # still escaping: no guidance
+                    x = step(j, *hold)
+                    track.append(x)
+                    continue
+                holding, fl.hand_back = False, j
+                if screen:
+                    break
+                tracker.restart_reference()
             nominal, held = _nominal(scn, x, held)
             v = np.array(x[3:6])
             args = (np.array(x[:3]), speed, nominal, P, VT, axes)
@@ -290,8 +310,11 @@ def fly(
             ):
                 stopping = True
                 end = min(end, j + tail)
-        phi_com, theta_com = command(d, x[6], x[7], x[8], x[9])
-        x = step(j, phi_com, theta_com)
+        if holding:
+            x = step(j, *hold)
+        else:
+            phi_com, theta_com = command(d, x[6], x[7], x[8], x[9])
+            x = step(j, phi_com, theta_com)
         track.append(x)
     return fl
 

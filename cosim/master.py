@@ -187,6 +187,9 @@ class Master:
     def _loop(self) -> None:
         scn = self.scn
         plant, tracker, datalink = self.plant, self.tracker, self.datalink
+        verifier = self.verifier
+        if verifier is not None:  # the tracker, or an escape's held commands (cosim/verify.py)
+            tracker = verifier.pilot
         observers = self.observers
         n, h, t0 = scn.n_steps, scn.step_s, scn.start_s
         g_every = scn.guidance_every
@@ -201,7 +204,6 @@ class Master:
         few = n_t <= 8
         clock = time.perf_counter_ns
         isfinite = math.isfinite
-        verifier = self.verifier
 
         own0, tg0 = plant.read()
         rec = StepRecord(

@@ -7,8 +7,8 @@ fitted to sweeps. Verification instead asks the plant: at a guidance decision th
 changes the plan, the master flies the plan ahead (:func:`cosim.flyahead.fly`: the same
 tracker state, command timing and re-planning, the targets as guidance predicts them
 from its reports), measures how close the flown track comes to each target's true
-region, and if it comes closer than ``GUARD_M`` raises the margin for this decision and
-tries again, at most ``MAX_TRIES`` times.
+region, and if it comes closer than ``GUARD_M`` raises the margin for this decision, or
+takes the next candidate (below), and tries again.
 
 Modes
 -----
@@ -32,16 +32,36 @@ rounding), so a plan is verified once and then only when something new happens. 
 "clear" decision with no target near its straight path needs no fly-ahead (and puts the
 margin back to the scenario's).
 
-Margin search
--------------
-Try 0 is the scenario's margin (guidance's own decision, unchanged when it clears: a run
-whose predictions were never needed is the run without verification). A try that comes
-closer than ``GUARD_M`` to a true region raises the margin by ``GAIN`` times the
-deficit over the region's radius there, at least ``MIN_STEP``; the first try that clears
-is flown, else the one that came closest to clearing. Its margin holds for the re-plans
-until the next verification. Each verification is logged on ``/guidance/verify``
-(:data:`VERIFY_SCHEMA`): why, every try's margin and predicted clearance, and the chosen
-track as a polyline.
+Candidates
+----------
+Tried in this order until one flies clear of every true region by ``GUARD_M`` (at most
+``MAX_TRIES`` plans, then the escapes):
+
+1. the plan in force: at first guidance's own decision at the scenario's margin, shaped
+   by the tracker's reference model. When it clears, nothing changes: a run whose
+   predictions were never needed is the run without verification. An "avoiding" plan
+   whose straight path passes closer than the guard by design (``(margin - 1)`` times
+   the grazed semi-axis: margin 1.0 grazes the true region itself) is not flown; the
+   first try is then the margin that moves that path out to ``AIM_M``;
+2. a larger margin, same shaping: ``GAIN`` times the shortfall (``AIM_M`` minus the
+   clearance) over the region's radius where the track came closest; for shortfalls up
+   to ``SHAPED_DEFICIT_M`` (a slow slide along a region), at most twice;
+3. the raw reference (the tracker's loops without its reference model, which turns at
+   most at one g in flight path and takes a second or two to build up a turn: the main
+   lag of a late avoidance), at the margin that clears a perfect graze by ``AIM_M``,
+   then larger margins while the clearance improves;
+4. when no plan clears, the 8 hardest manoeuvres of :mod:`cosim.resolvability` (bank
+   and pitch commands at 0 or their limits, held) until every conflicting target is past
+   its closest approach, then guidance again: all 8 flown up to that hand-over, the
+   ``ESCAPES_FLOWN`` best then flown whole. The master holds the commands meanwhile
+   (:class:`Pilot`). A geometry is resolvable (the criterion of ``cosim encounters``)
+   when one of these clears, so they are the candidates of last resort.
+
+The first candidate that clears is flown, else the one that came closest (of those
+flown whole). Its margin and shaping hold for the re-plans until the next verification.
+Each verification is logged on ``/guidance/verify`` (:data:`VERIFY_SCHEMA`): why, every
+try (margin, shaping, escape, predicted clearance, steps flown), the choice, and its
+predicted track as a polyline.
 """
 
 from __future__ import annotations
@@ -56,12 +76,14 @@ import guidance
 from cosim.errors import RunError
 from cosim.flyahead import FlightSetup, ModelEngine, PlantEngine, clearances, fly, plan
 from cosim.margins import MAX_MARGIN
+from cosim.resolvability import escape_manoeuvres
 from cosim.scenario import Scenario
 from guidance.resolution import angle_between
 from guidance.tracker import Tracker
 
 __all__ = [
     "AIM_M",
+    "ESCAPES_FLOWN",
     "GAIN",
     "GUARD_M",
     "HORIZON_S",
@@ -74,6 +96,7 @@ __all__ = [
     "VERIFY_MODES",
     "VERIFY_SCHEMA",
     "VERIFY_TOPIC",
+    "Pilot",
     "Try",
     "Verifier",
     "VerifyReport",
@@ -96,6 +119,7 @@ HORIZON_S = 60.0  # s: the longest fly-ahead (also bounded by the look-ahead and
 NEAR_RHO = 1.5  # a clear plan is flown ahead when a closing target's straight-line CPA
 # is within this many semi-axes (times the margin)
 POLYLINE_S = 0.5  # s between logged points of the chosen track
+ESCAPES_FLOWN = 2  # escape manoeuvres flown whole after the screening
 
 
 def plant_verify_mode(plant) -> str:
@@ -132,6 +156,7 @@ class Try:
     t_closest_s: float
     steps: int  # steps flown ahead
     cleared: bool  # clearance_m >= GUARD_M
+    escape: tuple[float, float] | None = None  # held (bank, pitch) commands, rad, if one
 
 
 @dataclass(frozen=True)
@@ -149,6 +174,36 @@ class VerifyReport:
     clearance_m: tuple[tuple[int, float], ...]  # chosen try: (target index, clearance)
     polyline: tuple[tuple[float, float, float], ...]  # chosen try's track
     horizon_s: float  # how far ahead the chosen try flew
+    skipped: tuple[float, float] | None = None  # (margin, designed clearance m) of the
+    # plan in force when it was not flown: its straight path passes closer than the guard
+
+
+class Pilot:
+    """What the master commands with: the tracker, or for a while an escape manoeuvre's
+    held commands; when the hold ends the tracker takes over, its reference model
+    restarted from the aircraft's state (as in the fly-ahead that chose the escape)."""
+
+    def __init__(self, tracker: Tracker) -> None:
+        self.tracker = tracker
+        self.hold: tuple[float, float] | None = None
+        self.left = 0
+
+    def hold_for(self, commands: tuple[float, float], steps: int) -> None:
+        self.hold, self.left = (float(commands[0]), float(commands[1])), int(steps)
+
+    def release(self) -> None:
+        """End a hold now (a new plan takes over)."""
+        if self.hold is not None:
+            self.hold, self.left = None, 0
+            self.tracker.restart_reference()
+
+    def command(self, direction, psi: float, theta: float, phi: float, V_H: float):
+        if self.left > 0:
+            self.left -= 1
+            return self.hold
+        if self.hold is not None:
+            self.release()
+        return self.tracker.command(direction, psi, theta, phi, V_H)
 
 
 class Verifier:
@@ -172,6 +227,7 @@ class Verifier:
         self.base = float(margin)
         self.margin = float(margin)  # the margin the master re-plans with
         self.tracker = tracker  # the master's
+        self.pilot = Pilot(tracker)  # what the master commands with
         self._scratch = tracker.copy()
         self.engine = PlantEngine(plant, scn) if mode == "plant" else ModelEngine(scn)
         self._pred: dict[int, tuple] | None = None  # step -> predicted decision
@@ -206,7 +262,8 @@ class Verifier:
         near = self._near(x, args)
         if dec.status == "clear" and not near:
             self._pred, self._known = None, known
-            self.tracker.shape_reference = True  # nothing to protect: back to the plain plan
+            self.pilot.release()  # nothing to protect: back to the plain plan
+            self.tracker.shape_reference = True
             if self.margin != self.base:
                 self.margin = self.base
                 dec = self._decide(args, common, self.base)
@@ -235,9 +292,11 @@ class Verifier:
             return "new plan"
         if k > self._pred_end:
             return "prediction ended"
-        p = self._pred.get(k)
-        if p is None:
+        if k not in self._pred:
             return "no prediction for this update"
+        p = self._pred[k]
+        if p is None:  # an escape manoeuvre is being flown: guidance is not asked
+            return None
         status, conflicting, active, d = p
         if dec.status != status:
             return f"status {dec.status}, predicted {status}"
@@ -281,7 +340,7 @@ class Verifier:
         }
         horizon = min(scn.look_ahead_s, HORIZON_S)
         k_end = min(scn.n_steps, k + math.ceil(horizon / scn.step_s - 1e-9))
-        setup = FlightSetup(
+        self.setup = FlightSetup(
             scn=scn,
             k=k,
             k_end=k_end,
@@ -291,45 +350,108 @@ class Verifier:
             held=held,
             near=near,
         )
-        engine = self.engine
-        engine.begin(x)
-        state = self.tracker.snapshot()
+        self.pilot.release()  # an escape being flown ends with a new plan
+        self.engine.begin(x)
+        self._state = self.tracker.snapshot()
+        self._x, self._knownv = x, known
         tries: list[Try] = []
-        flights = []
+        flights: list = []
+        self._skipped: tuple[float, float] | None = None
         # no `finally`: after a fault the FMU may not be called again (FMI: after Fatal)
-        # first the plan in force (at first guidance's own: the scenario's margin, shaped)
+        self._plans(dec, args, common, tries, flights)
+        if not any(tr.cleared for tr in tries):
+            self._escapes(dec, tries, flights)
+        self.engine.finish()
+        chosen = next((i for i, tr in enumerate(tries) if tr.cleared), None)
+        if chosen is None:  # none clears: the closest to clearing, of those flown whole
+            whole = [i for i, (_, fl, _) in enumerate(flights) if not fl.bailed] or list(
+                range(len(tries))
+            )
+            chosen = max(whole, key=lambda i: tries[i].clearance_m)
+        d_c, fl, clr = flights[chosen]
+        best = tries[chosen]
+        self.margin = best.margin
+        self.tracker.shape_reference = best.shaped
+        if best.escape is not None:
+            stop = fl.hand_back if fl.hand_back is not None else k + len(fl.track) - 1
+            self.pilot.hold_for(best.escape, stop - k)
+        self._known = known
+        self._pred = {
+            j: None
+            if dj is None
+            else (dj.status, set(dj.conflicting), set(dj.active), dj.direction)
+            for j, dj in fl.decisions.items()
+        }
+        self._pred_end = max(fl.decisions)
+        every = max(1, round(POLYLINE_S / scn.step_s))
+        pts = fl.track[::every]
+        if (len(fl.track) - 1) % every:
+            pts = [*pts, fl.track[-1]]
+        report = VerifyReport(
+            k=k,
+            t=t,
+            mode=self.mode,
+            trigger=trigger,
+            tries=tuple(tries),
+            chosen=chosen,
+            margin=self.margin,
+            cleared=best.cleared,
+            clearance_m=tuple((known[i], c) for i, (c, _) in enumerate(clr)),
+            polyline=tuple((p[0], p[1], p[2]) for p in pts),
+            horizon_s=(len(fl.track) - 1) * scn.step_s,
+            skipped=self._skipped,
+        )
+        return d_c, report
+
+    def _try(self, d_i, margin, shaped, tries, flights, hold=None, screen=False):
+        """Fly one candidate ahead from the saved state; record it; its flight."""
+        scn, setup = self.scn, self.setup
+        self.engine.rewind()
+        scratch = self._scratch
+        scratch.restore(self._state)
+        scratch.shape_reference = shaped
+        bail = shaped and hold is None
+        fl = fly(self.engine, scratch, setup, d_i, self._x, margin, bail, hold, screen)
+        self.flights += 1
+        self.steps_flown += len(fl.track) - 1
+        clr = clearances(fl, setup)
+        worst = min(range(len(clr)), key=lambda i: clr[i][0])
+        c_min, k_min = clr[worst]
+        tr = Try(
+            margin=margin,
+            shaped=shaped,
+            status=d_i.status,
+            direction=tuple(d_i.direction.tolist()),
+            clearance_m=c_min,
+            closest=self._knownv[worst],
+            t_closest_s=scn.start_s + k_min * scn.step_s,
+            steps=len(fl.track) - 1,
+            cleared=c_min >= GUARD_M and not screen,
+            escape=None if hold is None else (float(hold[0]), float(hold[1])),
+        )
+        if not screen:
+            tries.append(tr)
+            flights.append((d_i, fl, clr))
+        return tr, fl, worst, k_min
+
+    def _plans(self, dec, args, common, tries, flights) -> None:
+        """Guidance's own plans: the plan in force first (at first: the scenario's margin,
+        shaped), then larger margins, then the raw reference (module notes)."""
         shaped, margin = self.tracker.shape_reference, self.margin
         raised_shaped = 0
+        designed = self._designed_clearance(dec, margin)
+        if designed < GUARD_M:  # its straight path grazes closer than the guard: by design
+            # it cannot clear, so the first try is the margin that moves it out to AIM_M
+            self._skipped = (margin, designed)
+            margin = min(MAX_MARGIN, margin + (AIM_M - designed) / self._s_min(dec))
+            raised_shaped = 1
         for _ in range(MAX_TRIES):
             d_i = dec if margin == self.margin else self._decide(args, common, margin)
-            engine.rewind()
-            scratch = self._scratch
-            scratch.restore(state)
-            scratch.shape_reference = shaped
-            fl = fly(engine, scratch, setup, d_i, x, margin, bail=shaped)
-            self.flights += 1
-            self.steps_flown += len(fl.track) - 1
-            clr = clearances(fl, setup)
-            worst = min(range(len(clr)), key=lambda i: clr[i][0])
-            c_min, k_min = clr[worst]
-            ok = c_min >= GUARD_M
-            tries.append(
-                Try(
-                    margin=margin,
-                    shaped=shaped,
-                    status=d_i.status,
-                    direction=tuple(d_i.direction.tolist()),
-                    clearance_m=c_min,
-                    closest=known[worst],
-                    t_closest_s=scn.start_s + k_min * scn.step_s,
-                    steps=len(fl.track) - 1,
-                    cleared=ok,
-                )
-            )
-            flights.append((d_i, fl, clr))
-            if ok:
-                break
-            radius = self._radius(fl, setup, worst, k_min)
+            tr, fl, worst, k_min = self._try(d_i, margin, shaped, tries, flights)
+            if tr.cleared:
+                return
+            c_min = tr.clearance_m
+            radius = self._radius(fl, self.setup, worst, k_min)
             step = max(MIN_STEP, GAIN * (AIM_M - c_min) / radius)
             gained = (
                 len(tries) > 1
@@ -352,40 +474,38 @@ class Verifier:
             elif margin >= MAX_MARGIN or (
                 len(tries) > 1 and not tries[-2].shaped and c_min <= tries[-2].clearance_m
             ):
-                break  # raw tracking at a larger margin got no closer to clearing
+                return  # raw tracking at a larger margin got no closer to clearing
             else:
                 margin = min(MAX_MARGIN, margin + step)
-        engine.finish()
-        chosen = next((i for i, tr in enumerate(tries) if tr.cleared), None)
-        if chosen is None:
-            chosen = max(range(len(tries)), key=lambda i: tries[i].clearance_m)
-        d_c, fl, clr = flights[chosen]
-        self.margin = tries[chosen].margin
-        self.tracker.shape_reference = tries[chosen].shaped
-        self._known = known
-        self._pred = {
-            j: (dj.status, set(dj.conflicting), set(dj.active), dj.direction)
-            for j, dj in fl.decisions.items()
-        }
-        self._pred_end = max(fl.decisions)
-        every = max(1, round(POLYLINE_S / scn.step_s))
-        pts = fl.track[::every]
-        if (len(fl.track) - 1) % every:
-            pts = [*pts, fl.track[-1]]
-        report = VerifyReport(
-            k=k,
-            t=t,
-            mode=self.mode,
-            trigger=trigger,
-            tries=tuple(tries),
-            chosen=chosen,
-            margin=self.margin,
-            cleared=tries[chosen].cleared,
-            clearance_m=tuple((known[i], c) for i, (c, _) in enumerate(clr)),
-            polyline=tuple((p[0], p[1], p[2]) for p in pts),
-            horizon_s=(len(fl.track) - 1) * scn.step_s,
-        )
-        return d_c, report
+
+    def _s_min(self, dec) -> float:
+        """The smallest true semi-axis of the targets the plan grazes (else conflicts with)."""
+        idx = list(dec.active or dec.conflicting)
+        return float(np.min(self.setup.axes[idx])) if idx else math.inf
+
+    def _designed_clearance(self, dec, margin: float) -> float:
+        """How far outside the true regions an "avoiding" plan's straight path passes by
+        construction, at least: ``(margin - 1)`` times the smallest grazed semi-axis, m
+        (inf for other statuses: only a flight can tell)."""
+        if dec.status != "avoiding" or not (dec.active or dec.conflicting):
+            return math.inf
+        return (margin - 1.0) * self._s_min(dec)
+
+    def _escapes(self, dec, tries, flights) -> None:
+        """The last candidates, when no plan of guidance clears: the 8 hardest manoeuvres
+        (cosim.resolvability's escapes: bank and pitch commands at 0 or their limits,
+        held) until every conflicting target is past its closest approach, then guidance
+        again at the scenario's margin, shaped. All 8 are screened up to the hand-over,
+        the ``ESCAPES_FLOWN`` best are then flown whole."""
+        screened = []
+        for b, p in escape_manoeuvres(self.scn).tolist():
+            tr, *_ = self._try(dec, self.base, True, tries, flights, hold=(b, p), screen=True)
+            screened.append((tr.clearance_m, b, p))
+        screened.sort(reverse=True)
+        for _, b, p in screened[:ESCAPES_FLOWN]:
+            tr, *_ = self._try(dec, self.base, True, tries, flights, hold=(b, p))
+            if tr.cleared:
+                return
 
     @staticmethod
     def _radius(fl, setup, i, k_min) -> float:
@@ -421,6 +541,11 @@ VERIFY_SCHEMA = {
                         "type": "boolean",
                         "description": "tracked through the reference model (else raw)",
                     },
+                    "escape": {
+                        "type": ["array", "null"],
+                        "items": {"type": "number"},
+                        "description": "bank and pitch commands held (an escape), rad",
+                    },
                     "status": {"type": "string"},
                     "direction": {"type": "array", "items": {"type": "number"}},
                     "clearance_m": {
@@ -443,6 +568,11 @@ VERIFY_SCHEMA = {
             "additionalProperties": {"type": "number"},
         },
         "horizon_s": {"type": "number", "description": "how far ahead it flew, s"},
+        "skipped": {
+            "type": ["object", "null"],
+            "description": "the plan in force, not flown: its straight path passes closer "
+            "than the guard to a true region by design (margin, designed_clearance_m)",
+        },
         "polyline": {
             "type": "array",
             "description": "the chosen try's flown track [x, y, z] m, every 0.5 s",
@@ -464,6 +594,7 @@ def verify_message(report: VerifyReport, names: tuple[str, ...]) -> bytes:
             {
                 "margin": tr.margin,
                 "shaped": tr.shaped,
+                "escape": None if tr.escape is None else list(tr.escape),
                 "status": tr.status,
                 "direction": list(tr.direction),
                 "clearance_m": tr.clearance_m,
@@ -479,6 +610,9 @@ def verify_message(report: VerifyReport, names: tuple[str, ...]) -> bytes:
         "cleared": report.cleared,
         "clearance_m": {names[i]: c for i, c in report.clearance_m},
         "horizon_s": report.horizon_s,
+        "skipped": None
+        if report.skipped is None
+        else {"margin": report.skipped[0], "designed_clearance_m": report.skipped[1]},
         "polyline": [list(p) for p in report.polyline],
     }
     return json.dumps(msg).encode()

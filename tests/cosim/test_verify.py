@@ -146,8 +146,13 @@ def test_the_prediction_is_the_flight(plant_fmu2, tmp_path):
     msgs = verify_messages(res.log)
     assert msgs and msgs[0][1]["trigger"] == "first plan"
     t, first = msgs[0]
-    assert first["mode"] == "plant" and first["tries"][0]["margin"] == 1.0
+    assert first["mode"] == "plant"
+    # guidance's own plan at margin 1.0 grazes the true region: by design too close, not
+    # flown; the first try moves it out, too late for the shaped reference; raw clears
+    assert first["skipped"] == {"margin": 1.0, "designed_clearance_m": 0.0}
+    assert first["tries"][0]["margin"] > 1.0 and first["tries"][0]["shaped"]
     assert not first["tries"][0]["cleared"] and first["cleared"]
+    assert not first["tries"][first["chosen"]]["shaped"]
     chosen = first["tries"][first["chosen"]]
     assert chosen["margin"] == first["margin"]
     (tr,) = res.targets
