@@ -3,12 +3,13 @@
 Used to prove that a performance change did not change any result (issue 9's rule):
 run every scenario before and after the change into two folders, then
 
-    python benchmarks/compare_logs.py OLD_DIR NEW_DIR
+    python benchmarks/compare_logs.py OLD_DIR NEW_DIR [--skip TOPIC ...]
 
 Logs are paired by scenario name (the file name without its UTC time stamp). For each
 pair every message of every topic is compared, log time and bytes, except the wall-clock
-topic ``/timing`` (no other topic carries wall-clock time). Exit code 0 when all pairs
-agree, 1 otherwise.
+topic ``/timing`` (no other topic carries wall-clock time), and any ``--skip`` topic (a
+topic one set logs and the other does not, such as ``/guidance/verify`` of runs with
+``guidance.verify`` against runs without). Exit code 0 when all pairs agree, 1 otherwise.
 
 One difference in bytes is not one in results: the sign and payload bits of a NaN
 ("none", in ``t_entry_s`` and ``t_exit_s``). CDR messages whose bytes differ are decoded
@@ -81,6 +82,14 @@ def compare(old: pathlib.Path, new: pathlib.Path) -> tuple[list[str], int]:
 
 
 def main(argv: list[str]) -> int:
+    argv = list(argv)
+    while "--skip" in argv:
+        i = argv.index("--skip")
+        if i + 1 >= len(argv):
+            print(__doc__, file=sys.stderr)
+            return 2
+        SKIP.add(argv[i + 1])
+        del argv[i : i + 2]
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2

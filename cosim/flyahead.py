@@ -182,7 +182,15 @@ class ModelEngine:
 @dataclass
 class FlightSetup:
     """What every try of one verification shares: the scenario's timing and guidance
-    settings, and the known targets as guidance predicts them (``P0 + V (t_j - t)``)."""
+    settings, and the known targets as guidance predicts them from its reports.
+
+    The targets are where their reports, dead-reckoned, put them: ``C0 + VT (t_j - t_k)``.
+    Guidance sees the same with a dead-reckoning link (``stale`` None, ``P0 = C0``).
+    Without dead-reckoning (``stale = (every, latency, t_report)``) it sees the last
+    report delivered: the link samples every ``every`` steps and delivers ``latency``
+    steps later, each sample what the reports predict for its time (never the plant's
+    own target states), and until a newer one arrives the one it has, ``P0``.
+    """
 
     scn: Scenario
     k: int  # the step of the decision
@@ -192,6 +200,25 @@ class FlightSetup:
     axes: np.ndarray  # (n, 3) true semi-axes of the known targets
     held: np.ndarray | None  # the nominal the master holds after the goal (or None)
     near: tuple[int, ...] = ()  # targets to fly past besides the conflicting ones
+    C0: np.ndarray | None = None  # (n, 3) predicted positions at step k (default P0)
+    stale: tuple[int, int, np.ndarray] | None = None  # (every, latency, t_report (n,))
+
+    def __post_init__(self) -> None:
+        if self.C0 is None:
+            self.C0 = self.P0
+
+    def seen(self, j: int) -> np.ndarray:
+        """The target positions guidance uses at step ``j`` (m, (n, 3))."""
+        scn = self.scn
+        h, t0 = scn.step_s, scn.start_s
+        t_k = t0 + self.k * h
+        if self.stale is None:
+            return self.P0 + self.VT * ((t0 + j * h) - t_k)
+        every, latency, t_rep = self.stale
+        s = (j - latency) // every * every  # the newest sample delivered by step j
+        t_s = t0 + s * h
+        newer = (t_s > t_rep + 1e-9)[:, None]
+        return np.where(newer, self.C0 + self.VT * (t_s - t_k), self.P0)
 
 
 @dataclass
@@ -259,7 +286,7 @@ def fly(
     g_every = scn.guidance_every
     mode, seed, pitch = scn.guidance_mode, scn.seed, scn.pitch_limit_rad
     speed = scn.speed
-    P0, VT, axes = setup.P0, setup.VT, setup.axes
+    VT, axes = setup.VT, setup.axes
     t_k = t0 + k * h
     look = scn.look_ahead_s
     held = setup.held
@@ -278,9 +305,10 @@ def fly(
         if j >= end:
             break
         if j > k and (j - k) % g_every == 0:
-            P = P0 + VT * ((t0 + j * h) - t_k)
+            P = setup.seen(j)
+            C = setup.C0 + VT * ((t0 + j * h) - t_k)  # where the targets are predicted
             if holding:
-                if not _past(x, P, VT, axes, fl.relevant):
+                if not _past(x, C, VT, axes, fl.relevant):
                     fl.decisions[j] = None  # still escaping: no guidance
                     x = step(j, *hold)
                     track.append(x)
@@ -298,7 +326,7 @@ def fly(
             fl.relevant.update(dec.conflicting, dec.inside)
             d = dec.direction.tolist()
             if bail:
-                q = (np.array(x[:3]) - P) / axes
+                q = (np.array(x[:3]) - C) / axes
                 if float(np.min(np.einsum("ij,ij->i", q, q))) < BAIL_RHO * BAIL_RHO:
                     fl.bailed = True
                     break
@@ -306,7 +334,7 @@ def fly(
                 not stopping
                 and j - k >= min_steps
                 and dec.status == "clear"
-                and _past(x, P, VT, axes, fl.relevant)
+                and _past(x, C, VT, axes, fl.relevant)
             ):
                 stopping = True
                 end = min(end, j + tail)
@@ -332,7 +360,7 @@ def clearances(fl: Flight, setup: FlightSetup) -> list[tuple[float, int]]:
     K = len(X)
     h, t0 = scn.step_s, scn.start_s
     dt = (t0 + (setup.k + np.arange(K)) * h) - (t0 + setup.k * h)  # as fly's t_j - t_k
-    C = setup.P0[None, :, :] + setup.VT[None, :, :] * dt[:, None, None]  # (K, n, 3)
+    C = setup.C0[None, :, :] + setup.VT[None, :, :] * dt[:, None, None]  # (K, n, 3)
     q = (X[:, None, :] - C) / setup.axes[None]
     rho2 = np.einsum("kni,kni->kn", q, q)
     out = []

@@ -270,7 +270,7 @@ class Verifier:
             return dec, None
         c0 = time.perf_counter()
         try:
-            out = self._verify(k, t, x, dec, args, common, held, known, trigger, near)
+            out = self._verify(k, t, x, dec, args, common, held, known, trigger, near, datalink)
         except RunError as exc:
             scn = self.scn
             raise RunError(
@@ -330,7 +330,7 @@ class Verifier:
             scn.guidance_mode, scn.seed, scn.pitch_limit_rad, args, {**common, "margin": margin}
         )
 
-    def _verify(self, k, t, x, dec, args, common, held, known, trigger, near):
+    def _verify(self, k, t, x, dec, args, common, held, known, trigger, near, datalink):
         scn = self.scn
         # the master's arguments may be views of the plant's buffers, which flying ahead
         # overwrites: copies (the same values, so the same decisions)
@@ -340,15 +340,23 @@ class Verifier:
         }
         horizon = min(scn.look_ahead_s, HORIZON_S)
         k_end = min(scn.n_steps, k + math.ceil(horizon / scn.step_s - 1e-9))
+        P0, VT = np.asarray(args[3], float), np.asarray(args[4], float)
+        C0, stale = P0, None
+        if not (datalink.ideal or datalink.extrapolate):  # guidance uses old reports
+            t_rep = np.asarray(datalink.report_t, float)[list(known)]
+            C0 = P0 + VT * (t - t_rep)[:, None]  # the reports, dead-reckoned to now
+            stale = (datalink.every, datalink.latency, t_rep)
         self.setup = FlightSetup(
             scn=scn,
             k=k,
             k_end=k_end,
-            P0=np.asarray(args[3], float),
-            VT=np.asarray(args[4], float),
+            P0=P0,
+            VT=VT,
             axes=np.broadcast_to(np.asarray(args[5], float), np.shape(args[3])).copy(),
             held=held,
             near=near,
+            C0=C0,
+            stale=stale,
         )
         self.pilot.release()  # an escape being flown ends with a new plan
         self.engine.begin(x)
@@ -515,7 +523,7 @@ class Verifier:
         j = k_min - setup.k
         p = np.array(fl.track[j][:3])
         dt = (scn.start_s + k_min * scn.step_s) - (scn.start_s + setup.k * scn.step_s)
-        e = p - (setup.P0[i] + setup.VT[i] * dt)
+        e = p - (setup.C0[i] + setup.VT[i] * dt)
         norm = float(np.linalg.norm(e))
         s = setup.axes[i]
         return float(np.min(s)) if norm == 0.0 else 1.0 / float(np.linalg.norm(e / norm / s))

@@ -286,3 +286,28 @@ def test_encounters_take_guidance_verify_like_any_key():
     args.sets, args.vary = [], ["verify=off,model"]  # the alias; a bare off is YAML's false
     _, _, fixed, axes = build(args)
     assert axes[0].keys == ("guidance.verify",) and axes[0].values == ("off", "model")
+
+
+def test_the_prediction_holds_with_a_sampled_delayed_link_without_dead_reckoning():
+    """scenarios/late_detection.yaml: reports at 1 Hz, 0.5 s late, not dead-reckoned. The
+    fly-ahead emulates that link on the reports' prediction, so guidance's decisions in
+    the run are those predicted: one verification, never one for a departure from it."""
+    path = ROOT / "scenarios" / "late_detection.yaml"
+    over = {"guidance.verify": "model", "log.mcap": False, "simulation.duration_s": 110}
+    scn = parse_scenario(path.read_text(), overrides=over)
+    reports = []
+
+    class Reports:
+        def simulation_initialized(self, ctx):
+            pass
+
+        def step_complete(self, rec):
+            if rec.verify is not None:
+                reports.append(rec.verify)
+
+        def simulation_finished(self, status, error):
+            pass
+
+    run_scenario(scn, plant=python_plant(scn), observers=[Reports()])
+    assert [r.trigger for r in reports] == ["first plan"]
+    assert reports[0].cleared and reports[0].chosen == 0
