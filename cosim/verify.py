@@ -233,6 +233,7 @@ class Verifier:
         self._pred: dict[int, tuple] | None = None  # step -> predicted decision
         self._pred_end = -1
         self._known: tuple[int, ...] | None = None  # the known targets of the prediction
+        self._adopted: tuple[int, ...] | None = None  # known since, found to leave it be
         # cost counters (benchmarks/verify.py): fly-aheads, steps flown, wall seconds
         self.flights = 0
         self.steps_flown = 0
@@ -256,7 +257,7 @@ class Verifier:
         (the master's, at `margin`); ``x`` is the own state, ``held`` the master's held
         nominal. Raises RunError, naming the step, if the plant fails while flying ahead."""
         known = tuple(np.flatnonzero(datalink.known).tolist())
-        trigger = self._trigger(k, dec, known)
+        trigger = self._trigger(k, dec, known, args)
         if trigger is None:
             return dec, None
         near = self._near(x, args)
@@ -283,29 +284,56 @@ class Verifier:
 
     # -- when ----------------------------------------------------------------------------
 
-    def _trigger(self, k: int, dec: guidance.Decision, known: tuple[int, ...]) -> str | None:
-        if known != self._known:
-            if self._known is None:
-                return "first plan"
-            return "known targets changed"
+    def _trigger(self, k: int, dec, known: tuple[int, ...], args: tuple) -> str | None:
+        """Why this decision must be verified, or None (module notes: When)."""
+        if self._known is None:
+            return "first plan"
         if self._pred is None:
-            return "new plan"
+            return "new plan" if known == self._known else "known targets changed"
         if k > self._pred_end:
             return "prediction ended"
         if k not in self._pred:
             return "no prediction for this update"
         p = self._pred[k]
         if p is None:  # an escape manoeuvre is being flown: guidance is not asked
-            return None
+            return None if known == self._known else "known targets changed"
         status, conflicting, active, d = p
         if dec.status != status:
             return f"status {dec.status}, predicted {status}"
-        if set(dec.conflicting) != conflicting or set(dec.active) != active:
-            return "conflicting or grazed targets differ from the prediction"
+        same = known == self._known  # a newly known target conflicts along the nominal,
+        # which need not change the plan: then only the grazed targets must be as predicted
+        if same and {known[i] for i in dec.conflicting} != conflicting:
+            return "conflicting targets differ from the prediction"
+        if {known[i] for i in dec.active} != active:
+            return "grazed targets differ from the prediction"
         off = angle_between(dec.direction, d)
         if off > math.radians(TURN_DEG):
             return f"direction {math.degrees(off):.2f} deg off the prediction"
+        if not same and known != self._adopted:  # the plan is as predicted: do the new
+            # targets come near its track? If not, the prediction stands (checked once)
+            if not set(self._known) <= set(known) or self._close_to_track(k, known, args):
+                return "known targets changed"
+            self._adopted = known
         return None
+
+    def _close_to_track(self, k: int, known: tuple[int, ...], args: tuple) -> bool:
+        """Whether a newly known target comes within ``NEAR_RHO`` of its semi-axes (times
+        the margin) of the rest of the predicted track, as the reports predict it."""
+        scn = self.scn
+        rest = self._track[k - self._track_k0 :]
+        if not len(rest):
+            return True
+        h, t0 = scn.step_s, scn.start_s
+        dt = (t0 + (k + np.arange(len(rest))) * h) - (t0 + k * h)
+        S = np.broadcast_to(np.asarray(args[5], float), np.shape(args[3]))
+        for i, g in enumerate(known):
+            if g in self._known:
+                continue
+            c = np.asarray(args[3][i], float) + np.asarray(args[4][i], float) * dt[:, None]
+            q = (rest - c) / (S[i] * self.margin)
+            if float(np.min(np.einsum("ij,ij->i", q, q))) < NEAR_RHO * NEAR_RHO:
+                return True
+        return False
 
     def _near(self, x: list[float], args: tuple) -> tuple[int, ...]:
         """The known targets (indices among them) closing on the own UAV whose
@@ -384,13 +412,19 @@ class Verifier:
             stop = fl.hand_back if fl.hand_back is not None else k + len(fl.track) - 1
             self.pilot.hold_for(best.escape, stop - k)
         self._known = known
-        self._pred = {
+        self._pred = {  # in scenario target indices
             j: None
             if dj is None
-            else (dj.status, set(dj.conflicting), set(dj.active), dj.direction)
+            else (
+                dj.status,
+                {known[i] for i in dj.conflicting},
+                {known[i] for i in dj.active},
+                dj.direction,
+            )
             for j, dj in fl.decisions.items()
         }
         self._pred_end = max(fl.decisions)
+        self._track, self._track_k0 = np.array(fl.track)[:, :3], k
         every = max(1, round(POLYLINE_S / scn.step_s))
         pts = fl.track[::every]
         if (len(fl.track) - 1) % every:
