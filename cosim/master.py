@@ -114,10 +114,13 @@ class Master:
         self.gains = gains
         self.margin = margin
         self.observers = _with_recorder(list(observers or []))
-        self.controller = (
-            controller if controller is not None else make_controller(scn, gains, margin)
-        )
         self.datalink = DataLink(scn)
+        # the built-in controller flies guidance.verify's look-ahead on this plant
+        self.controller = (
+            controller
+            if controller is not None
+            else make_controller(scn, gains, margin, plant=plant, link=self.datalink)
+        )
         self.semi_axes = np.array([t.semi_axes for t in scn.targets]).reshape(-1, 3)
         self.interrupted = False
 
@@ -131,6 +134,9 @@ class Master:
             predicted_entry_s=predicted_entries(self.scn),
             provenance={**self.plant.provenance, **self.controller.provenance},
             guidance_note=self.controller.guidance_note,
+            # optional on a controller: the look-ahead it flies (cosim.verify) and notes
+            verify=getattr(self.controller, "verify", "off"),
+            notes=tuple(getattr(self.controller, "notes", ())),
         )
 
     def run(self) -> str:
@@ -208,7 +214,7 @@ class Master:
                     f"(t = {t:.6f} s): {', '.join(bad) or 'target states'}"
                 )
             rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
-            rec.decision = None
+            rec.decision = rec.verify = None
             rec.final = k == n
             c1 = clock()
             if n_t:
@@ -218,8 +224,9 @@ class Master:
             # the controller seam (cosim.controller): guidance, then the commands
             upd = None if rec.final else controller.guide(k, t, own, datalink.out, datalink.known)
             if upd is not None:
-                dec, direction, goal = upd
-                rec.cause = _cause(dec, last, datalink.delivered_k > last_k, goal)
+                dec, direction = upd.decision, upd.direction
+                rec.verify = upd.verify
+                rec.cause = _cause(dec, last, datalink.delivered_k > last_k, upd.goal_reached)
                 last, last_k = dec, k
                 rec.decision = dec
                 rec.direction = direction

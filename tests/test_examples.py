@@ -19,6 +19,9 @@ def _run(script: pathlib.Path, *args: str, tmpdir: pathlib.Path) -> subprocess.C
     env["PYTHONPATH"] = os.pathsep.join(p for p in (str(ROOT), env.get("PYTHONPATH")) if p)
     env["TMPDIR"] = str(tmpdir)  # where a script's default output folder goes
     env["MPLCONFIGDIR"] = str(tmpdir / "mplconfig")
+    # FMUs unpack under the extraction root (cosim.slaves.unpack), by default a folder
+    # of TMPDIR that outlives the run: kept apart from the script's output folder
+    env["COSIM_FMU_UNPACK_DIR"] = str(tmpdir / "fmu-unpack")
     return subprocess.run(
         [sys.executable, "-W", "error", str(script), *args],
         capture_output=True,
@@ -53,6 +56,8 @@ def test_example_runs_and_writes_pngs(script, tmp_path):
 def test_example_writes_to_a_fresh_temp_folder_by_default(script, tmp_path):
     proc = _run(script, tmpdir=tmp_path)
     assert proc.returncode == 0, proc.stderr
-    folders = [p for p in tmp_path.iterdir() if p.is_dir() and p.name != "mplconfig"]
+    folders = [
+        p for p in tmp_path.iterdir() if p.is_dir() and p.name not in ("mplconfig", "fmu-unpack")
+    ]
     assert len(folders) == 1, folders
     assert sorted(folders[0].glob("*.png"))

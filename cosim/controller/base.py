@@ -14,9 +14,11 @@ is known:
    from the same state (``own`` as a list of Python floats).
 
 ``setup(scenario)`` comes once before step 0, ``terminate()`` once at the end (also
-after a fault; it must not raise). Implementations: :mod:`cosim.controller.builtin`
-(guidance and tracker in Python) and :mod:`cosim.controller.fmu` (a controller FMU
-through a controller map).
+after a fault; it must not raise). Optional attributes: ``verify`` (the look-ahead the
+controller flies, ``plant`` | ``model`` | ``off``; missing means off) and ``notes``
+(sentences for the run's warnings), read after ``setup``. Implementations:
+:mod:`cosim.controller.builtin` (guidance and tracker in Python) and
+:mod:`cosim.controller.fmu` (a controller FMU through a controller map).
 """
 
 from __future__ import annotations
@@ -36,12 +38,15 @@ class GuidanceUpdate(NamedTuple):
 
     ``decision``: the `guidance.Decision` (None when no target was known);
     ``direction``: the desired unit direction from this step on (a new array each
-    update); ``goal_reached``: the goal was captured at this update.
+    update); ``goal_reached``: the goal was captured at this update; ``verify``: the
+    `cosim.verify.VerifyReport` when the built-in controller flew the plan ahead first
+    (``guidance.verify``), else None.
     """
 
     decision: guidance.Decision | None
     direction: np.ndarray
     goal_reached: bool = False
+    verify: object | None = None
 
 
 class Controller(Protocol):

@@ -60,6 +60,7 @@ OWN_TOPIC = "/ownship/state"
 CONTROL_TOPIC = "/control"
 TIMING_TOPIC = "/timing"
 GUIDANCE_TOPIC = "/guidance"
+VERIFY_TOPIC = "/guidance/verify"  # only when guidance.verify is on (cosim.verify)
 SCENE_TOPIC = "/scene"
 TF_TOPIC = "/tf"
 TARGET_PREFIX = "/targets/"
@@ -242,3 +243,62 @@ def schema_fields(text: str | bytes) -> tuple[str, ...]:
         if len(parts) >= 2 and "=" not in line:
             out.append(parts[1])
     return tuple(out)
+
+
+VERIFY_SCHEMA = {
+    "title": "cosim.GuidanceVerify",
+    "description": "One plant-verified look-ahead (cosim.verify): the tries and the choice",
+    "type": "object",
+    "properties": {
+        "mode": {"type": "string", "description": "plant | model"},
+        "trigger": {"type": "string", "description": "why this decision was verified"},
+        "guard_m": {"type": "number", "description": "clearance a try must keep, m"},
+        "tries": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "margin": {"type": "number"},
+                    "shaped": {
+                        "type": "boolean",
+                        "description": "the tracker's rate estimate on (else the raw reference)",
+                    },
+                    "escape": {
+                        "type": ["array", "null"],
+                        "items": {"type": "number"},
+                        "description": "bank and pitch commands held (an escape), rad",
+                    },
+                    "status": {"type": "string"},
+                    "direction": {"type": "array", "items": {"type": "number"}},
+                    "clearance_m": {
+                        "type": "number",
+                        "description": "smallest predicted true miss distance, m",
+                    },
+                    "closest": {"type": "string", "description": "the target it is of"},
+                    "t_closest_s": {"type": "number"},
+                    "steps": {"type": "integer", "description": "steps flown ahead"},
+                    "cleared": {"type": "boolean"},
+                },
+            },
+        },
+        "chosen": {"type": "integer", "description": "index of the try flown"},
+        "margin": {"type": "number", "description": "the margin flown from now on"},
+        "cleared": {"type": "boolean"},
+        "clearance_m": {
+            "type": "object",
+            "description": "the chosen try's predicted clearance of each known target, m",
+            "additionalProperties": {"type": "number"},
+        },
+        "horizon_s": {"type": "number", "description": "how far ahead it flew, s"},
+        "skipped": {
+            "type": ["object", "null"],
+            "description": "the plan in force, not flown: its straight path passes closer "
+            "than the guard to a true region by design (margin, designed_clearance_m)",
+        },
+        "polyline": {
+            "type": "array",
+            "description": "the chosen try's flown track [x, y, z] m, every 0.5 s",
+            "items": {"type": "array", "items": {"type": "number"}},
+        },
+    },
+}

@@ -93,6 +93,14 @@ class FmuReport:
     map_path: pathlib.Path | None = None
     map_kind: str = "plant"  # or "controller"
     fmu_problems: tuple[str, ...] = ()  # the FMU cannot run here (no binary for it)
+    #: FMUs that cannot save and restore their state (canGetAndSetFMUstate false): the
+    #: FMU itself and any target FMU of the map; empty when guidance.verify: plant works
+    no_state: tuple[str, ...] = ()
+
+    @property
+    def verify_mode(self) -> str:
+        """The look-ahead this plant supports (cosim.verify): ``plant`` or ``model``."""
+        return "model" if self.no_state else "plant"
 
     @property
     def ok(self) -> bool:
@@ -125,6 +133,19 @@ class FmuReport:
             lines += [f"  - {w}" for w in self.warnings]
         else:
             lines.append("validation: no findings")
+        if self.map_kind == "controller":
+            pass  # the look-ahead flies the built-in controller, never a controller FMU
+        elif self.no_state:
+            lines.append(
+                "guidance.verify: model (cannot save and restore its state, "
+                f"canGetAndSetFMUstate false: {', '.join(self.no_state)}; verify: plant "
+                "falls back to the plant's equations)"
+            )
+        else:
+            lines.append(
+                "guidance.verify: plant (the FMU saves and restores its state: the plan is "
+                "flown ahead on the FMU itself)"
+            )
         if variables:
             lines.append("")
             lines += _table(self.variables)
@@ -227,6 +248,7 @@ def check_fmu(
     )
     pmap = None
     problems: list[str] = []
+    no_state = [] if md.coSimulation.canGetAndSetFMUstate else [path.name]
     if map is not None:
         pmap = map if isinstance(map, PortMap | ControllerMap) else load_any_map(map)
     if isinstance(pmap, ControllerMap):
@@ -248,6 +270,8 @@ def check_fmu(
             missing = binary_problem(tpath, tmd)
             if missing is not None:
                 problems.append(f"{key}.fmu: {tpath.name}: {missing}")
+            if not tmd.coSimulation.canGetAndSetFMUstate:
+                no_state.append(tpath.name)
             problems += _source_problems(tmd, src, key, tpath.name)
         warnings += tuple(extra_warnings)
     return FmuReport(
@@ -261,6 +285,7 @@ def check_fmu(
         map_path=None if pmap is None else pmap.path or pathlib.Path("<map>"),
         map_kind="controller" if isinstance(pmap, ControllerMap) else "plant",
         fmu_problems=tuple(fmu_problems),
+        no_state=tuple(no_state),
     )
 
 
