@@ -11,14 +11,15 @@ largest difference is.
 Used to prove that a performance change did not change any result (issue 9's rule):
 run every scenario before and after the change into two folders, then
 
-    python benchmarks/compare_logs.py OLD_DIR NEW_DIR
+    python benchmarks/compare_logs.py OLD_DIR NEW_DIR [--skip TOPIC ...]
 
 Logs are paired by scenario name (the file name without its UTC time stamp). For each
 pair every message of every topic is compared, log time and bytes, except three topics,
 skipped and said so: the wall-clock topic ``/timing`` (no other topic carries
 wall-clock time), and the viewing topics ``/scene`` and ``/tf`` (the 3D view: how it is
-drawn changes without any result changing; ``/tf`` is new). Exit code 0 when all pairs
-agree, 1 otherwise.
+drawn changes without any result changing; ``/tf`` is new), and any ``--skip`` topic (a
+topic one set logs and the other does not, such as ``/guidance/verify`` of runs with
+``guidance.verify`` against runs without). Exit code 0 when all pairs agree, 1 otherwise.
 
 The field lists of the ros2msg schemas are compared too, after mapping the field names
 of logs written before the ROS 2 rename to today's (``V_H`` -> ``v_h``, ``A``, ``B``,
@@ -121,6 +122,14 @@ def main(argv: list[str]) -> int:
         tolerance = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(tolerance)
         return tolerance.main(argv[1], argv[2])
+    argv = list(argv)
+    while "--skip" in argv:
+        i = argv.index("--skip")
+        if i + 1 >= len(argv):
+            print(__doc__, file=sys.stderr)
+            return 2
+        SKIP[argv[i + 1]] = "--skip"
+        del argv[i : i + 2]
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2

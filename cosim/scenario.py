@@ -197,8 +197,10 @@ class GuidanceSpec(_Strict):
     look_ahead_s: Time = 120.0
     margin: Annotated[float, Field(ge=1.0, le=10.0, strict=True)] | Literal["auto"] = 1.05
     range_m: Annotated[float, Field(gt=0, le=MAX_LENGTH_M, strict=True)] | None = None
+    # the plant-verified look-ahead (cosim.verify); a bare YAML `off` is read as "off"
+    verify: Literal["off", "plant", "model"] = "off"
 
-    @field_validator("mode", mode="before")
+    @field_validator("mode", "verify", mode="before")
     @classmethod
     def _yaml_off(cls, value: Any) -> Any:
         # YAML 1.1 reads a bare `off` as false; it means the mode "off" here.
@@ -263,6 +265,11 @@ class ScenarioSpec(_Strict):
                 "tracker.gains applies to the built-in controller; with controller.fmu the "
                 "controller FMU brings its own tracker: give one of them"
             )
+        if self.controller is not None and self.guidance.verify != "off":
+            raise ValueError(
+                "guidance.verify: the look-ahead flies the built-in controller ahead; with "
+                "controller.fmu give guidance.verify: off"
+            )
         return self
 
 
@@ -310,6 +317,7 @@ class Scenario:
     look_ahead_s: float
     margin: float | str
     range_m: float | None
+    verify: str  # plant | model | off: the plant-verified look-ahead (cosim.verify)
     # tracker
     gains_path: str | None
     # an external controller FMU in place of guidance and tracker (None: built in)
@@ -695,6 +703,7 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         look_ahead_s=gd.look_ahead_s,
         margin=gd.margin,
         range_m=gd.range_m,
+        verify=gd.verify,
         gains_path=spec.tracker.gains,
         controller_fmu=None if spec.controller is None else spec.controller.fmu,
         controller_map=None if spec.controller is None else spec.controller.map,

@@ -122,6 +122,9 @@ class FlightComputer:
         self.goal_reached_k: int | None = None  # the step the goal was captured on
         self._held: np.ndarray | None = None  # the nominal held after the goal
         self._own_velocity = v0
+        #: ``(args, common)`` of `guidance.resolve` at the latest run with a target known
+        #: (None otherwise): what a caller that checks the decision re-plans with
+        self.plan_inputs: tuple[tuple, dict] | None = None
 
     def nominal_at(self, k: int, p_own: np.ndarray) -> np.ndarray:
         """Where the UAV wants to fly at step ``k``: the fixed nominal, or towards the goal
@@ -168,13 +171,32 @@ class FlightComputer:
                     dec, *args, max_flight_path_rad=self.pitch_limit, **common
                 )
             direction = dec.direction
+            self.plan_inputs = (args, common)
         else:
             dec = None
             direction = nominal
+            self.plan_inputs = None
         self.decision = dec
         self.direction = direction
         self._d = direction.tolist()
         return True
+
+    @property
+    def held_nominal(self) -> np.ndarray | None:
+        """The nominal direction held since the goal was captured (None before)."""
+        return self._held
+
+    @property
+    def held_direction(self) -> list[float]:
+        """The direction the tracker flies now, as the list `command` passes it."""
+        return self._d
+
+    def replace_decision(self, dec: Decision) -> None:
+        """Fly ``dec`` instead of the decision the latest `guide` took (a caller that
+        checked it, e.g. the cosim master's plant-verified look-ahead)."""
+        self.decision = dec
+        self.direction = dec.direction
+        self._d = dec.direction.tolist()
 
     @property
     def status(self) -> str:

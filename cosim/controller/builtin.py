@@ -4,6 +4,13 @@ A thin :class:`cosim.controller.base.Controller` over `guidance.flight.FlightCom
 with the scenario's settings (mode, guidance rate, look-ahead, margin, limits, the
 nominal direction or goal, the targets' semi-axes) and the tracker gains the run was
 given. The exported controller FMU runs the same FlightComputer.
+
+With ``guidance.verify: plant | model`` and the run's plant and data link given, each
+guidance decision goes through the plant-verified look-ahead (:mod:`cosim.verify`)
+before it is flown: the verifier may replace it (another margin, the tracker without
+its rate estimate, an escape manoeuvre whose held commands then come from its
+:class:`cosim.verify.Pilot`). The FlightComputer stays pure (no plant, no fmpy): the
+verifier sits here, between it and the master.
 """
 
 from __future__ import annotations
@@ -12,6 +19,7 @@ import numpy as np
 
 from cosim.controller.base import GuidanceUpdate
 from cosim.scenario import Scenario
+from cosim.verify import Verifier, make_verifier
 from guidance.flight import FlightComputer
 from guidance.gains import TrackerGains
 
@@ -39,32 +47,71 @@ def flight_computer(scn: Scenario, gains: TrackerGains, margin: float) -> Flight
 
 
 class PythonController:
-    """Guidance and tracker in Python: what ``cosim run`` flies without ``controller.fmu``."""
+    """Guidance and tracker in Python: what ``cosim run`` flies without ``controller.fmu``.
+
+    ``plant`` and ``link`` (the master's plant and `cosim.master.DataLink`) let it fly
+    ``guidance.verify``'s look-ahead; without them, or with ``verify: off``, it flies
+    guidance's decisions as they are.
+    """
 
     name = "builtin"
     guidance_note = None
 
-    def __init__(self, scn: Scenario, gains: TrackerGains, margin: float) -> None:
+    def __init__(
+        self,
+        scn: Scenario,
+        gains: TrackerGains,
+        margin: float,
+        *,
+        plant: object | None = None,
+        link: object | None = None,
+    ) -> None:
         self.scn = scn
         self.gains = gains
         self.margin = margin
+        self.plant = plant
+        self.link = link
         self.provenance: dict[str, str] = {}
-        self.fc = flight_computer(scn, gains, margin)
+        self._build(scn)
+
+    def _build(self, scn: Scenario) -> None:
+        self.fc = flight_computer(scn, self.gains, self.margin)
+        self.verifier: Verifier | None = None
+        if self.plant is not None and self.link is not None:
+            self.verifier = make_verifier(scn, self.plant, self.fc.tracker, self.margin)
+        v = self.verifier
+        self.verify = "off" if v is None else v.mode  # the look-ahead flown
+        self.notes: tuple[str, ...] = () if v is None else v.notes
 
     def setup(self, scenario: Scenario) -> None:
-        """A fresh flight computer (integrators, reference model, goal state)."""
-        self.fc = flight_computer(scenario, self.gains, self.margin)
+        """A fresh flight computer (integrators, reference history, goal state) and
+        verifier."""
+        self._build(scenario)
 
     def guide(
         self, k: int, t: float, own: np.ndarray, reports: np.ndarray, known: np.ndarray
     ) -> GuidanceUpdate | None:
-        fc = self.fc
+        fc, v = self.fc, self.verifier
         reached = fc.goal_reached_k
+        if v is not None:  # the margin the last verification chose
+            fc.margin = v.margin
         if not fc.guide(k, own, reports, known):
             return None
-        return GuidanceUpdate(fc.decision, fc.direction, reached != fc.goal_reached_k)
+        report = None
+        if v is not None and fc.decision is not None:  # fly the plan ahead first
+            args, common = fc.plan_inputs
+            dec, report = v.check(
+                k, t, own.tolist(), fc.decision, args, common, self.link, fc.held_nominal
+            )
+            if dec is not fc.decision:
+                fc.replace_decision(dec)
+        return GuidanceUpdate(fc.decision, fc.direction, reached != fc.goal_reached_k, report)
 
     def command(self, own: list[float]) -> tuple[float, float]:
+        if self.verifier is not None:  # the tracker, or an escape's held commands
+            return self.verifier.pilot.command(
+                self.fc.held_direction, own[6], own[7], own[8], own[9]
+            )
         return self.fc.command(own[6], own[7], own[8], own[9])
 
     def terminate(self) -> None:

@@ -49,9 +49,17 @@ def fmu_controller(scn: Scenario) -> FMUController:
     return FMUController(path, cmap, scn)
 
 
-def make_controller(scn: Scenario, gains: object, margin: float) -> Controller:
+def make_controller(
+    scn: Scenario,
+    gains: object,
+    margin: float,
+    *,
+    plant: object | None = None,
+    link: object | None = None,
+) -> Controller:
     """The controller a scenario asks for: its ``controller.fmu`` through its map, or the
-    built-in guidance and tracker with ``gains`` and ``margin``."""
+    built-in guidance and tracker with ``gains`` and ``margin`` (and, given the run's
+    ``plant`` and data ``link``, ``guidance.verify``'s look-ahead on them)."""
     if scn.controller_fmu is not None:
         return fmu_controller(scn)
-    return PythonController(scn, gains, margin)
+    return PythonController(scn, gains, margin, plant=plant, link=link)

@@ -15,6 +15,8 @@ the same topics, schemas and bytes as the log.
                      conflict data (a_vv, b_rv, c_rr, upcoming, conflict, t_entry_s,
                      t_exit_s) of the current own velocity against the true ellipsoid,
                      signed miss distance
+``/guidance/verify`` each plant-verified look-ahead (``guidance.verify`` on; not logged
+                     when off): why, every try, the choice, its predicted track
 ``/timing``          every step: wall-clock microseconds of each phase of the step
 ``/scene``           foxglove.SceneUpdate at ``log.scene_rate_hz`` (:mod:`cosim.log.scene`)
 ``/tf``              foxglove.FrameTransforms with each scene: world -> uav, world -> <target>
@@ -40,13 +42,16 @@ from cosim.log.layouts import (
     TF_TOPIC,
     TIMING,
     TIMING_TOPIC,
+    VERIFY_SCHEMA,
+    VERIFY_TOPIC,
     CdrLayout,
     guidance_schema,
 )
 from cosim.log.scene import SceneBuilder
 from cosim.observers import PHASES, GuidanceEvent, RunContext, Trace
+from cosim.verify import GUARD_M, VerifyReport
 
-__all__ = ["CONFLICT_FIELDS", "RunTopics", "guidance_message"]
+__all__ = ["CONFLICT_FIELDS", "RunTopics", "guidance_message", "verify_message"]
 
 # guidance.ConflictArrays fields -> /targets/<name> fields
 CONFLICT_FIELDS = {
@@ -119,6 +124,9 @@ class RunTopics:
             self.ch_gd = foxglove.Channel(
                 GUIDANCE_TOPIC, schema=guidance_schema(self.names), context=context
             ).base
+        self.ch_vf = None  # /guidance/verify: only when the look-ahead is on (cosim.verify)
+        if ctx.verify != "off":
+            self.ch_vf = foxglove.Channel(VERIFY_TOPIC, schema=VERIFY_SCHEMA, context=context).base
         self.ch_scene = SceneUpdateChannel(SCENE_TOPIC, context=context)
         self.ch_tf = FrameTransformsChannel(TF_TOPIC, context=context)
         self.scene = SceneBuilder(ctx)
@@ -167,6 +175,8 @@ class RunTopics:
         self.direction = ev.direction.copy()
         if self.ch_gd is not None:
             self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
+        if ev.verify is not None and self.ch_vf is not None:
+            self.ch_vf.log(verify_message(ev.verify, self.names), _ns(ev.t))
 
     def _drain(self, trace: Trace) -> None:
         m = trace.n
@@ -215,6 +225,40 @@ class RunTopics:
             rows["miss_distance_m"] = miss[:, i]
             rows["known"] = trace.known[:m, i]
             _log_rows(ch.log, rows, times)
+
+
+def verify_message(report: VerifyReport, names: tuple[str, ...]) -> bytes:
+    """The /guidance/verify JSON of a report (target names for the indices)."""
+    msg = {
+        "mode": report.mode,
+        "trigger": report.trigger,
+        "guard_m": GUARD_M,
+        "tries": [
+            {
+                "margin": tr.margin,
+                "shaped": tr.shaped,
+                "escape": None if tr.escape is None else list(tr.escape),
+                "status": tr.status,
+                "direction": list(tr.direction),
+                "clearance_m": tr.clearance_m,
+                "closest": names[tr.closest],
+                "t_closest_s": tr.t_closest_s,
+                "steps": tr.steps,
+                "cleared": tr.cleared,
+            }
+            for tr in report.tries
+        ],
+        "chosen": report.chosen,
+        "margin": report.margin,
+        "cleared": report.cleared,
+        "clearance_m": {names[i]: c for i, c in report.clearance_m},
+        "horizon_s": report.horizon_s,
+        "skipped": None
+        if report.skipped is None
+        else {"margin": report.skipped[0], "designed_clearance_m": report.skipped[1]},
+        "polyline": [list(p) for p in report.polyline],
+    }
+    return json.dumps(msg).encode()
 
 
 def _ns(t: float) -> int:

@@ -101,6 +101,8 @@ class McapObserver:
             "started_utc": _dt.datetime.now(_dt.UTC).isoformat(),
             "log_time_ns": str(t0),
             "margin": repr(ctx.margin),
+            "verify": ctx.verify,
+            **({"notes": " | ".join(ctx.notes)} if ctx.notes else {}),
             **{
                 (k if k.startswith("controller.") else f"plant.{k}"): v
                 for k, v in ctx.provenance.items()

@@ -4,6 +4,11 @@ Value references are resolved once; the per-step calls go straight to the FMU's 
 functions. Reals are what a plant exchanges; a controller FMU also takes Boolean
 inputs (the known flags) and gives an Integer output (its status), configured with
 ``bool_inputs`` and ``int_outputs``.
+
+An FMU that declares ``canGetAndSetFMUstate`` (FMI 2.0) or ``canGetAndSetFMUState``
+(FMI 3.0) can save its state into one slot and go back to it (`FMUSlave.save_state`,
+`FMUSlave.restore_state`): the plant-verified look-ahead (cosim.verify) flies ahead on
+the FMU itself and then restores it.
 """
 
 from __future__ import annotations
@@ -70,6 +75,10 @@ class FMUSlave:
             raise InputError(f"{self.path}: FMU '{name}' cannot be instantiated: {missing}")
         self.guid = md.guid
         self.variables = {v.name: v for v in md.modelVariables}
+        #: the FMU declares that it can save and restore its state (fmi2GetFMUstate ...)
+        self.can_save_state = bool(getattr(md.coSimulation, "canGetAndSetFMUstate", False))
+        self._state: ctypes.c_void_p | None = None  # the one saved FMU state
+        self._c_state: tuple = ()  # get, set, free FMU state (after instantiate)
         self.messages: list[str] = []
         self._unzipdir: str | None = None
         self._fmu = None
@@ -229,6 +238,7 @@ class FMUSlave:
             self._c_set = f["fmi2SetReal"]
             self._c_set_bool = f["fmi2SetBoolean"]
             self._c_get_int = f["fmi2GetInteger"]
+            names = ("fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate")
         else:
             from fmpy.fmi3 import FMU3Slave
 
@@ -244,10 +254,13 @@ class FMUSlave:
             self._c_set = f["fmi3SetFloat64"]
             self._c_set_bool = f["fmi3SetBoolean"]
             self._c_get_int = f["fmi3GetInt32"]
+            names = ("fmi3GetFMUState", "fmi3SetFMUState", "fmi3FreeFMUState")
             self._ev = ctypes.c_bool()
             self._term = ctypes.c_bool()
             self._early = ctypes.c_bool()
             self._last = ctypes.c_double()
+        # state functions: looked up only when the FMU says it has them
+        self._c_state = tuple(f.get(n) for n in names) if self.can_save_state else ()
         self._fmu = fmu
         self._comp = fmu.component
         self._instantiated = True
@@ -418,12 +431,48 @@ class FMUSlave:
         self._k += 1  # where the outputs read next are, for messages
         self._t = t + h
 
+    # -- saving and restoring the state -------------------------------------------------
+
+    def save_state(self) -> None:
+        """Save the FMU's current state in this slave's slot (fmi2GetFMUstate /
+        fmi3GetFMUState), replacing the one saved before. RunError if the FMU cannot."""
+        if not self._c_state or None in self._c_state:
+            raise RunError(
+                f"FMU '{self.name}' ({self.path.name}) cannot save its state "
+                "(canGetAndSetFMUstate is not true)"
+            )
+        get, _, free = self._c_state
+        if self._state is not None:  # freed, not passed back: not every FMU reuses it
+            free(self._comp, ctypes.byref(self._state))
+            self._state = None
+        state = ctypes.c_void_p()
+        status = get(self._comp, ctypes.byref(state))
+        if status > 1:
+            raise self._fail(f"get FMU state returned {_STATUS.get(status, status)}", status)
+        self._state = state
+
+    def restore_state(self) -> None:
+        """Go back to the state `save_state` saved (fmi2SetFMUstate / fmi3SetFMUState);
+        the state stays saved, so it can be restored again."""
+        if self._state is None:
+            raise RunError(f"FMU '{self.name}' ({self.path.name}): no saved state to restore")
+        status = self._c_state[1](self._comp, self._state)
+        if status > 1:
+            raise self._fail(f"set FMU state returned {_STATUS.get(status, status)}", status)
+
     def terminate(self) -> None:
         """Terminate, free the instance and remove the extracted files."""
         if self._fatal:  # after Fatal, no call at all (pythonfmu FMUs crash the process)
             self._fmu = None
             self._fatal = False
+            self._state = None
         if self._fmu is not None:
+            if self._state is not None:
+                try:
+                    self._c_state[2](self._comp, ctypes.byref(self._state))
+                except Exception:
+                    pass
+                self._state = None
             try:
                 if self._initialised:
                     self._fmu.terminate()
