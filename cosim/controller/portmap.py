@@ -44,8 +44,8 @@ import yaml
 from pydantic import Field, ValidationError, field_validator
 
 from cosim.errors import InputError
-from cosim.scenario import describe_error, yaml_line
-from cosim.slaves.portmap import RolePorts, Scalar, StrictModel, Vector
+from cosim.inputs import load_yaml, read_input_text
+from cosim.slaves.portmap import RolePorts, Scalar, StrictModel, Vector, validation_problems
 from guidance.flight import STATUS_CODES
 
 __all__ = [
@@ -175,16 +175,6 @@ class ControllerMap:
         return str(self.path) if self.path is not None else "<controller map>"
 
 
-def _where(loc: tuple[Any, ...]) -> str:
-    parts: list[str] = []
-    for item in loc:
-        if isinstance(item, int):
-            parts.append(f"[{item}]")
-        elif not str(item)[:1].isupper() and item not in ("function-after", "function-before"):
-            parts.append(("." if parts else "") + str(item))
-    return "".join(parts) or "(top level)"
-
-
 def parse_controller_map(
     text: str | dict[str, Any], *, origin: str = "<controller map>", path=None
 ) -> ControllerMap:
@@ -197,16 +187,9 @@ def parse_controller_map(
         problem at once.
     """
     node = None
-    if isinstance(text, str):
+    if isinstance(text, str):  # the bounded loader every input uses (cosim.inputs)
         source = text
-        try:
-            node = yaml.compose(text, Loader=yaml.SafeLoader)
-            data = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-            problem = getattr(exc, "problem", None) or str(exc)
-            raise InputError(f"{origin}:{where}: YAML syntax error: {problem}") from None
+        data, node = load_yaml(text, origin)
     else:
         data = text
         source = yaml.safe_dump(text, sort_keys=False)
@@ -218,16 +201,7 @@ def parse_controller_map(
     try:
         spec = ControllerMapSpec.model_validate(data)
     except ValidationError as exc:
-        problems, seen = [], set()
-        for err in exc.errors():
-            loc = tuple(x for x in err["loc"] if not (isinstance(x, str) and x[:1].isupper()))
-            text_ = describe_error(err, ControllerMapSpec)
-            if (loc, text_) in seen:
-                continue
-            seen.add((loc, text_))
-            line = yaml_line(node, loc) if node is not None else None
-            at = f" (line {line})" if line else ""
-            problems.append(f"{_where(loc)}{at}: {text_}")
+        problems = validation_problems(exc, node, ControllerMapSpec)
         if len(problems) == 1:
             raise InputError(f"{origin}: {problems[0]}") from None
         body = "\n".join(f"  - {p}" for p in problems)
@@ -238,10 +212,5 @@ def parse_controller_map(
 def load_controller_map(path: str | pathlib.Path) -> ControllerMap:
     """Load and validate a controller map file (format in docs/controller_fmu.md)."""
     path = pathlib.Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{path}: controller map file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read controller map file ({exc})") from None
+    text = read_input_text(path, "controller map")
     return parse_controller_map(text, origin=str(path), path=path)

@@ -86,6 +86,7 @@ __all__ = [
     "role_conflicts",
     "target_counts",
     "unit_of",
+    "validation_problems",
 ]
 
 
@@ -485,14 +486,19 @@ def _where(loc: tuple[Any, ...]) -> str:
     return "".join(parts) or "(top level)"
 
 
-def _problems(exc: ValidationError, node: Any) -> list[str]:
+def validation_problems(
+    exc: ValidationError, node: Any, root: type[BaseModel] | None = None
+) -> list[str]:
+    """One line per problem of a map that failed validation against ``root`` (default
+    the plant map, `MapSpec`): the key, its YAML line when ``node`` is given, the text."""
+    root = MapSpec if root is None else root
     out = []
     seen = set()
     for err in exc.errors():
         loc = tuple(x for x in err["loc"] if not (isinstance(x, str) and x[:1].isupper()))
         where = _where(loc)
         # a union's failed branches repeat the same key; keep the first message per key
-        text = describe_error(err, MapSpec)
+        text = describe_error(err, root)
         if (where, text) in seen:
             continue
         seen.add((where, text))
@@ -533,7 +539,7 @@ def parse_port_map(
     try:
         spec = MapSpec.model_validate(data)
     except ValidationError as exc:
-        problems = _problems(exc, node)
+        problems = validation_problems(exc, node)
         if len(problems) == 1:
             raise InputError(f"{origin}: {problems[0]}") from None
         body = "\n".join(f"  - {p}" for p in problems)

@@ -387,3 +387,17 @@ def test_a_faulting_controller_fmu_is_a_run_error_with_a_readable_log(fixed_turn
     log = read_log(log_path)
     assert log.status == "failed" and "injected fault" in log.error
     assert len(log.t) == 100  # steps 0 .. 99 completed
+
+
+def test_a_controller_map_goes_through_the_bounded_loader(tmp_path):
+    """A controller map is an input like a plant map: an alias bomb is refused at once."""
+    from cosim.controller.portmap import load_controller_map
+    from cosim.errors import InputError
+
+    lines = ["kind: controller", "a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
+    lines += [f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]" for i in range(1, 9)]
+    path = tmp_path / "bomb.map.yaml"
+    path.write_text("\n".join(lines) + "\n")
+    bounded = r"bomb\.map\.yaml: line \d+: the YAML anchors and aliases"
+    with pytest.raises(InputError, match=bounded):
+        load_controller_map(path)
