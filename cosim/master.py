@@ -23,7 +23,6 @@ of each step for all of them, and one Python call per batch instead of one per s
 
 from __future__ import annotations
 
-import math
 import time
 from collections import deque
 
@@ -33,9 +32,10 @@ import guidance
 from cosim.controller.base import Controller
 from cosim.controller.factory import make_controller
 from cosim.errors import RunError
+from cosim.kernel.loop import compiled_plan, run_compiled
 from cosim.observers import Observer, RunContext, StepRecord, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
-from cosim.slaves.base import OWN_ROLES, Plant
+from cosim.slaves.base import Plant, check_outputs
 
 __all__ = [
     "DataLink",
@@ -123,6 +123,11 @@ class Master:
         )
         self.semi_axes = np.array([t.semi_axes for t in scn.targets]).reshape(-1, 3)
         self.interrupted = False
+        #: use the compiled step loop when the run allows it (cosim.kernel.loop); False:
+        #: always the Python loop (the kernel's oracle)
+        self.compiled = True
+        self.kernel = None
+        self.loop_note = ""
 
     def context(self) -> RunContext:
         return RunContext(
@@ -132,7 +137,11 @@ class Master:
             target_names=tuple(t.name for t in self.scn.targets),
             semi_axes=self.semi_axes,
             predicted_entry_s=predicted_entries(self.scn),
-            provenance={**self.plant.provenance, **self.controller.provenance},
+            provenance={
+                **self.plant.provenance,
+                **self.controller.provenance,
+                "step_loop": "compiled" if self.kernel is not None else f"python ({self.loop_note})",
+            },
             guidance_note=self.controller.guidance_note,
             # optional on a controller: the look-ahead it flies (cosim.verify) and notes
             verify=getattr(self.controller, "verify", "off"),
@@ -149,6 +158,10 @@ class Master:
         plant.setup(scn)
         try:
             self.controller.setup(scn)
+            # the compiled step loop (cosim.kernel) when this run can use it
+            self.kernel, self.loop_note = (
+                compiled_plan(self) if self.compiled else (None, "the Python loop was asked for")
+            )
             ctx = self.context()
             for obs in self.observers:
                 obs.simulation_initialized(ctx)
@@ -158,7 +171,10 @@ class Master:
             raise
         status, error = "complete", None
         try:
-            self._loop()
+            if self.kernel is not None:
+                run_compiled(self, self.kernel, _cause)
+            else:
+                self._loop()
             if self.interrupted:
                 status = "interrupted"
         except KeyboardInterrupt:
@@ -183,9 +199,7 @@ class Master:
         n, h, t0 = scn.n_steps, scn.step_s, scn.start_s
         speed = scn.speed
         n_t = len(scn.targets)
-        few = n_t <= 8
         clock = time.perf_counter_ns
-        isfinite = math.isfinite
 
         own0, tg0 = plant.read()
         rec = StepRecord(
@@ -203,16 +217,7 @@ class Master:
             own, targets = plant.read()
             # Python floats for the scalar code (tracker, checks): faster than numpy scalars.
             x = own.tolist()
-            # A finite sum means every term is finite (nan and inf propagate); for a few
-            # targets, summing a list is faster than numpy's sum.
-            if not isfinite(sum(x)) or (
-                n_t and not isfinite(sum(targets.ravel().tolist()) if few else targets.sum())
-            ):
-                bad = [name for name, val in zip(OWN_ROLES, own, strict=True) if not isfinite(val)]
-                raise RunError(
-                    f"the plant returned non-finite outputs at step {k} "
-                    f"(t = {t:.6f} s): {', '.join(bad) or 'target states'}"
-                )
+            check_outputs(k, t, own, x, targets)
             rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
             rec.decision = rec.verify = None
             rec.final = k == n

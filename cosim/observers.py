@@ -179,6 +179,11 @@ class TraceRecorder:
             tr.final = rec.final
             self._hand_over()
 
+    def flush(self) -> None:
+        """Hand the rows filled so far to the batch observers (a compiled loop that
+        fills the trace's rows itself calls it when the trace is full)."""
+        self._hand_over()
+
     def _hand_over(self) -> None:
         tr = self.trace
         if tr.n == 0:

@@ -73,6 +73,9 @@ class Watchdog:
         self.t = 0.0
         self.slave: object = None
         self.fired: str | None = None  # set by the thread when it ends the run
+        # a compiled loop (cosim.kernel) making the doStep calls: its view replaces
+        # the slaves' stamps (see attach)
+        self.kernel: object = None
         self._lock = threading.Lock()
         self._thread: threading.Thread | None = None
         self._pipe: tuple[int, int] | None = None
@@ -101,6 +104,44 @@ class Watchdog:
                 f"{self._who()}: doStep at t = {self.t:.6f} s took "
                 f"{_monotonic() - since:.3g} s, longer than {self.source} = {self.timeout:g} s"
             )
+
+    # -- a compiled loop's side (cosim.kernel.loop) -------------------------------------
+
+    def attach(self, kernel: object, slave: object = None) -> None:
+        """The step kernel (a `cosim.kernel.binding.StepKernel` built with ``watched``)
+        makes ``slave``'s doStep calls from now on: the thread reads the doStep in
+        progress from the kernel's view, and takes the run over through it (an atomic
+        exchange, so a step that returns at that moment either sees it or is not taken
+        over). ``None``: back to the slaves' own stamps."""
+        self.kernel = kernel
+        if slave is not None:
+            self.slave = slave
+
+    def overrun(self, slave: object, t: float, took_s: float) -> str:
+        """The message of a doStep at ``t`` that took ``took_s`` (what `done` raises)."""
+        self.slave, self.t = slave, t
+        return (
+            f"{self._who()}: doStep at t = {t:.6f} s took {took_s:.3g} s, longer than "
+            f"{self.source} = {self.timeout:g} s"
+        )
+
+    def taken_over(self) -> None:
+        """The thread has taken the run over (it finalises and ends the process): wait."""
+        threading.Event().wait()
+
+    def _current(self) -> tuple[object, float | None]:
+        """``(token, since)`` of the doStep in progress (``(None, None)`` between steps):
+        the token names that one doStep, ``since`` is when it began (monotonic s)."""
+        kernel = self.kernel
+        if kernel is None:
+            since = self.since
+            return since, since
+        seq = kernel.watch_seq()
+        if seq < 0 or seq % 2 == 0:
+            return None, None
+        view = kernel.watch
+        self.t = view.t
+        return seq, view.since
 
     def _who(self) -> str:
         s = self.slave
@@ -169,32 +210,36 @@ class Watchdog:
                         return
                     if sig not in _SIGNALS:
                         continue
-                    since = self.since
-                    if since is None:  # between steps: the master's handler sees it
+                    token, _ = self._current()
+                    if token is None:  # between steps: the master's handler sees it
                         first_signal_during = None
-                    elif first_signal_during == since:  # a second one in the same doStep
+                    elif first_signal_during == token:  # a second one in the same doStep
                         self._fire(
-                            since,
+                            token,
                             "interrupted",
                             f"a second {signal.Signals(sig).name} during a doStep that had not "
                             f"returned ({self._step()}, {self._who()})",
                             130,
                         )
                     else:
-                        first_signal_during = since
-            since = self.since
+                        first_signal_during = token
+            token, since = self._current()
             if since is not None and _monotonic() - since > self.limit:
                 self._fire(
-                    since,
+                    token,
                     "failed",
                     f"{self._step()}: {self._who()}: doStep did not return within "
                     f"{self.source} = {self.timeout:g} s; the run is stopped as a fault",
                     1,
                 )
 
-    def _fire(self, since: float, status: str, message: str, code: int) -> None:
+    def _fire(self, token: object, status: str, message: str, code: int) -> None:
         with self._lock:
-            if self.since != since:  # the step returned meanwhile: nothing to do
+            kernel = self.kernel
+            if kernel is not None:
+                if not kernel.take_over(token):  # the step returned meanwhile
+                    return
+            elif self.since != token:  # the step returned meanwhile: nothing to do
                 return
             self.fired = message
         try:

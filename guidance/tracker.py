@@ -67,7 +67,13 @@ import math
 
 from guidance.gains import G, TrackerGains
 
-__all__ = ["REFERENCE_TIME_MIN_S", "Tracker", "reference_time_constants", "wrap_angle"]
+__all__ = [
+    "REFERENCE_TIME_MIN_S",
+    "Tracker",
+    "reference_angles",
+    "reference_time_constants",
+    "wrap_angle",
+]
 
 _TWO_PI = 2.0 * math.pi
 _MIN_SPEED = 1e-6  # m/s: below this the heading loop is left without gain
@@ -80,6 +86,16 @@ def reference_time_constants(gains: TrackerGains) -> tuple[float, float]:
         max(REFERENCE_TIME_MIN_S, float(gains.tau_phi_s)),
         max(REFERENCE_TIME_MIN_S, float(gains.tau_theta_s)),
     )
+
+
+def reference_angles(direction) -> tuple[float | None, float]:
+    """``(psi_ref, gamma_ref)``, rad, of a direction (any length > 0) as `Tracker.command`
+    takes them; ``psi_ref`` is None for a vertical direction (the tracker then keeps its
+    previous heading reference)."""
+    dx, dy, dz = direction
+    horiz = math.hypot(dx, dy)
+    psi_ref = math.atan2(dy, dx) if horiz > 0.0 else None
+    return psi_ref, math.atan2(dz, horiz)
 
 
 def wrap_angle(angle: float) -> float:
@@ -310,16 +326,34 @@ class Tracker:
         V_H : float
             Own horizontal speed, m/s.
         """
-        dx, dy, dz = direction
-        horiz = math.hypot(dx, dy)
-        if horiz > 0.0:
-            psi_ref = math.atan2(dy, dx)
-        elif self._started:
-            psi_ref = self._psi_last
-        else:
-            psi_ref = psi
-        gamma_ref = math.atan2(dz, horiz)
+        psi_ref, gamma_ref = reference_angles(direction)
+        if psi_ref is None:  # vertical
+            psi_ref = self._psi_last if self._started else psi
         return self.command_angles(psi_ref, gamma_ref, psi, theta, phi, V_H)
+
+    def law_constants(self) -> dict[str, object]:
+        """The constants of the law as `command_angles` uses them (gains per unit V_H,
+        limits, the rate estimate's window and bandwidths): what a compiled copy of the
+        law needs (cosim.kernel, which checks itself against this class)."""
+        return {
+            "g": G,
+            "h": self._h,
+            "bank_lim": self._bank_lim,
+            "tan_bank_lim": self._tan_bank_lim,
+            "pitch_lim": self._pitch_lim,
+            "tau_theta": self._tau_theta,
+            "k_psi": self._k_psi,
+            "k_psi_int": self._k_psi_int,
+            "k_bank": self._k_bank,
+            "k_gamma": self._k_gamma,
+            "k_gamma_int": self._k_gamma_int,
+            "wn_psi": self._wn_psi,
+            "wn_gamma": self._wn_gamma,
+            "min_speed": _MIN_SPEED,
+            "window_steps": self._window_steps,
+            "k_bank_delay": self._k_bank_d,
+            "k_pitch_delay": self._k_pitch_d,
+        }
 
     def command_angles(
         self,

@@ -20,9 +20,11 @@ from typing import Protocol
 
 import numpy as np
 
+from cosim.errors import RunError
 from cosim.scenario import Scenario
 
 __all__ = [
+    "check_outputs",
     "COMMAND_ROLES",
     "N_TARGET_SLOTS",
     "OUTPUT_BOUND",
@@ -102,6 +104,24 @@ class Plant(Protocol):
     # Optional (the plant-verified look-ahead, cosim.verify): a plant whose
     # ``can_save_state`` is true has ``save_state()`` (every slave's state into one slot)
     # and ``restore_state()`` (back to it, as often as needed).
+
+
+def check_outputs(k: int, t: float, own: np.ndarray, x: list[float], targets: np.ndarray) -> None:
+    """Raise RunError if the plant's outputs at step ``k`` (``own``, ``x`` = ``own`` as a
+    list, ``targets``) are not all finite: the master's check after every read."""
+    # A finite sum means every term is finite (nan and inf propagate); for a few
+    # targets, summing a list is faster than numpy's sum.
+    n_t = len(targets)
+    if math.isfinite(sum(x)) and (
+        not n_t
+        or math.isfinite(sum(targets.ravel().tolist()) if n_t <= 8 else float(targets.sum()))
+    ):
+        return
+    bad = [name for name, val in zip(OWN_ROLES, own, strict=True) if not math.isfinite(val)]
+    raise RunError(
+        f"the plant returned non-finite outputs at step {k} "
+        f"(t = {t:.6f} s): {', '.join(bad) or 'target states'}"
+    )
 
 
 def builtin_parameters(scn: Scenario) -> dict[str, float | bool]:

@@ -431,6 +431,42 @@ class FMUSlave:
         self._k += 1  # where the outputs read next are, for messages
         self._t = t + h
 
+    # -- the compiled step loop (cosim.kernel) ------------------------------------------
+
+    def c_interface(self) -> dict[str, object] | None:
+        """What a compiled loop needs to make this slave's per-step calls itself: the FMI
+        version, the instance, the addresses of its get/set-real and doStep functions,
+        the configured value references and the output buffer `read` fills. None when
+        the slave is not instantiated or a call is not the FMU's C function (a test
+        that wraps one in Python)."""
+        calls = (self._c_get, self._c_set, self._c_do_step) if self._instantiated else ()
+        if self._fatal or not calls or not all(isinstance(f, ctypes._CFuncPtr) for f in calls):
+            return None
+        addr = ctypes.cast
+        return {
+            "fmi_version": self.fmi_version,
+            "component": self._comp,
+            "get_real": addr(self._c_get, ctypes.c_void_p).value,
+            "set_real": addr(self._c_set, ctypes.c_void_p).value,
+            "do_step": addr(self._c_do_step, ctypes.c_void_p).value,
+            "out_vr": self._out_vr,
+            "in_vr": self._in_vr,
+            "n_in": self._n_in,
+            "out_buf": self._out_buf,
+            "n_out": self._n_out,
+        }
+
+    def stepped_to(self, k: int, t_last: float, h: float) -> None:
+        """A compiled loop made this slave's steps up to step ``k`` (its last doStep was
+        from ``t_last``): where its messages place the outputs read next."""
+        self._k = k
+        self._t = t_last + h
+
+    def call_failed(self, what: str, status: int) -> RunError:
+        """The RunError `write` / `do_step` raise when a call returns ``status`` (> 1):
+        ``what`` is "set inputs" or "doStep at t = ... s"."""
+        return self._fail(f"{what} returned {_STATUS.get(status, status)}", status)
+
     # -- saving and restoring the state -------------------------------------------------
 
     def save_state(self) -> None:

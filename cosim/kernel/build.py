@@ -1,0 +1,96 @@
+"""Build the compiled step loop (``stepper.c``) with the system C compiler, on first use.
+
+The library is cached next to the plant FMU (:func:`plant.build.cache_dir`), keyed by a
+SHA-256 of the source, the compiler's identity and the flags, and written under a
+temporary name and moved into place, so concurrent first runs (a sweep's workers) never
+load a half-written file. Without a C compiler there is no library and the master runs
+its Python loop (:func:`cosim.kernel.binding.load_kernel` says why).
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import os
+import pathlib
+import shlex
+import subprocess
+import sys
+import tempfile
+
+from plant.build import PlantBuildError, cache_dir, find_compiler
+
+__all__ = ["KERNEL_CFLAGS", "KERNEL_SOURCE", "KernelBuildError", "build_kernel"]
+
+KERNEL_SOURCE = pathlib.Path(__file__).resolve().parent / "stepper.c"
+
+KERNEL_CFLAGS = (
+    "-O2",
+    "-fPIC",
+    "-shared",
+    "-fvisibility=hidden",
+    "-Wall",
+    "-Wextra",
+    "-Wpedantic",
+    "-Werror",
+    "-std=c11",
+    # no fused multiply-add: the tracker must round exactly as the Python one does
+    "-ffp-contract=off",
+    "-fno-fast-math",
+)
+_RECIPE = b"uav-cosim step kernel 1"
+
+
+class KernelBuildError(RuntimeError):
+    """The step kernel could not be built (no C compiler, or compilation failed)."""
+
+
+@functools.lru_cache(maxsize=4)
+def _identity(argv: tuple[str, ...]) -> bytes:
+    try:
+        out = subprocess.run([*argv, "--version"], capture_output=True, check=False, timeout=30)
+    except OSError as exc:
+        raise KernelBuildError(f"cannot run the C compiler {shlex.join(argv)}: {exc}") from exc
+    return out.stdout + out.stderr
+
+
+def _suffix() -> str:
+    return {"win32": ".dll", "darwin": ".dylib"}.get(sys.platform, ".so")
+
+
+def build_kernel() -> pathlib.Path:
+    """The step kernel's shared library: from the cache, or compiled now.
+
+    Raises KernelBuildError when there is no compiler or the compilation fails.
+    """
+    try:
+        compiler = find_compiler()
+    except PlantBuildError as exc:
+        raise KernelBuildError(str(exc)) from None
+    digest = hashlib.sha256(_RECIPE)
+    for part in (KERNEL_SOURCE.read_bytes(), _identity(tuple(compiler))):
+        digest.update(len(part).to_bytes(8, "little") + part)
+    digest.update(" ".join(KERNEL_CFLAGS).encode())
+    cache = cache_dir()
+    cache.mkdir(parents=True, exist_ok=True)
+    lib = cache / f"cosim-kernel-{digest.hexdigest()[:16]}{_suffix()}"
+    if lib.is_file():
+        return lib
+    fd, tmp = tempfile.mkstemp(dir=cache, prefix=".kernel-", suffix=_suffix())
+    os.close(fd)
+    cmd = [*compiler, *KERNEL_CFLAGS, str(KERNEL_SOURCE), "-o", tmp, "-lm"]
+    try:
+        try:
+            res = subprocess.run(cmd, capture_output=True, text=True, check=False, timeout=300)
+        except OSError as exc:
+            raise KernelBuildError(f"cannot run the C compiler: {exc}") from None
+        if res.returncode != 0:
+            output = (res.stdout + res.stderr).strip() or "(no output)"
+            raise KernelBuildError(
+                f"compiling the step kernel failed (exit {res.returncode}).\n"
+                f"command: {shlex.join(cmd)}\n{output}"
+            )
+        os.replace(tmp, lib)
+    finally:
+        pathlib.Path(tmp).unlink(missing_ok=True)
+    return lib

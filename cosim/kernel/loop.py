@@ -1,0 +1,207 @@
+"""The master's loop with the steps between guidance updates made by the step kernel.
+
+`compiled_plan` says whether a run can use it: the built-in controller without the
+plant-verified look-ahead, one FMU slave behind a `cosim.slaves.base.SlavePlant`, only
+batch observers (the log, the summary, the progress bar) and the kernel library at
+hand. `run_compiled` is then the master's loop: at every *event* step (a guidance step,
+a data-link sample or delivery, the last step and the first row of a trace) it does in
+Python what `cosim.master.Master` does every step (read and check the outputs, update the
+data link, run guidance, record the decision), then hands the kernel the steps up to
+the next event: it reads, checks, runs the tracker on the held direction, writes the
+commands, calls doStep and fills the trace's rows, in C. The results are those of the
+Python loop bit for bit (tests/cosim/test_kernel.py runs both).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+from cosim.errors import RunError
+from cosim.kernel.binding import (
+    BAD_OUTPUTS,
+    DONE,
+    GET_FAILED,
+    SET_FAILED,
+    STEP_FAILED,
+    TAKEN_OVER,
+    TIMED_OUT,
+    StepKernel,
+    load_kernel,
+)
+from cosim.observers import TRACE_ROWS, GuidanceEvent, StepRecord, Trace, TraceRecorder
+from cosim.slaves.base import OUTPUT_BOUND, SlavePlant, check_outputs
+from guidance.tracker import reference_angles
+
+__all__ = ["compiled_plan", "run_compiled"]
+
+
+def compiled_plan(master) -> tuple[StepKernel | None, str]:
+    """The kernel for this master's run, or None and why the Python loop runs instead.
+
+    Called after the plant and the controller are set up (the FMU is instantiated).
+    """
+    from cosim.controller.builtin import PythonController
+    from cosim.slaves.fmu import FMUSlave
+
+    ctl, plant = master.controller, master.plant
+    if type(ctl) is not PythonController or ctl.verifier is not None:
+        return None, "the controller is not the built-in one without look-ahead"
+    if type(plant) is not SlavePlant or type(plant.slave) is not FMUSlave:
+        return None, "the plant is not one FMU without a port map"
+    if any(not isinstance(o, TraceRecorder) for o in master.observers):
+        return None, "a per-step observer (pacer, live view) watches the run"
+    if len(ctl.fc.tracker.law_constants()["k_bank_delay"]) > 16:
+        return None, "the gains store more commands than the kernel holds"
+    lib, why = load_kernel()
+    if lib is None:
+        return None, why
+    slave = plant.slave
+    iface = slave.c_interface()
+    if iface is None:
+        return None, "the FMU's calls are not its C functions"
+    watch = slave.watch
+    kernel = StepKernel(
+        lib,
+        iface,
+        ctl.fc.tracker,
+        n_targets=plant.n_targets,
+        t0=master.scn.start_s,
+        h=master.scn.step_s,
+        output_bound=OUTPUT_BOUND,
+        watched=watch is not None,
+        timeout_s=None if watch is None else watch.timeout,
+    )
+    return kernel, ""
+
+
+def _next_event(k: int, n: int, fc, link, n_targets: int) -> int:
+    """The first step after ``k`` on which Python has to act."""
+    nxt = n
+    if fc.mode != "off":
+        nxt = min(nxt, (k // fc.every + 1) * fc.every)
+    if n_targets and not link.ideal:
+        nxt = min(nxt, (k // link.every + 1) * link.every)
+        if link.queue:
+            nxt = min(nxt, max(k + 1, link.queue[0][0]))
+    return nxt
+
+
+def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
+    """The master's loop (`cosim.master.Master._loop`) with the kernel between events.
+
+    ``cause(decision, last, report, goal)`` is the master's reason for a decision.
+    """
+    scn = master.scn
+    plant, controller, link = master.plant, master.controller, master.datalink
+    slave = plant.slave
+    fc = controller.fc
+    n, h, t0 = scn.n_steps, scn.step_s, scn.start_s
+    n_t = len(scn.targets)
+    clock = time.perf_counter_ns
+    recorder = master.observers[0] if master.observers else TraceRecorder([])
+    if not master.observers:
+        recorder.trace = Trace(TRACE_ROWS, n_t)
+    tr = recorder.trace
+    kernel.bind(tr)
+    kernel.load_tracker(fc.tracker)
+    watch = slave.watch
+    if watch is not None:
+        watch.attach(kernel, slave)
+
+    own0, tg0 = plant.read()
+    rec = StepRecord(k=0, t=t0, own=own0, targets=tg0, known=link.known, reports=link.out)
+    direction = scn.velocity / scn.speed
+    psi_ref, gamma_ref = reference_angles(fc.held_direction)
+    last, last_k, why = None, -1, ""
+    phi_com = theta_com = 0.0
+    observers_ns = 0  # the hand-over's time, shown in the next row (as the Python loop)
+    k = 0
+    try:
+        while True:
+            c0 = clock()
+            t = t0 + k * h
+            own, targets = plant.read()
+            check_outputs(k, t, own, own.tolist(), targets)
+            c1 = clock()
+            if n_t:
+                link.update(k, t, own, targets)
+            c2 = clock()
+            if k == n:  # the final state: recorded as the Python loop records it
+                rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
+                rec.known, rec.reports = link.known, link.out
+                rec.decision = rec.verify = None
+                rec.final = True
+                rec.phi_com, rec.theta_com = phi_com, theta_com
+                rec.direction = direction
+                timing = rec.timing_ns
+                timing[0], timing[1] = c1 - c0, c2 - c1
+                timing[2] = timing[3] = timing[4] = 0
+                timing[5] = observers_ns
+                recorder.step_complete(rec)
+                return
+            upd = controller.guide(k, t, own, link.out, link.known)
+            if upd is not None:
+                dec, direction = upd.decision, upd.direction
+                why = cause(dec, last, link.delivered_k > last_k, upd.goal_reached)
+                last, last_k = dec, k
+                psi_ref, gamma_ref = reference_angles(fc.held_direction)
+            c3 = clock()
+            if tr.n == 0:
+                tr.k0 = k
+            i = tr.n
+            dec = None if upd is None else upd.decision
+            if dec is not None or k == 0:  # as TraceRecorder.step_complete records them
+                tr.guidance.append(
+                    GuidanceEvent(
+                        k, t, dec, direction,
+                        link.known.copy(), why, None if upd is None else upd.verify,
+                    )
+                )  # fmt: skip
+            k_end = min(_next_event(k, n, fc, link, n_t), tr.k0 + tr.rows)
+            tr.known[i : i + k_end - k] = link.known
+            tr.late_us[i : i + k_end - k] = 0.0
+            row = tr.timing_ns[i]
+            row[0], row[1], row[2], row[5] = c1 - c0, c2 - c1, c3 - c2, observers_ns
+            code = kernel.steps(k, k_end, tr.k0, psi_ref, gamma_ref)
+            stop = kernel.stop
+            k_stop = stop.k
+            tr.n = k_stop - tr.k0
+            if k_stop > k or code in (SET_FAILED, STEP_FAILED, TIMED_OUT):
+                phi_com, theta_com = stop.phi_com, stop.theta_com
+            slave.stepped_to(k_stop, t0 + (k_stop - 1) * h, h)
+            if code != DONE:
+                _stopped(code, kernel, slave, watch, n, t0, h)
+            c4 = clock()
+            observers_ns = 0
+            if tr.n == tr.rows:
+                recorder.flush()
+                observers_ns = clock() - c4
+            if master.interrupted:
+                return
+            k = k_stop
+    finally:
+        kernel.store_tracker(fc.tracker)
+        if watch is not None:
+            watch.attach(None)
+
+
+def _stopped(code: int, kernel: StepKernel, slave, watch, n: int, t0: float, h: float) -> None:
+    """Act on a run of steps the kernel ended early: raise what the Python loop raises,
+    or return to let the next event step read (and report) bad outputs."""
+    stop = kernel.stop
+    k = stop.k
+    t = t0 + k * h
+    if code in (BAD_OUTPUTS, GET_FAILED):
+        return  # the event step at k reads the same outputs and raises the same error
+    if code == SET_FAILED:
+        raise slave.call_failed("set inputs", stop.status)
+    if code == STEP_FAILED:
+        exc = slave.call_failed(f"doStep at t = {t:.6f} s", stop.status)
+        raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}")
+    if code == TIMED_OUT:
+        exc = watch.overrun(slave, t, stop.took_s)
+        raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}")
+    if code == TAKEN_OVER:
+        watch.taken_over()
+    raise RunError(f"the step kernel stopped with code {code} at step {k}")
