@@ -137,11 +137,8 @@ class Master:
             target_names=tuple(t.name for t in self.scn.targets),
             semi_axes=self.semi_axes,
             predicted_entry_s=predicted_entries(self.scn),
-            provenance={
-                **self.plant.provenance,
-                **self.controller.provenance,
-                "step_loop": "compiled" if self.kernel is not None else f"python ({self.loop_note})",
-            },
+            provenance={**self.plant.provenance, **self.controller.provenance},
+            step_loop="compiled" if self.kernel is not None else f"python ({self.loop_note})",
             guidance_note=self.controller.guidance_note,
             # optional on a controller: the look-ahead it flies (cosim.verify) and notes
             verify=getattr(self.controller, "verify", "off"),

@@ -5,8 +5,8 @@ with the :class:`RunContext`, ``step_complete`` with each step's :class:`StepRec
 ``simulation_finished`` with the status. Batch observers (the log, the summary) get
 ``steps_complete(trace)`` instead: a :class:`TraceRecorder` copies each step into the
 rows of a :class:`Trace` and hands them the filled trace every ``TRACE_ROWS`` steps and
-at the end. :class:`Pacer` (``--realtime``) and :class:`ProgressObserver` are per-step
-observers.
+at the end. :class:`Pacer` (``--realtime``) is a per-step observer, :class:`ProgressObserver`
+a batch one.
 """
 
 from __future__ import annotations
@@ -75,6 +75,8 @@ class RunContext:
     guidance_note: str | None = None
     verify: str = "off"  # the look-ahead flown: plant | model | off (cosim.verify)
     notes: tuple[str, ...] = ()  # what the run chose differently from the scenario, and why
+    # which loop made the steps: "compiled" (cosim.kernel) or "python (<why>)"
+    step_loop: str = "python"
 
 
 class Observer(Protocol):
@@ -244,7 +246,6 @@ class ProgressObserver:
         from tqdm import tqdm
 
         scn = ctx.scenario
-        self.every = max(1, scn.n_steps // 200)
         self.bar = tqdm(
             total=scn.n_steps,
             unit="step",
@@ -255,9 +256,10 @@ class ProgressObserver:
             mininterval=0.2,
         )
 
-    def step_complete(self, rec: StepRecord) -> None:
-        if rec.k and rec.k % self.every == 0:
-            self.bar.update(self.every)
+    def steps_complete(self, trace: Trace) -> None:
+        """A batch observer: the bar moves by the trace's steps (500 at a time), so it
+        leaves the master's compiled loop (cosim.kernel) in place."""
+        self.bar.update(trace.n - (1 if trace.final else 0))
 
     def simulation_finished(self, status: str, error: str | None) -> None:
         self.bar.close()

@@ -117,8 +117,6 @@ class Stop(ctypes.Structure):
 
 @functools.lru_cache(maxsize=1)
 def _library() -> tuple[ctypes.CDLL | None, str]:
-    if os.environ.get("COSIM_KERNEL", "").strip().lower() in ("0", "off", "no", "false"):
-        return None, "COSIM_KERNEL is off"
     try:
         lib = ctypes.CDLL(str(build_kernel()))
     except (KernelBuildError, OSError) as exc:
@@ -142,7 +140,12 @@ def _library() -> tuple[ctypes.CDLL | None, str]:
 
 
 def load_kernel() -> tuple[ctypes.CDLL | None, str]:
-    """The kernel library (built on first use) and, when there is none, why."""
+    """The kernel library (built on first use) and, when there is none, why.
+
+    ``COSIM_KERNEL=0`` (or off, no, false) in the environment turns it off: every run
+    then takes the Python loop."""
+    if os.environ.get("COSIM_KERNEL", "").strip().lower() in ("0", "off", "no", "false"):
+        return None, "COSIM_KERNEL is off"
     return _library()
 
 

@@ -102,6 +102,7 @@ class McapObserver:
             "log_time_ns": str(t0),
             "margin": repr(ctx.margin),
             "verify": ctx.verify,
+            "step_loop": ctx.step_loop,
             **({"notes": " | ".join(ctx.notes)} if ctx.notes else {}),
             **{
                 (k if k.startswith("controller.") else f"plant.{k}"): v

@@ -1,0 +1,214 @@
+"""The compiled step loop (cosim.kernel) against its oracle, the Python loop.
+
+The kernel's tracker is checked against guidance.tracker.Tracker bit for bit on long
+random sequences (with and without delay memory, integral action, the rate estimate);
+whole runs of every scenario give the same log messages, byte for byte, with the kernel
+and with COSIM_KERNEL=0; the kernel is used exactly when the run allows it.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import pathlib
+import random
+
+import numpy as np
+import pytest
+from mcap.reader import make_reader
+
+from cosim.kernel.binding import Config, TrackerState, load_kernel, load_state, store_state
+from cosim.kernel.binding import tracker_config
+from cosim.observers import Pacer
+from cosim.run import run_scenario
+from cosim.scenario import parse_scenario
+from guidance.design import design_gains
+from guidance.gains import DesignSpec
+from guidance.tracker import Tracker, reference_angles
+
+SCENARIOS = pathlib.Path(__file__).resolve().parents[2] / "scenarios"
+NAMES = sorted(p.stem for p in SCENARIOS.glob("*.yaml"))
+
+
+def kernel():
+    lib, why = load_kernel()
+    assert lib is not None, why  # the plant is built with the same compiler: it must load
+    return lib
+
+
+GAINS = {
+    "plain": dict(tau=0.5, step=0.01, delay=0, spec=None),
+    "delay memory": dict(tau=0.5, step=0.02, delay=2, spec=None),
+    "integral": dict(
+        tau=1.0,
+        step=0.05,
+        delay=1,
+        spec=DesignSpec(heading_integral_time_s=20.0, flight_path_integral_time_s=20.0),
+    ),
+}
+
+
+@pytest.mark.parametrize("shape", [True, False], ids=["rate estimate", "raw reference"])
+@pytest.mark.parametrize("which", list(GAINS))
+def test_the_c_tracker_is_the_python_tracker_bit_for_bit(which, shape):
+    g = GAINS[which]
+    gains = design_gains(g["tau"], g["tau"], g["step"], 120.0, spec=g["spec"], delay_steps=g["delay"])
+    py = Tracker(gains, math.radians(60), math.radians(45), shape_reference=shape)
+    assert len(py.law_constants()["k_bank_delay"]) == g["delay"]
+    lib = kernel()
+    cfg, state = Config(), TrackerState()
+    tracker_config(cfg, py)
+    load_state(state, py)
+    phi_c, theta_c = ctypes.c_double(), ctypes.c_double()
+    rng = random.Random(f"{which} {shape}")
+    d = [1.0, 0.2, -0.1]
+    saturated = 0
+    for i in range(40_000):
+        r = rng.random()
+        if r < 0.3:  # a sliding reference (a rotation), a wobble, or a jump
+            d = [d[0] + 0.01 * d[1], d[1] - 0.01 * d[0], d[2] + rng.gauss(0, 0.003)]
+        elif r < 0.32:
+            d = [rng.gauss(0, 1), rng.gauss(0, 1), rng.gauss(0, 0.5)]
+        elif r < 0.321:
+            d = [0.0, 0.0, 1.0]  # vertical: the heading reference is kept
+        x = (rng.uniform(-4, 4), rng.uniform(-0.9, 0.9), rng.uniform(-1.3, 1.3), rng.uniform(0, 200))
+        want = py.command(d, *x)
+        psi_ref, gamma_ref = reference_angles(d)
+        if psi_ref is None:
+            psi_ref = state.psi_last if state.started else x[0]
+        lib.cosim_tracker_command(
+            ctypes.byref(cfg), ctypes.byref(state), psi_ref, gamma_ref, *x,
+            ctypes.byref(phi_c), ctypes.byref(theta_c),
+        )  # fmt: skip
+        assert (phi_c.value, theta_c.value) == want, f"step {i}"
+        saturated += abs(want[0]) >= math.radians(60) - 1e-12
+    assert saturated > 100  # the limits were reached (the anti-windup branches ran)
+    other = Tracker(gains, math.radians(60), math.radians(45), shape_reference=shape)
+    store_state(state, other)
+    assert other.snapshot() == py.snapshot()
+
+
+def messages(path: pathlib.Path) -> list[tuple[str, int, bytes]]:
+    with open(path, "rb") as f:
+        return [
+            (ch.topic, m.log_time, m.data)
+            for _, ch, m in make_reader(f).iter_messages()
+            if ch.topic != "/timing"  # wall clock
+        ]
+
+
+def provenance_loop(path: pathlib.Path) -> str:
+    import json
+
+    with open(path, "rb") as f:
+        for att in make_reader(f).iter_attachments():
+            if att.name == "provenance.json":
+                return json.loads(att.data)["step_loop"]
+    raise AssertionError("no provenance")
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_every_scenario_logs_the_same_bytes_with_and_without_the_kernel(
+    name, tmp_path, monkeypatch
+):
+    path = SCENARIOS / f"{name}.yaml"
+    logs = {}
+    for loop in ("python", "compiled"):
+        if loop == "python":
+            monkeypatch.setenv("COSIM_KERNEL", "0")
+        else:
+            monkeypatch.delenv("COSIM_KERNEL", raising=False)
+        res = run_scenario(path, log_dir=tmp_path / loop, progress=False)
+        logs[loop] = pathlib.Path(res.log)
+        assert provenance_loop(logs[loop]).startswith(loop)
+    a, b = messages(logs["python"]), messages(logs["compiled"])
+    assert len(a) == len(b) > 0
+    assert a == b
+
+
+def test_fmi3_plant_runs_compiled_and_flies_the_same(tmp_path, monkeypatch):
+    path = SCENARIOS / "two_targets.yaml"
+    logs = {}
+    for loop in ("python", "compiled"):
+        if loop == "python":
+            monkeypatch.setenv("COSIM_KERNEL", "0")
+        else:
+            monkeypatch.delenv("COSIM_KERNEL", raising=False)
+        scn = parse_scenario(path.read_text(), path=path, overrides={"plant.fmi_version": 3})
+        res = run_scenario(scn, log_dir=tmp_path / loop, progress=False)
+        logs[loop] = pathlib.Path(res.log)
+    assert provenance_loop(logs["compiled"]) == "compiled"
+    assert messages(logs["python"]) == messages(logs["compiled"])
+
+
+def test_a_per_step_observer_takes_the_python_loop(tmp_path):
+    res = run_scenario(
+        SCENARIOS / "pairwise.yaml",
+        log_dir=tmp_path,
+        progress=False,
+        observers=[_Every()],
+    )
+    assert provenance_loop(pathlib.Path(res.log)).startswith("python (a per-step observer")
+
+
+def test_the_progress_bar_does_not_take_the_kernel_away(tmp_path):
+    res = run_scenario(SCENARIOS / "pairwise.yaml", log_dir=tmp_path, progress=True)
+    assert provenance_loop(pathlib.Path(res.log)) == "compiled"
+
+
+def test_pacer_is_a_per_step_observer():
+    assert hasattr(Pacer(1.0), "step_complete")
+
+
+class _Every:
+    def simulation_initialized(self, ctx) -> None:
+        self.n = 0
+
+    def step_complete(self, rec) -> None:
+        self.n += 1
+
+    def simulation_finished(self, status, error) -> None:
+        pass
+
+
+def test_interrupt_stops_the_compiled_loop_at_a_step_boundary():
+    """The master's interrupted flag, set from a batch observer, ends the run between two
+    runs of steps, where the Python loop ends it: the same steps, the same result."""
+    from cosim.gains import scenario_gains
+    from cosim.margins import scenario_margin
+    from cosim.master import Master
+    from cosim.slaves.factory import make_plant
+    from cosim.summary import SummaryObserver
+
+    path = SCENARIOS / "pairwise.yaml"
+    scn = parse_scenario(path.read_text(), path=path, overrides={"log.mcap": False})
+    results = {}
+    for compiled in (False, True):
+        summary, stopper = SummaryObserver(), _Stopper()
+        master = Master(
+            scn, make_plant(scn), scenario_gains(scn), scenario_margin(scn), [summary, stopper]
+        )
+        stopper.master = master
+        master.compiled = compiled
+        assert master.run() == "interrupted"
+        assert (master.kernel is not None) == compiled
+        results[compiled] = summary.result
+    assert 999 <= results[True].steps < 1100
+    a, b = results[False], results[True]
+    assert (a.steps, a.path_deviation_m, a.targets) == (b.steps, b.path_deviation_m, b.targets)
+
+
+class _Stopper:
+    """A batch observer that asks the master to stop once 1,000 steps are done."""
+
+    master = None
+
+    def simulation_initialized(self, ctx) -> None:
+        pass
+
+    def steps_complete(self, trace) -> None:
+        if trace.k0 + trace.n >= 1000:
+            self.master.interrupted = True
+
+    def simulation_finished(self, status, error) -> None:
+        pass
