@@ -11,7 +11,9 @@ run R times and the median is quoted. Also printed: the median and mean wall tim
 one encounter on its worker (the simulation itself) and how busy the workers were (the
 rest is Dask and the client). The goal in issue 7: 1,000 encounters of 120 s at 20 ms
 in under 60 s on 2 cores. This is a benchmark, not a test: on a shared machine the
-numbers move.
+numbers move. First it prints the per-step ratio of one encounter against bare
+``fmpy.simulate_fmu`` on the same scenario (``--ratio-sample`` encounters, in this
+process, the two taking turns): the issue-17 goal is 2x.
 """
 
 from __future__ import annotations
@@ -70,6 +72,38 @@ def run_once(encounters, n_workers: int, batch: int | None) -> tuple[float, list
     return wall, [float(r["wall_time_s"]) for r in rows]
 
 
+def per_step_ratio(encounters, sample: int) -> tuple[float, float, float]:
+    """``(ratio, case us/step, simulate_fmu us/step)``: one encounter as its worker runs it
+    (:func:`cosim.studies.runner.run_case`, the assessment hook, no MCAP) against bare
+    ``fmpy.simulate_fmu`` of the same scenario (its FMU, steps and targets), here in
+    this process, for the first ``sample`` encounters, the two taking turns; the ratio
+    is the median over encounters of case time / simulate_fmu time."""
+    from run import simulate_fmu_case
+
+    from cosim.scenario import parse_scenario
+    from cosim.studies.encounters import AssessHook, encounter_cases
+    from cosim.studies.runner import WorkerOptions, run_case
+    from plant.build import build_fmu
+
+    options = WorkerOptions(fmu_paths={2: str(build_fmu(2))}, hook=AssessHook())
+    fmu = Path(options.fmu_paths[2])
+    ratios, case_us, sim_us = [], [], []
+    for case in encounter_cases(list(encounters[:sample])):
+        scn = parse_scenario(case.scenario, origin="bench", overrides=dict(case.overrides))
+        run_case(case, options)  # warm: the plant of this target count is loaded once
+        t0 = time.perf_counter()
+        row = run_case(case, options)
+        t1 = time.perf_counter()
+        simulate_fmu_case(fmu, scn)
+        t2 = time.perf_counter()
+        if row["status"] != "ok":
+            raise SystemExit(f"benchmark case not clean: {row}")
+        ratios.append((t1 - t0) / (t2 - t1))
+        case_us.append((t1 - t0) / scn.n_steps * 1e6)
+        sim_us.append((t2 - t1) / scn.n_steps * 1e6)
+    return statistics.median(ratios), statistics.median(case_us), statistics.median(sim_us)
+
+
 def main(argv: list[str] | None = None) -> int:
     from cosim.studies.encounters import KINDS, EncounterConfig, generate_many
 
@@ -81,6 +115,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--batch", type=int, default=None, help="cases per task (default: auto)")
     ap.add_argument("--workers", default="1,2", help="worker counts to compare (default 1,2)")
+    ap.add_argument(
+        "--ratio-sample",
+        type=int,
+        default=40,
+        help="encounters timed against simulate_fmu for the per-step ratio (default 40)",
+    )
     args = ap.parse_args(argv)
 
     cfg = EncounterConfig(duration_s=args.duration, step_s=args.step)
@@ -89,6 +129,13 @@ def main(argv: list[str] | None = None) -> int:
         f"{args.n} mixed encounters of {args.duration:g} s at {args.step * 1e3:g} ms "
         f"({round(args.duration / args.step)} steps each), margin auto, no MCAP; "
         f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f} at start"
+    )
+    ratio, case_us, sim_us = per_step_ratio(encounters, args.ratio_sample)
+    print(
+        f"per step, one encounter in one process (median of {args.ratio_sample}): "
+        f"{case_us:.1f} us against simulate_fmu's {sim_us:.1f} us on the same scenario: "
+        f"{ratio:.2f}x (goal 2x)",
+        flush=True,
     )
     results: dict[int, tuple[float, float]] = {}
     for n_workers in [int(x) for x in args.workers.split(",")]:

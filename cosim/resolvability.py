@@ -211,10 +211,17 @@ class ReactionStates:
     def simulation_initialized(self, ctx) -> None:
         pass
 
-    def step_complete(self, rec) -> None:
-        while self.pending and rec.t >= self.pending[0][0] - 1e-9:
-            _, i = self.pending.pop(0)
-            self.states[i] = (float(rec.t), np.array(rec.own, dtype=float))
+    def steps_complete(self, trace) -> None:
+        """A batch observer (the master's compiled loop stays on): the first step at or
+        after each reaction time, as a per-step observer would have seen it."""
+        n = trace.n
+        if not n:
+            return
+        t = trace.t[:n]
+        while self.pending and t[-1] >= self.pending[0][0] - 1e-9:
+            t_react, i = self.pending.pop(0)
+            j = int(np.argmax(t >= t_react - 1e-9))
+            self.states[i] = (float(t[j]), np.array(trace.own[j], dtype=float))
 
     def simulation_finished(self, status: str, error: str | None) -> None:
         pass
