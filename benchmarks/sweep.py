@@ -33,8 +33,8 @@ def _warm(client) -> None:
     """Import the run path on every worker before the clock starts."""
 
     def warm():
-        import cosim.encounters
-        import cosim.sweep  # noqa: F401
+        import cosim.studies.encounters
+        import cosim.studies.runner  # noqa: F401
 
         return os.getpid()
 

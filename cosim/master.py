@@ -23,6 +23,7 @@ of each step for all of them, and one Python call per batch instead of one per s
 
 from __future__ import annotations
 
+import math
 import time
 from collections import deque
 
@@ -69,6 +70,28 @@ class DataLink:
         self.out = np.zeros((n, 6))
         if self.ideal:  # every target known from the start, reports are the true states
             self.known[:] = True
+        # Sampled every step, delivered at once, no sensor range: the state after an
+        # update at step k depends on k alone (what has appeared by then), so updates
+        # between guidance steps change nothing but `known`, and that only on the step
+        # a target appears (`appear_k`: the first step whose time reaches appear_s).
+        self.instant = self.every == 1 and self.latency == 0 and self.range is None
+        t0, h = scn.start_s, scn.step_s
+        self.appear_k = [_first_step_at(a, t0, h) for a in self.appear.tolist()]
+
+    def next_update(self, k: int) -> int | None:
+        """The first step after ``k`` on which `update` has to run for the link to be in
+        the state per-step updates would leave it in, or None: when every target is
+        known from the start, never; with an instant link, a target's first step; else
+        the next sample or delivery. (Guidance steps update it anyway.)"""
+        if self.ideal:
+            return None
+        if self.instant:
+            later = [a for a in self.appear_k if a > k]
+            return min(later) if later else None
+        nxt = (k // self.every + 1) * self.every
+        if self.queue:
+            nxt = min(nxt, max(k + 1, self.queue[0][0]))
+        return nxt
 
     def update(self, k: int, t: float, own: np.ndarray, targets: np.ndarray) -> None:
         """Sample and deliver reports for step ``k`` at time ``t``."""
@@ -91,6 +114,17 @@ class DataLink:
         if self.extrapolate and self.known.any():
             dt = np.where(self.known, t - self.report_t, 0.0)
             self.out[:, :3] += self.reports[:, 3:] * dt[:, None]
+
+
+def _first_step_at(appear_s: float, t0: float, h: float) -> int:
+    """The first step ``k >= 0`` whose time ``t0 + k h`` reaches ``appear_s`` as
+    `DataLink.update` tests it (``appear_s <= t + 1e-12``)."""
+    k = max(0, math.ceil((appear_s - t0) / h) - 1)
+    while not appear_s <= t0 + k * h + 1e-12:
+        k += 1
+    while k > 0 and appear_s <= t0 + (k - 1) * h + 1e-12:
+        k -= 1
+    return k
 
 
 class Master:

@@ -80,10 +80,10 @@ def _next_event(k: int, n: int, fc, link, n_targets: int) -> int:
     nxt = n
     if fc.mode != "off":
         nxt = min(nxt, (k // fc.every + 1) * fc.every)
-    if n_targets and not link.ideal:
-        nxt = min(nxt, (k // link.every + 1) * link.every)
-        if link.queue:
-            nxt = min(nxt, max(k + 1, link.queue[0][0]))
+    if n_targets:
+        upd = link.next_update(k)
+        if upd is not None:
+            nxt = min(nxt, upd)
     return nxt
 
 

@@ -212,3 +212,44 @@ class _Stopper:
 
     def simulation_finished(self, status, error) -> None:
         pass
+
+
+def test_sweep_encounters_give_the_same_rows_with_and_without_the_kernel(monkeypatch):
+    """Seeded encounters of every kind (pop-up targets: the data link reports a target
+    only from its appear_s on), as a sweep worker runs them: identical table rows."""
+    from cosim.studies.encounters import (
+        KINDS,
+        AssessHook,
+        EncounterConfig,
+        encounter_cases,
+        generate_many,
+    )
+    from cosim.studies.runner import WorkerOptions, run_case
+
+    encounters = generate_many(KINDS, 12, 4711, EncounterConfig(duration_s=60.0, step_s=0.02))
+    options = WorkerOptions(hook=AssessHook())
+    rows = {}
+    for loop in ("python", "compiled"):
+        if loop == "python":
+            monkeypatch.setenv("COSIM_KERNEL", "0")
+        else:
+            monkeypatch.delenv("COSIM_KERNEL", raising=False)
+        rows[loop] = [run_case(c, options) for c in encounter_cases(encounters)]
+    for a, b in zip(rows["python"], rows["compiled"], strict=True):
+        assert a.pop("wall_time_s") >= 0 and b.pop("wall_time_s") >= 0
+        assert a == b
+
+
+def test_datalink_first_step_at_appear_time():
+    from cosim.master import DataLink
+
+    path = SCENARIOS / "pairwise.yaml"
+    for appear, want in ((0.0, 0), (0.01, 1), (0.015, 2), (1.0, 100), (0.3, 30)):
+        scn = parse_scenario(path.read_text(), path=path, overrides={"targets[0].appear_s": appear})
+        link = DataLink(scn)
+        assert link.instant and not link.ideal or appear == 0.0
+        k = link.appear_k[0]
+        assert k == want
+        t = scn.start_s + k * scn.step_s
+        assert appear <= t + 1e-12
+        assert k == 0 or not appear <= scn.start_s + (k - 1) * scn.step_s + 1e-12
