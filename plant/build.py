@@ -36,6 +36,7 @@ __all__ = [
     "PlantBuildError",
     "build_fmu",
     "cache_dir",
+    "compiler_identity",
     "find_compiler",
     "instantiation_token",
     "source_hash",
@@ -103,7 +104,9 @@ def find_compiler() -> list[str]:
 
 
 @functools.lru_cache(maxsize=8)
-def _compiler_identity(argv: tuple[str, ...]) -> bytes:
+def compiler_identity(argv: tuple[str, ...]) -> bytes:
+    """What ``argv --version`` prints (stdout and stderr): the compiler's identity in a
+    build hash. Cached per process."""
     try:
         out = subprocess.run([*argv, "--version"], capture_output=True, check=False, timeout=30)
     except OSError as exc:
@@ -162,7 +165,7 @@ def source_hash(fmi_version: int, compiler: list[str] | None = None) -> str:
     add("fmi", str(fmi_version).encode())
     add("platform", _platform_dir(fmi_version).encode())
     add("compiler", shlex.join(compiler).encode())
-    add("compiler-version", _compiler_identity(tuple(compiler)))
+    add("compiler-version", compiler_identity(tuple(compiler)))
     add("flags", " ".join(CFLAGS + LDLIBS).encode())
     for path in _source_files():
         add(path.relative_to(PLANT_DIR).as_posix(), path.read_bytes())

@@ -9,7 +9,6 @@ its Python loop (:func:`cosim.kernel.binding.load_kernel` says why).
 
 from __future__ import annotations
 
-import functools
 import hashlib
 import os
 import pathlib
@@ -18,40 +17,20 @@ import subprocess
 import sys
 import tempfile
 
-from plant.build import PlantBuildError, cache_dir, find_compiler
+from plant.build import CFLAGS, PlantBuildError, cache_dir, compiler_identity, find_compiler
 
 __all__ = ["KERNEL_CFLAGS", "KERNEL_SOURCE", "KernelBuildError", "build_kernel"]
 
 KERNEL_SOURCE = pathlib.Path(__file__).resolve().parent / "stepper.c"
 
-KERNEL_CFLAGS = (
-    "-O2",
-    "-fPIC",
-    "-shared",
-    "-fvisibility=hidden",
-    "-Wall",
-    "-Wextra",
-    "-Wpedantic",
-    "-Werror",
-    "-std=c11",
-    # no fused multiply-add: the tracker must round exactly as the Python one does
-    "-ffp-contract=off",
-    "-fno-fast-math",
-)
+#: the plant's flags (plant.build.CFLAGS: no fused multiply-add, so the tracker rounds as
+#: the Python one does) in C11, for <stdatomic.h>
+KERNEL_CFLAGS = (*("-std=c11" if f == "-std=c99" else f for f in CFLAGS), "-fno-fast-math")
 _RECIPE = b"uav-cosim step kernel 1"
 
 
 class KernelBuildError(RuntimeError):
     """The step kernel could not be built (no C compiler, or compilation failed)."""
-
-
-@functools.lru_cache(maxsize=4)
-def _identity(argv: tuple[str, ...]) -> bytes:
-    try:
-        out = subprocess.run([*argv, "--version"], capture_output=True, check=False, timeout=30)
-    except OSError as exc:
-        raise KernelBuildError(f"cannot run the C compiler {shlex.join(argv)}: {exc}") from exc
-    return out.stdout + out.stderr
 
 
 def _suffix() -> str:
@@ -65,10 +44,11 @@ def build_kernel() -> pathlib.Path:
     """
     try:
         compiler = find_compiler()
+        identity = compiler_identity(tuple(compiler))
     except PlantBuildError as exc:
         raise KernelBuildError(str(exc)) from None
     digest = hashlib.sha256(_RECIPE)
-    for part in (KERNEL_SOURCE.read_bytes(), _identity(tuple(compiler))):
+    for part in (KERNEL_SOURCE.read_bytes(), identity):
         digest.update(len(part).to_bytes(8, "little") + part)
     digest.update(" ".join(KERNEL_CFLAGS).encode())
     cache = cache_dir()

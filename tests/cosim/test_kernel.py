@@ -30,6 +30,14 @@ SCENARIOS = pathlib.Path(__file__).resolve().parents[2] / "scenarios"
 NAMES = sorted(p.stem for p in SCENARIOS.glob("*.yaml"))
 
 
+def use_loop(monkeypatch, loop: str) -> None:
+    """Make the next runs take the ``loop`` ("python" or "compiled")."""
+    if loop == "python":
+        monkeypatch.setenv("COSIM_KERNEL", "0")
+    else:
+        monkeypatch.delenv("COSIM_KERNEL", raising=False)
+
+
 def kernel():
     lib, why = load_kernel()
     assert lib is not None, why  # the plant is built with the same compiler: it must load
@@ -114,10 +122,7 @@ def test_every_scenario_logs_the_same_bytes_with_and_without_the_kernel(
     path = SCENARIOS / f"{name}.yaml"
     logs = {}
     for loop in ("python", "compiled"):
-        if loop == "python":
-            monkeypatch.setenv("COSIM_KERNEL", "0")
-        else:
-            monkeypatch.delenv("COSIM_KERNEL", raising=False)
+        use_loop(monkeypatch, loop)
         res = run_scenario(path, log_dir=tmp_path / loop, progress=False)
         logs[loop] = pathlib.Path(res.log)
         assert provenance_loop(logs[loop]).startswith(loop)
@@ -130,10 +135,7 @@ def test_fmi3_plant_runs_compiled_and_flies_the_same(tmp_path, monkeypatch):
     path = SCENARIOS / "two_targets.yaml"
     logs = {}
     for loop in ("python", "compiled"):
-        if loop == "python":
-            monkeypatch.setenv("COSIM_KERNEL", "0")
-        else:
-            monkeypatch.delenv("COSIM_KERNEL", raising=False)
+        use_loop(monkeypatch, loop)
         scn = parse_scenario(path.read_text(), path=path, overrides={"plant.fmi_version": 3})
         res = run_scenario(scn, log_dir=tmp_path / loop, progress=False)
         logs[loop] = pathlib.Path(res.log)
@@ -230,10 +232,7 @@ def test_sweep_encounters_give_the_same_rows_with_and_without_the_kernel(monkeyp
     options = WorkerOptions(hook=AssessHook())
     rows = {}
     for loop in ("python", "compiled"):
-        if loop == "python":
-            monkeypatch.setenv("COSIM_KERNEL", "0")
-        else:
-            monkeypatch.delenv("COSIM_KERNEL", raising=False)
+        use_loop(monkeypatch, loop)
         rows[loop] = [run_case(c, options) for c in encounter_cases(encounters)]
     for a, b in zip(rows["python"], rows["compiled"], strict=True):
         assert a.pop("wall_time_s") >= 0 and b.pop("wall_time_s") >= 0
@@ -253,3 +252,31 @@ def test_datalink_first_step_at_appear_time():
         t = scn.start_s + k * scn.step_s
         assert appear <= t + 1e-12
         assert k == 0 or not appear <= scn.start_s + (k - 1) * scn.step_s + 1e-12
+
+
+def test_without_a_compiler_the_python_loop_runs_and_says_why(monkeypatch):
+    from cosim.gains import scenario_gains
+    from cosim.kernel import binding
+    from cosim.margins import scenario_margin
+    from cosim.master import Master
+    from cosim.slaves.factory import make_plant
+    from cosim.summary import SummaryObserver
+
+    path = SCENARIOS / "pairwise.yaml"
+    scn = parse_scenario(
+        path.read_text(), path=path, overrides={"log.mcap": False, "simulation.duration_s": 5}
+    )
+    plant = make_plant(scn)  # built (or cached) with the real compiler
+    monkeypatch.setenv("CC", "no-such-compiler-here")
+    binding._library.cache_clear()
+    try:
+        summary = SummaryObserver()
+        master = Master(scn, plant, scenario_gains(scn), scenario_margin(scn), [summary])
+        assert master.run() == "complete"
+        assert master.kernel is None
+        assert "the step kernel is not available" in master.loop_note
+        assert "no-such-compiler-here" in master.loop_note
+        assert summary.result.steps == 500
+    finally:
+        monkeypatch.delenv("CC")
+        binding._library.cache_clear()
