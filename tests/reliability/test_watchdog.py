@@ -54,6 +54,8 @@ def check_finalised(runlog, status):
     assert runlog.steps == STALL_STEP
     np.testing.assert_allclose(runlog.t, np.arange(STALL_STEP) * STEP, atol=1e-12)
     assert "summary.json" in runlog.attachments
+    # the doSteps were the compiled loop's (cosim.kernel): its watch view was taken over
+    assert runlog.metadata["provenance"]["step_loop"] == "compiled"
 
 
 def start(tmp_path, argv):
