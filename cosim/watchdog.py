@@ -17,6 +17,12 @@ The master's loop cannot be interrupted while the main thread is inside an FMU's
   or interrupted), removes the unpacked FMUs, prints one message and ends the process
   (exit code 1, or 130 for the signals): the stuck call is never waited for.
 
+When the master's compiled loop (:mod:`cosim.kernel`) makes the doStep calls, it stamps
+them in C instead: a ``seq`` number (odd during step k's doStep) with its start time,
+which the thread reads (:meth:`Watchdog.attach`); the thread takes a run over with an
+atomic exchange on ``seq`` and the loop, when its doStep returns, with another, so
+exactly one of them goes on.
+
 Cost per step: two attribute writes, a ``time.monotonic()`` call and an uncontended
 lock in ``done``, about 0.3 us (README, Performance).
 """
