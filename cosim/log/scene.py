@@ -19,11 +19,28 @@ so a viewer that jumps to any time shows the full picture:
 All in the ``world`` frame (x east, y north, z up, metres). ``/tf`` carries
 ``world -> uav`` (position and attitude: yaw psi, pitch theta, bank phi) and
 ``world -> <target name>`` (position) for each target, so a 3D panel can follow the UAV.
+
+Two ways to the same bytes. :meth:`SceneBuilder.update` builds the messages as
+foxglove-sdk objects (``foxglove.messages``): the readable definition of what a scene
+holds, and the reference. :meth:`SceneBuilder.encode` is the fast path the log and the
+live view use: it returns the protobuf bytes of the same two messages, byte for byte what
+the SDK's ``encode()`` of ``update``'s objects gives (tests/cosim/test_scene_encode.py
+checks every scene of whole runs). Building some forty SDK objects a scene (and the
+trail's hundreds of points) and having the SDK convert and encode them cost most of the
+/scene time; here every part that does not change during a run (colours, sizes, ids,
+metadata, the text and arrow settings) is encoded once, by the SDK itself, when the
+builder is made, and only the numbers that change (time stamps, positions, orientations,
+the trail's new points) are encoded per scene with the few protobuf rules they need
+(:func:`_double`, :func:`_field`): fields in field-number order, a scalar equal to its
+default (0, false, empty) left out as prost leaves it out, a present sub-message always
+written.
 """
 
 from __future__ import annotations
 
 import math
+import struct
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -62,8 +79,99 @@ def attitude_quaternion(psi: float, theta: float, phi: float) -> tuple[float, fl
     )
 
 
+# -- protobuf wire format: what the fast path encodes by hand --------------------------
+#
+# Field numbers of the foxglove schemas (foxglove/schemas, the .proto files) for the
+# fields encoded here; the parts that never change are encoded by the SDK (__init__).
+_ENTITY_TIMESTAMP = 1  # SceneEntity.timestamp; FrameTransform.timestamp is 1 as well
+_ENTITY_ARROWS, _ENTITY_SPHERES, _ENTITY_LINES, _ENTITY_TEXTS = 7, 9, 11, 13
+_PRIMITIVE_POSE = 1  # SpherePrimitive, TextPrimitive, ArrowPrimitive: pose = 1
+_LINE_POINTS, _LINE_COLOR = 5, 6
+_POSE_POSITION, _POSE_ORIENTATION = 1, 2
+_TF_TRANSLATION, _TF_ROTATION = 4, 5
+_UPDATE_ENTITIES = 2  # SceneUpdate.entities
+_TFS_TRANSFORMS = 1  # FrameTransforms.transforms
+_DOUBLE = struct.Struct("<d").pack
+
+
+def _varint(n: int) -> bytes:
+    """An unsigned protobuf varint (7 bits a byte, low bits first)."""
+    if n < 0:
+        raise ValueError(f"protobuf varint of a negative number {n}")
+    out = bytearray()
+    while n >= 0x80:
+        out.append((n & 0x7F) | 0x80)
+        n >>= 7
+    out.append(n)
+    return bytes(out)
+
+
+# Every field number used here is below 16, so each key is one byte; lengths below 128
+# are one byte too (most sub-messages of a scene): both looked up, not computed.
+_LEN_KEY = [_varint(n << 3 | 2) for n in range(16)]  # wire type 2: length-delimited
+_F64_KEY = [_varint(n << 3 | 1) for n in range(16)]  # wire type 1: 64-bit
+_SHORT = [bytes((n,)) for n in range(0x80)]
+
+
+def _field(number: int, payload: bytes) -> bytes:
+    """A length-delimited field (a sub-message): key, length, bytes. Always written."""
+    n = len(payload)
+    return _LEN_KEY[number] + (_SHORT[n] if n < 0x80 else _varint(n)) + payload
+
+
+def _double(number: int, value: float) -> bytes:
+    """A double field, left out when it equals the default 0.0 (-0.0 too, as prost)."""
+    return b"" if value == 0.0 else _F64_KEY[number] + _DOUBLE(value)
+
+
+# key, value, key, value...: a Vector3 (or Point3) and a Quaternion with no zero field
+_XYZ = struct.Struct("<BdBdBd")
+_XYZW = struct.Struct("<BdBdBdBd")
+
+
+def _xyz(x: float, y: float, z: float) -> bytes:
+    """The body of a Vector3 or a Point3 (fields x = 1, y = 2, z = 3)."""
+    if x != 0.0 and y != 0.0 and z != 0.0:  # the usual case, in one pack
+        return _XYZ.pack(0x09, x, 0x11, y, 0x19, z)
+    return _double(1, x) + _double(2, y) + _double(3, z)
+
+
+def _quaternion(q: tuple[float, float, float, float]) -> bytes:
+    """The body of a Quaternion (x = 1, y = 2, z = 3, w = 4)."""
+    x, y, z, w = q
+    if x != 0.0 and y != 0.0 and z != 0.0 and w != 0.0:  # the usual case, in one pack
+        return _XYZW.pack(0x09, x, 0x11, y, 0x19, z, 0x21, w)
+    return _double(1, x) + _double(2, y) + _double(3, z) + _double(4, w)
+
+
+def _timestamp(ns: int) -> bytes:
+    """The body of a Timestamp (sec = 1, nsec = 2, varints; zero left out)."""
+    sec, nsec = divmod(ns, 1_000_000_000)
+    return (b"\x08" + _varint(sec) if sec else b"") + (b"\x10" + _varint(nsec) if nsec else b"")
+
+
+# -- one scene's numbers, shared by both paths ---------------------------------------
+
+
+@dataclass(slots=True)
+class _Frame:
+    """What changes from one scene to the next (computed once, by `SceneBuilder._frame`)."""
+
+    ns: int  # log time of the scene [ns]
+    here: tuple[float, float, float]  # own position
+    targets: list[tuple[float, float, float]]  # each target's position
+    states: list[str]  # each target's state (STATES)
+    uav: tuple[float, float, float, float]  # arrow along heading and pitch
+    command: tuple[float, float, float, float]  # arrow along the commanded direction
+    attitude: tuple[float, float, float, float]  # world -> uav: heading, pitch and bank
+
+
 class SceneBuilder:
-    """Builds the ``/scene`` and ``/tf`` messages of one run (see the module docstring)."""
+    """Builds the ``/scene`` and ``/tf`` messages of one run (see the module docstring).
+
+    Use one builder for one path: :meth:`encode` (bytes, the log) or :meth:`update` (SDK
+    objects, the reference); each call adds to the trail.
+    """
 
     def __init__(self, ctx: RunContext) -> None:
         import foxglove.messages as fg
@@ -86,9 +194,50 @@ class SceneBuilder:
         self.level = fg.Quaternion(w=1.0)
         self.blue = fg.Color(r=0.1, g=0.5, b=1.0, a=1.0)
         self.green = fg.Color(r=0.1, g=0.85, b=0.35, a=1.0)
-        self.trail: list = []  # fg.Point3 of the thinned path
+        self.trail: list[tuple[float, float, float]] = []  # the thinned path
         self.trail_every = TRAIL_SPACING_S
         self.trail_next = -math.inf
+        self._encode_constants()
+
+    # -- the shared part ------------------------------------------------------------------
+
+    def _frame(self, t, own, targets, known, conflicting, direction) -> _Frame:
+        """The numbers of the scene at ``t``; adds to the trail when it is due."""
+        x, y, z, _, _, _, psi, theta, phi = own[:9].tolist()
+        here = (x, y, z)
+        if t >= self.trail_next:
+            self._trail_add(here)
+            self.trail_next = t + self.trail_every - 1e-9
+            if len(self.trail) > TRAIL_POINTS:
+                self._trail_thin()
+                self.trail_every *= 2
+        states = [
+            "conflicting" if cf else ("clear" if kn else "unknown")
+            for kn, cf in zip(known.tolist(), conflicting.tolist(), strict=True)
+        ]
+        dx, dy, dz = (float(c) for c in direction)
+        return _Frame(
+            ns=round(t * 1e9),
+            here=here,
+            targets=[tuple(p) for p in targets[:, :3].tolist()],
+            states=states,
+            uav=attitude_quaternion(psi, theta, 0.0),
+            command=attitude_quaternion(
+                math.atan2(dy, dx), math.asin(max(-1.0, min(1.0, dz))), 0.0
+            ),
+            attitude=attitude_quaternion(psi, theta, phi),
+        )
+
+    def _trail_add(self, point: tuple[float, float, float]) -> None:
+        self.trail.append(point)
+        self._trail_pb += _field(_LINE_POINTS, _xyz(*point))
+
+    def _trail_thin(self) -> None:
+        """Drop every other point of the trail (it keeps the first)."""
+        self.trail = self.trail[::2]
+        self._trail_pb = b"".join(_field(_LINE_POINTS, _xyz(*p)) for p in self.trail)
+
+    # -- the reference: foxglove-sdk objects -----------------------------------------------
 
     def update(
         self,
@@ -99,36 +248,21 @@ class SceneBuilder:
         conflicting: np.ndarray,
         direction,
     ) -> tuple[object, object]:
-        """The SceneUpdate and FrameTransforms at time ``t`` [s].
+        """The SceneUpdate and FrameTransforms at time ``t`` [s], as SDK objects.
 
         ``own`` is the own state (x, y, z, vx, vy, vz, psi, theta, phi, ...), ``targets``
         (N, 6) the true target states, ``known`` and ``conflicting`` (N,) flags,
         ``direction`` the commanded unit direction.
         """
         fg = self.fg
-        x, y, z, _, _, _, psi, theta, phi = own[:9].tolist()
-        ns = round(t * 1e9)
-        ts = fg.Timestamp(*divmod(ns, 1_000_000_000))
+        fr = self._frame(t, own, targets, known, conflicting, direction)
+        ts = fg.Timestamp(*divmod(fr.ns, 1_000_000_000))
+        x, y, z = fr.here
         here = fg.Point3(x=x, y=y, z=z)
-        if t >= self.trail_next:
-            self.trail.append(here)
-            self.trail_next = t + self.trail_every - 1e-9
-            if len(self.trail) > TRAIL_POINTS:
-                self.trail = self.trail[::2]
-                self.trail_every *= 2
         ents = []
         tfs = []
         level = self.level
-        for i, (name, pos, kn, cf) in enumerate(
-            zip(
-                self.names,
-                targets[:, :3].tolist(),
-                known.tolist(),
-                conflicting.tolist(),
-                strict=True,
-            )
-        ):
-            state = "conflicting" if cf else ("clear" if kn else "unknown")
+        for i, (name, pos, state) in enumerate(zip(self.names, fr.targets, fr.states, strict=True)):
             body, shell, text = self.colors[state]
             centre = fg.Vector3(x=pos[0], y=pos[1], z=pos[2])
             pose = fg.Pose(position=centre, orientation=level)
@@ -165,15 +299,13 @@ class SceneBuilder:
                 )
             )
         at = fg.Vector3(x=x, y=y, z=z)
-        qx, qy, qz, qw = attitude_quaternion(psi, theta, 0.0)
-        ents.append(self._arrow(ts, "uav", at, fg.Quaternion(x=qx, y=qy, z=qz, w=qw), 300.0))
-        dx, dy, dz = (float(c) for c in direction)
-        qx, qy, qz, qw = attitude_quaternion(
-            math.atan2(dy, dx), math.asin(max(-1.0, min(1.0, dz))), 0.0
-        )
-        ents.append(
-            self._arrow(ts, "command", at, fg.Quaternion(x=qx, y=qy, z=qz, w=qw), 600.0, self.green)
-        )
+
+        def quat(q):
+            return fg.Quaternion(x=q[0], y=q[1], z=q[2], w=q[3])
+
+        ents.append(self._arrow(ts, "uav", at, quat(fr.uav), 300.0))
+        ents.append(self._arrow(ts, "command", at, quat(fr.command), 600.0, self.green))
+        trail = [fg.Point3(x=p[0], y=p[1], z=p[2]) for p in self.trail]
         ents.append(
             fg.SceneEntity(
                 timestamp=ts,
@@ -181,7 +313,7 @@ class SceneBuilder:
                 id="trail",
                 lines=[
                     fg.LinePrimitive(
-                        points=[*self.trail, here],
+                        points=[*trail, here],
                         thickness=3.0,
                         scale_invariant=True,
                         color=self.blue,
@@ -189,7 +321,6 @@ class SceneBuilder:
                 ],
             )
         )
-        qx, qy, qz, qw = attitude_quaternion(psi, theta, phi)
         tfs.insert(
             0,
             fg.FrameTransform(
@@ -197,7 +328,7 @@ class SceneBuilder:
                 parent_frame_id="world",
                 child_frame_id="uav",
                 translation=at,
-                rotation=fg.Quaternion(x=qx, y=qy, z=qz, w=qw),
+                rotation=quat(fr.attitude),
             ),
         )
         return fg.SceneUpdate(entities=ents), fg.FrameTransforms(transforms=tfs)
@@ -208,14 +339,124 @@ class SceneBuilder:
             timestamp=ts,
             frame_id="world",
             id=name,
-            arrows=[
-                fg.ArrowPrimitive(
-                    pose=fg.Pose(position=at, orientation=quat),
-                    shaft_length=length,
-                    shaft_diameter=length / 5,
-                    head_length=length / 2,
-                    head_diameter=length / 2,
-                    color=self.blue if color is None else color,
+            arrows=[self._arrow_primitive(length, color, fg.Pose(position=at, orientation=quat))],
+        )
+
+    def _arrow_primitive(self, length: float, color, pose=None) -> object:
+        return self.fg.ArrowPrimitive(
+            pose=pose,
+            shaft_length=length,
+            shaft_diameter=length / 5,
+            head_length=length / 2,
+            head_diameter=length / 2,
+            color=self.blue if color is None else color,
+        )
+
+    # -- the fast path: the same messages as protobuf bytes ----------------------------
+
+    def _encode_constants(self) -> None:
+        """Encode, with the SDK, every part of a scene that stays the same all run.
+
+        Each constant piece is the SDK's encoding of a message with its changing fields
+        left unset; as those fields come first (lowest numbers) or last, the message is
+        the changing fields encoded here joined with the constant piece, in field order.
+        """
+        fg = self.fg
+        self._trail_pb = b""
+        self._level = self.level.encode()
+        self._level_field = _field(_POSE_ORIENTATION, self._level)  # a pose's orientation
+        # a target: entity fields 2, 3, 6 (frame, id, metadata) of each state; sphere and
+        # text fields after the pose (field 1): size and colour, and the text settings
+        self._target_head = [
+            {s: fg.SceneEntity(frame_id="world", id=f"target/{n}", metadata=self.meta[s]).encode()
+             for s in STATES}
+            for n in self.names
+        ]
+        self._sphere_tail = [
+            {
+                s: (
+                    fg.SpherePrimitive(size=self.sizes[i], color=self.colors[s][0]).encode(),
+                    fg.SpherePrimitive(size=self.shells[i], color=self.colors[s][1]).encode(),
                 )
-            ],
+                for s in STATES
+            }
+            for i in range(len(self.names))
+        ]
+        self._text_tail = [
+            {
+                s: fg.TextPrimitive(
+                    billboard=True,
+                    font_size=14.0,
+                    scale_invariant=True,
+                    color=self.colors[s][2],
+                    text=n,
+                ).encode()
+                for s in STATES
+            }
+            for n in self.names
+        ]
+        self._tf_child = [fg.FrameTransform(parent_frame_id="world", child_frame_id=n).encode()
+                          for n in ("uav", *self.names)]
+        self._arrow_head = {
+            name: fg.SceneEntity(frame_id="world", id=name).encode() for name in ("uav", "command")
+        }
+        self._arrow_tail = {
+            "uav": self._arrow_primitive(300.0, None).encode(),
+            "command": self._arrow_primitive(600.0, self.green).encode(),
+        }
+        self._trail_head = fg.SceneEntity(frame_id="world", id="trail").encode()
+        # the line: fields 3, 4 (thickness, scale_invariant), then the points (5), then
+        # the colour (6)
+        self._line_head = fg.LinePrimitive(thickness=3.0, scale_invariant=True).encode()
+        self._line_tail = _field(_LINE_COLOR, self.blue.encode())
+
+    def encode(
+        self,
+        t: float,
+        own: np.ndarray,
+        targets: np.ndarray,
+        known: np.ndarray,
+        conflicting: np.ndarray,
+        direction,
+    ) -> tuple[bytes, bytes]:
+        """The SceneUpdate and FrameTransforms at time ``t`` [s] as protobuf bytes: what
+        ``update`` with the same arguments returns, encoded (the module docstring)."""
+        fr = self._frame(t, own, targets, known, conflicting, direction)
+        stamp = _field(_ENTITY_TIMESTAMP, _timestamp(fr.ns))
+        level = self._level_field
+        ents = []
+        tfs = []
+        for i, (pos, state) in enumerate(zip(fr.targets, fr.states, strict=True)):
+            centre = _xyz(*pos)
+            pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, centre) + level)
+            top = _xyz(pos[0], pos[1], pos[2] + self.label_dz[i])
+            text_pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, top) + level)
+            body, shell = self._sphere_tail[i][state]
+            ents.append(
+                stamp
+                + self._target_head[i][state]
+                + _field(_ENTITY_SPHERES, pose + body)
+                + _field(_ENTITY_SPHERES, pose + shell)
+                + _field(_ENTITY_TEXTS, text_pose + self._text_tail[i][state])
+            )
+            tfs.append(self._transform(stamp, i + 1, centre, self._level))
+        at = _xyz(*fr.here)
+        for name, quat in (("uav", fr.uav), ("command", fr.command)):
+            pose = _field(_POSE_POSITION, at) + _field(_POSE_ORIENTATION, _quaternion(quat))
+            arrow = _field(_PRIMITIVE_POSE, pose) + self._arrow_tail[name]
+            ents.append(stamp + self._arrow_head[name] + _field(_ENTITY_ARROWS, arrow))
+        line = self._line_head + self._trail_pb + _field(_LINE_POINTS, at) + self._line_tail
+        ents.append(stamp + self._trail_head + _field(_ENTITY_LINES, line))
+        tfs.insert(0, self._transform(stamp, 0, at, _quaternion(fr.attitude)))
+        scene = b"".join(_field(_UPDATE_ENTITIES, e) for e in ents)
+        tf = b"".join(_field(_TFS_TRANSFORMS, f) for f in tfs)
+        return scene, tf
+
+    def _transform(self, stamp: bytes, child: int, translation: bytes, rotation: bytes) -> bytes:
+        """A FrameTransform: time stamp, frames (world -> child), translation, rotation."""
+        return (
+            stamp
+            + self._tf_child[child]
+            + _field(_TF_TRANSLATION, translation)
+            + _field(_TF_ROTATION, rotation)
         )

@@ -101,7 +101,7 @@ class RunTopics:
 
     def __init__(self, ctx: RunContext, context) -> None:
         import foxglove
-        from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
+        import foxglove.messages as fg
 
         self.ctx = ctx
         self.names = ctx.target_names
@@ -127,8 +127,18 @@ class RunTopics:
         self.ch_vf = None  # /guidance/verify: only when the look-ahead is on (cosim.verify)
         if ctx.verify != "off":
             self.ch_vf = foxglove.Channel(VERIFY_TOPIC, schema=VERIFY_SCHEMA, context=context).base
-        self.ch_scene = SceneUpdateChannel(SCENE_TOPIC, context=context)
-        self.ch_tf = FrameTransformsChannel(TF_TOPIC, context=context)
+        # /scene and /tf: the SDK's own SceneUpdate and FrameTransforms channels would take
+        # SDK objects; these plain channels with the same schemas take the same messages
+        # already encoded (SceneBuilder.encode, the fast path), so the channel records and
+        # the message bytes are what SceneUpdateChannel and FrameTransformsChannel write.
+        def protobuf_channel(topic: str, message) -> object:
+            schema = message.get_schema()
+            return foxglove.Channel(
+                topic, schema=schema, message_encoding="protobuf", context=context
+            ).base
+
+        self.ch_scene = protobuf_channel(SCENE_TOPIC, fg.SceneUpdate)
+        self.ch_tf = protobuf_channel(TF_TOPIC, fg.FrameTransforms)
         self.scene = SceneBuilder(ctx)
         scn = ctx.scenario
         self.conflicting = np.zeros(len(self.names), bool)  # as of the latest decision
@@ -151,7 +161,7 @@ class RunTopics:
                 self._log_guidance(ev)
                 ev = next(events, None)
             t = float(trace.t[row])
-            scene, tf = self.scene.update(
+            scene, tf = self.scene.encode(
                 t,
                 trace.own[row],
                 trace.targets[row],
@@ -160,8 +170,8 @@ class RunTopics:
                 self.direction,
             )
             ns = _ns(t)
-            self.ch_scene.log(scene, log_time=ns)
-            self.ch_tf.log(tf, log_time=ns)
+            self.ch_scene.log(scene, ns)
+            self.ch_tf.log(tf, ns)
         while ev is not None:
             self._log_guidance(ev)
             ev = next(events, None)

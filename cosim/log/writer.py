@@ -11,6 +11,15 @@ whose rows are computed and written together (the conflict data and miss distanc
 vectorised); the writer is flushed every ``flush_every`` steps so a killed run leaves
 every finished chunk readable.
 
+Chunks are compressed with zstd at level 1 in the writing thread (:func:`write_options`),
+not at foxglove-sdk's default level 3 with worker threads: compressing some 700 bytes a
+step is the largest single cost of the log after the per-message calls, and level 1 takes
+about two thirds of its time for files about 12 % larger (pairwise: 4.2 MB against 3.8
+MB; benchmarks/log_write.py); the worker threads only add hand-overs (the chunk is
+compressed when it is closed, every ``flush_every`` steps, while the run waits). lz4 would
+be faster still, but a damaged lz4 chunk fails to decompress instead of failing its CRC,
+which the log's readers and tests tell apart. The messages are the same bytes either way.
+
 Attachments: ``scenario.yaml``, ``gains.yaml``, ``provenance.json``, and at the end
 ``summary.json``; metadata records ``provenance`` and ``run`` (status, error, summary).
 Attachments are stamped with simulated time (``log_time`` and ``create_time``, ns): the
@@ -36,7 +45,7 @@ from cosim.log.topics import RunTopics
 from cosim.observers import RunContext, Trace
 from cosim.paths import inside, safe_name
 
-__all__ = ["McapObserver", "new_log_path", "versions"]
+__all__ = ["McapObserver", "new_log_path", "versions", "write_options"]
 
 
 def versions() -> dict[str, str]:
@@ -68,6 +77,17 @@ def new_log_path(log_dir: str | pathlib.Path, scenario: str) -> pathlib.Path:
     return path
 
 
+def write_options():
+    """The MCAP writer's options: zstd level 1 in the writing thread (the module
+    docstring), else the SDK's defaults (1 MiB chunks, CRCs, message and chunk indexes,
+    statistics, summary offsets)."""
+    from foxglove.mcap import MCAPCompression, MCAPWriteOptions
+
+    return MCAPWriteOptions(
+        compression=MCAPCompression.Zstd, compression_level=1, compression_threads=0
+    )
+
+
 class McapObserver:
     """Writes the run to an MCAP file; see the module docstring for the topics."""
 
@@ -89,7 +109,9 @@ class McapObserver:
             self._file = open_guarded(self.path)  # a full disk: one RunError, see guard.py
         except OSError as exc:
             raise InputError(f"{self.path}: cannot create the log file ({exc})") from None
-        self.writer = foxglove.open_mcap(self._file, context=self.context)
+        self.writer = foxglove.open_mcap(
+            self._file, context=self.context, writer_options=write_options()
+        )
         self.topics = RunTopics(ctx, self.context)
         self.steps_since_flush = 0
 
