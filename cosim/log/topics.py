@@ -276,8 +276,13 @@ def _ns(t: float) -> int:
 
 
 def _log_rows(log, rows: np.ndarray, times: list[int]) -> None:
-    """Log each row of a CDR batch as one message at its time."""
-    raw = rows.tobytes()
-    size = rows.itemsize
-    for j, ns in enumerate(times):
-        log(raw[j * size : (j + 1) * size], ns)
+    """Log each row of a CDR batch as one message at its time.
+
+    The fast path of the per-step topics: viewed as one opaque item of ``itemsize`` bytes
+    each (numpy's void type: no field decoding, no trailing NUL stripped), the rows become
+    their messages' bytes objects in one ``tolist`` (about 5x cheaper than slicing the
+    batch's bytes row by row), and ``map`` hands each to the channel's ``log`` with its
+    time without a Python loop around the call.
+    """
+    bodies = rows.view(np.dtype((np.void, rows.itemsize))).tolist()
+    list(map(log, bodies, times))

@@ -32,6 +32,7 @@ run record.
 from __future__ import annotations
 
 import datetime as _dt
+import functools
 import json
 import pathlib
 import platform
@@ -49,7 +50,15 @@ __all__ = ["McapObserver", "new_log_path", "versions", "write_options"]
 
 
 def versions() -> dict[str, str]:
-    """Versions of the packages a run depends on."""
+    """Versions of the packages a run depends on (a copy: see `_versions`)."""
+    return dict(_versions())
+
+
+@functools.cache
+def _versions() -> dict[str, str]:
+    """Looked up once a process: reading seven packages' metadata takes some 3 ms, as
+    much as writing a thousand steps of the log, and a process does not see its installed
+    packages change."""
     out = {"python": platform.python_version()}
     for pkg in ("uav-cosim", "fmpy", "numpy", "scipy", "control", "foxglove-sdk", "mcap"):
         try:
