@@ -25,6 +25,7 @@ target's semi-axes, the conflict coefficients of the entry/exit quadratic
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
 
@@ -67,6 +68,8 @@ TARGET_PREFIX = "/targets/"
 REQUIRED_TOPICS = (OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC)
 
 CDR_LE_HEADER = b"\x00\x01\x00\x00"
+
+_HEADER = np.frombuffer(CDR_LE_HEADER, dtype="V4")[0]  # the header as one numpy item
 
 # ROS 2 field names (rosidl): lower case, digits and underscores, a letter first, no
 # "__", no trailing "_"; the pattern mcap-ros2-support checks every field against.
@@ -112,8 +115,10 @@ class CdrLayout:
     def fields(self) -> tuple[str, ...]:
         return self.floats + self.bools
 
-    @property
+    @functools.cached_property
     def dtype(self) -> np.dtype:
+        """The numpy structured dtype of one message (made once: the writer asks for it
+        with every batch of every topic)."""
         return np.dtype(
             [("_cdr", "V4")] + [(f, "<f8") for f in self.floats] + [(b, "u1") for b in self.bools]
         )
@@ -129,7 +134,7 @@ class CdrLayout:
     def empty(self, n: int) -> np.ndarray:
         """A batch of ``n`` rows with the header filled in."""
         rows = np.zeros(n, self.dtype)
-        rows["_cdr"] = np.frombuffer(CDR_LE_HEADER, dtype="V4")[0]
+        rows["_cdr"] = _HEADER
         return rows
 
     def decode(self, bodies: list[bytes]) -> dict[str, np.ndarray]:

@@ -142,6 +142,7 @@ class RunTopics:
         self.scene = SceneBuilder(ctx)
         scn = ctx.scenario
         self.conflicting = np.zeros(len(self.names), bool)  # as of the latest decision
+        self.conflicting_idx: list[int] = []  # the same, as target indices
         self.direction = scn.velocity / scn.speed
         self.last_t = scn.start_s  # simulated time of the last step logged [s]
 
@@ -180,13 +181,16 @@ class RunTopics:
 
     def _log_guidance(self, ev: GuidanceEvent) -> None:
         msg, conflicting = guidance_message(ev, self.names, self.mode)
-        self.conflicting[:] = False
-        self.conflicting[conflicting] = True
+        if conflicting != self.conflicting_idx:  # most decisions keep the set
+            self.conflicting_idx = conflicting
+            self.conflicting[:] = False
+            self.conflicting[conflicting] = True
         self.direction = ev.direction.copy()
+        ns = _ns(ev.t)
         if self.ch_gd is not None:
-            self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
+            self.ch_gd.log(json.dumps(msg).encode(), ns)
         if ev.verify is not None and self.ch_vf is not None:
-            self.ch_vf.log(verify_message(ev.verify, self.names), _ns(ev.t))
+            self.ch_vf.log(verify_message(ev.verify, self.names), ns)
 
     def _drain(self, trace: Trace) -> None:
         m = trace.n
@@ -284,5 +288,5 @@ def _log_rows(log, rows: np.ndarray, times: list[int]) -> None:
     batch's bytes row by row), and ``map`` hands each to the channel's ``log`` with its
     time without a Python loop around the call.
     """
-    bodies = rows.view(np.dtype((np.void, rows.itemsize))).tolist()
+    bodies = rows.view(f"V{rows.itemsize}").tolist()
     list(map(log, bodies, times))
