@@ -20,6 +20,17 @@ the same topics, schemas and bytes as the log.
 ``/timing``          every step: wall-clock microseconds of each phase of the step
 ``/scene``           foxglove.SceneUpdate at ``log.scene_rate_hz`` (:mod:`cosim.log.scene`)
 ``/tf``              foxglove.FrameTransforms with each scene: world -> uav, world -> <target>
+
+What a step of the log costs (issue 17; ``benchmarks/log_write.py`` measures the writer
+alone). Every message is one call to foxglove-sdk (it has no call for many), so the
+Python around those calls is kept to the least: the per-step topics of a batch are numpy
+structured arrays turned into their messages' bytes in one call each (:func:`_log_rows`),
+their conflict data and miss distances computed for the whole batch at once; ``/scene``
+and ``/tf`` are encoded to protobuf bytes by :meth:`SceneBuilder.encode` instead of being
+built as SDK objects, and logged on plain channels with the SDK's schemas. What is left
+is the SDK's own per-message work (and the chunk compression it does as messages come,
+:func:`cosim.log.writer.write_options`), the miss distances' iterations, and /guidance's
+JSON (its floats' ``repr`` mostly).
 """
 
 from __future__ import annotations

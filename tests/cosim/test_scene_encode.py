@@ -82,3 +82,19 @@ def test_protobuf_helpers():
     assert _xyz(math.nan, 0.0, 1.0)[:1] == b"\x09"
     assert _timestamp(0) == b""
     assert _timestamp(1_500_000_000) == b"\x08\x01\x10\x80\xca\xb5\xee\x01"
+
+
+def test_log_rows_hands_over_each_row_whole():
+    """The per-step fast path: every row's bytes, trailing zero bytes kept (a message
+    ending in false flags and a 0.0), each with its own time."""
+    from cosim.log.layouts import TARGET
+    from cosim.log.topics import _log_rows
+
+    rows = TARGET.empty(4)
+    rows["x"] = [1.5, 0.0, -2.0, 0.0]
+    rows["known"] = [1, 0, 1, 0]
+    got = []
+    _log_rows(lambda body, ns: got.append((body, ns)), rows, [10, 20, 30, 40])
+    raw, size = rows.tobytes(), rows.itemsize
+    assert got == [(raw[j * size : (j + 1) * size], (j + 1) * 10) for j in range(4)]
+    assert all(type(body) is bytes and len(body) == size for body, _ in got)
