@@ -12,13 +12,16 @@ vectorised); the writer is flushed every ``flush_every`` steps so a killed run l
 every finished chunk readable.
 
 Chunks are compressed with zstd at level 1 in the writing thread (:func:`write_options`),
-not at foxglove-sdk's default level 3 with worker threads: compressing some 700 bytes a
-step is the largest single cost of the log after the per-message calls, and level 1 takes
-about two thirds of its time for files about 12 % larger (pairwise: 4.2 MB against 3.8
-MB; benchmarks/log_write.py); the worker threads only add hand-overs (the chunk is
-compressed when it is closed, every ``flush_every`` steps, while the run waits). lz4 would
-be faster still, but a damaged lz4 chunk fails to decompress instead of failing its CRC,
-which the log's readers and tests tell apart. The messages are the same bytes either way.
+not at foxglove-sdk's default level 3 with worker threads. Compression is the largest
+single cost of the log after the per-message calls (some 700 bytes a step, fed to the
+compressor in several small writes a message); level 1 in the calling thread, which
+compresses as the messages come, costs about 60 % of the default's time in a pairwise
+run (with worker threads the whole chunk is compressed when it is closed, every
+``flush_every`` steps, while the run waits), for files about 12 % larger (4.2 MB against
+3.8 MB). No compression would save about 1.5 us a step more, for files 2.5 times larger
+(10.4 MB). lz4 is cheaper than zstd, but a damaged lz4 chunk fails in the decompressor
+rather than at its CRC check, which the reader and tests/reliability/test_corrupt_log.py
+expect. The messages are the same bytes whatever the compression.
 
 Attachments: ``scenario.yaml``, ``gains.yaml``, ``provenance.json``, and at the end
 ``summary.json``; metadata records ``provenance`` and ``run`` (status, error, summary).
