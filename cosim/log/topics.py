@@ -20,6 +20,17 @@ the same topics, schemas and bytes as the log.
 ``/timing``          every step: wall-clock microseconds of each phase of the step
 ``/scene``           foxglove.SceneUpdate at ``log.scene_rate_hz`` (:mod:`cosim.log.scene`)
 ``/tf``              foxglove.FrameTransforms with each scene: world -> uav, world -> <target>
+
+What a step of the log costs (issue 17; ``benchmarks/log_write.py`` measures the writer
+alone). Every message is one call to foxglove-sdk (it has no call for many), so the
+Python around those calls is kept to the least: the per-step topics of a batch are numpy
+structured arrays turned into their messages' bytes in one call each (:func:`_log_rows`),
+their conflict data and miss distances computed for the whole batch at once; ``/scene``
+and ``/tf`` are encoded to protobuf bytes by :meth:`SceneBuilder.encode` instead of being
+built as SDK objects, and logged on plain channels with the SDK's schemas. What is left
+is the SDK's own per-message work (and the chunk compression it does as messages come,
+:func:`cosim.log.writer.write_options`), the miss distances' iterations, and /guidance's
+JSON (its floats' ``repr`` mostly).
 """
 
 from __future__ import annotations
@@ -101,7 +112,7 @@ class RunTopics:
 
     def __init__(self, ctx: RunContext, context) -> None:
         import foxglove
-        from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
+        import foxglove.messages as fg
 
         self.ctx = ctx
         self.names = ctx.target_names
@@ -127,11 +138,22 @@ class RunTopics:
         self.ch_vf = None  # /guidance/verify: only when the look-ahead is on (cosim.verify)
         if ctx.verify != "off":
             self.ch_vf = foxglove.Channel(VERIFY_TOPIC, schema=VERIFY_SCHEMA, context=context).base
-        self.ch_scene = SceneUpdateChannel(SCENE_TOPIC, context=context)
-        self.ch_tf = FrameTransformsChannel(TF_TOPIC, context=context)
+        # /scene and /tf: the SDK's own SceneUpdate and FrameTransforms channels would take
+        # SDK objects; these plain channels with the same schemas take the same messages
+        # already encoded (SceneBuilder.encode, the fast path), so the channel records and
+        # the message bytes are what SceneUpdateChannel and FrameTransformsChannel write.
+        def protobuf_channel(topic: str, message) -> object:
+            schema = message.get_schema()
+            return foxglove.Channel(
+                topic, schema=schema, message_encoding="protobuf", context=context
+            ).base
+
+        self.ch_scene = protobuf_channel(SCENE_TOPIC, fg.SceneUpdate)
+        self.ch_tf = protobuf_channel(TF_TOPIC, fg.FrameTransforms)
         self.scene = SceneBuilder(ctx)
         scn = ctx.scenario
         self.conflicting = np.zeros(len(self.names), bool)  # as of the latest decision
+        self.conflicting_idx: list[int] = []  # the same, as target indices
         self.direction = scn.velocity / scn.speed
         self.last_t = scn.start_s  # simulated time of the last step logged [s]
 
@@ -151,7 +173,7 @@ class RunTopics:
                 self._log_guidance(ev)
                 ev = next(events, None)
             t = float(trace.t[row])
-            scene, tf = self.scene.update(
+            scene, tf = self.scene.encode(
                 t,
                 trace.own[row],
                 trace.targets[row],
@@ -160,8 +182,8 @@ class RunTopics:
                 self.direction,
             )
             ns = _ns(t)
-            self.ch_scene.log(scene, log_time=ns)
-            self.ch_tf.log(tf, log_time=ns)
+            self.ch_scene.log(scene, ns)
+            self.ch_tf.log(tf, ns)
         while ev is not None:
             self._log_guidance(ev)
             ev = next(events, None)
@@ -170,13 +192,16 @@ class RunTopics:
 
     def _log_guidance(self, ev: GuidanceEvent) -> None:
         msg, conflicting = guidance_message(ev, self.names, self.mode)
-        self.conflicting[:] = False
-        self.conflicting[conflicting] = True
+        if conflicting != self.conflicting_idx:  # most decisions keep the set
+            self.conflicting_idx = conflicting
+            self.conflicting[:] = False
+            self.conflicting[conflicting] = True
         self.direction = ev.direction.copy()
+        ns = _ns(ev.t)
         if self.ch_gd is not None:
-            self.ch_gd.log(json.dumps(msg).encode(), _ns(ev.t))
+            self.ch_gd.log(json.dumps(msg).encode(), ns)
         if ev.verify is not None and self.ch_vf is not None:
-            self.ch_vf.log(verify_message(ev.verify, self.names), _ns(ev.t))
+            self.ch_vf.log(verify_message(ev.verify, self.names), ns)
 
     def _drain(self, trace: Trace) -> None:
         m = trace.n
@@ -266,8 +291,13 @@ def _ns(t: float) -> int:
 
 
 def _log_rows(log, rows: np.ndarray, times: list[int]) -> None:
-    """Log each row of a CDR batch as one message at its time."""
-    raw = rows.tobytes()
-    size = rows.itemsize
-    for j, ns in enumerate(times):
-        log(raw[j * size : (j + 1) * size], ns)
+    """Log each row of a CDR batch as one message at its time.
+
+    The fast path of the per-step topics: viewed as one opaque item of ``itemsize`` bytes
+    each (numpy's void type: no field decoding, no trailing NUL stripped), the rows become
+    their messages' bytes objects in one ``tolist`` (about 5x cheaper than slicing the
+    batch's bytes row by row), and ``map`` hands each to the channel's ``log`` with its
+    time without a Python loop around the call.
+    """
+    bodies = rows.view(f"V{rows.itemsize}").tolist()
+    list(map(log, bodies, times))

@@ -11,6 +11,18 @@ whose rows are computed and written together (the conflict data and miss distanc
 vectorised); the writer is flushed every ``flush_every`` steps so a killed run leaves
 every finished chunk readable.
 
+Chunks are compressed with zstd at level 1 in the writing thread (:func:`write_options`),
+not at foxglove-sdk's default level 3 with worker threads. Compression is the largest
+single cost of the log after the per-message calls (some 700 bytes a step, fed to the
+compressor in several small writes a message); level 1 in the calling thread, which
+compresses as the messages come, costs about 60 % of the default's time in a pairwise
+run (with worker threads the whole chunk is compressed when it is closed, every
+``flush_every`` steps, while the run waits), for files about 12 % larger (4.2 MB against
+3.8 MB). No compression would save about 1.5 us a step more, for files 2.5 times larger
+(10.4 MB). lz4 is cheaper than zstd, but a damaged lz4 chunk fails in the decompressor
+rather than at its CRC check, which the reader and tests/reliability/test_corrupt_log.py
+expect. The messages are the same bytes whatever the compression.
+
 Attachments: ``scenario.yaml``, ``gains.yaml``, ``provenance.json``, and at the end
 ``summary.json``; metadata records ``provenance`` and ``run`` (status, error, summary).
 Attachments are stamped with simulated time (``log_time`` and ``create_time``, ns): the
@@ -23,6 +35,7 @@ run record.
 from __future__ import annotations
 
 import datetime as _dt
+import functools
 import json
 import pathlib
 import platform
@@ -36,11 +49,19 @@ from cosim.log.topics import RunTopics
 from cosim.observers import RunContext, Trace
 from cosim.paths import inside, safe_name
 
-__all__ = ["McapObserver", "new_log_path", "versions"]
+__all__ = ["McapObserver", "new_log_path", "versions", "write_options"]
 
 
 def versions() -> dict[str, str]:
-    """Versions of the packages a run depends on."""
+    """Versions of the packages a run depends on (a copy: see `_versions`)."""
+    return dict(_versions())
+
+
+@functools.cache
+def _versions() -> dict[str, str]:
+    """Looked up once a process: reading seven packages' metadata takes some 3 ms, as
+    much as writing a thousand steps of the log, and a process does not see its installed
+    packages change."""
     out = {"python": platform.python_version()}
     for pkg in ("uav-cosim", "fmpy", "numpy", "scipy", "control", "foxglove-sdk", "mcap"):
         try:
@@ -68,6 +89,17 @@ def new_log_path(log_dir: str | pathlib.Path, scenario: str) -> pathlib.Path:
     return path
 
 
+def write_options():
+    """The MCAP writer's options: zstd level 1 in the writing thread (the module
+    docstring), else the SDK's defaults (1 MiB chunks, CRCs, message and chunk indexes,
+    statistics, summary offsets)."""
+    from foxglove.mcap import MCAPCompression, MCAPWriteOptions
+
+    return MCAPWriteOptions(
+        compression=MCAPCompression.Zstd, compression_level=1, compression_threads=0
+    )
+
+
 class McapObserver:
     """Writes the run to an MCAP file; see the module docstring for the topics."""
 
@@ -89,7 +121,9 @@ class McapObserver:
             self._file = open_guarded(self.path)  # a full disk: one RunError, see guard.py
         except OSError as exc:
             raise InputError(f"{self.path}: cannot create the log file ({exc})") from None
-        self.writer = foxglove.open_mcap(self._file, context=self.context)
+        self.writer = foxglove.open_mcap(
+            self._file, context=self.context, writer_options=write_options()
+        )
         self.topics = RunTopics(ctx, self.context)
         self.steps_since_flush = 0
 
