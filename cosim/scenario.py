@@ -242,6 +242,8 @@ class LogSpec(_Strict):
     dir: str = "logs"
     mcap: Flag = True
     scene_rate_hz: Positive = 5.0
+    # chunk compression of the MCAP file (cosim.log.writer.write_options)
+    compression: Literal["lz4", "zstd", "none"] = "lz4"
 
 
 class ScenarioSpec(_Strict):
@@ -340,6 +342,7 @@ class Scenario:
     log_dir: str
     log_mcap: bool
     scene_every: int
+    log_compression: str
     seed: int
     spec: ScenarioSpec = field(repr=False)
 
@@ -721,6 +724,7 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         log_dir=spec.log.dir,
         log_mcap=spec.log.mcap,
         scene_every=scene_every,
+        log_compression=spec.log.compression,
         seed=spec.seed,
         spec=spec,
     )

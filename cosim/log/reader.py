@@ -398,7 +398,10 @@ def _chunk_messages(
             raise InputError(
                 f"{path}: the log has lz4-compressed chunks and the lz4 package is not installed"
             ) from None
-        data = lz4.frame.decompress(chunk.data)
+        try:
+            data = lz4.frame.decompress(chunk.data)
+        except RuntimeError as exc:  # lz4's error for damaged or cut-short frames
+            raise _CorruptChunk(f"a chunk's lz4 data is damaged ({exc})") from None
     elif chunk.compression == "":
         data = chunk.data
     else:

@@ -11,17 +11,16 @@ whose rows are computed and written together (the conflict data and miss distanc
 vectorised); the writer is flushed every ``flush_every`` steps so a killed run leaves
 every finished chunk readable.
 
-Chunks are compressed with zstd at level 1 in the writing thread (:func:`write_options`),
-not at foxglove-sdk's default level 3 with worker threads. Compression is the largest
-single cost of the log after the per-message calls (some 700 bytes a step, fed to the
-compressor in several small writes a message); level 1 in the calling thread, which
-compresses as the messages come, costs about 60 % of the default's time in a pairwise
-run (with worker threads the whole chunk is compressed when it is closed, every
-``flush_every`` steps, while the run waits), for files about 12 % larger (4.2 MB against
-3.8 MB). No compression would save about 1.5 us a step more, for files 2.5 times larger
-(10.4 MB). lz4 is cheaper than zstd, but a damaged lz4 chunk fails in the decompressor
-rather than at its CRC check, which the reader and tests/reliability/test_corrupt_log.py
-expect. The messages are the same bytes whatever the compression.
+Chunks are compressed with lz4 by default (``log.compression``: lz4, zstd or none;
+:func:`write_options`). Compression is the largest single cost of the log after the
+per-message calls (some 700 bytes a step). Measured on pairwise (whole logged runs,
+medians of 5, taking turns): lz4 17.4 us a step for a 4.9 MB file, zstd (level 1 in the
+writing thread, which compresses as the messages come; worker threads did not help)
+18.2 us for 3.9 MB, none 15.9 us for 10.4 MB. lz4 is the default as the cheapest that
+still compresses; zstd when disk matters more (many logged sweep cases), none for the
+last microseconds. A damaged lz4 chunk fails in the decompressor rather than at its CRC
+check; the reader treats both alike (a corrupt chunk). The messages are the same bytes
+whatever the compression.
 
 Attachments: ``scenario.yaml``, ``gains.yaml``, ``provenance.json``, and at the end
 ``summary.json``; metadata records ``provenance`` and ``run`` (status, error, summary).
@@ -89,15 +88,19 @@ def new_log_path(log_dir: str | pathlib.Path, scenario: str) -> pathlib.Path:
     return path
 
 
-def write_options():
-    """The MCAP writer's options: zstd level 1 in the writing thread (the module
+def write_options(compression: str = "lz4"):
+    """The MCAP writer's options for ``log.compression`` (lz4, zstd or none; the module
     docstring), else the SDK's defaults (1 MiB chunks, CRCs, message and chunk indexes,
     statistics, summary offsets)."""
     from foxglove.mcap import MCAPCompression, MCAPWriteOptions
 
-    return MCAPWriteOptions(
-        compression=MCAPCompression.Zstd, compression_level=1, compression_threads=0
-    )
+    if compression == "zstd":  # level 1 in the writing thread
+        return MCAPWriteOptions(
+            compression=MCAPCompression.Zstd, compression_level=1, compression_threads=0
+        )
+    if compression == "none":
+        return MCAPWriteOptions(compression=None)
+    return MCAPWriteOptions(compression=MCAPCompression.Lz4)
 
 
 class McapObserver:
@@ -122,7 +125,9 @@ class McapObserver:
         except OSError as exc:
             raise InputError(f"{self.path}: cannot create the log file ({exc})") from None
         self.writer = foxglove.open_mcap(
-            self._file, context=self.context, writer_options=write_options()
+            self._file,
+            context=self.context,
+            writer_options=write_options(ctx.scenario.log_compression),
         )
         self.topics = RunTopics(ctx, self.context)
         self.steps_since_flush = 0

@@ -806,6 +806,14 @@
   - scene_rate_tiny.yaml
   - log.scene_rate_hz = 1e-310 Hz
   - accepted
+- id: log_compression_unknown
+  what: 'log.compression: gzip (the writer has lz4, zstd and none)'
+  file: log_compression_unknown.yaml
+  expect:
+  - log_compression_unknown.yaml
+  - log.compression
+  - line 4
+  - "'lz4', 'zstd' or 'none'"
 - id: scene_rate_denormal
   what: 'log.scene_rate_hz: 5e-324 (rate step underflowed to 0: ZeroDivisionError)'
   file: scene_rate_denormal.yaml

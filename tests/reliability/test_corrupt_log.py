@@ -37,11 +37,18 @@ simulation: {{step_s: {STEP}, duration_s: 50}}
 N = 5001
 
 
-@pytest.fixture(scope="module")
-def log(tmp_path_factory):
+#: what the reader says of damaged compressed data, per log.compression
+DAMAGED = {"lz4": "a chunk's lz4 data is damaged", "zstd": "a chunk fails its CRC check"}
+
+
+@pytest.fixture(scope="module", params=list(DAMAGED))
+def log(tmp_path_factory, request):
     folder = tmp_path_factory.mktemp("chunks")
-    result = run_scenario(parse_scenario(SCENARIO), log_dir=folder)
-    return folder / result.log.rsplit("/", 1)[-1]
+    scn = parse_scenario(SCENARIO, overrides={"log.compression": request.param})
+    result = run_scenario(scn, log_dir=folder)
+    path = folder / result.log.rsplit("/", 1)[-1]
+    assert {c.compression for c in _chunks(path)} == {request.param}
+    return path
 
 
 def _chunks(path):
@@ -72,7 +79,8 @@ def test_a_corrupt_chunk_in_the_middle(log, tmp_path, cli, clean_error):
     message = clean_error(code, err, expected_code=1)
     assert str(path) in message and "the log is corrupt" in message
     assert "1,000 steps lost" in message and "4,001 steps that could be read" in message
-    assert "the chunk of t = 20 to 29.99 s is corrupt (a chunk fails its CRC check)" in err
+    damaged = DAMAGED[_chunks(log)[2].compression]
+    assert f"the chunk of t = 20 to 29.99 s is corrupt ({damaged}" in err
     assert "footer" not in err
     assert "chunks: complete" in out  # the summary of what was read
     doc = json.loads((tmp_path / "a.json").read_text())
