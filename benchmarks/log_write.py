@@ -47,10 +47,8 @@ class Recorder:
 
 
 def record(scenario: pathlib.Path) -> Recorder:
-    from cosim.observers import TraceRecorder
-
-    rec = Recorder()
-    run_scenario(scenario, log=False, observers=[TraceRecorder([rec])])
+    rec = Recorder()  # a batch observer: the master hands it its traces
+    run_scenario(scenario, log=False, observers=[rec])
     return rec
 
 

@@ -49,7 +49,8 @@ def compiled_plan(master) -> tuple[StepKernel | None, str]:
         return None, "the controller is not the built-in one without look-ahead"
     if type(plant) is not SlavePlant or type(plant.slave) is not FMUSlave:
         return None, "the plant is not one FMU without a port map"
-    if any(not isinstance(o, TraceRecorder) for o in master.observers):
+    obs = master.observers  # the master's one TraceRecorder, holding every batch observer
+    if len(obs) > 1 or any(type(o) is not TraceRecorder for o in obs):
         return None, "a per-step observer (pacer, live view) watches the run"
     if len(ctl.fc.tracker.law_constants()["k_bank_delay"]) > 16:
         return None, "the gains store more commands than the kernel holds"

@@ -280,3 +280,29 @@ def test_without_a_compiler_the_python_loop_runs_and_says_why(monkeypatch):
     finally:
         monkeypatch.delenv("CC")
         binding._library.cache_clear()
+
+
+def test_a_second_trace_recorder_takes_the_python_loop(tmp_path):
+    """Only the master's own recorder is filled by the kernel: a caller's TraceRecorder
+    (a per-step observer) gets every step from the Python loop."""
+    from cosim.observers import TraceRecorder
+
+    class Count:
+        def simulation_initialized(self, ctx) -> None:
+            self.steps = 0
+
+        def steps_complete(self, trace) -> None:
+            self.steps += trace.n
+
+        def simulation_finished(self, status, error) -> None:
+            pass
+
+    count = Count()
+    res = run_scenario(
+        SCENARIOS / "pairwise.yaml",
+        log_dir=tmp_path,
+        progress=False,
+        observers=[TraceRecorder([count])],
+    )
+    assert provenance_loop(pathlib.Path(res.log)).startswith("python (a per-step observer")
+    assert count.steps == res.steps + 1  # every step and the final state
