@@ -18,6 +18,7 @@ __all__ = [
     "as_rows",
     "as_semi_axes",
     "as_vector",
+    "norm2",
     "vecdot",
 ]
 
@@ -63,16 +64,24 @@ def as_direction(x, name: str) -> np.ndarray:
 
     A vector so short or long that its squared length under- or overflows is first
     scaled by a power of 2 (exactly), so the result is a unit vector all the same.
+    The squared length is `norm2` (the squares summed left to right in plain floats,
+    not numpy's dot, whose summation is the BLAS's choice): the one-target path of
+    `guidance.single` normalises its lists with the same operations, to the same bits.
     """
     a = as_vector(x, name)
-    norm2 = float(a @ a)
-    if not 1e-280 < norm2 < 1e280:
+    n2 = norm2(a.tolist())
+    if not 1e-280 < n2 < 1e280:
         big = float(np.abs(a).max())
         if big == 0.0:
             raise ValueError(f"{name} must be a non-zero direction vector (unit preferred)")
         a = np.ldexp(a, -math.frexp(big)[1])
-        norm2 = float(a @ a)
-    return a / math.sqrt(norm2)
+        n2 = norm2(a.tolist())
+    return a / math.sqrt(n2)
+
+
+def norm2(x: list[float]) -> float:
+    """Squared length of 3 floats, summed left to right (x0**2 + x1**2) + x2**2."""
+    return x[0] * x[0] + x[1] * x[1] + x[2] * x[2]
 
 
 def as_semi_axes(x, name: str = "semi_axes", shape: tuple[int, ...] | None = None) -> np.ndarray:

@@ -48,6 +48,7 @@ __all__ = [
     "make_cones",
     "neighbours",
     "one_loop",
+    "one_loop_maxima",
 ]
 
 _EYE = np.eye(3)
@@ -453,3 +454,99 @@ def _point(c0, e1, e2, vt, cc, V, phi) -> list[float]:
     rho = (sq - b) / a if b <= 0.0 else cc / (b + sq)
     w = 1.0 / V
     return [(vt[0] + rho * d[0]) * w, (vt[1] + rho * d[1]) * w, (vt[2] + rho * d[2]) * w]
+
+
+def one_loop_maxima(r: list[float], s: list[float], v_t: list[float], speed: float, n, m: int):
+    """``loop_maxima([one_loop(r, s, v_t, speed)], speed, n, m)``: one curve, fused.
+
+    The same floating-point operations in the same order (so the same bits:
+    tests/guidance/test_fast_paths.py), with the overhead of the general code taken
+    out, as the one-target hot path of `guidance.resolve` needs (issue 17):
+
+    - the curve's vectors and its trig-basis rows are formed in local floats, not in
+      lists of lists;
+    - the samples' neighbours are slices of the one curve (f[i] against f[i + 1]),
+      with the two wrap-around samples 0 and m - 1 tested in plain floats, instead of
+      gathers through `_cyclic_neighbours`;
+    - the parabolic step evaluates the curve point inline (`_point`'s operations).
+
+    Returns lists phi, f and u (3 floats each) of the maxima found (k is always 0).
+    """
+    # -- one_loop: the cone in coordinates where the ellipsoid is the unit sphere
+    q0, q1, q2 = r[0] / s[0], r[1] / s[1], r[2] / s[2]
+    nq = math.sqrt(q0 * q0 + q1 * q1 + q2 * q2)
+    h0, h1, h2 = q0 / nq, q1 / nq, q2 / nq  # qh
+    sin_a = 1.0 / nq
+    cos_a = math.sqrt(max(0.0, (nq - 1.0) * (nq + 1.0))) / nq
+    m0, m1, m2 = abs(h0), abs(h1), abs(h2)
+    j = 0 if m0 <= m1 and m0 <= m2 else (1 if m1 <= m2 else 2)  # numpy.argmin's first
+    hj = -(h0, h1, h2)[j]
+    e = [hj * h0, hj * h1, hj * h2]  # a - (a . qh) qh with a the unit axis j
+    e[j] += 1.0
+    ne = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
+    f0, f1, f2 = e[0] / ne, e[1] / ne, e[2] / ne  # e1
+    g0, g1, g2 = h1 * f2 - h2 * f1, h2 * f0 - h0 * f2, h0 * f1 - h1 * f0  # e2 = qh x e1
+    s0, s1, s2 = s
+    c0 = [-cos_a * h0 * s0, -cos_a * h1 * s1, -cos_a * h2 * s2]
+    e1 = [sin_a * f0 * s0, sin_a * f1 * s1, sin_a * f2 * s2]
+    e2 = [sin_a * g0 * s0, sin_a * g1 * s1, sin_a * g2 * s2]
+    vt = v_t
+    vv = _dot(vt, vt)
+    cc = speed * speed - vv
+    # -- loop_maxima's four rows: |d|**2, d . v_t, d . n / V, disc in the trig basis
+    w = 1.0 / speed
+    a = [_dot(c0, c0), 2.0 * _dot(c0, e1), 2.0 * _dot(c0, e2)]
+    a += [_dot(e1, e1), _dot(e2, e2), 2.0 * _dot(e1, e2)]
+    b0, b1, b2 = _dot(c0, vt), _dot(e1, vt), _dot(e2, vt)
+    bb = [b0 * b0, 2.0 * b0 * b1, 2.0 * b0 * b2, b1 * b1, b2 * b2, 2.0 * b1 * b2]
+    rows = [*a, b0, b1, b2, 0.0, 0.0, 0.0]  # the 4 x 6 rows, flat (the cheaper array)
+    rows += [w * _dot(c0, n), w * _dot(e1, n), w * _dot(e2, n), 0.0, 0.0, 0.0]
+    rows += [x + y * cc for x, y in zip(bb, a, strict=True)]
+    # np.dot, not @: the same BLAS product (the same bits, tested), less call overhead
+    qa, qb, qn, qd = np.dot(np.array(rows).reshape(4, 6), _trig_basis(m))  # each (m,)
+    sq = np.sqrt(qd)
+    if cc >= vv:  # |v_t|**2 <= V**2 / 2: one form of the root serves (`loop_maxima`)
+        rho = cc / (qb + sq)
+    else:
+        rho = np.where(qb <= 0.0, (sq - qb) / qa, cc / (qb + sq))
+    f = rho * qn + w * _dot(vt, n)
+    # -- discrete local maxima: f[i] >= f[i - 1] and f[i] > f[i + 1], cyclic
+    gt = f[:-1] > f[1:]  # gt[i]: f[i] > f[i + 1], i < m - 1
+    found = [i + 1 for i in (gt[1:] > gt[:-1]).nonzero()[0].tolist()]
+    last = f.item(m - 1) > f.item(0)  # gt of sample m - 1 (its next is sample 0)
+    if gt.item(0) and not last:
+        found.insert(0, 0)
+    if last and not gt.item(m - 2):
+        found.append(m - 1)
+    # -- one parabolic step per maximum, as in `loop_maxima`
+    v0, v1, v2 = vt
+
+    def point(t: float) -> list[float]:  # `_point`'s operations, on local floats
+        c, sn = math.cos(t), math.sin(t)
+        d0 = c0[0] + c * e1[0] + sn * e2[0]
+        d1 = c0[1] + c * e1[1] + sn * e2[1]
+        d2 = c0[2] + c * e1[2] + sn * e2[2]
+        da, db = d0 * d0 + d1 * d1 + d2 * d2, d0 * v0 + d1 * v1 + d2 * v2
+        rt = math.sqrt(db * db + da * cc)
+        rh = (rt - db) / da if db <= 0.0 else cc / (db + rt)
+        return [(v0 + rh * d0) * w, (v1 + rh * d1) * w, (v2 + rh * d2) * w]
+
+    h = 2.0 * math.pi / m
+    n0, n1, n2 = n
+    phis, fs, us = [], [], []
+    for i in found:
+        fl, fc, fr = f.item(i - 1), f.item(i), f.item(i + 1 if i + 1 < m else 0)
+        phi = i * h
+        den = fl - 2.0 * fc + fr
+        delta = 0.5 * (fl - fr) / den if den < 0.0 else 0.0
+        x = phi + (delta if abs(delta) <= 0.5 else 0.0) * h
+        u = point(x)
+        fx = u[0] * n0 + u[1] * n1 + u[2] * n2
+        if fx > fc:
+            phi, fc = x, fx
+        else:  # the sample itself
+            u = point(phi)
+        phis.append(phi)
+        fs.append(fc)
+        us.append(u)
+    return phis, fs, us

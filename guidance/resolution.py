@@ -57,7 +57,6 @@ one (towards its nearest surface point), status "infeasible".
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -75,103 +74,51 @@ from guidance.cones import (
     circle,
     cone_function,
     cone_function_of,
-    loop_maxima,
     make_cones,
     neighbours,
-    one_loop,
+)
+from guidance.decision import (
+    FEASIBILITY_TOL,
+    INFLATE,
+    TIE,
+    Decision,
+    angle_between,
 )
 from guidance.detection import conflict_fields, conflicts_arrays
 from guidance.distance import closest_point
 from guidance.grazing import global_grazing_one, speed_grazing_maxima
+from guidance.single import (
+    exact_one,
+    one_target,
+    resolve_one,
+    samples_for_rows,
+    tie_rests_on_rounding,
+)
 
-__all__ = ["FAST_PATHS", "Decision", "resolve", "tie_rests_on_rounding"]
+__all__ = [
+    "FAST_PATHS",
+    "FEASIBILITY_TOL",
+    "INFLATE",
+    "Decision",
+    "angle_between",
+    "resolve",
+    "tie_rests_on_rounding",
+]
 
-FEASIBILITY_TOL = 1e-9  # rad (scaled-space angle, kappa / sin(alpha)) counted as grazing
-INFLATE = 1e-7  # resolution works on semi-axes this much larger (relative), so that a
-# grazing answer is strictly outside the margin ellipsoid despite rounding
-_TIE = 1e-9  # candidates this close in u . n are ties, broken towards `current`
 _ILLINOIS_STEPS = 4
 _ROUNDS = 1  # parabolic refinements of curve maxima (error in u . n about 1e-10)
-#: Exact mode takes its cheaper paths (`_few_exact`: a few targets start in plain
-#: floats; `_exact_one`: one target to the answer, its curve's maxima by
-#: `guidance.cones.loop_maxima`); False runs the reference numpy code they are tested
-#: against (tests/guidance/test_fast_paths.py). Same answers to rounding.
+#: Exact mode takes its cheaper paths (`guidance.single.resolve_one`: one target from
+#: the arguments to the answer in plain floats; `_few_exact`: a few targets start in
+#: plain floats; `guidance.single.exact_one`: one considered target, its curve's
+#: maxima by `guidance.cones.one_loop_maxima`); False runs the reference numpy code
+#: they are tested against (tests/guidance/test_fast_paths.py). Same answers to
+#: rounding.
 FAST_PATHS = True
 _FEW_TARGETS = 8  # up to this many, exact mode starts in plain floats (`_few_exact`)
 
 
-@dataclass(frozen=True)
-class Decision:
-    """Outcome of `resolve`.
-
-    Attributes
-    ----------
-    direction : ndarray, shape (3,)
-        Unit own-velocity direction to fly. Never nan.
-    status : str
-        "clear": the nominal direction has no conflict within the look-ahead and is
-        returned. "recovering": the own UAV is inside a margin surface but outside the
-        true region (module notes). "avoiding": a direction that clears the targets was
-        found (exact mode) or the paper's iteration was applied (paper mode; see
-        `clears`). "infeasible": exact mode found no direction at the own speed that
-        clears all targets within the look-ahead (the direction is then the candidate
-        whose first predicted entry is latest), or the own UAV is inside a true region
-        (the direction is the shortest way out).
-    mode : str
-        "exact" or "paper".
-    conflicting : tuple of int
-        Targets in conflict along the nominal direction within the look-ahead, ordered by
-        predicted entry time.
-    t_entry_s : ndarray, shape (N,)
-        Predicted entry time along the nominal direction, s (nan when its straight line
-        does not cross that target's region in the future; reported even beyond the
-        look-ahead).
-    considered : tuple of int
-        Targets whose regions shaped the decision (paper: the pair; exact: every target
-        reachable within the look-ahead).
-    active : tuple of int
-        Targets whose region the chosen direction grazes (exact mode).
-    clears : bool
-        The chosen direction has no conflict within the look-ahead with any target.
-    turn_rad : float
-        Angle between the nominal and the chosen direction, rad.
-    inside : tuple of int
-        Targets whose region contains the own UAV now.
-    perturbed : bool
-        Paper mode applied its perturbation for parallel avoidance directions.
-    reason : str
-        One line saying how the direction was chosen.
-    """
-
-    direction: np.ndarray
-    status: str
-    mode: str
-    conflicting: tuple[int, ...]
-    t_entry_s: np.ndarray
-    considered: tuple[int, ...] = ()
-    active: tuple[int, ...] = ()
-    clears: bool = True
-    turn_rad: float = 0.0
-    inside: tuple[int, ...] = ()
-    perturbed: bool = False
-    reason: str = ""
-
-
 def _unit(x: np.ndarray) -> np.ndarray:
     return x / math.sqrt(float(x @ x))
-
-
-def _cross(a, b) -> list[float]:
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-
-
-def angle_between(a: np.ndarray, b: np.ndarray) -> float:
-    """Angle between two vectors, rad (accurate for small and large angles)."""
-    return _angle(a.tolist(), b.tolist())
-
-
-def _angle(al: list[float], bl: list[float]) -> float:
-    return math.atan2(math.hypot(*_cross(al, bl)), al[0] * bl[0] + al[1] * bl[1] + al[2] * bl[2])
 
 
 def resolve(
@@ -224,6 +171,12 @@ def resolve(
     """
     if mode not in ("exact", "paper"):
         raise ValueError(f"mode must be 'exact' or 'paper', got {mode!r}")
+    if FAST_PATHS and mode == "exact" and type(iterations) is int and iterations >= 1:
+        # one target, arguments as guidance.flight passes them: no arrays on the way
+        args = (p_own, speed, nominal, p_targets, v_targets, semi_axes)
+        dec = resolve_one(*args, look_ahead_s, margin, current)
+        if dec is not None:
+            return dec
     p = as_vector(p_own, "p_own")
     V = as_positive_scalar(speed, "speed")
     n = as_direction(nominal, "nominal")
@@ -298,23 +251,11 @@ def _few_exact(p, V, n, P, VT, S, look, cur) -> Decision | None:
         return Decision(n, "clear", "exact", (), t_entry, reason="nominal direction conflict-free")
     conflicting = tuple(sorted(hit, key=lambda i: fields[i][7]))  # stable, as argsort's
     if len(Pl) == 1:  # the usual pairwise case: no arrays at all up to the answer
-        dec = _one_target(rl[0], V, n, VTl[0], Sl[0], look, cur, conflicting, t_entry)
+        dec = one_target(rl[0], V, nl, VTl[0], Sl[0], look, cur.tolist(), conflicting, t_entry)
         if dec is not None:
             return dec
     with np.errstate(all="ignore"):  # as in `resolve`
         return _exact(p - P, V, n, VT, S, 1.0 / (S * S), look, cur, conflicting, t_entry)
-
-
-def _one_target(r, V, n, vt, s, look, cur, conflicting, t_entry) -> Decision | None:
-    """`_exact`'s look-ahead test and `_exact_one` for one target (lists of 3 floats)."""
-    if math.isfinite(look):
-        gap = math.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - max(s)
-        reach = (V + math.sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2])) * look
-        if not gap <= reach:  # out of reach: _exact considers no target
-            return None
-    if not V * V - (vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]) > 0.0:
-        return None  # a faster target: two branches
-    return _exact_one(r, V, n, vt, s, cur, (0,), conflicting, t_entry)
 
 
 def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, inside, rho):
@@ -465,59 +406,7 @@ def _any_perpendicular(u: np.ndarray) -> np.ndarray:
 
 def _samples_for(S: np.ndarray) -> int:
     """Samples per curve: more for elongated ellipsoids (the curve's speed varies more)."""
-    return _samples_for_rows(S.tolist())
-
-
-def _samples_for_rows(rows: list[list[float]]) -> int:
-    ratio = max(max(row) / min(row) for row in rows)
-    m = 128
-    while m < 1024 and m < 48.0 * ratio:
-        m *= 2
-    return m
-
-
-def _exact_one(r, V, n, vt, s, cur, considered, conflicting, t_entry) -> Decision | None:
-    """`_exact` for one considered target slower than the own UAV, in plain floats.
-
-    Its curve Gamma is one closed loop and each of its points grazes the only cone, so
-    step 1 of `_exact` always decides: the best local maximum of u . n along Gamma
-    (`loop_maxima`: the samples and parabolic step of `Curves.maxima`), ties within _TIE
-    going to the one closest to `current`. The same answer as `_exact` to rounding
-    (tests/guidance/test_fast_paths.py); None when no discrete maximum exists (f
-    constant along Gamma) or when the tie-break between its maxima rests on rounding
-    (`tie_rests_on_rounding`), left to the reference code.
-    """
-    loop = one_loop(r, [x * (1.0 + INFLATE) for x in s], vt, V)
-    nl, cl = n.tolist(), cur.tolist()
-    M = _samples_for_rows([s])
-    _, _, fs, us = loop_maxima([loop], V, nl, M)
-    if not us:
-        return None
-    if len(us) > 1:  # maxima that cannot tie with the best (fs is u . n to rounding)
-        low = max(fs) - _TIE - 1e-9
-        us = [u for u, fi in zip(us, fs, strict=True) if fi >= low]
-    if len(us) == 1:
-        best = us[0]
-    else:
-        if tie_rests_on_rounding(us, nl, cl):
-            return None
-        f = [u[0] * nl[0] + u[1] * nl[1] + u[2] * nl[2] for u in us]
-        top = max(f) - _TIE
-        tied = [i for i, fi in enumerate(f) if fi >= top]  # pick_closest, in plain floats
-        close = [us[i][0] * cl[0] + us[i][1] * cl[1] + us[i][2] * cl[2] for i in tied]
-        best = us[tied[close.index(max(close))]]
-    return Decision(
-        np.array(best),
-        "avoiding",
-        "exact",
-        conflicting,
-        t_entry,
-        considered=considered,
-        active=considered,
-        clears=True,
-        turn_rad=_angle(nl, best),
-        reason=f"single-cone optimum of target {considered[0]}",
-    )
+    return samples_for_rows(S.tolist())
 
 
 def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
@@ -536,9 +425,8 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     if FAST_PATHS and len(considered) == 1:  # else, or if it declines: the code below
         vt = VTc[0].tolist()
         if V * V - (vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]) > 0.0:  # a slower target
-            one = _exact_one(
-                rc[0].tolist(), V, n, vt, Sc[0].tolist(), cur, considered, conflicting, t_entry
-            )
+            r0, s0, nl, cl = rc[0].tolist(), Sc[0].tolist(), n.tolist(), cur.tolist()
+            one = exact_one(r0, V, nl, vt, s0, cl, considered, conflicting, t_entry)
             if one is not None:
                 return one
     cones = make_cones(rc, Sc * (1.0 + INFLATE), VTc)
@@ -707,31 +595,12 @@ def _illinois(curves: Curves, k, b, j, ia, ib, kap, u, h, V):
     return ua, ub
 
 
-def tie_rests_on_rounding(U: list[list[float]], n: list[float], cur: list[float]) -> bool:
-    """Whether `pick_closest` over the rows U could pick a different direction under
-    rounding of U (a symmetric encounter: up or down, left or right, decided by the last
-    bits).
-
-    A row could win if its u . n is within 1e-12 of the tie threshold (best - _TIE) or
-    above, and its u . cur within 1e-12 of the best u . cur among the rows surely tied;
-    True when such rows are more than 1e-9 apart. The cheaper paths hand such calls to
-    the reference code, whose choice they would otherwise not reproduce.
-    """
-    eps = 1e-12
-    f = [u[0] * n[0] + u[1] * n[1] + u[2] * n[2] for u in U]
-    c = [u[0] * cur[0] + u[1] * cur[1] + u[2] * cur[2] for u in U]
-    top = max(f) - _TIE
-    best = max(ci for fi, ci in zip(f, c, strict=True) if fi >= top + eps)
-    can = [U[i] for i in range(len(U)) if f[i] >= top - eps and c[i] >= best - eps]
-    return any(max(abs(a - b) for a, b in zip(u, can[0], strict=True)) > 1e-9 for u in can)
-
-
 def pick_closest(U: np.ndarray, n: np.ndarray, cur: np.ndarray) -> int:
-    """Index of the best U . n; ties within _TIE go to the direction closest to `cur`."""
+    """Index of the best U . n; ties within TIE go to the direction closest to `cur`."""
     if U.shape[0] == 1:
         return 0
     f = U @ n
-    idx = (f >= f.max() - _TIE).nonzero()[0]
+    idx = (f >= f.max() - TIE).nonzero()[0]
     return int(idx[np.argmax(U[idx] @ cur)]) if idx.size > 1 else int(idx[0])
 
 

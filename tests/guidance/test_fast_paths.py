@@ -14,8 +14,9 @@ import math
 import numpy as np
 import pytest
 
-from guidance import resolution, resolve
-from guidance.cones import Curves, loop_maxima, make_cones, one_loop
+from guidance import resolution, resolve, single
+from guidance.cones import Curves, loop_maxima, make_cones, one_loop, one_loop_maxima
+from guidance.decision import Decision, avoiding_decision
 
 V = 150.0
 
@@ -156,3 +157,138 @@ def test_clear_and_inside_the_margin_are_the_references_to_the_bit(monkeypatch):
             _same_decision(fast, ref, tol=1e-12)
             if ref.status != "avoiding":
                 assert fast.direction.tobytes() == ref.direction.tobytes()
+
+
+# -- the one-target path from the arguments (guidance.single, issue 17) ------------------
+
+
+def _fields(dec):
+    return {name: getattr(dec, name) for name in Decision.__dataclass_fields__}
+
+
+def _bitwise_same(a, b):
+    fa, fb = _fields(a), _fields(b)
+    for name in fa:
+        x, y = fa[name], fb[name]
+        if isinstance(x, np.ndarray):
+            assert type(y) is np.ndarray and x.dtype == y.dtype, name
+            assert x.tobytes() == y.tobytes(), name
+        else:
+            assert type(x) is type(y) and (x == y or (x != x and y != y)), name
+
+
+@pytest.mark.parametrize("m", [128, 256, 512, 1024])
+@pytest.mark.parametrize("vmax", [40.0, 140.0])  # one form of rho, or both
+def test_one_loop_maxima_is_loop_maxima_of_one_loop_to_the_bit(m, vmax):
+    """The fused kernel of the one-target path: the same operations in the same order,
+    so the same bits as the general `loop_maxima` (itself held against Curves.maxima)."""
+    rng = np.random.default_rng(m + 7 * int(vmax))
+    for _ in range(300):
+        s = rng.uniform(200.0, 3000.0, 3)
+        r = rng.normal(size=3) * s * rng.uniform(1.01, 20.0)
+        vt = rng.normal(size=3)
+        vt *= rng.uniform(0.0, vmax) / np.linalg.norm(vt)
+        n = rng.normal(size=3)
+        n /= np.linalg.norm(n)
+        args = (r.tolist(), s.tolist(), vt.tolist(), V)
+        _, phi, f, u = loop_maxima([one_loop(*args)], V, n.tolist(), m)
+        assert one_loop_maxima(*args, n.tolist(), m) == (phi, f, u)
+
+
+def test_one_loop_maxima_finds_maxima_at_the_wrap_around():
+    """Samples 0 and m - 1 (whose neighbours wrap around the loop) are maxima exactly
+    when the general code finds them there: n turned so the best sample is each in turn."""
+    s, r, vt = [900.0, 700.0, 500.0], [6000.0, 300.0, -200.0], [-20.0, 10.0, 5.0]
+    loop = one_loop(r, s, vt, V)
+    seen = set()
+    for a in np.linspace(0.0, 2.0 * math.pi, 721):
+        for b in (-0.6, 0.0, 0.6):
+            n = [math.cos(a) * math.cos(b), math.sin(a) * math.cos(b), math.sin(b)]
+            ref = loop_maxima([loop], V, n, 128)
+            assert one_loop_maxima(r, s, vt, V, n, 128) == ref[1:]
+            seen.update(round(phi / (2.0 * math.pi / 128)) % 128 for phi in ref[1])
+    assert {0, 127} <= seen  # both wrap-around samples were maxima at some n
+
+
+def test_avoiding_decision_is_the_constructor():
+    d, t = np.array([0.6, 0.8, 0.0]), np.array([12.5])
+    kw = dict(considered=(0,), active=(0,), clears=True, turn_rad=0.25, reason="why")
+    _bitwise_same(
+        avoiding_decision(d, (0,), t, (0,), 0.25, "why"),
+        Decision(d, "avoiding", "exact", (0,), t, **kw),
+    )
+    _bitwise_same(
+        avoiding_decision(d, (), t, (), 0.0, "clear", status="clear"),
+        Decision(d, "clear", "exact", (), t, reason="clear"),
+    )
+
+
+def test_resolve_one_takes_the_call_and_gives_the_general_codes_bits():
+    """With ndarray arguments the one-target path answers (it does not decline), and its
+    decision is the one of the plain-float start for lists (`_few_exact`), bit for bit;
+    both are the reference's to rounding (test_resolve_fast_paths_match_the_reference)."""
+    answered = 0
+    for p, speed, n, P, VT, S, cur in _encounters(31, 1, 60):
+        kw = dict(mode="exact", look_ahead_s=120.0, margin=1.05, current=cur)
+        one = single.resolve_one(p, speed, n, P, VT, S, 120.0, 1.05, cur)
+        lists = resolve(p.tolist(), speed, n.tolist(), P.tolist(), VT.tolist(), S.tolist(), **kw)
+        assert single.resolve_one(p.tolist(), speed, n, P, VT, S, 120.0, 1.05, cur) is None
+        if one is None:
+            continue
+        answered += 1
+        _bitwise_same(one, lists)
+        _bitwise_same(resolve(p, speed, n, P, VT, S, **kw), one)
+        for shared_axes in (S[0],):  # semi-axes (3,), shared by the one target
+            _bitwise_same(
+                single.resolve_one(p, speed, n, P, VT, shared_axes, 120.0, 1.05, cur), one
+            )
+        assert single.resolve_one(p, speed, n, P, VT, S, 120.0, 1.05, None) is not None
+    assert answered >= 50
+
+
+def test_resolve_one_declines_what_it_does_not_check():
+    """Anything but float64 ndarrays of the expected shapes, float scalars and valid
+    values goes to the general code, which converts, checks and raises as documented."""
+    p, speed, n, P, VT, S, cur = _encounters(2, 1, 1)[0]
+    good = dict(
+        p_own=p, speed=speed, nominal=n, p_targets=P, v_targets=VT, semi_axes=S,
+        look_ahead_s=120.0, margin=1.05, current=cur,
+    )  # fmt: skip
+    assert single.resolve_one(**good) is not None
+    bad = {
+        "p_own": [p.tolist(), p.astype(np.float32), np.array([0.0, math.nan, 0.0]), p[:2]],
+        "speed": [150, np.float64(150.0), -1.0, math.nan, math.inf],
+        "nominal": [np.zeros(3), np.array([1e-200, 0.0, 0.0]), n.astype(int)],
+        "p_targets": [P[0], np.vstack([P, P]), np.array([[math.inf, 0.0, 0.0]])],
+        "v_targets": [VT.tolist(), np.array([[0.0, -math.inf, 0.0]])],
+        "semi_axes": [-S, S * 0.0, S.astype(int), np.array([[math.nan, 1.0, 1.0]])],
+        "look_ahead_s": [0.0, -1.0, math.nan, 120],
+        "margin": [0.9, math.inf, math.nan, 1],
+        "current": [np.zeros(3), np.array([math.nan, 1.0, 0.0]), cur.tolist()],
+    }
+    for name, values in bad.items():
+        for value in values:
+            assert single.resolve_one(**dict(good, **{name: value})) is None, (name, value)
+
+
+def test_resolve_still_raises_on_bad_arguments():
+    p, speed, n, P, VT, S, cur = _encounters(2, 1, 1)[0]
+    with pytest.raises(ValueError, match="p_own"):
+        resolve(np.array([0.0, math.nan, 0.0]), speed, n, P, VT, S, current=cur)
+    with pytest.raises(ValueError, match="nominal"):
+        resolve(p, speed, np.zeros(3), P, VT, S, current=cur)
+    with pytest.raises(ValueError, match="semi_axes"):
+        resolve(p, speed, n, P, VT, -S, current=cur)
+    with pytest.raises(ValueError, match="margin"):
+        resolve(p, speed, n, P, VT, S, current=cur, margin=0.5)
+    with pytest.raises(ValueError, match="iterations"):
+        resolve(p, speed, n, P, VT, S, current=cur, iterations=0)
+
+
+def test_resolve_one_on_unpickled_arrays():
+    """Arrays that crossed a process boundary (pickled: a float64 dtype object of their
+    own, not numpy's shared one) take the one-target path all the same."""
+    import pickle
+
+    p, speed, n, P, VT, S, cur = pickle.loads(pickle.dumps(_encounters(2, 1, 1)[0]))
+    assert single.resolve_one(p, speed, n, P, VT, S, 120.0, 1.05, cur) is not None
