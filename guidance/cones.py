@@ -486,22 +486,43 @@ def one_loop_maxima(r: list[float], s: list[float], v_t: list[float], speed: flo
     ne = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
     f0, f1, f2 = e[0] / ne, e[1] / ne, e[2] / ne  # e1
     g0, g1, g2 = h1 * f2 - h2 * f1, h2 * f0 - h0 * f2, h0 * f1 - h1 * f0  # e2 = qh x e1
+    # c0, e1, e2 of `one_loop` (the scaled ray d(phi) = c0 + cos e1 + sin e2), as
+    # x, y, z floats: c0 = (cx, cy, cz), e1 = (ax, ay, az), e2 = (bx, by, bz)
     s0, s1, s2 = s
-    c0 = [-cos_a * h0 * s0, -cos_a * h1 * s1, -cos_a * h2 * s2]
-    e1 = [sin_a * f0 * s0, sin_a * f1 * s1, sin_a * f2 * s2]
-    e2 = [sin_a * g0 * s0, sin_a * g1 * s1, sin_a * g2 * s2]
-    vt = v_t
-    vv = _dot(vt, vt)
+    cx, cy, cz = -cos_a * h0 * s0, -cos_a * h1 * s1, -cos_a * h2 * s2
+    ax, ay, az = sin_a * f0 * s0, sin_a * f1 * s1, sin_a * f2 * s2
+    bx, by, bz = sin_a * g0 * s0, sin_a * g1 * s1, sin_a * g2 * s2
+    v0, v1, v2 = v_t
+    n0, n1, n2 = n
+    vv = v0 * v0 + v1 * v1 + v2 * v2
     cc = speed * speed - vv
     # -- loop_maxima's four rows: |d|**2, d . v_t, d . n / V, disc in the trig basis
+    # (each _dot(x, y) written out: x0 * y0 + x1 * y1 + x2 * y2, summed left to right)
     w = 1.0 / speed
-    a = [_dot(c0, c0), 2.0 * _dot(c0, e1), 2.0 * _dot(c0, e2)]
-    a += [_dot(e1, e1), _dot(e2, e2), 2.0 * _dot(e1, e2)]
-    b0, b1, b2 = _dot(c0, vt), _dot(e1, vt), _dot(e2, vt)
-    bb = [b0 * b0, 2.0 * b0 * b1, 2.0 * b0 * b2, b1 * b1, b2 * b2, 2.0 * b1 * b2]
-    rows = [*a, b0, b1, b2, 0.0, 0.0, 0.0]  # the 4 x 6 rows, flat (the cheaper array)
-    rows += [w * _dot(c0, n), w * _dot(e1, n), w * _dot(e2, n), 0.0, 0.0, 0.0]
-    rows += [x + y * cc for x, y in zip(bb, a, strict=True)]
+    a0 = cx * cx + cy * cy + cz * cz
+    a1 = 2.0 * (cx * ax + cy * ay + cz * az)
+    a2 = 2.0 * (cx * bx + cy * by + cz * bz)
+    a3 = ax * ax + ay * ay + az * az
+    a4 = bx * bx + by * by + bz * bz
+    a5 = 2.0 * (ax * bx + ay * by + az * bz)
+    b0 = cx * v0 + cy * v1 + cz * v2
+    b1 = ax * v0 + ay * v1 + az * v2
+    b2 = bx * v0 + by * v1 + bz * v2
+    rows = [  # the 4 x 6 rows, flat (the cheaper array)
+        *(a0, a1, a2, a3, a4, a5),
+        *(b0, b1, b2, 0.0, 0.0, 0.0),
+        w * (cx * n0 + cy * n1 + cz * n2),
+        w * (ax * n0 + ay * n1 + az * n2),
+        w * (bx * n0 + by * n1 + bz * n2),
+        *(0.0, 0.0, 0.0),
+        # disc = (d . v_t)**2 + |d|**2 cc in the same basis
+        b0 * b0 + a0 * cc,
+        2.0 * b0 * b1 + a1 * cc,
+        2.0 * b0 * b2 + a2 * cc,
+        b1 * b1 + a3 * cc,
+        b2 * b2 + a4 * cc,
+        2.0 * b1 * b2 + a5 * cc,
+    ]
     # np.dot, not @: the same BLAS product (the same bits, tested), less call overhead
     qa, qb, qn, qd = np.dot(np.array(rows).reshape(4, 6), _trig_basis(m))  # each (m,)
     sq = np.sqrt(qd)
@@ -509,7 +530,7 @@ def one_loop_maxima(r: list[float], s: list[float], v_t: list[float], speed: flo
         rho = cc / (qb + sq)
     else:
         rho = np.where(qb <= 0.0, (sq - qb) / qa, cc / (qb + sq))
-    f = rho * qn + w * _dot(vt, n)
+    f = rho * qn + w * (v0 * n0 + v1 * n1 + v2 * n2)
     # -- discrete local maxima: f[i] >= f[i - 1] and f[i] > f[i + 1], cyclic
     gt = f[:-1] > f[1:]  # gt[i]: f[i] > f[i + 1], i < m - 1
     found = [i + 1 for i in (gt[1:] > gt[:-1]).nonzero()[0].tolist()]
@@ -519,20 +540,18 @@ def one_loop_maxima(r: list[float], s: list[float], v_t: list[float], speed: flo
     if last and not gt.item(m - 2):
         found.append(m - 1)
     # -- one parabolic step per maximum, as in `loop_maxima`
-    v0, v1, v2 = vt
 
     def point(t: float) -> list[float]:  # `_point`'s operations, on local floats
         c, sn = math.cos(t), math.sin(t)
-        d0 = c0[0] + c * e1[0] + sn * e2[0]
-        d1 = c0[1] + c * e1[1] + sn * e2[1]
-        d2 = c0[2] + c * e1[2] + sn * e2[2]
+        d0 = cx + c * ax + sn * bx
+        d1 = cy + c * ay + sn * by
+        d2 = cz + c * az + sn * bz
         da, db = d0 * d0 + d1 * d1 + d2 * d2, d0 * v0 + d1 * v1 + d2 * v2
         rt = math.sqrt(db * db + da * cc)
         rh = (rt - db) / da if db <= 0.0 else cc / (db + rt)
         return [(v0 + rh * d0) * w, (v1 + rh * d1) * w, (v2 + rh * d2) * w]
 
     h = 2.0 * math.pi / m
-    n0, n1, n2 = n
     phis, fs, us = [], [], []
     for i in found:
         fl, fc, fr = f.item(i - 1), f.item(i), f.item(i + 1 if i + 1 < m else 0)

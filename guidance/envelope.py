@@ -68,7 +68,7 @@ _BISECT = 32  # halvings of a sample interval: to about 2e-12 rad
 
 def flight_path_angle(u) -> float:
     """Flight-path angle of a direction, rad."""
-    x, y, z = (float(c) for c in u)
+    x, y, z = u.tolist() if isinstance(u, np.ndarray) else (float(c) for c in u)
     return math.atan2(z, math.hypot(x, y))
 
 
@@ -119,11 +119,10 @@ def constrain_flight_path(
     g_max = float(max_flight_path_rad)
     if not (0.0 < g_max <= 0.5 * math.pi):
         raise ValueError(f"max_flight_path_rad must be in (0, pi/2], got {max_flight_path_rad!r}")
-    u0 = np.asarray(decision.direction, float)
     if decision.status == "clear" or decision.inside or g_max >= 0.5 * math.pi:
         return decision
-    if abs(flight_path_angle(u0)) <= g_max + 1e-12:
-        return decision
+    if abs(flight_path_angle(decision.direction)) <= g_max + 1e-12:
+        return decision  # the usual case: the answer is inside the band
 
     n = np.asarray(nominal, float)
     n = n / math.sqrt(float(n @ n))

@@ -157,8 +157,9 @@ class FlightComputer:
         axes = self.axes
         self._own_velocity = own[3:6]
         nominal = self.nominal_at(k, own[:3])
-        if known.any():
-            every = known.all()
+        flags = known.tolist()  # any() and all() of a few flags: cheaper as a list
+        if any(flags):
+            every = all(flags)
             rep = reports if every else reports[known]
             args = (own[:3], speed, nominal, rep[:, :3], rep[:, 3:])
             args += (axes if every else axes[known],)
