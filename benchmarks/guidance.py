@@ -6,8 +6,11 @@ Prints the median time per call of:
   and 32 targets;
 - the global grazing solve: one call (`grazing_direction`) and vectorised over all the
   geometries (`grazing_directions`, per geometry);
-- `resolve` in exact mode with 2, 8 and 32 targets (random encounters with at least one
-  conflict on the nominal path, a look-ahead of 120 s as in the scenarios);
+- `resolve` in exact mode with 1, 2, 8 and 32 targets (random encounters with at least
+  one conflict on the nominal path, a look-ahead of 120 s as in the scenarios), and for
+  1 target also what `guidance.flight.FlightComputer.guide` adds on top (the decision
+  confined to a 45 deg flight-path band by `constrain_flight_path`): issue 17's budget
+  for one target is three simulate_fmu steps (about 27 us here);
 - the paper's Lagrange system (`lagrange_grazing`, scipy's root finder) on N random
   geometries (default 10,000), with its success rate against the global solve: a run
   succeeds when it converged to a forward grazing point whose u . v equals the global
@@ -47,6 +50,7 @@ from guidance import (  # noqa: E402
     resolve,
 )
 from guidance.cones import make_cones  # noqa: E402
+from guidance.envelope import constrain_flight_path  # noqa: E402
 
 
 def _median_us(fn, args_list, repeat: int = 1) -> float:
@@ -194,7 +198,7 @@ def main() -> None:
         "\nresolve(mode='exact', look_ahead_s=120), random encounters (targets within 30 km) "
         "with a conflict on the nominal path"
     )
-    for k in (2, 8, 32):
+    for k in (1, 2, 8, 32):
         sets = _encounters(rng, k, 300 if k < 32 else 100)
         t = _median_us(lambda *a: resolve(*a, mode="exact", look_ahead_s=120.0), sets)
         kinds: dict[str, int] = {}
@@ -204,6 +208,16 @@ def main() -> None:
             kinds[key] = kinds.get(key, 0) + 1
         mix = ", ".join(f"{key} {val}" for key, val in sorted(kinds.items()))
         print(f"  {k:2d} targets                        {t:8.1f} us   ({mix})")
+        if k == 1:
+            tg = _median_us(_guide, sets, repeat=3)
+            print(f"   1 target, resolve + envelope      {tg:8.1f} us   (as FlightComputer.guide)")
+
+
+def _guide(*args):
+    """What `FlightComputer.guide` calls in exact mode: resolve, then the envelope."""
+    common = dict(look_ahead_s=120.0, margin=1.0, current=args[2])
+    dec = resolve(*args, mode="exact", **common)
+    return constrain_flight_path(dec, *args, max_flight_path_rad=math.radians(45.0), **common)
 
 
 if __name__ == "__main__":

@@ -524,20 +524,26 @@ def one_loop_maxima(r: list[float], s: list[float], v_t: list[float], speed: flo
         2.0 * b1 * b2 + a5 * cc,
     ]
     # np.dot, not @: the same BLAS product (the same bits, tested), less call overhead
-    qa, qb, qn, qd = np.dot(np.array(rows).reshape(4, 6), _trig_basis(m))  # each (m,)
-    sq = np.sqrt(qd)
+    q = np.dot(np.array(rows).reshape(4, 6), _trig_basis(m))  # (4, m): the rows sampled
+    qb = q[1]
+    sq = np.sqrt(q[3])
     if cc >= vv:  # |v_t|**2 <= V**2 / 2: one form of the root serves (`loop_maxima`)
         rho = cc / (qb + sq)
     else:
-        rho = np.where(qb <= 0.0, (sq - qb) / qa, cc / (qb + sq))
-    f = rho * qn + w * (v0 * n0 + v1 * n1 + v2 * n2)
-    # -- discrete local maxima: f[i] >= f[i - 1] and f[i] > f[i + 1], cyclic
-    gt = f[:-1] > f[1:]  # gt[i]: f[i] > f[i + 1], i < m - 1
-    found = [i + 1 for i in (gt[1:] > gt[:-1]).nonzero()[0].tolist()]
-    last = f.item(m - 1) > f.item(0)  # gt of sample m - 1 (its next is sample 0)
-    if gt.item(0) and not last:
-        found.insert(0, 0)
-    if last and not gt.item(m - 2):
+        rho = np.where(qb <= 0.0, (sq - qb) / q[0], cc / (qb + sq))
+    f = rho * q[2] + w * (v0 * n0 + v1 * n1 + v2 * n2)
+    # -- discrete local maxima: f[i] >= f[i - 1] and f[i] > f[i + 1], cyclic, i.e.
+    # gt[i] and not gt[i - 1] with gt[i] = f[i] > f[i + 1]. gt as bytes (0 or 1 each):
+    # the maxima inside are where b"\x00\x01" occurs (bytes.find, at C speed: no
+    # further array calls); samples 0 and m - 1, whose neighbours wrap, in floats.
+    gt = (f[:-1] > f[1:]).tobytes()  # gt[i] for i < m - 1
+    last = f.item(m - 1) > f.item(0)  # gt[m - 1] (its next is sample 0)
+    found = [0] if gt[0] and not last else []
+    i = gt.find(b"\x00\x01")
+    while i >= 0:
+        found.append(i + 1)
+        i = gt.find(b"\x00\x01", i + 1)
+    if last and not gt[m - 2]:
         found.append(m - 1)
     # -- one parabolic step per maximum, as in `loop_maxima`
 
