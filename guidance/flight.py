@@ -155,17 +155,16 @@ class FlightComputer:
             return False
         speed = self.speed
         axes = self.axes
-        self._own_velocity = own[3:6]
-        nominal = self.nominal_at(k, own[:3])
+        p_own, v_own = own[:3], own[3:6]
+        self._own_velocity = v_own
+        nominal = self.nominal_at(k, p_own)
         flags = known.tolist()  # any() and all() of a few flags: cheaper as a list
         if any(flags):
             every = all(flags)
             rep = reports if every else reports[known]
-            args = (own[:3], speed, nominal, rep[:, :3], rep[:, 3:])
+            args = (p_own, speed, nominal, rep[:, :3], rep[:, 3:])
             args += (axes if every else axes[known],)
-            common = dict(
-                look_ahead_s=self.look_ahead, margin=self.margin, current=own[3:6] / speed
-            )
+            common = dict(look_ahead_s=self.look_ahead, margin=self.margin, current=v_own / speed)
             dec = resolve(*args, mode=self.mode, seed=self.seed, **common)
             if self.mode == "exact":  # fly only what the pitch limit lets it hold
                 dec = constrain_flight_path(
