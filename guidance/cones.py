@@ -528,10 +528,13 @@ def one_loop_maxima(r: list[float], s: list[float], v_t: list[float], speed: flo
     qb = q[1]
     sq = np.sqrt(q[3])
     if cc >= vv:  # |v_t|**2 <= V**2 / 2: one form of the root serves (`loop_maxima`)
-        rho = cc / (qb + sq)
+        sq += qb  # qb + sq, in place (addition commutes, to the bit)
+        rho = cc / sq
     else:
         rho = np.where(qb <= 0.0, (sq - qb) / q[0], cc / (qb + sq))
-    f = rho * q[2] + w * (v0 * n0 + v1 * n1 + v2 * n2)
+    f = rho  # f = rho * dn + v_t . n / V, in place: two arrays fewer to allocate
+    f *= q[2]
+    f += w * (v0 * n0 + v1 * n1 + v2 * n2)
     # -- discrete local maxima: f[i] >= f[i - 1] and f[i] > f[i + 1], cyclic, i.e.
     # gt[i] and not gt[i - 1] with gt[i] = f[i] > f[i + 1]. gt as bytes (0 or 1 each):
     # the maxima inside are where b"\x00\x01" occurs (bytes.find, at C speed: no
