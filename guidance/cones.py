@@ -48,6 +48,7 @@ __all__ = [
     "make_cones",
     "neighbours",
     "one_loop",
+    "one_loop_maxima",
 ]
 
 _EYE = np.eye(3)
@@ -453,3 +454,127 @@ def _point(c0, e1, e2, vt, cc, V, phi) -> list[float]:
     rho = (sq - b) / a if b <= 0.0 else cc / (b + sq)
     w = 1.0 / V
     return [(vt[0] + rho * d[0]) * w, (vt[1] + rho * d[1]) * w, (vt[2] + rho * d[2]) * w]
+
+
+def one_loop_maxima(r: list[float], s: list[float], v_t: list[float], speed: float, n, m: int):
+    """``loop_maxima([one_loop(r, s, v_t, speed)], speed, n, m)``: one curve, fused.
+
+    The same floating-point operations in the same order (so the same bits:
+    tests/guidance/test_fast_paths.py), with the overhead of the general code taken
+    out, as the one-target hot path of `guidance.resolve` needs (issue 17):
+
+    - the curve's vectors and its trig-basis rows are formed in local floats, not in
+      lists of lists;
+    - the samples' neighbours are slices of the one curve (f[i] against f[i + 1]),
+      with the two wrap-around samples 0 and m - 1 tested in plain floats, instead of
+      gathers through `_cyclic_neighbours`;
+    - the parabolic step evaluates the curve point inline (`_point`'s operations).
+
+    Returns lists phi, f and u (3 floats each) of the maxima found (k is always 0).
+    """
+    # -- one_loop: the cone in coordinates where the ellipsoid is the unit sphere
+    q0, q1, q2 = r[0] / s[0], r[1] / s[1], r[2] / s[2]
+    nq = math.sqrt(q0 * q0 + q1 * q1 + q2 * q2)
+    h0, h1, h2 = q0 / nq, q1 / nq, q2 / nq  # qh
+    sin_a = 1.0 / nq
+    cos_a = math.sqrt(max(0.0, (nq - 1.0) * (nq + 1.0))) / nq
+    m0, m1, m2 = abs(h0), abs(h1), abs(h2)
+    j = 0 if m0 <= m1 and m0 <= m2 else (1 if m1 <= m2 else 2)  # numpy.argmin's first
+    hj = -(h0, h1, h2)[j]
+    e = [hj * h0, hj * h1, hj * h2]  # a - (a . qh) qh with a the unit axis j
+    e[j] += 1.0
+    ne = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
+    f0, f1, f2 = e[0] / ne, e[1] / ne, e[2] / ne  # e1
+    g0, g1, g2 = h1 * f2 - h2 * f1, h2 * f0 - h0 * f2, h0 * f1 - h1 * f0  # e2 = qh x e1
+    # c0, e1, e2 of `one_loop` (the scaled ray d(phi) = c0 + cos e1 + sin e2), as
+    # x, y, z floats: c0 = (cx, cy, cz), e1 = (ax, ay, az), e2 = (bx, by, bz)
+    s0, s1, s2 = s
+    cx, cy, cz = -cos_a * h0 * s0, -cos_a * h1 * s1, -cos_a * h2 * s2
+    ax, ay, az = sin_a * f0 * s0, sin_a * f1 * s1, sin_a * f2 * s2
+    bx, by, bz = sin_a * g0 * s0, sin_a * g1 * s1, sin_a * g2 * s2
+    v0, v1, v2 = v_t
+    n0, n1, n2 = n
+    vv = v0 * v0 + v1 * v1 + v2 * v2
+    cc = speed * speed - vv
+    # -- loop_maxima's four rows: |d|**2, d . v_t, d . n / V, disc in the trig basis
+    # (each _dot(x, y) written out: x0 * y0 + x1 * y1 + x2 * y2, summed left to right)
+    w = 1.0 / speed
+    a0 = cx * cx + cy * cy + cz * cz
+    a1 = 2.0 * (cx * ax + cy * ay + cz * az)
+    a2 = 2.0 * (cx * bx + cy * by + cz * bz)
+    a3 = ax * ax + ay * ay + az * az
+    a4 = bx * bx + by * by + bz * bz
+    a5 = 2.0 * (ax * bx + ay * by + az * bz)
+    b0 = cx * v0 + cy * v1 + cz * v2
+    b1 = ax * v0 + ay * v1 + az * v2
+    b2 = bx * v0 + by * v1 + bz * v2
+    rows = [  # the 4 x 6 rows, flat (the cheaper array)
+        *(a0, a1, a2, a3, a4, a5),
+        *(b0, b1, b2, 0.0, 0.0, 0.0),
+        w * (cx * n0 + cy * n1 + cz * n2),
+        w * (ax * n0 + ay * n1 + az * n2),
+        w * (bx * n0 + by * n1 + bz * n2),
+        *(0.0, 0.0, 0.0),
+        # disc = (d . v_t)**2 + |d|**2 cc in the same basis
+        b0 * b0 + a0 * cc,
+        2.0 * b0 * b1 + a1 * cc,
+        2.0 * b0 * b2 + a2 * cc,
+        b1 * b1 + a3 * cc,
+        b2 * b2 + a4 * cc,
+        2.0 * b1 * b2 + a5 * cc,
+    ]
+    # np.dot, not @: the same BLAS product (the same bits, tested), less call overhead
+    q = np.dot(np.array(rows).reshape(4, 6), _trig_basis(m))  # (4, m): the rows sampled
+    qb = q[1]
+    sq = np.sqrt(q[3])
+    if cc >= vv:  # |v_t|**2 <= V**2 / 2: one form of the root serves (`loop_maxima`)
+        sq += qb  # qb + sq, in place (addition commutes, to the bit)
+        rho = cc / sq
+    else:
+        rho = np.where(qb <= 0.0, (sq - qb) / q[0], cc / (qb + sq))
+    f = rho  # f = rho * dn + v_t . n / V, in place: two arrays fewer to allocate
+    f *= q[2]
+    f += w * (v0 * n0 + v1 * n1 + v2 * n2)
+    # -- discrete local maxima: f[i] >= f[i - 1] and f[i] > f[i + 1], cyclic, i.e.
+    # gt[i] and not gt[i - 1] with gt[i] = f[i] > f[i + 1]. gt as bytes (0 or 1 each):
+    # the maxima inside are where b"\x00\x01" occurs (bytes.find, at C speed: no
+    # further array calls); samples 0 and m - 1, whose neighbours wrap, in floats.
+    gt = (f[:-1] > f[1:]).tobytes()  # gt[i] for i < m - 1
+    last = f.item(m - 1) > f.item(0)  # gt[m - 1] (its next is sample 0)
+    found = [0] if gt[0] and not last else []
+    i = gt.find(b"\x00\x01")
+    while i >= 0:
+        found.append(i + 1)
+        i = gt.find(b"\x00\x01", i + 1)
+    if last and not gt[m - 2]:
+        found.append(m - 1)
+    # -- one parabolic step per maximum, as in `loop_maxima`
+
+    def point(t: float) -> list[float]:  # `_point`'s operations, on local floats
+        c, sn = math.cos(t), math.sin(t)
+        d0 = cx + c * ax + sn * bx
+        d1 = cy + c * ay + sn * by
+        d2 = cz + c * az + sn * bz
+        da, db = d0 * d0 + d1 * d1 + d2 * d2, d0 * v0 + d1 * v1 + d2 * v2
+        rt = math.sqrt(db * db + da * cc)
+        rh = (rt - db) / da if db <= 0.0 else cc / (db + rt)
+        return [(v0 + rh * d0) * w, (v1 + rh * d1) * w, (v2 + rh * d2) * w]
+
+    h = 2.0 * math.pi / m
+    phis, fs, us = [], [], []
+    for i in found:
+        fl, fc, fr = f.item(i - 1), f.item(i), f.item(i + 1 if i + 1 < m else 0)
+        phi = i * h
+        den = fl - 2.0 * fc + fr
+        delta = 0.5 * (fl - fr) / den if den < 0.0 else 0.0
+        x = phi + (delta if abs(delta) <= 0.5 else 0.0) * h
+        u = point(x)
+        fx = u[0] * n0 + u[1] * n1 + u[2] * n2
+        if fx > fc:
+            phi, fc = x, fx
+        else:  # the sample itself
+            u = point(phi)
+        phis.append(phi)
+        fs.append(fc)
+        us.append(u)
+    return phis, fs, us
