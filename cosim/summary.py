@@ -100,14 +100,19 @@ def outcome_from_arrays(
     target_pos: np.ndarray,
     semi_axes: np.ndarray,
     predicted: np.ndarray,
+    miss: np.ndarray | None = None,
 ) -> tuple[TargetResult, ...]:
     """Per-target outcome from sampled positions (shared by the run and `cosim analyze`).
 
-    ``t`` (K,), ``own_pos`` (K, 3), ``target_pos`` (K, N, 3), ``semi_axes`` (N, 3).
+    ``t`` (K,), ``own_pos`` (K, 3), ``target_pos`` (K, N, 3), ``semi_axes`` (N, 3);
+    ``miss`` (K, N): the miss distances, when the caller has them already.
     """
     out = []
     for i, name in enumerate(names):
-        d = guidance.miss_distance(own_pos, target_pos[:, i, :], semi_axes[i])
+        if miss is not None:
+            d = miss[:, i]
+        else:
+            d = guidance.miss_distance(own_pos, target_pos[:, i, :], semi_axes[i])
         j = int(np.argmin(d))
         pred = float(predicted[i]) if np.isfinite(predicted[i]) else None
         out.append(
@@ -172,11 +177,15 @@ def run_result(
     ``t`` (K,), ``own`` (K, 10) as the master's own state, ``target_pos`` (K, N, 3),
     ``known`` (K, N) what guidance knew, ``cmd`` (K, 2) ``phi_com, theta_com`` held over
     each step (the final row's is not flown); ``rest``: status, steps, sim_time_s,
-    wall_time_s, realtime_factor, log, error.
+    wall_time_s, realtime_factor, log, error, and optionally ``miss`` (K, N), the miss
+    distances when the caller has them (the run's, from its traces).
     """
     m = len(t)
     pos = own[:, :3]
-    targets = outcome_from_arrays(names, t, pos, target_pos, semi_axes, predicted) if m else ()
+    miss = rest.pop("miss", None)
+    targets = (
+        outcome_from_arrays(names, t, pos, target_pos, semi_axes, predicted, miss) if m else ()
+    )
     if targets:
         rows = _first_known(scn, known)
         react = [None if r is None else float(t[r]) for r in rows]
@@ -235,6 +244,7 @@ class SummaryObserver:
         self.tgt = np.empty((n, len(scn.targets), 3))
         self.known = np.zeros((n, len(scn.targets)), bool)
         self.cmd = np.zeros((n, 2))
+        self.miss = np.empty((n, len(scn.targets)))
         self.count = 0
         self._wall0 = time.perf_counter()
 
@@ -246,6 +256,8 @@ class SummaryObserver:
         self.tgt[i:j] = trace.targets[:m, :, :3]
         self.known[i:j] = trace.known[:m]
         self.cmd[i:j] = trace.cmd[:m]
+        if self.miss.shape[1]:
+            self.miss[i:j] = trace.miss_distances(self.ctx.semi_axes)
         self.count = j
 
     def simulation_finished(self, status: str, error: str | None) -> None:
@@ -265,6 +277,7 @@ class SummaryObserver:
             self.tgt[:m],
             self.known[:m],
             self.cmd[:m],
+            miss=self.miss[:m],
             status=status,
             steps=max(m - 1, 0),
             sim_time_s=sim_time,

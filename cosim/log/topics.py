@@ -240,7 +240,7 @@ class RunTopics:
             r.reshape(-1, 3), v.reshape(-1, 3), np.broadcast_to(axes, r.shape).reshape(-1, 3)
         )
         cols = {f: getattr(cd, f).reshape(shape) for f in CONFLICT_FIELDS}
-        miss = guidance.miss_distance(own[:, None, :3], tg[:, :, :3], axes)  # (m, N)
+        miss = trace.miss_distances(axes)  # (m, N), shared with the summary
         for i, ch in enumerate(self.ch_tg):
             rows = TARGET.empty(m)
             for j, f in enumerate(("x", "y", "z", "vx", "vy", "vz")):
