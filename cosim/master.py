@@ -77,6 +77,7 @@ class DataLink:
         self.instant = self.every == 1 and self.latency == 0 and self.range is None
         t0, h = scn.start_s, scn.step_s
         self.appear_k = [_first_step_at(a, t0, h) for a in self.appear.tolist()]
+        self.all_known_k = max(self.appear_k, default=0)  # from here on all are reported
 
     def next_update(self, k: int) -> int | None:
         """The first step after ``k`` on which `update` has to run for the link to be in
@@ -97,6 +98,18 @@ class DataLink:
         """Sample and deliver reports for step ``k`` at time ``t``."""
         if self.ideal:
             self.out = targets  # no copy: guidance reads it before the plant steps again
+            return
+        if self.instant and k >= self.all_known_k:
+            # every target has appeared: what the general path below does then, without
+            # its queue and masks (sampled and delivered now, dead-reckoned by 0 s)
+            self.reports[:] = targets
+            self.report_t.fill(t)
+            self.known[:] = True
+            self.delivered_k = k
+            out = self.out
+            out[:] = targets
+            if self.extrapolate:
+                out[:, :3] += targets[:, 3:] * 0.0  # as `+= v * (t - t)`: the same bits
             return
         if k % self.every == 0:
             visible = self.appear <= t + 1e-12

@@ -112,6 +112,7 @@ class Stop(ctypes.Structure):
         ("took_s", _d),
         ("phi_com", _d),
         ("theta_com", _d),
+        ("read_ns", _i64),
     ]
 
 
@@ -126,7 +127,7 @@ def _library() -> tuple[ctypes.CDLL | None, str]:
     lib.cosim_steps.restype = ctypes.c_int
     lib.cosim_steps.argtypes = [
         ptr(Config), ptr(TrackerState), ptr(WatchView), _i64, _i64, _i64, _d, _d, _i64,
-        _p, dp, dp, dp, dp, ptr(_i64), ptr(Stop),
+        _p, dp, dp, dp, dp, ptr(_i64), _p, _p, ptr(_i64), ptr(Stop),
     ]  # fmt: skip
     lib.cosim_tracker_command.restype = None
     lib.cosim_tracker_command.argtypes = [
@@ -245,6 +246,10 @@ class StepKernel:
         self._stop_p = ctypes.pointer(self.stop)
         self._y = ctypes.cast(iface["out_buf"], _p)
         self._call = lib.cosim_steps
+        #: the first row's read, datalink, guidance and observers times (ns), set by the
+        #: caller before each `steps`
+        self.first = (_i64 * 4)()
+        self._first_p = ctypes.cast(self.first, ctypes.POINTER(_i64))
 
     def bind(self, trace) -> None:
         """Fill the rows of this `cosim.observers.Trace` (its arrays are reused)."""
@@ -259,8 +264,19 @@ class StepKernel:
             trace.targets.ctypes.data_as(dp),
             trace.cmd.ctypes.data_as(dp),
             trace.timing_ns.ctypes.data_as(ctypes.POINTER(_i64)),
+            trace.known.ctypes.data_as(_p),
         )
+        if not (trace.known.dtype == np.bool_ and trace.known.flags.c_contiguous):
+            raise ValueError("trace.known must be C-contiguous bool")
         self._trace = trace  # its arrays must outlive the pointers
+
+    def bind_known(self, known: np.ndarray) -> None:
+        """The data link's known flags (N,) bool, copied into every row (kept in place:
+        the link updates this array, never replaces it)."""
+        if not (known.dtype == np.bool_ and known.flags.c_contiguous):
+            raise ValueError("known must be a C-contiguous bool array")
+        self._known = known
+        self._known_p = known.ctypes.data_as(_p)
 
     def load_tracker(self, tracker) -> None:
         load_state(self.state, tracker)
@@ -277,14 +293,16 @@ class StepKernel:
         gamma_ref: float,
     ) -> int:
         """Steps ``k_from .. k_to - 1`` flying the reference (``psi_ref`` None: a vertical
-        direction); rows from ``k_row0`` on. Returns a status code of this module; where
-        it stopped and the last commands are in `stop`."""
-        t, own, tg, cmd, timing = self._rows
+        direction); rows from ``k_row0`` on; the first row's read, datalink, guidance and
+        observers times from `first` (ns). Returns a status code of this module; where
+        it stopped, the last commands and the final read's time are in `stop`."""
+        t, own, tg, cmd, timing, known_rows = self._rows
         vertical = psi_ref is None
         return self._call(
             self._cfg_p, self._state_p, self._watch_p, k_from, k_to, k_row0,
             0.0 if vertical else psi_ref, gamma_ref, 1 if vertical else 0,
-            self._y, t, own, tg, cmd, timing, self._stop_p,
+            self._y, t, own, tg, cmd, timing, self._known_p, known_rows, self._first_p,
+            self._stop_p,
         )  # fmt: skip
 
     # -- the watchdog thread's side ------------------------------------------------

@@ -105,7 +105,9 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
         recorder.trace = Trace(TRACE_ROWS, n_t)
     tr = recorder.trace
     kernel.bind(tr)
+    kernel.bind_known(link.known)
     kernel.load_tracker(fc.tracker)
+    first = kernel.first
     watch = slave.watch
     if watch is not None:
         watch.attach(kernel, slave)
@@ -117,14 +119,21 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
     last, last_k, why = None, -1, ""
     phi_com = theta_com = 0.0
     observers_ns = 0  # the hand-over's time, shown in the next row (as the Python loop)
+    fresh = False  # the kernel has read and checked the outputs at k (its last run DONE)
     k = 0
     try:
         while True:
             c0 = clock()
             t = t0 + k * h
-            own, targets = plant.read()
-            check_outputs(k, t, own, own.tolist(), targets)
-            c1 = clock()
+            if fresh:
+                own, targets = plant.last_read()
+                c1 = clock()
+                read_ns = kernel.stop.read_ns
+            else:  # the first step, or outputs the kernel found bad: read (and raise)
+                own, targets = plant.read()
+                check_outputs(k, t, own, own.tolist(), targets)
+                c1 = clock()
+                read_ns = c1 - c0
             if n_t:
                 link.update(k, t, own, targets)
             c2 = clock()
@@ -136,7 +145,7 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
                 rec.phi_com, rec.theta_com = phi_com, theta_com
                 rec.direction = direction
                 timing = rec.timing_ns
-                timing[0], timing[1] = c1 - c0, c2 - c1
+                timing[0], timing[1] = read_ns, c2 - c1
                 timing[2] = timing[3] = timing[4] = 0
                 timing[5] = observers_ns
                 recorder.step_complete(rec)
@@ -150,7 +159,6 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
             c3 = clock()
             if tr.n == 0:
                 tr.k0 = k
-            i = tr.n
             dec = None if upd is None else upd.decision
             if dec is not None or k == 0:  # as TraceRecorder.step_complete records them
                 tr.guidance.append(
@@ -160,11 +168,10 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
                     )
                 )  # fmt: skip
             k_end = min(_next_event(k, n, fc, link, n_t), tr.k0 + tr.rows)
-            tr.known[i : i + k_end - k] = link.known
-            tr.late_us[i : i + k_end - k] = 0.0
-            row = tr.timing_ns[i]
-            row[0], row[1], row[2], row[5] = c1 - c0, c2 - c1, c3 - c2, observers_ns
+            # late_us stays 0 (no pacer); the kernel copies link.known into the rows
+            first[0], first[1], first[2], first[3] = read_ns, c2 - c1, c3 - c2, observers_ns
             code = kernel.steps(k, k_end, tr.k0, psi_ref, gamma_ref)
+            fresh = code == DONE
             stop = kernel.stop
             k_stop = stop.k
             tr.n = k_stop - tr.k0

@@ -88,6 +88,7 @@ typedef struct {
     int64_t status; /* the FMI status of the failed call */
     double took_s;  /* TIMED_OUT: how long the doStep took */
     double phi_com, theta_com; /* the last commands written */
+    int64_t read_ns;           /* DONE: how long the read of the outputs at k_to took */
 } Stop;
 
 static int64_t now_ns(void) {
@@ -240,44 +241,39 @@ static bool outputs_ok(const Config *c, const double *y) {
 /*
  * Steps k_from .. k_to - 1 with the held reference (psi_ref, gamma_ref), rad.
  *
- * On entry `y` holds the outputs at k_from (the master read and checked them); every
- * later step reads its own. For each step k, row k - k_row0 of the trace gets t, the own
- * state, the target states, the commands and the phase times (read, tracker, fmu; the
- * first row's read, datalink, guidance and observers are the caller's). `vertical`: the
- * held direction has no horizontal part (the tracker then keeps its previous heading
- * reference, or the current heading before its first command).
+ * On entry `y` holds the outputs at k_from (read and checked); each step then commands,
+ * steps, and reads and checks the outputs at k + 1 into `y`, so on a DONE return `y`
+ * holds the checked outputs at k_to and `stop->read_ns` the time their read took. For
+ * each step k, row k - k_row0 of the trace gets t, the own state, the target states,
+ * the known flags (`known_now`, one byte a target), the commands and the phase times;
+ * the first row's read, datalink, guidance and observers times are the caller's
+ * (`first`). `vertical`: the held direction has no horizontal part (the tracker then
+ * keeps its previous heading reference, or the current heading before its first
+ * command).
  */
 EXPORT int cosim_steps(const Config *c, TrackerState *s, Watch *w, int64_t k_from,
                        int64_t k_to, int64_t k_row0, double psi_ref, double gamma_ref,
                        int64_t vertical, double *y, double *t_rows, double *own_rows,
-                       double *tg_rows, double *cmd_rows, int64_t *timing_rows, Stop *stop) {
-    const int64_t n_own = 10, n_tg = 6 * c->n_targets;
+                       double *tg_rows, double *cmd_rows, int64_t *timing_rows,
+                       const uint8_t *known_now, uint8_t *known_rows, const int64_t *first,
+                       Stop *stop) {
+    const int64_t n_own = 10, n_t = c->n_targets, n_tg = 6 * n_t;
     bool fmi3 = c->fmi_version == 3;
     bool ev = false, term = false, early = false;
     double last = 0.0;
+    int64_t read_ns = first[0];
     for (int64_t k = k_from; k < k_to; k++) {
         const int64_t row = k - k_row0;
         int64_t *timing = timing_rows + row * N_PHASES;
-        int64_t c0 = now_ns();
-        if (k != k_from) {
-            int st = get_outputs(c, y);
-            if (st > 1) {
-                stop->k = k;
-                stop->status = st;
-                return GET_FAILED;
-            }
-            if (!outputs_ok(c, y)) {
-                stop->k = k;
-                return BAD_OUTPUTS;
-            }
-        }
+        int64_t c1 = now_ns();
         const double t = c->t0 + (double)k * c->h;
         t_rows[row] = t;
         double *own = own_rows + row * n_own;
         for (int64_t i = 0; i < n_own; i++) own[i] = y[i];
         double *tg = tg_rows + row * n_tg;
         for (int64_t i = 0; i < n_tg; i++) tg[i] = y[n_own + i];
-        int64_t c1 = now_ns();
+        uint8_t *kn = known_rows + row * n_t;
+        for (int64_t i = 0; i < n_t; i++) kn[i] = known_now[i];
 
         double pr = psi_ref;
         if (vertical) pr = s->started ? s->psi_last : y[6];
@@ -327,8 +323,13 @@ EXPORT int cosim_steps(const Config *c, TrackerState *s, Watch *w, int64_t k_fro
             }
         }
         int64_t c3 = now_ns();
-        if (k != k_from) {
-            timing[0] = c1 - c0;
+        if (k == k_from) {
+            timing[0] = first[0];
+            timing[1] = first[1];
+            timing[2] = first[2];
+            timing[5] = first[3];
+        } else {
+            timing[0] = read_ns;
             timing[1] = 0;
             timing[2] = 0;
             timing[5] = 0;
@@ -340,8 +341,21 @@ EXPORT int cosim_steps(const Config *c, TrackerState *s, Watch *w, int64_t k_fro
             stop->status = st;
             return STEP_FAILED;
         }
+        /* the outputs at k + 1 (the next row's, or the caller's at k_to) */
+        st = get_outputs(c, y);
+        read_ns = now_ns() - c3;
+        if (st > 1) {
+            stop->k = k + 1;
+            stop->status = st;
+            return GET_FAILED;
+        }
+        if (!outputs_ok(c, y)) {
+            stop->k = k + 1;
+            return BAD_OUTPUTS;
+        }
     }
     stop->k = k_to;
+    stop->read_ns = read_ns;
     return DONE;
 }
 

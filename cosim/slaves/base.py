@@ -178,6 +178,11 @@ class SlavePlant:
             return self._own, self._targets
         return self._views(y)
 
+    def last_read(self) -> tuple[np.ndarray, np.ndarray]:
+        """The own and target views `read` returned last: of the slave's output buffer,
+        which the compiled loop (cosim.kernel) refills and checks itself."""
+        return self._own, self._targets
+
     def write(self, phi_com: float, theta_com: float) -> None:
         self.slave.write((phi_com, theta_com))
 

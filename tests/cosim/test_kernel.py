@@ -306,3 +306,30 @@ def test_a_second_trace_recorder_takes_the_python_loop(tmp_path):
     )
     assert provenance_loop(pathlib.Path(res.log)).startswith("python (a per-step observer")
     assert count.steps == res.steps + 1  # every step and the final state
+
+
+def test_the_instant_link_shortcut_is_the_general_update():
+    """Once every target has appeared, an instant link's update (no queue, no masks)
+    leaves the link as the general path does, bit for bit, step after step."""
+    from cosim.master import DataLink
+
+    path = SCENARIOS / "two_targets.yaml"
+    scn = parse_scenario(
+        path.read_text(),
+        path=path,
+        overrides={"targets[0].appear_s": 0.5, "targets[1].appear_s": 1.23},
+    )
+    fast, slow = DataLink(scn), DataLink(scn)
+    assert fast.instant and fast.all_known_k == 123
+    slow.all_known_k = 10**9  # never the shortcut
+    rng = np.random.default_rng(3)
+    for k in range(200):
+        t = scn.start_s + k * scn.step_s
+        targets = rng.normal(size=(2, 6)) * 1000
+        own = rng.normal(size=10)
+        fast.update(k, t, own, targets)
+        slow.update(k, t, own, targets)
+        assert np.array_equal(fast.known, slow.known)
+        assert fast.delivered_k == slow.delivered_k
+        assert fast.out.tobytes() == slow.out.tobytes()
+        assert fast.report_t.tobytes() == slow.report_t.tobytes()
