@@ -184,6 +184,39 @@ def many_targets(scn_path: pathlib.Path, n: int, seed: int = 1):
     return parse_scenario(data, origin=f"{scn_path} with {n} targets")
 
 
+def resolve_alone(scn, repeat: int) -> float:
+    """Median us of the exact-mode ``guidance.resolve`` calls of a run, replayed one by one
+    (each ``repeat`` times, at least 3): the mean over calls of each call's median (the
+    cost per call; most calls of a run are cheap clear-path answers, so the median call
+    would understate it)."""
+    import guidance.flight as flight
+
+    calls = []
+    real = flight.resolve
+
+    def record(*a, **kw):
+        # copies: the own state is a view of the FMU's output buffer, refilled every step
+        keep = [x.copy() if isinstance(x, np.ndarray) else x for x in a]
+        calls.append((keep, {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in kw.items()}))
+        return real(*a, **kw)
+
+    flight.resolve = record
+    try:
+        run_scenario(scn, log=False)
+    finally:
+        flight.resolve = real
+    clock = time.perf_counter
+    per_call = []
+    for a, kw in calls[:: max(1, len(calls) // 300)]:  # about 300 calls across the run
+        times = []
+        for _ in range(max(3, repeat)):
+            start = clock()
+            real(*a, **kw)
+            times.append(clock() - start)
+        per_call.append(statistics.median(times))
+    return statistics.fmean(per_call) * 1e6
+
+
 def startup_time(repeat: int, cold: bool = False) -> float:
     """Median wall time of `cosim run` on a one-step pairwise run in a fresh process:
     with the FMU and the gains cached, or (``cold``) with an empty cache each time."""
@@ -263,10 +296,14 @@ def main() -> None:
         "simulate_fmu's whole run"
     )
 
+    step_us = t_sim / n * 1e6  # one simulate_fmu step
     print("\ncost against the number of targets (exact mode, full log):")
-    head = ("targets", "wall s", "us/step", "guidance us/call", "vs 1 target")
-    print("{:>8} {:>8} {:>8} {:>17} {:>12}".format(*head))
-    base = None
+    head = ("targets", "wall s", "us/step", "guidance us/call", "in steps", "resolve us", "in steps")
+    print("{:>8} {:>8} {:>8} {:>17} {:>9} {:>11} {:>9}".format(*head))
+    print(
+        f"{'':>8} {'':>8} {'':>8} {'(whole phase)':>17} {'':>9} {'(replayed)':>11}"
+        f"   (one simulate_fmu step: {step_us:.2f} us)"
+    )
     for count in (1, 4, 16):
         many = many_targets(SCENARIO, count)
         out = {}
@@ -277,8 +314,17 @@ def main() -> None:
         t = median_time(run_many, args.repeat)
         timing = read_log(out["result"].log).timing["guidance_us"]
         per_call = float(np.sum(timing)) / (many.n_steps / many.guidance_every)
-        base = base or t
-        print(f"{count:8d} {t:8.3f} {t / n * 1e6:8.1f} {per_call:17.1f} {t / base:11.2f}x")
+        alone = resolve_alone(many, args.repeat)
+        print(
+            f"{count:8d} {t:8.3f} {t / n * 1e6:8.1f} {per_call:17.1f} {per_call / step_us:9.2f}"
+            f" {alone:11.1f} {alone / step_us:9.2f}"
+        )
+    print(
+        "  guidance us/call: the run's whole guidance phase per guidance step (resolve, the\n"
+        "  flight-path envelope, the flight computer); resolve: the run's exact-mode\n"
+        "  guidance.resolve calls replayed one by one, mean over the calls (the goal for one\n"
+        "  target: at most 3 simulate_fmu steps)"
+    )
 
     print(
         f"\ncosim run start-up (fresh process, one step, log written): "

@@ -73,7 +73,7 @@ def run_once(encounters, n_workers: int, batch: int | None) -> tuple[float, list
 
 
 def per_step_ratio(encounters, sample: int) -> tuple[float, float, float]:
-    """``(ratio, case us/step, simulate_fmu us/step)``: one encounter as its worker runs it
+    """``(median ratio, mean ratio, case us/step, simulate_fmu us/step)``: one encounter as its worker runs it
     (:func:`cosim.studies.runner.run_case`, the assessment hook, no MCAP) against bare
     ``fmpy.simulate_fmu`` of the same scenario (its FMU, steps and targets), here in
     this process, for the first ``sample`` encounters, the two taking turns; the ratio
@@ -101,7 +101,12 @@ def per_step_ratio(encounters, sample: int) -> tuple[float, float, float]:
         ratios.append((t1 - t0) / (t2 - t1))
         case_us.append((t1 - t0) / scn.n_steps * 1e6)
         sim_us.append((t2 - t1) / scn.n_steps * 1e6)
-    return statistics.median(ratios), statistics.median(case_us), statistics.median(sim_us)
+    return (
+        statistics.median(ratios),
+        statistics.fmean(ratios),
+        statistics.median(case_us),
+        statistics.median(sim_us),
+    )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -130,11 +135,11 @@ def main(argv: list[str] | None = None) -> int:
         f"({round(args.duration / args.step)} steps each), margin auto, no MCAP; "
         f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f} at start"
     )
-    ratio, case_us, sim_us = per_step_ratio(encounters, args.ratio_sample)
+    ratio, mean_ratio, case_us, sim_us = per_step_ratio(encounters, args.ratio_sample)
     print(
         f"per step, one encounter in one process (median of {args.ratio_sample}): "
         f"{case_us:.1f} us against simulate_fmu's {sim_us:.1f} us on the same scenario: "
-        f"{ratio:.2f}x (goal 2x)",
+        f"{ratio:.2f}x, mean ratio {mean_ratio:.2f}x (goal 2x)",
         flush=True,
     )
     results: dict[int, tuple[float, float]] = {}
