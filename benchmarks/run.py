@@ -4,6 +4,8 @@ Cases, each the median of ``--repeat`` runs (15,000 steps of 10 ms):
 
 - ``cosim``: `cosim.run.run_scenario` on scenarios/pairwise.yaml with guidance, tracker
   and the full MCAP log (every topic);
+- ``cosim, Python loop``: the same with ``COSIM_KERNEL=0``: the master's Python loop
+  instead of the compiled step loop (cosim.kernel), same results;
 - ``cosim, no log``: the same without the MCAP observer;
 - ``cosim, guidance off``: the same with the full log but guidance mode off (the UAV
   flies straight): what the master, the tracker and the log cost without guidance;
@@ -30,6 +32,7 @@ Run: ``python benchmarks/run.py [--repeat 5]``.
 from __future__ import annotations
 
 import argparse
+import os
 import pathlib
 import statistics
 import sys
@@ -259,8 +262,16 @@ def main() -> None:
     straight = parse_scenario(
         SCENARIO.read_text(), origin=str(SCENARIO), overrides={"guidance.mode": "off"}
     )
+    def python_loop():  # the master's Python loop: the compiled step loop's oracle
+        os.environ["COSIM_KERNEL"] = "0"
+        try:
+            run_scenario(scn, log_dir=tmp)
+        finally:
+            del os.environ["COSIM_KERNEL"]
+
     cases = {
         "cosim (full MCAP log)": cosim_logged,
+        "cosim, Python loop": python_loop,
         "cosim, no log": lambda: run_scenario(scn, log=False),
         "cosim, guidance off": lambda: run_scenario(straight, log_dir=tmp),
         "fmpy.simulate_fmu": lambda: simulate_fmu_case(fmu, scn),
