@@ -137,17 +137,18 @@ class Watchdog:
 
     def _current(self) -> tuple[object, float | None]:
         """``(token, since)`` of the doStep in progress (``(None, None)`` between steps):
-        the token names that one doStep, ``since`` is when it began (monotonic s)."""
+        the token names that one doStep, ``since`` is when it began (monotonic s). With
+        a kernel attached, its doStep if one is in progress, else the slaves' own (the
+        look-ahead's fly-ahead steps the FMU from Python)."""
         kernel = self.kernel
-        if kernel is None:
-            since = self.since
-            return since, since
-        seq = kernel.watch_seq()
-        if seq < 0 or seq % 2 == 0:
-            return None, None
-        view = kernel.watch
-        self.t = view.t
-        return seq, view.since
+        if kernel is not None:
+            seq = kernel.watch_seq()
+            if seq > 0 and seq % 2 == 1:
+                view = kernel.watch
+                self.t = view.t
+                return ("kernel", seq), view.since
+        since = self.since
+        return (None if since is None else ("slave", since)), since
 
     def _who(self) -> str:
         s = self.slave
@@ -202,7 +203,7 @@ class Watchdog:
 
     def _watch(self) -> None:
         r = self._pipe[0]  # type: ignore[index]
-        first_signal_during: float | None = None  # `since` of the step a signal came in
+        first_signal_during: object = None  # the token of the doStep a signal came in
         while True:
             wait = POLL_S if self.timeout is not None else None
             ready, _, _ = select.select([r], [], [], wait)
@@ -241,11 +242,11 @@ class Watchdog:
 
     def _fire(self, token: object, status: str, message: str, code: int) -> None:
         with self._lock:
-            kernel = self.kernel
-            if kernel is not None:
-                if not kernel.take_over(token):  # the step returned meanwhile
+            kind, value = token  # type: ignore[misc]
+            if kind == "kernel":
+                if not self.kernel.take_over(value):  # the step returned meanwhile
                     return
-            elif self.since != token:  # the step returned meanwhile: nothing to do
+            elif self.since != value:  # the step returned meanwhile: nothing to do
                 return
             self.fired = message
         try:

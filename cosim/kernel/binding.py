@@ -127,7 +127,7 @@ def _library() -> tuple[ctypes.CDLL | None, str]:
     lib.cosim_steps.restype = ctypes.c_int
     lib.cosim_steps.argtypes = [
         ptr(Config), ptr(TrackerState), ptr(WatchView), _i64, _i64, _i64, _d, _d, _i64,
-        _p, dp, dp, dp, dp, ptr(_i64), _p, _p, ptr(_i64), ptr(Stop),
+        _p, dp, dp, dp, dp, ptr(_i64), _p, _p, ptr(_i64), _i64, _d, _d, ptr(Stop),
     ]  # fmt: skip
     lib.cosim_tracker_command.restype = None
     lib.cosim_tracker_command.argtypes = [
@@ -279,7 +279,10 @@ class StepKernel:
         self._known_p = known.ctypes.data_as(_p)
 
     def load_tracker(self, tracker) -> None:
+        """Take the Python tracker's state and its shape flag (the look-ahead may turn the
+        rate estimate off and on)."""
         load_state(self.state, tracker)
+        self.cfg.shape = 1 if tracker.shape_reference else 0
 
     def store_tracker(self, tracker) -> None:
         store_state(self.state, tracker)
@@ -291,18 +294,21 @@ class StepKernel:
         k_row0: int,
         psi_ref: float | None,
         gamma_ref: float,
+        hold: tuple[float, float] | None = None,
     ) -> int:
         """Steps ``k_from .. k_to - 1`` flying the reference (``psi_ref`` None: a vertical
         direction); rows from ``k_row0`` on; the first row's read, datalink, guidance and
-        observers times from `first` (ns). Returns a status code of this module; where
-        it stopped, the last commands and the final read's time are in `stop`."""
+        observers times from `first` (ns); ``hold``: command these ``(phi, theta)``
+        instead of the tracker's. Returns a status code of this module; where it stopped,
+        the last commands and the final read's time are in `stop`."""
         t, own, tg, cmd, timing, known_rows = self._rows
         vertical = psi_ref is None
+        held = (0, 0.0, 0.0) if hold is None else (1, hold[0], hold[1])
         return self._call(
             self._cfg_p, self._state_p, self._watch_p, k_from, k_to, k_row0,
             0.0 if vertical else psi_ref, gamma_ref, 1 if vertical else 0,
             self._y, t, own, tg, cmd, timing, self._known_p, known_rows, self._first_p,
-            self._stop_p,
+            *held, self._stop_p,
         )  # fmt: skip
 
     # -- the watchdog thread's side ------------------------------------------------

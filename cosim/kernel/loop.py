@@ -1,15 +1,19 @@
 """The master's loop with the steps between guidance updates made by the step kernel.
 
-`compiled_plan` says whether a run can use it: the built-in controller without the
-plant-verified look-ahead, one FMU slave behind a `cosim.slaves.base.SlavePlant`, only
-batch observers (the log, the summary, the progress bar) and the kernel library at
+`compiled_plan` says whether a run can use it: the built-in controller (with or without
+the plant-verified look-ahead), one FMU slave behind a `cosim.slaves.base.SlavePlant`,
+only batch observers (the log, the summary, the progress bar) and the kernel library at
 hand. `run_compiled` is then the master's loop: at every *event* step (a guidance step,
 a data-link sample or delivery, the last step and the first row of a trace) it does in
 Python what `cosim.master.Master` does every step (read and check the outputs, update the
 data link, run guidance, record the decision), then hands the kernel the steps up to
 the next event: it reads, checks, runs the tracker on the held direction, writes the
-commands, calls doStep and fills the trace's rows, in C. The results are those of the
-Python loop bit for bit (tests/cosim/test_kernel.py runs both).
+commands, calls doStep and fills the trace's rows, in C. With the look-ahead
+(`cosim.verify`) the Python tracker is brought up to date before each guidance decision
+(the verifier flies a copy of it ahead, and may change it) and taken back after, and an
+escape's held commands are flown by the kernel as runs of held steps (what
+`cosim.verify.Pilot.command` does step by step). The results are those of the Python
+loop bit for bit (tests/cosim/test_kernel.py runs both).
 """
 
 from __future__ import annotations
@@ -45,8 +49,8 @@ def compiled_plan(master) -> tuple[StepKernel | None, str]:
     from cosim.slaves.fmu import FMUSlave
 
     ctl, plant = master.controller, master.plant
-    if type(ctl) is not PythonController or ctl.verifier is not None:
-        return None, "the controller is not the built-in one without look-ahead"
+    if type(ctl) is not PythonController:
+        return None, "the controller is not the built-in one"
     if type(plant) is not SlavePlant or type(plant.slave) is not FMUSlave:
         return None, "the plant is not one FMU without a port map"
     obs = master.observers  # the master's one TraceRecorder, holding every batch observer
@@ -108,6 +112,9 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
     kernel.bind_known(link.known)
     kernel.load_tracker(fc.tracker)
     first = kernel.first
+    # the plant-verified look-ahead (cosim.verify): it reads and changes the Python
+    # tracker at guidance decisions, and its pilot may hold an escape's commands
+    pilot = None if controller.verifier is None else controller.verifier.pilot
     watch = slave.watch
     if watch is not None:
         watch.attach(kernel, slave)
@@ -150,6 +157,8 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
                 timing[5] = observers_ns
                 recorder.step_complete(rec)
                 return
+            if pilot is not None:
+                kernel.store_tracker(fc.tracker)  # the look-ahead flies a copy of it
             upd = controller.guide(k, t, own, link.out, link.known)
             if upd is not None:
                 dec, direction = upd.decision, upd.direction
@@ -168,10 +177,20 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
                     )
                 )  # fmt: skip
             k_end = min(_next_event(k, n, fc, link, n_t), tr.k0 + tr.rows)
+            hold = None
+            if pilot is not None:  # what cosim.verify.Pilot.command does, a run at a time
+                if pilot.left > 0:
+                    k_end = min(k_end, k + pilot.left)
+                    hold = pilot.hold
+                elif pilot.hold is not None:
+                    pilot.release()  # the hold is over: the tracker, reference restarted
+                kernel.load_tracker(fc.tracker)
             # late_us stays 0 (no pacer); the kernel copies link.known into the rows
             first[0], first[1], first[2], first[3] = read_ns, c2 - c1, c3 - c2, observers_ns
-            code = kernel.steps(k, k_end, tr.k0, psi_ref, gamma_ref)
+            code = kernel.steps(k, k_end, tr.k0, psi_ref, gamma_ref, hold)
             fresh = code == DONE
+            if hold is not None:
+                pilot.left -= kernel.stop.k - k  # the held steps flown
             stop = kernel.stop
             k_stop = stop.k
             tr.n = k_stop - tr.k0

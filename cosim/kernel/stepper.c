@@ -249,14 +249,15 @@ static bool outputs_ok(const Config *c, const double *y) {
  * the first row's read, datalink, guidance and observers times are the caller's
  * (`first`). `vertical`: the held direction has no horizontal part (the tracker then
  * keeps its previous heading reference, or the current heading before its first
- * command).
+ * command). `hold`: command (hold_phi, hold_theta) instead, the tracker left alone (an
+ * escape manoeuvre of the plant-verified look-ahead).
  */
 EXPORT int cosim_steps(const Config *c, TrackerState *s, Watch *w, int64_t k_from,
                        int64_t k_to, int64_t k_row0, double psi_ref, double gamma_ref,
                        int64_t vertical, double *y, double *t_rows, double *own_rows,
                        double *tg_rows, double *cmd_rows, int64_t *timing_rows,
                        const uint8_t *known_now, uint8_t *known_rows, const int64_t *first,
-                       Stop *stop) {
+                       int64_t hold, double hold_phi, double hold_theta, Stop *stop) {
     const int64_t n_own = 10, n_t = c->n_targets, n_tg = 6 * n_t;
     bool fmi3 = c->fmi_version == 3;
     bool ev = false, term = false, early = false;
@@ -275,10 +276,15 @@ EXPORT int cosim_steps(const Config *c, TrackerState *s, Watch *w, int64_t k_fro
         uint8_t *kn = known_rows + row * n_t;
         for (int64_t i = 0; i < n_t; i++) kn[i] = known_now[i];
 
-        double pr = psi_ref;
-        if (vertical) pr = s->started ? s->psi_last : y[6];
         double u[2];
-        cosim_tracker_command(c, s, pr, gamma_ref, y[6], y[7], y[8], y[9], &u[0], &u[1]);
+        if (hold) { /* an escape manoeuvre's held commands (cosim.verify.Pilot) */
+            u[0] = hold_phi;
+            u[1] = hold_theta;
+        } else {
+            double pr = psi_ref;
+            if (vertical) pr = s->started ? s->psi_last : y[6];
+            cosim_tracker_command(c, s, pr, gamma_ref, y[6], y[7], y[8], y[9], &u[0], &u[1]);
+        }
         cmd_rows[2 * row] = u[0];
         cmd_rows[2 * row + 1] = u[1];
         stop->phi_com = u[0];

@@ -239,6 +239,54 @@ def test_sweep_encounters_give_the_same_rows_with_and_without_the_kernel(monkeyp
         assert a == b
 
 
+def test_the_look_ahead_flies_the_same_with_and_without_the_kernel(monkeypatch):
+    """guidance.verify: plant at margin 1.0 on late detections (the look-ahead's own
+    acceptance geometry): its fly-aheads, raised margins, raw-reference tries and held
+    escape commands give identical table rows in both loops, and escapes were flown."""
+    from cosim.studies.encounters import (
+        KINDS,
+        AssessHook,
+        EncounterConfig,
+        encounter_cases,
+        generate_many,
+    )
+    from cosim.studies.runner import WorkerOptions, run_case
+
+    cfg = EncounterConfig(duration_s=40.0, step_s=0.02, lead_s=(0.5, 8.0), cpa_fraction=(0.55, 0.75))
+    # encounters 21, 44 and 59 of this seed fly escape manoeuvres (held commands)
+    encounters = [generate_many(KINDS, 60, 4711, cfg)[i] for i in (0, 3, 7, 21, 44, 59)]
+    fixed = {"guidance.margin": 1.0, "guidance.verify": "plant"}
+    options = WorkerOptions(hook=AssessHook())
+    rows, held = {}, {}
+    from cosim.verify import Pilot
+
+    real_hold = Pilot.hold_for
+
+    def counting_hold(self, commands, steps):
+        held[loop] = held.get(loop, 0) + 1
+        return real_hold(self, commands, steps)
+
+    monkeypatch.setattr(Pilot, "hold_for", counting_hold)
+    import cosim.master
+
+    compiled_runs = []
+    real_run = cosim.master.run_compiled
+
+    def counting_run(master, *args):
+        compiled_runs.append(master.scn.name)
+        return real_run(master, *args)
+
+    monkeypatch.setattr(cosim.master, "run_compiled", counting_run)
+    for loop in ("python", "compiled"):
+        use_loop(monkeypatch, loop)
+        rows[loop] = [run_case(c, options) for c in encounter_cases(encounters, fixed=fixed)]
+    assert held.get("compiled", 0) > 0 and held["compiled"] == held["python"]
+    assert len(compiled_runs) == len(encounters)  # the compiled runs were the kernel's
+    for a, b in zip(rows["python"], rows["compiled"], strict=True):
+        assert a.pop("wall_time_s") >= 0 and b.pop("wall_time_s") >= 0
+        assert a == b
+
+
 def test_datalink_first_step_at_appear_time():
     from cosim.master import DataLink
 
