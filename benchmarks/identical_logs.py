@@ -49,9 +49,12 @@ def main() -> int:
             verdict = "times identical" + note
         else:
             ok = ok and verdict == "identical"
-        print(f"{topic:24s} {len(a):6d} messages: {verdict}"
-              + ("" if times else " [times differ]") + (f" [{data} bodies differ]" if data and not note else "")
-              + ("" if same_meta else " [schema/channel differ]"))
+        print(
+            f"{topic:24s} {len(a):6d} messages: {verdict}"
+            + ("" if times else " [times differ]")
+            + (f" [{data} bodies differ]" if data and not note else "")
+            + ("" if same_meta else " [schema/channel differ]")
+        )
     print("ALL IDENTICAL" if ok else "DIFFERENCES FOUND")
     return 0 if ok else 1
 

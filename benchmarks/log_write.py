@@ -74,7 +74,9 @@ def main() -> None:
         for scn in args.scenarios:
             rec = record(ROOT / scn)
             steps = sum(tr.n for tr in rec.traces)
-            wall, cpu = zip(*(write(rec, folder, f"{pathlib.Path(scn).stem}-{i}") for i in range(args.repeat)), strict=True)
+            stem = pathlib.Path(scn).stem
+            runs = [write(rec, folder, f"{stem}-{i}") for i in range(args.repeat)]
+            wall, cpu = zip(*runs, strict=True)
             us = 1e6 / steps
             print(
                 f"{scn}: {steps} steps, log written in {statistics.median(wall) * us:.2f} us/step "

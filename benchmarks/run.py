@@ -200,7 +200,9 @@ def resolve_alone(scn, repeat: int) -> float:
     def record(*a, **kw):
         # copies: the own state is a view of the FMU's output buffer, refilled every step
         keep = [x.copy() if isinstance(x, np.ndarray) else x for x in a]
-        calls.append((keep, {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in kw.items()}))
+        calls.append(
+            (keep, {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in kw.items()})
+        )
         return real(*a, **kw)
 
     flight.resolve = record
@@ -262,6 +264,7 @@ def main() -> None:
     straight = parse_scenario(
         SCENARIO.read_text(), origin=str(SCENARIO), overrides={"guidance.mode": "off"}
     )
+
     def python_loop():  # the master's Python loop: the compiled step loop's oracle
         os.environ["COSIM_KERNEL"] = "0"
         try:
@@ -309,7 +312,15 @@ def main() -> None:
 
     step_us = t_sim / n * 1e6  # one simulate_fmu step
     print("\ncost against the number of targets (exact mode, full log):")
-    head = ("targets", "wall s", "us/step", "guidance us/call", "in steps", "resolve us", "in steps")
+    head = (
+        "targets",
+        "wall s",
+        "us/step",
+        "guidance us/call",
+        "in steps",
+        "resolve us",
+        "in steps",
+    )
     print("{:>8} {:>8} {:>8} {:>17} {:>9} {:>11} {:>9}".format(*head))
     print(
         f"{'':>8} {'':>8} {'':>8} {'(whole phase)':>17} {'':>9} {'(replayed)':>11}"

@@ -73,7 +73,8 @@ def run_once(encounters, n_workers: int, batch: int | None) -> tuple[float, list
 
 
 def per_step_ratio(encounters, sample: int) -> tuple[float, float, float]:
-    """``(median ratio, mean ratio, case us/step, simulate_fmu us/step)``: one encounter as its worker runs it
+    """``(median ratio, mean ratio, case us/step, simulate_fmu us/step)``: one encounter
+    as its worker runs it
     (:func:`cosim.studies.runner.run_case`, the assessment hook, no MCAP) against bare
     ``fmpy.simulate_fmu`` of the same scenario (its FMU, steps and targets), here in
     this process, for the first ``sample`` encounters, the two taking turns; the ratio

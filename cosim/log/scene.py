@@ -368,8 +368,12 @@ class SceneBuilder:
         # a target: entity fields 2, 3, 6 (frame, id, metadata) of each state; sphere and
         # text fields after the pose (field 1): size and colour, and the text settings
         self._target_head = [
-            {s: fg.SceneEntity(frame_id="world", id=f"target/{n}", metadata=self.meta[s]).encode()
-             for s in STATES}
+            {
+                s: fg.SceneEntity(
+                    frame_id="world", id=f"target/{n}", metadata=self.meta[s]
+                ).encode()
+                for s in STATES
+            }
             for n in self.names
         ]
         self._sphere_tail = [
@@ -395,8 +399,10 @@ class SceneBuilder:
             }
             for n in self.names
         ]
-        self._tf_child = [fg.FrameTransform(parent_frame_id="world", child_frame_id=n).encode()
-                          for n in ("uav", *self.names)]
+        self._tf_child = [
+            fg.FrameTransform(parent_frame_id="world", child_frame_id=n).encode()
+            for n in ("uav", *self.names)
+        ]
         self._arrow_head = {
             name: fg.SceneEntity(frame_id="world", id=name).encode() for name in ("uav", "command")
         }

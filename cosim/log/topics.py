@@ -139,6 +139,7 @@ class RunTopics:
         self.ch_vf = None  # /guidance/verify: only when the look-ahead is on (cosim.verify)
         if ctx.verify != "off":
             self.ch_vf = foxglove.Channel(VERIFY_TOPIC, schema=VERIFY_SCHEMA, context=context).base
+
         # /scene and /tf: the SDK's own SceneUpdate and FrameTransforms channels would take
         # SDK objects; these plain channels with the same schemas take the same messages
         # already encoded (SceneBuilder.encode, the fast path), so the channel records and

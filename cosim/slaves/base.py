@@ -24,7 +24,6 @@ from cosim.errors import RunError
 from cosim.scenario import Scenario
 
 __all__ = [
-    "check_outputs",
     "COMMAND_ROLES",
     "N_TARGET_SLOTS",
     "OUTPUT_BOUND",
@@ -35,6 +34,7 @@ __all__ = [
     "Slave",
     "SlavePlant",
     "builtin_parameters",
+    "check_outputs",
     "sha256_of",
     "target_output_names",
 ]

@@ -17,8 +17,14 @@ import numpy as np
 import pytest
 from mcap.reader import make_reader
 
-from cosim.kernel.binding import Config, TrackerState, load_kernel, load_state, store_state
-from cosim.kernel.binding import tracker_config
+from cosim.kernel.binding import (
+    Config,
+    TrackerState,
+    load_kernel,
+    load_state,
+    store_state,
+    tracker_config,
+)
 from cosim.observers import Pacer
 from cosim.run import run_scenario
 from cosim.scenario import parse_scenario
@@ -60,7 +66,9 @@ GAINS = {
 @pytest.mark.parametrize("which", list(GAINS))
 def test_the_c_tracker_is_the_python_tracker_bit_for_bit(which, shape):
     g = GAINS[which]
-    gains = design_gains(g["tau"], g["tau"], g["step"], 120.0, spec=g["spec"], delay_steps=g["delay"])
+    gains = design_gains(
+        g["tau"], g["tau"], g["step"], 120.0, spec=g["spec"], delay_steps=g["delay"]
+    )
     py = Tracker(gains, math.radians(60), math.radians(45), shape_reference=shape)
     assert len(py.law_constants()["k_bank_delay"]) == g["delay"]
     lib = kernel()
@@ -79,7 +87,12 @@ def test_the_c_tracker_is_the_python_tracker_bit_for_bit(which, shape):
             d = [rng.gauss(0, 1), rng.gauss(0, 1), rng.gauss(0, 0.5)]
         elif r < 0.321:
             d = [0.0, 0.0, 1.0]  # vertical: the heading reference is kept
-        x = (rng.uniform(-4, 4), rng.uniform(-0.9, 0.9), rng.uniform(-1.3, 1.3), rng.uniform(0, 200))
+        x = (
+            rng.uniform(-4, 4),
+            rng.uniform(-0.9, 0.9),
+            rng.uniform(-1.3, 1.3),
+            rng.uniform(0, 200),
+        )
         want = py.command(d, *x)
         psi_ref, gamma_ref = reference_angles(d)
         if psi_ref is None:
@@ -252,7 +265,9 @@ def test_the_look_ahead_flies_the_same_with_and_without_the_kernel(monkeypatch):
     )
     from cosim.studies.runner import WorkerOptions, run_case
 
-    cfg = EncounterConfig(duration_s=40.0, step_s=0.02, lead_s=(0.5, 8.0), cpa_fraction=(0.55, 0.75))
+    cfg = EncounterConfig(
+        duration_s=40.0, step_s=0.02, lead_s=(0.5, 8.0), cpa_fraction=(0.55, 0.75)
+    )
     # encounters 21, 44 and 59 of this seed fly escape manoeuvres (held commands)
     encounters = [generate_many(KINDS, 60, 4711, cfg)[i] for i in (0, 3, 7, 21, 44, 59)]
     fixed = {"guidance.margin": 1.0, "guidance.verify": "plant"}
@@ -294,7 +309,7 @@ def test_datalink_first_step_at_appear_time():
     for appear, want in ((0.0, 0), (0.01, 1), (0.015, 2), (1.0, 100), (0.3, 30)):
         scn = parse_scenario(path.read_text(), path=path, overrides={"targets[0].appear_s": appear})
         link = DataLink(scn)
-        assert link.instant and not link.ideal or appear == 0.0
+        assert (link.instant and not link.ideal) or appear == 0.0
         k = link.appear_k[0]
         assert k == want
         t = scn.start_s + k * scn.step_s

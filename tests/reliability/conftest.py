@@ -126,3 +126,32 @@ def make_fault_variant(faulty_fmu):
     return lambda dest, mode, at_s=1.0, output="y", **extra: fault_variant(
         faulty_fmu, dest, mode, at_s, output, **extra
     )
+
+
+FAULT_STEP_S, FAULT_DURATION_S = 0.05, 2.0  # the faulty FMU's scenarios: 40 steps
+
+
+def fault_scenario_text(fmu: str, timeout: str = "", name: str = "faulty") -> str:
+    """A scenario on the FMU file ``fmu`` (one target ahead, 40 steps of 50 ms), with
+    ``simulation.step_timeout_s`` when ``timeout`` is given."""
+    extra = f", step_timeout_s: {timeout}" if timeout else ""
+    return f"""\
+name: {name}
+plant: {{fmu: {fmu}}}
+ownship:
+  position_m: [0, 0, 1000]
+  velocity_mps: [60, 0, 0]
+targets:
+  - name: ahead
+    position_m: [3000, 0, 1000]
+    velocity_mps: [-20, 0, 0]
+    semi_axes_m: [300, 300, 150]
+simulation: {{step_s: {FAULT_STEP_S}, duration_s: {FAULT_DURATION_S}{extra}}}
+"""
+
+
+@pytest.fixture
+def fault_scenario():
+    """``fault_scenario(fmu, timeout="", name="faulty") -> YAML text``: the scenario the
+    fault tests fly on a FaultyPlant copy."""
+    return fault_scenario_text

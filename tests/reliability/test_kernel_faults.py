@@ -18,25 +18,6 @@ from cosim.errors import RunError
 from cosim.log.reader import read_log
 from cosim.run import run_scenario
 
-STEP, DURATION = 0.05, 2.0
-
-
-def scenario_text(fmu: str, timeout: str = "") -> str:
-    extra = f", step_timeout_s: {timeout}" if timeout else ""
-    return f"""\
-name: faulty
-plant: {{fmu: {fmu}}}
-ownship:
-  position_m: [0, 0, 1000]
-  velocity_mps: [60, 0, 0]
-targets:
-  - name: ahead
-    position_m: [3000, 0, 1000]
-    velocity_mps: [-20, 0, 0]
-    semi_axes_m: [300, 300, 150]
-simulation: {{step_s: {STEP}, duration_s: {DURATION}{extra}}}
-"""
-
 
 def step_loop(path: pathlib.Path) -> str:
     with open(path, "rb") as f:
@@ -68,10 +49,12 @@ CASES += [("nan", "target1_x"), ("huge", "target1_x")]  # a target's output
 
 
 @pytest.mark.parametrize(("mode", "output"), CASES, ids=[f"{m}-{o}" for m, o in CASES])
-def test_a_fault_stops_both_loops_alike(mode, output, tmp_path, make_fault_variant, monkeypatch):
+def test_a_fault_stops_both_loops_alike(
+    fault_scenario, mode, output, tmp_path, make_fault_variant, monkeypatch
+):
     make_fault_variant(tmp_path / f"{mode}.fmu", mode, at_s=1.0, output=output)
     scn = tmp_path / "faulty.yaml"
-    scn.write_text(scenario_text(f"{mode}.fmu"))
+    scn.write_text(fault_scenario(f"{mode}.fmu"))
     out = run_both(scn, tmp_path, monkeypatch)
     assert out["compiled"][3] == "compiled"
     assert out["python"][3].startswith("python")
@@ -79,10 +62,12 @@ def test_a_fault_stops_both_loops_alike(mode, output, tmp_path, make_fault_varia
     assert "step 20" in out["compiled"][0]
 
 
-def test_a_long_dostep_is_the_same_fault_in_both_loops(tmp_path, make_fault_variant, monkeypatch):
+def test_a_long_dostep_is_the_same_fault_in_both_loops(
+    fault_scenario, tmp_path, make_fault_variant, monkeypatch
+):
     make_fault_variant(tmp_path / "sleep.fmu", "sleep", at_s=1.0, sleep_s=0.5)
     scn = tmp_path / "stall.yaml"
-    scn.write_text(scenario_text("sleep.fmu", "0.2"))
+    scn.write_text(fault_scenario("sleep.fmu", "0.2"))
     out = run_both(scn, tmp_path, monkeypatch)
     assert out["compiled"][3] == "compiled"
     msg_c, msg_p = out["compiled"][0], out["python"][0]

@@ -25,23 +25,6 @@ STEP, DURATION, STALL_AT = 0.05, 2.0, 1.0
 STALL_STEP = round(STALL_AT / STEP)  # 20
 
 
-def scenario_text(fmu: str, timeout: str = "") -> str:
-    extra = f", step_timeout_s: {timeout}" if timeout else ""
-    return f"""\
-name: stall
-plant: {{fmu: {fmu}}}
-ownship:
-  position_m: [0, 0, 1000]
-  velocity_mps: [60, 0, 0]
-targets:
-  - name: ahead
-    position_m: [3000, 0, 1000]
-    velocity_mps: [-20, 0, 0]
-    semi_axes_m: [300, 300, 150]
-simulation: {{step_s: {STEP}, duration_s: {DURATION}{extra}}}
-"""
-
-
 def the_log(logs):
     (path,) = logs.glob("*.mcap")
     return path, read_log(path)
@@ -80,10 +63,10 @@ def start(tmp_path, argv):
     ids=["scenario-key", "flag"],
 )
 def test_a_stalled_dostep_ends_the_run_as_a_fault(
-    timeout, flag, said, tmp_path, make_fault_variant, clean_error
+    fault_scenario, timeout, flag, said, tmp_path, make_fault_variant, clean_error
 ):
     make_fault_variant(tmp_path / "sleep.fmu", "sleep", at_s=STALL_AT, sleep_s=30)
-    (tmp_path / "stall.yaml").write_text(scenario_text("sleep.fmu", timeout))
+    (tmp_path / "stall.yaml").write_text(fault_scenario("sleep.fmu", timeout, name="stall"))
     t0 = time.monotonic()
     proc = start(tmp_path, ["run", "stall.yaml", "--log-dir", "logs", *flag])
     out, err = proc.communicate(timeout=60)
@@ -100,9 +83,9 @@ def test_a_stalled_dostep_ends_the_run_as_a_fault(
     assert out == ""
 
 
-def test_a_second_sigint_ends_a_stalled_run_at_once(tmp_path, make_fault_variant):
+def test_a_second_sigint_ends_a_stalled_run_at_once(fault_scenario, tmp_path, make_fault_variant):
     make_fault_variant(tmp_path / "sleep.fmu", "sleep", at_s=STALL_AT, sleep_s=30)
-    (tmp_path / "stall.yaml").write_text(scenario_text("sleep.fmu"))
+    (tmp_path / "stall.yaml").write_text(fault_scenario("sleep.fmu", name="stall"))
     proc = start(tmp_path, ["run", "stall.yaml", "--log-dir", "logs"])
     try:
         deadline = time.monotonic() + 60
@@ -131,12 +114,14 @@ def test_a_second_sigint_ends_a_stalled_run_at_once(tmp_path, make_fault_variant
     assert os.listdir(tmp_path / "unpack") == []
 
 
-def test_in_process_a_long_dostep_is_a_fault_once_it_returns(tmp_path, make_fault_variant):
+def test_in_process_a_long_dostep_is_a_fault_once_it_returns(
+    fault_scenario, tmp_path, make_fault_variant
+):
     """Inside another program (the API, a sweep case) the step is not abandoned: it is
     timed, and a long one is a RunError when it returns."""
     make_fault_variant(tmp_path / "sleep.fmu", "sleep", at_s=STALL_AT, sleep_s=1.0)
     path = tmp_path / "stall.yaml"
-    path.write_text(scenario_text("sleep.fmu", "0.2"))
+    path.write_text(fault_scenario("sleep.fmu", "0.2", name="stall"))
     scn = parse_scenario(path.read_text(), origin=str(path), path=path)
     with pytest.raises(RunError) as info:
         run_scenario(scn, log_dir=tmp_path / "logs")
@@ -147,9 +132,9 @@ def test_in_process_a_long_dostep_is_a_fault_once_it_returns(tmp_path, make_faul
     check_finalised(runlog, "failed")
 
 
-def test_without_a_timeout_a_slow_step_is_no_fault(tmp_path, make_fault_variant):
+def test_without_a_timeout_a_slow_step_is_no_fault(fault_scenario, tmp_path, make_fault_variant):
     make_fault_variant(tmp_path / "sleep.fmu", "sleep", at_s=STALL_AT, sleep_s=0.3)
     path = tmp_path / "stall.yaml"
-    path.write_text(scenario_text("sleep.fmu"))
+    path.write_text(fault_scenario("sleep.fmu", name="stall"))
     scn = parse_scenario(path.read_text(), origin=str(path), path=path)
     assert run_scenario(scn, log=False).status == "complete"
