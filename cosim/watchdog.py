@@ -23,8 +23,9 @@ which the thread reads (:meth:`Watchdog.attach`); the thread takes a run over wi
 atomic exchange on ``seq`` and the loop, when its doStep returns, with another, so
 exactly one of them goes on.
 
-Cost per step: two attribute writes, a ``time.monotonic()`` call and an uncontended
-lock in ``done``, about 0.3 us (README, Performance).
+Cost per step: in the Python loop two attribute writes, a ``time.monotonic()`` call and
+an uncontended lock in ``done``, about 0.3 us (measured in a micro-benchmark in the
+previous round); in the compiled loop two clock reads and two atomic operations.
 """
 
 from __future__ import annotations
