@@ -132,13 +132,13 @@ class Trace:
         self.timing_ns = np.empty((rows, len(PHASES)), np.int64)
         self.late_us = np.zeros(rows)
         self.guidance: list[GuidanceEvent] = []
-        self._miss: tuple[tuple[int, int], np.ndarray] | None = None
+        self._miss: tuple[tuple[int, int, int], np.ndarray] | None = None
 
     def miss_distances(self, semi_axes: np.ndarray) -> np.ndarray:
         """``(n, N)`` signed miss distance of each row's own position to each target's
         ellipsoid with ``semi_axes`` (N, 3) (`guidance.miss_distance`), m: computed once
         per batch, for every observer that asks (the log and the summary)."""
-        key = (self.k0, self.n)
+        key = (self.k0, self.n, id(semi_axes))
         if self._miss is None or self._miss[0] != key:
             n = self.n
             own = self.own[:n, None, :3]

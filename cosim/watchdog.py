@@ -137,19 +137,22 @@ class Watchdog:
         threading.Event().wait()
 
     def _current(self) -> tuple[object, float | None]:
-        """``(token, since)`` of the doStep in progress (``(None, None)`` between steps):
-        the token names that one doStep, ``since`` is when it began (monotonic s). With
-        a kernel attached, its doStep if one is in progress, else the slaves' own (the
-        look-ahead's fly-ahead steps the FMU from Python)."""
+        """``(token, elapsed)`` of the doStep in progress (``(None, None)`` between
+        steps): the token names that one doStep, ``elapsed`` is how long it has run, s.
+        With a kernel attached, its doStep if one is in progress (timed on the kernel's
+        own clock), else the slaves' own (the look-ahead's fly-ahead steps the FMU from
+        Python)."""
         kernel = self.kernel
         if kernel is not None:
             seq = kernel.watch_seq()
             if seq > 0 and seq % 2 == 1:
                 view = kernel.watch
                 self.t = view.t
-                return ("kernel", seq), view.since
+                return ("kernel", seq), kernel.elapsed_s(view.since)
         since = self.since
-        return (None if since is None else ("slave", since)), since
+        if since is None:
+            return None, None
+        return ("slave", since), _monotonic() - since
 
     def _who(self) -> str:
         s = self.slave
@@ -218,6 +221,9 @@ class Watchdog:
                         return
                     if sig not in _SIGNALS:
                         continue
+                    kernel = self.kernel
+                    if kernel is not None:  # the master's handler runs only between runs
+                        kernel.request_stop()  # of steps: end this one at the next step
                     token, _ = self._current()
                     if token is None:  # between steps: the master's handler sees it
                         first_signal_during = None
@@ -231,8 +237,8 @@ class Watchdog:
                         )
                     else:
                         first_signal_during = token
-            token, since = self._current()
-            if since is not None and _monotonic() - since > self.limit:
+            token, elapsed = self._current()
+            if elapsed is not None and elapsed > self.limit:
                 self._fire(
                     token,
                     "failed",

@@ -26,6 +26,7 @@ __all__ = [
     "MAX_DELAY",
     "SET_FAILED",
     "STEP_FAILED",
+    "STOPPED",
     "TAKEN_OVER",
     "TIMED_OUT",
     "Config",
@@ -37,7 +38,7 @@ __all__ = [
 ]
 
 MAX_DELAY = 16  # stored commands the kernel's tracker holds (stepper.c)
-DONE, BAD_OUTPUTS, SET_FAILED, STEP_FAILED, TIMED_OUT, TAKEN_OVER, GET_FAILED = range(7)
+DONE, BAD_OUTPUTS, SET_FAILED, STEP_FAILED, TIMED_OUT, TAKEN_OVER, GET_FAILED, STOPPED = range(8)
 
 _d = ctypes.c_double
 _i64 = ctypes.c_int64
@@ -102,7 +103,7 @@ class TrackerState(ctypes.Structure):
 class WatchView(ctypes.Structure):
     """The doStep in progress as the watchdog thread sees it (see stepper.c)."""
 
-    _fields_ = [("seq", _i64), ("since", _d), ("t", _d)]
+    _fields_ = [("seq", _i64), ("since", _d), ("t", _d), ("stop", _i64)]
 
 
 class Stop(ctypes.Structure):
@@ -137,6 +138,10 @@ def _library() -> tuple[ctypes.CDLL | None, str]:
     lib.cosim_watch_take_over.argtypes = [ptr(WatchView), _i64]
     lib.cosim_watch_seq.restype = _i64
     lib.cosim_watch_seq.argtypes = [ptr(WatchView)]
+    lib.cosim_watch_request_stop.restype = None
+    lib.cosim_watch_request_stop.argtypes = [ptr(WatchView)]
+    lib.cosim_now_s.restype = _d
+    lib.cosim_now_s.argtypes = []
     return lib, ""
 
 
@@ -318,5 +323,21 @@ class StepKernel:
         return int(self.lib.cosim_watch_seq(self._watch_p))
 
     def take_over(self, seq: int) -> bool:
-        """Take the run over from the doStep ``seq`` names, unless it has returned."""
-        return bool(self.lib.cosim_watch_take_over(self._watch_p, seq))
+        """Take the run over from the doStep ``seq`` names, unless it has returned. Then
+        the trace holds the steps before that one, as the Python loop's would (the stuck
+        step's row and guidance decision are not complete)."""
+        if not self.lib.cosim_watch_take_over(self._watch_p, seq):
+            return False
+        k = (seq - 1) // 2  # the stuck step
+        tr = self._trace
+        tr.n = max(0, k - tr.k0)
+        tr.guidance = [ev for ev in tr.guidance if ev.k < k]
+        return True
+
+    def request_stop(self) -> None:
+        """End the run of steps at the next step boundary (the thread saw a signal)."""
+        self.lib.cosim_watch_request_stop(self._watch_p)
+
+    def elapsed_s(self, since: float) -> float:
+        """Seconds since ``since`` on the clock the kernel stamps doSteps with."""
+        return float(self.lib.cosim_now_s()) - since

@@ -28,6 +28,7 @@ from cosim.kernel.binding import (
     GET_FAILED,
     SET_FAILED,
     STEP_FAILED,
+    STOPPED,
     TAKEN_OVER,
     TIMED_OUT,
     StepKernel,
@@ -66,17 +67,20 @@ def compiled_plan(master) -> tuple[StepKernel | None, str]:
     if iface is None:
         return None, "the FMU's calls are not its C functions"
     watch = slave.watch
-    kernel = StepKernel(
-        lib,
-        iface,
-        ctl.fc.tracker,
-        n_targets=plant.n_targets,
-        t0=master.scn.start_s,
-        h=master.scn.step_s,
-        output_bound=OUTPUT_BOUND,
-        watched=watch is not None,
-        timeout_s=None if watch is None else watch.timeout,
-    )
+    try:
+        kernel = StepKernel(
+            lib,
+            iface,
+            ctl.fc.tracker,
+            n_targets=plant.n_targets,
+            t0=master.scn.start_s,
+            h=master.scn.step_s,
+            output_bound=OUTPUT_BOUND,
+            watched=watch is not None,
+            timeout_s=None if watch is None else watch.timeout,
+        )
+    except ValueError as exc:  # a slave configured other than the kernel reads and writes
+        return None, f"the step kernel cannot drive this FMU ({exc})"
     return kernel, ""
 
 
@@ -188,7 +192,9 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
             # late_us stays 0 (no pacer); the kernel copies link.known into the rows
             first[0], first[1], first[2], first[3] = read_ns, c2 - c1, c3 - c2, observers_ns
             code = kernel.steps(k, k_end, tr.k0, psi_ref, gamma_ref, hold)
-            fresh = code == DONE
+            if code == TAKEN_OVER:  # the watchdog thread finalises the run: touch nothing
+                watch.taken_over()
+            fresh = code in (DONE, STOPPED)
             if hold is not None:
                 pilot.left -= kernel.stop.k - k  # the held steps flown
             stop = kernel.stop
@@ -197,7 +203,10 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
             if k_stop > k or code in (SET_FAILED, STEP_FAILED, TIMED_OUT):
                 phi_com, theta_com = stop.phi_com, stop.theta_com
             slave.stepped_to(k_stop, t0 + (k_stop - 1) * h, h)
-            if code != DONE:
+            if code not in (DONE, STOPPED):
+                # the step at k_stop did not complete: nor did its guidance decision
+                # (the Python loop records both when the step is done)
+                tr.guidance = [ev for ev in tr.guidance if ev.k < k_stop]
                 _stopped(code, kernel, slave, watch, n, t0, h)
             c4 = clock()
             observers_ns = 0
@@ -219,8 +228,10 @@ def _stopped(code: int, kernel: StepKernel, slave, watch, n: int, t0: float, h: 
     stop = kernel.stop
     k = stop.k
     t = t0 + k * h
-    if code in (BAD_OUTPUTS, GET_FAILED):
+    if code == BAD_OUTPUTS:
         return  # the event step at k reads the same outputs and raises the same error
+    if code == GET_FAILED:  # raised now: after Error or Fatal no second call
+        raise slave.call_failed("get outputs", stop.status)
     if code == SET_FAILED:
         raise slave.call_failed("set inputs", stop.status)
     if code == STEP_FAILED:
@@ -229,6 +240,4 @@ def _stopped(code: int, kernel: StepKernel, slave, watch, n: int, t0: float, h: 
     if code == TIMED_OUT:
         exc = watch.overrun(slave, t, stop.took_s)
         raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}")
-    if code == TAKEN_OVER:
-        watch.taken_over()
     raise RunError(f"the step kernel stopped with code {code} at step {k}")

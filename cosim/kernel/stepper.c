@@ -77,11 +77,12 @@ typedef struct {
     _Atomic int64_t seq;
     double since;
     double t;
+    _Atomic int64_t stop; /* set by the thread on SIGINT/SIGTERM: end the run of steps */
 } Watch;
 
 /* Where a run of steps stopped, and why (cosim.kernel.binding reads it). */
 enum { DONE = 0, BAD_OUTPUTS = 1, SET_FAILED = 2, STEP_FAILED = 3, TIMED_OUT = 4, TAKEN_OVER = 5,
-       GET_FAILED = 6 };
+       GET_FAILED = 6, STOPPED = 7 };
 
 typedef struct {
     int64_t k;      /* the step it stopped at (k_to when DONE) */
@@ -359,6 +360,11 @@ EXPORT int cosim_steps(const Config *c, TrackerState *s, Watch *w, int64_t k_fro
             stop->k = k + 1;
             return BAD_OUTPUTS;
         }
+        if (w != NULL && atomic_load(&w->stop) && k + 1 < k_to) {
+            stop->k = k + 1; /* a signal: back to Python at this step boundary */
+            stop->read_ns = read_ns;
+            return STOPPED;
+        }
     }
     stop->k = k_to;
     stop->read_ns = read_ns;
@@ -373,3 +379,13 @@ EXPORT int cosim_watch_take_over(Watch *w, int64_t seq) {
 }
 
 EXPORT int64_t cosim_watch_seq(Watch *w) { return atomic_load(&w->seq); }
+
+/* The thread saw SIGINT or SIGTERM: the run of steps ends at the next step boundary. */
+EXPORT void cosim_watch_request_stop(Watch *w) { atomic_store(&w->stop, 1); }
+
+/* The clock `since` is read on (CLOCK_MONOTONIC, s), for the thread's comparisons. */
+EXPORT double cosim_now_s(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}

@@ -486,6 +486,7 @@ class FMUSlave:
         if status > 1:
             raise self._fail(f"get FMU state returned {_STATUS.get(status, status)}", status)
         self._state = state
+        self._state_kt = (self._k, self._t)  # where its outputs are, for messages
 
     def restore_state(self) -> None:
         """Go back to the state `save_state` saved (fmi2SetFMUstate / fmi3SetFMUState);
@@ -495,6 +496,7 @@ class FMUSlave:
         status = self._c_state[1](self._comp, self._state)
         if status > 1:
             raise self._fail(f"set FMU state returned {_STATUS.get(status, status)}", status)
+        self._k, self._t = self._state_kt
 
     def terminate(self) -> None:
         """Terminate, free the instance and remove the extracted files."""

@@ -2,14 +2,21 @@
 
 The faulty FMU (tests/models/faulty_plant.py) answers Error or Discard from doStep, or
 turns an output NaN or 1e300 at t = 1 s; the run must stop at the same step with the
-same message and keep the same steps in its log with the kernel as without it
-(COSIM_KERNEL=0). A doStep longer than the timeout is the same fault too.
+same message and keep the same steps and messages in its log with the kernel as without
+it (COSIM_KERNEL=0), whether the fault falls on a guidance step (where the kernel's run
+of steps begins) or between two. A doStep longer than the timeout is the same fault
+too, and so are the watchdog's hard stop and a Ctrl-C in the middle of a run of steps.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import pathlib
+import signal
+import subprocess
+import sys
+import time
 
 import pytest
 from mcap.reader import make_reader
@@ -27,6 +34,15 @@ def step_loop(path: pathlib.Path) -> str:
     raise AssertionError("no provenance")
 
 
+def messages(path: pathlib.Path) -> list[tuple[str, int, bytes]]:
+    with open(path, "rb") as f:
+        return [
+            (ch.topic, m.log_time, m.data)
+            for _, ch, m in make_reader(f).iter_messages()
+            if ch.topic != "/timing"  # wall clock
+        ]
+
+
 def run_both(scn: pathlib.Path, tmp_path: pathlib.Path, monkeypatch) -> dict:
     out = {}
     for loop in ("python", "compiled"):
@@ -40,26 +56,30 @@ def run_both(scn: pathlib.Path, tmp_path: pathlib.Path, monkeypatch) -> dict:
         (log,) = logs.glob("*.mcap")
         runlog = read_log(log)
         message = str(err.value).replace(str(log), "LOG")
-        out[loop] = (message, runlog.steps, runlog.status, step_loop(log))
+        out[loop] = (message, runlog.steps, runlog.status, step_loop(log), messages(log))
     return out
 
 
 CASES = [("error", "y"), ("discard", "y"), ("nan", "y"), ("huge", "y")]
 CASES += [("nan", "target1_x"), ("huge", "target1_x")]  # a target's output
+# guidance runs every other step (10 Hz at 50 ms): 1.0 s is a guidance step, 1.05 s not
+AT = [1.0, 1.05]
 
 
+@pytest.mark.parametrize("at_s", AT, ids=["on a guidance step", "between two"])
 @pytest.mark.parametrize(("mode", "output"), CASES, ids=[f"{m}-{o}" for m, o in CASES])
 def test_a_fault_stops_both_loops_alike(
-    fault_scenario, mode, output, tmp_path, make_fault_variant, monkeypatch
+    fault_scenario, mode, output, at_s, tmp_path, make_fault_variant, monkeypatch
 ):
-    make_fault_variant(tmp_path / f"{mode}.fmu", mode, at_s=1.0, output=output)
+    make_fault_variant(tmp_path / f"{mode}.fmu", mode, at_s=at_s, output=output)
     scn = tmp_path / "faulty.yaml"
     scn.write_text(fault_scenario(f"{mode}.fmu"))
     out = run_both(scn, tmp_path, monkeypatch)
     assert out["compiled"][3] == "compiled"
     assert out["python"][3].startswith("python")
     assert out["compiled"][:3] == out["python"][:3]
-    assert "step 20" in out["compiled"][0]
+    assert f"step {round(at_s / 0.05)}" in out["compiled"][0]
+    assert out["compiled"][4] == out["python"][4]  # every message, byte for byte
 
 
 def test_a_long_dostep_is_the_same_fault_in_both_loops(
@@ -76,3 +96,73 @@ def test_a_long_dostep_is_the_same_fault_in_both_loops(
     assert msg_c.split(" took ")[0] == msg_p.split(" took ")[0]
     assert msg_c.split(" longer than ")[1] == msg_p.split(" longer than ")[1]
     assert out["compiled"][1:3] == out["python"][1:3]
+    assert out["compiled"][4] == out["python"][4]
+
+
+def start(tmp_path, argv, loop: str):
+    env = dict(os.environ, COSIM_FMU_UNPACK_DIR=str(tmp_path / "unpack"))
+    env.pop("COSIM_KERNEL", None)
+    if loop == "python":
+        env["COSIM_KERNEL"] = "0"
+    return subprocess.Popen(
+        [sys.executable, "-m", "cosim.cli", *map(str, argv)],
+        cwd=tmp_path,
+        env=env,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+
+def test_the_hard_stop_keeps_the_steps_of_the_run_of_steps_in_progress(
+    fault_scenario, tmp_path, make_fault_variant
+):
+    """Guidance at 1 Hz: the doStep of step 30 stalls inside a run of steps that began at
+    step 20. The watchdog's log must hold steps 0 to 29 in both loops."""
+    make_fault_variant(tmp_path / "sleep.fmu", "sleep", at_s=1.5, sleep_s=30)
+    text = fault_scenario("sleep.fmu", "0.5") + "guidance: {rate_hz: 1}\n"
+    (tmp_path / "stall.yaml").write_text(text)
+    got = {}
+    for loop in ("python", "compiled"):
+        proc = start(tmp_path, ["run", "stall.yaml", "--log-dir", f"logs-{loop}"], loop)
+        _, err = proc.communicate(timeout=60)
+        assert proc.returncode == 1, err
+        (log,) = (tmp_path / f"logs-{loop}").glob("*.mcap")
+        runlog = read_log(log)
+        assert runlog.metadata["provenance"]["step_loop"].startswith(loop)
+        got[loop] = (runlog.steps, runlog.status, messages(log))
+    assert got["compiled"][0] == 30
+    assert got["compiled"] == got["python"]
+
+
+def test_one_ctrl_c_ends_a_run_of_steps_at_the_next_step(
+    fault_scenario, tmp_path, make_fault_variant
+):
+    """Guidance off: the kernel would run 40 steps at once. One SIGINT during the slow
+    doStep of step 20 ends the run after that step, as the Python loop ends it."""
+    make_fault_variant(tmp_path / "slow.fmu", "sleep", at_s=1.0, sleep_s=2.0)
+    text = fault_scenario("slow.fmu") + "guidance: {mode: 'off'}\n"
+    (tmp_path / "slow.yaml").write_text(text)
+    got = {}
+    for loop in ("python", "compiled"):
+        logs = tmp_path / f"logs-{loop}"
+        proc = start(tmp_path, ["run", "slow.yaml", "--log-dir", logs.name], loop)
+        try:
+            deadline = time.monotonic() + 60
+            while not list(logs.glob("*.mcap")):  # the run has started
+                assert proc.poll() is None, proc.communicate()
+                assert time.monotonic() < deadline
+                time.sleep(0.02)
+            time.sleep(1.0)  # inside the 2 s doStep of step 20
+            proc.send_signal(signal.SIGINT)
+            _, err = proc.communicate(timeout=30)
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+                proc.communicate()
+        (log,) = logs.glob("*.mcap")
+        runlog = read_log(log)
+        assert runlog.metadata["provenance"]["step_loop"].startswith(loop)
+        got[loop] = (runlog.steps, runlog.status)
+    assert got["compiled"] == got["python"] == (21, "interrupted")
