@@ -166,3 +166,55 @@ def test_one_ctrl_c_ends_a_run_of_steps_at_the_next_step(
         assert runlog.metadata["provenance"]["step_loop"].startswith(loop)
         got[loop] = (runlog.steps, runlog.status)
     assert got["compiled"] == got["python"] == (21, "interrupted")
+
+
+def test_a_failed_get_outputs_inside_a_run_of_steps_is_raised(tmp_path, monkeypatch):
+    """fmi2GetReal answers Error once, on its 57th call (inside a run of steps, not on a
+    guidance step): both loops stop there with the same message; neither calls it again
+    (after Error the FMU's outputs are not to be trusted)."""
+    import ctypes
+
+    from cosim.scenario import parse_scenario
+    from cosim.slaves.fmu import FMUSlave
+
+    real_load = FMUSlave._load_and_instantiate
+    calls = []
+
+    def load_with_a_failing_get(self):
+        real_load(self)
+        real_get = self._c_get
+        proto = ctypes.CFUNCTYPE(
+            ctypes.c_int,
+            ctypes.c_void_p,
+            ctypes.POINTER(ctypes.c_uint32),
+            ctypes.c_size_t,
+            ctypes.POINTER(ctypes.c_double),
+        )
+
+        def get(comp, vr, n, out):
+            calls.append(1)
+            if len(calls) == 57:
+                return 3  # fmi2Error
+            return real_get(comp, vr, n, out)
+
+        self._c_get = proto(get)  # a C-callable function: the kernel calls it too
+        self._keep = self._c_get
+
+    monkeypatch.setattr(FMUSlave, "_load_and_instantiate", load_with_a_failing_get)
+    path = pathlib.Path(__file__).resolve().parents[2] / "scenarios" / "pairwise.yaml"
+    scn = parse_scenario(path.read_text(), path=path, overrides={"simulation.duration_s": 2.0})
+    out = {}
+    for loop in ("python", "compiled"):
+        if loop == "python":
+            monkeypatch.setenv("COSIM_KERNEL", "0")
+        else:
+            monkeypatch.delenv("COSIM_KERNEL", raising=False)
+        calls.clear()
+        with pytest.raises(RunError) as err:
+            run_scenario(scn, log_dir=tmp_path / loop, progress=False)
+        (log,) = (tmp_path / loop).glob("*.mcap")
+        runlog = read_log(log)
+        assert runlog.metadata["provenance"]["step_loop"].startswith(loop)
+        out[loop] = (str(err.value).replace(str(log), "LOG"), runlog.steps, len(calls))
+    assert "get outputs returned Error" in out["compiled"][0]
+    assert out["compiled"] == out["python"]
