@@ -259,10 +259,23 @@ class StepKernel:
     def bind(self, trace) -> None:
         """Fill the rows of this `cosim.observers.Trace` (its arrays are reused)."""
         dp = ctypes.POINTER(_d)
-        for name in ("t", "own", "targets", "cmd"):
+        rows, n_t = trace.rows, int(self.cfg.n_targets)
+        shapes = {  # what the kernel writes, row by row: it must fit
+            "t": ((rows,), np.float64),
+            "own": ((rows, 10), np.float64),
+            "targets": ((rows, n_t, 6), np.float64),
+            "cmd": ((rows, 2), np.float64),
+            "timing_ns": ((rows, 6), np.int64),
+            "known": ((rows, n_t), np.bool_),
+        }
+        for name, (shape, dtype) in shapes.items():
             arr = getattr(trace, name)
-            if not (arr.dtype == np.float64 and arr.flags.c_contiguous):
-                raise ValueError(f"trace.{name} must be C-contiguous float64")
+            if arr.shape != shape or arr.dtype != dtype or not arr.flags.c_contiguous:
+                raise ValueError(
+                    f"trace.{name} is {arr.dtype}{list(arr.shape)}; the kernel writes "
+                    f"C-contiguous {np.dtype(dtype)}{list(shape)} (the plant has {n_t} "
+                    "target(s))"
+                )
         self._rows = (
             trace.t.ctypes.data_as(dp),
             trace.own.ctypes.data_as(dp),
@@ -271,15 +284,17 @@ class StepKernel:
             trace.timing_ns.ctypes.data_as(ctypes.POINTER(_i64)),
             trace.known.ctypes.data_as(_p),
         )
-        if not (trace.known.dtype == np.bool_ and trace.known.flags.c_contiguous):
-            raise ValueError("trace.known must be C-contiguous bool")
         self._trace = trace  # its arrays must outlive the pointers
 
     def bind_known(self, known: np.ndarray) -> None:
         """The data link's known flags (N,) bool, copied into every row (kept in place:
         the link updates this array, never replaces it)."""
-        if not (known.dtype == np.bool_ and known.flags.c_contiguous):
-            raise ValueError("known must be a C-contiguous bool array")
+        n_t = int(self.cfg.n_targets)
+        if known.shape != (n_t,) or known.dtype != np.bool_ or not known.flags.c_contiguous:
+            raise ValueError(
+                f"the known flags are {known.dtype}{list(known.shape)}; the kernel reads "
+                f"C-contiguous bool[{n_t}]"
+            )
         self._known = known
         self._known_p = known.ctypes.data_as(_p)
 
@@ -306,6 +321,9 @@ class StepKernel:
         observers times from `first` (ns); ``hold``: command these ``(phi, theta)``
         instead of the tracker's. Returns a status code of this module; where it stopped,
         the last commands and the final read's time are in `stop`."""
+        rows = self._trace.rows
+        if not (k_row0 <= k_from < k_to <= k_row0 + rows):  # every row inside the trace
+            raise ValueError(f"steps {k_from}..{k_to} do not fit rows {k_row0}+{rows}")
         t, own, tg, cmd, timing, known_rows = self._rows
         vertical = psi_ref is None
         held = (0, 0.0, 0.0) if hold is None else (1, hold[0], hold[1])
