@@ -120,6 +120,8 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
     # tracker at guidance decisions, and its pilot may hold an escape's commands
     pilot = None if controller.verifier is None else controller.verifier.pilot
     watch = slave.watch
+    if (watch is None) != (kernel.watch is None):  # the thread would read a view not there
+        raise RunError("the step kernel was built for another watchdog than the slave's")
     if watch is not None:
         watch.attach(kernel, slave)
 

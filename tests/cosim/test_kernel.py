@@ -396,3 +396,14 @@ def test_the_instant_link_shortcut_is_the_general_update():
         assert fast.delivered_k == slow.delivered_k
         assert fast.out.tobytes() == slow.out.tobytes()
         assert fast.report_t.tobytes() == slow.report_t.tobytes()
+
+
+def test_a_plant_for_another_scenario_is_refused_not_overrun():
+    """A plant built for two targets flying a one-target scenario: the kernel would write
+    two targets into one-target rows; it refuses (the Python loop fails too)."""
+    from cosim.scenario import load_scenario
+    from cosim.slaves.factory import make_plant
+
+    plant = make_plant(load_scenario(SCENARIOS / "two_targets.yaml"))
+    with pytest.raises(ValueError, match="the kernel writes"):
+        run_scenario(SCENARIOS / "pairwise.yaml", plant=plant, log=False, progress=False)
