@@ -43,19 +43,52 @@ def messages(path: pathlib.Path) -> list[tuple[str, int, bytes]]:
         ]
 
 
-def run_both(scn: pathlib.Path, tmp_path: pathlib.Path, monkeypatch) -> dict:
+# Both loops of a case fly in one child process, which ends with os._exit: pythonfmu
+# 0.7.0's exported FMUs (the faulty plant is one) read memory already freed by the exit
+# handlers in their library finalizer (valgrind: finalizePythonInterpreter after
+# __run_exit_handlers), so every copy loaded into a process is a chance of a heap abort
+# when it exits. The test process itself loads none of these copies.
+CHILD = """
+import json, os, pathlib, sys
+from cosim.errors import RunError
+from cosim.run import run_scenario
+scn, tmp = sys.argv[1], pathlib.Path(sys.argv[2])
+out = {}
+for loop in ("python", "compiled"):
+    if loop == "python":
+        os.environ["COSIM_KERNEL"] = "0"
+    else:
+        os.environ.pop("COSIM_KERNEL", None)
+    try:
+        run_scenario(scn, log_dir=tmp / loop, progress=False)
+        out[loop] = None
+    except RunError as exc:
+        out[loop] = str(exc)
+sys.stdout.write(json.dumps(out))
+sys.stdout.flush()
+os._exit(0)
+"""
+
+
+def run_both(scn: pathlib.Path, tmp_path: pathlib.Path) -> dict:
+    env = dict(os.environ)
+    env.pop("COSIM_KERNEL", None)
+    proc = subprocess.run(
+        [sys.executable, "-c", CHILD, str(scn), str(tmp_path)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stderr
+    errors = json.loads(proc.stdout)
     out = {}
     for loop in ("python", "compiled"):
-        if loop == "python":
-            monkeypatch.setenv("COSIM_KERNEL", "0")
-        else:
-            monkeypatch.delenv("COSIM_KERNEL", raising=False)
-        logs = tmp_path / loop
-        with pytest.raises(RunError) as err:
-            run_scenario(scn, log_dir=logs, progress=False)
-        (log,) = logs.glob("*.mcap")
+        assert errors[loop] is not None, f"the {loop} loop raised no RunError"
+        (log,) = (tmp_path / loop).glob("*.mcap")
         runlog = read_log(log)
-        message = str(err.value).replace(str(log), "LOG")
+        message = errors[loop].replace(str(log), "LOG")
         out[loop] = (message, runlog.steps, runlog.status, step_loop(log), messages(log))
     return out
 
@@ -69,12 +102,12 @@ AT = [1.0, 1.05]
 @pytest.mark.parametrize("at_s", AT, ids=["on a guidance step", "between two"])
 @pytest.mark.parametrize(("mode", "output"), CASES, ids=[f"{m}-{o}" for m, o in CASES])
 def test_a_fault_stops_both_loops_alike(
-    fault_scenario, mode, output, at_s, tmp_path, make_fault_variant, monkeypatch
+    fault_scenario, mode, output, at_s, tmp_path, make_fault_variant
 ):
     make_fault_variant(tmp_path / f"{mode}.fmu", mode, at_s=at_s, output=output)
     scn = tmp_path / "faulty.yaml"
     scn.write_text(fault_scenario(f"{mode}.fmu"))
-    out = run_both(scn, tmp_path, monkeypatch)
+    out = run_both(scn, tmp_path)
     assert out["compiled"][3] == "compiled"
     assert out["python"][3].startswith("python")
     assert out["compiled"][:3] == out["python"][:3]
@@ -83,12 +116,12 @@ def test_a_fault_stops_both_loops_alike(
 
 
 def test_a_long_dostep_is_the_same_fault_in_both_loops(
-    fault_scenario, tmp_path, make_fault_variant, monkeypatch
+    fault_scenario, tmp_path, make_fault_variant
 ):
     make_fault_variant(tmp_path / "sleep.fmu", "sleep", at_s=1.0, sleep_s=0.5)
     scn = tmp_path / "stall.yaml"
     scn.write_text(fault_scenario("sleep.fmu", "0.2"))
-    out = run_both(scn, tmp_path, monkeypatch)
+    out = run_both(scn, tmp_path)
     assert out["compiled"][3] == "compiled"
     msg_c, msg_p = out["compiled"][0], out["python"][0]
     assert "longer than simulation.step_timeout_s = 0.2 s" in msg_c
@@ -156,7 +189,7 @@ def test_one_ctrl_c_ends_a_run_of_steps_at_the_next_step(
                 time.sleep(0.02)
             time.sleep(1.0)  # inside the 2 s doStep of step 20
             proc.send_signal(signal.SIGINT)
-            _, err = proc.communicate(timeout=30)
+            proc.communicate(timeout=30)
         finally:
             if proc.poll() is None:
                 proc.kill()
