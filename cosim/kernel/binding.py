@@ -189,7 +189,7 @@ def load_state(state: TrackerState, tracker) -> None:
 
 def store_state(state: TrackerState, tracker) -> None:
     """Copy the kernel's tracker state back into the Python tracker."""
-    d = len(tracker.law_constants()["k_bank_delay"])
+    d = len(tracker.gains.k_bank_delay)  # its stored commands
     tracker.restore(
         (
             state.psi_int, state.g_int, tuple(state.p[:d]), tuple(state.q[:d]),

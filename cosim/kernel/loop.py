@@ -26,6 +26,7 @@ from cosim.kernel.binding import (
     BAD_OUTPUTS,
     DONE,
     GET_FAILED,
+    MAX_DELAY,
     SET_FAILED,
     STEP_FAILED,
     STOPPED,
@@ -57,7 +58,7 @@ def compiled_plan(master) -> tuple[StepKernel | None, str]:
     obs = master.observers  # the master's one TraceRecorder, holding every batch observer
     if len(obs) > 1 or any(type(o) is not TraceRecorder for o in obs):
         return None, "a per-step observer (pacer, live view) watches the run"
-    if len(ctl.fc.tracker.law_constants()["k_bank_delay"]) > 16:
+    if len(ctl.fc.tracker.gains.k_bank_delay) > MAX_DELAY:
         return None, "the gains store more commands than the kernel holds"
     lib, why = load_kernel()
     if lib is None:

@@ -119,13 +119,10 @@ def messages(path: pathlib.Path) -> list[tuple[str, int, bytes]]:
 
 
 def provenance_loop(path: pathlib.Path) -> str:
-    import json
+    """Which loop made the steps: the log's provenance (``step_loop``)."""
+    from cosim.log.reader import read_log
 
-    with open(path, "rb") as f:
-        for att in make_reader(f).iter_attachments():
-            if att.name == "provenance.json":
-                return json.loads(att.data)["step_loop"]
-    raise AssertionError("no provenance")
+    return read_log(path).metadata["provenance"]["step_loop"]
 
 
 @pytest.mark.parametrize("name", NAMES)

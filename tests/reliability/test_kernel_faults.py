@@ -26,14 +26,6 @@ from cosim.log.reader import read_log
 from cosim.run import run_scenario
 
 
-def step_loop(path: pathlib.Path) -> str:
-    with open(path, "rb") as f:
-        for att in make_reader(f).iter_attachments():
-            if att.name == "provenance.json":
-                return json.loads(att.data)["step_loop"]
-    raise AssertionError("no provenance")
-
-
 def messages(path: pathlib.Path) -> list[tuple[str, int, bytes]]:
     with open(path, "rb") as f:
         return [
@@ -89,7 +81,8 @@ def run_both(scn: pathlib.Path, tmp_path: pathlib.Path) -> dict:
         (log,) = (tmp_path / loop).glob("*.mcap")
         runlog = read_log(log)
         message = errors[loop].replace(str(log), "LOG")
-        out[loop] = (message, runlog.steps, runlog.status, step_loop(log), messages(log))
+        step_loop = runlog.metadata["provenance"]["step_loop"]
+        out[loop] = (message, runlog.steps, runlog.status, step_loop, messages(log))
     return out
 
 
