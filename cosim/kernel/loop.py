@@ -198,10 +198,10 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
             if code == TAKEN_OVER:  # the watchdog thread finalises the run: touch nothing
                 watch.taken_over()
             fresh = code in (DONE, STOPPED)
-            if hold is not None:
-                pilot.left -= kernel.stop.k - k  # the held steps flown
             stop = kernel.stop
             k_stop = stop.k
+            if hold is not None:
+                pilot.left -= k_stop - k  # the held steps flown
             tr.n = k_stop - tr.k0
             if k_stop > k or code in (SET_FAILED, STEP_FAILED, TIMED_OUT):
                 phi_com, theta_com = stop.phi_com, stop.theta_com
