@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from guidance import (
@@ -49,10 +49,8 @@ def _scaled_tangency(r, u, s) -> float:
     return abs(float(q @ w) ** 2 - (float(q @ q) - 1.0)) / float(q @ q)
 
 
-def _curve(r, s, m=40000):
-    """Dense samples of the grazing directions (the forward cone's boundary curve)."""
-    cones = make_cones(r[None, :], s[None, :])
-    phi = np.arange(m) * (2.0 * math.pi / m)
+def _curve_at(cones, s, phi):
+    """Grazing directions (the forward cone's boundary curve) at the angles ``phi``."""
     w = -cones.cos_a[0] * cones.qh[0] + cones.sin_a[0] * (
         np.cos(phi)[:, None] * cones.e1[0] + np.sin(phi)[:, None] * cones.e2[0]
     )
@@ -60,11 +58,37 @@ def _curve(r, s, m=40000):
     return u / np.linalg.norm(u, axis=1)[:, None]
 
 
+def _curve(r, s, m=40000):
+    """Dense samples of the grazing directions (the forward cone's boundary curve)."""
+    cones = make_cones(r[None, :], s[None, :])
+    return _curve_at(cones, s, np.arange(m) * (2.0 * math.pi / m))
+
+
+def _curve_best(r, s, vh, m=40000) -> float:
+    """The best ``u . vh`` on the curve: the dense samples' best, refined over the two
+    sample spacings around it (on a strongly stretched ellipsoid the 40,000 samples alone
+    can miss the maximum by 1e-6)."""
+    cones = make_cones(r[None, :], s[None, :])
+    step = 2.0 * math.pi / m
+    dense = _curve_at(cones, s, np.arange(m) * step) @ vh
+    j = int(np.argmax(dense))
+    fine = _curve_at(cones, s, j * step + np.linspace(-step, step, 4001)) @ vh
+    return max(float(dense[j]), float(fine.max()))
+
+
 # -- the global solve ----------------------------------------------------------------------
 
 
 @settings(max_examples=200, deadline=None)
 @given(geometries())
+# found by hypothesis in CI: a 55:1 ellipsoid whose 40,000 samples miss the max by 1.1e-6
+@example(
+    g=(
+        np.array([0.0, -270.48914931, 540.97829862]),
+        np.array([0.0, 1.0, 0.0]),
+        1000.0 * np.exp(np.array((-2.0, -2.0, 2.0))),
+    )
+)
 def test_global_solve_is_a_unit_grazing_direction_and_the_best_on_the_curve(g):
     r, v, s = g
     u = grazing_direction(r, v, s)
@@ -72,8 +96,7 @@ def test_global_solve_is_a_unit_grazing_direction_and_the_best_on_the_curve(g):
     assert _scaled_tangency(r, u, s) < 1e-9
     assert float((u / s**2) @ r) < 0.0  # the target is ahead: forward nappe (B < 0)
     vh = v / np.linalg.norm(v)
-    dense = _curve(r, s) @ vh
-    best = float(dense.max())
+    best = _curve_best(r, s, vh)
     # never below the best sample (no local maximum, minimum or saddle), and the sampling
     # cannot be much better than the true maximum either
     assert float(u @ vh) >= best - 1e-12
