@@ -36,6 +36,7 @@ from cosim.errors import RunError
 from cosim.scenario import Scenario
 from guidance.envelope import constrain_flight_path
 from guidance.tracker import Tracker
+from plant import model as plant_model
 
 __all__ = [
     "BAIL_RHO",
@@ -43,7 +44,6 @@ __all__ = [
     "TAIL_S",
     "Flight",
     "FlightSetup",
-    "G",
     "ModelEngine",
     "PlantEngine",
     "clearances",
@@ -51,12 +51,9 @@ __all__ = [
     "plan",
 ]
 
-G = 9.80665  # m/s^2, the built-in plant's gravity
 MIN_FLY_S = 3.0  # s: fly at least this long (the turn a new plan starts)
 TAIL_S = 2.0  # s: and this long after the last conflicting target is past its CPA
 BAIL_RHO = 0.95  # a bailing flight stops this deep inside a true region (normalised radius)
-_PHI_CLAMP = math.radians(85.0)  # the built-in plant's bank command clamp
-_TAU = 2.0 * math.pi
 
 
 def plan(mode: str, seed: int, pitch_limit: float, args: tuple, common: dict) -> guidance.Decision:
@@ -109,20 +106,20 @@ class PlantEngine:
 
 
 class ModelEngine:
-    """The built-in plant's equations in plain floats (docs/method.md section 2): constant
-    speed ``V``, coordinated turn, first-order bank and pitch lags, the bank command
-    clamped at 85 deg, RK4 in ``ceil(h / max_substep)`` equal sub-steps, as the C model.
-    Seeded with the own state ``x, y, z, psi, phi, theta`` as the plant reports it."""
+    """The built-in plant's equations (:mod:`plant.model`, docs/method.md section 2),
+    seeded with the own state ``x, y, z, psi, phi, theta`` as the plant reports it."""
 
     kind = "model"
 
     def __init__(self, scn: Scenario) -> None:
         self.h = scn.step_s
         self.t0 = scn.start_s
-        self.V = scn.speed
-        self.tau_phi = scn.tau_phi_s
-        self.tau_theta = scn.tau_theta_s
-        self.n = max(1, math.ceil(self.h / scn.max_substep_s - 1e-9))
+        self.p = plant_model.OwnParameters(
+            V=scn.speed,
+            tau_phi=scn.tau_phi_s,
+            tau_theta=scn.tau_theta_s,
+            max_substep=scn.max_substep_s,
+        )
 
     def begin(self, x: list[float]) -> None:
         self.seed = (x[0], x[1], x[2], x[6], x[8], x[7])
@@ -131,49 +128,8 @@ class ModelEngine:
         self.s = self.seed
 
     def step(self, j: int, phi_com: float, theta_com: float) -> list[float]:
-        V, tp, tt = self.V, self.tau_phi, self.tau_theta
-        pc = max(-_PHI_CLAMP, min(_PHI_CLAMP, phi_com))
-        cos, sin, tan = math.cos, math.sin, math.tan
-        x, y, z, psi, phi, th = self.s
-        dt = self.h / self.n
-        h2 = 0.5 * dt
-        for _ in range(self.n):
-            vh = V * cos(th)
-            a = (vh * cos(psi), vh * sin(psi), V * sin(th), G * tan(phi) / vh)
-            a4, a5 = (pc - phi) / tp, (theta_com - th) / tt
-            ps, ph, t_ = psi + h2 * a[3], phi + h2 * a4, th + h2 * a5
-            vh = V * cos(t_)
-            b = (vh * cos(ps), vh * sin(ps), V * sin(t_), G * tan(ph) / vh)
-            b4, b5 = (pc - ph) / tp, (theta_com - t_) / tt
-            ps, ph, t_ = psi + h2 * b[3], phi + h2 * b4, th + h2 * b5
-            vh = V * cos(t_)
-            c = (vh * cos(ps), vh * sin(ps), V * sin(t_), G * tan(ph) / vh)
-            c4, c5 = (pc - ph) / tp, (theta_com - t_) / tt
-            ps, ph, t_ = psi + dt * c[3], phi + dt * c4, th + dt * c5
-            vh = V * cos(t_)
-            d = (vh * cos(ps), vh * sin(ps), V * sin(t_), G * tan(ph) / vh)
-            d4, d5 = (pc - ph) / tp, (theta_com - t_) / tt
-            w = dt / 6.0
-            x += w * (a[0] + 2.0 * b[0] + 2.0 * c[0] + d[0])
-            y += w * (a[1] + 2.0 * b[1] + 2.0 * c[1] + d[1])
-            z += w * (a[2] + 2.0 * b[2] + 2.0 * c[2] + d[2])
-            psi += w * (a[3] + 2.0 * b[3] + 2.0 * c[3] + d[3])
-            phi += w * (a4 + 2.0 * b4 + 2.0 * c4 + d4)
-            th += w * (a5 + 2.0 * b5 + 2.0 * c5 + d5)
-        self.s = (x, y, z, psi, phi, th)
-        vh = V * cos(th)
-        return [
-            x,
-            y,
-            z,
-            vh * cos(psi),
-            vh * sin(psi),
-            V * sin(th),
-            math.remainder(psi, _TAU),
-            th,
-            phi,
-            vh,
-        ]
+        self.s = plant_model.own_step(self.s, phi_com, theta_com, self.h, self.p)
+        return plant_model.own_outputs(self.s, self.p.V)
 
     def finish(self) -> None:
         pass

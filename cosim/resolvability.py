@@ -39,12 +39,12 @@ import numpy as np
 
 import guidance
 from cosim.scenario import Scenario
+from plant import model as plant_model
 
 __all__ = [
     "ASSESS_COLUMNS",
     "ESCAPE_GUARD",
     "Assessment",
-    "G",
     "ReactionStates",
     "TargetAssessment",
     "assess",
@@ -55,9 +55,6 @@ __all__ = [
     "straight_entry",
     "straight_state",
 ]
-
-G = 9.80665  # m/s^2, the plant's gravity
-
 
 # The best escape must clear the margined region with this much to spare (relative):
 # guidance flies the least deviation that grazes the margined region, not the hardest
@@ -167,35 +164,24 @@ def escape_paths(
 
     From ``state`` (the own state ``x, y, z, vx, vy, vz, psi, theta, phi, V_H`` at
     ``t_react``; default: the straight start path) the bank and pitch commands are held
-    and followed through the first-order lags (closed form), the heading integrated from
-    ``psi' = g tan(phi) / (V cos(theta))`` and the position from the velocity
-    (trapezoidal, ``dt``), at constant speed V, to the end of the run.
+    and flown by the plant's equations (:func:`plant.model.held_paths`: the lags in closed
+    form, heading and position trapezoidal on a grid ``dt``), to the end of the run.
     """
-    V = scn.speed
     if state is None:
         state = straight_state(scn, t_react)
-    p0 = np.asarray(state[:3], float)
-    psi0, theta0, phi0 = float(state[6]), float(state[7]), float(state[8])
     t_end = scn.start_s + scn.duration_s
     t = np.arange(t_react, max(t_end, t_react) + 0.5 * dt, dt)
-    cmds = escape_manoeuvres(scn)
-    since = (t - t_react)[None, :]  # (1, K) time since the commands
-    phi_c = cmds[:, 0:1]
-    th_c = cmds[:, 1:2]
-    phi = phi_c + (phi0 - phi_c) * np.exp(-since / scn.tau_phi_s)
-    theta = th_c + (theta0 - th_c) * np.exp(-since / scn.tau_theta_s)
-    clamp = math.radians(85.0)
-    psi_dot = G * np.tan(np.clip(phi, -clamp, clamp)) / (V * np.cos(theta))
-    psi = psi0 + np.concatenate(
-        [np.zeros((len(cmds), 1)), np.cumsum(0.5 * (psi_dot[:, 1:] + psi_dot[:, :-1]) * dt, 1)],
-        axis=1,
+    seed = (*(float(c) for c in state[:3]), float(state[6]), float(state[8]), float(state[7]))
+    pos = plant_model.held_paths(
+        _own_parameters(scn), seed, escape_manoeuvres(scn), t - t_react, dt
     )
-    vel = V * np.stack(
-        [np.cos(theta) * np.cos(psi), np.cos(theta) * np.sin(psi), np.sin(theta)], axis=-1
-    )
-    steps = 0.5 * (vel[:, 1:] + vel[:, :-1]) * dt
-    pos = p0 + np.concatenate([np.zeros((len(cmds), 1, 3)), np.cumsum(steps, axis=1)], axis=1)
     return pos, t
+
+
+def _own_parameters(scn) -> plant_model.OwnParameters:
+    return plant_model.OwnParameters(
+        V=scn.speed, tau_phi=scn.tau_phi_s, tau_theta=scn.tau_theta_s, max_substep=scn.max_substep_s
+    )
 
 
 class ReactionStates:

@@ -12,6 +12,9 @@ from dataclasses import asdict, dataclass, field, fields
 
 import numpy as np
 
+# standard gravity, m/s^2, from the plant's one table (the FMU's default ``g``)
+from plant.constants import G
+
 __all__ = [
     "DesignSpec",
     "G",
@@ -21,8 +24,6 @@ __all__ = [
     "check_delay_steps",
     "check_positive",
 ]
-
-G = 9.80665  # m/s^2, standard gravity; the plant FMU's default ``g``
 
 
 class GainsFormatError(ValueError):

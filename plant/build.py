@@ -7,6 +7,10 @@ the compiler's identity and the flags. A cache hit costs one ``cc --version`` ca
 Every file is written to a temporary name and moved into place with ``os.replace``, so
 two processes building at once both succeed and never see a half-written FMU.
 
+The constants header ``plant_constants.h`` and the model description are generated at
+build time from the one table (``plant.constants``, ``plant.xmlgen``) and hashed as they
+are generated, so an edit of the table rebuilds the FMU.
+
 The instantiation token (FMI 2 GUID) is derived from the same hash: a rebuilt binary
 never pairs with a stale model description.
 """
@@ -26,6 +30,7 @@ import zipfile
 
 __all__ = [
     "CFLAGS",
+    "CONSTANTS_HEADER",
     "LDLIBS",
     "MODEL_DIR",
     "MODEL_IDENTIFIER",
@@ -67,12 +72,13 @@ LDLIBS = ("-lm",)
 _COMMON_SOURCES = ("src/cosimulation.c", "src/solver.c", "uav/model.c")
 _GLUE = {2: "src/fmi2Functions.c", 3: "src/fmi3Functions.c"}
 _XML = {2: "uav/FMI2.xml", 3: "uav/FMI3.xml"}
+CONSTANTS_HEADER = "plant_constants.h"
 _HEADERS = {
     2: ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"),
     3: ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h"),
 }
 # Bump when the build recipe changes in a way the hashed inputs do not show.
-_RECIPE_VERSION = b"uav-cosim plant build 1"
+_RECIPE_VERSION = b"uav-cosim plant build 2"
 
 
 class PlantBuildError(RuntimeError):
@@ -147,12 +153,22 @@ def _source_files() -> list[pathlib.Path]:
     return sorted(files, key=lambda p: p.relative_to(PLANT_DIR).as_posix())
 
 
+def _generated(fmi_version: int) -> dict[str, bytes]:
+    """The files generated from the tables: the C constants header and the description."""
+    from plant import constants, xmlgen
+
+    return {
+        CONSTANTS_HEADER: constants.c_header().encode(),
+        "modelDescription.xml": xmlgen.GENERATED[pathlib.Path(_XML[fmi_version]).name]().encode(),
+    }
+
+
 def source_hash(fmi_version: int, compiler: list[str] | None = None) -> str:
     """Return the SHA-256 (hex) that keys the cache for this FMI version.
 
     It covers every ``.c``, ``.h`` and ``.xml`` file under ``plant/uav`` and ``plant/src``,
-    the FMI headers from fmpy, the compiler command and its ``--version`` output, the
-    flags and the target platform.
+    the generated constants header and model description, the FMI headers from fmpy, the
+    compiler command and its ``--version`` output, the flags and the target platform.
     """
     _check_version(fmi_version)
     compiler = compiler or find_compiler()
@@ -169,6 +185,8 @@ def source_hash(fmi_version: int, compiler: list[str] | None = None) -> str:
     add("flags", " ".join(CFLAGS + LDLIBS).encode())
     for path in _source_files():
         add(path.relative_to(PLANT_DIR).as_posix(), path.read_bytes())
+    for name, data in _generated(fmi_version).items():
+        add("generated/" + name, data)
     headers = _fmi_header_dir()
     for name in _HEADERS[fmi_version]:
         add("fmpy/c-code/" + name, (headers / name).read_bytes())
@@ -182,9 +200,13 @@ def instantiation_token(digest: str) -> str:
 
 def _compile(fmi_version: int, compiler: list[str], token: str, out: pathlib.Path) -> None:
     sources = [str(PLANT_DIR / s) for s in (_GLUE[fmi_version], *_COMMON_SOURCES)]
+    generated = out.parent / "generated"
+    generated.mkdir(exist_ok=True)
+    (generated / CONSTANTS_HEADER).write_bytes(_generated(fmi_version)[CONSTANTS_HEADER])
     cmd = [
         *compiler,
         *CFLAGS,
+        f"-I{generated}",
         f"-I{MODEL_DIR}",
         f"-I{SRC_DIR}",
         f"-I{_fmi_header_dir()}",
@@ -207,7 +229,7 @@ def _compile(fmi_version: int, compiler: list[str], token: str, out: pathlib.Pat
 
 
 def _zip_fmu(fmi_version: int, library: pathlib.Path, token: str, out: pathlib.Path) -> None:
-    xml = (PLANT_DIR / _XML[fmi_version]).read_text(encoding="utf-8")
+    xml = _generated(fmi_version)["modelDescription.xml"].decode("utf-8")
     if TOKEN_PLACEHOLDER not in xml:
         raise PlantBuildError(f"{_XML[fmi_version]} lacks the {TOKEN_PLACEHOLDER} placeholder")
     xml = xml.replace(TOKEN_PLACEHOLDER, token)

@@ -1,10 +1,13 @@
 """Generate ``plant/uav/FMI2.xml`` and ``plant/uav/FMI3.xml`` from one variable table.
 
-The 16 target slots make the descriptions long and FMI 2 refers to outputs by their
-position in the variable list, so both files are written from the table below rather
-than by hand. Run ``python -m plant.xmlgen`` after changing the table, and commit the
-result; ``python -m plant.xmlgen --check`` exits 1 if the files are stale (a test runs
-the same check). Value references here must agree with ``plant/uav/config.h``; a test
+Start values, the slot count and the value-reference layout come from the one table,
+``plant.constants``. The 16 target slots make the descriptions long and FMI 2 refers to
+outputs by their position in the variable list, so both files are written from the table
+below rather than by hand. Run ``python -m plant.xmlgen`` after changing the table, and commit the
+result (``plant.build`` generates the description it zips the same way, so the committed
+files are for readers); ``python -m plant.xmlgen --check`` exits 1 if the files are stale
+(a test runs the same check). Value references here must agree with
+``plant/uav/config.h``; a test
 reads the XML back with fmpy and compares it with that header.
 
 The instantiation token (FMI 2 GUID) is the placeholder ``@INSTANTIATION_TOKEN@``;
@@ -25,13 +28,20 @@ import sys
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
+from plant.constants import (
+    DEFAULTS,
+    NUM_TARGETS,
+    TARGET_AXIS_DEFAULT,
+    VR_TARGET_BASE,
+    VR_TARGET_STRIDE,
+)
+
 __all__ = [
     "DESCRIPTION",
     "GENERATED",
     "MODEL_DIR",
     "MODEL_IDENTIFIER",
     "NUM_TARGETS",
-    "PHI_CLAMP_DEFAULT",
     "TARGET_FIELDS",
     "TOKEN_PLACEHOLDER",
     "UNITS",
@@ -49,9 +59,6 @@ __all__ = [
 MODEL_DIR = pathlib.Path(__file__).resolve().parent / "uav"
 TOKEN_PLACEHOLDER = "@INSTANTIATION_TOKEN@"
 MODEL_IDENTIFIER = "UAVPlant"
-NUM_TARGETS = 16
-VR_TARGET_BASE = 100
-VR_TARGET_STRIDE = 100
 
 DESCRIPTION = (
     "Own UAV (constant-speed point mass, coordinated turn, first-order bank and pitch lags) "
@@ -76,31 +83,32 @@ class Variable:
         return "fixed" if self.causality == "parameter" else "continuous"
 
 
-# Own-UAV defaults: the paper's start, (10, 20, 7) km with velocity (-70, -130, -115) m/s.
-_V0 = math.sqrt(70.0**2 + 130.0**2 + 115.0**2)
-_PSI0 = math.atan2(-130.0, -70.0)
-_THETA0 = math.asin(-115.0 / _V0)
-PHI_CLAMP_DEFAULT = 1.4835298641951802  # 85 deg
-
-
 def _own_variables() -> list[Variable]:
     v = Variable
+    d = DEFAULTS
     return [
         v("time", 0, "independent", "Simulation time", "s"),
         v("phi_com", 1, "input", "Commanded bank angle (clamped to +-phi_clamp)", "rad", 0.0),
         v("theta_com", 2, "input", "Commanded flight-path angle, positive up", "rad", 0.0),
-        v("V", 10, "parameter", "Own speed (constant)", "m/s", _V0),
-        v("tau_phi", 11, "parameter", "Bank lag time constant", "s", 0.5),
-        v("tau_theta", 12, "parameter", "Flight-path angle lag time constant", "s", 0.5),
-        v("g", 13, "parameter", "Gravitational acceleration", "m/s2", 9.80665),
-        v("x0", 14, "parameter", "Initial position east", "m", 10000.0),
-        v("y0", 15, "parameter", "Initial position north", "m", 20000.0),
-        v("z0", 16, "parameter", "Initial altitude (z up)", "m", 7000.0),
-        v("psi0", 17, "parameter", "Initial heading from +x, counter-clockwise", "rad", _PSI0),
-        v("theta0", 18, "parameter", "Initial flight-path angle, positive up", "rad", _THETA0),
-        v("phi0", 19, "parameter", "Initial bank angle", "rad", 0.0),
-        v("max_substep", 20, "parameter", "Largest RK4 sub-step inside doStep", "s", 0.01),
-        v("phi_clamp", 21, "parameter", "Bank limit, in (0, pi/2)", "rad", PHI_CLAMP_DEFAULT),
+        v("V", 10, "parameter", "Own speed (constant)", "m/s", d["V"]),
+        v("tau_phi", 11, "parameter", "Bank lag time constant", "s", d["tau_phi"]),
+        v("tau_theta", 12, "parameter", "Flight-path angle lag time constant", "s", d["tau_theta"]),
+        v("g", 13, "parameter", "Gravitational acceleration", "m/s2", d["g"]),
+        v("x0", 14, "parameter", "Initial position east", "m", d["x0"]),
+        v("y0", 15, "parameter", "Initial position north", "m", d["y0"]),
+        v("z0", 16, "parameter", "Initial altitude (z up)", "m", d["z0"]),
+        v("psi0", 17, "parameter", "Initial heading from +x, counter-clockwise", "rad", d["psi0"]),
+        v("theta0", 18, "parameter", "Initial flight-path angle, positive up", "rad", d["theta0"]),
+        v("phi0", 19, "parameter", "Initial bank angle", "rad", d["phi0"]),
+        v(
+            "max_substep",
+            20,
+            "parameter",
+            "Largest RK4 sub-step inside doStep",
+            "s",
+            d["max_substep"],
+        ),
+        v("phi_clamp", 21, "parameter", "Bank limit, in (0, pi/2)", "rad", d["phi_clamp"]),
         v(
             "ownship_active",
             22,
@@ -125,18 +133,18 @@ def _own_variables() -> list[Variable]:
 # Target fields in value-reference order: (suffix, causality, unit, start, description).
 TARGET_FIELDS: tuple[tuple[str, str, str | None, float | bool | None, str], ...] = (
     ("active", "parameter", None, False, "Slot in use"),
-    ("x0", "parameter", "m", 0.0, "Position east at t = 0"),
-    ("y0", "parameter", "m", 0.0, "Position north at t = 0"),
-    ("z0", "parameter", "m", 0.0, "Altitude at t = 0"),
+    ("x0", "parameter", "m", 0.0, "Position east at the start time"),
+    ("y0", "parameter", "m", 0.0, "Position north at the start time"),
+    ("z0", "parameter", "m", 0.0, "Altitude at the start time"),
     ("vx0", "parameter", "m/s", 0.0, "Velocity east (constant)"),
     ("vy0", "parameter", "m/s", 0.0, "Velocity north (constant)"),
     ("vz0", "parameter", "m/s", 0.0, "Vertical velocity (constant)"),
-    ("a", "parameter", "m", 1000.0, "Ellipsoid semi-axis along x"),
-    ("b", "parameter", "m", 1000.0, "Ellipsoid semi-axis along y"),
-    ("c", "parameter", "m", 1000.0, "Ellipsoid semi-axis along z"),
-    ("x", "output", "m", None, "Position east, x0 + vx0 t"),
-    ("y", "output", "m", None, "Position north, y0 + vy0 t"),
-    ("z", "output", "m", None, "Altitude, z0 + vz0 t"),
+    ("a", "parameter", "m", TARGET_AXIS_DEFAULT, "Ellipsoid semi-axis along x"),
+    ("b", "parameter", "m", TARGET_AXIS_DEFAULT, "Ellipsoid semi-axis along y"),
+    ("c", "parameter", "m", TARGET_AXIS_DEFAULT, "Ellipsoid semi-axis along z"),
+    ("x", "output", "m", None, "Position east, x0 + vx0 (t - t_start)"),
+    ("y", "output", "m", None, "Position north, y0 + vy0 (t - t_start)"),
+    ("z", "output", "m", None, "Altitude, z0 + vz0 (t - t_start)"),
     ("vx", "output", "m/s", None, "Velocity east"),
     ("vy", "output", "m/s", None, "Velocity north"),
     ("vz", "output", "m/s", None, "Vertical velocity"),

@@ -41,8 +41,26 @@ def test_guidance_imports_only_numerics():
         "collections.abc",
     }
     for path in (ROOT / "guidance").rglob("*.py"):
-        bad = _imports(path) - allowed
+        bad = _imports(path) - allowed - {"plant"}
         assert not bad, f"{path.relative_to(ROOT)} imports {sorted(bad)}"
+
+
+def test_guidance_takes_from_plant_only_its_constants():
+    """The plant's table of constants (plain numbers, no I/O) is the one place g is
+    written; guidance may read it and nothing else of plant/."""
+    for path in (ROOT / "guidance").rglob("*.py"):
+        tree = ast.parse(path.read_text(), filename=str(path))
+        for node in ast.walk(tree):
+            modules = []
+            if isinstance(node, ast.Import):
+                modules = [alias.name for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                modules = [node.module]
+            for module in modules:
+                if module.split(".")[0] == "plant":
+                    assert module == "plant.constants", f"{path.relative_to(ROOT)}: {module}"
+    constants = ROOT / "plant" / "constants.py"
+    assert _imports(constants) <= {"__future__", "math", "sys"}
 
 
 def test_nothing_imports_cosim_but_itself():

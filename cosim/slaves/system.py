@@ -183,7 +183,9 @@ class SystemPlant:
             problems += _compare(
                 "own UAV", m.label, own[:3], scn.position, own[3:6], scn.velocity, m.start_keys
             )
-        if scn.start_s == 0.0:  # the built-in plant places targets at p0 + v t
+        # a target FMU may read its start position as the one at t = 0 (the built-in
+        # plant takes it at the start time): compared only when the two agree
+        if scn.start_s == 0.0:
             for m in self.members:
                 if not m.check_start:
                     continue

@@ -10,8 +10,8 @@
 
 #define MESSAGE_SIZE 1024
 
-/* Largest number of RK4 sub-steps one doStep may take. */
-#define MAX_SUBSTEPS 1e9
+/* FMU_MAX_SUBSTEPS (most RK4 sub-steps one doStep may take) and SUBSTEP_SLACK come
+ * from plant_constants.h, generated from plant/constants.py. */
 
 #define MASK(mode) (1u << (unsigned)(mode))
 #define ANY_MODE 0xffu
@@ -179,14 +179,14 @@ Status instance_do_step(ModelInstance *comp, double currentCommunicationPoint,
     if (!model_is_frozen(&comp->M)) {
         const double ratio = h / model_max_substep(&comp->M);
         unsigned long n;
-        if (ratio > MAX_SUBSTEPS) {
+        if (ratio > FMU_MAX_SUBSTEPS) {
             logError(comp,
                      "%s: communicationStepSize = %g s would need more than %g sub-steps "
                      "of max_substep = %g s.",
-                     caller, h, MAX_SUBSTEPS, model_max_substep(&comp->M));
+                     caller, h, FMU_MAX_SUBSTEPS, model_max_substep(&comp->M));
             return Error;
         }
-        n = (unsigned long)ceil(ratio - 1e-9);
+        n = (unsigned long)ceil(ratio - SUBSTEP_SLACK);
         if (n < 1) {
             n = 1;
         }

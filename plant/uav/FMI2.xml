@@ -132,15 +132,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="target1_x0" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Target 1: Position east at t = 0">
+    <ScalarVariable name="target1_x0" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Target 1: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="target1_y0" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Target 1: Position north at t = 0">
+    <ScalarVariable name="target1_y0" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Target 1: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="target1_z0" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Target 1: Altitude at t = 0">
+    <ScalarVariable name="target1_z0" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Target 1: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 30 -->
@@ -168,15 +168,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="target1_x" valueReference="110" causality="output" variability="continuous" description="Target 1: Position east, x0 + vx0 t">
+    <ScalarVariable name="target1_x" valueReference="110" causality="output" variability="continuous" description="Target 1: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="target1_y" valueReference="111" causality="output" variability="continuous" description="Target 1: Position north, y0 + vy0 t">
+    <ScalarVariable name="target1_y" valueReference="111" causality="output" variability="continuous" description="Target 1: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="target1_z" valueReference="112" causality="output" variability="continuous" description="Target 1: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target1_z" valueReference="112" causality="output" variability="continuous" description="Target 1: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 39 -->
@@ -196,15 +196,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="target2_x0" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Target 2: Position east at t = 0">
+    <ScalarVariable name="target2_x0" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Target 2: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="target2_y0" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="Target 2: Position north at t = 0">
+    <ScalarVariable name="target2_y0" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="Target 2: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="target2_z0" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="Target 2: Altitude at t = 0">
+    <ScalarVariable name="target2_z0" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="Target 2: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 46 -->
@@ -232,15 +232,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="target2_x" valueReference="210" causality="output" variability="continuous" description="Target 2: Position east, x0 + vx0 t">
+    <ScalarVariable name="target2_x" valueReference="210" causality="output" variability="continuous" description="Target 2: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="target2_y" valueReference="211" causality="output" variability="continuous" description="Target 2: Position north, y0 + vy0 t">
+    <ScalarVariable name="target2_y" valueReference="211" causality="output" variability="continuous" description="Target 2: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="target2_z" valueReference="212" causality="output" variability="continuous" description="Target 2: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target2_z" valueReference="212" causality="output" variability="continuous" description="Target 2: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 55 -->
@@ -260,15 +260,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="target3_x0" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="Target 3: Position east at t = 0">
+    <ScalarVariable name="target3_x0" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="Target 3: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="target3_y0" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="Target 3: Position north at t = 0">
+    <ScalarVariable name="target3_y0" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="Target 3: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="target3_z0" valueReference="303" causality="parameter" variability="fixed" initial="exact" description="Target 3: Altitude at t = 0">
+    <ScalarVariable name="target3_z0" valueReference="303" causality="parameter" variability="fixed" initial="exact" description="Target 3: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 62 -->
@@ -296,15 +296,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="target3_x" valueReference="310" causality="output" variability="continuous" description="Target 3: Position east, x0 + vx0 t">
+    <ScalarVariable name="target3_x" valueReference="310" causality="output" variability="continuous" description="Target 3: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="target3_y" valueReference="311" causality="output" variability="continuous" description="Target 3: Position north, y0 + vy0 t">
+    <ScalarVariable name="target3_y" valueReference="311" causality="output" variability="continuous" description="Target 3: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="target3_z" valueReference="312" causality="output" variability="continuous" description="Target 3: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target3_z" valueReference="312" causality="output" variability="continuous" description="Target 3: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 71 -->
@@ -324,15 +324,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="target4_x0" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="Target 4: Position east at t = 0">
+    <ScalarVariable name="target4_x0" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="Target 4: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="target4_y0" valueReference="402" causality="parameter" variability="fixed" initial="exact" description="Target 4: Position north at t = 0">
+    <ScalarVariable name="target4_y0" valueReference="402" causality="parameter" variability="fixed" initial="exact" description="Target 4: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="target4_z0" valueReference="403" causality="parameter" variability="fixed" initial="exact" description="Target 4: Altitude at t = 0">
+    <ScalarVariable name="target4_z0" valueReference="403" causality="parameter" variability="fixed" initial="exact" description="Target 4: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 78 -->
@@ -360,15 +360,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="target4_x" valueReference="410" causality="output" variability="continuous" description="Target 4: Position east, x0 + vx0 t">
+    <ScalarVariable name="target4_x" valueReference="410" causality="output" variability="continuous" description="Target 4: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="target4_y" valueReference="411" causality="output" variability="continuous" description="Target 4: Position north, y0 + vy0 t">
+    <ScalarVariable name="target4_y" valueReference="411" causality="output" variability="continuous" description="Target 4: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="target4_z" valueReference="412" causality="output" variability="continuous" description="Target 4: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target4_z" valueReference="412" causality="output" variability="continuous" description="Target 4: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 87 -->
@@ -388,15 +388,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="target5_x0" valueReference="501" causality="parameter" variability="fixed" initial="exact" description="Target 5: Position east at t = 0">
+    <ScalarVariable name="target5_x0" valueReference="501" causality="parameter" variability="fixed" initial="exact" description="Target 5: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="target5_y0" valueReference="502" causality="parameter" variability="fixed" initial="exact" description="Target 5: Position north at t = 0">
+    <ScalarVariable name="target5_y0" valueReference="502" causality="parameter" variability="fixed" initial="exact" description="Target 5: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="target5_z0" valueReference="503" causality="parameter" variability="fixed" initial="exact" description="Target 5: Altitude at t = 0">
+    <ScalarVariable name="target5_z0" valueReference="503" causality="parameter" variability="fixed" initial="exact" description="Target 5: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 94 -->
@@ -424,15 +424,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="target5_x" valueReference="510" causality="output" variability="continuous" description="Target 5: Position east, x0 + vx0 t">
+    <ScalarVariable name="target5_x" valueReference="510" causality="output" variability="continuous" description="Target 5: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="target5_y" valueReference="511" causality="output" variability="continuous" description="Target 5: Position north, y0 + vy0 t">
+    <ScalarVariable name="target5_y" valueReference="511" causality="output" variability="continuous" description="Target 5: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="target5_z" valueReference="512" causality="output" variability="continuous" description="Target 5: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target5_z" valueReference="512" causality="output" variability="continuous" description="Target 5: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 103 -->
@@ -452,15 +452,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="target6_x0" valueReference="601" causality="parameter" variability="fixed" initial="exact" description="Target 6: Position east at t = 0">
+    <ScalarVariable name="target6_x0" valueReference="601" causality="parameter" variability="fixed" initial="exact" description="Target 6: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="target6_y0" valueReference="602" causality="parameter" variability="fixed" initial="exact" description="Target 6: Position north at t = 0">
+    <ScalarVariable name="target6_y0" valueReference="602" causality="parameter" variability="fixed" initial="exact" description="Target 6: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="target6_z0" valueReference="603" causality="parameter" variability="fixed" initial="exact" description="Target 6: Altitude at t = 0">
+    <ScalarVariable name="target6_z0" valueReference="603" causality="parameter" variability="fixed" initial="exact" description="Target 6: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 110 -->
@@ -488,15 +488,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="target6_x" valueReference="610" causality="output" variability="continuous" description="Target 6: Position east, x0 + vx0 t">
+    <ScalarVariable name="target6_x" valueReference="610" causality="output" variability="continuous" description="Target 6: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="target6_y" valueReference="611" causality="output" variability="continuous" description="Target 6: Position north, y0 + vy0 t">
+    <ScalarVariable name="target6_y" valueReference="611" causality="output" variability="continuous" description="Target 6: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="target6_z" valueReference="612" causality="output" variability="continuous" description="Target 6: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target6_z" valueReference="612" causality="output" variability="continuous" description="Target 6: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 119 -->
@@ -516,15 +516,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 123 -->
-    <ScalarVariable name="target7_x0" valueReference="701" causality="parameter" variability="fixed" initial="exact" description="Target 7: Position east at t = 0">
+    <ScalarVariable name="target7_x0" valueReference="701" causality="parameter" variability="fixed" initial="exact" description="Target 7: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="target7_y0" valueReference="702" causality="parameter" variability="fixed" initial="exact" description="Target 7: Position north at t = 0">
+    <ScalarVariable name="target7_y0" valueReference="702" causality="parameter" variability="fixed" initial="exact" description="Target 7: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="target7_z0" valueReference="703" causality="parameter" variability="fixed" initial="exact" description="Target 7: Altitude at t = 0">
+    <ScalarVariable name="target7_z0" valueReference="703" causality="parameter" variability="fixed" initial="exact" description="Target 7: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 126 -->
@@ -552,15 +552,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="target7_x" valueReference="710" causality="output" variability="continuous" description="Target 7: Position east, x0 + vx0 t">
+    <ScalarVariable name="target7_x" valueReference="710" causality="output" variability="continuous" description="Target 7: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="target7_y" valueReference="711" causality="output" variability="continuous" description="Target 7: Position north, y0 + vy0 t">
+    <ScalarVariable name="target7_y" valueReference="711" causality="output" variability="continuous" description="Target 7: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="target7_z" valueReference="712" causality="output" variability="continuous" description="Target 7: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target7_z" valueReference="712" causality="output" variability="continuous" description="Target 7: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 135 -->
@@ -580,15 +580,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="target8_x0" valueReference="801" causality="parameter" variability="fixed" initial="exact" description="Target 8: Position east at t = 0">
+    <ScalarVariable name="target8_x0" valueReference="801" causality="parameter" variability="fixed" initial="exact" description="Target 8: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="target8_y0" valueReference="802" causality="parameter" variability="fixed" initial="exact" description="Target 8: Position north at t = 0">
+    <ScalarVariable name="target8_y0" valueReference="802" causality="parameter" variability="fixed" initial="exact" description="Target 8: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="target8_z0" valueReference="803" causality="parameter" variability="fixed" initial="exact" description="Target 8: Altitude at t = 0">
+    <ScalarVariable name="target8_z0" valueReference="803" causality="parameter" variability="fixed" initial="exact" description="Target 8: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 142 -->
@@ -616,15 +616,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="target8_x" valueReference="810" causality="output" variability="continuous" description="Target 8: Position east, x0 + vx0 t">
+    <ScalarVariable name="target8_x" valueReference="810" causality="output" variability="continuous" description="Target 8: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="target8_y" valueReference="811" causality="output" variability="continuous" description="Target 8: Position north, y0 + vy0 t">
+    <ScalarVariable name="target8_y" valueReference="811" causality="output" variability="continuous" description="Target 8: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="target8_z" valueReference="812" causality="output" variability="continuous" description="Target 8: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target8_z" valueReference="812" causality="output" variability="continuous" description="Target 8: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 151 -->
@@ -644,15 +644,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="target9_x0" valueReference="901" causality="parameter" variability="fixed" initial="exact" description="Target 9: Position east at t = 0">
+    <ScalarVariable name="target9_x0" valueReference="901" causality="parameter" variability="fixed" initial="exact" description="Target 9: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="target9_y0" valueReference="902" causality="parameter" variability="fixed" initial="exact" description="Target 9: Position north at t = 0">
+    <ScalarVariable name="target9_y0" valueReference="902" causality="parameter" variability="fixed" initial="exact" description="Target 9: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="target9_z0" valueReference="903" causality="parameter" variability="fixed" initial="exact" description="Target 9: Altitude at t = 0">
+    <ScalarVariable name="target9_z0" valueReference="903" causality="parameter" variability="fixed" initial="exact" description="Target 9: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 158 -->
@@ -680,15 +680,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 164 -->
-    <ScalarVariable name="target9_x" valueReference="910" causality="output" variability="continuous" description="Target 9: Position east, x0 + vx0 t">
+    <ScalarVariable name="target9_x" valueReference="910" causality="output" variability="continuous" description="Target 9: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 165 -->
-    <ScalarVariable name="target9_y" valueReference="911" causality="output" variability="continuous" description="Target 9: Position north, y0 + vy0 t">
+    <ScalarVariable name="target9_y" valueReference="911" causality="output" variability="continuous" description="Target 9: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 166 -->
-    <ScalarVariable name="target9_z" valueReference="912" causality="output" variability="continuous" description="Target 9: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target9_z" valueReference="912" causality="output" variability="continuous" description="Target 9: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 167 -->
@@ -708,15 +708,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 171 -->
-    <ScalarVariable name="target10_x0" valueReference="1001" causality="parameter" variability="fixed" initial="exact" description="Target 10: Position east at t = 0">
+    <ScalarVariable name="target10_x0" valueReference="1001" causality="parameter" variability="fixed" initial="exact" description="Target 10: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 172 -->
-    <ScalarVariable name="target10_y0" valueReference="1002" causality="parameter" variability="fixed" initial="exact" description="Target 10: Position north at t = 0">
+    <ScalarVariable name="target10_y0" valueReference="1002" causality="parameter" variability="fixed" initial="exact" description="Target 10: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 173 -->
-    <ScalarVariable name="target10_z0" valueReference="1003" causality="parameter" variability="fixed" initial="exact" description="Target 10: Altitude at t = 0">
+    <ScalarVariable name="target10_z0" valueReference="1003" causality="parameter" variability="fixed" initial="exact" description="Target 10: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 174 -->
@@ -744,15 +744,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="target10_x" valueReference="1010" causality="output" variability="continuous" description="Target 10: Position east, x0 + vx0 t">
+    <ScalarVariable name="target10_x" valueReference="1010" causality="output" variability="continuous" description="Target 10: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="target10_y" valueReference="1011" causality="output" variability="continuous" description="Target 10: Position north, y0 + vy0 t">
+    <ScalarVariable name="target10_y" valueReference="1011" causality="output" variability="continuous" description="Target 10: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="target10_z" valueReference="1012" causality="output" variability="continuous" description="Target 10: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target10_z" valueReference="1012" causality="output" variability="continuous" description="Target 10: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 183 -->
@@ -772,15 +772,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 187 -->
-    <ScalarVariable name="target11_x0" valueReference="1101" causality="parameter" variability="fixed" initial="exact" description="Target 11: Position east at t = 0">
+    <ScalarVariable name="target11_x0" valueReference="1101" causality="parameter" variability="fixed" initial="exact" description="Target 11: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 188 -->
-    <ScalarVariable name="target11_y0" valueReference="1102" causality="parameter" variability="fixed" initial="exact" description="Target 11: Position north at t = 0">
+    <ScalarVariable name="target11_y0" valueReference="1102" causality="parameter" variability="fixed" initial="exact" description="Target 11: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 189 -->
-    <ScalarVariable name="target11_z0" valueReference="1103" causality="parameter" variability="fixed" initial="exact" description="Target 11: Altitude at t = 0">
+    <ScalarVariable name="target11_z0" valueReference="1103" causality="parameter" variability="fixed" initial="exact" description="Target 11: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 190 -->
@@ -808,15 +808,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 196 -->
-    <ScalarVariable name="target11_x" valueReference="1110" causality="output" variability="continuous" description="Target 11: Position east, x0 + vx0 t">
+    <ScalarVariable name="target11_x" valueReference="1110" causality="output" variability="continuous" description="Target 11: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 197 -->
-    <ScalarVariable name="target11_y" valueReference="1111" causality="output" variability="continuous" description="Target 11: Position north, y0 + vy0 t">
+    <ScalarVariable name="target11_y" valueReference="1111" causality="output" variability="continuous" description="Target 11: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 198 -->
-    <ScalarVariable name="target11_z" valueReference="1112" causality="output" variability="continuous" description="Target 11: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target11_z" valueReference="1112" causality="output" variability="continuous" description="Target 11: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 199 -->
@@ -836,15 +836,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 203 -->
-    <ScalarVariable name="target12_x0" valueReference="1201" causality="parameter" variability="fixed" initial="exact" description="Target 12: Position east at t = 0">
+    <ScalarVariable name="target12_x0" valueReference="1201" causality="parameter" variability="fixed" initial="exact" description="Target 12: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 204 -->
-    <ScalarVariable name="target12_y0" valueReference="1202" causality="parameter" variability="fixed" initial="exact" description="Target 12: Position north at t = 0">
+    <ScalarVariable name="target12_y0" valueReference="1202" causality="parameter" variability="fixed" initial="exact" description="Target 12: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 205 -->
-    <ScalarVariable name="target12_z0" valueReference="1203" causality="parameter" variability="fixed" initial="exact" description="Target 12: Altitude at t = 0">
+    <ScalarVariable name="target12_z0" valueReference="1203" causality="parameter" variability="fixed" initial="exact" description="Target 12: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 206 -->
@@ -872,15 +872,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 212 -->
-    <ScalarVariable name="target12_x" valueReference="1210" causality="output" variability="continuous" description="Target 12: Position east, x0 + vx0 t">
+    <ScalarVariable name="target12_x" valueReference="1210" causality="output" variability="continuous" description="Target 12: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 213 -->
-    <ScalarVariable name="target12_y" valueReference="1211" causality="output" variability="continuous" description="Target 12: Position north, y0 + vy0 t">
+    <ScalarVariable name="target12_y" valueReference="1211" causality="output" variability="continuous" description="Target 12: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 214 -->
-    <ScalarVariable name="target12_z" valueReference="1212" causality="output" variability="continuous" description="Target 12: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target12_z" valueReference="1212" causality="output" variability="continuous" description="Target 12: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 215 -->
@@ -900,15 +900,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 219 -->
-    <ScalarVariable name="target13_x0" valueReference="1301" causality="parameter" variability="fixed" initial="exact" description="Target 13: Position east at t = 0">
+    <ScalarVariable name="target13_x0" valueReference="1301" causality="parameter" variability="fixed" initial="exact" description="Target 13: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 220 -->
-    <ScalarVariable name="target13_y0" valueReference="1302" causality="parameter" variability="fixed" initial="exact" description="Target 13: Position north at t = 0">
+    <ScalarVariable name="target13_y0" valueReference="1302" causality="parameter" variability="fixed" initial="exact" description="Target 13: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 221 -->
-    <ScalarVariable name="target13_z0" valueReference="1303" causality="parameter" variability="fixed" initial="exact" description="Target 13: Altitude at t = 0">
+    <ScalarVariable name="target13_z0" valueReference="1303" causality="parameter" variability="fixed" initial="exact" description="Target 13: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 222 -->
@@ -936,15 +936,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 228 -->
-    <ScalarVariable name="target13_x" valueReference="1310" causality="output" variability="continuous" description="Target 13: Position east, x0 + vx0 t">
+    <ScalarVariable name="target13_x" valueReference="1310" causality="output" variability="continuous" description="Target 13: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 229 -->
-    <ScalarVariable name="target13_y" valueReference="1311" causality="output" variability="continuous" description="Target 13: Position north, y0 + vy0 t">
+    <ScalarVariable name="target13_y" valueReference="1311" causality="output" variability="continuous" description="Target 13: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 230 -->
-    <ScalarVariable name="target13_z" valueReference="1312" causality="output" variability="continuous" description="Target 13: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target13_z" valueReference="1312" causality="output" variability="continuous" description="Target 13: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 231 -->
@@ -964,15 +964,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 235 -->
-    <ScalarVariable name="target14_x0" valueReference="1401" causality="parameter" variability="fixed" initial="exact" description="Target 14: Position east at t = 0">
+    <ScalarVariable name="target14_x0" valueReference="1401" causality="parameter" variability="fixed" initial="exact" description="Target 14: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 236 -->
-    <ScalarVariable name="target14_y0" valueReference="1402" causality="parameter" variability="fixed" initial="exact" description="Target 14: Position north at t = 0">
+    <ScalarVariable name="target14_y0" valueReference="1402" causality="parameter" variability="fixed" initial="exact" description="Target 14: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 237 -->
-    <ScalarVariable name="target14_z0" valueReference="1403" causality="parameter" variability="fixed" initial="exact" description="Target 14: Altitude at t = 0">
+    <ScalarVariable name="target14_z0" valueReference="1403" causality="parameter" variability="fixed" initial="exact" description="Target 14: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 238 -->
@@ -1000,15 +1000,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 244 -->
-    <ScalarVariable name="target14_x" valueReference="1410" causality="output" variability="continuous" description="Target 14: Position east, x0 + vx0 t">
+    <ScalarVariable name="target14_x" valueReference="1410" causality="output" variability="continuous" description="Target 14: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 245 -->
-    <ScalarVariable name="target14_y" valueReference="1411" causality="output" variability="continuous" description="Target 14: Position north, y0 + vy0 t">
+    <ScalarVariable name="target14_y" valueReference="1411" causality="output" variability="continuous" description="Target 14: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 246 -->
-    <ScalarVariable name="target14_z" valueReference="1412" causality="output" variability="continuous" description="Target 14: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target14_z" valueReference="1412" causality="output" variability="continuous" description="Target 14: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 247 -->
@@ -1028,15 +1028,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 251 -->
-    <ScalarVariable name="target15_x0" valueReference="1501" causality="parameter" variability="fixed" initial="exact" description="Target 15: Position east at t = 0">
+    <ScalarVariable name="target15_x0" valueReference="1501" causality="parameter" variability="fixed" initial="exact" description="Target 15: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 252 -->
-    <ScalarVariable name="target15_y0" valueReference="1502" causality="parameter" variability="fixed" initial="exact" description="Target 15: Position north at t = 0">
+    <ScalarVariable name="target15_y0" valueReference="1502" causality="parameter" variability="fixed" initial="exact" description="Target 15: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 253 -->
-    <ScalarVariable name="target15_z0" valueReference="1503" causality="parameter" variability="fixed" initial="exact" description="Target 15: Altitude at t = 0">
+    <ScalarVariable name="target15_z0" valueReference="1503" causality="parameter" variability="fixed" initial="exact" description="Target 15: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 254 -->
@@ -1064,15 +1064,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 260 -->
-    <ScalarVariable name="target15_x" valueReference="1510" causality="output" variability="continuous" description="Target 15: Position east, x0 + vx0 t">
+    <ScalarVariable name="target15_x" valueReference="1510" causality="output" variability="continuous" description="Target 15: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 261 -->
-    <ScalarVariable name="target15_y" valueReference="1511" causality="output" variability="continuous" description="Target 15: Position north, y0 + vy0 t">
+    <ScalarVariable name="target15_y" valueReference="1511" causality="output" variability="continuous" description="Target 15: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 262 -->
-    <ScalarVariable name="target15_z" valueReference="1512" causality="output" variability="continuous" description="Target 15: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target15_z" valueReference="1512" causality="output" variability="continuous" description="Target 15: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 263 -->
@@ -1092,15 +1092,15 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 267 -->
-    <ScalarVariable name="target16_x0" valueReference="1601" causality="parameter" variability="fixed" initial="exact" description="Target 16: Position east at t = 0">
+    <ScalarVariable name="target16_x0" valueReference="1601" causality="parameter" variability="fixed" initial="exact" description="Target 16: Position east at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 268 -->
-    <ScalarVariable name="target16_y0" valueReference="1602" causality="parameter" variability="fixed" initial="exact" description="Target 16: Position north at t = 0">
+    <ScalarVariable name="target16_y0" valueReference="1602" causality="parameter" variability="fixed" initial="exact" description="Target 16: Position north at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 269 -->
-    <ScalarVariable name="target16_z0" valueReference="1603" causality="parameter" variability="fixed" initial="exact" description="Target 16: Altitude at t = 0">
+    <ScalarVariable name="target16_z0" valueReference="1603" causality="parameter" variability="fixed" initial="exact" description="Target 16: Altitude at the start time">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 270 -->
@@ -1128,15 +1128,15 @@
       <Real unit="m" start="1000.0"/>
     </ScalarVariable>
     <!-- 276 -->
-    <ScalarVariable name="target16_x" valueReference="1610" causality="output" variability="continuous" description="Target 16: Position east, x0 + vx0 t">
+    <ScalarVariable name="target16_x" valueReference="1610" causality="output" variability="continuous" description="Target 16: Position east, x0 + vx0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 277 -->
-    <ScalarVariable name="target16_y" valueReference="1611" causality="output" variability="continuous" description="Target 16: Position north, y0 + vy0 t">
+    <ScalarVariable name="target16_y" valueReference="1611" causality="output" variability="continuous" description="Target 16: Position north, y0 + vy0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 278 -->
-    <ScalarVariable name="target16_z" valueReference="1612" causality="output" variability="continuous" description="Target 16: Altitude, z0 + vz0 t">
+    <ScalarVariable name="target16_z" valueReference="1612" causality="output" variability="continuous" description="Target 16: Altitude, z0 + vz0 (t - t_start)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 279 -->

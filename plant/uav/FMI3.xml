@@ -54,258 +54,258 @@
     <Float64 name="phi" valueReference="38" causality="output" variability="continuous" description="Bank angle" unit="rad" displayUnit="deg"/>
     <Float64 name="V_H" valueReference="39" causality="output" variability="continuous" description="Horizontal speed V cos(theta)" unit="m/s"/>
     <Boolean name="target1_active" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="Target 1: Slot in use" start="false"/>
-    <Float64 name="target1_x0" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Target 1: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target1_y0" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Target 1: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target1_z0" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Target 1: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target1_x0" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Target 1: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target1_y0" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Target 1: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target1_z0" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Target 1: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target1_vx0" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Target 1: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target1_vy0" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Target 1: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target1_vz0" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Target 1: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target1_a" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="Target 1: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target1_b" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="Target 1: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target1_c" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="Target 1: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target1_x" valueReference="110" causality="output" variability="continuous" description="Target 1: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target1_y" valueReference="111" causality="output" variability="continuous" description="Target 1: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target1_z" valueReference="112" causality="output" variability="continuous" description="Target 1: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target1_x" valueReference="110" causality="output" variability="continuous" description="Target 1: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target1_y" valueReference="111" causality="output" variability="continuous" description="Target 1: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target1_z" valueReference="112" causality="output" variability="continuous" description="Target 1: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target1_vx" valueReference="113" causality="output" variability="continuous" description="Target 1: Velocity east" unit="m/s"/>
     <Float64 name="target1_vy" valueReference="114" causality="output" variability="continuous" description="Target 1: Velocity north" unit="m/s"/>
     <Float64 name="target1_vz" valueReference="115" causality="output" variability="continuous" description="Target 1: Vertical velocity" unit="m/s"/>
     <Boolean name="target2_active" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="Target 2: Slot in use" start="false"/>
-    <Float64 name="target2_x0" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Target 2: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target2_y0" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="Target 2: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target2_z0" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="Target 2: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target2_x0" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Target 2: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target2_y0" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="Target 2: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target2_z0" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="Target 2: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target2_vx0" valueReference="204" causality="parameter" variability="fixed" initial="exact" description="Target 2: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target2_vy0" valueReference="205" causality="parameter" variability="fixed" initial="exact" description="Target 2: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target2_vz0" valueReference="206" causality="parameter" variability="fixed" initial="exact" description="Target 2: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target2_a" valueReference="207" causality="parameter" variability="fixed" initial="exact" description="Target 2: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target2_b" valueReference="208" causality="parameter" variability="fixed" initial="exact" description="Target 2: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target2_c" valueReference="209" causality="parameter" variability="fixed" initial="exact" description="Target 2: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target2_x" valueReference="210" causality="output" variability="continuous" description="Target 2: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target2_y" valueReference="211" causality="output" variability="continuous" description="Target 2: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target2_z" valueReference="212" causality="output" variability="continuous" description="Target 2: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target2_x" valueReference="210" causality="output" variability="continuous" description="Target 2: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target2_y" valueReference="211" causality="output" variability="continuous" description="Target 2: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target2_z" valueReference="212" causality="output" variability="continuous" description="Target 2: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target2_vx" valueReference="213" causality="output" variability="continuous" description="Target 2: Velocity east" unit="m/s"/>
     <Float64 name="target2_vy" valueReference="214" causality="output" variability="continuous" description="Target 2: Velocity north" unit="m/s"/>
     <Float64 name="target2_vz" valueReference="215" causality="output" variability="continuous" description="Target 2: Vertical velocity" unit="m/s"/>
     <Boolean name="target3_active" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="Target 3: Slot in use" start="false"/>
-    <Float64 name="target3_x0" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="Target 3: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target3_y0" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="Target 3: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target3_z0" valueReference="303" causality="parameter" variability="fixed" initial="exact" description="Target 3: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target3_x0" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="Target 3: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target3_y0" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="Target 3: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target3_z0" valueReference="303" causality="parameter" variability="fixed" initial="exact" description="Target 3: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target3_vx0" valueReference="304" causality="parameter" variability="fixed" initial="exact" description="Target 3: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target3_vy0" valueReference="305" causality="parameter" variability="fixed" initial="exact" description="Target 3: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target3_vz0" valueReference="306" causality="parameter" variability="fixed" initial="exact" description="Target 3: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target3_a" valueReference="307" causality="parameter" variability="fixed" initial="exact" description="Target 3: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target3_b" valueReference="308" causality="parameter" variability="fixed" initial="exact" description="Target 3: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target3_c" valueReference="309" causality="parameter" variability="fixed" initial="exact" description="Target 3: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target3_x" valueReference="310" causality="output" variability="continuous" description="Target 3: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target3_y" valueReference="311" causality="output" variability="continuous" description="Target 3: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target3_z" valueReference="312" causality="output" variability="continuous" description="Target 3: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target3_x" valueReference="310" causality="output" variability="continuous" description="Target 3: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target3_y" valueReference="311" causality="output" variability="continuous" description="Target 3: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target3_z" valueReference="312" causality="output" variability="continuous" description="Target 3: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target3_vx" valueReference="313" causality="output" variability="continuous" description="Target 3: Velocity east" unit="m/s"/>
     <Float64 name="target3_vy" valueReference="314" causality="output" variability="continuous" description="Target 3: Velocity north" unit="m/s"/>
     <Float64 name="target3_vz" valueReference="315" causality="output" variability="continuous" description="Target 3: Vertical velocity" unit="m/s"/>
     <Boolean name="target4_active" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="Target 4: Slot in use" start="false"/>
-    <Float64 name="target4_x0" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="Target 4: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target4_y0" valueReference="402" causality="parameter" variability="fixed" initial="exact" description="Target 4: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target4_z0" valueReference="403" causality="parameter" variability="fixed" initial="exact" description="Target 4: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target4_x0" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="Target 4: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target4_y0" valueReference="402" causality="parameter" variability="fixed" initial="exact" description="Target 4: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target4_z0" valueReference="403" causality="parameter" variability="fixed" initial="exact" description="Target 4: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target4_vx0" valueReference="404" causality="parameter" variability="fixed" initial="exact" description="Target 4: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target4_vy0" valueReference="405" causality="parameter" variability="fixed" initial="exact" description="Target 4: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target4_vz0" valueReference="406" causality="parameter" variability="fixed" initial="exact" description="Target 4: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target4_a" valueReference="407" causality="parameter" variability="fixed" initial="exact" description="Target 4: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target4_b" valueReference="408" causality="parameter" variability="fixed" initial="exact" description="Target 4: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target4_c" valueReference="409" causality="parameter" variability="fixed" initial="exact" description="Target 4: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target4_x" valueReference="410" causality="output" variability="continuous" description="Target 4: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target4_y" valueReference="411" causality="output" variability="continuous" description="Target 4: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target4_z" valueReference="412" causality="output" variability="continuous" description="Target 4: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target4_x" valueReference="410" causality="output" variability="continuous" description="Target 4: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target4_y" valueReference="411" causality="output" variability="continuous" description="Target 4: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target4_z" valueReference="412" causality="output" variability="continuous" description="Target 4: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target4_vx" valueReference="413" causality="output" variability="continuous" description="Target 4: Velocity east" unit="m/s"/>
     <Float64 name="target4_vy" valueReference="414" causality="output" variability="continuous" description="Target 4: Velocity north" unit="m/s"/>
     <Float64 name="target4_vz" valueReference="415" causality="output" variability="continuous" description="Target 4: Vertical velocity" unit="m/s"/>
     <Boolean name="target5_active" valueReference="500" causality="parameter" variability="fixed" initial="exact" description="Target 5: Slot in use" start="false"/>
-    <Float64 name="target5_x0" valueReference="501" causality="parameter" variability="fixed" initial="exact" description="Target 5: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target5_y0" valueReference="502" causality="parameter" variability="fixed" initial="exact" description="Target 5: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target5_z0" valueReference="503" causality="parameter" variability="fixed" initial="exact" description="Target 5: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target5_x0" valueReference="501" causality="parameter" variability="fixed" initial="exact" description="Target 5: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target5_y0" valueReference="502" causality="parameter" variability="fixed" initial="exact" description="Target 5: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target5_z0" valueReference="503" causality="parameter" variability="fixed" initial="exact" description="Target 5: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target5_vx0" valueReference="504" causality="parameter" variability="fixed" initial="exact" description="Target 5: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target5_vy0" valueReference="505" causality="parameter" variability="fixed" initial="exact" description="Target 5: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target5_vz0" valueReference="506" causality="parameter" variability="fixed" initial="exact" description="Target 5: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target5_a" valueReference="507" causality="parameter" variability="fixed" initial="exact" description="Target 5: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target5_b" valueReference="508" causality="parameter" variability="fixed" initial="exact" description="Target 5: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target5_c" valueReference="509" causality="parameter" variability="fixed" initial="exact" description="Target 5: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target5_x" valueReference="510" causality="output" variability="continuous" description="Target 5: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target5_y" valueReference="511" causality="output" variability="continuous" description="Target 5: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target5_z" valueReference="512" causality="output" variability="continuous" description="Target 5: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target5_x" valueReference="510" causality="output" variability="continuous" description="Target 5: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target5_y" valueReference="511" causality="output" variability="continuous" description="Target 5: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target5_z" valueReference="512" causality="output" variability="continuous" description="Target 5: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target5_vx" valueReference="513" causality="output" variability="continuous" description="Target 5: Velocity east" unit="m/s"/>
     <Float64 name="target5_vy" valueReference="514" causality="output" variability="continuous" description="Target 5: Velocity north" unit="m/s"/>
     <Float64 name="target5_vz" valueReference="515" causality="output" variability="continuous" description="Target 5: Vertical velocity" unit="m/s"/>
     <Boolean name="target6_active" valueReference="600" causality="parameter" variability="fixed" initial="exact" description="Target 6: Slot in use" start="false"/>
-    <Float64 name="target6_x0" valueReference="601" causality="parameter" variability="fixed" initial="exact" description="Target 6: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target6_y0" valueReference="602" causality="parameter" variability="fixed" initial="exact" description="Target 6: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target6_z0" valueReference="603" causality="parameter" variability="fixed" initial="exact" description="Target 6: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target6_x0" valueReference="601" causality="parameter" variability="fixed" initial="exact" description="Target 6: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target6_y0" valueReference="602" causality="parameter" variability="fixed" initial="exact" description="Target 6: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target6_z0" valueReference="603" causality="parameter" variability="fixed" initial="exact" description="Target 6: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target6_vx0" valueReference="604" causality="parameter" variability="fixed" initial="exact" description="Target 6: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target6_vy0" valueReference="605" causality="parameter" variability="fixed" initial="exact" description="Target 6: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target6_vz0" valueReference="606" causality="parameter" variability="fixed" initial="exact" description="Target 6: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target6_a" valueReference="607" causality="parameter" variability="fixed" initial="exact" description="Target 6: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target6_b" valueReference="608" causality="parameter" variability="fixed" initial="exact" description="Target 6: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target6_c" valueReference="609" causality="parameter" variability="fixed" initial="exact" description="Target 6: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target6_x" valueReference="610" causality="output" variability="continuous" description="Target 6: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target6_y" valueReference="611" causality="output" variability="continuous" description="Target 6: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target6_z" valueReference="612" causality="output" variability="continuous" description="Target 6: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target6_x" valueReference="610" causality="output" variability="continuous" description="Target 6: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target6_y" valueReference="611" causality="output" variability="continuous" description="Target 6: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target6_z" valueReference="612" causality="output" variability="continuous" description="Target 6: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target6_vx" valueReference="613" causality="output" variability="continuous" description="Target 6: Velocity east" unit="m/s"/>
     <Float64 name="target6_vy" valueReference="614" causality="output" variability="continuous" description="Target 6: Velocity north" unit="m/s"/>
     <Float64 name="target6_vz" valueReference="615" causality="output" variability="continuous" description="Target 6: Vertical velocity" unit="m/s"/>
     <Boolean name="target7_active" valueReference="700" causality="parameter" variability="fixed" initial="exact" description="Target 7: Slot in use" start="false"/>
-    <Float64 name="target7_x0" valueReference="701" causality="parameter" variability="fixed" initial="exact" description="Target 7: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target7_y0" valueReference="702" causality="parameter" variability="fixed" initial="exact" description="Target 7: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target7_z0" valueReference="703" causality="parameter" variability="fixed" initial="exact" description="Target 7: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target7_x0" valueReference="701" causality="parameter" variability="fixed" initial="exact" description="Target 7: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target7_y0" valueReference="702" causality="parameter" variability="fixed" initial="exact" description="Target 7: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target7_z0" valueReference="703" causality="parameter" variability="fixed" initial="exact" description="Target 7: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target7_vx0" valueReference="704" causality="parameter" variability="fixed" initial="exact" description="Target 7: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target7_vy0" valueReference="705" causality="parameter" variability="fixed" initial="exact" description="Target 7: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target7_vz0" valueReference="706" causality="parameter" variability="fixed" initial="exact" description="Target 7: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target7_a" valueReference="707" causality="parameter" variability="fixed" initial="exact" description="Target 7: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target7_b" valueReference="708" causality="parameter" variability="fixed" initial="exact" description="Target 7: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target7_c" valueReference="709" causality="parameter" variability="fixed" initial="exact" description="Target 7: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target7_x" valueReference="710" causality="output" variability="continuous" description="Target 7: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target7_y" valueReference="711" causality="output" variability="continuous" description="Target 7: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target7_z" valueReference="712" causality="output" variability="continuous" description="Target 7: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target7_x" valueReference="710" causality="output" variability="continuous" description="Target 7: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target7_y" valueReference="711" causality="output" variability="continuous" description="Target 7: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target7_z" valueReference="712" causality="output" variability="continuous" description="Target 7: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target7_vx" valueReference="713" causality="output" variability="continuous" description="Target 7: Velocity east" unit="m/s"/>
     <Float64 name="target7_vy" valueReference="714" causality="output" variability="continuous" description="Target 7: Velocity north" unit="m/s"/>
     <Float64 name="target7_vz" valueReference="715" causality="output" variability="continuous" description="Target 7: Vertical velocity" unit="m/s"/>
     <Boolean name="target8_active" valueReference="800" causality="parameter" variability="fixed" initial="exact" description="Target 8: Slot in use" start="false"/>
-    <Float64 name="target8_x0" valueReference="801" causality="parameter" variability="fixed" initial="exact" description="Target 8: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target8_y0" valueReference="802" causality="parameter" variability="fixed" initial="exact" description="Target 8: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target8_z0" valueReference="803" causality="parameter" variability="fixed" initial="exact" description="Target 8: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target8_x0" valueReference="801" causality="parameter" variability="fixed" initial="exact" description="Target 8: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target8_y0" valueReference="802" causality="parameter" variability="fixed" initial="exact" description="Target 8: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target8_z0" valueReference="803" causality="parameter" variability="fixed" initial="exact" description="Target 8: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target8_vx0" valueReference="804" causality="parameter" variability="fixed" initial="exact" description="Target 8: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target8_vy0" valueReference="805" causality="parameter" variability="fixed" initial="exact" description="Target 8: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target8_vz0" valueReference="806" causality="parameter" variability="fixed" initial="exact" description="Target 8: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target8_a" valueReference="807" causality="parameter" variability="fixed" initial="exact" description="Target 8: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target8_b" valueReference="808" causality="parameter" variability="fixed" initial="exact" description="Target 8: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target8_c" valueReference="809" causality="parameter" variability="fixed" initial="exact" description="Target 8: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target8_x" valueReference="810" causality="output" variability="continuous" description="Target 8: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target8_y" valueReference="811" causality="output" variability="continuous" description="Target 8: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target8_z" valueReference="812" causality="output" variability="continuous" description="Target 8: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target8_x" valueReference="810" causality="output" variability="continuous" description="Target 8: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target8_y" valueReference="811" causality="output" variability="continuous" description="Target 8: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target8_z" valueReference="812" causality="output" variability="continuous" description="Target 8: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target8_vx" valueReference="813" causality="output" variability="continuous" description="Target 8: Velocity east" unit="m/s"/>
     <Float64 name="target8_vy" valueReference="814" causality="output" variability="continuous" description="Target 8: Velocity north" unit="m/s"/>
     <Float64 name="target8_vz" valueReference="815" causality="output" variability="continuous" description="Target 8: Vertical velocity" unit="m/s"/>
     <Boolean name="target9_active" valueReference="900" causality="parameter" variability="fixed" initial="exact" description="Target 9: Slot in use" start="false"/>
-    <Float64 name="target9_x0" valueReference="901" causality="parameter" variability="fixed" initial="exact" description="Target 9: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target9_y0" valueReference="902" causality="parameter" variability="fixed" initial="exact" description="Target 9: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target9_z0" valueReference="903" causality="parameter" variability="fixed" initial="exact" description="Target 9: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target9_x0" valueReference="901" causality="parameter" variability="fixed" initial="exact" description="Target 9: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target9_y0" valueReference="902" causality="parameter" variability="fixed" initial="exact" description="Target 9: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target9_z0" valueReference="903" causality="parameter" variability="fixed" initial="exact" description="Target 9: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target9_vx0" valueReference="904" causality="parameter" variability="fixed" initial="exact" description="Target 9: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target9_vy0" valueReference="905" causality="parameter" variability="fixed" initial="exact" description="Target 9: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target9_vz0" valueReference="906" causality="parameter" variability="fixed" initial="exact" description="Target 9: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target9_a" valueReference="907" causality="parameter" variability="fixed" initial="exact" description="Target 9: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target9_b" valueReference="908" causality="parameter" variability="fixed" initial="exact" description="Target 9: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target9_c" valueReference="909" causality="parameter" variability="fixed" initial="exact" description="Target 9: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target9_x" valueReference="910" causality="output" variability="continuous" description="Target 9: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target9_y" valueReference="911" causality="output" variability="continuous" description="Target 9: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target9_z" valueReference="912" causality="output" variability="continuous" description="Target 9: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target9_x" valueReference="910" causality="output" variability="continuous" description="Target 9: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target9_y" valueReference="911" causality="output" variability="continuous" description="Target 9: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target9_z" valueReference="912" causality="output" variability="continuous" description="Target 9: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target9_vx" valueReference="913" causality="output" variability="continuous" description="Target 9: Velocity east" unit="m/s"/>
     <Float64 name="target9_vy" valueReference="914" causality="output" variability="continuous" description="Target 9: Velocity north" unit="m/s"/>
     <Float64 name="target9_vz" valueReference="915" causality="output" variability="continuous" description="Target 9: Vertical velocity" unit="m/s"/>
     <Boolean name="target10_active" valueReference="1000" causality="parameter" variability="fixed" initial="exact" description="Target 10: Slot in use" start="false"/>
-    <Float64 name="target10_x0" valueReference="1001" causality="parameter" variability="fixed" initial="exact" description="Target 10: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target10_y0" valueReference="1002" causality="parameter" variability="fixed" initial="exact" description="Target 10: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target10_z0" valueReference="1003" causality="parameter" variability="fixed" initial="exact" description="Target 10: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target10_x0" valueReference="1001" causality="parameter" variability="fixed" initial="exact" description="Target 10: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target10_y0" valueReference="1002" causality="parameter" variability="fixed" initial="exact" description="Target 10: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target10_z0" valueReference="1003" causality="parameter" variability="fixed" initial="exact" description="Target 10: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target10_vx0" valueReference="1004" causality="parameter" variability="fixed" initial="exact" description="Target 10: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target10_vy0" valueReference="1005" causality="parameter" variability="fixed" initial="exact" description="Target 10: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target10_vz0" valueReference="1006" causality="parameter" variability="fixed" initial="exact" description="Target 10: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target10_a" valueReference="1007" causality="parameter" variability="fixed" initial="exact" description="Target 10: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target10_b" valueReference="1008" causality="parameter" variability="fixed" initial="exact" description="Target 10: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target10_c" valueReference="1009" causality="parameter" variability="fixed" initial="exact" description="Target 10: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target10_x" valueReference="1010" causality="output" variability="continuous" description="Target 10: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target10_y" valueReference="1011" causality="output" variability="continuous" description="Target 10: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target10_z" valueReference="1012" causality="output" variability="continuous" description="Target 10: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target10_x" valueReference="1010" causality="output" variability="continuous" description="Target 10: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target10_y" valueReference="1011" causality="output" variability="continuous" description="Target 10: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target10_z" valueReference="1012" causality="output" variability="continuous" description="Target 10: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target10_vx" valueReference="1013" causality="output" variability="continuous" description="Target 10: Velocity east" unit="m/s"/>
     <Float64 name="target10_vy" valueReference="1014" causality="output" variability="continuous" description="Target 10: Velocity north" unit="m/s"/>
     <Float64 name="target10_vz" valueReference="1015" causality="output" variability="continuous" description="Target 10: Vertical velocity" unit="m/s"/>
     <Boolean name="target11_active" valueReference="1100" causality="parameter" variability="fixed" initial="exact" description="Target 11: Slot in use" start="false"/>
-    <Float64 name="target11_x0" valueReference="1101" causality="parameter" variability="fixed" initial="exact" description="Target 11: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target11_y0" valueReference="1102" causality="parameter" variability="fixed" initial="exact" description="Target 11: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target11_z0" valueReference="1103" causality="parameter" variability="fixed" initial="exact" description="Target 11: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target11_x0" valueReference="1101" causality="parameter" variability="fixed" initial="exact" description="Target 11: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target11_y0" valueReference="1102" causality="parameter" variability="fixed" initial="exact" description="Target 11: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target11_z0" valueReference="1103" causality="parameter" variability="fixed" initial="exact" description="Target 11: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target11_vx0" valueReference="1104" causality="parameter" variability="fixed" initial="exact" description="Target 11: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target11_vy0" valueReference="1105" causality="parameter" variability="fixed" initial="exact" description="Target 11: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target11_vz0" valueReference="1106" causality="parameter" variability="fixed" initial="exact" description="Target 11: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target11_a" valueReference="1107" causality="parameter" variability="fixed" initial="exact" description="Target 11: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target11_b" valueReference="1108" causality="parameter" variability="fixed" initial="exact" description="Target 11: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target11_c" valueReference="1109" causality="parameter" variability="fixed" initial="exact" description="Target 11: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target11_x" valueReference="1110" causality="output" variability="continuous" description="Target 11: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target11_y" valueReference="1111" causality="output" variability="continuous" description="Target 11: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target11_z" valueReference="1112" causality="output" variability="continuous" description="Target 11: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target11_x" valueReference="1110" causality="output" variability="continuous" description="Target 11: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target11_y" valueReference="1111" causality="output" variability="continuous" description="Target 11: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target11_z" valueReference="1112" causality="output" variability="continuous" description="Target 11: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target11_vx" valueReference="1113" causality="output" variability="continuous" description="Target 11: Velocity east" unit="m/s"/>
     <Float64 name="target11_vy" valueReference="1114" causality="output" variability="continuous" description="Target 11: Velocity north" unit="m/s"/>
     <Float64 name="target11_vz" valueReference="1115" causality="output" variability="continuous" description="Target 11: Vertical velocity" unit="m/s"/>
     <Boolean name="target12_active" valueReference="1200" causality="parameter" variability="fixed" initial="exact" description="Target 12: Slot in use" start="false"/>
-    <Float64 name="target12_x0" valueReference="1201" causality="parameter" variability="fixed" initial="exact" description="Target 12: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target12_y0" valueReference="1202" causality="parameter" variability="fixed" initial="exact" description="Target 12: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target12_z0" valueReference="1203" causality="parameter" variability="fixed" initial="exact" description="Target 12: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target12_x0" valueReference="1201" causality="parameter" variability="fixed" initial="exact" description="Target 12: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target12_y0" valueReference="1202" causality="parameter" variability="fixed" initial="exact" description="Target 12: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target12_z0" valueReference="1203" causality="parameter" variability="fixed" initial="exact" description="Target 12: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target12_vx0" valueReference="1204" causality="parameter" variability="fixed" initial="exact" description="Target 12: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target12_vy0" valueReference="1205" causality="parameter" variability="fixed" initial="exact" description="Target 12: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target12_vz0" valueReference="1206" causality="parameter" variability="fixed" initial="exact" description="Target 12: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target12_a" valueReference="1207" causality="parameter" variability="fixed" initial="exact" description="Target 12: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target12_b" valueReference="1208" causality="parameter" variability="fixed" initial="exact" description="Target 12: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target12_c" valueReference="1209" causality="parameter" variability="fixed" initial="exact" description="Target 12: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target12_x" valueReference="1210" causality="output" variability="continuous" description="Target 12: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target12_y" valueReference="1211" causality="output" variability="continuous" description="Target 12: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target12_z" valueReference="1212" causality="output" variability="continuous" description="Target 12: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target12_x" valueReference="1210" causality="output" variability="continuous" description="Target 12: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target12_y" valueReference="1211" causality="output" variability="continuous" description="Target 12: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target12_z" valueReference="1212" causality="output" variability="continuous" description="Target 12: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target12_vx" valueReference="1213" causality="output" variability="continuous" description="Target 12: Velocity east" unit="m/s"/>
     <Float64 name="target12_vy" valueReference="1214" causality="output" variability="continuous" description="Target 12: Velocity north" unit="m/s"/>
     <Float64 name="target12_vz" valueReference="1215" causality="output" variability="continuous" description="Target 12: Vertical velocity" unit="m/s"/>
     <Boolean name="target13_active" valueReference="1300" causality="parameter" variability="fixed" initial="exact" description="Target 13: Slot in use" start="false"/>
-    <Float64 name="target13_x0" valueReference="1301" causality="parameter" variability="fixed" initial="exact" description="Target 13: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target13_y0" valueReference="1302" causality="parameter" variability="fixed" initial="exact" description="Target 13: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target13_z0" valueReference="1303" causality="parameter" variability="fixed" initial="exact" description="Target 13: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target13_x0" valueReference="1301" causality="parameter" variability="fixed" initial="exact" description="Target 13: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target13_y0" valueReference="1302" causality="parameter" variability="fixed" initial="exact" description="Target 13: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target13_z0" valueReference="1303" causality="parameter" variability="fixed" initial="exact" description="Target 13: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target13_vx0" valueReference="1304" causality="parameter" variability="fixed" initial="exact" description="Target 13: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target13_vy0" valueReference="1305" causality="parameter" variability="fixed" initial="exact" description="Target 13: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target13_vz0" valueReference="1306" causality="parameter" variability="fixed" initial="exact" description="Target 13: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target13_a" valueReference="1307" causality="parameter" variability="fixed" initial="exact" description="Target 13: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target13_b" valueReference="1308" causality="parameter" variability="fixed" initial="exact" description="Target 13: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target13_c" valueReference="1309" causality="parameter" variability="fixed" initial="exact" description="Target 13: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target13_x" valueReference="1310" causality="output" variability="continuous" description="Target 13: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target13_y" valueReference="1311" causality="output" variability="continuous" description="Target 13: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target13_z" valueReference="1312" causality="output" variability="continuous" description="Target 13: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target13_x" valueReference="1310" causality="output" variability="continuous" description="Target 13: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target13_y" valueReference="1311" causality="output" variability="continuous" description="Target 13: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target13_z" valueReference="1312" causality="output" variability="continuous" description="Target 13: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target13_vx" valueReference="1313" causality="output" variability="continuous" description="Target 13: Velocity east" unit="m/s"/>
     <Float64 name="target13_vy" valueReference="1314" causality="output" variability="continuous" description="Target 13: Velocity north" unit="m/s"/>
     <Float64 name="target13_vz" valueReference="1315" causality="output" variability="continuous" description="Target 13: Vertical velocity" unit="m/s"/>
     <Boolean name="target14_active" valueReference="1400" causality="parameter" variability="fixed" initial="exact" description="Target 14: Slot in use" start="false"/>
-    <Float64 name="target14_x0" valueReference="1401" causality="parameter" variability="fixed" initial="exact" description="Target 14: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target14_y0" valueReference="1402" causality="parameter" variability="fixed" initial="exact" description="Target 14: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target14_z0" valueReference="1403" causality="parameter" variability="fixed" initial="exact" description="Target 14: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target14_x0" valueReference="1401" causality="parameter" variability="fixed" initial="exact" description="Target 14: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target14_y0" valueReference="1402" causality="parameter" variability="fixed" initial="exact" description="Target 14: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target14_z0" valueReference="1403" causality="parameter" variability="fixed" initial="exact" description="Target 14: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target14_vx0" valueReference="1404" causality="parameter" variability="fixed" initial="exact" description="Target 14: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target14_vy0" valueReference="1405" causality="parameter" variability="fixed" initial="exact" description="Target 14: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target14_vz0" valueReference="1406" causality="parameter" variability="fixed" initial="exact" description="Target 14: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target14_a" valueReference="1407" causality="parameter" variability="fixed" initial="exact" description="Target 14: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target14_b" valueReference="1408" causality="parameter" variability="fixed" initial="exact" description="Target 14: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target14_c" valueReference="1409" causality="parameter" variability="fixed" initial="exact" description="Target 14: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target14_x" valueReference="1410" causality="output" variability="continuous" description="Target 14: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target14_y" valueReference="1411" causality="output" variability="continuous" description="Target 14: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target14_z" valueReference="1412" causality="output" variability="continuous" description="Target 14: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target14_x" valueReference="1410" causality="output" variability="continuous" description="Target 14: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target14_y" valueReference="1411" causality="output" variability="continuous" description="Target 14: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target14_z" valueReference="1412" causality="output" variability="continuous" description="Target 14: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target14_vx" valueReference="1413" causality="output" variability="continuous" description="Target 14: Velocity east" unit="m/s"/>
     <Float64 name="target14_vy" valueReference="1414" causality="output" variability="continuous" description="Target 14: Velocity north" unit="m/s"/>
     <Float64 name="target14_vz" valueReference="1415" causality="output" variability="continuous" description="Target 14: Vertical velocity" unit="m/s"/>
     <Boolean name="target15_active" valueReference="1500" causality="parameter" variability="fixed" initial="exact" description="Target 15: Slot in use" start="false"/>
-    <Float64 name="target15_x0" valueReference="1501" causality="parameter" variability="fixed" initial="exact" description="Target 15: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target15_y0" valueReference="1502" causality="parameter" variability="fixed" initial="exact" description="Target 15: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target15_z0" valueReference="1503" causality="parameter" variability="fixed" initial="exact" description="Target 15: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target15_x0" valueReference="1501" causality="parameter" variability="fixed" initial="exact" description="Target 15: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target15_y0" valueReference="1502" causality="parameter" variability="fixed" initial="exact" description="Target 15: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target15_z0" valueReference="1503" causality="parameter" variability="fixed" initial="exact" description="Target 15: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target15_vx0" valueReference="1504" causality="parameter" variability="fixed" initial="exact" description="Target 15: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target15_vy0" valueReference="1505" causality="parameter" variability="fixed" initial="exact" description="Target 15: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target15_vz0" valueReference="1506" causality="parameter" variability="fixed" initial="exact" description="Target 15: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target15_a" valueReference="1507" causality="parameter" variability="fixed" initial="exact" description="Target 15: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target15_b" valueReference="1508" causality="parameter" variability="fixed" initial="exact" description="Target 15: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target15_c" valueReference="1509" causality="parameter" variability="fixed" initial="exact" description="Target 15: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target15_x" valueReference="1510" causality="output" variability="continuous" description="Target 15: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target15_y" valueReference="1511" causality="output" variability="continuous" description="Target 15: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target15_z" valueReference="1512" causality="output" variability="continuous" description="Target 15: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target15_x" valueReference="1510" causality="output" variability="continuous" description="Target 15: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target15_y" valueReference="1511" causality="output" variability="continuous" description="Target 15: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target15_z" valueReference="1512" causality="output" variability="continuous" description="Target 15: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target15_vx" valueReference="1513" causality="output" variability="continuous" description="Target 15: Velocity east" unit="m/s"/>
     <Float64 name="target15_vy" valueReference="1514" causality="output" variability="continuous" description="Target 15: Velocity north" unit="m/s"/>
     <Float64 name="target15_vz" valueReference="1515" causality="output" variability="continuous" description="Target 15: Vertical velocity" unit="m/s"/>
     <Boolean name="target16_active" valueReference="1600" causality="parameter" variability="fixed" initial="exact" description="Target 16: Slot in use" start="false"/>
-    <Float64 name="target16_x0" valueReference="1601" causality="parameter" variability="fixed" initial="exact" description="Target 16: Position east at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target16_y0" valueReference="1602" causality="parameter" variability="fixed" initial="exact" description="Target 16: Position north at t = 0" unit="m" start="0.0"/>
-    <Float64 name="target16_z0" valueReference="1603" causality="parameter" variability="fixed" initial="exact" description="Target 16: Altitude at t = 0" unit="m" start="0.0"/>
+    <Float64 name="target16_x0" valueReference="1601" causality="parameter" variability="fixed" initial="exact" description="Target 16: Position east at the start time" unit="m" start="0.0"/>
+    <Float64 name="target16_y0" valueReference="1602" causality="parameter" variability="fixed" initial="exact" description="Target 16: Position north at the start time" unit="m" start="0.0"/>
+    <Float64 name="target16_z0" valueReference="1603" causality="parameter" variability="fixed" initial="exact" description="Target 16: Altitude at the start time" unit="m" start="0.0"/>
     <Float64 name="target16_vx0" valueReference="1604" causality="parameter" variability="fixed" initial="exact" description="Target 16: Velocity east (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target16_vy0" valueReference="1605" causality="parameter" variability="fixed" initial="exact" description="Target 16: Velocity north (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target16_vz0" valueReference="1606" causality="parameter" variability="fixed" initial="exact" description="Target 16: Vertical velocity (constant)" unit="m/s" start="0.0"/>
     <Float64 name="target16_a" valueReference="1607" causality="parameter" variability="fixed" initial="exact" description="Target 16: Ellipsoid semi-axis along x" unit="m" start="1000.0"/>
     <Float64 name="target16_b" valueReference="1608" causality="parameter" variability="fixed" initial="exact" description="Target 16: Ellipsoid semi-axis along y" unit="m" start="1000.0"/>
     <Float64 name="target16_c" valueReference="1609" causality="parameter" variability="fixed" initial="exact" description="Target 16: Ellipsoid semi-axis along z" unit="m" start="1000.0"/>
-    <Float64 name="target16_x" valueReference="1610" causality="output" variability="continuous" description="Target 16: Position east, x0 + vx0 t" unit="m"/>
-    <Float64 name="target16_y" valueReference="1611" causality="output" variability="continuous" description="Target 16: Position north, y0 + vy0 t" unit="m"/>
-    <Float64 name="target16_z" valueReference="1612" causality="output" variability="continuous" description="Target 16: Altitude, z0 + vz0 t" unit="m"/>
+    <Float64 name="target16_x" valueReference="1610" causality="output" variability="continuous" description="Target 16: Position east, x0 + vx0 (t - t_start)" unit="m"/>
+    <Float64 name="target16_y" valueReference="1611" causality="output" variability="continuous" description="Target 16: Position north, y0 + vy0 (t - t_start)" unit="m"/>
+    <Float64 name="target16_z" valueReference="1612" causality="output" variability="continuous" description="Target 16: Altitude, z0 + vz0 (t - t_start)" unit="m"/>
     <Float64 name="target16_vx" valueReference="1613" causality="output" variability="continuous" description="Target 16: Velocity east" unit="m/s"/>
     <Float64 name="target16_vy" valueReference="1614" causality="output" variability="continuous" description="Target 16: Velocity north" unit="m/s"/>
     <Float64 name="target16_vz" valueReference="1615" causality="output" variability="continuous" description="Target 16: Vertical velocity" unit="m/s"/>

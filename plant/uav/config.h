@@ -9,10 +9,12 @@
 
 #include <stdbool.h>
 
+#include "plant_constants.h" /* generated from plant/constants.py at build time */
+
 #define MODEL_IDENTIFIER UAVPlant
 #define MODEL_IDENTIFIER_STRING "UAVPlant"
 
-#define NUM_TARGETS 16 /* target slots; names are 1-based: target1_x ... target16_vz */
+/* NUM_TARGETS (plant_constants.h): target slots; names are 1-based: target1_x ... */
 #define NX 6           /* continuous states, in this order: x, y, z, psi, phi, theta */
 
 /* Value references of the own-UAV variables and of time. */
@@ -52,9 +54,8 @@ typedef enum {
 } ValueReference;
 
 /* Target k (1..NUM_TARGETS), field f: value reference
- * VR_TARGET_BASE + VR_TARGET_STRIDE * (k - 1) + f, e.g. target3_x = 310. */
-#define VR_TARGET_BASE 100
-#define VR_TARGET_STRIDE 100
+ * VR_TARGET_BASE + VR_TARGET_STRIDE * (k - 1) + f, e.g. target3_x = 310
+ * (VR_TARGET_BASE, VR_TARGET_STRIDE: plant_constants.h). */
 
 typedef enum {
     /* parameters (fixed) */
@@ -82,7 +83,7 @@ typedef enum {
 /* One target slot: constant velocity, ellipsoid aligned with x, y, z. */
 typedef struct {
     bool active;
-    double p0[3];   /* position at t = 0 [m] */
+    double p0[3];   /* position at the start time [m] */
     double v[3];    /* velocity [m/s] */
     double axes[3]; /* semi-axes a, b, c [m] */
 } Target;

@@ -1,6 +1,7 @@
 /* UAVPlant physics: point mass at constant speed V in a coordinated turn, with
  * first-order lags from the commanded to the achieved bank and flight-path angle.
- * Targets move at constant velocity; their outputs are computed from time.
+ * Targets move at constant velocity from their start position; their outputs are
+ * computed from the time since the start.
  * Equations and conventions: readme.md.
  */
 #include <math.h>
@@ -11,9 +12,8 @@
 #define PI 3.14159265358979323846
 #define HALF_PI (0.5 * PI)
 
-/* Largest ratio max_substep / tau accepted. RK4 on the lag is stable up to 2.78 and its
- * error in the lag's step response is about 2e-4 of the step at 0.5, 3e-7 at 0.1. */
-#define MAX_SUBSTEP_PER_TAU 0.5
+/* MAX_SUBSTEP_PER_TAU, the start values DEFAULT_* and the other constants and limits
+ * come from plant_constants.h, generated from plant/constants.py. */
 
 typedef enum { KindIndependent, KindInput, KindParameter, KindOutput } Kind;
 
@@ -105,24 +105,22 @@ static bool lookup(unsigned vr, VariableInfo *info) {
 
 void model_set_start_values(ModelData *M) {
     int k;
-    /* The paper's start: (10, 20, 7) km, velocity (-70, -130, -115) m/s. */
-    const double vx = -70.0, vy = -130.0, vz = -115.0;
 
     M->phi_com = 0.0;
     M->theta_com = 0.0;
 
-    M->V = sqrt(vx * vx + vy * vy + vz * vz);
-    M->tau_phi = 0.5;
-    M->tau_theta = 0.5;
-    M->g = 9.80665;
-    M->x0 = 10000.0;
-    M->y0 = 20000.0;
-    M->z0 = 7000.0;
-    M->psi0 = atan2(vy, vx);
-    M->theta0 = asin(vz / M->V);
-    M->phi0 = 0.0;
-    M->max_substep = 0.01;
-    M->phi_clamp = 1.4835298641951802; /* 85 deg */
+    M->V = DEFAULT_V;
+    M->tau_phi = DEFAULT_tau_phi;
+    M->tau_theta = DEFAULT_tau_theta;
+    M->g = DEFAULT_g;
+    M->x0 = DEFAULT_x0;
+    M->y0 = DEFAULT_y0;
+    M->z0 = DEFAULT_z0;
+    M->psi0 = DEFAULT_psi0;
+    M->theta0 = DEFAULT_theta0;
+    M->phi0 = DEFAULT_phi0;
+    M->max_substep = DEFAULT_max_substep;
+    M->phi_clamp = DEFAULT_phi_clamp;
     M->ownship_active = true;
 
     for (k = 0; k < NUM_TARGETS; k++) {
@@ -132,7 +130,7 @@ void model_set_start_values(ModelData *M) {
         for (i = 0; i < 3; i++) {
             T->p0[i] = 0.0;
             T->v[i] = 0.0;
-            T->axes[i] = 1000.0;
+            T->axes[i] = TARGET_AXIS_DEFAULT;
         }
     }
     model_reset_state(M);
@@ -264,10 +262,12 @@ Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value) 
     if (info.kind == KindIndependent) {
         *value = comp->time;
     } else if (info.target >= 0 && info.kind == KindOutput) {
-        /* exact constant-velocity motion, from time: p0 + v t (inactive slots too) */
+        /* exact constant-velocity motion from the start time: p0 + v (t - t_start),
+           inactive slots too */
         const Target *T = &comp->M.target[info.target];
         const int i = (info.field - tf_x) % 3;
-        *value = info.field <= tf_z ? T->p0[i] + T->v[i] * comp->time : T->v[i];
+        const double since = comp->time - comp->startTime;
+        *value = info.field <= tf_z ? T->p0[i] + T->v[i] * since : T->v[i];
     } else if (info.kind == KindOutput) {
         *value = own_output(&comp->M, vr);
     } else if (info.target >= 0) {

@@ -117,28 +117,14 @@ def test_reaction_time_follows_the_data_link_and_guidance_grids():
     assert reaction_time(_load(enc), 0) == 0.0
 
 
-def test_escape_paths_match_the_plant_equations():
-    """The lag-limited escapes are the Python plant's equations under held commands."""
-    from cosim.slaves.base import OWN_ROLES, builtin_parameters
-    from cosim.slaves.python_plant import PythonPlantSlave
-
+def test_escape_paths_start_at_the_reaction_time_and_state():
+    """The 8 escapes (their flight against the FMU: tests/plant/test_python_model.py)."""
     enc = generate("crossing", 3, seed=1, cfg=EncounterConfig(duration_s=20.0))
     scn = _load(enc, **{"ownship.tau_phi_s": 0.8, "ownship.tau_theta_s": 0.4})
     pos, t = escape_paths(scn, 5.0, dt=0.05)
     assert t[0] == 5.0 and t[-1] == pytest.approx(20.0)
     cmds = escape_manoeuvres(scn)
     assert len(cmds) == 8 and pos.shape == (8, len(t), 3)
-    for j in (0, 4, 6):
-        slave = PythonPlantSlave()
-        slave.configure(["phi_com", "theta_com"], list(OWN_ROLES))
-        slave.setup(0.0, builtin_parameters(scn))
-        h, flown = 0.01, []
-        for k in range(2001):
-            flown.append(slave.read()[:3].copy())
-            slave.write(tuple(cmds[j]) if k * h >= 5.0 - 1e-9 else (0.0, 0.0))
-            if k < 2000:
-                slave.do_step(k * h, h)
-        assert np.max(np.linalg.norm(np.array(flown)[500::5] - pos[j], axis=1)) < 0.1
     # from a state mid-turn: the escapes continue from that bank, heading and climb
     state = np.array([10.0, 20.0, 3000.0, 0, 0, 0, 0.3, 0.1, -0.4, 0])
     pos2, t2 = escape_paths(scn, 7.0, state, dt=1e-3)

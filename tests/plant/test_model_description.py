@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
-from plant import xmlgen
+from plant import constants, xmlgen
 from plant.build import MODEL_DIR
 
 OWN_PARAMETERS = {
@@ -54,8 +54,9 @@ TARGET_OUTPUTS = {"x": "m", "y": "m", "z": "m", "vx": "m/s", "vy": "m/s", "vz": 
 
 
 def config_h_value_references() -> dict[str, int]:
-    """Name -> value reference as config.h defines them (own enum + target formula)."""
-    text = (MODEL_DIR / "config.h").read_text()
+    """Name -> value reference as config.h defines them (own enum + target formula, its
+    constants from the generated plant_constants.h)."""
+    text = (MODEL_DIR / "config.h").read_text() + constants.c_header()
     own = {m[1]: int(m[2]) for m in re.finditer(r"\bvr_(\w+)\s*=\s*(\d+)", text)}
     fields = {m[1]: int(m[2]) for m in re.finditer(r"\btf_(\w+)\s*=\s*(\d+)", text)}
     base = int(re.search(r"#define VR_TARGET_BASE (\d+)", text)[1])
