@@ -19,6 +19,7 @@ can promise to avoid only slower targets (with ``guidance.mode: off`` such a sce
 from __future__ import annotations
 
 import difflib
+import itertools
 import math
 import pathlib
 from dataclasses import dataclass, field
@@ -39,6 +40,8 @@ import guidance
 from cosim.errors import InputError
 from cosim.inputs import key_path, load_yaml, read_input_text, short_repr
 from guidance.design import G
+from plant.constants import MAX_MANOEUVRES
+from plant.model import Manoeuvre
 
 __all__ = [
     "MAX_LENGTH_M",
@@ -51,6 +54,7 @@ __all__ = [
     "DataLinkSpec",
     "GuidanceSpec",
     "LogSpec",
+    "ManoeuvreSpec",
     "OwnshipSpec",
     "PlantSpec",
     "Scenario",
@@ -167,12 +171,54 @@ class OwnshipSpec(_Strict):
         return self
 
 
+# Largest turn rate (deg/s), vertical rate (m/s) and acceleration (m/s^2) a manoeuvre
+# may hold: beyond any aircraft, small enough that a mistyped unit is caught.
+MAX_TURN_RATE_DPS = 360.0
+MAX_VERTICAL_RATE_MPS = 1e3
+MAX_ACCEL_MPS2 = 1e3
+
+
+class ManoeuvreSpec(_Strict):
+    """Rates a target holds from ``at_s`` on (a key left out is 0)."""
+
+    at_s: TimeOrZero
+    turn_rate_dps: Annotated[
+        float, Field(ge=-MAX_TURN_RATE_DPS, le=MAX_TURN_RATE_DPS, allow_inf_nan=False, strict=True)
+    ] = 0.0
+    vertical_rate_mps: Annotated[
+        float,
+        Field(
+            ge=-MAX_VERTICAL_RATE_MPS,
+            le=MAX_VERTICAL_RATE_MPS,
+            allow_inf_nan=False,
+            strict=True,
+        ),
+    ] = 0.0
+    accel_mps2: Annotated[
+        float, Field(ge=-MAX_ACCEL_MPS2, le=MAX_ACCEL_MPS2, allow_inf_nan=False, strict=True)
+    ] = 0.0
+
+
 class TargetSpec(_Strict):
     name: str | None = None
     position_m: Vec3
     velocity_mps: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
     semi_axes_m: Vec3
     appear_s: TimeOrZero = 0.0
+    manoeuvres: Annotated[list[ManoeuvreSpec], Field(max_length=MAX_MANOEUVRES)] = Field(
+        default_factory=list
+    )
+
+    @field_validator("manoeuvres")
+    @classmethod
+    def _increasing(cls, value: list[ManoeuvreSpec]) -> list[ManoeuvreSpec]:
+        for a, b in itertools.pairwise(value):
+            if not b.at_s > a.at_s:
+                raise ValueError(
+                    f"manoeuvre times must increase: at_s = {b.at_s:g} s follows "
+                    f"at_s = {a.at_s:g} s"
+                )
+        return value
 
     @field_validator("position_m", "velocity_mps")
     @classmethod
@@ -287,6 +333,23 @@ class Target:
     velocity: np.ndarray
     semi_axes: np.ndarray
     appear_s: float
+    manoeuvres: tuple[Manoeuvre, ...] = ()  # SI; none: constant velocity
+
+    def speed_range(self, t0: float, t_end: float) -> tuple[float, float]:
+        """Least horizontal speed and largest speed (m/s) from ``t0`` to ``t_end``. Per
+        segment the horizontal speed is linear and the vertical one constant, so the
+        extremes lie at the segments' ends."""
+        inside = [m for m in self.manoeuvres if m.at_s < t_end]
+        times = [t0, *(m.at_s for m in inside), t_end]
+        rates = [(0.0, float(self.velocity[2]))] + [(m.accel, m.vertical_rate) for m in inside]
+        vh = math.hypot(self.velocity[0], self.velocity[1])
+        lo, hi = vh, 0.0
+        for (a, w), t_a, t_b in zip(rates, times[:-1], times[1:], strict=True):
+            vh_end = vh + a * (t_b - t_a)
+            lo = min(lo, vh, vh_end)
+            hi = max(hi, math.hypot(vh, w), math.hypot(vh_end, w))
+            vh = vh_end
+        return lo, hi
 
 
 @dataclass(frozen=True)
@@ -590,6 +653,42 @@ def _whole(value: float, unit: float, what: str, origin: str) -> int:
     return n
 
 
+def _manoeuvre_problems(
+    i: int, name: str, tgt: Target, spec: ScenarioSpec, own_speed: float
+) -> list[str]:
+    """What is wrong with a target's manoeuvres (times, the built-in plant, speeds)."""
+    sim = spec.simulation
+    t0, t_end = sim.start_s, sim.start_s + sim.duration_s
+    key = f"targets[{i}].manoeuvres ({name})"
+    out = []
+    if spec.plant.fmu != "builtin":
+        out.append(
+            f"{key}: manoeuvres are flown by the built-in plant's targets; plant.fmu is "
+            f"'{spec.plant.fmu}' (give the target's motion to that FMU, or use plant.fmu: "
+            "builtin)"
+        )
+    if tgt.manoeuvres[0].at_s < t0:
+        out.append(
+            f"{key}[0].at_s = {tgt.manoeuvres[0].at_s:g} s is before simulation.start_s = "
+            f"{t0:g} s (accepted: at_s >= start_s)"
+        )
+        return out
+    lo, hi = tgt.speed_range(t0, t_end)
+    if lo < 0.0:
+        out.append(
+            f"{key}: accel_mps2 takes the horizontal speed below zero before the end of the "
+            f"run (least {lo:.3g} m/s); a target turns round with turn_rate_dps, not by "
+            "flying backwards"
+        )
+    if hi >= own_speed and spec.guidance.mode != "off":
+        out.append(
+            f"{key}: the target reaches {hi:.1f} m/s, not below the own speed "
+            f"{own_speed:.1f} m/s (guidance can promise to avoid only slower targets; set "
+            "guidance.mode: off to fly it without guidance)"
+        )
+    return out
+
+
 def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path | None) -> Scenario:
     own, sim, gd, dl = spec.ownship, spec.simulation, spec.guidance, spec.datalink
     h = sim.step_s
@@ -661,7 +760,18 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
             velocity=np.array(t.velocity_mps, dtype=float),
             semi_axes=np.array(t.semi_axes_m, dtype=float),
             appear_s=float(t.appear_s),
+            manoeuvres=tuple(
+                Manoeuvre(
+                    at_s=float(m.at_s),
+                    turn_rate=math.radians(m.turn_rate_dps),
+                    vertical_rate=float(m.vertical_rate_mps),
+                    accel=float(m.accel_mps2),
+                )
+                for m in t.manoeuvres
+            ),
         )
+        if tgt.manoeuvres:
+            problems += _manoeuvre_problems(i, name, tgt, spec, speed)
         inside = float(np.sum(((position - tgt.position) / tgt.semi_axes) ** 2))
         if inside <= 1.0:
             problems.append(

@@ -18,12 +18,17 @@ __all__ = [
     "C_CONSTANTS",
     "DEFAULTS",
     "FMU_MAX_SUBSTEPS",
+    "MANOEUVRE_BASE",
+    "MANOEUVRE_FIELDS",
     "MAX_MANOEUVRES",
     "MAX_SUBSTEP_PER_TAU",
+    "NUM_MANOEUVRE_FIELDS",
     "NUM_TARGETS",
     "PHI_CLAMP",
     "SUBSTEP_SLACK",
     "TARGET_AXIS_DEFAULT",
+    "TF_MANOEUVRES",
+    "TIME_SLACK",
     "VR_TARGET_BASE",
     "VR_TARGET_STRIDE",
     "G",
@@ -52,6 +57,18 @@ VR_TARGET_BASE = 100
 VR_TARGET_STRIDE = 100
 #: Manoeuvre breakpoints one target slot holds (``targets[].manoeuvres``).
 MAX_MANOEUVRES = 8
+#: Field of a target slot that holds its manoeuvre count (an Integer parameter), and the
+#: first field of its manoeuvres: manoeuvre j (1-based), quantity q of MANOEUVRE_FIELDS,
+#: is field MANOEUVRE_BASE + NUM_MANOEUVRE_FIELDS (j - 1) + q.
+TF_MANOEUVRES = 16
+MANOEUVRE_BASE = 20
+#: Per manoeuvre: start time (s), turn rate (rad/s, counter-clockwise seen from above),
+#: vertical rate (m/s, up) and horizontal acceleration (m/s^2), held from the start time on.
+MANOEUVRE_FIELDS = ("at", "turn_rate", "vertical_rate", "accel")
+NUM_MANOEUVRE_FIELDS = len(MANOEUVRE_FIELDS)
+#: A time within TIME_SLACK * max(1, |t|) of a breakpoint or a communication point is at it.
+TIME_SLACK = 1e-9
+assert MANOEUVRE_BASE + NUM_MANOEUVRE_FIELDS * MAX_MANOEUVRES <= VR_TARGET_STRIDE
 
 # The paper's start: (10, 20, 7) km with velocity (-70, -130, -115) m/s.
 _VX0, _VY0, _VZ0 = -70.0, -130.0, -115.0
@@ -87,6 +104,10 @@ C_CONSTANTS: dict[str, int | float] = {
     "VR_TARGET_BASE": VR_TARGET_BASE,
     "VR_TARGET_STRIDE": VR_TARGET_STRIDE,
     "MAX_MANOEUVRES": MAX_MANOEUVRES,
+    "TF_MANOEUVRES": TF_MANOEUVRES,
+    "MANOEUVRE_BASE": MANOEUVRE_BASE,
+    "NUM_MANOEUVRE_FIELDS": NUM_MANOEUVRE_FIELDS,
+    "TIME_SLACK": TIME_SLACK,
     "MAX_SUBSTEP_PER_TAU": MAX_SUBSTEP_PER_TAU,
     "FMU_MAX_SUBSTEPS": FMU_MAX_SUBSTEPS,
     "SUBSTEP_SLACK": SUBSTEP_SLACK,

@@ -18,7 +18,18 @@ communication step ``h`` is ``n = substeps(h, max_substep)`` equal classical RK4
 sub-steps, the command held. The arithmetic is written in the C model's order, so with
 the same libm both give the same bits.
 
-Targets fly at constant velocity from their start position: ``p0 + v (t - t_start)``.
+Targets fly at constant velocity from their start position, ``p0 + v (t - t_start)``
+from the time alone, or manoeuvre (:class:`TargetMotion`): from each manoeuvre's start
+time on, a turn rate ``omega``, a vertical rate ``w`` and a horizontal acceleration ``a``
+are held; state ``(x, y, z, chi, v_h)`` (course from +x counter-clockwise, horizontal
+speed)::
+
+    x' = v_h cos(chi)    y' = v_h sin(chi)    z' = w    chi' = omega    v_h' = a
+
+Before the first manoeuvre ``omega = a = 0`` and ``w`` is the start velocity's. A
+communication step is cut at the manoeuvre times inside it, and each piece takes
+``substeps(piece, max_substep)`` RK4 sub-steps of the rates of its start (C:
+``model_step_targets``).
 """
 
 from __future__ import annotations
@@ -28,16 +39,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from plant.constants import DEFAULTS, PHI_CLAMP, substeps
+from plant.constants import DEFAULTS, PHI_CLAMP, TIME_SLACK, substeps
 
 __all__ = [
+    "Manoeuvre",
     "OwnParameters",
+    "TargetMotion",
     "held_paths",
     "own_derivatives",
     "own_outputs",
     "own_step",
     "rk4",
     "sat_bank",
+    "target_derivatives",
     "target_state",
     "wrap_pi",
 ]
@@ -171,6 +185,95 @@ def target_state(p0: np.ndarray, v: np.ndarray, since: float) -> np.ndarray:
     """A target's outputs ``x, y, z, vx, vy, vz`` at ``since = t - t_start`` (FMU time
     minus the start time): ``p0 + v since``."""
     return np.concatenate([p0 + v * since, v])
+
+
+@dataclass(frozen=True)
+class Manoeuvre:
+    """Rates a target holds from ``at_s`` (FMU time, s) on: turn rate (rad/s,
+    counter-clockwise seen from above), vertical rate (m/s, up), horizontal acceleration
+    (m/s^2, along the course)."""
+
+    at_s: float
+    turn_rate: float = 0.0
+    vertical_rate: float = 0.0
+    accel: float = 0.0
+
+
+def target_derivatives(s: tuple[float, ...], rates: tuple[float, float, float]):
+    """``s'`` of a manoeuvring target's state ``(x, y, z, chi, v_h)`` under ``rates =
+    (turn_rate, vertical_rate, accel)``."""
+    omega, w, a = rates
+    return (s[4] * math.cos(s[3]), s[4] * math.sin(s[3]), w, omega, a)
+
+
+class TargetMotion:
+    """One target slot of the plant: constant velocity, or its manoeuvres (module notes).
+
+    ``p0`` and ``v`` are the position and velocity at the start time ``start_s``; the
+    FMU's parameters of the same slot (``target{k}_x0 ... target{k}_m{j}_accel``).
+    """
+
+    def __init__(
+        self,
+        p0,
+        v,
+        manoeuvres: tuple[Manoeuvre, ...] = (),
+        *,
+        start_s: float = 0.0,
+        max_substep: float = DEFAULTS["max_substep"],
+    ) -> None:
+        self.p0 = np.array(p0, dtype=float)
+        self.v = np.array(v, dtype=float)
+        self.manoeuvres = tuple(manoeuvres)
+        self.start_s = float(start_s)
+        self.max_substep = float(max_substep)
+        self.reset()
+
+    def reset(self) -> None:
+        """Back to the start state."""
+        vx, vy = float(self.v[0]), float(self.v[1])
+        self.s = (*(float(c) for c in self.p0), math.atan2(vy, vx), math.sqrt(vx * vx + vy * vy))
+
+    def segment_at(self, t: float) -> int:
+        """0 before the first manoeuvre, else the 1-based manoeuvre flown at ``t``."""
+        slack = TIME_SLACK * max(1.0, abs(t))
+        j = 0
+        while j < len(self.manoeuvres) and self.manoeuvres[j].at_s <= t + slack:
+            j += 1
+        return j
+
+    def rates(self, segment: int) -> tuple[float, float, float]:
+        """``(turn_rate, vertical_rate, accel)`` of a segment."""
+        if segment == 0:
+            return (0.0, float(self.v[2]), 0.0)
+        m = self.manoeuvres[segment - 1]
+        return (m.turn_rate, m.vertical_rate, m.accel)
+
+    def step(self, t0: float, h: float) -> None:
+        """Advance over ``[t0, t0 + h]`` (FMU time)."""
+        if not self.manoeuvres:
+            return
+        t1 = t0 + h
+        start = t0
+        while start < t1:
+            segment = self.segment_at(start)
+            rates = self.rates(segment)
+            end = t1
+            if segment < len(self.manoeuvres) and self.manoeuvres[
+                segment
+            ].at_s < t1 - TIME_SLACK * max(1.0, abs(t1)):
+                end = self.manoeuvres[segment].at_s
+            n = substeps(end - start, self.max_substep)
+            self.s = rk4(lambda y, r=rates: target_derivatives(y, r), self.s, end - start, n)
+            start = end
+
+    def outputs(self, t: float) -> np.ndarray:
+        """``x, y, z, vx, vy, vz`` at FMU time ``t`` (the time :meth:`step` reached)."""
+        if not self.manoeuvres:
+            return target_state(self.p0, self.v, t - self.start_s)
+        x, y, z, chi, vh = self.s
+        w = self.rates(self.segment_at(t))[1]
+        return np.array([x, y, z, vh * math.cos(chi), vh * math.sin(chi), w])
 
 
 def held_paths(

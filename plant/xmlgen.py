@@ -30,8 +30,12 @@ from xml.sax.saxutils import quoteattr
 
 from plant.constants import (
     DEFAULTS,
+    MANOEUVRE_BASE,
+    MANOEUVRE_FIELDS,
+    MAX_MANOEUVRES,
     NUM_TARGETS,
     TARGET_AXIS_DEFAULT,
+    TF_MANOEUVRES,
     VR_TARGET_BASE,
     VR_TARGET_STRIDE,
 )
@@ -62,7 +66,7 @@ MODEL_IDENTIFIER = "UAVPlant"
 
 DESCRIPTION = (
     "Own UAV (constant-speed point mass, coordinated turn, first-order bank and pitch lags) "
-    "and 16 constant-velocity targets with ellipsoidal protection regions"
+    "and 16 targets, at constant velocity or manoeuvring, with ellipsoidal protection regions"
 )
 
 
@@ -77,6 +81,7 @@ class Variable:
     unit: str | None = None
     start: float | bool | None = None
     boolean: bool = False
+    integer: bool = False
 
     @property
     def variability(self) -> str:
@@ -151,14 +156,24 @@ TARGET_FIELDS: tuple[tuple[str, str, str | None, float | bool | None, str], ...]
 )
 
 
+# Manoeuvre fields, in MANOEUVRE_FIELDS order: (unit, description).
+MANOEUVRE_TEXT = {
+    "at": ("s", "start time (FMU time); its rates hold until the next manoeuvre's"),
+    "turn_rate": ("rad/s", "turn rate of the course, counter-clockwise seen from above"),
+    "vertical_rate": ("m/s", "vertical speed (up)"),
+    "accel": ("m/s2", "horizontal acceleration along the course"),
+}
+
+
 def _target_variables() -> list[Variable]:
     out = []
     for k in range(1, NUM_TARGETS + 1):
+        base = VR_TARGET_BASE + VR_TARGET_STRIDE * (k - 1)
         for field, (suffix, causality, unit, start, text) in enumerate(TARGET_FIELDS):
             out.append(
                 Variable(
                     name=f"target{k}_{suffix}",
-                    vr=VR_TARGET_BASE + VR_TARGET_STRIDE * (k - 1) + field,
+                    vr=base + field,
                     causality=causality,
                     description=f"Target {k}: {text}",
                     unit=unit,
@@ -166,6 +181,30 @@ def _target_variables() -> list[Variable]:
                     boolean=suffix == "active",
                 )
             )
+        out.append(
+            Variable(
+                name=f"target{k}_manoeuvres",
+                vr=base + TF_MANOEUVRES,
+                causality="parameter",
+                description=f"Target {k}: manoeuvres in use (0..{MAX_MANOEUVRES}); "
+                "0 flies at constant velocity",
+                start=0,
+                integer=True,
+            )
+        )
+        for j in range(1, MAX_MANOEUVRES + 1):
+            for q, quantity in enumerate(MANOEUVRE_FIELDS):
+                unit, text = MANOEUVRE_TEXT[quantity]
+                out.append(
+                    Variable(
+                        name=f"target{k}_m{j}_{quantity}",
+                        vr=base + MANOEUVRE_BASE + len(MANOEUVRE_FIELDS) * (j - 1) + q,
+                        causality="parameter",
+                        description=f"Target {k}, manoeuvre {j}: {text}",
+                        unit=unit,
+                        start=0.0,
+                    )
+                )
     return out
 
 
@@ -176,6 +215,7 @@ UNITS = (
     ("m/s", 'm="1" s="-1"'),
     ("m/s2", 'm="1" s="-2"'),
     ("rad", 'rad="1"'),
+    ("rad/s", 'rad="1" s="-1"'),
     ("s", 's="1"'),
 )
 
@@ -183,6 +223,8 @@ UNITS = (
 def _start(value: float | bool) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
     return repr(float(value))
 
 
@@ -249,6 +291,8 @@ def fmi2_xml() -> str:
         lines.append(f"    <ScalarVariable {_attrs(v)}>")
         if v.boolean:
             lines.append(f'      <Boolean start="{_start(v.start)}"/>')
+        elif v.integer:
+            lines.append(f'      <Integer start="{_start(v.start)}"/>')
         else:
             attrs = [f'unit="{v.unit}"'] if v.unit else []
             if v.unit == "rad":
@@ -291,6 +335,9 @@ def fmi3_xml() -> str:
         attrs = _attrs(v)
         if v.boolean:
             lines.append(f'    <Boolean {attrs} start="{_start(v.start)}"/>')
+            continue
+        if v.integer:
+            lines.append(f'    <Int32 {attrs} start="{_start(v.start)}"/>')
             continue
         extra = [f'unit="{v.unit}"'] if v.unit else []
         if v.unit == "rad":

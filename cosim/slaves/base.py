@@ -124,11 +124,11 @@ def check_outputs(k: int, t: float, own: np.ndarray, x: list[float], targets: np
     )
 
 
-def builtin_parameters(scn: Scenario) -> dict[str, float | bool]:
+def builtin_parameters(scn: Scenario) -> dict[str, float | bool | int]:
     """Parameters of the built-in plant FMU for a scenario (SI)."""
     v = scn.velocity
     speed = float(np.linalg.norm(v))
-    params: dict[str, float | bool] = {
+    params: dict[str, float | bool | int] = {
         "V": speed,
         "tau_phi": scn.tau_phi_s,
         "tau_theta": scn.tau_theta_s,
@@ -147,6 +147,13 @@ def builtin_parameters(scn: Scenario) -> dict[str, float | bool]:
             params[f"target{k}_v{axis}0"] = float(t.velocity[i])
         for name, i in (("a", 0), ("b", 1), ("c", 2)):
             params[f"target{k}_{name}"] = float(t.semi_axes[i])
+        if t.manoeuvres:  # none: the slot's defaults, constant velocity
+            params[f"target{k}_manoeuvres"] = len(t.manoeuvres)
+            for j, m in enumerate(t.manoeuvres, start=1):
+                params[f"target{k}_m{j}_at"] = m.at_s
+                params[f"target{k}_m{j}_turn_rate"] = m.turn_rate
+                params[f"target{k}_m{j}_vertical_rate"] = m.vertical_rate
+                params[f"target{k}_m{j}_accel"] = m.accel
     return params
 
 

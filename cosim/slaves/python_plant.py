@@ -11,7 +11,7 @@ from cosim.errors import InputError, RunError
 from cosim.scenario import Scenario
 from cosim.slaves.base import N_TARGET_SLOTS, OWN_OUTPUTS, TARGET_FIELDS, SlavePlant
 from plant import model as plant_model
-from plant.constants import DEFAULTS
+from plant.constants import DEFAULTS, MANOEUVRE_FIELDS
 
 __all__ = ["PythonPlantSlave", "python_plant"]
 
@@ -57,15 +57,22 @@ class PythonPlantSlave:
         )
         self.t = start_time
         self.s = tuple(float(p[f]) for f in ("x0", "y0", "z0", "psi0", "phi0", "theta0"))
-        self.start = start_time
         self.u = np.zeros(2)
-        self.targets = {}
+        self.targets: dict[int, plant_model.TargetMotion] = {}
         for k in range(1, N_TARGET_SLOTS + 1):
             pre = f"target{k}_"
             if (pre + "x0") in p:
-                self.targets[k] = (
-                    np.array([p[pre + "x0"], p[pre + "y0"], p[pre + "z0"]], float),
-                    np.array([p[pre + "vx0"], p[pre + "vy0"], p[pre + "vz0"]], float),
+                n = int(p.get(pre + "manoeuvres", 0))
+                manoeuvres = tuple(
+                    plant_model.Manoeuvre(*(float(p[f"{pre}m{j}_{q}"]) for q in MANOEUVRE_FIELDS))
+                    for j in range(1, n + 1)
+                )
+                self.targets[k] = plant_model.TargetMotion(
+                    [p[pre + "x0"], p[pre + "y0"], p[pre + "z0"]],
+                    [p[pre + "vx0"], p[pre + "vy0"], p[pre + "vz0"]],
+                    manoeuvres,
+                    start_s=start_time,
+                    max_substep=self.params.max_substep,
                 )
 
     def read(self) -> np.ndarray:
@@ -76,7 +83,7 @@ class PythonPlantSlave:
                 k_str, fld = n[len("target") :].split("_", 1)
                 k = int(k_str)
                 if k not in states:
-                    states[k] = plant_model.target_state(*self.targets[k], self.t - self.start)
+                    states[k] = self.targets[k].outputs(self.t)
                 self._out[i] = states[k][TARGET_FIELDS.index(fld)]
             else:
                 self._out[i] = values[n]
@@ -93,18 +100,23 @@ class PythonPlantSlave:
                 "(injected fault)"
             )
         self.s = plant_model.own_step(self.s, self.u[0], self.u[1], h, self.params)
+        for motion in self.targets.values():
+            motion.step(t, h)
         self.t = t + h
 
     def save_state(self) -> None:
         if not self.can_save_state:
             raise RunError(f"python plant '{self.name}' cannot save its state")
-        self._saved = (self.s, self.u.copy(), self.t)
+        targets = {k: m.s for k, m in self.targets.items()}
+        self._saved = (self.s, self.u.copy(), self.t, targets)
 
     def restore_state(self) -> None:
         if self._saved is None:
             raise RunError(f"python plant '{self.name}': no saved state to restore")
-        s, u, self.t = self._saved
+        s, u, self.t, targets = self._saved
         self.s, self.u = s, u.copy()
+        for k, state in targets.items():
+            self.targets[k].s = state
 
     def terminate(self) -> None:
         self._saved = None

@@ -169,7 +169,8 @@ Status instance_do_step(ModelInstance *comp, double currentCommunicationPoint,
         return Error;
     }
     if (!isfinite(currentCommunicationPoint) ||
-        fabs(currentCommunicationPoint - comp->time) > 1e-9 * fmax(1.0, fabs(comp->time))) {
+        fabs(currentCommunicationPoint - comp->time) >
+            TIME_SLACK * fmax(1.0, fabs(comp->time))) {
         logError(comp,
                  "%s: currentCommunicationPoint = %.17g s does not match the FMU time "
                  "%.17g s (the end of the previous step).",
@@ -198,6 +199,7 @@ Status instance_do_step(ModelInstance *comp, double currentCommunicationPoint,
             return Error;
         }
     }
+    model_step_targets(&comp->M, currentCommunicationPoint, h);
     comp->time = currentCommunicationPoint + h;
     return OK;
 }
@@ -263,6 +265,35 @@ Status instance_set_boolean(ModelInstance *comp, const unsigned *vr, size_t nvr,
     }
     for (i = 0; i < nvr; i++) {
         if (model_set_boolean(comp, vr[i], value[i]) != OK) {
+            return Error;
+        }
+    }
+    return OK;
+}
+
+Status instance_get_int32(ModelInstance *comp, const unsigned *vr, size_t nvr, int *value,
+                          const char *caller) {
+    size_t i;
+    if (!allowed(comp, ANY_MODE, caller) || !arrays_given(comp, vr, nvr, value, caller)) {
+        return Error;
+    }
+    for (i = 0; i < nvr; i++) {
+        if (model_get_int32(comp, vr[i], &value[i]) != OK) {
+            return Error;
+        }
+    }
+    return OK;
+}
+
+Status instance_set_int32(ModelInstance *comp, const unsigned *vr, size_t nvr,
+                          const int *value, const char *caller) {
+    size_t i;
+    const unsigned modes = MASK(ModeInstantiated) | MASK(ModeInitialization) | MASK(ModeStep);
+    if (!allowed(comp, modes, caller) || !arrays_given(comp, vr, nvr, value, caller)) {
+        return Error;
+    }
+    for (i = 0; i < nvr; i++) {
+        if (model_set_int32(comp, vr[i], value[i]) != OK) {
             return Error;
         }
     }

@@ -134,9 +134,7 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
 
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           fmi2Integer value[]) {
-    (void)vr;
-    (void)value;
-    return (fmi2Status)instance_no_variables(COMP, nvr, "Integer", "fmi2GetInteger");
+    return (fmi2Status)instance_get_int32(COMP, vr, nvr, value, "fmi2GetInteger");
 }
 
 fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
@@ -173,9 +171,7 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
 
 fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           const fmi2Integer value[]) {
-    (void)vr;
-    (void)value;
-    return (fmi2Status)instance_no_variables(COMP, nvr, "Integer", "fmi2SetInteger");
+    return (fmi2Status)instance_set_int32(COMP, vr, nvr, value, "fmi2SetInteger");
 }
 
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,

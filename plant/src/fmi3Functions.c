@@ -223,6 +223,24 @@ fmi3Status fmi3SetBoolean(fmi3Instance instance, const fmi3ValueReference valueR
                                             "fmi3SetBoolean");
 }
 
+fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                        size_t nValueReferences, fmi3Int32 values[], size_t nValues) {
+    if (instance == NULL || !scalar_counts(COMP, nValueReferences, nValues, "fmi3GetInt32")) {
+        return fmi3Error;
+    }
+    return (fmi3Status)instance_get_int32(COMP, valueReferences, nValueReferences, values,
+                                          "fmi3GetInt32");
+}
+
+fmi3Status fmi3SetInt32(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                        size_t nValueReferences, const fmi3Int32 values[], size_t nValues) {
+    if (instance == NULL || !scalar_counts(COMP, nValueReferences, nValues, "fmi3SetInt32")) {
+        return fmi3Error;
+    }
+    return (fmi3Status)instance_set_int32(COMP, valueReferences, nValueReferences, values,
+                                          "fmi3SetInt32");
+}
+
 /* Types this FMU has no variables of: only empty requests succeed. */
 #define NO_VARIABLES(Type, CType)                                                             \
     fmi3Status fmi3Get##Type(fmi3Instance instance, const fmi3ValueReference valueReferences[], \
@@ -247,7 +265,6 @@ NO_VARIABLES(Int8, fmi3Int8)
 NO_VARIABLES(UInt8, fmi3UInt8)
 NO_VARIABLES(Int16, fmi3Int16)
 NO_VARIABLES(UInt16, fmi3UInt16)
-NO_VARIABLES(Int32, fmi3Int32)
 NO_VARIABLES(UInt32, fmi3UInt32)
 NO_VARIABLES(Int64, fmi3Int64)
 NO_VARIABLES(UInt64, fmi3UInt64)

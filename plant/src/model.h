@@ -66,6 +66,10 @@ Status instance_get_boolean(ModelInstance *comp, const unsigned *vr, size_t nvr,
                             const char *caller);
 Status instance_set_boolean(ModelInstance *comp, const unsigned *vr, size_t nvr,
                             const bool *value, const char *caller);
+Status instance_get_int32(ModelInstance *comp, const unsigned *vr, size_t nvr, int *value,
+                          const char *caller);
+Status instance_set_int32(ModelInstance *comp, const unsigned *vr, size_t nvr,
+                          const int *value, const char *caller);
 Status instance_no_variables(ModelInstance *comp, size_t nvr, const char *typeName,
                              const char *caller);
 Status instance_unsupported(ModelInstance *comp, const char *caller, const char *why);
@@ -88,13 +92,23 @@ Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value);
 Status model_set_float64(ModelInstance *comp, unsigned vr, double value);
 Status model_get_boolean(const ModelInstance *comp, unsigned vr, bool *value);
 Status model_set_boolean(ModelInstance *comp, unsigned vr, bool value);
+Status model_get_int32(const ModelInstance *comp, unsigned vr, int *value);
+Status model_set_int32(ModelInstance *comp, unsigned vr, int value);
+/* the manoeuvring targets over [t0, t0 + h] (FMU time); the others need no integration */
+void model_step_targets(ModelData *M, double t0, double h);
 bool model_is_frozen(const ModelData *M); /* no integration (own UAV inactive) */
 double model_max_substep(const ModelData *M);
 void model_get_states(const ModelData *M, double s[NX]);
 void model_set_states(ModelData *M, const double s[NX]);
 void model_derivatives(const ModelData *M, double t, const double s[NX], double ds[NX]);
 
-/* solver.c: n classical RK4 sub-steps of size h/n; sub-step i starts at t0 + i*(h/n). */
+/* solver.c: n classical RK4 sub-steps of size h/n; sub-step i starts at t0 + i*(h/n).
+ * solver_rk4_states integrates nx <= SOLVER_MAX_STATES states s' = f(ctx, t, s);
+ * solver_rk4 the own UAV's (model_derivatives). */
+#define SOLVER_MAX_STATES 8
+typedef void (*Derivatives)(const void *ctx, double t, const double *s, double *ds);
+void solver_rk4_states(Derivatives f, const void *ctx, double *s, int nx, double t0, double h,
+                       unsigned long n);
 void solver_rk4(ModelData *M, double t0, double h, unsigned long n);
 
 #endif /* model_h */

@@ -80,12 +80,24 @@ typedef enum {
 
 #define NUM_TARGET_FIELDS 16
 
-/* One target slot: constant velocity, ellipsoid aligned with x, y, z. */
+/* Target fields past the table above: the manoeuvre count target{k}_manoeuvres (Integer,
+ * field TF_MANOEUVRES) and manoeuvre j = 1..MAX_MANOEUVRES, quantity q (ManoeuvreField)
+ * at field MANOEUVRE_BASE + NUM_MANOEUVRE_FIELDS * (j - 1) + q: target{k}_m{j}_at ... */
+typedef enum { mf_at = 0, mf_turn_rate = 1, mf_vertical_rate = 2, mf_accel = 3 } ManoeuvreField;
+
+#define NT 5 /* states of a manoeuvring target: x, y, z, course chi, horizontal speed */
+
+/* One target slot: constant velocity, or manoeuvres from given times on (readme.md);
+ * ellipsoid aligned with x, y, z. */
 typedef struct {
     bool active;
     double p0[3];   /* position at the start time [m] */
-    double v[3];    /* velocity [m/s] */
+    double v[3];    /* velocity at the start time [m/s] */
     double axes[3]; /* semi-axes a, b, c [m] */
+    int n_manoeuvres;
+    /* at [s], turn_rate [rad/s], vertical_rate [m/s], accel [m/s2] */
+    double manoeuvre[MAX_MANOEUVRES][NUM_MANOEUVRE_FIELDS];
+    double s[NT]; /* state, when n_manoeuvres > 0 */
 } Target;
 
 typedef struct {

@@ -1,7 +1,8 @@
 /* UAVPlant physics: point mass at constant speed V in a coordinated turn, with
  * first-order lags from the commanded to the achieved bank and flight-path angle.
- * Targets move at constant velocity from their start position; their outputs are
- * computed from the time since the start.
+ * Targets move at constant velocity from their start position (their outputs computed
+ * from the time since the start) or, with manoeuvres, fly piecewise-constant turn rate,
+ * vertical rate and horizontal acceleration, integrated by the own UAV's RK4.
  * Equations and conventions: readme.md.
  */
 #include <math.h>
@@ -56,23 +57,45 @@ static const OwnVariable OWN[] = {
 static const char *const TARGET_FIELD_NAMES[NUM_TARGET_FIELDS] = {
     "active", "x0", "y0", "z0", "vx0", "vy0", "vz0", "a", "b", "c",
     "x", "y", "z", "vx", "vy", "vz"};
+static const char *const MANOEUVRE_FIELD_NAMES[NUM_MANOEUVRE_FIELDS] = {
+    "at", "turn_rate", "vertical_rate", "accel"};
 
 /* What a value reference names: kind, type and where its name comes from. */
 typedef struct {
     Kind kind;
     bool isBoolean;
+    bool isInteger;       /* the manoeuvre count */
     int target;           /* 0-based slot, or -1 for an own-UAV variable */
-    int field;            /* TargetField, or -1 */
+    int field;            /* TargetField, TF_MANOEUVRES or a manoeuvre field, or -1 */
     const char *own_name; /* own-UAV variables: the name; targets: NULL */
 } VariableInfo;
+
+/* A manoeuvre field: its 0-based manoeuvre and quantity (ManoeuvreField). */
+static bool manoeuvre_field(int field, int *j, int *q) {
+    const int offset = field - MANOEUVRE_BASE;
+    if (offset < 0 || offset >= NUM_MANOEUVRE_FIELDS * MAX_MANOEUVRES) {
+        return false;
+    }
+    *j = offset / NUM_MANOEUVRE_FIELDS;
+    *q = offset % NUM_MANOEUVRE_FIELDS;
+    return true;
+}
 
 /* The printable name, written into buf when it must be formatted (a target's variable).
    Only error messages need it, so lookup() does not format it on every get and set. */
 static const char *variable_name(const VariableInfo *info, char *buf, size_t size) {
+    int j, q;
     if (info->own_name != NULL) {
         return info->own_name;
     }
-    snprintf(buf, size, "target%d_%s", info->target + 1, TARGET_FIELD_NAMES[info->field]);
+    if (info->field == TF_MANOEUVRES) {
+        snprintf(buf, size, "target%d_manoeuvres", info->target + 1);
+    } else if (manoeuvre_field(info->field, &j, &q)) {
+        snprintf(buf, size, "target%d_m%d_%s", info->target + 1, j + 1,
+                 MANOEUVRE_FIELD_NAMES[q]);
+    } else {
+        snprintf(buf, size, "target%d_%s", info->target + 1, TARGET_FIELD_NAMES[info->field]);
+    }
     return buf;
 }
 
@@ -82,6 +105,7 @@ static bool lookup(unsigned vr, VariableInfo *info) {
         if (OWN[i].vr == vr) {
             info->kind = OWN[i].kind;
             info->isBoolean = OWN[i].isBoolean;
+            info->isInteger = false;
             info->target = -1;
             info->field = -1;
             info->own_name = OWN[i].name;
@@ -91,12 +115,20 @@ static bool lookup(unsigned vr, VariableInfo *info) {
     if (vr >= VR_TARGET_BASE && vr < VR_TARGET_BASE + NUM_TARGETS * VR_TARGET_STRIDE) {
         const unsigned offset = vr - VR_TARGET_BASE;
         const unsigned field = offset % VR_TARGET_STRIDE;
+        int j, q;
+        info->target = (int)(offset / VR_TARGET_STRIDE);
+        info->field = (int)field;
+        info->own_name = NULL;
+        info->isBoolean = false;
+        info->isInteger = false;
         if (field < NUM_TARGET_FIELDS) {
-            info->target = (int)(offset / VR_TARGET_STRIDE);
-            info->field = (int)field;
             info->kind = field >= tf_x ? KindOutput : KindParameter;
             info->isBoolean = field == tf_active;
-            info->own_name = NULL;
+            return true;
+        }
+        if (field == TF_MANOEUVRES || manoeuvre_field((int)field, &j, &q)) {
+            info->kind = KindParameter;
+            info->isInteger = field == TF_MANOEUVRES;
             return true;
         }
     }
@@ -126,17 +158,33 @@ void model_set_start_values(ModelData *M) {
     for (k = 0; k < NUM_TARGETS; k++) {
         Target *T = &M->target[k];
         int i;
+        int j;
         T->active = false;
         for (i = 0; i < 3; i++) {
             T->p0[i] = 0.0;
             T->v[i] = 0.0;
             T->axes[i] = TARGET_AXIS_DEFAULT;
         }
+        T->n_manoeuvres = 0;
+        for (j = 0; j < MAX_MANOEUVRES; j++) {
+            for (i = 0; i < NUM_MANOEUVRE_FIELDS; i++) {
+                T->manoeuvre[j][i] = 0.0;
+            }
+        }
     }
     model_reset_state(M);
 }
 
 void model_reset_state(ModelData *M) {
+    int k;
+    for (k = 0; k < NUM_TARGETS; k++) {
+        Target *T = &M->target[k];
+        T->s[0] = T->p0[0];
+        T->s[1] = T->p0[1];
+        T->s[2] = T->p0[2];
+        T->s[3] = atan2(T->v[1], T->v[0]); /* course */
+        T->s[4] = sqrt(T->v[0] * T->v[0] + T->v[1] * T->v[1]); /* horizontal speed */
+    }
     M->x = M->x0;
     M->y = M->y0;
     M->z = M->z0;
@@ -181,6 +229,16 @@ Status model_check_parameters(const ModelInstance *comp) {
                 MAX_SUBSTEP_PER_TAU * tau);
     }
     for (k = 0; k < NUM_TARGETS; k++) {
+        const Target *T = &M->target[k];
+        REQUIRE(T->n_manoeuvres >= 0 && T->n_manoeuvres <= MAX_MANOEUVRES,
+                "target%d_manoeuvres = %d is not allowed: it must be in 0..%d.", k + 1,
+                T->n_manoeuvres, MAX_MANOEUVRES);
+        for (i = 1; i < T->n_manoeuvres && i < MAX_MANOEUVRES; i++) {
+            REQUIRE(T->manoeuvre[i][mf_at] > T->manoeuvre[i - 1][mf_at],
+                    "target%d_m%d_at = %.17g s is not allowed: manoeuvre times must increase "
+                    "(target%d_m%d_at = %.17g s).",
+                    k + 1, i + 1, T->manoeuvre[i][mf_at], k + 1, i, T->manoeuvre[i - 1][mf_at]);
+        }
         for (i = 0; i < 3; i++) {
             const double s = M->target[k].axes[i];
             REQUIRE(s > 0.0,
@@ -241,6 +299,10 @@ static double *own_parameter(ModelData *M, unsigned vr) {
 
 static double *target_parameter(ModelData *M, int k, int field) {
     Target *T = &M->target[k];
+    int j, q;
+    if (manoeuvre_field(field, &j, &q)) {
+        return &T->manoeuvre[j][q];
+    }
     if (field >= tf_x0 && field <= tf_z0) {
         return &T->p0[field - tf_x0];
     }
@@ -253,21 +315,100 @@ static double *target_parameter(ModelData *M, int k, int field) {
     return NULL;
 }
 
+/* The rates (turn [rad/s], vertical [m/s], acceleration [m/s2]) a target flies at time t:
+ * those of the last manoeuvre started by t (within TIME_SLACK), else the start's. */
+static int segment_at(const Target *T, double t) {
+    const double slack = TIME_SLACK * fmax(1.0, fabs(t));
+    int j = 0;
+    while (j < T->n_manoeuvres && T->manoeuvre[j][mf_at] <= t + slack) {
+        j++;
+    }
+    return j; /* 0: none yet; j: manoeuvre j (1-based) */
+}
+
+typedef struct {
+    double turn_rate, vertical_rate, accel;
+} Rates;
+
+static Rates segment_rates(const Target *T, int segment) {
+    Rates r = {0.0, T->v[2], 0.0};
+    if (segment > 0) {
+        const double *m = T->manoeuvre[segment - 1];
+        r.turn_rate = m[mf_turn_rate];
+        r.vertical_rate = m[mf_vertical_rate];
+        r.accel = m[mf_accel];
+    }
+    return r;
+}
+
+static double target_output(const Target *T, int field, double t) {
+    switch (field) {
+    case tf_x: return T->s[0];
+    case tf_y: return T->s[1];
+    case tf_z: return T->s[2];
+    case tf_vx: return T->s[4] * cos(T->s[3]);
+    case tf_vy: return T->s[4] * sin(T->s[3]);
+    default: return segment_rates(T, segment_at(T, t)).vertical_rate;
+    }
+}
+
+static void target_derivatives(const void *ctx, double t, const double *s, double *ds) {
+    const Rates *r = (const Rates *)ctx;
+    (void)t;
+    ds[0] = s[4] * cos(s[3]);
+    ds[1] = s[4] * sin(s[3]);
+    ds[2] = r->vertical_rate;
+    ds[3] = r->turn_rate;
+    ds[4] = r->accel;
+}
+
+/* [t0, t0 + h] cut at the manoeuvre times inside it; each piece n equal RK4 sub-steps of
+ * at most max_substep, the rates of the piece's start held. */
+void model_step_targets(ModelData *M, double t0, double h) {
+    const double t1 = t0 + h;
+    int k;
+    for (k = 0; k < NUM_TARGETS; k++) {
+        Target *T = &M->target[k];
+        double start = t0;
+        if (T->n_manoeuvres <= 0) {
+            continue;
+        }
+        while (start < t1) {
+            const int segment = segment_at(T, start);
+            const Rates rates = segment_rates(T, segment);
+            double end = t1;
+            double n;
+            if (segment < T->n_manoeuvres &&
+                T->manoeuvre[segment][mf_at] < t1 - TIME_SLACK * fmax(1.0, fabs(t1))) {
+                end = T->manoeuvre[segment][mf_at];
+            }
+            n = ceil((end - start) / M->max_substep - SUBSTEP_SLACK);
+            solver_rk4_states(target_derivatives, &rates, T->s, NT, start, end - start,
+                              n < 1.0 ? 1ul : (unsigned long)n);
+            start = end;
+        }
+    }
+}
+
 Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value) {
     VariableInfo info;
-    if (!lookup(vr, &info) || info.isBoolean) {
+    if (!lookup(vr, &info) || info.isBoolean || info.isInteger) {
         logError(comp, "There is no Float64 variable with value reference %u.", vr);
         return Error;
     }
     if (info.kind == KindIndependent) {
         *value = comp->time;
     } else if (info.target >= 0 && info.kind == KindOutput) {
-        /* exact constant-velocity motion from the start time: p0 + v (t - t_start),
-           inactive slots too */
         const Target *T = &comp->M.target[info.target];
         const int i = (info.field - tf_x) % 3;
-        const double since = comp->time - comp->startTime;
-        *value = info.field <= tf_z ? T->p0[i] + T->v[i] * since : T->v[i];
+        if (T->n_manoeuvres > 0) {
+            *value = target_output(T, info.field, comp->time);
+        } else {
+            /* exact constant-velocity motion from the start time: p0 + v (t - t_start),
+               inactive slots too */
+            const double since = comp->time - comp->startTime;
+            *value = info.field <= tf_z ? T->p0[i] + T->v[i] * since : T->v[i];
+        }
     } else if (info.kind == KindOutput) {
         *value = own_output(&comp->M, vr);
     } else if (info.target >= 0) {
@@ -299,7 +440,7 @@ static Status check_settable(const ModelInstance *comp, const VariableInfo *info
 Status model_set_float64(ModelInstance *comp, unsigned vr, double value) {
     VariableInfo info;
     double *slot;
-    if (!lookup(vr, &info) || info.isBoolean) {
+    if (!lookup(vr, &info) || info.isBoolean || info.isInteger) {
         logError(comp, "There is no Float64 variable with value reference %u.", vr);
         return Error;
     }
@@ -325,6 +466,35 @@ Status model_set_float64(ModelInstance *comp, unsigned vr, double value) {
     if (info.kind == KindParameter) {
         model_reset_state(&comp->M);
     }
+    return OK;
+}
+
+Status model_get_int32(const ModelInstance *comp, unsigned vr, int *value) {
+    VariableInfo info;
+    if (!lookup(vr, &info) || !info.isInteger) {
+        logError(comp, "There is no Integer variable with value reference %u.", vr);
+        return Error;
+    }
+    *value = comp->M.target[info.target].n_manoeuvres;
+    return OK;
+}
+
+Status model_set_int32(ModelInstance *comp, unsigned vr, int value) {
+    VariableInfo info;
+    if (!lookup(vr, &info) || !info.isInteger) {
+        logError(comp, "There is no Integer variable with value reference %u.", vr);
+        return Error;
+    }
+    if (check_settable(comp, &info) != OK) {
+        return Error;
+    }
+    if (value < 0 || value > MAX_MANOEUVRES) {
+        logError(comp, "target%d_manoeuvres = %d is not allowed: it must be in 0..%d.",
+                 info.target + 1, value, MAX_MANOEUVRES);
+        return Error;
+    }
+    comp->M.target[info.target].n_manoeuvres = value;
+    model_reset_state(&comp->M);
     return OK;
 }
 

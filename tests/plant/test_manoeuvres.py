@@ -1,0 +1,142 @@
+"""Manoeuvring targets inside the plant FMU (FMI 2.0 and 3.0) and in plant.model.
+
+A target holds a turn rate, a vertical rate and a horizontal acceleration from each
+manoeuvre's start time on, integrated by the FMU's RK4 (plant/uav/readme.md).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from plant import constants
+from plant.model import Manoeuvre, TargetMotion
+
+FIELDS = ("x", "y", "z", "vx", "vy", "vz")
+
+
+def _slot(k: int, p0, v, manoeuvres) -> dict:
+    params = {f"target{k}_active": True}
+    for axis, a, b in zip("xyz", p0, v, strict=True):
+        params[f"target{k}_{axis}0"] = float(a)
+        params[f"target{k}_v{axis}0"] = float(b)
+    params[f"target{k}_manoeuvres"] = len(manoeuvres)
+    for j, m in enumerate(manoeuvres, start=1):
+        params[f"target{k}_m{j}_at"] = m.at_s
+        params[f"target{k}_m{j}_turn_rate"] = m.turn_rate
+        params[f"target{k}_m{j}_vertical_rate"] = m.vertical_rate
+        params[f"target{k}_m{j}_accel"] = m.accel
+    return params
+
+
+def _names(k: int) -> list[str]:
+    return [f"target{k}_{f}" for f in FIELDS]
+
+
+@pytest.mark.parametrize("omega_dps", [3.0, -6.0])
+def test_a_constant_turn_flies_the_analytic_circle(version, make_plant, omega_dps):
+    """Acceptance: radius V / omega, 120 s, to 1e-6 relative (of the radius)."""
+    omega = math.radians(omega_dps)
+    p0, v = np.array([1000.0, -2000.0, 3000.0]), np.array([60.0, 20.0, 0.0])
+    fmu = make_plant(version, _slot(1, p0, v, [Manoeuvre(0.0, turn_rate=omega)]))
+    h, n = 0.05, 2400
+    t, out = fmu.run(h, n, _names(1))
+    vh, chi0 = math.hypot(v[0], v[1]), math.atan2(v[1], v[0])
+    radius = vh / omega  # signed: negative turns clockwise
+    centre = p0[:2] + radius * np.array([-math.sin(chi0), math.cos(chi0)])
+    chi = chi0 + omega * t
+    want = centre + radius * np.stack([np.sin(chi), -np.cos(chi)], axis=1)
+    err = np.max(np.linalg.norm(out[:, :2] - want, axis=1)) / abs(radius)
+    assert err < 1e-6, err
+    np.testing.assert_allclose(out[:, 2], p0[2], rtol=0, atol=1e-9)
+    speed = np.hypot(out[:, 3], out[:, 4])
+    np.testing.assert_allclose(speed, vh, rtol=1e-12)
+    print(f"FMI {version}, {omega_dps} deg/s: circle error {err:.2e} of R = {abs(radius):.1f} m")
+
+
+def test_manoeuvre_times_inside_a_step_and_the_vertical_rate(version, make_plant):
+    """Breakpoints off the step grid: the step is cut there, so a climb that starts at
+    2.013 s and a level-off at 7.5 s give z exactly piecewise linear."""
+    p0, v = np.array([0.0, 0.0, 500.0]), np.array([50.0, 0.0, -2.0])
+    schedule = [Manoeuvre(2.013, vertical_rate=5.0), Manoeuvre(7.5, vertical_rate=0.0)]
+    fmu = make_plant(version, _slot(2, p0, v, schedule))
+    t, out = fmu.run(0.1, 100, _names(2))
+    z = np.where(t < 2.013, 500 - 2 * t, np.where(t < 7.5, 500 - 2 * 2.013 + 5 * (t - 2.013), 0))
+    z[t >= 7.5] = 500 - 2 * 2.013 + 5 * (7.5 - 2.013)
+    np.testing.assert_allclose(out[:, 2], z, rtol=0, atol=1e-9)
+    assert out[20, 5] == -2.0 and out[21, 5] == 5.0 and out[-1, 5] == 0.0
+    np.testing.assert_allclose(out[:, 0], 50.0 * t, rtol=1e-12, atol=1e-9)
+
+
+def _random_schedule(rng) -> list[Manoeuvre]:
+    times = np.sort(rng.uniform(0.0, 30.0, int(rng.integers(1, constants.MAX_MANOEUVRES + 1))))
+    return [
+        Manoeuvre(
+            float(at),
+            turn_rate=float(rng.uniform(-0.1, 0.1)),
+            vertical_rate=float(rng.uniform(-10, 10)),
+            accel=float(rng.uniform(-0.5, 0.5)),
+        )
+        for at in times
+    ]
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_python_model_flies_the_targets_as_the_fmu(version, make_plant, seed):
+    """plant.model.TargetMotion against the FMU: random schedules (times off the step
+    grid), three slots, a step of 37 ms and a start time of 1.5 s."""
+    rng = np.random.default_rng(50 + seed)
+    params, motions = {"max_substep": 0.01}, {}
+    for k in (1, 5, 16):
+        p0 = rng.uniform(-5e3, 5e3, 3)
+        v = np.array([*rng.uniform(-60, 60, 2), rng.uniform(-5, 5)])
+        schedule = _random_schedule(rng)
+        params.update(_slot(k, p0, v, schedule))
+        motions[k] = TargetMotion(p0, v, tuple(schedule), start_s=1.5, max_substep=0.01)
+    fmu = make_plant(version, params, start_time=1.5)
+    h = 0.037
+    for i in range(800):
+        t = 1.5 + i * h
+        fmu.do_step(t, h)
+        for k, motion in motions.items():
+            motion.step(t, h)
+            want = fmu.get(_names(k))
+            got = motion.outputs(1.5 + (i + 1) * h)
+            err = np.abs(got - want) / np.maximum(np.abs(want), 1.0)
+            assert err.max() <= 1e-12, (i, k, got, want)
+
+
+def test_no_manoeuvres_is_constant_velocity_to_the_bit(version, make_plant):
+    p0, v = np.array([100.0, 200.0, 300.0]), np.array([-30.0, 40.0, 2.5])
+    params = _slot(3, p0, v, [])
+    fmu = make_plant(version, params, start_time=2.0)
+    motion = TargetMotion(p0, v, (), start_s=2.0)
+    for k in range(200):
+        fmu.do_step(2.0 + k * 0.05, 0.05)
+        t = fmu.fmu_time()  # (2 + k h) + h, as the master passes it
+        out = fmu.get(_names(3))
+        np.testing.assert_array_equal(out, np.concatenate([p0 + v * (t - 2.0), v]))
+        np.testing.assert_array_equal(motion.outputs(t), out)
+
+
+def test_the_fmu_refuses_a_bad_schedule(version, make_plant):
+    from fmpy.fmi1 import FMICallException
+
+    fmu = make_plant(version, initialize=False)
+    with pytest.raises(FMICallException):
+        fmu.set(target1_manoeuvres=constants.MAX_MANOEUVRES + 1)
+    assert any("target1_manoeuvres = 9 is not allowed" in m for m in fmu.messages)
+    bad = _slot(1, [0, 0, 0], [1, 0, 0], [Manoeuvre(5.0), Manoeuvre(4.0)])
+    fmu2 = make_plant(version, bad, initialize=False)
+    with pytest.raises(FMICallException):
+        fmu2.exit_initialization()
+    assert any("target1_m2_at = 4 s is not allowed" in m for m in fmu2.messages), fmu2.messages
+
+
+def test_the_count_reads_back(version, make_plant):
+    fmu = make_plant(version, _slot(4, [0, 0, 0], [1, 0, 0], [Manoeuvre(1.0), Manoeuvre(2.0)]))
+    vr = [fmu.vr("target4_manoeuvres")]
+    got = fmu.fmu.getInteger(vr) if version == 2 else fmu.fmu.getInt32(vr)
+    assert list(got) == [2]
