@@ -78,8 +78,8 @@ def run_case(fmu: pathlib.Path, scn) -> tuple[float, object]:
 
 
 def stepping_us(fmu: pathlib.Path, scn, steps: int = 2000) -> float:
-    """The fly-ahead's inner loop on the FMU (cosim.flyahead.PlantEngine), direction held."""
-    from cosim.flyahead import PlantEngine
+    """The fly-ahead's inner loop on the FMU (cosim.lookahead.flyahead.PlantEngine), direction held."""
+    from cosim.lookahead.flyahead import PlantEngine
 
     plant = fmu_plant(fmu, scn)
     plant.setup(scn)

@@ -239,7 +239,7 @@ def study_gains(scn: Scenario) -> TrackerGains:
     The design is speed-free: the tracker schedules the heading-error gains on
     ``V_H / speed_mps`` (guidance.design), so a design at one speed with ``k_psi`` (and
     its integral) scaled by ``V / V_ref`` is the design at ``V`` (equal to about 1e-13;
-    tests/cosim/test_sweep.py checks it). Monte Carlo encounters draw a new speed each,
+    tests/cosim/studies/test_sweep.py checks it). Monte Carlo encounters draw a new speed each,
     and a design costs more than a short run. Gains with a delay model, and gains
     files, are taken as ``cosim run`` takes them.
     """

@@ -18,7 +18,7 @@ is the distance
 with ``C0 = 0.35 s`` and ``C_TAU = 0.3``: an upper envelope, with headroom, of the
 deepest cut measured at margin 1.0 (``0.34 V`` at tau = 0.1 s to ``1.0 V`` at 3 s, the
 same at steps 0.01 to 0.1 s; docs/sweep.md has the data). With it, no resolvable
-encounter (cosim.resolvability's criterion) intruded in the verification sweeps. And
+encounter (cosim.lookahead.resolvability's criterion) intruded in the verification sweeps. And
 the semi-axis factor that moves the scaled surface at least ``d`` away from the true one
 everywhere (the gap between an ellipsoid and its scaled copy is smallest along its
 shortest semi-axis, ``(margin - 1) * s_min``):

@@ -187,7 +187,7 @@ class Master:
             provenance={**self.plant.provenance, **self.controller.provenance},
             step_loop="compiled" if self.kernel is not None else f"python ({self.loop_note})",
             guidance_note=self.controller.guidance_note,
-            # optional on a controller: the look-ahead it flies (cosim.verify) and notes
+            # optional on a controller: the look-ahead it flies (cosim.lookahead.verify) and notes
             verify=getattr(self.controller, "verify", "off"),
             notes=tuple(getattr(self.controller, "notes", ())),
         )

@@ -53,7 +53,9 @@ class StepRecord:
     direction: np.ndarray = field(default_factory=lambda: np.zeros(3))
     decision: guidance.Decision | None = None  # set on steps where guidance ran
     cause: str = ""  # why the command may have changed (set with decision, master._cause)
-    verify: object | None = None  # cosim.verify.VerifyReport on steps that verified a plan
+    verify: object | None = (
+        None  # cosim.lookahead.verify.VerifyReport on steps that verified a plan
+    )
     timing_ns: np.ndarray = field(default_factory=lambda: np.zeros(len(PHASES), np.int64))
     late_us: float = 0.0  # with --realtime: how far the step ended behind the wall clock
     final: bool = False
@@ -73,7 +75,7 @@ class RunContext:
     # why there are no guidance decisions to log (a controller FMU without guidance
     # outputs); None: the controller reports its decisions
     guidance_note: str | None = None
-    verify: str = "off"  # the look-ahead flown: plant | model | off (cosim.verify)
+    verify: str = "off"  # the look-ahead flown: plant | model | off (cosim.lookahead.verify)
     notes: tuple[str, ...] = ()  # what the run chose differently from the scenario, and why
     # which loop made the steps: "compiled" (cosim.kernel) or "python (<why>)"
     step_loop: str = "python"
@@ -108,7 +110,7 @@ class GuidanceEvent:
     direction: np.ndarray  # (3,) desired unit direction from this step on
     known: np.ndarray  # (N,) bool: targets guidance knew at this step
     cause: str = ""  # why the command may have changed (master._cause)
-    verify: object | None = None  # cosim.verify.VerifyReport when the plan was verified
+    verify: object | None = None  # cosim.lookahead.verify.VerifyReport when the plan was verified
 
 
 class Trace:

@@ -197,7 +197,7 @@ class GuidanceSpec(_Strict):
     look_ahead_s: Time = 120.0
     margin: Annotated[float, Field(ge=1.0, le=10.0, strict=True)] | Literal["auto"] = 1.05
     range_m: Annotated[float, Field(gt=0, le=MAX_LENGTH_M, strict=True)] | None = None
-    # the plant-verified look-ahead (cosim.verify); a bare YAML `off` is read as "off"
+    # the plant-verified look-ahead (cosim.lookahead.verify); a bare YAML `off` is read as "off"
     verify: Literal["off", "plant", "model"] = "off"
 
     @field_validator("mode", "verify", mode="before")
@@ -319,7 +319,7 @@ class Scenario:
     look_ahead_s: float
     margin: float | str
     range_m: float | None
-    verify: str  # plant | model | off: the plant-verified look-ahead (cosim.verify)
+    verify: str  # plant | model | off: the plant-verified look-ahead (cosim.lookahead.verify)
     # tracker
     gains_path: str | None
     # an external controller FMU in place of guidance and tracker (None: built in)

@@ -8,7 +8,7 @@ describe the flight up to the goal's capture (the avoidance), and the goal's arr
 reported on its own.
 
 Per target, ``resolvable`` says whether the geometry could be resolved at all, by the
-criterion of :mod:`cosim.resolvability` (the one ``cosim encounters`` uses), judged
+criterion of :mod:`cosim.lookahead.resolvability` (the one ``cosim encounters`` uses), judged
 from where the UAV was at the first guidance update that knew the target. The command
 figures read the tracker's output: the peak bank command, its sign reversals outside a
 +-2 deg band (chatter), and the time spent with the bank or pitch command at its limit.
@@ -25,9 +25,9 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 import guidance
+from cosim.lookahead.resolvability import assess_targets
 from cosim.margins import scenario_warnings
 from cosim.observers import RunContext, Trace
-from cosim.resolvability import assess_targets
 from cosim.scenario import Scenario
 
 __all__ = [
@@ -55,7 +55,7 @@ class TargetResult:
     time_of_min_miss_s: float
     intruded: bool
     max_intrusion_m: float  # depth of the deepest intrusion, 0 if none
-    resolvable: bool | None = None  # could any guidance keep out (cosim.resolvability)
+    resolvable: bool | None = None  # could any guidance keep out (cosim.lookahead.resolvability)
     unresolvable_reason: str = ""  # faster-target | late-detection, "" when resolvable
     known_from_s: float | None = None  # first guidance update that knew the target
 
@@ -286,7 +286,9 @@ class SummaryObserver:
             log=self.log_path,
             error=error,
         )
-        if ctx.notes:  # e.g. the look-ahead flown on the model, not the plant (cosim.verify)
+        if (
+            ctx.notes
+        ):  # e.g. the look-ahead flown on the model, not the plant (cosim.lookahead.verify)
             warnings = self.result.warnings + tuple(ctx.notes)
             self.result = dataclasses.replace(self.result, warnings=warnings)
 

@@ -115,3 +115,56 @@ class _Trace:
 def trace():
     """Factory of observers that record a run's trajectory: ``obs = trace()``."""
     return _Trace
+
+
+def _identity_map(targets: str = "same") -> dict:
+    """The built-in plant's own variables spelt out as a port map (ENU, SI). ``targets``:
+    ``same`` (target 1 from the same FMU, one slot) or ``builtin`` (from a second,
+    built-in instance, as many as the scenario has)."""
+    out: dict = {
+        "frame": "ENU",
+        "ownship": {
+            "bank_cmd": "phi_com",
+            "pitch_cmd": "theta_com",
+            "position": ["x", "y", "z"],
+            "velocity": ["vx", "vy", "vz"],
+            "heading": "psi",
+            "bank": "phi",
+            "pitch": "theta",
+        },
+        "initial": {
+            "position": ["x0", "y0", "z0"],
+            "heading": "psi0",
+            "flight_path": "theta0",
+            "speed": "V",
+            "bank": "phi0",
+        },
+        "dynamics": {"tau_bank": "tau_phi", "tau_pitch": "tau_theta", "max_substep": "max_substep"},
+    }
+    if targets == "builtin":
+        out["targets"] = [{"fmu": "builtin", "fmi_version": 3}]
+        return out
+    out["parameters"] = {"target1_active": True}
+    out["targets"] = [
+        {
+            "fmu": "same",
+            "slots": [
+                {
+                    "position": ["target1_x", "target1_y", "target1_z"],
+                    "velocity": ["target1_vx", "target1_vy", "target1_vz"],
+                    "initial": {
+                        "position": ["target1_x0", "target1_y0", "target1_z0"],
+                        "velocity": ["target1_vx0", "target1_vy0", "target1_vz0"],
+                    },
+                }
+            ],
+        }
+    ]
+    return out
+
+
+@pytest.fixture
+def identity_map():
+    """A factory of the built-in plant's identity port map: ``identity_map()`` (target 1
+    from the same FMU) or ``identity_map("builtin")`` (targets from a built-in instance)."""
+    return _identity_map

@@ -225,7 +225,13 @@ def test_public_face():
 
     for name in cosim.__all__:
         assert getattr(cosim, name) is not None, name
-    for sub in ("cosim.slaves", "cosim.log", "cosim.studies"):
+    for sub in (
+        "cosim.slaves",
+        "cosim.log",
+        "cosim.studies",
+        "cosim.lookahead",
+        "cosim.controller",
+    ):
         mod = __import__(sub, fromlist=["__all__"])
         for name in mod.__all__:
             assert getattr(mod, name) is not None, f"{sub}.{name}"
@@ -259,3 +265,43 @@ def test_nothing_points_outside_the_repository():
     if "shared/paper" in readme or "../shared" in readme:
         bad.append("README.md")
     assert not bad, bad
+
+
+WINGS = ("slaves", "log", "kernel", "controller", "lookahead", "studies", "cli")
+
+
+def wing_of(module: str) -> str | None:
+    """The cosim sub-package ('wing') a module belongs to; None for the core and for the
+    other packages."""
+    parts = module.split(".")
+    if len(parts) >= 2 and parts[0] == "cosim" and parts[1] in WINGS:
+        return parts[1]
+    return None
+
+
+def wing_pairs(graph: dict[str, set[str]]) -> list[tuple[str, str]]:
+    """Pairs of wings that import each other (in either direction, any of their modules,
+    inside functions too)."""
+    edges: set[tuple[str, str]] = set()
+    for src, targets in graph.items():
+        a = wing_of(src)
+        for dst in targets:
+            b = wing_of(dst)
+            if a and b and a != b:
+                edges.add((a, b))
+    return sorted((a, b) for a, b in edges if a < b and (b, a) in edges)
+
+
+def test_no_two_wings_import_each_other():
+    pairs = wing_pairs(import_graph())
+    assert not pairs, "wings that import each other: " + "; ".join(
+        f"cosim.{a} <-> cosim.{b}" for a, b in pairs
+    )
+
+
+def test_wing_check_finds_a_mutual_import():
+    """The check above could fail: two wings made to import each other are found."""
+    graph = import_graph()
+    graph["cosim.log.reader"].add("cosim.studies.table")
+    graph["cosim.studies.table"].add("cosim.log.reader")
+    assert ("log", "studies") in wing_pairs(graph)

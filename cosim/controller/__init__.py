@@ -3,7 +3,7 @@
 - :mod:`cosim.controller.base`: the :class:`Controller` protocol and `GuidanceUpdate`;
 - :mod:`cosim.controller.builtin`: :class:`PythonController`, guidance and the tracker in
   Python (`guidance.flight.FlightComputer`);
-- :mod:`cosim.controller.portmap`: controller maps (pure: the schema);
+- controller maps (pure: the schema) are in the core, :mod:`cosim.portschema`;
 - :mod:`cosim.controller.fmu`: :class:`FMUController`, a controller FMU through its map;
 - :mod:`cosim.controller.export`: :func:`build_controller_fmu`, ``cosim controller build``
   (its FMU's model is :mod:`cosim.controller.fmu_model`, run inside the FMU only);
@@ -28,14 +28,14 @@ __all__ = [
 
 _WHERE = {
     "Controller": "cosim.controller.base",
-    "ControllerMap": "cosim.controller.portmap",
+    "ControllerMap": "cosim.portschema",
     "FMUController": "cosim.controller.fmu",
     "GuidanceUpdate": "cosim.controller.base",
     "PythonController": "cosim.controller.builtin",
     "build_controller_fmu": "cosim.controller.export",
-    "load_controller_map": "cosim.controller.portmap",
+    "load_controller_map": "cosim.portschema",
     "make_controller": "cosim.controller.factory",
-    "parse_controller_map": "cosim.controller.portmap",
+    "parse_controller_map": "cosim.portschema",
 }
 
 __getattr__, __dir__ = lazy_face(__name__, _WHERE)

@@ -39,7 +39,7 @@ class GuidanceUpdate(NamedTuple):
     ``decision``: the `guidance.Decision` (None when no target was known);
     ``direction``: the desired unit direction from this step on (a new array each
     update); ``goal_reached``: the goal was captured at this update; ``verify``: the
-    `cosim.verify.VerifyReport` when the built-in controller flew the plan ahead first
+    `cosim.lookahead.verify.VerifyReport` when the built-in controller flew the plan ahead first
     (``guidance.verify``), else None.
     """
 

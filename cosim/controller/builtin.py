@@ -6,10 +6,10 @@ nominal direction or goal, the targets' semi-axes) and the tracker gains the run
 given. The exported controller FMU runs the same FlightComputer.
 
 With ``guidance.verify: plant | model`` and the run's plant and data link given, each
-guidance decision goes through the plant-verified look-ahead (:mod:`cosim.verify`)
+guidance decision goes through the plant-verified look-ahead (:mod:`cosim.lookahead.verify`)
 before it is flown: the verifier may replace it (another margin, the tracker without
 its rate estimate, an escape manoeuvre whose held commands then come from its
-:class:`cosim.verify.Pilot`). The FlightComputer stays pure (no plant, no fmpy): the
+:class:`cosim.lookahead.verify.Pilot`). The FlightComputer stays pure (no plant, no fmpy): the
 verifier sits here, between it and the master.
 """
 
@@ -18,8 +18,8 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.controller.base import GuidanceUpdate
+from cosim.lookahead.verify import Verifier, make_verifier
 from cosim.scenario import Scenario
-from cosim.verify import Verifier, make_verifier
 from guidance.flight import FlightComputer
 from guidance.gains import TrackerGains
 

@@ -8,11 +8,10 @@ from cosim.controller.base import Controller
 from cosim.controller.builtin import PythonController
 from cosim.controller.export import default_map
 from cosim.controller.fmu import FMUController
-from cosim.controller.portmap import ControllerMap, load_controller_map, parse_controller_map
 from cosim.errors import InputError
+from cosim.portschema import ControllerMap, load_controller_map, parse_controller_map, resolve_fmu
 from cosim.scenario import Scenario
 from cosim.slaves.fmucheck import check_fmu, read_fmu
-from cosim.slaves.portmap import resolve_fmu
 
 __all__ = ["fmu_controller", "make_controller"]
 

@@ -2,7 +2,7 @@
 
 :class:`FMUController` implements the :class:`cosim.controller.base.Controller` seam
 over one FMU (FMI 2.0 or 3.0 co-simulation) and a controller map
-(:mod:`cosim.controller.portmap`). Each step ``k`` at ``t_k``:
+(:mod:`cosim.portschema`). Each step ``k`` at ``t_k``:
 
 1. the own state and the target reports (SI, ENU) are converted to the map's frame and
    units and written to the FMU's inputs, the known flags to its Boolean inputs;
@@ -32,12 +32,11 @@ import numpy as np
 
 import guidance
 from cosim.controller.base import GuidanceUpdate
-from cosim.controller.portmap import ControllerMap
 from cosim.errors import InputError, RunError
+from cosim.portschema import ControllerMap, factors, frame_of
 from cosim.scenario import Scenario
 from cosim.slaves.base import sha256_of
 from cosim.slaves.fmu import FMUSlave
-from cosim.slaves.portmap import factors, frame_of
 
 __all__ = ["FMUController", "delay_parameter"]
 

@@ -9,11 +9,11 @@ Python what `cosim.master.Master` does every step (read and check the outputs, u
 data link, run guidance, record the decision), then hands the kernel the steps up to
 the next event: it reads, checks, runs the tracker on the held direction, writes the
 commands, calls doStep and fills the trace's rows, in C. With the look-ahead
-(`cosim.verify`) the Python tracker is brought up to date before each guidance decision
+(`cosim.lookahead.verify`) the Python tracker is brought up to date before each guidance decision
 (the verifier flies a copy of it ahead, and may change it) and taken back after, and an
 escape's held commands are flown by the kernel as runs of held steps (what
-`cosim.verify.Pilot.command` does step by step). The results are those of the Python
-loop bit for bit (tests/cosim/test_kernel.py runs both).
+`cosim.lookahead.verify.Pilot.command` does step by step). The results are those of the Python
+loop bit for bit (tests/cosim/kernel/test_kernel.py runs both).
 """
 
 from __future__ import annotations
@@ -117,7 +117,7 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
     kernel.bind_known(link.known)
     kernel.load_tracker(fc.tracker)
     first = kernel.first
-    # the plant-verified look-ahead (cosim.verify): it reads and changes the Python
+    # the plant-verified look-ahead (cosim.lookahead.verify): it reads and changes the Python
     # tracker at guidance decisions, and its pilot may hold an escape's commands
     pilot = None if controller.verifier is None else controller.verifier.pilot
     watch = slave.watch
@@ -185,7 +185,7 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
                 )  # fmt: skip
             k_end = min(_next_event(k, n, fc, link, n_t), tr.k0 + tr.rows)
             hold = None
-            if pilot is not None:  # what cosim.verify.Pilot.command does, a run at a time
+            if pilot is not None:  # what cosim.lookahead.verify.Pilot.command does, a run at a time
                 if pilot.left > 0:
                     k_end = min(k_end, k + pilot.left)
                     hold = pilot.hold

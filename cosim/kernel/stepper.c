@@ -11,7 +11,7 @@
  * The tracker is guidance.tracker.Tracker.command_angles, line for line: the same
  * operations in the same order on IEEE doubles, the same libm functions CPython's math
  * module calls (tan, atan, fmod), built with -ffp-contract=off. The Python tracker is
- * the oracle; tests/cosim/test_kernel.py checks the two agree bit for bit.
+ * the oracle; tests/cosim/kernel/test_kernel.py checks the two agree bit for bit.
  *
  * Nothing here allocates, prints or keeps state between calls: the tracker's state
  * lives in a struct the caller owns (cosim.kernel.binding keeps it in step with the
@@ -278,7 +278,7 @@ EXPORT int cosim_steps(const Config *c, TrackerState *s, Watch *w, int64_t k_fro
         for (int64_t i = 0; i < n_t; i++) kn[i] = known_now[i];
 
         double u[2];
-        if (hold) { /* an escape manoeuvre's held commands (cosim.verify.Pilot) */
+        if (hold) { /* an escape manoeuvre's held commands (cosim.lookahead.verify.Pilot) */
             u[0] = hold_phi;
             u[1] = hold_theta;
         } else {

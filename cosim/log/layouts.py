@@ -61,7 +61,7 @@ OWN_TOPIC = "/ownship/state"
 CONTROL_TOPIC = "/control"
 TIMING_TOPIC = "/timing"
 GUIDANCE_TOPIC = "/guidance"
-VERIFY_TOPIC = "/guidance/verify"  # only when guidance.verify is on (cosim.verify)
+VERIFY_TOPIC = "/guidance/verify"  # only when guidance.verify is on (cosim.lookahead.verify)
 SCENE_TOPIC = "/scene"
 TF_TOPIC = "/tf"
 TARGET_PREFIX = "/targets/"
@@ -252,7 +252,7 @@ def schema_fields(text: str | bytes) -> tuple[str, ...]:
 
 VERIFY_SCHEMA = {
     "title": "cosim.GuidanceVerify",
-    "description": "One plant-verified look-ahead (cosim.verify): the tries and the choice",
+    "description": "One plant-verified look-ahead (cosim.lookahead): the tries and the choice",
     "type": "object",
     "properties": {
         "mode": {"type": "string", "description": "plant | model"},

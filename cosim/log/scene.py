@@ -24,7 +24,7 @@ Two ways to the same bytes. :meth:`SceneBuilder.update` builds the messages as
 foxglove-sdk objects (``foxglove.messages``): the readable definition of what a scene
 holds, and the reference. :meth:`SceneBuilder.encode` is the fast path the log and the
 live view use: it returns the protobuf bytes of the same two messages, byte for byte what
-the SDK's ``encode()`` of ``update``'s objects gives (tests/cosim/test_scene_encode.py
+the SDK's ``encode()`` of ``update``'s objects gives (tests/cosim/log/test_scene_encode.py
 checks every scene of whole runs). Building some forty SDK objects a scene (and the
 trail's hundreds of points) and having the SDK convert and encode them cost most of the
 /scene time; here every part that does not change during a run (colours, sizes, ids,

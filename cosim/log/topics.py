@@ -60,8 +60,8 @@ from cosim.log.layouts import (
     guidance_schema,
 )
 from cosim.log.scene import SceneBuilder
+from cosim.lookahead.verify import GUARD_M, VerifyReport
 from cosim.observers import PHASES, GuidanceEvent, RunContext, Trace
-from cosim.verify import GUARD_M, VerifyReport
 
 __all__ = ["CONFLICT_FIELDS", "RunTopics", "guidance_message", "verify_message"]
 
@@ -136,7 +136,9 @@ class RunTopics:
             self.ch_gd = foxglove.Channel(
                 GUIDANCE_TOPIC, schema=guidance_schema(self.names), context=context
             ).base
-        self.ch_vf = None  # /guidance/verify: only when the look-ahead is on (cosim.verify)
+        self.ch_vf = (
+            None  # /guidance/verify: only when the look-ahead is on (cosim.lookahead.verify)
+        )
         if ctx.verify != "off":
             self.ch_vf = foxglove.Channel(VERIFY_TOPIC, schema=VERIFY_SCHEMA, context=context).base
 

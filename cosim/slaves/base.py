@@ -101,7 +101,7 @@ class Plant(Protocol):
     def do_step(self, t: float, h: float) -> None: ...
     def terminate(self) -> None: ...
 
-    # Optional (the plant-verified look-ahead, cosim.verify): a plant whose
+    # Optional (the plant-verified look-ahead, cosim.lookahead.verify): a plant whose
     # ``can_save_state`` is true has ``save_state()`` (every slave's state into one slot)
     # and ``restore_state()`` (back to it, as often as needed).
 
@@ -191,7 +191,7 @@ class SlavePlant:
 
     @property
     def can_save_state(self) -> bool:
-        """Whether the slave can save and restore its state (cosim.verify)."""
+        """Whether the slave can save and restore its state (cosim.lookahead.verify)."""
         return bool(getattr(self.slave, "can_save_state", False))
 
     def save_state(self) -> None:

@@ -6,11 +6,12 @@ from __future__ import annotations
 import pathlib
 
 from cosim.errors import InputError
+from cosim.portschema import resolve_fmu
 from cosim.scenario import Scenario
 from cosim.slaves.base import Plant, SlavePlant, sha256_of
 from cosim.slaves.fmu import FMUSlave
 from cosim.slaves.fmucheck import check_fmu
-from cosim.slaves.portmap import load_port_map, resolve_fmu, target_counts
+from cosim.slaves.portmap import load_port_map, target_counts
 from cosim.slaves.system import SystemPlant, build_system
 from plant.build import build_fmu
 

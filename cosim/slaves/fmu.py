@@ -7,7 +7,7 @@ inputs (the known flags) and gives an Integer output (its status), configured wi
 
 An FMU that declares ``canGetAndSetFMUstate`` (FMI 2.0) or ``canGetAndSetFMUState``
 (FMI 3.0) can save its state into one slot and go back to it (`FMUSlave.save_state`,
-`FMUSlave.restore_state`): the plant-verified look-ahead (cosim.verify) flies ahead on
+`FMUSlave.restore_state`): the plant-verified look-ahead (cosim.lookahead.verify) flies ahead on
 the FMU itself and then restores it.
 """
 

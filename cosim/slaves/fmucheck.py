@@ -6,7 +6,7 @@ and run), lists its variables, and checks every variable a port map names: that 
 exists (else the closest names the FMU has), that its causality and type fit the role,
 and that the unit the FMU declares is the one the map says. Every problem is collected;
 ``cosim check-fmu`` prints them and ``cosim run`` refuses to start while there are any.
-A controller map (:mod:`cosim.controller.portmap`; told apart by its ``kind`` or its
+A controller map (:mod:`cosim.portschema`; told apart by its ``kind`` or its
 top-level keys, `cosim.slaves.portmap.map_kind`) is checked the same way, with the
 directions reversed: the own state and the target reports are inputs, the commands,
 the status (an Integer) and the direction outputs, the known flags Boolean inputs.
@@ -22,26 +22,26 @@ from typing import Any
 
 import yaml
 
-from cosim.controller.portmap import (
-    COMMAND_ROLES,
-    INPUT_ROLES,
-    ControllerMap,
-    load_controller_map,
-)
 from cosim.errors import InputError
+from cosim.portschema import (
+    COMMAND_ROLES,
+    CONTROLLER_INPUT_ROLES,
+    SI_UNIT,
+    ControllerMap,
+    fmu_unit,
+    load_controller_map,
+    map_kind,
+    resolve_fmu,
+    unit_of,
+)
 from cosim.slaves.portmap import (
     DYNAMICS_ROLES,
     INITIAL_ROLES,
     OWN_ROLES,
-    SI_UNIT,
     TARGET_ROLES,
     PortMap,
-    fmu_unit,
     load_port_map,
-    map_kind,
-    resolve_fmu,
     role_conflicts,
-    unit_of,
 )
 from cosim.slaves.unpack import binary_problem, check_archive
 
@@ -99,7 +99,7 @@ class FmuReport:
 
     @property
     def verify_mode(self) -> str:
-        """The look-ahead this plant supports (cosim.verify): ``plant`` or ``model``."""
+        """The look-ahead this plant supports (cosim.lookahead.verify): ``plant`` or ``model``."""
         return "model" if self.no_state else "plant"
 
     @property
@@ -540,7 +540,7 @@ def controller_map_problems(md: Any, cmap: ControllerMap, fmu_name: str = "the F
             written.setdefault(name, k)
 
     for role, port in spec.ownship.ports().items():
-        inputs(f"ownship.{role}", port, INPUT_ROLES[role], "own-state input")
+        inputs(f"ownship.{role}", port, CONTROLLER_INPUT_ROLES[role], "own-state input")
     cmds = spec.commands
     for role, port in cmds.ports().items():
         c.variable(

@@ -20,7 +20,8 @@ file that says which variable of an FMU plays each role, in which unit and frame
     parameters: {mass_kg: 25.0}     # fixed values
     targets: builtin                # or FMUs mapped to target roles
 
-The full format is in README.md ("Bring your own plant FMU"). Conversions are a gather,
+The shared parts (ports, units, frames) are in :mod:`cosim.portschema`. The full
+format is in README.md ("Bring your own plant FMU"). Conversions are a gather,
 a scale and an offset applied to the slave's output buffer once per step
 (:mod:`cosim.slaves.system`), plus the axis swap and heading convention of the frame; commands
 are converted on write.
@@ -37,142 +38,44 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import math
 import pathlib
 from dataclasses import dataclass
-from typing import Annotated, Any, ClassVar, Literal
+from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import Field, ValidationError, field_validator, model_validator
 
 from cosim.errors import InputError
 from cosim.inputs import load_yaml, read_input_text
-from cosim.scenario import describe_error, yaml_line
+from cosim.portschema import (
+    RolePorts,
+    Scalar,
+    StrictModel,
+    Vector,
+    map_kind,
+    validation_problems,
+)
 
 __all__ = [
-    "CONTROLLER_KEYS",
-    "DEG",
     "DYNAMICS_ROLES",
-    "FT",
     "INITIAL_ROLES",
     "INPUT_ROLES",
-    "KINDS",
     "OWN_ROLES",
-    "SI_UNIT",
     "TARGET_ROLES",
-    "UNITS",
-    "UNIT_ALIASES",
     "DynamicsPorts",
-    "Frame",
     "InitialPorts",
     "MapSpec",
     "OwnPorts",
     "PortMap",
-    "RolePorts",
-    "Scalar",
-    "StrictModel",
     "TargetInitialPorts",
     "TargetPorts",
     "TargetSource",
-    "Vector",
-    "factors",
-    "fmu_unit",
-    "frame_of",
     "load_port_map",
-    "map_kind",
     "parse_port_map",
     "replace_targets",
-    "resolve_fmu",
     "role_conflicts",
     "target_counts",
-    "unit_of",
-    "validation_problems",
 ]
-
-
-# --------------------------------------------------------------------------- units
-
-DEG = math.pi / 180.0
-FT = 0.3048
-
-#: Units a map may declare, per dimension: name -> factor to SI.
-UNITS: dict[str, dict[str, float]] = {
-    "angle": {"rad": 1.0, "deg": DEG},
-    "length": {"m": 1.0, "ft": FT, "km": 1000.0, "nmi": 1852.0},
-    "speed": {
-        "m/s": 1.0,
-        "kt": 1852.0 / 3600.0,
-        "ft/min": FT / 60.0,
-        "ft/s": FT,
-        "km/h": 1.0 / 3.6,
-    },
-    "time": {"s": 1.0, "ms": 1e-3},
-}
-SI_UNIT = {"angle": "rad", "length": "m", "speed": "m/s", "time": "s"}
-
-#: Other spellings of the same units, as FMUs declare them.
-UNIT_ALIASES = {
-    "degree": "deg",
-    "degrees": "deg",
-    "radian": "rad",
-    "meter": "m",
-    "metre": "m",
-    "foot": "ft",
-    "feet": "ft",
-    "knot": "kt",
-    "knots": "kt",
-    "kn": "kt",
-    "kts": "kt",
-    "fpm": "ft/min",
-    "m.s-1": "m/s",
-    "mps": "m/s",
-    "ft/sec": "ft/s",
-    "sec": "s",
-}
-
-# SI base-unit exponents (FMI BaseUnit) of each dimension
-_DIMENSION_OF_BASE = {
-    (("rad", 1),): "angle",
-    (("m", 1),): "length",
-    (("m", 1), ("s", -1)): "speed",
-    (("s", 1),): "time",
-}
-
-
-def unit_of(name: str) -> tuple[str, float] | None:
-    """Dimension and factor to SI of a unit name (aliases allowed), or None."""
-    name = UNIT_ALIASES.get(name, name)
-    for dim, table in UNITS.items():
-        if name in table:
-            return dim, table[name]
-    return None
-
-
-def fmu_unit(var: Any, unit_definitions: list[Any]) -> tuple[str | None, str | None, float | None]:
-    """What unit an FMU declares for a variable: (name, dimension, factor to SI).
-
-    The unit is the variable's own or its declared type's. Its meaning comes from the
-    FMU's UnitDefinitions (BaseUnit exponents and factor) when given there, else from
-    the name; a unit that is neither has dimension and factor None.
-    """
-    name = var.unit or (var.declaredType.unit if var.declaredType is not None else None)
-    if not name:
-        return None, None, None
-    for u in unit_definitions:
-        if u.name == name and u.baseUnit is not None:
-            b = u.baseUnit
-            exps = tuple(
-                (k, getattr(b, k))
-                for k in ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
-                if getattr(b, k)
-            )
-            dim = _DIMENSION_OF_BASE.get(exps)
-            if dim is not None and not b.offset:
-                return name, dim, float(b.factor)
-    known = unit_of(name)
-    if known is not None:
-        return name, known[0], known[1]
-    return name, None, None
 
 
 # --------------------------------------------------------------------------- roles
@@ -193,91 +96,6 @@ INPUT_ROLES = ("bank_cmd", "pitch_cmd")
 INITIAL_ROLES = {k: OWN_ROLES[k] for k in OWN_ROLES if k not in INPUT_ROLES}
 DYNAMICS_ROLES = {"tau_bank": "time", "tau_pitch": "time", "max_substep": "time"}
 TARGET_ROLES = {"position": "length", "velocity": "speed"}
-
-
-class StrictModel(BaseModel):
-    """A frozen pydantic model that refuses unknown keys (every map section)."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-def _shorthand(value: Any, key: str) -> Any:
-    # `role: name` / `role: [a, b, c]` mean the variable(s) in SI units
-    if isinstance(value, str):
-        return {"var": value} if key == "var" else value
-    if isinstance(value, list):
-        return {"vars": value}
-    return value
-
-
-class Scalar(StrictModel):
-    """One variable: ``{var: NAME, unit: UNIT}`` (unit default: SI)."""
-
-    var: Annotated[str, Field(min_length=1)]
-    unit: str | None = None
-
-    @model_validator(mode="before")
-    @classmethod
-    def _short(cls, value: Any) -> Any:
-        return _shorthand(value, "var")
-
-    def units(self) -> tuple[str | None, ...]:
-        return (self.unit,)
-
-    def names(self) -> tuple[str, ...]:
-        return (self.var,)
-
-
-class Vector(StrictModel):
-    """Three variables in the map's frame: ``{vars: [A, B, C], unit: U or [U, U, U]}``."""
-
-    vars: Annotated[list[Annotated[str, Field(min_length=1)]], Field(min_length=3, max_length=3)]
-    unit: str | Annotated[list[str], Field(min_length=3, max_length=3)] | None = None
-
-    @model_validator(mode="before")
-    @classmethod
-    def _short(cls, value: Any) -> Any:
-        return _shorthand(value, "vars")
-
-    def units(self) -> tuple[str | None, ...]:
-        if isinstance(self.unit, list):
-            return tuple(self.unit)
-        return (self.unit,) * 3
-
-    def names(self) -> tuple[str, ...]:
-        return tuple(self.vars)
-
-
-def _check_units(port: Scalar | Vector | None, dim: str) -> None:
-    if port is None:
-        return
-    for u in port.units():
-        if u is None:
-            continue
-        known = unit_of(u)
-        if known is None or known[0] != dim:
-            raise ValueError(
-                f"unit '{u}' is not a unit of {dim} "
-                f"(accepted: {', '.join(UNITS[dim])}; default {SI_UNIT[dim]})"
-            )
-
-
-class RolePorts(StrictModel):
-    """A map section of ports, each checked against its role's dimension (``roles``)."""
-
-    roles: ClassVar[dict[str, str]] = {}
-
-    @field_validator("*")
-    @classmethod
-    def _units(cls, value: Any, info: Any) -> Any:
-        dim = cls.roles.get(info.field_name)
-        if dim is not None and isinstance(value, Scalar | Vector):
-            _check_units(value, dim)
-        return value
-
-    def ports(self) -> dict[str, Scalar | Vector]:
-        """The roles that are mapped, by name."""
-        return {k: v for k in type(self).model_fields if (v := getattr(self, k)) is not None}
 
 
 class OwnPorts(RolePorts):
@@ -403,7 +221,7 @@ class TargetSource(StrictModel):
 
 class MapSpec(StrictModel):
     """A port map file (``kind: plant`` may be given; controller maps are
-    cosim.controller.portmap's)."""
+    cosim.portschema's)."""
 
     kind: Literal["plant"] = "plant"
     frame: Literal["ENU", "NED"] = "ENU"
@@ -430,31 +248,6 @@ class MapSpec(StrictModel):
 # --------------------------------------------------------------------------- loading
 
 
-#: the kinds of map: a plant's port map, or a controller map (cosim.controller.portmap)
-KINDS = ("plant", "controller")
-#: top-level keys only a controller map has
-CONTROLLER_KEYS = ("commands", "guidance", "status_codes")
-
-
-def map_kind(data: Any) -> str:
-    """``plant`` or ``controller``: the ``kind`` key, else a controller-only top-level key
-    (``commands``, ``guidance``, ``status_codes``) makes it a controller map.
-
-    Raises
-    ------
-    cosim.errors.InputError
-        ``kind`` is neither.
-    """
-    if not isinstance(data, dict):
-        return "plant"
-    kind = data.get("kind")
-    if kind is None:
-        return "controller" if any(k in data for k in CONTROLLER_KEYS) else "plant"
-    if kind not in KINDS:
-        raise InputError(f"kind: {kind!r} is not a map kind; accepted: {', '.join(KINDS)}")
-    return str(kind)
-
-
 @dataclass(frozen=True)
 class PortMap:
     """A validated port map and where it came from."""
@@ -474,38 +267,6 @@ class PortMap:
 
     def sha256(self) -> str:
         return hashlib.sha256(self.source.encode()).hexdigest()
-
-
-def _where(loc: tuple[Any, ...]) -> str:
-    parts: list[str] = []
-    for item in loc:
-        if isinstance(item, int):
-            parts.append(f"[{item}]")
-        elif not str(item)[:1].isupper() and item not in ("function-after", "function-before"):
-            parts.append(("." if parts else "") + str(item))
-    return "".join(parts) or "(top level)"
-
-
-def validation_problems(
-    exc: ValidationError, node: Any, root: type[BaseModel] | None = None
-) -> list[str]:
-    """One line per problem of a map that failed validation against ``root`` (default
-    the plant map, `MapSpec`): the key, its YAML line when ``node`` is given, the text."""
-    root = MapSpec if root is None else root
-    out = []
-    seen = set()
-    for err in exc.errors():
-        loc = tuple(x for x in err["loc"] if not (isinstance(x, str) and x[:1].isupper()))
-        where = _where(loc)
-        # a union's failed branches repeat the same key; keep the first message per key
-        text = describe_error(err, root)
-        if (where, text) in seen:
-            continue
-        seen.add((where, text))
-        line = yaml_line(node, loc) if node is not None else None
-        at = f" (line {line})" if line else ""
-        out.append(f"{where}{at}: {text}")
-    return out
 
 
 def parse_port_map(
@@ -539,7 +300,7 @@ def parse_port_map(
     try:
         spec = MapSpec.model_validate(data)
     except ValidationError as exc:
-        problems = validation_problems(exc, node)
+        problems = validation_problems(exc, node, MapSpec)
         if len(problems) == 1:
             raise InputError(f"{origin}: {problems[0]}") from None
         body = "\n".join(f"  - {p}" for p in problems)
@@ -618,58 +379,6 @@ def load_port_map(path: str | pathlib.Path) -> PortMap:
     path = pathlib.Path(path)
     text = read_input_text(path, "port map")
     return parse_port_map(text, origin=str(path), path=path)
-
-
-# --------------------------------------------------------------------------- frames
-
-
-@dataclass(frozen=True)
-class Frame:
-    """Axes and heading convention of an FMU, relative to the master's ENU frame.
-
-    ``perm[i]``: which FMU component is ENU axis ``i``; ``sign[i]``: its sign.
-    Heading: ``psi_ENU = heading_offset + heading_sign * psi_FMU``; bank:
-    ``phi_ENU = heading_sign * phi_FMU`` (positive bank turns towards increasing heading).
-    """
-
-    name: str
-    perm: tuple[int, int, int]
-    sign: tuple[float, float, float]
-    heading_sign: float
-    heading_offset: float
-
-    def heading_to_fmu(self, psi_enu: float) -> float:
-        """Heading in the FMU's convention, radians, wrapped as the convention expects."""
-        psi = (psi_enu - self.heading_offset) * self.heading_sign
-        if self.heading_sign < 0:  # compass heading: [0, 2 pi)
-            return psi % (2 * math.pi)
-        return math.remainder(psi, 2 * math.pi)
-
-
-def frame_of(name: str, heading_convention: str | None) -> Frame:
-    """The Frame for ``ENU``/``NED`` and a heading convention (default: the frame's)."""
-    conv = heading_convention or ("north_cw" if name == "NED" else "east_ccw")
-    if name == "NED":
-        perm, sign = (1, 0, 2), (1.0, 1.0, -1.0)
-    else:
-        perm, sign = (0, 1, 2), (1.0, 1.0, 1.0)
-    if conv == "north_cw":
-        return Frame(name, perm, sign, -1.0, math.pi / 2)
-    return Frame(name, perm, sign, 1.0, 0.0)
-
-
-def factors(port: Scalar | Vector, dim: str) -> tuple[float, ...]:
-    """Factor to SI of each component of a port (unit default: SI)."""
-    return tuple(1.0 if u is None else unit_of(u)[1] for u in port.units())  # type: ignore[index]
-
-
-# --------------------------------------------------------------------------- the plant
-
-
-def resolve_fmu(ref: str, base: pathlib.Path) -> pathlib.Path:
-    """An FMU path from a map or scenario, relative to ``base``."""
-    p = pathlib.Path(ref).expanduser()
-    return p if p.is_absolute() else base / p
 
 
 def target_counts(pmap: PortMap, n_targets: int) -> list[int]:

@@ -22,23 +22,18 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cosim.errors import InputError
+from cosim.portschema import Frame, Scalar, Vector, factors, frame_of, resolve_fmu
 from cosim.scenario import Scenario
 from cosim.slaves.base import Slave, builtin_parameters, sha256_of, target_output_names
 from cosim.slaves.fmu import FMUSlave
 from cosim.slaves.portmap import (
     DynamicsPorts,
-    Frame,
     InitialPorts,
     OwnPorts,
     PortMap,
-    Scalar,
     TargetPorts,
     TargetSource,
-    Vector,
-    factors,
-    frame_of,
     replace_targets,
-    resolve_fmu,
 )
 from plant.build import build_fmu
 
@@ -263,7 +258,7 @@ class SystemPlant:
 
     @property
     def can_save_state(self) -> bool:
-        """Whether every member can save and restore its state (cosim.verify)."""
+        """Whether every member can save and restore its state (cosim.lookahead.verify)."""
         return all(getattr(s, "can_save_state", False) for s in self._slaves)
 
     def save_state(self) -> None:

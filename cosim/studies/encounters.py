@@ -30,7 +30,7 @@ guidance at 10 Hz, an ideal data link. The margin defaults to ``auto``
 (:mod:`cosim.margins`). Encounter ``i`` of seed ``S`` is drawn from
 ``numpy.random.default_rng([S, i])``: the same whatever ``n`` is.
 
-Resolvability: :mod:`cosim.resolvability` (the criterion every run's summary uses too).
+Resolvability: :mod:`cosim.lookahead.resolvability` (the criterion every run's summary uses too).
 """
 
 from __future__ import annotations
@@ -44,7 +44,7 @@ from typing import Any
 import numpy as np
 
 from cosim.errors import InputError
-from cosim.resolvability import ASSESS_COLUMNS, ReactionStates, assess, straight_entry
+from cosim.lookahead.resolvability import ASSESS_COLUMNS, ReactionStates, assess, straight_entry
 from cosim.scenario import Scenario
 from cosim.studies.keys import Case
 from cosim.studies.runner import run_cases
@@ -374,7 +374,7 @@ def format_summary(items: Sequence[dict], group_by: Sequence[str] = ()) -> str:
 
 class AssessHook:
     """The resolvability assessment as a sweep hook: :class:`ReactionStates` on each run,
-    the :data:`cosim.resolvability.ASSESS_COLUMNS` in each row."""
+    the :data:`cosim.lookahead.resolvability.ASSESS_COLUMNS` in each row."""
 
     columns = ASSESS_COLUMNS
 

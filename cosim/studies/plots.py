@@ -11,8 +11,8 @@ from typing import Any
 
 import numpy as np
 
+from cosim.lookahead.resolvability import ESCAPE_GUARD
 from cosim.paths import safe_name as slug
-from cosim.resolvability import ESCAPE_GUARD
 from cosim.studies.keys import Axis, expand_key
 
 __all__ = ["axes_from_table", "is_numeric", "plot_encounters", "plot_sweep", "slug", "value_key"]

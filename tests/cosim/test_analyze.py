@@ -23,7 +23,9 @@ ROOT = HERE.parents[1]
 
 def _load_helpers():
     """test_logread.py's synthetic log writer (tests are not a package here)."""
-    spec = importlib.util.spec_from_file_location("_logread_helpers", HERE / "test_logread.py")
+    spec = importlib.util.spec_from_file_location(
+        "_logread_helpers", HERE / "log" / "test_logread.py"
+    )
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

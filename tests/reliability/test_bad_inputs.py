@@ -84,45 +84,6 @@ ownship:
 """
 
 
-def _identity_map() -> dict:
-    """The built-in plant's own variables as a port map (ENU, SI), one target slot."""
-    return {
-        "frame": "ENU",
-        "ownship": {
-            "bank_cmd": "phi_com",
-            "pitch_cmd": "theta_com",
-            "position": ["x", "y", "z"],
-            "velocity": ["vx", "vy", "vz"],
-            "heading": "psi",
-            "bank": "phi",
-            "pitch": "theta",
-        },
-        "initial": {
-            "position": ["x0", "y0", "z0"],
-            "heading": "psi0",
-            "flight_path": "theta0",
-            "speed": "V",
-        },
-        "dynamics": {"tau_bank": "tau_phi", "tau_pitch": "tau_theta", "max_substep": "max_substep"},
-        "parameters": {"target1_active": True},
-        "targets": [
-            {
-                "fmu": "same",
-                "slots": [
-                    {
-                        "position": ["target1_x", "target1_y", "target1_z"],
-                        "velocity": ["target1_vx", "target1_vy", "target1_vz"],
-                        "initial": {
-                            "position": ["target1_x0", "target1_y0", "target1_z0"],
-                            "velocity": ["target1_vx0", "target1_vy0", "target1_vz0"],
-                        },
-                    }
-                ],
-            }
-        ],
-    }
-
-
 def _zip(path: pathlib.Path, files: dict[str, bytes | str]) -> None:
     with zipfile.ZipFile(path, "w") as zf:
         for name, data in files.items():
@@ -212,7 +173,7 @@ def make(kind: str, path: pathlib.Path, request) -> None:
     elif kind == "deep_map":
         path.write_text("frame: ENU\nownship: " + "[" * 5000 + "]" * 5000 + "\n")
     elif kind.startswith("map:"):
-        data = _identity_map()
+        data = request.getfixturevalue("identity_map")()
         if kind == "map:two_roles":
             data["initial"]["bank"] = "psi0"
         elif kind == "map:no_initial":

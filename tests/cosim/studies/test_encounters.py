@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from cosim.errors import InputError
-from cosim.resolvability import assess, escape_manoeuvres, escape_paths, reaction_time
+from cosim.lookahead.resolvability import assess, escape_manoeuvres, escape_paths, reaction_time
 from cosim.scenario import parse_scenario
 from cosim.studies.encounters import (
     KINDS,
@@ -174,7 +174,7 @@ def test_assess_early_late_and_faster():
     early = assess(scn, 1.05)
     assert early.resolvable and early.reason == "" and early.escape_rho > 1.05
     # reported only when the straight path reaches the ellipsoid: too late to turn
-    from cosim.resolvability import straight_entry as _straight_entry
+    from cosim.lookahead.resolvability import straight_entry as _straight_entry
 
     t = scn.targets[0]
     t_entry = _straight_entry(scn.position - t.position, scn.velocity - t.velocity, t.semi_axes)

@@ -13,7 +13,7 @@ from cosim.log.scene import TRAIL_POINTS, SceneBuilder, _field, _timestamp, _var
 from cosim.observers import RunContext
 from cosim.scenario import parse_scenario
 
-SCENARIOS = pathlib.Path(__file__).resolve().parents[2] / "scenarios"
+SCENARIOS = pathlib.Path(__file__).resolve().parents[3] / "scenarios"
 
 
 def _ctx(n_targets: int) -> RunContext:

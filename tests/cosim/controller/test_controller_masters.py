@@ -24,7 +24,7 @@ import guidance
 from cosim.controller.export import build_controller_fmu
 from cosim.scenario import load_scenario
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 SCENARIOS = {n: ROOT / "scenarios" / f"{n}.yaml" for n in ("pairwise", "two_targets")}
 SCRIPT = ROOT / "docs" / "controller_libcosim.py"
 DOC = ROOT / "docs" / "controller_fmu.md"

@@ -13,7 +13,7 @@ from cosim.studies.keys import Case, check_key, load_sweep, parse_assignment
 from cosim.studies.runner import WorkerOptions, run_case, run_cases, run_sweep
 from cosim.studies.table import TableWriter, read_table, table_columns
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 LATE = ROOT / "scenarios" / "late_detection.yaml"
 
 

@@ -1,6 +1,6 @@
 """Fly a guidance plan ahead: the engines (the plant itself, or its equations) and the loop.
 
-The plant-verified look-ahead (:mod:`cosim.verify`) asks "if guidance flies with this
+The plant-verified look-ahead (:mod:`cosim.lookahead.verify`) asks "if guidance flies with this
 margin from now on, how close does the real UAV come to each target?". :func:`fly`
 answers it by running the master's loop ahead of time, with everything the real loop has
 except the observers:

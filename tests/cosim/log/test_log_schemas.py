@@ -33,7 +33,7 @@ from cosim.log.scene import TRAIL_POINTS, attitude_quaternion
 from cosim.run import run_scenario
 from cosim.scenario import parse_scenario
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 START_S = 5.0  # a start time that is not 0, so sim-time stamps are told from zeros
 
 

@@ -5,7 +5,7 @@ Guidance plans on a lag-free straight-line model; the real UAV lags (``tau_phi``
 region while it turns. ``margin: auto`` (:mod:`cosim.margins`) covers that with a rule
 fitted to sweeps. Verification instead asks the plant: at a guidance decision that
 changes the plan, the built-in controller (:mod:`cosim.controller.builtin`) flies the
-plan ahead (:func:`cosim.flyahead.fly`: the same tracker state, command timing and
+plan ahead (:func:`cosim.lookahead.flyahead.fly`: the same tracker state, command timing and
 re-planning, the targets as guidance predicts them from its reports), measures how
 close the flown track comes to each target's true region, and if it comes closer than
 ``GUARD_M`` raises the margin for this decision, or takes the next candidate (below),
@@ -54,7 +54,7 @@ Tried in this order until one flies clear of every true region by ``GUARD_M`` (a
    of the reference with its loops anyway, so this differs from 2 only while the
    reference keeps rotating (a slide along a region, where ``w_hat`` feeds its rate
    forward): a different flight for the fly-ahead to judge, rarely the one that clears;
-4. when no plan clears, the 8 hardest manoeuvres of :mod:`cosim.resolvability` (bank
+4. when no plan clears, the 8 hardest manoeuvres of :mod:`cosim.lookahead.resolvability` (bank
    and pitch commands at 0 or their limits, held) until every conflicting target is past
    its closest approach, then guidance again: all 8 flown up to that hand-over, the
    ``ESCAPES_FLOWN`` best then flown whole. The controller holds the commands meanwhile
@@ -79,9 +79,9 @@ import numpy as np
 
 import guidance
 from cosim.errors import RunError
-from cosim.flyahead import FlightSetup, ModelEngine, PlantEngine, clearances, fly, plan
+from cosim.lookahead.flyahead import FlightSetup, ModelEngine, PlantEngine, clearances, fly, plan
+from cosim.lookahead.resolvability import escape_manoeuvres
 from cosim.margins import MAX_MARGIN
-from cosim.resolvability import escape_manoeuvres
 from cosim.scenario import Scenario
 from guidance.resolution import angle_between
 from guidance.tracker import Tracker
@@ -537,7 +537,7 @@ class Verifier:
 
     def _escapes(self, dec, tries, flights) -> None:
         """The last candidates, when no plan of guidance clears: the 8 hardest manoeuvres
-        (cosim.resolvability's escapes: bank and pitch commands at 0 or their limits,
+        (cosim.lookahead.resolvability's escapes: bank and pitch commands at 0 or their limits,
         held) until every conflicting target is past its closest approach, then guidance
         again at the scenario's margin, shaped. All 8 are screened up to the hand-over,
         the ``ESCAPES_FLOWN`` best are then flown whole."""

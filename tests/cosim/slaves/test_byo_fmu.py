@@ -24,7 +24,7 @@ from cosim.slaves.portmap import parse_port_map, target_counts
 from cosim.slaves.python_plant import python_plant
 from cosim.slaves.system import SystemPlant
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 SCENARIOS = ROOT / "scenarios"
 PAIRWISE = SCENARIOS / "pairwise.yaml"
 TWO_TARGETS = SCENARIOS / "two_targets.yaml"
@@ -67,46 +67,6 @@ def traffic_slot(k: int) -> dict:
                 "unit": ["kt", "kt", "ft/min"],
             },
         },
-    }
-
-
-def builtin_identity_map() -> dict:
-    """The built-in plant's own variables, spelt out as a port map (ENU, SI)."""
-    return {
-        "frame": "ENU",
-        "ownship": {
-            "bank_cmd": "phi_com",
-            "pitch_cmd": "theta_com",
-            "position": ["x", "y", "z"],
-            "velocity": ["vx", "vy", "vz"],
-            "heading": "psi",
-            "bank": "phi",
-            "pitch": "theta",
-        },
-        "initial": {
-            "position": ["x0", "y0", "z0"],
-            "heading": "psi0",
-            "flight_path": "theta0",
-            "speed": "V",
-            "bank": "phi0",
-        },
-        "dynamics": {"tau_bank": "tau_phi", "tau_pitch": "tau_theta", "max_substep": "max_substep"},
-        "parameters": {"target1_active": True},
-        "targets": [
-            {
-                "fmu": "same",
-                "slots": [
-                    {
-                        "position": ["target1_x", "target1_y", "target1_z"],
-                        "velocity": ["target1_vx", "target1_vy", "target1_vz"],
-                        "initial": {
-                            "position": ["target1_x0", "target1_y0", "target1_z0"],
-                            "velocity": ["target1_vx0", "target1_vy0", "target1_vz0"],
-                        },
-                    }
-                ],
-            }
-        ],
     }
 
 
@@ -235,10 +195,12 @@ def test_heading_flight_path_and_speed_instead_of_velocity(tmp_path, ned_aircraf
     )
 
 
-def test_builtin_plant_through_an_identity_map_with_its_own_targets(tmp_path, plant_fmu2, pairwise):
+def test_builtin_plant_through_an_identity_map_with_its_own_targets(
+    tmp_path, plant_fmu2, pairwise, identity_map
+):
     """``targets: fmu: same``: the built-in FMU as a third-party one gives the same run."""
     builtin, _, _, _ = pairwise
-    path = write_map(tmp_path, builtin_identity_map())
+    path = write_map(tmp_path, identity_map())
     assert check_fmu(plant_fmu2, path).ok
     res = run_scenario(byo_scenario(PAIRWISE, plant_fmu2, path))
     assert res.status == "complete"

@@ -22,7 +22,7 @@ from cosim.log.reader import read_log
 from cosim.observers import PHASES, TRACE_ROWS, RunContext, StepRecord, TraceRecorder
 from cosim.scenario import load_scenario, parse_scenario, predicted_entries
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 SCENARIOS = ROOT / "scenarios"
 
 

@@ -17,7 +17,7 @@ from cosim.slaves.fmu import FMUSlave
 from cosim.slaves.fmucheck import check_fmu
 from cosim.slaves.portmap import load_port_map, parse_port_map
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 PAIRWISE = ROOT / "scenarios" / "pairwise.yaml"
 NED_MAP = ROOT / "scenarios" / "byo" / "ned_aircraft.map.yaml"
 

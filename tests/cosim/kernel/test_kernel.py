@@ -32,7 +32,7 @@ from guidance.design import design_gains
 from guidance.gains import DesignSpec
 from guidance.tracker import Tracker, reference_angles
 
-SCENARIOS = pathlib.Path(__file__).resolve().parents[2] / "scenarios"
+SCENARIOS = pathlib.Path(__file__).resolve().parents[3] / "scenarios"
 NAMES = sorted(p.stem for p in SCENARIOS.glob("*.yaml"))
 
 
@@ -270,7 +270,7 @@ def test_the_look_ahead_flies_the_same_with_and_without_the_kernel(monkeypatch):
     fixed = {"guidance.margin": 1.0, "guidance.verify": "plant"}
     options = WorkerOptions(hook=AssessHook())
     rows, held = {}, {}
-    from cosim.verify import Pilot
+    from cosim.lookahead.verify import Pilot
 
     real_hold = Pilot.hold_for
 

@@ -21,15 +21,15 @@ from mcap.reader import make_reader
 from cosim.errors import InputError
 from cosim.log.layouts import VERIFY_TOPIC
 from cosim.log.reader import read_log
+from cosim.lookahead.verify import GUARD_M
 from cosim.run import run_scenario
 from cosim.scenario import parse_scenario
 from cosim.slaves.factory import fmu_plant, make_plant
 from cosim.slaves.fmucheck import check_fmu
 from cosim.slaves.python_plant import python_plant
 from cosim.studies.encounters import EncounterConfig, generate
-from cosim.verify import GUARD_M
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 
 # the acceptance sweep's generator: 40 s, CPA at 55-75 %, detection 0.5-8 s ahead
 CFG = EncounterConfig(duration_s=40.0, lead_s=(0.5, 8.0), cpa_fraction=(0.55, 0.75))
@@ -76,33 +76,9 @@ def test_a_restored_state_steps_again_bit_for_bit(version, plant_fmu2, plant_fmu
         plant.terminate()
 
 
-def identity_map(fmu) -> dict:
-    """The built-in plant's own variables as a port map, targets from a second instance."""
-    return {
-        "ownship": {
-            "bank_cmd": "phi_com",
-            "pitch_cmd": "theta_com",
-            "position": ["x", "y", "z"],
-            "velocity": ["vx", "vy", "vz"],
-            "heading": "psi",
-            "bank": "phi",
-            "pitch": "theta",
-        },
-        "initial": {
-            "position": ["x0", "y0", "z0"],
-            "heading": "psi0",
-            "flight_path": "theta0",
-            "speed": "V",
-            "bank": "phi0",
-        },
-        "dynamics": {"tau_bank": "tau_phi", "tau_pitch": "tau_theta", "max_substep": "max_substep"},
-        "targets": [{"fmu": "builtin", "fmi_version": 3}],
-    }
-
-
-def test_a_system_saves_and_restores_every_member(plant_fmu2, tmp_path):
+def test_a_system_saves_and_restores_every_member(plant_fmu2, tmp_path, identity_map):
     path = tmp_path / "identity.map.yaml"
-    path.write_text(yaml.safe_dump(identity_map(plant_fmu2)))
+    path.write_text(yaml.safe_dump(identity_map("builtin")))
     enc = generate("head-on", 0, 77, CFG)
     over = {"plant.fmu": str(plant_fmu2), "plant.map": str(path), "guidance.margin": 1.0}
     scn = parse_scenario(enc.scenario, overrides=over)

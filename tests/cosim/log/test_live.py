@@ -24,7 +24,7 @@ import time
 import numpy as np
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 SUBPROTOCOL = "foxglove.sdk.v1"
 RUN = (sys.executable, "-m", "cosim.cli", "run", "scenarios/pairwise.yaml")
 pytestmark = pytest.mark.slow

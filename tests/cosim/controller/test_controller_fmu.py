@@ -32,7 +32,7 @@ from cosim.run import run_scenario
 from cosim.scenario import load_scenario, parse_scenario
 from cosim.slaves.fmucheck import check_fmu
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 PAIRWISE = ROOT / "scenarios" / "pairwise.yaml"
 TWO_TARGETS = ROOT / "scenarios" / "two_targets.yaml"
 FIXED_TURN_MAP = ROOT / "scenarios" / "byo" / "fixed_turn.map.yaml"
@@ -391,8 +391,8 @@ def test_a_faulting_controller_fmu_is_a_run_error_with_a_readable_log(fixed_turn
 
 def test_a_controller_map_goes_through_the_bounded_loader(tmp_path):
     """A controller map is an input like a plant map: an alias bomb is refused at once."""
-    from cosim.controller.portmap import load_controller_map
     from cosim.errors import InputError
+    from cosim.portschema import load_controller_map
 
     lines = ["kind: controller", "a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
     lines += [f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]" for i in range(1, 9)]

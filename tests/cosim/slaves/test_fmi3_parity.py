@@ -11,7 +11,7 @@ from cosim.run import run_scenario
 from cosim.scenario import load_scenario, parse_scenario
 from cosim.slaves.factory import fmu_plant, make_plant
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.yaml"))
 #: fields of a RunResult that depend on the wall clock or the log, not on the flight
 WALL_CLOCK = {"wall_time_s", "realtime_factor", "log"}
