@@ -168,3 +168,53 @@ def identity_map():
     """A factory of the built-in plant's identity port map: ``identity_map()`` (target 1
     from the same FMU) or ``identity_map("builtin")`` (targets from a built-in instance)."""
     return _identity_map
+
+
+def _lichtblick_definitions(schema: dict, type_name: str = "root", path: tuple = ()) -> dict:
+    """The message definitions Lichtblick derives from a JSON Schema, by the rules of its
+    parser (lichtblick-suite/lichtblick, packages/mcap-support/src/parseJsonSchema.ts):
+    every object's ``properties``, each with ONE ``type`` (boolean, string, number,
+    integer, object, or an array of one of the others but arrays), or a ``oneOf`` of
+    numeric constants. Raises ValueError where that parser throws."""
+    if schema.get("type") != "object":
+        raise ValueError(f"expected type object for {type_name}, got {schema.get('type')!r}")
+    out: dict = {}
+    fields = []
+    for name, field in (schema.get("properties") or {}).items():
+        where = ".".join((*path, name))
+        if isinstance(field.get("oneOf"), list):
+            if not all(isinstance(a.get("const"), int | float) for a in field["oneOf"]):
+                raise ValueError(f"unsupported type for {where}: oneOf of non-numbers")
+            fields.append((name, "uint32"))
+            continue
+        kind = field.get("type")
+        if kind in ("boolean", "number", "integer"):
+            fields.append((name, kind))
+        elif kind == "string":
+            if field.get("contentEncoding") not in (None, "base64"):
+                raise ValueError(f"unsupported contentEncoding in {where}")
+            fields.append((name, kind))
+        elif kind == "object":
+            out.update(_lichtblick_definitions(field, f"{type_name}.{name}", (*path, name)))
+            fields.append((name, f"{type_name}.{name}"))
+        elif kind == "array":
+            item = field.get("items") or {}
+            ik = item.get("type")
+            if ik == "object":
+                out.update(_lichtblick_definitions(item, f"{type_name}.{name}", (*path, name)))
+            elif ik not in ("boolean", "string", "number", "integer"):
+                raise ValueError(f"unsupported type {ik!r} for array item {where}")
+            elif ik == "string" and item.get("contentEncoding") is not None:
+                raise ValueError(f"unsupported contentEncoding for array item {where}")
+            fields.append((name, f"{ik}[]"))
+        else:
+            raise ValueError(f"unsupported type {kind!r} for {where}")
+    out[type_name] = fields
+    return out
+
+
+@pytest.fixture
+def lichtblick_definitions():
+    """Lichtblick's JSON-schema parser rules as a function: ``lichtblick_definitions(schema)``
+    returns the message definitions or raises ValueError as that parser throws."""
+    return _lichtblick_definitions

@@ -216,7 +216,7 @@ GUIDANCE_PROPERTIES: dict[str, dict] = {
     "t_entry_s": {
         "type": "object",
         "description": "predicted entry time along the nominal direction [s] of each known "
-        "target, null if none",
+        "target; a target with none is left out",
     },
     "cause": {
         "type": "string",
@@ -230,7 +230,7 @@ GUIDANCE_PROPERTIES: dict[str, dict] = {
 def guidance_schema(target_names: tuple[str, ...] | list[str]) -> dict:
     """The JSON Schema of /guidance for a run with these targets."""
     props = {k: dict(v) for k, v in GUIDANCE_PROPERTIES.items()}
-    props["t_entry_s"]["properties"] = {name: {"type": ["number", "null"]} for name in target_names}
+    props["t_entry_s"]["properties"] = {name: {"type": "number"} for name in target_names}
     props["t_entry_s"]["additionalProperties"] = False
     return {"title": "cosim.Guidance", "type": "object", "properties": props}
 
@@ -269,9 +269,10 @@ VERIFY_SCHEMA = {
                         "description": "the tracker's rate estimate on (else the raw reference)",
                     },
                     "escape": {
-                        "type": ["array", "null"],
+                        "type": "array",
                         "items": {"type": "number"},
-                        "description": "bank and pitch commands held (an escape), rad",
+                        "description": "bank and pitch commands held (an escape), rad; "
+                        "left out for a plan",
                     },
                     "status": {"type": "string"},
                     "direction": {"type": "array", "items": {"type": "number"}},
@@ -296,14 +297,25 @@ VERIFY_SCHEMA = {
         },
         "horizon_s": {"type": "number", "description": "how far ahead it flew, s"},
         "skipped": {
-            "type": ["object", "null"],
+            "type": "object",
             "description": "the plan in force, not flown: its straight path passes closer "
-            "than the guard to a true region by design (margin, designed_clearance_m)",
+            "than the guard to a true region by design; left out when the plan was flown",
+            "properties": {
+                "margin": {"type": "number"},
+                "designed_clearance_m": {"type": "number"},
+            },
         },
         "polyline": {
             "type": "array",
-            "description": "the chosen try's flown track [x, y, z] m, every 0.5 s",
-            "items": {"type": "array", "items": {"type": "number"}},
+            "description": "the chosen try's flown track, m, every 0.5 s",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "x": {"type": "number"},
+                    "y": {"type": "number"},
+                    "z": {"type": "number"},
+                },
+            },
         },
     },
 }

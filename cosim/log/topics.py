@@ -89,9 +89,10 @@ def guidance_message(
     else:
         status = dec.status
         conflicting = [idx[j] for j in dec.conflicting]
-        entries = {
-            names[idx[j]]: (v if math.isfinite(v) else None)
+        entries = {  # a target with no predicted entry is left out (one JSON type a field)
+            names[idx[j]]: v
             for j, v in enumerate(np.asarray(dec.t_entry_s, dtype=float).tolist())
+            if math.isfinite(v)
         }
     msg = {
         "mode": mode,
@@ -259,35 +260,37 @@ class RunTopics:
 
 def verify_message(report: VerifyReport, names: tuple[str, ...]) -> bytes:
     """The /guidance/verify JSON of a report (target names for the indices)."""
+    # every field has one JSON type (viewers derive one message definition from the
+    # schema): a value that is absent is a key left out, never a null
+    tries = []
+    for tr in report.tries:
+        t = {"margin": tr.margin, "shaped": tr.shaped}
+        if tr.escape is not None:
+            t["escape"] = list(tr.escape)
+        t.update(
+            status=tr.status,
+            direction=list(tr.direction),
+            clearance_m=tr.clearance_m,
+            closest=names[tr.closest],
+            t_closest_s=tr.t_closest_s,
+            steps=tr.steps,
+            cleared=tr.cleared,
+        )
+        tries.append(t)
     msg = {
         "mode": report.mode,
         "trigger": report.trigger,
         "guard_m": GUARD_M,
-        "tries": [
-            {
-                "margin": tr.margin,
-                "shaped": tr.shaped,
-                "escape": None if tr.escape is None else list(tr.escape),
-                "status": tr.status,
-                "direction": list(tr.direction),
-                "clearance_m": tr.clearance_m,
-                "closest": names[tr.closest],
-                "t_closest_s": tr.t_closest_s,
-                "steps": tr.steps,
-                "cleared": tr.cleared,
-            }
-            for tr in report.tries
-        ],
+        "tries": tries,
         "chosen": report.chosen,
         "margin": report.margin,
         "cleared": report.cleared,
         "clearance_m": {names[i]: c for i, c in report.clearance_m},
         "horizon_s": report.horizon_s,
-        "skipped": None
-        if report.skipped is None
-        else {"margin": report.skipped[0], "designed_clearance_m": report.skipped[1]},
-        "polyline": [list(p) for p in report.polyline],
     }
+    if report.skipped is not None:
+        msg["skipped"] = {"margin": report.skipped[0], "designed_clearance_m": report.skipped[1]}
+    msg["polyline"] = [{"x": p[0], "y": p[1], "z": p[2]} for p in report.polyline]
     return json.dumps(msg).encode()
 
 

@@ -293,7 +293,7 @@ def test_guidance_schema_takes_one_line_more_for_a_new_field(monkeypatch):
     monkeypatch.setitem(layouts.GUIDANCE_PROPERTIES, "reason", {"type": "string"})
     schema = layouts.guidance_schema(["a"])
     assert schema["properties"]["reason"] == {"type": "string"}
-    assert schema["properties"]["t_entry_s"]["properties"] == {"a": {"type": ["number", "null"]}}
+    assert schema["properties"]["t_entry_s"]["properties"] == {"a": {"type": "number"}}
 
 
 @pytest.mark.parametrize(
@@ -531,3 +531,59 @@ def test_a_schema_that_is_neither_old_nor_new_is_refused(runs, tmp_path):
         OLD_FIELDS.update(OLD_FIELDS_SAVED)
     with pytest.raises(InputError, match=r"/ownship/state.*speed.*this cosim reads"):
         read_log(bad)
+
+
+def test_lichtblick_rules_refuse_a_field_of_two_types(lichtblick_definitions):
+    """The rules could fail: a field typed ["number", "null"] (a nullable entry time
+    per target) and an array of arrays are what Lichtblick's parser throws on."""
+    with pytest.raises(ValueError, match=r"t_entry_s\.target1"):
+        lichtblick_definitions(
+            {
+                "type": "object",
+                "properties": {
+                    "t_entry_s": {
+                        "type": "object",
+                        "properties": {"target1": {"type": ["number", "null"]}},
+                    }
+                },
+            }
+        )
+    with pytest.raises(ValueError, match="array item polyline"):
+        lichtblick_definitions(
+            {
+                "type": "object",
+                "properties": {
+                    "polyline": {"type": "array", "items": {"type": "array", "items": {}}}
+                },
+            }
+        )
+
+
+@pytest.mark.parametrize("name", ["pairwise", "two_targets"])
+def test_every_json_topic_parses_with_lichtblicks_rules(runs, name, lichtblick_definitions):
+    """Every JSON schema of a real run's log gives Lichtblick a message definition, and a
+    message with a target that has no entry time leaves the key out (one type a field)."""
+    import jsonschema
+
+    _, result = runs[name]
+    seen = set()
+    for sch, channel, msg in _messages(result.log):
+        if channel.message_encoding != "json":
+            continue
+        schema = json.loads(sch.data)
+        if channel.topic not in seen:
+            seen.add(channel.topic)
+            defs = lichtblick_definitions(schema)
+            assert defs["root"], channel.topic
+        value = json.loads(msg.data)
+        jsonschema.Draft202012Validator(schema).validate(value)
+        if channel.topic == "/guidance":
+            assert all(isinstance(v, float | int) for v in value["t_entry_s"].values())
+    assert "/guidance" in seen
+
+
+def test_verify_schema_parses_with_lichtblicks_rules(lichtblick_definitions):
+    from cosim.log.layouts import VERIFY_SCHEMA
+
+    defs = lichtblick_definitions(VERIFY_SCHEMA)
+    assert ("polyline", "object[]") in defs["root"]

@@ -118,7 +118,7 @@ def test_a_late_geometry_that_grazes_at_margin_1_clears_by_the_guard_when_verifi
     assert runs["plant"].path_deviation_m < runs["off"].path_deviation_m + 10.0
 
 
-def test_the_prediction_is_the_flight(plant_fmu2, tmp_path):
+def test_the_prediction_is_the_flight(plant_fmu2, tmp_path, lichtblick_definitions):
     """In plant mode, with targets at constant velocity, what the chosen try predicted is
     what the run then flies: the logged clearance and polyline match the flight."""
     scn = encounter("head-on", 0, **{"guidance.verify": "plant", "log.mcap": True})
@@ -139,7 +139,16 @@ def test_the_prediction_is_the_flight(plant_fmu2, tmp_path):
     assert chosen["margin"] == first["margin"]
     (tr,) = res.targets
     assert first["clearance_m"]["t1"] == pytest.approx(tr.min_miss_distance_m, abs=1e-6)
-    poly = np.array(first["polyline"])[:-1]  # every 0.5 s (25 steps), then the last point
+    # every message fits its schema, which Lichtblick's parser accepts (one type a field)
+    import jsonschema
+
+    from cosim.log.layouts import VERIFY_SCHEMA
+
+    lichtblick_definitions(VERIFY_SCHEMA)
+    for _, m in msgs:
+        jsonschema.Draft202012Validator(VERIFY_SCHEMA).validate(m)
+    # every 0.5 s (25 steps), then the last point
+    poly = np.array([[p["x"], p["y"], p["z"]] for p in first["polyline"]])[:-1]
     k = int(np.searchsorted(log.t, t - 1e-9))
     own = log.own_pos[k : k + 25 * len(poly) : 25]
     assert len(own) == len(poly) > 5
