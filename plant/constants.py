@@ -22,12 +22,14 @@ __all__ = [
     "MANOEUVRE_FIELDS",
     "MAX_MANOEUVRES",
     "MAX_SUBSTEP_PER_TAU",
+    "MAX_TRACK_SAMPLES",
     "NUM_MANOEUVRE_FIELDS",
     "NUM_TARGETS",
     "PHI_CLAMP",
     "SUBSTEP_SLACK",
     "TARGET_AXIS_DEFAULT",
     "TF_MANOEUVRES",
+    "TF_TRACK",
     "TIME_SLACK",
     "VR_TARGET_BASE",
     "VR_TARGET_STRIDE",
@@ -61,6 +63,10 @@ MAX_MANOEUVRES = 8
 #: first field of its manoeuvres: manoeuvre j (1-based), quantity q of MANOEUVRE_FIELDS,
 #: is field MANOEUVRE_BASE + NUM_MANOEUVRE_FIELDS (j - 1) + q.
 TF_MANOEUVRES = 16
+#: Field of a target slot that holds its recorded track (a String parameter).
+TF_TRACK = 17
+#: Most samples a track may have (a guard: the text is parsed into memory).
+MAX_TRACK_SAMPLES = 1_000_000
 MANOEUVRE_BASE = 20
 #: Per manoeuvre: start time (s), turn rate (rad/s, counter-clockwise seen from above),
 #: vertical rate (m/s, up) and horizontal acceleration (m/s^2), held from the start time on.
@@ -105,6 +111,8 @@ C_CONSTANTS: dict[str, int | float] = {
     "VR_TARGET_STRIDE": VR_TARGET_STRIDE,
     "MAX_MANOEUVRES": MAX_MANOEUVRES,
     "TF_MANOEUVRES": TF_MANOEUVRES,
+    "TF_TRACK": TF_TRACK,
+    "MAX_TRACK_SAMPLES": MAX_TRACK_SAMPLES,
     "MANOEUVRE_BASE": MANOEUVRE_BASE,
     "NUM_MANOEUVRE_FIELDS": NUM_MANOEUVRE_FIELDS,
     "TIME_SLACK": TIME_SLACK,

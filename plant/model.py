@@ -30,10 +30,14 @@ Before the first manoeuvre ``omega = a = 0`` and ``w`` is the start velocity's. 
 communication step is cut at the manoeuvre times inside it, and each piece takes
 ``substeps(piece, max_substep)`` RK4 sub-steps of the rates of its start (C:
 ``model_step_targets``).
+
+A target can also follow a recorded track (:class:`TrackMotion`), interpolated from the
+time alone.
 """
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -45,6 +49,7 @@ __all__ = [
     "Manoeuvre",
     "OwnParameters",
     "TargetMotion",
+    "TrackMotion",
     "held_paths",
     "own_derivatives",
     "own_outputs",
@@ -53,6 +58,7 @@ __all__ = [
     "sat_bank",
     "target_derivatives",
     "target_state",
+    "track_text",
     "wrap_pi",
 ]
 
@@ -274,6 +280,70 @@ class TargetMotion:
         x, y, z, chi, vh = self.s
         w = self.rates(self.segment_at(t))[1]
         return np.array([x, y, z, vh * math.cos(chi), vh * math.sin(chi), w])
+
+
+def track_text(samples) -> str:
+    """The FMU's ``target{k}_track`` text of samples (n, 4) ``t, x, y, z`` or (n, 7) with
+    ``vx, vy, vz``: rows ``;``-separated, values ``,``-separated, each float as ``repr``
+    (it parses back to the same double)."""
+    return ";".join(",".join(repr(float(v)) for v in row) for row in np.asarray(samples))
+
+
+class TrackMotion:
+    """A target on a recorded track (C: ``track_output``): samples (n, 4) ``t, x, y, z``,
+    linear between them, or (n, 7) with ``vx, vy, vz``, cubic Hermite; outside them,
+    straight on at the end sample's velocity (given, or of the end segment)."""
+
+    def __init__(self, samples) -> None:
+        d = np.asarray(samples, dtype=float)
+        if d.ndim != 2 or d.shape[1] not in (4, 7) or not len(d):
+            raise ValueError("a track is (n, 4) or (n, 7) samples, n >= 1")
+        self.rows = d.tolist()
+        self.times = d[:, 0].tolist()
+        self.width = d.shape[1]
+
+    def outputs(self, t: float) -> np.ndarray:
+        """``x, y, z, vx, vy, vz`` at ``t``."""
+        return np.array([self._value(f, t) for f in range(6)])
+
+    def _value(self, field: int, t: float) -> float:
+        rows, times, w = self.rows, self.times, self.width
+        c = 1 + field % 3
+        velocity = field >= 3
+        last = len(rows) - 1
+        if t < times[0] or t >= times[last] or last == 0:
+            e = 0 if t < times[0] else last
+            if w == 7:
+                v = rows[e][c + 3]
+            elif last == 0:
+                v = 0.0
+            else:
+                a = 0 if e == 0 else last - 1
+                v = (rows[a + 1][c] - rows[a][c]) / (times[a + 1] - times[a])
+            return v if velocity else rows[e][c] + v * (t - times[e])
+        lo = bisect.bisect_right(times, t) - 1
+        hi = lo + 1
+        dt = times[hi] - times[lo]
+        s = (t - times[lo]) / dt
+        p0, p1 = rows[lo][c], rows[hi][c]
+        if w == 4:
+            return (p1 - p0) / dt if velocity else p0 + (p1 - p0) * s
+        v0, v1 = rows[lo][c + 3], rows[hi][c + 3]
+        s2 = s * s
+        s3 = s2 * s
+        if velocity:
+            return (
+                (6.0 * s2 - 6.0 * s) / dt * p0
+                + (3.0 * s2 - 4.0 * s + 1.0) * v0
+                + (6.0 * s - 6.0 * s2) / dt * p1
+                + (3.0 * s2 - 2.0 * s) * v1
+            )
+        return (
+            (2.0 * s3 - 3.0 * s2 + 1.0) * p0
+            + (s3 - 2.0 * s2 + s) * dt * v0
+            + (3.0 * s2 - 2.0 * s3) * p1
+            + (s3 - s2) * dt * v1
+        )
 
 
 def held_paths(

@@ -36,6 +36,7 @@ from plant.constants import (
     NUM_TARGETS,
     TARGET_AXIS_DEFAULT,
     TF_MANOEUVRES,
+    TF_TRACK,
     VR_TARGET_BASE,
     VR_TARGET_STRIDE,
 )
@@ -79,9 +80,10 @@ class Variable:
     causality: str  # independent, input, parameter, output
     description: str
     unit: str | None = None
-    start: float | bool | None = None
+    start: float | bool | str | None = None
     boolean: bool = False
     integer: bool = False
+    string: bool = False
 
     @property
     def variability(self) -> str:
@@ -192,6 +194,17 @@ def _target_variables() -> list[Variable]:
                 integer=True,
             )
         )
+        out.append(
+            Variable(
+                name=f"target{k}_track",
+                vr=base + TF_TRACK,
+                causality="parameter",
+                description=f"Target {k}: recorded track, samples 't,x,y,z[,vx,vy,vz]' "
+                "separated by ';' (s, m, m/s); empty: no track",
+                start="",
+                string=True,
+            )
+        )
         for j in range(1, MAX_MANOEUVRES + 1):
             for q, quantity in enumerate(MANOEUVRE_FIELDS):
                 unit, text = MANOEUVRE_TEXT[quantity]
@@ -293,6 +306,8 @@ def fmi2_xml() -> str:
             lines.append(f'      <Boolean start="{_start(v.start)}"/>')
         elif v.integer:
             lines.append(f'      <Integer start="{_start(v.start)}"/>')
+        elif v.string:
+            lines.append('      <String start=""/>')
         else:
             attrs = [f'unit="{v.unit}"'] if v.unit else []
             if v.unit == "rad":
@@ -338,6 +353,11 @@ def fmi3_xml() -> str:
             continue
         if v.integer:
             lines.append(f'    <Int32 {attrs} start="{_start(v.start)}"/>')
+            continue
+        if v.string:
+            lines.append(f"    <String {attrs}>")
+            lines.append('      <Start value=""/>')
+            lines.append("    </String>")
             continue
         extra = [f'unit="{v.unit}"'] if v.unit else []
         if v.unit == "rad":

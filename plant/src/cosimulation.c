@@ -94,6 +94,7 @@ void instance_free(ModelInstance *comp) {
     if (comp == NULL) {
         return;
     }
+    model_free_tracks(comp);
     comp->free(comp->instanceName);
     comp->free(comp);
 }
@@ -102,6 +103,7 @@ Status instance_reset(ModelInstance *comp) {
     if (comp == NULL) {
         return Error;
     }
+    model_free_tracks(comp);
     model_set_start_values(&comp->M);
     comp->mode = ModeInstantiated;
     comp->startTime = 0.0;
@@ -265,6 +267,35 @@ Status instance_set_boolean(ModelInstance *comp, const unsigned *vr, size_t nvr,
     }
     for (i = 0; i < nvr; i++) {
         if (model_set_boolean(comp, vr[i], value[i]) != OK) {
+            return Error;
+        }
+    }
+    return OK;
+}
+
+Status instance_get_string(ModelInstance *comp, const unsigned *vr, size_t nvr,
+                           const char **value, const char *caller) {
+    size_t i;
+    if (!allowed(comp, ANY_MODE, caller) || !arrays_given(comp, vr, nvr, value, caller)) {
+        return Error;
+    }
+    for (i = 0; i < nvr; i++) {
+        if (model_get_string(comp, vr[i], &value[i]) != OK) {
+            return Error;
+        }
+    }
+    return OK;
+}
+
+Status instance_set_string(ModelInstance *comp, const unsigned *vr, size_t nvr,
+                           const char *const *value, const char *caller) {
+    size_t i;
+    const unsigned modes = MASK(ModeInstantiated) | MASK(ModeInitialization) | MASK(ModeStep);
+    if (!allowed(comp, modes, caller) || !arrays_given(comp, vr, nvr, value, caller)) {
+        return Error;
+    }
+    for (i = 0; i < nvr; i++) {
+        if (model_set_string(comp, vr[i], value[i]) != OK) {
             return Error;
         }
     }

@@ -159,9 +159,7 @@ fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                          fmi2String value[]) {
-    (void)vr;
-    (void)value;
-    return (fmi2Status)instance_no_variables(COMP, nvr, "String", "fmi2GetString");
+    return (fmi2Status)instance_get_string(COMP, vr, nvr, value, "fmi2GetString");
 }
 
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
@@ -195,9 +193,7 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                          const fmi2String value[]) {
-    (void)vr;
-    (void)value;
-    return (fmi2Status)instance_no_variables(COMP, nvr, "String", "fmi2SetString");
+    return (fmi2Status)instance_set_string(COMP, vr, nvr, value, "fmi2SetString");
 }
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {

@@ -241,6 +241,24 @@ fmi3Status fmi3SetInt32(fmi3Instance instance, const fmi3ValueReference valueRef
                                           "fmi3SetInt32");
 }
 
+fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                         size_t nValueReferences, fmi3String values[], size_t nValues) {
+    if (instance == NULL || !scalar_counts(COMP, nValueReferences, nValues, "fmi3GetString")) {
+        return fmi3Error;
+    }
+    return (fmi3Status)instance_get_string(COMP, valueReferences, nValueReferences, values,
+                                           "fmi3GetString");
+}
+
+fmi3Status fmi3SetString(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                         size_t nValueReferences, const fmi3String values[], size_t nValues) {
+    if (instance == NULL || !scalar_counts(COMP, nValueReferences, nValues, "fmi3SetString")) {
+        return fmi3Error;
+    }
+    return (fmi3Status)instance_set_string(COMP, valueReferences, nValueReferences, values,
+                                           "fmi3SetString");
+}
+
 /* Types this FMU has no variables of: only empty requests succeed. */
 #define NO_VARIABLES(Type, CType)                                                             \
     fmi3Status fmi3Get##Type(fmi3Instance instance, const fmi3ValueReference valueReferences[], \
@@ -268,7 +286,6 @@ NO_VARIABLES(UInt16, fmi3UInt16)
 NO_VARIABLES(UInt32, fmi3UInt32)
 NO_VARIABLES(Int64, fmi3Int64)
 NO_VARIABLES(UInt64, fmi3UInt64)
-NO_VARIABLES(String, fmi3String)
 
 fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference valueReferences[],
                          size_t nValueReferences, size_t valueSizes[], fmi3Binary values[],

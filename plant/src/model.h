@@ -40,6 +40,7 @@ typedef struct ModelInstance {
     double startTime; /* [s] */
     double time;      /* [s]: startTime, then currentCommunicationPoint + h of the last step */
     ModelData M;
+    Track track[NUM_TARGETS]; /* recorded tracks (model.c); not part of the FMU state */
 } ModelInstance;
 
 /* cosimulation.c: the state machine shared by FMI 2 and FMI 3 */
@@ -66,6 +67,10 @@ Status instance_get_boolean(ModelInstance *comp, const unsigned *vr, size_t nvr,
                             const char *caller);
 Status instance_set_boolean(ModelInstance *comp, const unsigned *vr, size_t nvr,
                             const bool *value, const char *caller);
+Status instance_get_string(ModelInstance *comp, const unsigned *vr, size_t nvr,
+                           const char **value, const char *caller);
+Status instance_set_string(ModelInstance *comp, const unsigned *vr, size_t nvr,
+                           const char *const *value, const char *caller);
 Status instance_get_int32(ModelInstance *comp, const unsigned *vr, size_t nvr, int *value,
                           const char *caller);
 Status instance_set_int32(ModelInstance *comp, const unsigned *vr, size_t nvr,
@@ -92,6 +97,9 @@ Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value);
 Status model_set_float64(ModelInstance *comp, unsigned vr, double value);
 Status model_get_boolean(const ModelInstance *comp, unsigned vr, bool *value);
 Status model_set_boolean(ModelInstance *comp, unsigned vr, bool value);
+Status model_get_string(const ModelInstance *comp, unsigned vr, const char **value);
+Status model_set_string(ModelInstance *comp, unsigned vr, const char *value);
+void model_free_tracks(ModelInstance *comp);
 Status model_get_int32(const ModelInstance *comp, unsigned vr, int *value);
 Status model_set_int32(ModelInstance *comp, unsigned vr, int value);
 /* the manoeuvring targets over [t0, t0 + h] (FMU time); the others need no integration */

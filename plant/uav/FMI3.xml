@@ -73,6 +73,9 @@
     <Float64 name="target1_vy" valueReference="114" causality="output" variability="continuous" description="Target 1: Velocity north" unit="m/s"/>
     <Float64 name="target1_vz" valueReference="115" causality="output" variability="continuous" description="Target 1: Vertical velocity" unit="m/s"/>
     <Int32 name="target1_manoeuvres" valueReference="116" causality="parameter" variability="fixed" initial="exact" description="Target 1: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target1_track" valueReference="117" causality="parameter" variability="fixed" initial="exact" description="Target 1: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target1_m1_at" valueReference="120" causality="parameter" variability="fixed" initial="exact" description="Target 1, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target1_m1_turn_rate" valueReference="121" causality="parameter" variability="fixed" initial="exact" description="Target 1, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target1_m1_vertical_rate" valueReference="122" causality="parameter" variability="fixed" initial="exact" description="Target 1, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -122,6 +125,9 @@
     <Float64 name="target2_vy" valueReference="214" causality="output" variability="continuous" description="Target 2: Velocity north" unit="m/s"/>
     <Float64 name="target2_vz" valueReference="215" causality="output" variability="continuous" description="Target 2: Vertical velocity" unit="m/s"/>
     <Int32 name="target2_manoeuvres" valueReference="216" causality="parameter" variability="fixed" initial="exact" description="Target 2: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target2_track" valueReference="217" causality="parameter" variability="fixed" initial="exact" description="Target 2: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target2_m1_at" valueReference="220" causality="parameter" variability="fixed" initial="exact" description="Target 2, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target2_m1_turn_rate" valueReference="221" causality="parameter" variability="fixed" initial="exact" description="Target 2, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target2_m1_vertical_rate" valueReference="222" causality="parameter" variability="fixed" initial="exact" description="Target 2, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -171,6 +177,9 @@
     <Float64 name="target3_vy" valueReference="314" causality="output" variability="continuous" description="Target 3: Velocity north" unit="m/s"/>
     <Float64 name="target3_vz" valueReference="315" causality="output" variability="continuous" description="Target 3: Vertical velocity" unit="m/s"/>
     <Int32 name="target3_manoeuvres" valueReference="316" causality="parameter" variability="fixed" initial="exact" description="Target 3: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target3_track" valueReference="317" causality="parameter" variability="fixed" initial="exact" description="Target 3: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target3_m1_at" valueReference="320" causality="parameter" variability="fixed" initial="exact" description="Target 3, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target3_m1_turn_rate" valueReference="321" causality="parameter" variability="fixed" initial="exact" description="Target 3, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target3_m1_vertical_rate" valueReference="322" causality="parameter" variability="fixed" initial="exact" description="Target 3, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -220,6 +229,9 @@
     <Float64 name="target4_vy" valueReference="414" causality="output" variability="continuous" description="Target 4: Velocity north" unit="m/s"/>
     <Float64 name="target4_vz" valueReference="415" causality="output" variability="continuous" description="Target 4: Vertical velocity" unit="m/s"/>
     <Int32 name="target4_manoeuvres" valueReference="416" causality="parameter" variability="fixed" initial="exact" description="Target 4: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target4_track" valueReference="417" causality="parameter" variability="fixed" initial="exact" description="Target 4: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target4_m1_at" valueReference="420" causality="parameter" variability="fixed" initial="exact" description="Target 4, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target4_m1_turn_rate" valueReference="421" causality="parameter" variability="fixed" initial="exact" description="Target 4, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target4_m1_vertical_rate" valueReference="422" causality="parameter" variability="fixed" initial="exact" description="Target 4, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -269,6 +281,9 @@
     <Float64 name="target5_vy" valueReference="514" causality="output" variability="continuous" description="Target 5: Velocity north" unit="m/s"/>
     <Float64 name="target5_vz" valueReference="515" causality="output" variability="continuous" description="Target 5: Vertical velocity" unit="m/s"/>
     <Int32 name="target5_manoeuvres" valueReference="516" causality="parameter" variability="fixed" initial="exact" description="Target 5: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target5_track" valueReference="517" causality="parameter" variability="fixed" initial="exact" description="Target 5: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target5_m1_at" valueReference="520" causality="parameter" variability="fixed" initial="exact" description="Target 5, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target5_m1_turn_rate" valueReference="521" causality="parameter" variability="fixed" initial="exact" description="Target 5, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target5_m1_vertical_rate" valueReference="522" causality="parameter" variability="fixed" initial="exact" description="Target 5, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -318,6 +333,9 @@
     <Float64 name="target6_vy" valueReference="614" causality="output" variability="continuous" description="Target 6: Velocity north" unit="m/s"/>
     <Float64 name="target6_vz" valueReference="615" causality="output" variability="continuous" description="Target 6: Vertical velocity" unit="m/s"/>
     <Int32 name="target6_manoeuvres" valueReference="616" causality="parameter" variability="fixed" initial="exact" description="Target 6: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target6_track" valueReference="617" causality="parameter" variability="fixed" initial="exact" description="Target 6: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target6_m1_at" valueReference="620" causality="parameter" variability="fixed" initial="exact" description="Target 6, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target6_m1_turn_rate" valueReference="621" causality="parameter" variability="fixed" initial="exact" description="Target 6, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target6_m1_vertical_rate" valueReference="622" causality="parameter" variability="fixed" initial="exact" description="Target 6, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -367,6 +385,9 @@
     <Float64 name="target7_vy" valueReference="714" causality="output" variability="continuous" description="Target 7: Velocity north" unit="m/s"/>
     <Float64 name="target7_vz" valueReference="715" causality="output" variability="continuous" description="Target 7: Vertical velocity" unit="m/s"/>
     <Int32 name="target7_manoeuvres" valueReference="716" causality="parameter" variability="fixed" initial="exact" description="Target 7: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target7_track" valueReference="717" causality="parameter" variability="fixed" initial="exact" description="Target 7: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target7_m1_at" valueReference="720" causality="parameter" variability="fixed" initial="exact" description="Target 7, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target7_m1_turn_rate" valueReference="721" causality="parameter" variability="fixed" initial="exact" description="Target 7, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target7_m1_vertical_rate" valueReference="722" causality="parameter" variability="fixed" initial="exact" description="Target 7, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -416,6 +437,9 @@
     <Float64 name="target8_vy" valueReference="814" causality="output" variability="continuous" description="Target 8: Velocity north" unit="m/s"/>
     <Float64 name="target8_vz" valueReference="815" causality="output" variability="continuous" description="Target 8: Vertical velocity" unit="m/s"/>
     <Int32 name="target8_manoeuvres" valueReference="816" causality="parameter" variability="fixed" initial="exact" description="Target 8: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target8_track" valueReference="817" causality="parameter" variability="fixed" initial="exact" description="Target 8: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target8_m1_at" valueReference="820" causality="parameter" variability="fixed" initial="exact" description="Target 8, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target8_m1_turn_rate" valueReference="821" causality="parameter" variability="fixed" initial="exact" description="Target 8, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target8_m1_vertical_rate" valueReference="822" causality="parameter" variability="fixed" initial="exact" description="Target 8, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -465,6 +489,9 @@
     <Float64 name="target9_vy" valueReference="914" causality="output" variability="continuous" description="Target 9: Velocity north" unit="m/s"/>
     <Float64 name="target9_vz" valueReference="915" causality="output" variability="continuous" description="Target 9: Vertical velocity" unit="m/s"/>
     <Int32 name="target9_manoeuvres" valueReference="916" causality="parameter" variability="fixed" initial="exact" description="Target 9: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target9_track" valueReference="917" causality="parameter" variability="fixed" initial="exact" description="Target 9: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target9_m1_at" valueReference="920" causality="parameter" variability="fixed" initial="exact" description="Target 9, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target9_m1_turn_rate" valueReference="921" causality="parameter" variability="fixed" initial="exact" description="Target 9, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target9_m1_vertical_rate" valueReference="922" causality="parameter" variability="fixed" initial="exact" description="Target 9, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -514,6 +541,9 @@
     <Float64 name="target10_vy" valueReference="1014" causality="output" variability="continuous" description="Target 10: Velocity north" unit="m/s"/>
     <Float64 name="target10_vz" valueReference="1015" causality="output" variability="continuous" description="Target 10: Vertical velocity" unit="m/s"/>
     <Int32 name="target10_manoeuvres" valueReference="1016" causality="parameter" variability="fixed" initial="exact" description="Target 10: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target10_track" valueReference="1017" causality="parameter" variability="fixed" initial="exact" description="Target 10: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target10_m1_at" valueReference="1020" causality="parameter" variability="fixed" initial="exact" description="Target 10, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target10_m1_turn_rate" valueReference="1021" causality="parameter" variability="fixed" initial="exact" description="Target 10, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target10_m1_vertical_rate" valueReference="1022" causality="parameter" variability="fixed" initial="exact" description="Target 10, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -563,6 +593,9 @@
     <Float64 name="target11_vy" valueReference="1114" causality="output" variability="continuous" description="Target 11: Velocity north" unit="m/s"/>
     <Float64 name="target11_vz" valueReference="1115" causality="output" variability="continuous" description="Target 11: Vertical velocity" unit="m/s"/>
     <Int32 name="target11_manoeuvres" valueReference="1116" causality="parameter" variability="fixed" initial="exact" description="Target 11: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target11_track" valueReference="1117" causality="parameter" variability="fixed" initial="exact" description="Target 11: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target11_m1_at" valueReference="1120" causality="parameter" variability="fixed" initial="exact" description="Target 11, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target11_m1_turn_rate" valueReference="1121" causality="parameter" variability="fixed" initial="exact" description="Target 11, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target11_m1_vertical_rate" valueReference="1122" causality="parameter" variability="fixed" initial="exact" description="Target 11, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -612,6 +645,9 @@
     <Float64 name="target12_vy" valueReference="1214" causality="output" variability="continuous" description="Target 12: Velocity north" unit="m/s"/>
     <Float64 name="target12_vz" valueReference="1215" causality="output" variability="continuous" description="Target 12: Vertical velocity" unit="m/s"/>
     <Int32 name="target12_manoeuvres" valueReference="1216" causality="parameter" variability="fixed" initial="exact" description="Target 12: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target12_track" valueReference="1217" causality="parameter" variability="fixed" initial="exact" description="Target 12: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target12_m1_at" valueReference="1220" causality="parameter" variability="fixed" initial="exact" description="Target 12, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target12_m1_turn_rate" valueReference="1221" causality="parameter" variability="fixed" initial="exact" description="Target 12, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target12_m1_vertical_rate" valueReference="1222" causality="parameter" variability="fixed" initial="exact" description="Target 12, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -661,6 +697,9 @@
     <Float64 name="target13_vy" valueReference="1314" causality="output" variability="continuous" description="Target 13: Velocity north" unit="m/s"/>
     <Float64 name="target13_vz" valueReference="1315" causality="output" variability="continuous" description="Target 13: Vertical velocity" unit="m/s"/>
     <Int32 name="target13_manoeuvres" valueReference="1316" causality="parameter" variability="fixed" initial="exact" description="Target 13: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target13_track" valueReference="1317" causality="parameter" variability="fixed" initial="exact" description="Target 13: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target13_m1_at" valueReference="1320" causality="parameter" variability="fixed" initial="exact" description="Target 13, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target13_m1_turn_rate" valueReference="1321" causality="parameter" variability="fixed" initial="exact" description="Target 13, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target13_m1_vertical_rate" valueReference="1322" causality="parameter" variability="fixed" initial="exact" description="Target 13, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -710,6 +749,9 @@
     <Float64 name="target14_vy" valueReference="1414" causality="output" variability="continuous" description="Target 14: Velocity north" unit="m/s"/>
     <Float64 name="target14_vz" valueReference="1415" causality="output" variability="continuous" description="Target 14: Vertical velocity" unit="m/s"/>
     <Int32 name="target14_manoeuvres" valueReference="1416" causality="parameter" variability="fixed" initial="exact" description="Target 14: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target14_track" valueReference="1417" causality="parameter" variability="fixed" initial="exact" description="Target 14: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target14_m1_at" valueReference="1420" causality="parameter" variability="fixed" initial="exact" description="Target 14, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target14_m1_turn_rate" valueReference="1421" causality="parameter" variability="fixed" initial="exact" description="Target 14, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target14_m1_vertical_rate" valueReference="1422" causality="parameter" variability="fixed" initial="exact" description="Target 14, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -759,6 +801,9 @@
     <Float64 name="target15_vy" valueReference="1514" causality="output" variability="continuous" description="Target 15: Velocity north" unit="m/s"/>
     <Float64 name="target15_vz" valueReference="1515" causality="output" variability="continuous" description="Target 15: Vertical velocity" unit="m/s"/>
     <Int32 name="target15_manoeuvres" valueReference="1516" causality="parameter" variability="fixed" initial="exact" description="Target 15: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target15_track" valueReference="1517" causality="parameter" variability="fixed" initial="exact" description="Target 15: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target15_m1_at" valueReference="1520" causality="parameter" variability="fixed" initial="exact" description="Target 15, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target15_m1_turn_rate" valueReference="1521" causality="parameter" variability="fixed" initial="exact" description="Target 15, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target15_m1_vertical_rate" valueReference="1522" causality="parameter" variability="fixed" initial="exact" description="Target 15, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>
@@ -808,6 +853,9 @@
     <Float64 name="target16_vy" valueReference="1614" causality="output" variability="continuous" description="Target 16: Velocity north" unit="m/s"/>
     <Float64 name="target16_vz" valueReference="1615" causality="output" variability="continuous" description="Target 16: Vertical velocity" unit="m/s"/>
     <Int32 name="target16_manoeuvres" valueReference="1616" causality="parameter" variability="fixed" initial="exact" description="Target 16: manoeuvres in use (0..8); 0 flies at constant velocity" start="0"/>
+    <String name="target16_track" valueReference="1617" causality="parameter" variability="fixed" initial="exact" description="Target 16: recorded track, samples 't,x,y,z[,vx,vy,vz]' separated by ';' (s, m, m/s); empty: no track">
+      <Start value=""/>
+    </String>
     <Float64 name="target16_m1_at" valueReference="1620" causality="parameter" variability="fixed" initial="exact" description="Target 16, manoeuvre 1: start time (FMU time); its rates hold until the next manoeuvre's" unit="s" start="0.0"/>
     <Float64 name="target16_m1_turn_rate" valueReference="1621" causality="parameter" variability="fixed" initial="exact" description="Target 16, manoeuvre 1: turn rate of the course, counter-clockwise seen from above" unit="rad/s" start="0.0"/>
     <Float64 name="target16_m1_vertical_rate" valueReference="1622" causality="parameter" variability="fixed" initial="exact" description="Target 16, manoeuvre 1: vertical speed (up)" unit="m/s" start="0.0"/>

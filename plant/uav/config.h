@@ -87,6 +87,17 @@ typedef enum { mf_at = 0, mf_turn_rate = 1, mf_vertical_rate = 2, mf_accel = 3 }
 
 #define NT 5 /* states of a manoeuvring target: x, y, z, course chi, horizontal speed */
 
+/* A recorded track (target{k}_track, a String parameter, field TF_TRACK): n samples of
+ * t, x, y, z (width 4; linear interpolation) or t, x, y, z, vx, vy, vz (width 7; cubic
+ * Hermite). Held in the instance, outside ModelData: a fixed parameter, set before the
+ * first step, so the FMU state need not carry it. */
+typedef struct {
+    int n;
+    int width;
+    double *data; /* n * width */
+    char *text;   /* the string as set */
+} Track;
+
 /* One target slot: constant velocity, or manoeuvres from given times on (readme.md);
  * ellipsoid aligned with x, y, z. */
 typedef struct {

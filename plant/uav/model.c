@@ -7,6 +7,8 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "model.h"
 
@@ -65,10 +67,13 @@ typedef struct {
     Kind kind;
     bool isBoolean;
     bool isInteger;       /* the manoeuvre count */
+    bool isString;        /* the track */
     int target;           /* 0-based slot, or -1 for an own-UAV variable */
     int field;            /* TargetField, TF_MANOEUVRES or a manoeuvre field, or -1 */
     const char *own_name; /* own-UAV variables: the name; targets: NULL */
 } VariableInfo;
+
+static Status check_settable(const ModelInstance *comp, const VariableInfo *info);
 
 /* A manoeuvre field: its 0-based manoeuvre and quantity (ManoeuvreField). */
 static bool manoeuvre_field(int field, int *j, int *q) {
@@ -90,6 +95,8 @@ static const char *variable_name(const VariableInfo *info, char *buf, size_t siz
     }
     if (info->field == TF_MANOEUVRES) {
         snprintf(buf, size, "target%d_manoeuvres", info->target + 1);
+    } else if (info->field == TF_TRACK) {
+        snprintf(buf, size, "target%d_track", info->target + 1);
     } else if (manoeuvre_field(info->field, &j, &q)) {
         snprintf(buf, size, "target%d_m%d_%s", info->target + 1, j + 1,
                  MANOEUVRE_FIELD_NAMES[q]);
@@ -106,6 +113,7 @@ static bool lookup(unsigned vr, VariableInfo *info) {
             info->kind = OWN[i].kind;
             info->isBoolean = OWN[i].isBoolean;
             info->isInteger = false;
+            info->isString = false;
             info->target = -1;
             info->field = -1;
             info->own_name = OWN[i].name;
@@ -121,9 +129,15 @@ static bool lookup(unsigned vr, VariableInfo *info) {
         info->own_name = NULL;
         info->isBoolean = false;
         info->isInteger = false;
+        info->isString = false;
         if (field < NUM_TARGET_FIELDS) {
             info->kind = field >= tf_x ? KindOutput : KindParameter;
             info->isBoolean = field == tf_active;
+            return true;
+        }
+        if (field == TF_TRACK) {
+            info->kind = KindParameter;
+            info->isString = true;
             return true;
         }
         if (field == TF_MANOEUVRES || manoeuvre_field((int)field, &j, &q)) {
@@ -390,9 +404,204 @@ void model_step_targets(ModelData *M, double t0, double h) {
     }
 }
 
+/* A track's output at time t: interpolated inside the samples (linear, or cubic Hermite
+ * with the samples' velocities), extrapolated at the end sample's velocity outside. */
+static double track_output(const Track *tr, int field, double t) {
+    const int w = tr->width, c = 1 + (field - tf_x) % 3;
+    const bool velocity = field >= tf_vx;
+    const double *d = tr->data;
+    const int last = tr->n - 1;
+    int lo = 0, hi = last;
+    double dt, s, p0, p1;
+    if (t < d[0] || t >= d[last * w] || tr->n == 1) {
+        const int e = t < d[0] ? 0 : last;
+        double v;
+        if (w == 7) {
+            v = d[e * w + c + 3];
+        } else if (tr->n == 1) {
+            v = 0.0;
+        } else {
+            const int a = e == 0 ? 0 : last - 1;
+            v = (d[(a + 1) * w + c] - d[a * w + c]) / (d[(a + 1) * w] - d[a * w]);
+        }
+        return velocity ? v : d[e * w + c] + v * (t - d[e * w]);
+    }
+    while (hi - lo > 1) { /* d[lo] <= t < d[hi] */
+        const int mid = lo + (hi - lo) / 2;
+        if (d[mid * w] <= t) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    dt = d[hi * w] - d[lo * w];
+    s = (t - d[lo * w]) / dt;
+    p0 = d[lo * w + c];
+    p1 = d[hi * w + c];
+    if (w == 4) {
+        return velocity ? (p1 - p0) / dt : p0 + (p1 - p0) * s;
+    } else {
+        const double v0 = d[lo * w + c + 3], v1 = d[hi * w + c + 3];
+        const double s2 = s * s, s3 = s2 * s;
+        if (velocity) {
+            return (6.0 * s2 - 6.0 * s) / dt * p0 + (3.0 * s2 - 4.0 * s + 1.0) * v0 +
+                   (6.0 * s - 6.0 * s2) / dt * p1 + (3.0 * s2 - 2.0 * s) * v1;
+        }
+        return (2.0 * s3 - 3.0 * s2 + 1.0) * p0 + (s3 - 2.0 * s2 + s) * dt * v0 +
+               (3.0 * s2 - 2.0 * s3) * p1 + (s3 - s2) * dt * v1;
+    }
+}
+
+void model_free_tracks(ModelInstance *comp) {
+    int k;
+    for (k = 0; k < NUM_TARGETS; k++) {
+        Track *tr = &comp->track[k];
+        if (tr->data != NULL) {
+            comp->free(tr->data);
+        }
+        if (tr->text != NULL) {
+            comp->free(tr->text);
+        }
+        tr->data = NULL;
+        tr->text = NULL;
+        tr->n = 0;
+        tr->width = 0;
+    }
+}
+
+/* Parse "t,x,y,z[,vx,vy,vz];..." (every sample the same width, t increasing). */
+static Status parse_track(ModelInstance *comp, int k, const char *text, Track *out) {
+    const size_t length = strlen(text);
+    size_t n = 1, i;
+    const char *p = text;
+    int width = 0;
+    double *data;
+    if (length == 0) {
+        out->n = 0;
+        out->width = 0;
+        out->data = NULL;
+        return OK;
+    }
+    for (i = 0; i < length; i++) {
+        n += text[i] == ';';
+    }
+    if (n > MAX_TRACK_SAMPLES) {
+        logError(comp, "target%d_track has %lu samples, more than the %d accepted.", k + 1,
+                 (unsigned long)n, MAX_TRACK_SAMPLES);
+        return Error;
+    }
+    data = (double *)comp->alloc(n * 7, sizeof(double));
+    if (data == NULL) {
+        logError(comp, "target%d_track: out of memory for %lu samples.", k + 1, (unsigned long)n);
+        return Error;
+    }
+    for (i = 0; i < n; i++) {
+        int f = 0;
+        for (;;) {
+            char *end;
+            const double v = strtod(p, &end);
+            if (end == p || !isfinite(v) || f >= 7) {
+                logError(comp, "target%d_track: sample %lu: expected a finite number at "
+                         "\"%.20s\".", k + 1, (unsigned long)i + 1, p);
+                comp->free(data);
+                return Error;
+            }
+            data[i * 7 + (size_t)f++] = v;
+            p = end;
+            if (*p == ',') {
+                p++;
+                continue;
+            }
+            break;
+        }
+        if (width == 0) {
+            width = f;
+        }
+        if ((f != 4 && f != 7) || f != width || (*p != ';' && *p != '\0')) {
+            logError(comp, "target%d_track: sample %lu has %d values: every sample must have "
+                     "4 (t, x, y, z) or 7 (and vx, vy, vz), as the first.", k + 1,
+                     (unsigned long)i + 1, f);
+            comp->free(data);
+            return Error;
+        }
+        if (i > 0 && !(data[i * 7] > data[(i - 1) * 7])) {
+            logError(comp, "target%d_track: sample %lu: t = %.17g s does not follow the "
+                     "previous t = %.17g s.", k + 1, (unsigned long)i + 1, data[i * 7],
+                     data[(i - 1) * 7]);
+            comp->free(data);
+            return Error;
+        }
+        if (*p == ';') {
+            p++;
+        }
+    }
+    /* packed to the width */
+    for (i = 0; i < n; i++) {
+        int f;
+        for (f = 0; f < width; f++) {
+            data[i * (size_t)width + (size_t)f] = data[i * 7 + (size_t)f];
+        }
+    }
+    out->n = (int)n;
+    out->width = width;
+    out->data = data;
+    return OK;
+}
+
+Status model_get_string(const ModelInstance *comp, unsigned vr, const char **value) {
+    VariableInfo info;
+    if (!lookup(vr, &info) || !info.isString) {
+        logError(comp, "There is no String variable with value reference %u.", vr);
+        return Error;
+    }
+    *value = comp->track[info.target].text != NULL ? comp->track[info.target].text : "";
+    return OK;
+}
+
+Status model_set_string(ModelInstance *comp, unsigned vr, const char *value) {
+    VariableInfo info;
+    Track parsed, *tr;
+    char *copy;
+    size_t length;
+    if (!lookup(vr, &info) || !info.isString) {
+        logError(comp, "There is no String variable with value reference %u.", vr);
+        return Error;
+    }
+    if (check_settable(comp, &info) != OK) {
+        return Error;
+    }
+    if (value == NULL) {
+        logError(comp, "target%d_track: the value is NULL.", info.target + 1);
+        return Error;
+    }
+    if (parse_track(comp, info.target, value, &parsed) != OK) {
+        return Error;
+    }
+    length = strlen(value);
+    copy = (char *)comp->alloc(length + 1, 1);
+    if (copy == NULL) {
+        if (parsed.data != NULL) {
+            comp->free(parsed.data);
+        }
+        logError(comp, "target%d_track: out of memory.", info.target + 1);
+        return Error;
+    }
+    memcpy(copy, value, length + 1);
+    tr = &comp->track[info.target];
+    if (tr->data != NULL) {
+        comp->free(tr->data);
+    }
+    if (tr->text != NULL) {
+        comp->free(tr->text);
+    }
+    *tr = parsed;
+    tr->text = copy;
+    return OK;
+}
+
 Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value) {
     VariableInfo info;
-    if (!lookup(vr, &info) || info.isBoolean || info.isInteger) {
+    if (!lookup(vr, &info) || info.isBoolean || info.isInteger || info.isString) {
         logError(comp, "There is no Float64 variable with value reference %u.", vr);
         return Error;
     }
@@ -401,7 +610,9 @@ Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value) 
     } else if (info.target >= 0 && info.kind == KindOutput) {
         const Target *T = &comp->M.target[info.target];
         const int i = (info.field - tf_x) % 3;
-        if (T->n_manoeuvres > 0) {
+        if (comp->track[info.target].n > 0) {
+            *value = track_output(&comp->track[info.target], info.field, comp->time);
+        } else if (T->n_manoeuvres > 0) {
             *value = target_output(T, info.field, comp->time);
         } else {
             /* exact constant-velocity motion from the start time: p0 + v (t - t_start),
@@ -440,7 +651,7 @@ static Status check_settable(const ModelInstance *comp, const VariableInfo *info
 Status model_set_float64(ModelInstance *comp, unsigned vr, double value) {
     VariableInfo info;
     double *slot;
-    if (!lookup(vr, &info) || info.isBoolean || info.isInteger) {
+    if (!lookup(vr, &info) || info.isBoolean || info.isInteger || info.isString) {
         logError(comp, "There is no Float64 variable with value reference %u.", vr);
         return Error;
     }

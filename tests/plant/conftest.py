@@ -92,6 +92,8 @@ class Plant:
             vr = [self.vr(name)]
             if isinstance(value, bool):
                 self.fmu.setBoolean(vr, [value])
+            elif isinstance(value, str):
+                self.fmu.setString(vr, [value])
             elif self.variables[name].type in ("Integer", "Int32"):
                 setter = self.fmu.setInteger if self.version == 2 else self.fmu.setInt32
                 setter(vr, [int(value)])

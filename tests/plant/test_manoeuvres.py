@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from plant import constants
-from plant.model import Manoeuvre, TargetMotion
+from plant.model import Manoeuvre, TargetMotion, TrackMotion, track_text
 
 FIELDS = ("x", "y", "z", "vx", "vy", "vz")
 
@@ -140,3 +140,58 @@ def test_the_count_reads_back(version, make_plant):
     vr = [fmu.vr("target4_manoeuvres")]
     got = fmu.fmu.getInteger(vr) if version == 2 else fmu.fmu.getInt32(vr)
     assert list(got) == [2]
+
+
+# --------------------------------------------------------------------------- recorded tracks
+
+
+def _track(rng, n: int, width: int) -> np.ndarray:
+    t = np.cumsum(rng.uniform(0.3, 2.0, n)) - 1.0
+    d = np.column_stack([t, rng.uniform(-5e3, 5e3, (n, 3))])
+    if width == 7:
+        d = np.column_stack([d, rng.uniform(-60, 60, (n, 3))])
+    return d
+
+
+@pytest.mark.parametrize("width", [4, 7])
+def test_a_track_reproduces_its_samples_and_the_python_model(version, make_plant, width):
+    """Acceptance: at its sample times the FMU's target is at the samples (1e-9 m);
+    between and beyond them it is plant.model.TrackMotion's interpolation to the bit."""
+    rng = np.random.default_rng(7 + width)
+    samples = _track(rng, 40, width)
+    fmu = make_plant(version, {"target2_active": True, "target2_track": track_text(samples)})
+    motion = TrackMotion(samples)
+    # step exactly onto every sample time, then past the end
+    t = 0.0
+    times = [s for s in samples[:, 0] if s > 0.0] + [samples[-1, 0] + 3.7]
+    worst = 0.0
+    for target_t in times:
+        fmu.do_step(t, target_t - t)
+        t = fmu.fmu_time()
+        got = fmu.get(_names(2))
+        np.testing.assert_array_equal(got, motion.outputs(t))
+        row = (
+            samples[np.searchsorted(samples[:, 0], target_t)] if target_t in samples[:, 0] else None
+        )
+        if row is not None:
+            worst = max(worst, float(np.max(np.abs(got[:3] - row[1:4]))))
+            if width == 7:
+                np.testing.assert_allclose(got[3:], row[4:], rtol=0, atol=1e-9)
+    assert worst <= 1e-9, worst
+    # in between: a fine grid
+    for tt in np.linspace(samples[0, 0] - 2.0, samples[-1, 0] + 2.0, 301):
+        assert np.all(np.isfinite(motion.outputs(float(tt))))
+
+
+def test_a_bad_track_is_refused_by_the_fmu(version, make_plant):
+    from fmpy.fmi1 import FMICallException
+
+    fmu = make_plant(version, initialize=False)
+    for text, message in [
+        ("0,1,2,3;1,1,2", "sample 2 has 3 values"),
+        ("0,1,2,3;0,1,2,4", "sample 2: t = 0 s does not follow"),
+        ("0,1,2,x", "sample 1: expected a finite number"),
+    ]:
+        with pytest.raises(FMICallException):
+            fmu.set(target1_track=text)
+        assert any(message in m for m in fmu.messages), (message, fmu.messages)

@@ -62,11 +62,29 @@ def config_h_value_references() -> dict[str, int]:
     base = int(re.search(r"#define VR_TARGET_BASE (\d+)", text)[1])
     stride = int(re.search(r"#define VR_TARGET_STRIDE (\d+)", text)[1])
     n = int(re.search(r"#define NUM_TARGETS (\d+)", text)[1])
-    assert len(own) == 26 and len(fields) == 16 and n == 16  # the parse found everything
+    quantities = {m[1]: int(m[2]) for m in re.finditer(r"\bmf_(\w+)\s*=\s*(\d+)", text)}
+
+    def define(name: str) -> int:
+        return int(re.search(rf"#define {name} (\d+)", text)[1])
+
+    count, track = define("TF_MANOEUVRES"), define("TF_TRACK")
+    first, width, most = (
+        define("MANOEUVRE_BASE"),
+        define("NUM_MANOEUVRE_FIELDS"),
+        define("MAX_MANOEUVRES"),
+    )
+    # the parse found everything
+    assert len(own) == 26 and len(fields) == 16 and n == 16 and len(quantities) == width == 4
     out = dict(own)
     for k in range(1, n + 1):
+        slot = base + stride * (k - 1)
         for name, f in fields.items():
-            out[f"target{k}_{name}"] = base + stride * (k - 1) + f
+            out[f"target{k}_{name}"] = slot + f
+        out[f"target{k}_manoeuvres"] = slot + count
+        out[f"target{k}_track"] = slot + track
+        for j in range(1, most + 1):
+            for name, q in quantities.items():
+                out[f"target{k}_m{j}_{name}"] = slot + first + width * (j - 1) + q
     return out
 
 
@@ -122,7 +140,12 @@ def test_fixed_interface_names_types_and_units(md):
             check(f"target{k}_{field}", "output", unit)
     assert "target17_x" not in v
     declared = {u.name for u in md.unitDefinitions}
-    assert declared == {"m", "m/s", "m/s2", "rad", "s"}
+    assert declared == {"m", "m/s", "m/s2", "rad", "rad/s", "s"}
+    for k in (1, 16):
+        check(f"target{k}_manoeuvres", "parameter", None, "Integer" if real == "Real" else "Int32")
+        check(f"target{k}_track", "parameter", None, "String")
+        check(f"target{k}_m8_turn_rate", "parameter", "rad/s")
+        check(f"target{k}_m1_at", "parameter", "s")
 
 
 def test_capabilities(md):
@@ -157,6 +180,14 @@ def test_binary_start_values_match_the_xml(version, make_plant, plant_dirs):
             continue
         if v.type == "Boolean":
             assert plant.get_boolean(v.name) == (v.start in ("true", True)), v.name
+        elif v.type in ("Integer", "Int32"):
+            vr = [plant.vr(v.name)]
+            got = plant.fmu.getInteger(vr) if version == 2 else plant.fmu.getInt32(vr)
+            assert list(got) == [int(v.start)], v.name
+        elif v.type == "String":
+            got = plant.fmu.getString([plant.vr(v.name)])[0]
+            got = got.decode() if isinstance(got, bytes) else got
+            assert got == (v.start or ""), v.name
         else:
             np.testing.assert_allclose(plant.get([v.name])[0], float(v.start), rtol=0, atol=0)
 
