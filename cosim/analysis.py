@@ -29,7 +29,7 @@ import numpy as np
 from cosim.errors import InputError
 from cosim.log.reader import RunLog, read_log
 from cosim.margins import scenario_margin
-from cosim.scenario import Scenario, parse_scenario, predicted_entries
+from cosim.scenario import TRACK_ATTACHMENT, Scenario, parse_scenario, predicted_entries
 from cosim.summary import RunResult, run_result
 
 __all__ = [
@@ -57,7 +57,14 @@ def log_scenario(runlog: RunLog) -> Scenario:
             "ellipsoids are unknown; it was not written by `cosim run`, or was cut "
             "before its attachments"
         )
-    return parse_scenario(text, origin=f"{runlog.path} (attached scenario.yaml)")
+    tracks = {
+        name[len(TRACK_ATTACHMENT) :]: data
+        for name, data in runlog.attachments.items()
+        if name.startswith(TRACK_ATTACHMENT)
+    }
+    return parse_scenario(
+        text, origin=f"{runlog.path} (attached scenario.yaml)", track_files=tracks
+    )
 
 
 def _target_table(runlog: RunLog, scn: Scenario) -> tuple[np.ndarray, np.ndarray]:

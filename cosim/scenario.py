@@ -40,8 +40,8 @@ import guidance
 from cosim.errors import InputError
 from cosim.inputs import key_path, load_yaml, read_input_text, short_repr
 from guidance.design import G
-from plant.constants import MAX_MANOEUVRES
-from plant.model import Manoeuvre
+from plant.constants import MAX_MANOEUVRES, MAX_TRACK_SAMPLES
+from plant.model import Manoeuvre, TrackMotion
 
 __all__ = [
     "MAX_LENGTH_M",
@@ -50,6 +50,9 @@ __all__ = [
     "MAX_SUBSTEPS",
     "MAX_TIME_S",
     "MIN_SEMI_AXIS_M",
+    "TRACK_ATTACHMENT",
+    "TRACK_COLUMNS",
+    "TRACK_VELOCITY_COLUMNS",
     "ControllerSpec",
     "DataLinkSpec",
     "GuidanceSpec",
@@ -69,6 +72,7 @@ __all__ = [
     "model_at",
     "parse_scenario",
     "predicted_entries",
+    "read_track",
     "yaml_line",
 ]
 
@@ -201,8 +205,8 @@ class ManoeuvreSpec(_Strict):
 
 class TargetSpec(_Strict):
     name: str | None = None
-    position_m: Vec3
-    velocity_mps: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+    position_m: Vec3 | None = None  # required unless track is given
+    velocity_mps: Vec3 | None = None  # default [0, 0, 0]; none with a track
     semi_axes_m: Vec3
     appear_s: TimeOrZero = 0.0
     manoeuvres: Annotated[list[ManoeuvreSpec], Field(max_length=MAX_MANOEUVRES)] = Field(
@@ -220,11 +224,30 @@ class TargetSpec(_Strict):
                 )
         return value
 
+    track: Annotated[str, Field(min_length=1, strict=True)] | None = None
+
     @field_validator("position_m", "velocity_mps")
     @classmethod
-    def _finite(cls, value: list[float], info) -> list[float]:
-        _check_vector(value, info.field_name)
+    def _finite(cls, value: list[float] | None, info) -> list[float] | None:
+        if value is not None:
+            _check_vector(value, info.field_name)
         return value
+
+    @model_validator(mode="after")
+    def _motion(self) -> TargetSpec:
+        if self.track is None:
+            if self.position_m is None:
+                raise ValueError("position_m is required (or a track: FILE.csv)")
+            return self
+        given = [k for k in ("position_m", "velocity_mps") if getattr(self, k) is not None]
+        if given:
+            raise ValueError(
+                f"give track or {' and '.join(given)}, not both: the track gives the position "
+                "and the velocity"
+            )
+        if self.manoeuvres:
+            raise ValueError("give track or manoeuvres, not both")
+        return self
 
     @field_validator("semi_axes_m")
     @classmethod
@@ -334,6 +357,7 @@ class Target:
     semi_axes: np.ndarray
     appear_s: float
     manoeuvres: tuple[Manoeuvre, ...] = ()  # SI; none: constant velocity
+    track: np.ndarray | None = None  # (n, 4) t, x, y, z or (n, 7) with vx, vy, vz; SI
 
     def speed_range(self, t0: float, t_end: float) -> tuple[float, float]:
         """Least horizontal speed and largest speed (m/s) from ``t0`` to ``t_end``. Per
@@ -408,6 +432,8 @@ class Scenario:
     log_compression: str
     seed: int
     spec: ScenarioSpec = field(repr=False)
+    # the track files as read (targets[].track -> bytes), attached to the log
+    track_files: dict[str, bytes] = field(default_factory=dict, repr=False)
 
     @property
     def speed(self) -> float:
@@ -542,11 +568,15 @@ def parse_scenario(
     origin: str = "<scenario>",
     path: pathlib.Path | None = None,
     overrides: dict[str, Any] | None = None,
+    track_files: dict[str, bytes] | None = None,
 ) -> Scenario:
     """Validate scenario text (or an already-parsed mapping) and convert it to SI.
 
     ``overrides`` maps dotted key paths (``ownship.tau_phi_s``, ``targets[0].appear_s``)
-    to values applied before validation; sweeps use it.
+    to values applied before validation; sweeps use it. ``targets[].track`` files are
+    read relative to the scenario file's folder (the working directory without ``path``),
+    or taken from ``track_files`` (``targets[].track`` -> the file's bytes, as a log
+    attaches them).
     """
     node = None
     if isinstance(text, str):
@@ -590,7 +620,7 @@ def parse_scenario(
             at = f" (line {line})" if line else ""
             problems.append(f"{key_path(loc)}{at}: {describe_error(err, ScenarioSpec)}")
         raise _fail(origin, problems) from None
-    return _to_si(spec, source=source, origin=origin, path=path)
+    return _to_si(spec, source=source, origin=origin, path=path, track_files=track_files)
 
 
 def apply_overrides(
@@ -689,7 +719,142 @@ def _manoeuvre_problems(
     return out
 
 
-def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path | None) -> Scenario:
+TRACK_COLUMNS = ("t_s", "x_m", "y_m", "z_m")
+#: A log attaches each track file as TRACK_ATTACHMENT + its targets[].track key.
+TRACK_ATTACHMENT = "track/"
+TRACK_VELOCITY_COLUMNS = ("vx_mps", "vy_mps", "vz_mps")
+
+
+def read_track(data: bytes, where: str) -> np.ndarray:
+    """A track file's samples: (n, 4) ``t, x, y, z`` or (n, 7) with ``vx, vy, vz``.
+
+    CSV with a header naming the columns ``t_s, x_m, y_m, z_m`` and optionally
+    ``vx_mps, vy_mps, vz_mps`` (any order; ENU, SI); at least two rows, times
+    increasing. ``where`` names the file in errors, with the line.
+    """
+    import csv
+    import io
+
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{where}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    rows = list(csv.reader(io.StringIO(text)))
+    lines = [(i, r) for i, r in enumerate(rows, start=1) if r and any(c.strip() for c in r)]
+    if not lines:
+        raise InputError(f"{where}: the track is empty; it needs a header and samples")
+    line, header = lines[0]
+    names = [c.strip() for c in header]
+    unknown = [n for n in names if n not in TRACK_COLUMNS + TRACK_VELOCITY_COLUMNS]
+    missing = [n for n in TRACK_COLUMNS if n not in names]
+    velocity = [n for n in TRACK_VELOCITY_COLUMNS if n in names]
+    if unknown or missing or len(set(names)) != len(names) or len(velocity) not in (0, 3):
+        raise InputError(
+            f"{where}:{line}: the header must name the columns {', '.join(TRACK_COLUMNS)} "
+            f"and optionally all of {', '.join(TRACK_VELOCITY_COLUMNS)}, each once; got "
+            f"{', '.join(names) or '(nothing)'}"
+        )
+    order = [names.index(n) for n in TRACK_COLUMNS + tuple(velocity)]
+    samples = []
+    for line, row in lines[1:]:
+        if len(row) != len(names):
+            raise InputError(
+                f"{where}:{line}: {len(row)} values, the header has {len(names)} columns"
+            )
+        try:
+            values = [float(row[j]) for j in order]
+        except ValueError:
+            bad = next(c for c in (row[j] for j in order) if not _is_float(c))
+            raise InputError(f"{where}:{line}: {bad.strip()!r} is not a number") from None
+        if not all(math.isfinite(v) and abs(v) <= MAX_LENGTH_M for v in values):
+            raise InputError(
+                f"{where}:{line}: every value must be finite and at most {MAX_LENGTH_M:g} "
+                "in magnitude"
+            )
+        if samples and not values[0] > samples[-1][0]:
+            raise InputError(
+                f"{where}:{line}: t_s = {values[0]:g} s does not follow the previous row's "
+                f"t_s = {samples[-1][0]:g} s (times must increase)"
+            )
+        samples.append(values)
+    if len(samples) < 2:
+        raise InputError(f"{where}: a track needs at least two samples, found {len(samples)}")
+    if len(samples) > MAX_TRACK_SAMPLES:
+        raise InputError(
+            f"{where}: {len(samples):,} samples, more than the {MAX_TRACK_SAMPLES:,} accepted"
+        )
+    return np.array(samples, dtype=float)
+
+
+def _is_float(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _track_samples(
+    key: str,
+    where: str,
+    path: pathlib.Path | None,
+    track_files: dict[str, bytes] | None,
+    read: dict[str, bytes],
+) -> np.ndarray:
+    if track_files is not None:
+        if key not in track_files:
+            raise InputError(f"{where}: the track '{key}' is not among the files given")
+        data = track_files[key]
+    else:
+        file = pathlib.Path(key)
+        if not file.is_absolute() and path is not None:
+            file = path.parent / file
+        try:
+            data = file.read_bytes()
+        except OSError as exc:
+            raise InputError(f"{where}: cannot read the track {file}: {exc.strerror}") from None
+        where = f"{where}: {file}"
+    read[key] = data
+    return read_track(data, where)
+
+
+def _track_problems(
+    i: int, name: str, samples: np.ndarray, spec: ScenarioSpec, own_speed: float, where: str
+) -> list[str]:
+    sim = spec.simulation
+    t0, t_end = sim.start_s, sim.start_s + sim.duration_s
+    out = []
+    if spec.plant.fmu != "builtin":
+        out.append(
+            f"targets[{i}].track ({name}): tracks are flown by the built-in plant's targets; "
+            f"plant.fmu is '{spec.plant.fmu}'"
+        )
+    if samples[0, 0] > t0 or samples[-1, 0] < t_end:
+        out.append(
+            f"{where}: the track covers t = {samples[0, 0]:g} .. {samples[-1, 0]:g} s; the run "
+            f"needs {t0:g} .. {t_end:g} s"
+        )
+    if samples.shape[1] == 7:
+        speeds = np.linalg.norm(samples[:, 4:7], axis=1)
+    else:
+        speeds = np.linalg.norm(np.diff(samples[:, 1:4], axis=0), axis=1) / np.diff(samples[:, 0])
+    if float(np.max(speeds)) >= own_speed and spec.guidance.mode != "off":
+        out.append(
+            f"{where}: the track reaches {float(np.max(speeds)):.1f} m/s, not below the own "
+            f"speed {own_speed:.1f} m/s (guidance can promise to avoid only slower targets; "
+            "set guidance.mode: off to fly it without guidance)"
+        )
+    return out
+
+
+def _to_si(
+    spec: ScenarioSpec,
+    *,
+    source: str,
+    origin: str,
+    path: pathlib.Path | None,
+    track_files: dict[str, bytes] | None = None,
+) -> Scenario:
     own, sim, gd, dl = spec.ownship, spec.simulation, spec.guidance, spec.datalink
     h = sim.step_s
     n_steps = _whole(sim.duration_s, h, "simulation.duration_s", origin)
@@ -749,15 +914,31 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
             f"0.5 * min(tau) = {0.5 * tau:g} s"
         )
     speed = float(np.linalg.norm(velocity))
+    read_tracks: dict[str, bytes] = {}
     for i, t in enumerate(spec.targets):
         name = t.name or f"target{i + 1}"
         if name in names:
             problems.append(f"targets[{i}].name: duplicate name '{name}'")
         names.add(name)
+        samples = None
+        if t.track is not None:
+            where = f"{origin}: targets[{i}].track ({name})"
+            try:
+                samples = _track_samples(t.track, where, path, track_files, read_tracks)
+            except InputError as exc:
+                problems.append(str(exc))
+                continue
+            problems += _track_problems(i, name, samples, spec, speed, where)
+            start = TrackMotion(samples).outputs(spec.simulation.start_s)
+            target_position, target_velocity = start[:3], start[3:]
+        else:
+            target_position = np.array(t.position_m, dtype=float)
+            target_velocity = np.array(t.velocity_mps or [0.0, 0.0, 0.0], dtype=float)
         tgt = Target(
             name=name,
-            position=np.array(t.position_m, dtype=float),
-            velocity=np.array(t.velocity_mps, dtype=float),
+            position=target_position,
+            velocity=target_velocity,
+            track=samples,
             semi_axes=np.array(t.semi_axes_m, dtype=float),
             appear_s=float(t.appear_s),
             manoeuvres=tuple(
@@ -837,6 +1018,7 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         log_compression=spec.log.compression,
         seed=spec.seed,
         spec=spec,
+        track_files=read_tracks,
     )
 
 

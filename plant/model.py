@@ -58,6 +58,7 @@ __all__ = [
     "sat_bank",
     "target_derivatives",
     "target_state",
+    "track_samples",
     "track_text",
     "wrap_pi",
 ]
@@ -287,6 +288,11 @@ def track_text(samples) -> str:
     ``vx, vy, vz``: rows ``;``-separated, values ``,``-separated, each float as ``repr``
     (it parses back to the same double)."""
     return ";".join(",".join(repr(float(v)) for v in row) for row in np.asarray(samples))
+
+
+def track_samples(text: str) -> np.ndarray:
+    """The samples of a ``target{k}_track`` text (the inverse of :func:`track_text`)."""
+    return np.array([[float(v) for v in row.split(",")] for row in text.split(";")])
 
 
 class TrackMotion:

@@ -47,6 +47,7 @@ from cosim.log.guard import open_guarded
 from cosim.log.topics import RunTopics
 from cosim.observers import RunContext, Trace
 from cosim.paths import inside, safe_name
+from cosim.scenario import TRACK_ATTACHMENT
 
 __all__ = ["McapObserver", "new_log_path", "versions", "write_options"]
 
@@ -152,6 +153,8 @@ class McapObserver:
         }
         self.writer.write_metadata("provenance", prov)
         self._attach(t0, "scenario.yaml", "application/yaml", scn.source.encode())
+        for key, data in scn.track_files.items():  # targets[].track, as read
+            self._attach(t0, TRACK_ATTACHMENT + key, "text/csv", data)
         gains = getattr(ctx.gains, "to_dict", None)
         if gains is not None:
             data = yaml.safe_dump(gains(), sort_keys=False).encode()

@@ -22,6 +22,7 @@ import numpy as np
 
 from cosim.errors import RunError
 from cosim.scenario import Scenario
+from plant import model as plant_model
 
 __all__ = [
     "COMMAND_ROLES",
@@ -124,11 +125,11 @@ def check_outputs(k: int, t: float, own: np.ndarray, x: list[float], targets: np
     )
 
 
-def builtin_parameters(scn: Scenario) -> dict[str, float | bool | int]:
+def builtin_parameters(scn: Scenario) -> dict[str, float | bool | int | str]:
     """Parameters of the built-in plant FMU for a scenario (SI)."""
     v = scn.velocity
     speed = float(np.linalg.norm(v))
-    params: dict[str, float | bool | int] = {
+    params: dict[str, float | bool | int | str] = {
         "V": speed,
         "tau_phi": scn.tau_phi_s,
         "tau_theta": scn.tau_theta_s,
@@ -147,6 +148,8 @@ def builtin_parameters(scn: Scenario) -> dict[str, float | bool | int]:
             params[f"target{k}_v{axis}0"] = float(t.velocity[i])
         for name, i in (("a", 0), ("b", 1), ("c", 2)):
             params[f"target{k}_{name}"] = float(t.semi_axes[i])
+        if t.track is not None:
+            params[f"target{k}_track"] = plant_model.track_text(t.track)
         if t.manoeuvres:  # none: the slot's defaults, constant velocity
             params[f"target{k}_manoeuvres"] = len(t.manoeuvres)
             for j, m in enumerate(t.manoeuvres, start=1):

@@ -301,6 +301,8 @@ class FMUSlave:
                 vr = [var.valueReference]
                 if var.type == "Boolean":
                     fmu.setBoolean(vr, [bool(value)])
+                elif var.type == "String":
+                    fmu.setString(vr, [str(value)])
                 elif var.type in ("Integer", "Int32", "Int64", "Enumeration"):
                     fmu.setInteger(vr, [int(value)]) if self.fmi_version == 2 else (
                         fmu.setInt32(vr, [int(value)])

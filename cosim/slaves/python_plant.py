@@ -58,10 +58,14 @@ class PythonPlantSlave:
         self.t = start_time
         self.s = tuple(float(p[f]) for f in ("x0", "y0", "z0", "psi0", "phi0", "theta0"))
         self.u = np.zeros(2)
-        self.targets: dict[int, plant_model.TargetMotion] = {}
+        self.targets: dict[int, plant_model.TargetMotion | plant_model.TrackMotion] = {}
         for k in range(1, N_TARGET_SLOTS + 1):
             pre = f"target{k}_"
-            if (pre + "x0") in p:
+            if p.get(pre + "track"):
+                self.targets[k] = plant_model.TrackMotion(
+                    plant_model.track_samples(str(p[pre + "track"]))
+                )
+            elif (pre + "x0") in p:
                 n = int(p.get(pre + "manoeuvres", 0))
                 manoeuvres = tuple(
                     plant_model.Manoeuvre(*(float(p[f"{pre}m{j}_{q}"]) for q in MANOEUVRE_FIELDS))
@@ -101,13 +105,14 @@ class PythonPlantSlave:
             )
         self.s = plant_model.own_step(self.s, self.u[0], self.u[1], h, self.params)
         for motion in self.targets.values():
-            motion.step(t, h)
+            if isinstance(motion, plant_model.TargetMotion):
+                motion.step(t, h)
         self.t = t + h
 
     def save_state(self) -> None:
         if not self.can_save_state:
             raise RunError(f"python plant '{self.name}' cannot save its state")
-        targets = {k: m.s for k, m in self.targets.items()}
+        targets = {k: m.s for k, m in self.targets.items() if hasattr(m, "s")}
         self._saved = (self.s, self.u.copy(), self.t, targets)
 
     def restore_state(self) -> None:
