@@ -1131,3 +1131,19 @@
   - '{tmp}/table.csv'
   expect:
   - '--vary tau: given twice'
+- id: manoeuvres_out_of_order
+  what: a target's manoeuvre times that do not increase
+  file: manoeuvres_out_of_order.yaml
+  expect:
+  - manoeuvres_out_of_order.yaml
+  - targets[0].manoeuvres
+  - line 11
+  - 'manoeuvre times must increase: at_s = 4 s follows at_s = 5 s'
+- id: track_missing_file
+  what: a recorded track whose file does not exist
+  file: track_missing_file.yaml
+  expect:
+  - track_missing_file.yaml
+  - targets[0].track (recorded)
+  - cannot read the track
+  - no_such_track.csv
