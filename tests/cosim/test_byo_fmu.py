@@ -29,7 +29,7 @@ SCENARIOS = ROOT / "scenarios"
 PAIRWISE = SCENARIOS / "pairwise.yaml"
 TWO_TARGETS = SCENARIOS / "two_targets.yaml"
 NED_MAP = SCENARIOS / "byo" / "ned_aircraft.map.yaml"
-DOC = ROOT / "README.md"
+DOC = ROOT / "docs" / "byo-fmu.md"
 
 
 def byo_scenario(path: pathlib.Path, fmu: pathlib.Path, map_path: pathlib.Path, **over):
@@ -347,7 +347,7 @@ def test_the_documented_example_map_fits_the_fmu(ned_aircraft_fmu):
     text = DOC.read_text()
     section = text[text.index("### A complete example map") :]
     block = re.search(r"```yaml\n(.*?)```", section, re.S).group(1)
-    pmap = parse_port_map(block, origin="README.md")
+    pmap = parse_port_map(block, origin="docs/byo-fmu.md")
     assert pmap.spec == parse_port_map(NED_MAP.read_text()).spec
     report = check_fmu(ned_aircraft_fmu, pmap)
     assert report.ok, report.problems

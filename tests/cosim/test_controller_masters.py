@@ -6,7 +6,7 @@ from the values the other gave after the previous step: the controller runs with
 default ``delay_steps = 1``. Both must fly as ``cosim run`` does with the built-in
 Python controller: no intrusion, the minimum miss distance within 1 % and its time
 within 0.5 s, on pairwise and two_targets. The libcosim runs use the script of
-docs/controller_fmu.md (docs/controller_libcosim.py): pairwise through the OSP
+docs/controller-fmu.md (docs/controller_libcosim.py): pairwise through the OSP
 system-structure file it writes, two_targets through libcosimpy's API.
 """
 
@@ -27,7 +27,7 @@ from cosim.scenario import load_scenario
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCENARIOS = {n: ROOT / "scenarios" / f"{n}.yaml" for n in ("pairwise", "two_targets")}
 SCRIPT = ROOT / "docs" / "controller_libcosim.py"
-DOC = ROOT / "docs" / "controller_fmu.md"
+DOC = ROOT / "docs" / "controller-fmu.md"
 
 
 def _load_script():
@@ -75,7 +75,7 @@ def test_libcosim_flies_the_controller_fmu_like_cosim_run(
 
 
 def test_the_docs_show_the_tested_script():
-    """docs/controller_fmu.md carries docs/controller_libcosim.py verbatim."""
+    """docs/controller-fmu.md carries docs/controller_libcosim.py verbatim."""
     text = DOC.read_text()
     code = SCRIPT.read_text()
     assert f"```python\n{code}```" in text
@@ -153,22 +153,20 @@ def test_ecos_flies_the_controller_fmu_like_cosim_run(
     assert_matches(name, reference, t, own, targets)
 
 
-# --------------------------------------------------------------------------- the README
+# --------------------------------------------------------------------------- the docs' snippet
 
 
-def _readme_section() -> str:
-    text = (ROOT / "README.md").read_text()
-    start = text.index("## The controller as an FMU\n")
-    return text[start : text.index("\n## ", start + 1)]
+def _intro_section() -> str:
+    """docs/controller-fmu.md up to its first sub-section: the libcosimpy snippet."""
+    text = DOC.read_text()
+    return text[: text.index("\n## ")]
 
 
-def test_the_readme_snippet_runs(monkeypatch, capsys, python_controller_runs):
-    """The README's libcosimpy snippet flies pairwise to its end (run as it stands)."""
-    section = _readme_section()
-    code = section.split("```python\n", 1)[1].split("```", 1)[0]
-    assert code in DOC.read_text()  # the docs page carries the same section
+def test_the_docs_snippet_runs(monkeypatch, capsys, python_controller_runs):
+    """The short libcosimpy snippet of docs/controller-fmu.md flies pairwise to its end."""
+    code = _intro_section().split("```python\n", 1)[1].split("```", 1)[0]
     monkeypatch.chdir(ROOT)
-    exec(compile(code, "README.md", "exec"), {"__name__": "readme"})
+    exec(compile(code, "controller-fmu.md", "exec"), {"__name__": "docs"})
     end = np.array(eval(capsys.readouterr().out.strip().splitlines()[-1]))
     # where the flight ends, within a metre of cosim run's (one-step delay, 150 s)
     assert np.linalg.norm(end - python_controller_runs["pairwise"][1]) < 1.0
