@@ -11,7 +11,7 @@ Runs every scenario in ``scenarios/`` and the flight regression geometries in
 
     python benchmarks/flight.py [--out DIR]
 
-Not a test: it prints the table (the README's "How it flies" section is this output).
+Not a test: it prints the table (docs/flight.md's table is this output).
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@ A scenario is loaded with :func:`load_scenario` (a file) or :func:`parse_scenari
 or a mapping) and comes back as a frozen :class:`Scenario` in SI units (m, m/s, s, rad).
 Every problem is reported as :class:`cosim.errors.InputError` naming the file, the key
 path (``targets[1].semi_axes_m``), the line where YAML knows it, what was wrong and what
-is accepted. The format, with every key, unit and default, is documented in README.md.
+is accepted. The format, with every key, unit and default, is documented in docs/scenario.md.
 
 Beyond the per-key checks a scenario is refused when a key is given twice in one mapping
 (YAML would keep the last silently); when the run would have more than ``MAX_STEPS``
@@ -460,7 +460,7 @@ def load_scenario(path: str | pathlib.Path) -> Scenario:
     Parameters
     ----------
     path : str or pathlib.Path
-        A YAML scenario file (format in README.md).
+        A YAML scenario file (format in docs/scenario.md).
 
     Raises
     ------
@@ -495,7 +495,7 @@ def parse_scenario(
     if data is None:
         raise InputError(
             f"{origin}: the scenario is empty; it needs at least the sections ownship and "
-            "simulation (see README.md, Scenario format)"
+            "simulation (see docs/scenario.md)"
         )
     if not isinstance(data, dict):
         raise InputError(

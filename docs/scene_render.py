@@ -1,4 +1,4 @@
-"""Draw what a log's ``/scene`` topic carries, with matplotlib: the README's scene figure.
+"""Draw what a log's ``/scene`` topic carries, with matplotlib: docs/log.md's scene figures.
 
 Foxglove itself cannot be installed here, so this is not a Foxglove screenshot: it
 decodes the ``foxglove.SceneUpdate`` messages of a log with Foxglove's published

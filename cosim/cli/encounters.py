@@ -46,7 +46,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="run seeded Monte Carlo encounters and report intrusion and clearance",
         description=(
             "Generate N seeded encounters around a chosen closest point of approach, "
-            "projected back in time (README: Encounters), run each as its own simulation "
+            "projected back in time (docs/sweep.md), run each as its own simulation "
             "through the sweep machinery, and report the intrusion rate, the clearance "
             "distribution and the share of geometries that cannot be resolved (the "
             "documented criterion). The margin defaults to auto (the lag-aware rule)."

@@ -43,7 +43,7 @@ def fmu_controller(scn: Scenario) -> FMUController:
         if scn.controller_map is None:
             text += (
                 "\nwithout controller.map the FMU must offer an exported UavController's "
-                "variable names; for any other FMU give controller.map (docs/controller_fmu.md)"
+                "variable names; for any other FMU give controller.map (docs/controller-fmu.md)"
             )
         raise InputError(text)
     return FMUController(path, cmap, scn)

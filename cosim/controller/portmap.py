@@ -30,7 +30,7 @@ optionally its guidance status and desired direction, from its outputs.
     parameters: {delay_steps: 0}   # fixed values, set before initialisation
     status_codes: {0: clear, 1: avoiding}   # optional: the FMU's own codes
 
-The full format is in docs/controller_fmu.md; `cosim.slaves.portmap.map_kind` tells a
+The full format is in docs/controller-fmu.md; `cosim.slaves.portmap.map_kind` tells a
 plant map from a controller map (``kind``, else the top-level keys).
 """
 
@@ -210,7 +210,7 @@ def parse_controller_map(
 
 
 def load_controller_map(path: str | pathlib.Path) -> ControllerMap:
-    """Load and validate a controller map file (format in docs/controller_fmu.md)."""
+    """Load and validate a controller map file (format in docs/controller-fmu.md)."""
     path = pathlib.Path(path)
     text = read_input_text(path, "controller map")
     return parse_controller_map(text, origin=str(path), path=path)

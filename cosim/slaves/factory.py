@@ -32,8 +32,8 @@ def fmu_plant(path: pathlib.Path, scn: Scenario) -> SlavePlant:
         slave.terminate()
         raise InputError(
             f"{exc}\n{path}: without plant.map an FMU must offer the built-in plant's "
-            "variable names; for any other FMU give plant.map (README: 'Bring your own "
-            "plant FMU', or `cosim check-fmu` to list its variables)"
+            "variable names; for any other FMU give plant.map (docs/byo-fmu.md, or "
+            "`cosim check-fmu` to list its variables)"
         ) from None
     plant.provenance = {
         "fmu_path": str(path),

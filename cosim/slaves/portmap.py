@@ -20,7 +20,7 @@ file that says which variable of an FMU plays each role, in which unit and frame
     parameters: {mass_kg: 25.0}     # fixed values
     targets: builtin                # or FMUs mapped to target roles
 
-The full format is in README.md ("Bring your own plant FMU"). Conversions are a gather,
+The full format is in docs/byo-fmu.md. Conversions are a gather,
 a scale and an offset applied to the slave's output buffer once per step
 (:mod:`cosim.slaves.system`), plus the axis swap and heading convention of the frame; commands
 are converted on write.
@@ -614,7 +614,7 @@ def role_conflicts(spec: MapSpec) -> list[str]:
 
 
 def load_port_map(path: str | pathlib.Path) -> PortMap:
-    """Load and validate a port map file (format in README.md, "Bring your own plant FMU")."""
+    """Load and validate a port map file (format in docs/byo-fmu.md)."""
     path = pathlib.Path(path)
     text = read_input_text(path, "port map")
     return parse_port_map(text, origin=str(path), path=path)

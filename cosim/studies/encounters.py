@@ -24,7 +24,7 @@ vertical       any heading, climbing or descending at 25..60 deg, k in [0.3, 0.9
 multi          2 to 4 targets, each of a random kind above, CPAs within +-8 s
 =============  ==========================================================================
 
-Every other scenario key keeps its default (README.md) unless set by the sweep
+Every other scenario key keeps its default (docs/scenario.md) unless set by the sweep
 (``--set``/``--vary``): tau 0.5 s, bank limit 60 deg, pitch limit 45 deg, exact
 guidance at 10 Hz, an ideal data link. The margin defaults to ``auto``
 (:mod:`cosim.margins`). Encounter ``i`` of seed ``S`` is drawn from

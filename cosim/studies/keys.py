@@ -97,7 +97,7 @@ def _spec_model_of(annotation: Any) -> tuple[type | None, bool]:
 def check_key(key: str, base: dict[str, Any], *, origin: str = "--vary") -> None:
     """Raise InputError unless ``key`` is a scenario key path the base scenario can take.
 
-    A key is valid when every part names a field of the scenario format (README.md) and
+    A key is valid when every part names a field of the scenario format (docs/scenario.md) and
     every list index exists in ``base`` (``targets[2]`` needs three targets).
     """
     pieces = key.split(".")

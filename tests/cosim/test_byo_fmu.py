@@ -345,7 +345,7 @@ def test_shipped_example_scenario_is_pairwise_with_the_ned_plant(tmp_path, ned_a
 
 def test_the_documented_example_map_fits_the_fmu(ned_aircraft_fmu):
     text = DOC.read_text()
-    section = text[text.index("### A complete example map") :]
+    section = text[text.index("## A complete example map") :]
     block = re.search(r"```yaml\n(.*?)```", section, re.S).group(1)
     pmap = parse_port_map(block, origin="docs/byo-fmu.md")
     assert pmap.spec == parse_port_map(NED_MAP.read_text()).spec
