@@ -27,9 +27,7 @@ RUN_COMMAND = (
     "python3 -m venv .venv && . .venv/bin/activate && pip install -e . "
     "&& cosim run scenarios/pairwise.yaml"
 )
-TEST_COMMAND = (
-    "python3 -m venv .venv && . .venv/bin/activate && pip install -e '.[test]' && pytest"
-)
+TEST_COMMAND = "python3 -m venv .venv && . .venv/bin/activate && pip install -e '.[test]' && pytest"
 
 # Words that tell what changed rather than what is: they belong in CHANGELOG.md.
 HISTORY = [
@@ -65,9 +63,9 @@ def test_the_readme_starts_with_the_two_commands():
     blocks = re.findall(r"```sh\n(.*?)\n```", text, re.S)
     assert blocks[:2] == [RUN_COMMAND, TEST_COMMAND]
     before = text[: text.index("```sh")]
-    assert [line for line in before.splitlines() if line.strip()] == [
-        before.splitlines()[0]
-    ], "only the title comes before the two commands"
+    assert [line for line in before.splitlines() if line.strip()] == [before.splitlines()[0]], (
+        "only the title comes before the two commands"
+    )
 
 
 @pytest.mark.parametrize("page", _pages(), ids=lambda p: str(p.relative_to(ROOT)))
