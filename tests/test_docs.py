@@ -3,7 +3,7 @@
 - README.md has at most 200 lines and starts with the two commands a newcomer pastes;
 - neither README.md nor docs/*.md tells the project's history (that is CHANGELOG.md's);
 - every relative link and image in README.md, CHANGELOG.md and docs/*.md points to a
-  file that exists;
+  file that exists, and so does every repository path they name in backticks;
 - every option the README's command table shows is one its sub-command takes.
 """
 
@@ -113,6 +113,25 @@ def test_relative_links_point_to_files_that_exist(page):
         if not path.exists():
             broken.append(target)
     assert not broken, f"{page.relative_to(ROOT)}: links to missing files: {broken}"
+
+
+REPO_PATH = re.compile(
+    r"`((?:cosim|guidance|plant|tests|docs|benchmarks|scenarios|examples)/[^`\s<>*]*)`"
+)
+
+
+@pytest.mark.parametrize("page", _pages(), ids=lambda p: str(p.relative_to(ROOT)))
+def test_repository_paths_named_exist(page):
+    """`cosim/lookahead/verify.py`, `tests/cosim/flight/` and the like: files a reader
+    would open. Built artefacts (.fmu, .mcap) and placeholders are not checked."""
+    missing = []
+    for name in REPO_PATH.findall(page.read_text()):
+        path = name.split(":", 1)[0].rstrip(".,;)")
+        if "..." in path or path.endswith((".fmu", ".mcap")):
+            continue
+        if not (ROOT / path).exists():
+            missing.append(name)
+    assert not missing, f"{page.relative_to(ROOT)} names paths that do not exist: {missing}"
 
 
 def test_the_readme_links_every_manual_page():
