@@ -1,4 +1,4 @@
-"""Regenerate docs/results.md's table and figures: the paper's two encounters in both guidance modes.
+"""Regenerate docs/results.md: the paper's two encounters in both guidance modes.
 
 Runs scenarios/pairwise.yaml and scenarios/two_targets.yaml with ``guidance.mode``
 exact and paper on the built-in FMU (FMI 2.0), writes each run's figures
