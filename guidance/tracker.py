@@ -69,6 +69,8 @@ from guidance.gains import G, TrackerGains
 
 __all__ = [
     "REFERENCE_TIME_MIN_S",
+    "TRACKER_CONSTANTS",
+    "TRACKER_STATE",
     "Tracker",
     "reference_angles",
     "reference_time_constants",
@@ -78,6 +80,54 @@ __all__ = [
 _TWO_PI = 2.0 * math.pi
 _MIN_SPEED = 1e-6  # m/s: below this the heading loop is left without gain
 REFERENCE_TIME_MIN_S = 1.0  # s: the shortest time constant of the rate estimate
+
+#: The law's constants as `Tracker.command_angles` uses them (`Tracker.law_constants`),
+#: declared once: ``(name, kind)``, kind ``float``, ``int`` or ``floats`` (one value per
+#: stored command, ``d`` of them). The compiled copy of the law (cosim.kernel) generates
+#: its C struct and its ctypes view from this table.
+TRACKER_CONSTANTS: tuple[tuple[str, str], ...] = (
+    ("g", "float"),  # gravity, m/s^2
+    ("h", "float"),  # the step the gains were designed for, s
+    ("bank_lim", "float"),  # rad
+    ("tan_bank_lim", "float"),
+    ("pitch_lim", "float"),  # rad
+    ("tau_theta", "float"),  # s
+    ("k_psi", "float"),  # heading-error gain per unit V_H
+    ("k_psi_int", "float"),  # its integral gain per unit V_H
+    ("k_bank", "float"),
+    ("k_gamma", "float"),
+    ("k_gamma_int", "float"),
+    ("wn_psi", "float"),  # the rate estimate's bandwidths, rad/s
+    ("wn_gamma", "float"),
+    ("min_speed", "float"),  # m/s
+    ("d", "int"),  # stored commands
+    ("window_steps", "int"),  # the rate estimate's window, steps
+    ("k_bank_d", "floats"),  # the stored commands' gains
+    ("k_pitch_d", "floats"),
+)
+
+#: The tracker's state, declared once, in the order `Tracker.snapshot` returns it (kinds
+#: as `TRACKER_CONSTANTS`', and ``bool``); the compiled law's state struct is generated
+#: from it.
+TRACKER_STATE: tuple[tuple[str, str], ...] = (
+    ("psi_int", "float"),  # integrated heading error z_psi, rad s
+    ("g_int", "float"),  # integrated flight-path error z_gamma, rad s
+    ("p", "floats"),  # bank tangents commanded j steps ago
+    ("q", "floats"),  # pitch commands j steps ago, rad
+    ("started", "bool"),  # a reference has been seen
+    ("psi_last", "float"),  # the raw references last seen, rad
+    ("gamma_last", "float"),
+    ("psi_raw", "float"),  # the staircase's rates, rad/s
+    ("gamma_raw", "float"),
+    ("psi_d", "float"),  # the last changes (0 after a pause), rad
+    ("gamma_d", "float"),
+    ("psi_w", "float"),  # their low-passed estimates w_hat, rad/s
+    ("gamma_w", "float"),
+    ("n_since", "int"),  # steps since the reference last changed
+    ("shape", "bool"),  # the rate estimate feeds forward (`shape_reference`)
+)
+_STATE_SLOTS = tuple("_" + name for name, _ in TRACKER_STATE)
+_LISTS = tuple(i for i, (_, kind) in enumerate(TRACKER_STATE) if kind == "floats")
 
 
 def reference_time_constants(gains: TrackerGains) -> tuple[float, float]:
@@ -243,54 +293,28 @@ class Tracker:
         self.restart_reference()
 
     def snapshot(self) -> tuple:
-        """The tracker's whole state as plain values (integrators, stored commands, the
-        reference history, its rate estimate w_hat and the shape flag): `restore` it
-        into this tracker or into another with the same gains and limits, and the
-        commands that follow are the same, bit for bit. Cheap (one tuple); what a
-        fly-ahead copies (cosim.verify)."""
-        return (
-            self._psi_int,
-            self._g_int,
-            tuple(self._p),
-            tuple(self._q),
-            self._started,
-            self._psi_last,
-            self._gamma_last,
-            self._psi_raw,
-            self._gamma_raw,
-            self._psi_d,
-            self._gamma_d,
-            self._psi_w,
-            self._gamma_w,
-            self._n_since,
-            self._shape,
-        )
+        """The tracker's whole state as plain values, in `TRACKER_STATE`'s order
+        (integrators, stored commands, the reference history, its rate estimate w_hat and
+        the shape flag): `restore` it into this tracker or into another with the same
+        gains and limits, and the commands that follow are the same, bit for bit. Cheap
+        (one tuple); what a fly-ahead copies (cosim.verify)."""
+        state = [getattr(self, name) for name in _STATE_SLOTS]
+        for i in _LISTS:
+            state[i] = tuple(state[i])
+        return tuple(state)
 
     def restore(self, state: tuple) -> None:
         """Set the state `snapshot` returned (of a tracker with the same gains)."""
-        (
-            self._psi_int,
-            self._g_int,
-            p,
-            q,
-            self._started,
-            self._psi_last,
-            self._gamma_last,
-            self._psi_raw,
-            self._gamma_raw,
-            self._psi_d,
-            self._gamma_d,
-            self._psi_w,
-            self._gamma_w,
-            self._n_since,
-            self._shape,
-        ) = state
-        if len(p) != self._d or len(q) != self._d:
-            raise ValueError(
-                f"the state has {len(p)} stored commands, this tracker's gains {self._d}"
-            )
-        self._p[:] = p
-        self._q[:] = q
+        for i in _LISTS:
+            if len(state[i]) != self._d:
+                raise ValueError(
+                    f"the state has {len(state[i])} stored commands, this tracker's gains {self._d}"
+                )
+        for i, (name, value) in enumerate(zip(_STATE_SLOTS, state, strict=True)):
+            if i in _LISTS:
+                getattr(self, name)[:] = value
+            else:
+                setattr(self, name, value)
 
     def copy(self) -> Tracker:
         """A new tracker with the same gains, limits, options and state."""
@@ -332,27 +356,14 @@ class Tracker:
         return self.command_angles(psi_ref, gamma_ref, psi, theta, phi, V_H)
 
     def law_constants(self) -> dict[str, object]:
-        """The constants of the law as `command_angles` uses them (gains per unit V_H,
-        limits, the rate estimate's window and bandwidths): what a compiled copy of the
-        law needs (cosim.kernel, which checks itself against this class)."""
+        """The constants of the law as `command_angles` uses them, by the names and in
+        the order of `TRACKER_CONSTANTS` (gains per unit V_H, limits, the rate
+        estimate's window and bandwidths): what a compiled copy of the law needs
+        (cosim.kernel, which checks itself against this class)."""
+        fixed = {"g": G, "min_speed": _MIN_SPEED}
         return {
-            "g": G,
-            "h": self._h,
-            "bank_lim": self._bank_lim,
-            "tan_bank_lim": self._tan_bank_lim,
-            "pitch_lim": self._pitch_lim,
-            "tau_theta": self._tau_theta,
-            "k_psi": self._k_psi,
-            "k_psi_int": self._k_psi_int,
-            "k_bank": self._k_bank,
-            "k_gamma": self._k_gamma,
-            "k_gamma_int": self._k_gamma_int,
-            "wn_psi": self._wn_psi,
-            "wn_gamma": self._wn_gamma,
-            "min_speed": _MIN_SPEED,
-            "window_steps": self._window_steps,
-            "k_bank_delay": self._k_bank_d,
-            "k_pitch_delay": self._k_pitch_d,
+            name: fixed[name] if name in fixed else getattr(self, "_" + name)
+            for name, _ in TRACKER_CONSTANTS
         }
 
     def command_angles(

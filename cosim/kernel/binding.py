@@ -1,11 +1,13 @@
 """ctypes view of the step kernel (``stepper.c``): its structs and one call per run of steps.
 
-`StepKernel` holds, for one run, the kernel's configuration (the FMU's functions and
-value references from :meth:`cosim.slaves.fmu.FMUSlave.c_interface`, the tracker's
-constants from :meth:`guidance.tracker.Tracker.law_constants`), the tracker state it
-advances, the watchdog's view of the doStep in progress, and the row pointers of the
-trace it fills. The Python `guidance.tracker.Tracker` stays the reference: its state is
-copied in before the loop and back after it (`load_tracker`, `store_tracker`).
+`StepKernel` holds, for one run, the kernel's small explicit objects: the FMU's functions
+and value references (:meth:`cosim.slaves.fmu.FMUSlave.c_interface`), the timing, the
+tracker's constants and state, the watchdog's view of the doStep in progress, and the
+rows of the trace it fills. Every struct is declared once, in :mod:`cosim.kernel.structs`
+(the tracker's in `guidance.tracker.TRACKER_CONSTANTS` and ``TRACKER_STATE``); the C
+header and these ctypes views are both generated from it. The Python
+`guidance.tracker.Tracker` stays the reference: its state is copied in before a run of
+steps and back after it (`load_tracker`, `store_tracker`).
 """
 
 from __future__ import annotations
@@ -18,6 +20,8 @@ import os
 import numpy as np
 
 from cosim.kernel.build import KernelBuildError, build_kernel
+from cosim.kernel.structs import MAX_DELAY, STRUCTS, ctypes_struct
+from guidance.tracker import TRACKER_CONSTANTS, TRACKER_STATE
 
 __all__ = [
     "BAD_OUTPUTS",
@@ -29,92 +33,36 @@ __all__ = [
     "STOPPED",
     "TAKEN_OVER",
     "TIMED_OUT",
-    "Config",
+    "Fmu",
+    "Rows",
+    "Run",
     "StepKernel",
     "Stop",
+    "Timing",
+    "TrackerConfig",
     "TrackerState",
     "WatchView",
     "load_kernel",
+    "load_state",
+    "store_state",
+    "tracker_config",
 ]
 
-MAX_DELAY = 16  # stored commands the kernel's tracker holds (stepper.c)
 DONE, BAD_OUTPUTS, SET_FAILED, STEP_FAILED, TIMED_OUT, TAKEN_OVER, GET_FAILED, STOPPED = range(8)
 
 _d = ctypes.c_double
 _i64 = ctypes.c_int64
 _p = ctypes.c_void_p
 
-
-class Config(ctypes.Structure):
-    _fields_ = [
-        ("fmi_version", _i64),
-        ("component", _p),
-        ("get_real", _p),
-        ("set_real", _p),
-        ("do_step", _p),
-        ("out_vr", _p),
-        ("in_vr", _p),
-        ("n_out", _i64),
-        ("n_targets", _i64),
-        ("t0", _d),
-        ("h", _d),
-        ("output_bound", _d),
-        ("g", _d),
-        ("bank_lim", _d),
-        ("tan_bank_lim", _d),
-        ("pitch_lim", _d),
-        ("tau_theta", _d),
-        ("k_psi", _d),
-        ("k_psi_int", _d),
-        ("k_bank", _d),
-        ("k_gamma", _d),
-        ("k_gamma_int", _d),
-        ("wn_psi", _d),
-        ("wn_gamma", _d),
-        ("min_speed", _d),
-        ("d", _i64),
-        ("window_steps", _i64),
-        ("shape", _i64),
-        ("k_bank_d", _d * MAX_DELAY),
-        ("k_pitch_d", _d * MAX_DELAY),
-        ("timeout_s", _d),
-    ]
-
-
-class TrackerState(ctypes.Structure):
-    _fields_ = [
-        ("psi_int", _d),
-        ("g_int", _d),
-        ("p", _d * MAX_DELAY),
-        ("q", _d * MAX_DELAY),
-        ("started", _i64),
-        ("psi_last", _d),
-        ("gamma_last", _d),
-        ("psi_raw", _d),
-        ("gamma_raw", _d),
-        ("psi_d", _d),
-        ("gamma_d", _d),
-        ("psi_w", _d),
-        ("gamma_w", _d),
-        ("n_since", _i64),
-    ]
-
-
-class WatchView(ctypes.Structure):
-    """The doStep in progress as the watchdog thread sees it (see stepper.c)."""
-
-    _fields_ = [("seq", _i64), ("since", _d), ("t", _d), ("stop", _i64)]
-
-
-class Stop(ctypes.Structure):
-    _fields_ = [
-        ("k", _i64),
-        ("status", _i64),
-        ("took_s", _d),
-        ("phi_com", _d),
-        ("theta_com", _d),
-        ("read_ns", _i64),
-    ]
+_VIEWS = {name: ctypes_struct(name) for name in STRUCTS}  # in COSIM_STRUCTS' order
+TrackerConfig = _VIEWS["TrackerConfig"]
+TrackerState = _VIEWS["TrackerState"]
+Fmu = _VIEWS["Fmu"]
+Timing = _VIEWS["Timing"]
+Rows = _VIEWS["Rows"]
+Run = _VIEWS["Run"]
+WatchView = _VIEWS["Watch"]  # the doStep in progress as the watchdog thread sees it
+Stop = _VIEWS["Stop"]
 
 
 @functools.lru_cache(maxsize=1)
@@ -125,14 +73,24 @@ def _library() -> tuple[ctypes.CDLL | None, str]:
         return None, f"the step kernel is not available ({exc})"
     ptr = ctypes.POINTER
     dp = ptr(_d)
+    lib.cosim_struct_sizes.restype = None
+    lib.cosim_struct_sizes.argtypes = [ptr(_i64)]
+    sizes = (_i64 * len(STRUCTS))()
+    lib.cosim_struct_sizes(sizes)
+    for (name, view), size in zip(_VIEWS.items(), sizes, strict=True):
+        if ctypes.sizeof(view) != size:  # a stale or foreign library: never call it
+            return (
+                None,
+                f"the step kernel's {name} is {size} bytes, its ctypes view {ctypes.sizeof(view)}",
+            )
     lib.cosim_steps.restype = ctypes.c_int
     lib.cosim_steps.argtypes = [
-        ptr(Config), ptr(TrackerState), ptr(WatchView), _i64, _i64, _i64, _d, _d, _i64,
-        _p, dp, dp, dp, dp, ptr(_i64), _p, _p, ptr(_i64), _i64, _d, _d, ptr(Stop),
+        ptr(Fmu), ptr(Timing), ptr(TrackerConfig), ptr(TrackerState), ptr(WatchView),
+        ptr(Rows), ptr(Run), ptr(Stop),
     ]  # fmt: skip
     lib.cosim_tracker_command.restype = None
     lib.cosim_tracker_command.argtypes = [
-        ptr(Config), ptr(TrackerState), _d, _d, _d, _d, _d, _d, dp, dp,
+        ptr(TrackerConfig), ptr(TrackerState), _d, _d, _d, _d, _d, _d, dp, dp,
     ]  # fmt: skip
     lib.cosim_watch_take_over.restype = ctypes.c_int
     lib.cosim_watch_take_over.argtypes = [ptr(WatchView), _i64]
@@ -155,57 +113,49 @@ def load_kernel() -> tuple[ctypes.CDLL | None, str]:
     return _library()
 
 
-def tracker_config(cfg: Config, tracker) -> None:
-    """Put a `guidance.tracker.Tracker`'s constants into ``cfg``."""
-    c = tracker.law_constants()
-    for name in (
-        "g", "h", "bank_lim", "tan_bank_lim", "pitch_lim", "tau_theta", "k_psi",
-        "k_psi_int", "k_bank", "k_gamma", "k_gamma_int", "wn_psi", "wn_gamma", "min_speed",
-    ):  # fmt: skip
-        setattr(cfg, name, float(c[name]))
-    kb, kp = c["k_bank_delay"], c["k_pitch_delay"]
-    if len(kb) > MAX_DELAY:
-        raise ValueError(f"{len(kb)} stored commands; the kernel holds {MAX_DELAY}")
-    cfg.d = len(kb)
-    cfg.window_steps = int(c["window_steps"])
-    cfg.k_bank_d[: len(kb)] = [float(k) for k in kb]
-    cfg.k_pitch_d[: len(kp)] = [float(k) for k in kp]
-    cfg.shape = 1 if tracker.shape_reference else 0
+def tracker_config(cfg: TrackerConfig, tracker) -> None:
+    """Put a `guidance.tracker.Tracker`'s constants (`Tracker.law_constants`) into ``cfg``."""
+    constants = tracker.law_constants()
+    for name, kind in TRACKER_CONSTANTS:
+        value = constants[name]
+        if kind == "floats":
+            if len(value) > MAX_DELAY:
+                raise ValueError(f"{len(value)} stored commands; the kernel holds {MAX_DELAY}")
+            getattr(cfg, name)[: len(value)] = [float(v) for v in value]
+        else:
+            setattr(cfg, name, float(value) if kind == "float" else int(value))
 
 
 def load_state(state: TrackerState, tracker) -> None:
     """Copy a Python tracker's state (`Tracker.snapshot`) into the kernel's."""
-    snap = tracker.snapshot()
-    (
-        state.psi_int, state.g_int, p, q, started, state.psi_last, state.gamma_last,
-        state.psi_raw, state.gamma_raw, state.psi_d, state.gamma_d, state.psi_w,
-        state.gamma_w, n_since, _shape,
-    ) = snap  # fmt: skip
-    state.p[: len(p)] = p
-    state.q[: len(q)] = q
-    state.started = 1 if started else 0
-    state.n_since = int(n_since)
+    for (name, kind), value in zip(TRACKER_STATE, tracker.snapshot(), strict=True):
+        if kind == "floats":
+            getattr(state, name)[: len(value)] = value
+        else:
+            setattr(state, name, value if kind == "float" else int(value))
 
 
 def store_state(state: TrackerState, tracker) -> None:
     """Copy the kernel's tracker state back into the Python tracker."""
     d = len(tracker.gains.k_bank_delay)  # its stored commands
-    tracker.restore(
-        (
-            state.psi_int, state.g_int, tuple(state.p[:d]), tuple(state.q[:d]),
-            bool(state.started), state.psi_last, state.gamma_last, state.psi_raw,
-            state.gamma_raw, state.psi_d, state.gamma_d, state.psi_w, state.gamma_w,
-            int(state.n_since), tracker.shape_reference,
-        )
-    )  # fmt: skip
+    out = []
+    for name, kind in TRACKER_STATE:
+        value = getattr(state, name)
+        if kind == "floats":
+            value = tuple(value[:d])
+        elif kind != "float":
+            value = bool(value) if kind == "bool" else int(value)
+        out.append(value)
+    tracker.restore(tuple(out))
 
 
 class StepKernel:
     """One run's compiled step loop over one FMU slave with one tracker.
 
-    ``iface`` is :meth:`cosim.slaves.fmu.FMUSlave.c_interface`; ``timeout_s`` the
-    watchdog's doStep limit (None: none). Call `bind` with the trace whose rows it fills,
-    `load_tracker` before stepping and `store_tracker` after.
+    ``iface`` is :meth:`cosim.slaves.fmu.FMUSlave.c_interface`; steps are at
+    ``t0 + k h``; ``timeout_s`` the watchdog's doStep limit (None: none). Call `bind`
+    with the trace whose rows it fills, `load_tracker` before stepping and
+    `store_tracker` after.
     """
 
     def __init__(
@@ -225,41 +175,44 @@ class StepKernel:
             raise ValueError("the kernel writes exactly two inputs (phi_com, theta_com)")
         self.lib = lib
         self.iface = iface  # keeps the value-reference arrays and the buffer alive
-        cfg = self.cfg = Config()
-        cfg.fmi_version = int(iface["fmi_version"])
-        cfg.component = iface["component"]
-        cfg.get_real = iface["get_real"]
-        cfg.set_real = iface["set_real"]
-        cfg.do_step = iface["do_step"]
-        cfg.out_vr = ctypes.cast(iface["out_vr"], _p)
-        cfg.in_vr = ctypes.cast(iface["in_vr"], _p)
-        cfg.n_out = int(iface["n_out"])
-        cfg.n_targets = int(n_targets)
-        if cfg.n_out != 10 + 6 * n_targets:
-            raise ValueError(f"{cfg.n_out} outputs; the kernel reads 10 + 6 per target")
-        cfg.t0 = float(t0)
-        cfg.h = float(h)
-        cfg.output_bound = float(output_bound)
-        cfg.timeout_s = math.inf if timeout_s is None else float(timeout_s)
-        tracker_config(cfg, tracker)
+        fmu = self.fmu = Fmu()
+        fmu.fmi_version = int(iface["fmi_version"])
+        fmu.component = iface["component"]
+        fmu.get_real = iface["get_real"]
+        fmu.set_real = iface["set_real"]
+        fmu.do_step = iface["do_step"]
+        fmu.out_vr = ctypes.cast(iface["out_vr"], _p)
+        fmu.in_vr = ctypes.cast(iface["in_vr"], _p)
+        fmu.n_out = int(iface["n_out"])
+        fmu.n_targets = int(n_targets)
+        if fmu.n_out != 10 + 6 * n_targets:
+            raise ValueError(f"{fmu.n_out} outputs; the kernel reads 10 + 6 per target")
+        fmu.output_bound = float(output_bound)
+        fmu.timeout_s = math.inf if timeout_s is None else float(timeout_s)
+        self.timing = Timing(float(t0), float(h))
+        self.cfg = TrackerConfig()
+        tracker_config(self.cfg, tracker)
         self.state = TrackerState()
         self.watch = WatchView() if watched else None
         self.stop = Stop()
-        self._cfg_p = ctypes.pointer(cfg)
-        self._state_p = ctypes.pointer(self.state)
-        self._watch_p = ctypes.pointer(self.watch) if watched else None
-        self._stop_p = ctypes.pointer(self.stop)
-        self._y = ctypes.cast(iface["out_buf"], _p)
+        self.rows = Rows()
+        self.rows.y = ctypes.cast(iface["out_buf"], _p)
+        #: the run of steps `steps` asks for; its ``first_ns`` (the first row's read,
+        #: datalink, guidance and observers times, ns) set by the caller before each call
+        self.run = Run()
+        self.first = self.run.first_ns
+        ref = ctypes.byref
+        self._args = (
+            ref(fmu), ref(self.timing), ref(self.cfg), ref(self.state),
+            None if self.watch is None else ref(self.watch),
+            ref(self.rows), ref(self.run), ref(self.stop),
+        )  # fmt: skip
+        self._watch_p = None if self.watch is None else ctypes.pointer(self.watch)
         self._call = lib.cosim_steps
-        #: the first row's read, datalink, guidance and observers times (ns), set by the
-        #: caller before each `steps`
-        self.first = (_i64 * 4)()
-        self._first_p = ctypes.cast(self.first, ctypes.POINTER(_i64))
 
     def bind(self, trace) -> None:
         """Fill the rows of this `cosim.observers.Trace` (its arrays are reused)."""
-        dp = ctypes.POINTER(_d)
-        rows, n_t = trace.rows, int(self.cfg.n_targets)
+        rows, n_t = trace.rows, int(self.fmu.n_targets)
         shapes = {  # what the kernel writes, row by row: it must fit
             "t": ((rows,), np.float64),
             "own": ((rows, 10), np.float64),
@@ -276,33 +229,25 @@ class StepKernel:
                     f"C-contiguous {np.dtype(dtype)}{list(shape)} (the plant has {n_t} "
                     "target(s))"
                 )
-        self._rows = (
-            trace.t.ctypes.data_as(dp),
-            trace.own.ctypes.data_as(dp),
-            trace.targets.ctypes.data_as(dp),
-            trace.cmd.ctypes.data_as(dp),
-            trace.timing_ns.ctypes.data_as(ctypes.POINTER(_i64)),
-            trace.known.ctypes.data_as(_p),
-        )
+            setattr(self.rows, name, arr.ctypes.data)
         self._trace = trace  # its arrays must outlive the pointers
 
     def bind_known(self, known: np.ndarray) -> None:
         """The data link's known flags (N,) bool, copied into every row (kept in place:
         the link updates this array, never replaces it)."""
-        n_t = int(self.cfg.n_targets)
+        n_t = int(self.fmu.n_targets)
         if known.shape != (n_t,) or known.dtype != np.bool_ or not known.flags.c_contiguous:
             raise ValueError(
                 f"the known flags are {known.dtype}{list(known.shape)}; the kernel reads "
                 f"C-contiguous bool[{n_t}]"
             )
         self._known = known
-        self._known_p = known.ctypes.data_as(_p)
+        self.rows.known_now = known.ctypes.data
 
     def load_tracker(self, tracker) -> None:
-        """Take the Python tracker's state and its shape flag (the look-ahead may turn the
-        rate estimate off and on)."""
+        """Take the Python tracker's state, its shape flag included (the look-ahead may
+        turn the rate estimate off and on)."""
         load_state(self.state, tracker)
-        self.cfg.shape = 1 if tracker.shape_reference else 0
 
     def store_tracker(self, tracker) -> None:
         store_state(self.state, tracker)
@@ -324,15 +269,16 @@ class StepKernel:
         rows = self._trace.rows
         if not (k_row0 <= k_from < k_to <= k_row0 + rows):  # every row inside the trace
             raise ValueError(f"steps {k_from}..{k_to} do not fit rows {k_row0}+{rows}")
-        t, own, tg, cmd, timing, known_rows = self._rows
-        vertical = psi_ref is None
-        held = (0, 0.0, 0.0) if hold is None else (1, hold[0], hold[1])
-        return self._call(
-            self._cfg_p, self._state_p, self._watch_p, k_from, k_to, k_row0,
-            0.0 if vertical else psi_ref, gamma_ref, 1 if vertical else 0,
-            self._y, t, own, tg, cmd, timing, self._known_p, known_rows, self._first_p,
-            *held, self._stop_p,
-        )  # fmt: skip
+        run = self.run
+        run.k_from, run.k_to, run.k_row0 = k_from, k_to, k_row0
+        run.vertical = psi_ref is None
+        run.psi_ref = 0.0 if psi_ref is None else psi_ref
+        run.gamma_ref = gamma_ref
+        if hold is None:
+            run.hold = 0
+        else:
+            run.hold, run.hold_phi, run.hold_theta = 1, hold[0], hold[1]
+        return self._call(*self._args)
 
     # -- the watchdog thread's side ------------------------------------------------
 

@@ -25,11 +25,11 @@
 #include <stdint.h>
 #include <time.h>
 
+#include "cosim_structs.h" /* generated from cosim.kernel.structs (and guidance.tracker) */
+
 #define EXPORT __attribute__((visibility("default")))
 
 #define PI 3.14159265358979323846 /* the double math.pi is */
-#define MAX_DELAY 16
-#define N_PHASES 6 /* read, datalink, guidance, tracker, fmu, observers (cosim.observers) */
 
 /* FMI 2.0 and 3.0 signatures (the standard's), so no header is needed. */
 typedef int (*fmi2_get_real)(void *, const unsigned int *, size_t, double *);
@@ -39,58 +39,17 @@ typedef int (*fmi3_get_f64)(void *, const unsigned int *, size_t, double *, size
 typedef int (*fmi3_set_f64)(void *, const unsigned int *, size_t, const double *, size_t);
 typedef int (*fmi3_do_step)(void *, double, double, bool, bool *, bool *, bool *, double *);
 
-typedef void (*fmi_function)(void); /* any FMI function; cast to its type to call it */
-
-/* Everything that does not change during a run (mirrors cosim.kernel.binding.Config). */
-typedef struct {
-    int64_t fmi_version;
-    void *component;
-    fmi_function get_real, set_real, do_step;
-    const unsigned int *out_vr;
-    const unsigned int *in_vr;
-    int64_t n_out; /* 10 own outputs, then 6 per target */
-    int64_t n_targets;
-    double t0, h;
-    double output_bound;
-    /* tracker constants (guidance.tracker.Tracker.__init__) */
-    double g, bank_lim, tan_bank_lim, pitch_lim, tau_theta;
-    double k_psi, k_psi_int, k_bank, k_gamma, k_gamma_int;
-    double wn_psi, wn_gamma, min_speed;
-    int64_t d, window_steps, shape;
-    double k_bank_d[MAX_DELAY], k_pitch_d[MAX_DELAY];
-    double timeout_s; /* the doStep watchdog's limit; inf: none */
-} Config;
-
-/* The tracker's state (guidance.tracker.Tracker.snapshot, in the same order). */
-typedef struct {
-    double psi_int, g_int;
-    double p[MAX_DELAY], q[MAX_DELAY];
-    int64_t started;
-    double psi_last, gamma_last, psi_raw, gamma_raw, psi_d, gamma_d, psi_w, gamma_w;
-    int64_t n_since;
-} TrackerState;
-
-/* What the watchdog thread (cosim.watchdog) sees of the doStep in progress: `seq` is odd
- * while a doStep runs (2k + 1 for step k), even between steps, -1 once the thread has
- * taken the run over; `since` (CLOCK_MONOTONIC, s) and `t` are set before it goes odd. */
-typedef struct {
-    _Atomic int64_t seq;
-    double since;
-    double t;
-    _Atomic int64_t stop; /* set by the thread on SIGINT/SIGTERM: end the run of steps */
-} Watch;
-
 /* Where a run of steps stopped, and why (cosim.kernel.binding reads it). */
 enum { DONE = 0, BAD_OUTPUTS = 1, SET_FAILED = 2, STEP_FAILED = 3, TIMED_OUT = 4, TAKEN_OVER = 5,
        GET_FAILED = 6, STOPPED = 7 };
 
-typedef struct {
-    int64_t k;      /* the step it stopped at (k_to when DONE) */
-    int64_t status; /* the FMI status of the failed call */
-    double took_s;  /* TIMED_OUT: how long the doStep took */
-    double phi_com, theta_com; /* the last commands written */
-    int64_t read_ns;           /* DONE: how long the read of the outputs at k_to took */
-} Stop;
+/* sizeof each struct, in the order of COSIM_STRUCTS: the binding checks its ctypes view. */
+EXPORT void cosim_struct_sizes(int64_t *out) {
+    int64_t i = 0;
+#define X(name) out[i++] = (int64_t)sizeof(name);
+    COSIM_STRUCTS
+#undef X
+}
 
 static int64_t now_ns(void) {
     struct timespec ts;
@@ -111,7 +70,7 @@ static double clampd(double x, double lo, double hi) { /* Python's max(lo, min(h
 }
 
 /* guidance.tracker.Tracker.command_angles without explicit rates. */
-EXPORT void cosim_tracker_command(const Config *c, TrackerState *s, double psi_ref,
+EXPORT void cosim_tracker_command(const TrackerConfig *c, TrackerState *s, double psi_ref,
                                   double gamma_ref, double psi, double theta, double phi,
                                   double V_H, double *phi_com, double *theta_com) {
     if (V_H < c->min_speed) V_H = c->min_speed;
@@ -155,7 +114,7 @@ EXPORT void cosim_tracker_command(const Config *c, TrackerState *s, double psi_r
             s->psi_d = s->gamma_d = 0.0;
         }
     }
-    if (c->shape) {
+    if (s->shape) {
         const double held = (double)s->n_since * c->h;
         const double h = c->h;
         s->psi_w += (s->psi_raw - s->psi_w) * (h * c->wn_psi);
@@ -223,7 +182,7 @@ EXPORT void cosim_tracker_command(const Config *c, TrackerState *s, double psi_r
     *theta_com = v_sat;
 }
 
-static int get_outputs(const Config *c, double *y) {
+static int get_outputs(const Fmu *c, double *y) {
     if (c->fmi_version == 2)
         return ((fmi2_get_real)c->get_real)(c->component, c->out_vr, (size_t)c->n_out, y);
     return ((fmi3_get_f64)c->get_real)(c->component, c->out_vr, (size_t)c->n_out, y,
@@ -232,7 +191,7 @@ static int get_outputs(const Config *c, double *y) {
 
 /* Finite and within the output bound (cosim.slaves.base.OUTPUT_BOUND): what the master's
  * and the slave's per-step checks accept. */
-static bool outputs_ok(const Config *c, const double *y) {
+static bool outputs_ok(const Fmu *c, const double *y) {
     for (int64_t i = 0; i < c->n_out; i++) {
         if (!(fabs(y[i]) <= c->output_bound)) return false; /* NaN fails too */
     }
@@ -240,54 +199,54 @@ static bool outputs_ok(const Config *c, const double *y) {
 }
 
 /*
- * Steps k_from .. k_to - 1 with the held reference (psi_ref, gamma_ref), rad.
+ * Steps run->k_from .. run->k_to - 1 with the held reference (psi_ref, gamma_ref), rad.
  *
- * On entry `y` holds the outputs at k_from (read and checked); each step then commands,
- * steps, and reads and checks the outputs at k + 1 into `y`, so on a DONE return `y`
- * holds the checked outputs at k_to and `stop->read_ns` the time their read took. For
- * each step k, row k - k_row0 of the trace gets t, the own state, the target states,
- * the known flags (`known_now`, one byte a target), the commands and the phase times;
- * the first row's read, datalink, guidance and observers times are the caller's
- * (`first`). `vertical`: the held direction has no horizontal part (the tracker then
+ * On entry `rows->y` holds the outputs at k_from (read and checked); each step then
+ * commands, steps, and reads and checks the outputs at k + 1 into `y`, so on a DONE
+ * return `y` holds the checked outputs at k_to and `stop->read_ns` the time their read
+ * took. For each step k, row k - k_row0 of the trace gets t, the own state, the target
+ * states, the known flags (`known_now`, one byte a target), the commands and the phase
+ * times; the first row's read, datalink, guidance and observers times are the caller's
+ * (`first_ns`). `vertical`: the held direction has no horizontal part (the tracker then
  * keeps its previous heading reference, or the current heading before its first
  * command). `hold`: command (hold_phi, hold_theta) instead, the tracker left alone (an
  * escape manoeuvre of the plant-verified look-ahead).
  */
-EXPORT int cosim_steps(const Config *c, TrackerState *s, Watch *w, int64_t k_from,
-                       int64_t k_to, int64_t k_row0, double psi_ref, double gamma_ref,
-                       int64_t vertical, double *y, double *t_rows, double *own_rows,
-                       double *tg_rows, double *cmd_rows, int64_t *timing_rows,
-                       const uint8_t *known_now, uint8_t *known_rows, const int64_t *first,
-                       int64_t hold, double hold_phi, double hold_theta, Stop *stop) {
+EXPORT int cosim_steps(const Fmu *c, const Timing *tm, const TrackerConfig *tc, TrackerState *s,
+                       Watch *w, const Rows *rows, const Run *run, Stop *stop) {
     const int64_t n_own = 10, n_t = c->n_targets, n_tg = 6 * n_t;
+    const int64_t k_from = run->k_from, k_to = run->k_to, k_row0 = run->k_row0;
+    const double psi_ref = run->psi_ref, gamma_ref = run->gamma_ref;
+    const int64_t *first = run->first_ns;
+    double *y = rows->y;
     bool fmi3 = c->fmi_version == 3;
     bool ev = false, term = false, early = false;
     double last = 0.0;
     int64_t read_ns = first[0];
     for (int64_t k = k_from; k < k_to; k++) {
         const int64_t row = k - k_row0;
-        int64_t *timing = timing_rows + row * N_PHASES;
+        int64_t *timing = rows->timing_ns + row * N_PHASES;
         int64_t c1 = now_ns();
-        const double t = c->t0 + (double)k * c->h;
-        t_rows[row] = t;
-        double *own = own_rows + row * n_own;
+        const double t = tm->t0 + (double)k * tm->h;
+        rows->t[row] = t;
+        double *own = rows->own + row * n_own;
         for (int64_t i = 0; i < n_own; i++) own[i] = y[i];
-        double *tg = tg_rows + row * n_tg;
+        double *tg = rows->targets + row * n_tg;
         for (int64_t i = 0; i < n_tg; i++) tg[i] = y[n_own + i];
-        uint8_t *kn = known_rows + row * n_t;
-        for (int64_t i = 0; i < n_t; i++) kn[i] = known_now[i];
+        uint8_t *kn = rows->known + row * n_t;
+        for (int64_t i = 0; i < n_t; i++) kn[i] = rows->known_now[i];
 
         double u[2];
-        if (hold) { /* an escape manoeuvre's held commands (cosim.verify.Pilot) */
-            u[0] = hold_phi;
-            u[1] = hold_theta;
+        if (run->hold) { /* an escape manoeuvre's held commands (cosim.verify.Pilot) */
+            u[0] = run->hold_phi;
+            u[1] = run->hold_theta;
         } else {
             double pr = psi_ref;
-            if (vertical) pr = s->started ? s->psi_last : y[6];
-            cosim_tracker_command(c, s, pr, gamma_ref, y[6], y[7], y[8], y[9], &u[0], &u[1]);
+            if (run->vertical) pr = s->started ? s->psi_last : y[6];
+            cosim_tracker_command(tc, s, pr, gamma_ref, y[6], y[7], y[8], y[9], &u[0], &u[1]);
         }
-        cmd_rows[2 * row] = u[0];
-        cmd_rows[2 * row + 1] = u[1];
+        rows->cmd[2 * row] = u[0];
+        rows->cmd[2 * row + 1] = u[1];
         stop->phi_com = u[0];
         stop->theta_com = u[1];
         int64_t c2 = now_ns();
@@ -310,10 +269,10 @@ EXPORT int cosim_steps(const Config *c, TrackerState *s, Watch *w, int64_t k_fro
             atomic_store(&w->seq, 2 * k + 1);
         }
         if (fmi3)
-            st = ((fmi3_do_step)c->do_step)(c->component, t, c->h, true, &ev, &term, &early,
+            st = ((fmi3_do_step)c->do_step)(c->component, t, tm->h, true, &ev, &term, &early,
                                             &last);
         else
-            st = ((fmi2_do_step)c->do_step)(c->component, t, c->h, 1);
+            st = ((fmi2_do_step)c->do_step)(c->component, t, tm->h, 1);
         if (w != NULL) {
             int64_t odd = 2 * k + 1;
             if (!atomic_compare_exchange_strong(&w->seq, &odd, 2 * k + 2)) {

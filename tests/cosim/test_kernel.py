@@ -18,7 +18,7 @@ import pytest
 from mcap.reader import make_reader
 
 from cosim.kernel.binding import (
-    Config,
+    TrackerConfig,
     TrackerState,
     load_kernel,
     load_state,
@@ -70,9 +70,9 @@ def test_the_c_tracker_is_the_python_tracker_bit_for_bit(which, shape):
         g["tau"], g["tau"], g["step"], 120.0, spec=g["spec"], delay_steps=g["delay"]
     )
     py = Tracker(gains, math.radians(60), math.radians(45), shape_reference=shape)
-    assert len(py.law_constants()["k_bank_delay"]) == g["delay"]
+    assert len(py.law_constants()["k_bank_d"]) == g["delay"]
     lib = kernel()
-    cfg, state = Config(), TrackerState()
+    cfg, state = TrackerConfig(), TrackerState()
     tracker_config(cfg, py)
     load_state(state, py)
     phi_c, theta_c = ctypes.c_double(), ctypes.c_double()

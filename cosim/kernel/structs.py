@@ -1,0 +1,159 @@
+"""The step kernel's structs, declared once: the C header and the ctypes view come from here.
+
+Each struct is a table of ``(name, kind)``. `c_header` writes the C declarations
+(:mod:`cosim.kernel.build` generates ``cosim_structs.h`` from it when it compiles
+``stepper.c``), `ctypes_struct` makes the matching ``ctypes.Structure``; the library
+reports each struct's ``sizeof`` and :mod:`cosim.kernel.binding` refuses a library whose
+sizes differ. The tracker's two structs are `guidance.tracker.TRACKER_CONSTANTS` and
+`guidance.tracker.TRACKER_STATE`, field for field, so the law's constants and state
+are written down once, in the Python tracker.
+
+Kinds: ``f64`` (double), ``i64`` (int64_t), ``f64[N]`` / ``i64[N]`` (arrays of ``N``
+elements, ``N`` a number or ``MAX_DELAY``), ``atomic i64``, and pointers: ``void*``,
+``fn`` (an FMI function), ``u32*`` (value references), ``f64*``, ``i64*``, ``u8*``.
+"""
+
+from __future__ import annotations
+
+import ctypes
+
+from guidance.tracker import TRACKER_CONSTANTS, TRACKER_STATE
+
+__all__ = ["MAX_DELAY", "STRUCTS", "c_header", "ctypes_struct"]
+
+MAX_DELAY = 16  # stored commands the kernel's tracker holds
+N_PHASES = 6  # read, datalink, guidance, tracker, fmu, observers (cosim.observers.PHASES)
+
+_FROM_TRACKER = {"float": "f64", "int": "i64", "bool": "i64", "floats": "f64[MAX_DELAY]"}
+
+STRUCTS: dict[str, tuple[tuple[str, str], ...]] = {
+    # guidance.tracker.Tracker.law_constants
+    "TrackerConfig": tuple((name, _FROM_TRACKER[kind]) for name, kind in TRACKER_CONSTANTS),
+    # guidance.tracker.Tracker.snapshot
+    "TrackerState": tuple((name, _FROM_TRACKER[kind]) for name, kind in TRACKER_STATE),
+    # the FMU as the kernel calls it (cosim.slaves.fmu.FMUSlave.c_interface)
+    "Fmu": (
+        ("fmi_version", "i64"),
+        ("component", "void*"),
+        ("get_real", "fn"),
+        ("set_real", "fn"),
+        ("do_step", "fn"),
+        ("out_vr", "u32*"),
+        ("in_vr", "u32*"),
+        ("n_out", "i64"),  # 10 own outputs, then 6 per target
+        ("n_targets", "i64"),
+        ("output_bound", "f64"),  # cosim.slaves.base.OUTPUT_BOUND
+        ("timeout_s", "f64"),  # the doStep watchdog's limit; inf: none
+    ),
+    # step k is at t0 + k h (never summed)
+    "Timing": (("t0", "f64"), ("h", "f64")),
+    # where the steps go: the FMU's output buffer and the rows of a cosim.observers.Trace
+    "Rows": (
+        ("y", "f64*"),  # the outputs: at k_from on entry, at the stop on return
+        ("t", "f64*"),
+        ("own", "f64*"),
+        ("targets", "f64*"),
+        ("cmd", "f64*"),
+        ("timing_ns", "i64*"),
+        ("known_now", "u8*"),  # the data link's known flags, one byte a target
+        ("known", "u8*"),
+    ),
+    # one run of held steps
+    "Run": (
+        ("k_from", "i64"),
+        ("k_to", "i64"),
+        ("k_row0", "i64"),  # the step of the trace's first row
+        ("psi_ref", "f64"),  # the held reference, rad
+        ("gamma_ref", "f64"),
+        ("vertical", "i64"),  # the held direction has no horizontal part
+        ("hold", "i64"),  # command (hold_phi, hold_theta) instead of the tracker's
+        ("hold_phi", "f64"),
+        ("hold_theta", "f64"),
+        ("first_ns", "i64[4]"),  # the first row's read, datalink, guidance, observers times
+    ),
+    # the doStep in progress as the watchdog thread (cosim.watchdog) sees it
+    "Watch": (
+        ("seq", "atomic i64"),  # 2k + 1 during step k's doStep, even between, -1 taken over
+        ("since", "f64"),  # CLOCK_MONOTONIC, s
+        ("t", "f64"),
+        ("stop", "atomic i64"),  # a signal: end the run of steps
+    ),
+    # where a run of steps stopped, and why
+    "Stop": (
+        ("k", "i64"),  # the step it stopped at (k_to when DONE)
+        ("status", "i64"),  # the FMI status of the failed call
+        ("took_s", "f64"),  # TIMED_OUT: how long the doStep took
+        ("phi_com", "f64"),  # the last commands written
+        ("theta_com", "f64"),
+        ("read_ns", "i64"),  # DONE: how long the read of the outputs at k_to took
+    ),
+}
+
+_C_SCALAR = {
+    "f64": "double",
+    "i64": "int64_t",
+    "atomic i64": "_Atomic int64_t",
+    "void*": "void *",
+    "fn": "fmi_function",
+    "u32*": "const unsigned int *",
+    "f64*": "double *",
+    "i64*": "int64_t *",
+    "u8*": "uint8_t *",
+}
+_CTYPES = {
+    "f64": ctypes.c_double,
+    "i64": ctypes.c_int64,
+    "atomic i64": ctypes.c_int64,  # the same size and alignment on the platforms built for
+}
+_POINTERS = ("void*", "fn", "u32*", "f64*", "i64*", "u8*")
+
+
+def _split(kind: str) -> tuple[str, str | None]:
+    """``"f64[MAX_DELAY]"`` -> ``("f64", "MAX_DELAY")``; a scalar -> ``(kind, None)``."""
+    if kind.endswith("]"):
+        base, n = kind[:-1].split("[")
+        return base, n
+    return kind, None
+
+
+def c_header() -> str:
+    """The C declarations of every struct of `STRUCTS` (``cosim_structs.h``)."""
+    lines = [
+        "/* Generated by cosim.kernel.structs from its tables (and guidance.tracker's):",
+        " * do not edit; the build writes it next to stepper.c's compilation. */",
+        "#ifndef COSIM_STRUCTS_H",
+        "#define COSIM_STRUCTS_H",
+        "#include <stdatomic.h>",
+        "#include <stdint.h>",
+        "",
+        f"#define MAX_DELAY {MAX_DELAY}",
+        f"#define N_PHASES {N_PHASES}",
+        "typedef void (*fmi_function)(void); /* any FMI function; cast to its type to call */",
+        "",
+    ]
+    for struct, fields in STRUCTS.items():
+        lines.append("typedef struct {")
+        for name, kind in fields:
+            base, n = _split(kind)
+            ctype = _C_SCALAR[base]
+            sep = "" if ctype.endswith("*") else " "
+            lines.append(f"    {ctype}{sep}{name}{'' if n is None else f'[{n}]'};")
+        lines.append(f"}} {struct};")
+        lines.append("")
+    names = " ".join(f"X({s})" for s in STRUCTS)
+    lines += [f"#define COSIM_STRUCTS {names}", "", "#endif", ""]
+    return "\n".join(lines)
+
+
+def _ctype(kind: str):
+    base, n = _split(kind)
+    t = ctypes.c_void_p if base in _POINTERS else _CTYPES[base]
+    if n is None:
+        return t
+    return t * (MAX_DELAY if n == "MAX_DELAY" else int(n))
+
+
+def ctypes_struct(name: str) -> type[ctypes.Structure]:
+    """The ``ctypes.Structure`` of struct ``name`` of `STRUCTS` (pointers as addresses)."""
+    fields = [(field, _ctype(kind)) for field, kind in STRUCTS[name]]
+    return type(name, (ctypes.Structure,), {"_fields_": fields})
