@@ -14,6 +14,15 @@ time ``t = t0 + k h``, never summed):
 After the last step the final state (``k = n``) is read and shown to the observers too.
 Nothing inside the loop prints; progress, logging and the summary are observers.
 
+The loop is written once (`Master.run`). Steps 1 and 2 matter only on *event* steps: a
+guidance step of the controller (`Controller.next_guidance`; every step for a controller
+that does not say), a step the data link has to be updated on (`DataLink.next_update`)
+and the last step. Between two events the commands come from the tracker on the held
+direction alone, so the steps up to the next event are one *run of held steps*, made by
+:mod:`cosim.kernel.loop`: in Python (`PythonSteps`, any plant, controller and observer)
+or in C (`CompiledSteps`, when the run allows it). Both give the same results, bit for
+bit; the provenance's ``step_loop`` says which made the steps.
+
 Observers that work on many steps at once (the log, the summary) implement
 ``steps_complete(trace)`` instead: a `TraceRecorder` copies each step's record into the
 rows of a `Trace` and hands them the filled trace every `TRACE_ROWS` steps and at the end
@@ -33,10 +42,10 @@ import guidance
 from cosim.controller.base import Controller
 from cosim.controller.factory import make_controller
 from cosim.errors import RunError
-from cosim.kernel.loop import compiled_plan, run_compiled
+from cosim.kernel.loop import PythonSteps, compiled_steps
 from cosim.observers import Observer, RunContext, StepRecord, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
-from cosim.slaves.base import Plant, check_outputs
+from cosim.slaves.base import Plant
 
 __all__ = [
     "DataLink",
@@ -200,12 +209,10 @@ class Master:
         scn = self.scn
         plant = self.plant
         plant.setup(scn)
+        steps = None
         try:
             self.controller.setup(scn)
-            # the compiled step loop (cosim.kernel) when this run can use it
-            self.kernel, self.loop_note = (
-                compiled_plan(self) if self.compiled else (None, "the Python loop was asked for")
-            )
+            steps = self._steps()
             ctx = self.context()
             for obs in self.observers:
                 obs.simulation_initialized(ctx)
@@ -215,10 +222,11 @@ class Master:
             raise
         status, error = "complete", None
         try:
-            if self.kernel is not None:
-                run_compiled(self, self.kernel, _cause)
-            else:
-                self._loop()
+            try:
+                steps.start(self.datalink.known)
+                self._loop(steps)
+            finally:
+                steps.close()
             if self.interrupted:
                 status = "interrupted"
         except KeyboardInterrupt:
@@ -236,71 +244,85 @@ class Master:
             plant.terminate()
         return status
 
-    def _loop(self) -> None:
+    def _steps(self):
+        """The runs of held steps for this run: compiled when the run allows it (and
+        `compiled` is true), else in Python; sets `kernel` and `loop_note`."""
         scn = self.scn
-        plant, controller, datalink = self.plant, self.controller, self.datalink
-        observers = self.observers
+        timing = dict(n=scn.n_steps, t0=scn.start_s, h=scn.step_s)
+        interrupted = self._interrupted
+        steps, self.loop_note = (
+            compiled_steps(
+                self.controller, self.plant, self.observers, **timing, interrupted=interrupted
+            )
+            if self.compiled
+            else (None, "the Python loop was asked for")
+        )
+        if steps is None:
+            steps = PythonSteps(
+                self.plant, self.controller, self.observers, **timing, interrupted=interrupted
+            )
+        self.kernel = steps.kernel
+        return steps
+
+    def _interrupted(self) -> bool:
+        return self.interrupted
+
+    def _loop(self, steps) -> None:
+        """The master's loop: events here, the runs of held steps between them by
+        ``steps`` (module notes)."""
+        scn = self.scn
+        controller, link, observers = self.controller, self.datalink, self.observers
         n, h, t0 = scn.n_steps, scn.step_s, scn.start_s
-        speed = scn.speed
         n_t = len(scn.targets)
         clock = time.perf_counter_ns
+        guidance_at = getattr(controller, "next_guidance", None)  # None: every step
 
-        own0, tg0 = plant.read()
-        rec = StepRecord(
-            k=0, t=t0, own=own0, targets=tg0, known=datalink.known, reports=datalink.out
-        )
+        own, targets, read_ns = steps.read(0)
+        rec = StepRecord(k=0, t=t0, own=own, targets=targets, known=link.known, reports=link.out)
         timing = rec.timing_ns
-        direction = scn.velocity / speed
-        rec.direction = direction
-        phi_com = theta_com = 0.0
+        rec.direction = scn.velocity / scn.speed
         last: guidance.Decision | None = None  # the previous guidance decision
-        last_k = -1
-        for k in range(n + 1):
-            c0 = clock()
-            t = t0 + k * h
-            own, targets = plant.read()
-            # Python floats for the scalar code (tracker, checks): faster than numpy scalars.
-            x = own.tolist()
-            check_outputs(k, t, own, x, targets)
-            rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
-            rec.decision = rec.verify = None
-            rec.final = k == n
+        k, last_k = 0, -1
+        while True:
             c1 = clock()
+            t = t0 + k * h
             if n_t:
-                datalink.update(k, t, own, targets)
-                rec.reports = datalink.out
+                link.update(k, t, own, targets)
             c2 = clock()
+            rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
+            rec.reports = link.out
+            rec.decision = rec.verify = None
+            timing[0], timing[1] = read_ns, c2 - c1
+            if k == n:  # the final state
+                rec.final = True
+                timing[2] = timing[3] = timing[4] = 0
+                for obs in observers:
+                    obs.step_complete(rec)
+                return
             # the controller seam (cosim.controller): guidance, then the commands
-            upd = None if rec.final else controller.guide(k, t, own, datalink.out, datalink.known)
+            upd = controller.guide(k, t, own, link.out, link.known)
             if upd is not None:
-                dec, direction = upd.decision, upd.direction
+                dec = rec.decision = upd.decision
+                rec.direction = upd.direction
                 rec.verify = upd.verify
-                rec.cause = _cause(dec, last, datalink.delivered_k > last_k, upd.goal_reached)
+                rec.cause = _cause(dec, last, link.delivered_k > last_k, upd.goal_reached)
                 last, last_k = dec, k
-                rec.decision = dec
-                rec.direction = direction
-            c3 = clock()
-            if not rec.final:
-                phi_com, theta_com = controller.command(x)
-                rec.phi_com, rec.theta_com = phi_com, theta_com
-                plant.write(phi_com, theta_com)
-            c4 = clock()
-            if not rec.final:
-                try:
-                    plant.do_step(t, h)
-                except RunError as exc:
-                    raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}") from exc
-            c5 = clock()
-            timing[0] = c1 - c0
-            timing[1] = c2 - c1
-            timing[2] = c3 - c2
-            timing[3] = c4 - c3
-            timing[4] = c5 - c4
-            for obs in observers:
-                obs.step_complete(rec)
-            timing[5] = clock() - c5  # observers see the previous step's observer time
+            timing[2] = clock() - c2
+            # the next event: a guidance step, a data-link update or the end
+            if guidance_at is None:
+                k_to = k + 1
+            else:
+                nxt = guidance_at(k)
+                k_to = n if nxt is None else min(n, nxt)
+            if k_to > k + 1 and n_t:
+                upd_k = link.next_update(k)
+                if upd_k is not None:
+                    k_to = min(k_to, upd_k)
+            stopped = steps.run(rec, k_to)
             if self.interrupted:
                 return
+            k = stopped.k
+            own, targets, read_ns = steps.read(k)
 
 
 def _cause(

@@ -15,8 +15,10 @@ is known:
 
 ``setup(scenario)`` comes once before step 0, ``terminate()`` once at the end (also
 after a fault; it must not raise). Optional attributes: ``verify`` (the look-ahead the
-controller flies, ``plant`` | ``model`` | ``off``; missing means off) and ``notes``
-(sentences for the run's warnings), read after ``setup``. Implementations:
+controller flies, ``plant`` | ``model`` | ``off``; missing means off), ``notes``
+(sentences for the run's warnings), read after ``setup``, and ``next_guidance(k)``: the
+first step after ``k`` on which ``guide`` may return a decision (None: never); between
+the two the master calls only ``command`` (missing: ``guide`` every step). Implementations:
 :mod:`cosim.controller.builtin` (guidance and tracker in Python) and
 :mod:`cosim.controller.fmu` (a controller FMU through a controller map).
 """

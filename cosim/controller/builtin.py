@@ -107,6 +107,12 @@ class PythonController:
                 fc.replace_decision(dec)
         return GuidanceUpdate(fc.decision, fc.direction, reached != fc.goal_reached_k, report)
 
+    def next_guidance(self, k: int) -> int | None:
+        """The first step after ``k`` on which `guide` may return a decision (None: never,
+        guidance is off): between the two the master holds the direction."""
+        fc = self.fc
+        return None if fc.mode == "off" else (k // fc.every + 1) * fc.every
+
     def command(self, own: list[float]) -> tuple[float, float]:
         if self.verifier is not None:  # the tracker, or an escape's held commands
             return self.verifier.pilot.command(

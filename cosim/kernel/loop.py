@@ -1,25 +1,34 @@
-"""The master's loop with the steps between guidance updates made by the step kernel.
+"""Runs of held steps: what the master does between two events, in Python or in C.
 
-`compiled_plan` says whether a run can use it: the built-in controller (with or without
-the plant-verified look-ahead), one FMU slave behind a `cosim.slaves.base.SlavePlant`,
-only batch observers (the log, the summary, the progress bar) and the kernel library at
-hand. `run_compiled` is then the master's loop: at every *event* step (a guidance step,
-a data-link sample or delivery, the last step and the first row of a trace) it does in
-Python what `cosim.master.Master` does every step (read and check the outputs, update the
-data link, run guidance, record the decision), then hands the kernel the steps up to
-the next event: it reads, checks, runs the tracker on the held direction, writes the
-commands, calls doStep and fills the trace's rows, in C. With the look-ahead
-(`cosim.verify`) the Python tracker is brought up to date before each guidance decision
-(the verifier flies a copy of it ahead, and may change it) and taken back after, and an
-escape's held commands are flown by the kernel as runs of held steps (what
-`cosim.verify.Pilot.command` does step by step). The results are those of the Python
-loop bit for bit (tests/cosim/test_kernel.py runs both).
+The master's loop (:meth:`cosim.master.Master.run`) is written once. At an *event* step
+(a guidance step, a data-link sample or delivery, the last step, every step of a
+controller that is not the built-in one) it reads the outputs, updates the data link,
+runs guidance and records the decision; the steps up to the next event are a run of
+held steps, made by one of two implementations of one small interface:
+
+- ``read(k)``: the plant's outputs at step ``k``, checked (``own``, ``targets``, the
+  read's time in ns);
+- ``run(rec, k_to)``: steps ``rec.k .. k_to - 1``, ``rec`` the event step's record
+  (its decision, direction, cause and phase times); returns `Stopped`: where the run
+  stopped (``k_to``, or earlier after an interrupt or at a step boundary a signal
+  asked for) and why. A plant fault raises RunError naming the step, as it did.
+
+`PythonSteps` runs any plant and controller and tells every observer each step
+(``step_complete``). `CompiledSteps` hands the steps to the C kernel
+(:mod:`cosim.kernel.binding`): it reads, checks, runs the tracker on the held direction
+(or an escape's held commands, :class:`cosim.verify.Pilot`), writes the commands,
+calls doStep and fills the trace's rows, in C. `compiled_steps` says whether a run can
+use it: the built-in controller (with or without the look-ahead of ``guidance.verify``,
+``plant`` or ``model``), one FMU slave behind a `cosim.slaves.base.SlavePlant`, only
+batch observers (the log, the summary, the progress bar) and the kernel library at
+hand. The two give the same results bit for bit (tests/cosim/test_kernel.py runs both).
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from typing import NamedTuple
 
 from cosim.errors import RunError
 from cosim.kernel.binding import (
@@ -39,26 +48,116 @@ from cosim.observers import TRACE_ROWS, GuidanceEvent, StepRecord, Trace, TraceR
 from cosim.slaves.base import OUTPUT_BOUND, SlavePlant, check_outputs
 from guidance.tracker import reference_angles
 
-__all__ = ["compiled_plan", "run_compiled"]
+__all__ = ["CompiledSteps", "PythonSteps", "Stopped", "compiled_steps"]
 
 
-def compiled_plan(master) -> tuple[StepKernel | None, str]:
-    """The kernel for this master's run, or None and why the Python loop runs instead.
+class Stopped(NamedTuple):
+    """Where a run of held steps stopped: ``k`` (its outputs are read next) and why:
+    ``"done"`` (``k`` is the run's ``k_to``), ``"interrupted"`` (the run's interrupt
+    flag was set), ``"stopped"`` (a signal asked the kernel to end the run at a step
+    boundary) or ``"bad outputs"`` (the outputs at ``k`` failed the check: reading them
+    raises the error)."""
 
-    Called after the plant and the controller are set up (the FMU is instantiated).
+    k: int
+    why: str
+
+
+class PythonSteps:
+    """Runs of held steps in Python, for any plant and controller, every observer told.
+
+    Each step: the controller's commands from the outputs last read
+    (``controller.command``), written to the plant, ``do_step``, the step's record to
+    every observer, then the outputs of the next step read and checked. Steps are at
+    ``t0 + k h``, ``n`` of them; ``interrupted()`` is asked after every step.
+    """
+
+    kernel = None
+
+    def __init__(
+        self,
+        plant,
+        controller,
+        observers: list,
+        *,
+        n: int,
+        t0: float,
+        h: float,
+        interrupted: Callable[[], bool],
+    ) -> None:
+        self.plant, self.controller, self.observers = plant, controller, observers
+        self.n, self.t0, self.h = n, t0, h
+        self.interrupted = interrupted
+        self._x: list[float] = []
+
+    def start(self, known) -> None:
+        pass
+
+    def read(self, k: int):
+        c0 = time.perf_counter_ns()
+        own, targets = self.plant.read()
+        # Python floats for the scalar code (tracker, checks): faster than numpy scalars
+        x = self._x = own.tolist()
+        check_outputs(k, self.t0 + k * self.h, own, x, targets)
+        return own, targets, time.perf_counter_ns() - c0
+
+    def run(self, rec: StepRecord, k_to: int) -> Stopped:
+        plant, command, observers = self.plant, self.controller.command, self.observers
+        n, t0, h = self.n, self.t0, self.h
+        clock = time.perf_counter_ns
+        timing = rec.timing_ns
+        k, x = rec.k, self._x
+        while True:
+            t = rec.t
+            c3 = clock()
+            phi_com, theta_com = command(x)
+            rec.phi_com, rec.theta_com = phi_com, theta_com
+            plant.write(phi_com, theta_com)
+            c4 = clock()
+            try:
+                plant.do_step(t, h)
+            except RunError as exc:
+                raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}") from exc
+            c5 = clock()
+            timing[3] = c4 - c3
+            timing[4] = c5 - c4
+            for obs in observers:
+                obs.step_complete(rec)
+            timing[5] = clock() - c5  # observers see the previous step's observer time
+            k += 1
+            if self.interrupted():
+                return Stopped(k, "interrupted")
+            if k == k_to:
+                return Stopped(k, "done")
+            own, targets, read_ns = self.read(k)
+            x = self._x
+            rec.k, rec.t, rec.own, rec.targets = k, t0 + k * h, own, targets
+            rec.decision = rec.verify = None
+            timing[0], timing[1], timing[2] = read_ns, 0, 0
+
+    def close(self) -> None:
+        pass
+
+
+def compiled_steps(
+    controller, plant, observers: list, *, n: int, t0: float, h: float, interrupted
+) -> tuple[CompiledSteps | None, str]:
+    """The compiled runs of held steps for this run, or None and why the Python ones run.
+
+    Called after the plant and the controller are set up (the FMU is instantiated);
+    ``observers`` are the master's (one `TraceRecorder` holding every batch observer, or
+    none at all).
     """
     from cosim.controller.builtin import PythonController
     from cosim.slaves.fmu import FMUSlave
 
-    ctl, plant = master.controller, master.plant
-    if type(ctl) is not PythonController:
+    if type(controller) is not PythonController:
         return None, "the controller is not the built-in one"
     if type(plant) is not SlavePlant or type(plant.slave) is not FMUSlave:
         return None, "the plant is not one FMU without a port map"
-    obs = master.observers  # the master's one TraceRecorder, holding every batch observer
-    if len(obs) > 1 or any(type(o) is not TraceRecorder for o in obs):
+    if len(observers) > 1 or any(type(o) is not TraceRecorder for o in observers):
         return None, "a per-step observer (pacer, live view) watches the run"
-    if len(ctl.fc.tracker.gains.k_bank_delay) > MAX_DELAY:
+    tracker = controller.fc.tracker
+    if len(tracker.gains.k_bank_delay) > MAX_DELAY:
         return None, "the gains store more commands than the kernel holds"
     lib, why = load_kernel()
     if lib is None:
@@ -72,118 +171,102 @@ def compiled_plan(master) -> tuple[StepKernel | None, str]:
         kernel = StepKernel(
             lib,
             iface,
-            ctl.fc.tracker,
+            tracker,
             n_targets=plant.n_targets,
-            t0=master.scn.start_s,
-            h=master.scn.step_s,
+            t0=t0,
+            h=h,
             output_bound=OUTPUT_BOUND,
             watched=watch is not None,
             timeout_s=None if watch is None else watch.timeout,
         )
     except ValueError as exc:  # a slave configured other than the kernel reads and writes
         return None, f"the step kernel cannot drive this FMU ({exc})"
-    return kernel, ""
-
-
-def _next_event(k: int, n: int, fc, link, n_targets: int) -> int:
-    """The first step after ``k`` on which Python has to act."""
-    nxt = n
-    if fc.mode != "off":
-        nxt = min(nxt, (k // fc.every + 1) * fc.every)
-    if n_targets:
-        upd = link.next_update(k)
-        if upd is not None:
-            nxt = min(nxt, upd)
-    return nxt
-
-
-def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
-    """The master's loop (`cosim.master.Master._loop`) with the kernel between events.
-
-    ``cause(decision, last, report, goal)`` is the master's reason for a decision.
-    """
-    scn = master.scn
-    plant, controller, link = master.plant, master.controller, master.datalink
-    slave = plant.slave
-    fc = controller.fc
-    n, h, t0 = scn.n_steps, scn.step_s, scn.start_s
-    n_t = len(scn.targets)
-    clock = time.perf_counter_ns
-    recorder = master.observers[0] if master.observers else TraceRecorder([])
-    if not master.observers:
-        recorder.trace = Trace(TRACE_ROWS, n_t)
-    tr = recorder.trace
-    kernel.bind(tr)
-    kernel.bind_known(link.known)
-    kernel.load_tracker(fc.tracker)
-    first = kernel.first
-    # the plant-verified look-ahead (cosim.verify): it reads and changes the Python
-    # tracker at guidance decisions, and its pilot may hold an escape's commands
+    recorder = observers[0] if observers else TraceRecorder([])
     pilot = None if controller.verifier is None else controller.verifier.pilot
-    watch = slave.watch
-    if (watch is None) != (kernel.watch is None):  # the thread would read a view not there
-        raise RunError("the step kernel was built for another watchdog than the slave's")
-    if watch is not None:
-        watch.attach(kernel, slave)
+    steps = CompiledSteps(
+        kernel, plant, controller.fc, pilot, recorder, n=n, interrupted=interrupted
+    )
+    return steps, ""
 
-    own0, tg0 = plant.read()
-    rec = StepRecord(k=0, t=t0, own=own0, targets=tg0, known=link.known, reports=link.out)
-    direction = scn.velocity / scn.speed
-    psi_ref, gamma_ref = reference_angles(fc.held_direction)
-    last, last_k, why = None, -1, ""
-    phi_com = theta_com = 0.0
-    observers_ns = 0  # the hand-over's time, shown in the next row (as the Python loop)
-    fresh = False  # the kernel has read and checked the outputs at k (its last run DONE)
-    k = 0
-    try:
+
+class CompiledSteps:
+    """Runs of held steps in C (`StepKernel`) over one FMU slave, into the rows of the
+    master's one `TraceRecorder`.
+
+    Its explicit objects: the kernel (the FMU's functions, the timing, the tracker's
+    constants and state), the plant (its output views and slave), the flight computer
+    (``fc``: its tracker and the direction it holds), the look-ahead's pilot (None
+    without ``guidance.verify``: it may hold an escape's commands; the Python tracker is
+    then brought up to date after every run, as the look-ahead flies a copy of it at the
+    next decision, and taken back before the next), the recorder and the data link's
+    known flags (`start`).
+    """
+
+    def __init__(
+        self,
+        kernel: StepKernel,
+        plant: SlavePlant,
+        fc,
+        pilot,
+        recorder: TraceRecorder,
+        *,
+        n: int,
+        interrupted: Callable[[], bool],
+    ) -> None:
+        self.kernel, self.plant, self.slave = kernel, plant, plant.slave
+        self.fc, self.pilot, self.recorder = fc, pilot, recorder
+        self.n = n
+        self.t0, self.h = kernel.timing.t0, kernel.timing.h
+        self.interrupted = interrupted
+        self.watch = self.slave.watch
+        self._fresh = False  # the kernel has read and checked the outputs at the stop
+        self._started = False
+
+    def start(self, known) -> None:
+        """Bind the trace's rows and ``known`` (the data link's flags, updated in place),
+        take the tracker's state, attach the watchdog."""
+        rec = self.recorder
+        if not hasattr(rec, "trace"):  # no observers: a trace of its own
+            rec.trace = Trace(TRACE_ROWS, int(self.kernel.fmu.n_targets))
+        kernel, watch = self.kernel, self.watch
+        kernel.bind(rec.trace)
+        kernel.bind_known(known)
+        kernel.load_tracker(self.fc.tracker)
+        if (watch is None) != (kernel.watch is None):  # the thread would read a view not there
+            raise RunError("the step kernel was built for another watchdog than the slave's")
+        if watch is not None:
+            watch.attach(kernel, self.slave)
+        self._started = True
+
+    def read(self, k: int):
+        if self._fresh:  # read and checked by the kernel at the end of its run
+            own, targets = self.plant.last_read()
+            return own, targets, self.kernel.stop.read_ns
+        c0 = time.perf_counter_ns()  # the first step, or outputs the kernel found bad
+        own, targets = self.plant.read()
+        check_outputs(k, self.t0 + k * self.h, own, own.tolist(), targets)
+        return own, targets, time.perf_counter_ns() - c0
+
+    def run(self, rec: StepRecord, k_to: int) -> Stopped:
+        kernel, slave, pilot, tracker = self.kernel, self.slave, self.pilot, self.fc.tracker
+        tr = self.recorder.trace
+        t0, h = self.t0, self.h
+        k = rec.k
+        if tr.n == 0:
+            tr.k0 = k
+        if rec.decision is not None or k == 0:  # as TraceRecorder.step_complete records it
+            tr.guidance.append(
+                GuidanceEvent(
+                    k, rec.t, rec.decision, rec.direction, rec.known.copy(), rec.cause,
+                    rec.verify,
+                )
+            )  # fmt: skip
+        timing, first = rec.timing_ns, kernel.first
+        # late_us stays 0 (no pacer); the kernel copies the known flags into the rows
+        first[0], first[1], first[2], first[3] = timing[0], timing[1], timing[2], timing[5]
+        psi_ref, gamma_ref = reference_angles(self.fc.held_direction)
         while True:
-            c0 = clock()
-            t = t0 + k * h
-            if fresh:
-                own, targets = plant.last_read()
-                c1 = clock()
-                read_ns = kernel.stop.read_ns
-            else:  # the first step, or outputs the kernel found bad: read (and raise)
-                own, targets = plant.read()
-                check_outputs(k, t, own, own.tolist(), targets)
-                c1 = clock()
-                read_ns = c1 - c0
-            if n_t:
-                link.update(k, t, own, targets)
-            c2 = clock()
-            if k == n:  # the final state: recorded as the Python loop records it
-                rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
-                rec.known, rec.reports = link.known, link.out
-                rec.decision = rec.verify = None
-                rec.final = True
-                rec.phi_com, rec.theta_com = phi_com, theta_com
-                rec.direction = direction
-                timing = rec.timing_ns
-                timing[0], timing[1] = read_ns, c2 - c1
-                timing[2] = timing[3] = timing[4] = 0
-                timing[5] = observers_ns
-                recorder.step_complete(rec)
-                return
-            if pilot is not None:
-                kernel.store_tracker(fc.tracker)  # the look-ahead flies a copy of it
-            upd = controller.guide(k, t, own, link.out, link.known)
-            if upd is not None:
-                dec, direction = upd.decision, upd.direction
-                why = cause(dec, last, link.delivered_k > last_k, upd.goal_reached)
-                last, last_k = dec, k
-                psi_ref, gamma_ref = reference_angles(fc.held_direction)
-            c3 = clock()
-            if tr.n == 0:
-                tr.k0 = k
-            dec = None if upd is None else upd.decision
-            if dec is not None or k == 0:  # as TraceRecorder.step_complete records them
-                tr.guidance.append(
-                    GuidanceEvent(
-                        k, t, dec, direction,
-                        link.known.copy(), why, None if upd is None else upd.verify,
-                    )
-                )  # fmt: skip
-            k_end = min(_next_event(k, n, fc, link, n_t), tr.k0 + tr.rows)
+            k_end = min(k_to, tr.k0 + tr.rows)
             hold = None
             if pilot is not None:  # what cosim.verify.Pilot.command does, a run at a time
                 if pilot.left > 0:
@@ -191,56 +274,66 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
                     hold = pilot.hold
                 elif pilot.hold is not None:
                     pilot.release()  # the hold is over: the tracker, reference restarted
-                kernel.load_tracker(fc.tracker)
-            # late_us stays 0 (no pacer); the kernel copies link.known into the rows
-            first[0], first[1], first[2], first[3] = read_ns, c2 - c1, c3 - c2, observers_ns
+                kernel.load_tracker(tracker)
             code = kernel.steps(k, k_end, tr.k0, psi_ref, gamma_ref, hold)
             if code == TAKEN_OVER:  # the watchdog thread finalises the run: touch nothing
-                watch.taken_over()
-            fresh = code in (DONE, STOPPED)
+                self.watch.taken_over()
+            self._fresh = code in (DONE, STOPPED)
             stop = kernel.stop
             k_stop = stop.k
-            if hold is not None:
-                pilot.left -= k_stop - k  # the held steps flown
+            if pilot is not None:
+                kernel.store_tracker(tracker)
+                if hold is not None:
+                    pilot.left -= k_stop - k  # the held steps flown
             tr.n = k_stop - tr.k0
             if k_stop > k or code in (SET_FAILED, STEP_FAILED, TIMED_OUT):
-                phi_com, theta_com = stop.phi_com, stop.theta_com
+                rec.phi_com, rec.theta_com = stop.phi_com, stop.theta_com
             slave.stepped_to(k_stop, t0 + (k_stop - 1) * h, h)
             if code not in (DONE, STOPPED):
                 # the step at k_stop did not complete: nor did its guidance decision
-                # (the Python loop records both when the step is done)
+                # (the Python runs record both when the step is done)
                 tr.guidance = [ev for ev in tr.guidance if ev.k < k_stop]
-                _stopped(code, kernel, slave, watch, n, t0, h)
-            c4 = clock()
+                self._stopped(code)
+                return Stopped(k_stop, "bad outputs")
+            c4 = time.perf_counter_ns()
             observers_ns = 0
             if tr.n == tr.rows:
-                recorder.flush()
-                observers_ns = clock() - c4
-            if master.interrupted:
-                return
+                self.recorder.flush()
+                observers_ns = time.perf_counter_ns() - c4
+            timing[5] = observers_ns  # shown in the next row, as the Python runs do
+            if self.interrupted():
+                return Stopped(k_stop, "interrupted")
+            if code == STOPPED:
+                return Stopped(k_stop, "stopped")
+            if k_stop == k_to:
+                return Stopped(k_stop, "done")
+            # the trace was full or a hold ended: on from k_stop, nothing to do in between
             k = k_stop
-    finally:
-        kernel.store_tracker(fc.tracker)
-        if watch is not None:
-            watch.attach(None)
+            first[0], first[1], first[2], first[3] = stop.read_ns, 0, 0, observers_ns
 
+    def close(self) -> None:
+        if not self._started:
+            return
+        self.kernel.store_tracker(self.fc.tracker)
+        if self.watch is not None:
+            self.watch.attach(None)
 
-def _stopped(code: int, kernel: StepKernel, slave, watch, n: int, t0: float, h: float) -> None:
-    """Act on a run of steps the kernel ended early: raise what the Python loop raises,
-    or return to let the next event step read (and report) bad outputs."""
-    stop = kernel.stop
-    k = stop.k
-    t = t0 + k * h
-    if code == BAD_OUTPUTS:
-        return  # the event step at k reads the same outputs and raises the same error
-    if code == GET_FAILED:  # raised now: after Error or Fatal no second call
-        raise slave.call_failed("get outputs", stop.status)
-    if code == SET_FAILED:
-        raise slave.call_failed("set inputs", stop.status)
-    if code == STEP_FAILED:
-        exc = slave.call_failed(f"doStep at t = {t:.6f} s", stop.status)
-        raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}")
-    if code == TIMED_OUT:
-        exc = watch.overrun(slave, t, stop.took_s)
-        raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}")
-    raise RunError(f"the step kernel stopped with code {code} at step {k}")
+    def _stopped(self, code: int) -> None:
+        """Act on a run of steps the kernel ended early: raise what the Python runs
+        raise, or return to let the next read report bad outputs."""
+        stop, slave, watch, n = self.kernel.stop, self.slave, self.watch, self.n
+        k = stop.k
+        t = self.t0 + k * self.h
+        if code == BAD_OUTPUTS:
+            return  # the next read at k reads the same outputs and raises the same error
+        if code == GET_FAILED:  # raised now: after Error or Fatal no second call
+            raise slave.call_failed("get outputs", stop.status)
+        if code == SET_FAILED:
+            raise slave.call_failed("set inputs", stop.status)
+        if code == STEP_FAILED:
+            exc = slave.call_failed(f"doStep at t = {t:.6f} s", stop.status)
+            raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}")
+        if code == TIMED_OUT:
+            exc = watch.overrun(slave, t, stop.took_s)
+            raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}")
+        raise RunError(f"the step kernel stopped with code {code} at step {k}")

@@ -279,16 +279,16 @@ def test_the_look_ahead_flies_the_same_with_and_without_the_kernel(monkeypatch):
         return real_hold(self, commands, steps)
 
     monkeypatch.setattr(Pilot, "hold_for", counting_hold)
-    import cosim.master
+    from cosim.kernel.loop import CompiledSteps
 
     compiled_runs = []
-    real_run = cosim.master.run_compiled
+    real_start = CompiledSteps.start
 
-    def counting_run(master, *args):
-        compiled_runs.append(master.scn.name)
-        return real_run(master, *args)
+    def counting_start(self, known):
+        compiled_runs.append(self)
+        return real_start(self, known)
 
-    monkeypatch.setattr(cosim.master, "run_compiled", counting_run)
+    monkeypatch.setattr(CompiledSteps, "start", counting_start)
     for loop in ("python", "compiled"):
         use_loop(monkeypatch, loop)
         rows[loop] = [run_case(c, options) for c in encounter_cases(encounters, fixed=fixed)]
