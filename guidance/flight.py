@@ -19,6 +19,8 @@ state. The command is meant to be applied over ``[t_{k+d}, t_{k+d+1})`` with ``d
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 
 from guidance.envelope import constrain_flight_path
@@ -197,6 +199,23 @@ class FlightComputer:
         self.decision = dec
         self.direction = dec.direction
         self._d = dec.direction.tolist()
+
+    def branch(
+        self, dec: Decision, *, tracker: Tracker, semi_axes, margin: float, held_nominal
+    ) -> FlightComputer:
+        """A flight computer with this one's settings that goes on from ``dec``: flying
+        its direction with ``tracker``, against targets of ``semi_axes`` (true, m,
+        (M, 3)) at ``margin``, the nominal held since the goal ``held_nominal`` (None:
+        not captured yet). What a fly-ahead steps (cosim.lookahead.flyahead): the same
+        guidance, nominal and tracker law as this one, on a copy."""
+        other = copy.copy(self)
+        other.tracker = tracker
+        other.axes = np.asarray(semi_axes, float).reshape(-1, 3)
+        other.margin = float(margin)
+        other._held = held_nominal
+        other.plan_inputs = None
+        other.replace_decision(dec)
+        return other
 
     @property
     def status(self) -> str:
