@@ -16,12 +16,12 @@ held steps, made by one of two implementations of one small interface:
 `PythonSteps` runs any plant and controller and tells every observer each step
 (``step_complete``). `CompiledSteps` hands the steps to the C kernel
 (:mod:`cosim.kernel.binding`): it reads, checks, runs the tracker on the held direction
-(or an escape's held commands, :class:`cosim.verify.Pilot`), writes the commands,
+(or an escape's held commands, :class:`cosim.lookahead.verify.Pilot`), writes the commands,
 calls doStep and fills the trace's rows, in C. `compiled_steps` says whether a run can
 use it: the built-in controller (with or without the look-ahead of ``guidance.verify``,
 ``plant`` or ``model``), one FMU slave behind a `cosim.slaves.base.SlavePlant`, only
 batch observers (the log, the summary, the progress bar) and the kernel library at
-hand. The two give the same results bit for bit (tests/cosim/test_kernel.py runs both).
+hand. The two give the same results bit for bit (tests/cosim/kernel/test_kernel.py runs both).
 """
 
 from __future__ import annotations
@@ -268,7 +268,7 @@ class CompiledSteps:
         while True:
             k_end = min(k_to, tr.k0 + tr.rows)
             hold = None
-            if pilot is not None:  # what cosim.verify.Pilot.command does, a run at a time
+            if pilot is not None:  # what cosim.lookahead.verify.Pilot.command does, a run at a time
                 if pilot.left > 0:
                     k_end = min(k_end, k + pilot.left)
                     hold = pilot.hold
