@@ -33,17 +33,16 @@ of each step for all of them, and one Python call per batch instead of one per s
 from __future__ import annotations
 
 import math
-import time
 from collections import deque
 
 import numpy as np
 
-import guidance
 from cosim.controller.base import Controller
+from cosim.controller.builtin import PythonController
 from cosim.controller.factory import make_controller
 from cosim.errors import RunError
-from cosim.kernel.loop import PythonSteps, compiled_steps
-from cosim.observers import Observer, RunContext, StepRecord, TraceRecorder
+from cosim.kernel.loop import PythonSteps, compiled_steps, event_loop
+from cosim.observers import Observer, RunContext, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
 from cosim.slaves.base import Plant
 
@@ -250,13 +249,16 @@ class Master:
         scn = self.scn
         timing = dict(n=scn.n_steps, t0=scn.start_s, h=scn.step_s)
         interrupted = self._interrupted
-        steps, self.loop_note = (
-            compiled_steps(
-                self.controller, self.plant, self.observers, **timing, interrupted=interrupted
+        ctl = self.controller
+        if not self.compiled:
+            steps, self.loop_note = None, "the Python loop was asked for"
+        elif type(ctl) is not PythonController:
+            steps, self.loop_note = None, "the controller is not the built-in one"
+        else:
+            pilot = None if ctl.verifier is None else ctl.verifier.pilot
+            steps, self.loop_note = compiled_steps(
+                self.plant, ctl.fc, pilot, self.observers, **timing, interrupted=interrupted
             )
-            if self.compiled
-            else (None, "the Python loop was asked for")
-        )
         if steps is None:
             steps = PythonSteps(
                 self.plant, self.controller, self.observers, **timing, interrupted=interrupted
@@ -268,84 +270,20 @@ class Master:
         return self.interrupted
 
     def _loop(self, steps) -> None:
-        """The master's loop: events here, the runs of held steps between them by
-        ``steps`` (module notes)."""
         scn = self.scn
-        controller, link, observers = self.controller, self.datalink, self.observers
-        n, h, t0 = scn.n_steps, scn.step_s, scn.start_s
-        n_t = len(scn.targets)
-        clock = time.perf_counter_ns
-        guidance_at = getattr(controller, "next_guidance", None)  # None: every step
-
-        own, targets, read_ns = steps.read(0)
-        rec = StepRecord(k=0, t=t0, own=own, targets=targets, known=link.known, reports=link.out)
-        timing = rec.timing_ns
-        rec.direction = scn.velocity / scn.speed
-        last: guidance.Decision | None = None  # the previous guidance decision
-        k, last_k = 0, -1
-        while True:
-            c1 = clock()
-            t = t0 + k * h
-            if n_t:
-                link.update(k, t, own, targets)
-            c2 = clock()
-            rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
-            rec.reports = link.out
-            rec.decision = rec.verify = None
-            timing[0], timing[1] = read_ns, c2 - c1
-            if k == n:  # the final state
-                rec.final = True
-                timing[2] = timing[3] = timing[4] = 0
-                for obs in observers:
-                    obs.step_complete(rec)
-                return
-            # the controller seam (cosim.controller): guidance, then the commands
-            upd = controller.guide(k, t, own, link.out, link.known)
-            if upd is not None:
-                dec = rec.decision = upd.decision
-                rec.direction = upd.direction
-                rec.verify = upd.verify
-                rec.cause = _cause(dec, last, link.delivered_k > last_k, upd.goal_reached)
-                last, last_k = dec, k
-            timing[2] = clock() - c2
-            # the next event: a guidance step, a data-link update or the end
-            if guidance_at is None:
-                k_to = k + 1
-            else:
-                nxt = guidance_at(k)
-                k_to = n if nxt is None else min(n, nxt)
-            if k_to > k + 1 and n_t:
-                upd_k = link.next_update(k)
-                if upd_k is not None:
-                    k_to = min(k_to, upd_k)
-            stopped = steps.run(rec, k_to)
-            if self.interrupted:
-                return
-            k = stopped.k
-            own, targets, read_ns = steps.read(k)
-
-
-def _cause(
-    dec: guidance.Decision | None, last: guidance.Decision | None, report: bool, goal: bool
-) -> str:
-    """Why guidance's command may have changed at this update (the log's /guidance cause).
-
-    ``goal``: the goal was reached (the nominal is held from now on); ``report``: a
-    data-link report arrived since the last update; then a change of status or of the
-    conflicting targets; else the same decision re-planned from the new state ("graze
-    refinement" while avoiding, "nominal" while clear).
-    """
-    if goal:
-        return "goal reached"
-    if report:
-        return "new report"
-    if dec is None or last is None:
-        return "start" if last is None else "no target known"
-    if dec.status != last.status:
-        return f"status {last.status} -> {dec.status}"
-    if dec.conflicting != last.conflicting:
-        return "conflict set changed"
-    return "nominal" if dec.status == "clear" else "graze refinement"
+        event_loop(
+            steps,
+            self.controller,
+            self.datalink,
+            self.observers,
+            k0=0,
+            end=lambda: scn.n_steps,
+            t0=scn.start_s,
+            h=scn.step_s,
+            n_targets=len(scn.targets),
+            direction=scn.velocity / scn.speed,
+            interrupted=self._interrupted,
+        )
 
 
 def _with_recorder(observers: list) -> list:

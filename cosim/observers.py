@@ -52,7 +52,7 @@ class StepRecord:
     theta_com: float = 0.0
     direction: np.ndarray = field(default_factory=lambda: np.zeros(3))
     decision: guidance.Decision | None = None  # set on steps where guidance ran
-    cause: str = ""  # why the command may have changed (set with decision, master._cause)
+    cause: str = ""  # why the command may have changed (kernel.loop.decision_cause)
     verify: object | None = (
         None  # cosim.lookahead.verify.VerifyReport on steps that verified a plan
     )
@@ -109,7 +109,7 @@ class GuidanceEvent:
     decision: guidance.Decision | None
     direction: np.ndarray  # (3,) desired unit direction from this step on
     known: np.ndarray  # (N,) bool: targets guidance knew at this step
-    cause: str = ""  # why the command may have changed (master._cause)
+    cause: str = ""  # why the command may have changed (kernel.loop.decision_cause)
     verify: object | None = None  # cosim.lookahead.verify.VerifyReport when the plan was verified
 
 

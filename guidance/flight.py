@@ -19,8 +19,6 @@ state. The command is meant to be applied over ``[t_{k+d}, t_{k+d+1})`` with ``d
 
 from __future__ import annotations
 
-import copy
-
 import numpy as np
 
 from guidance.envelope import constrain_flight_path
@@ -208,7 +206,8 @@ class FlightComputer:
         (M, 3)) at ``margin``, the nominal held since the goal ``held_nominal`` (None:
         not captured yet). What a fly-ahead steps (cosim.lookahead.flyahead): the same
         guidance, nominal and tracker law as this one, on a copy."""
-        other = copy.copy(self)
+        other = FlightComputer.__new__(FlightComputer)
+        other.__dict__.update(self.__dict__)
         other.tracker = tracker
         other.axes = np.asarray(semi_axes, float).reshape(-1, 3)
         other.margin = float(margin)

@@ -297,7 +297,7 @@ class Tracker:
         (integrators, stored commands, the reference history, its rate estimate w_hat and
         the shape flag): `restore` it into this tracker or into another with the same
         gains and limits, and the commands that follow are the same, bit for bit. Cheap
-        (one tuple); what a fly-ahead copies (cosim.verify)."""
+        (one tuple); what a fly-ahead copies (cosim.lookahead.verify)."""
         state = [getattr(self, name) for name in _STATE_SLOTS]
         for i in _LISTS:
             state[i] = tuple(state[i])

@@ -48,7 +48,14 @@ from cosim.observers import TRACE_ROWS, GuidanceEvent, StepRecord, Trace, TraceR
 from cosim.slaves.base import OUTPUT_BOUND, SlavePlant, check_outputs
 from guidance.tracker import reference_angles
 
-__all__ = ["CompiledSteps", "PythonSteps", "Stopped", "compiled_steps"]
+__all__ = [
+    "CompiledSteps",
+    "PythonSteps",
+    "Stopped",
+    "compiled_steps",
+    "decision_cause",
+    "event_loop",
+]
 
 
 class Stopped(NamedTuple):
@@ -60,6 +67,108 @@ class Stopped(NamedTuple):
 
     k: int
     why: str
+
+
+def event_loop(
+    steps,
+    controller,
+    link,
+    observers: list,
+    *,
+    k0: int,
+    end: Callable[[], int],
+    t0: float,
+    h: float,
+    n_targets: int,
+    direction,
+    interrupted: Callable[[], bool],
+) -> None:
+    """The master's loop (`cosim.master` module notes), from step ``k0`` to ``end()``.
+
+    At each event step ``k`` (at ``t0 + k h``): the outputs ``steps.read(k)``, the data
+    link ``link.update``, then at the last step (``k == end()``) the final state to
+    every observer, else the controller's ``guide`` (a decision recorded with its cause)
+    and ``steps.run`` up to the next event: the controller's next guidance step
+    (``controller.next_guidance``; every step for a controller without it), the link's
+    next update (``link.next_update``) or the end. ``end()`` is asked again after
+    ``guide``: a controller may end the run there (a fly-ahead that has seen enough, its
+    state at ``k`` the last). ``direction`` is the one flown before the first decision;
+    ``interrupted()`` ends the loop after a run of steps.
+    """
+    clock = time.perf_counter_ns
+    guidance_at = getattr(controller, "next_guidance", None)  # None: every step
+    own, targets, read_ns = steps.read(k0)
+    rec = StepRecord(
+        k=k0, t=t0 + k0 * h, own=own, targets=targets, known=link.known, reports=link.out
+    )
+    timing = rec.timing_ns
+    rec.direction = direction
+    last = None  # the previous guidance decision
+    k, last_k = k0, -1
+    while True:
+        c1 = clock()
+        t = t0 + k * h
+        if n_targets:
+            link.update(k, t, own, targets)
+        c2 = clock()
+        rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
+        rec.reports = link.out
+        rec.decision = rec.verify = None
+        timing[0], timing[1] = read_ns, c2 - c1
+        n = end()
+        if k < n:
+            # the controller seam (cosim.controller): guidance, then the commands
+            upd = controller.guide(k, t, own, link.out, link.known)
+            if upd is not None:
+                dec = rec.decision = upd.decision
+                rec.direction = upd.direction
+                rec.verify = upd.verify
+                rec.cause = decision_cause(dec, last, link.delivered_k > last_k, upd.goal_reached)
+                last, last_k = dec, k
+            n = end()
+        if k >= n:  # the final state
+            rec.final = True
+            timing[2] = timing[3] = timing[4] = 0
+            for obs in observers:
+                obs.step_complete(rec)
+            return
+        timing[2] = clock() - c2
+        # the next event: a guidance step, a data-link update or the end
+        if guidance_at is None:
+            k_to = k + 1
+        else:
+            nxt = guidance_at(k)
+            k_to = n if nxt is None else min(n, nxt)
+        if k_to > k + 1 and n_targets:
+            upd_k = link.next_update(k)
+            if upd_k is not None:
+                k_to = min(k_to, upd_k)
+        stopped = steps.run(rec, k_to)
+        if interrupted():
+            return
+        k = stopped.k
+        own, targets, read_ns = steps.read(k)
+
+
+def decision_cause(dec, last, report: bool, goal: bool) -> str:
+    """Why guidance's command may have changed at this update (the log's /guidance cause).
+
+    ``goal``: the goal was reached (the nominal is held from now on); ``report``: a
+    data-link report arrived since the last update; then a change of status or of the
+    conflicting targets; else the same decision re-planned from the new state ("graze
+    refinement" while avoiding, "nominal" while clear).
+    """
+    if goal:
+        return "goal reached"
+    if report:
+        return "new report"
+    if dec is None or last is None:
+        return "start" if last is None else "no target known"
+    if dec.status != last.status:
+        return f"status {last.status} -> {dec.status}"
+    if dec.conflicting != last.conflicting:
+        return "conflict set changed"
+    return "nominal" if dec.status == "clear" else "graze refinement"
 
 
 class PythonSteps:
@@ -139,24 +248,22 @@ class PythonSteps:
 
 
 def compiled_steps(
-    controller, plant, observers: list, *, n: int, t0: float, h: float, interrupted
+    plant, fc, pilot, observers: list, *, n: int, t0: float, h: float, interrupted
 ) -> tuple[CompiledSteps | None, str]:
     """The compiled runs of held steps for this run, or None and why the Python ones run.
 
-    Called after the plant and the controller are set up (the FMU is instantiated);
-    ``observers`` are the master's (one `TraceRecorder` holding every batch observer, or
-    none at all).
+    For the built-in controller: ``fc`` its `guidance.flight.FlightComputer`, ``pilot``
+    its look-ahead's `cosim.lookahead.verify.Pilot` (None without one). Called after the
+    plant and the controller are set up (the FMU is instantiated); ``observers`` are the
+    master's (one `TraceRecorder` holding every batch observer, or none at all).
     """
-    from cosim.controller.builtin import PythonController
     from cosim.slaves.fmu import FMUSlave
 
-    if type(controller) is not PythonController:
-        return None, "the controller is not the built-in one"
     if type(plant) is not SlavePlant or type(plant.slave) is not FMUSlave:
         return None, "the plant is not one FMU without a port map"
     if len(observers) > 1 or any(type(o) is not TraceRecorder for o in observers):
         return None, "a per-step observer (pacer, live view) watches the run"
-    tracker = controller.fc.tracker
+    tracker = fc.tracker
     if len(tracker.gains.k_bank_delay) > MAX_DELAY:
         return None, "the gains store more commands than the kernel holds"
     lib, why = load_kernel()
@@ -182,10 +289,7 @@ def compiled_steps(
     except ValueError as exc:  # a slave configured other than the kernel reads and writes
         return None, f"the step kernel cannot drive this FMU ({exc})"
     recorder = observers[0] if observers else TraceRecorder([])
-    pilot = None if controller.verifier is None else controller.verifier.pilot
-    steps = CompiledSteps(
-        kernel, plant, controller.fc, pilot, recorder, n=n, interrupted=interrupted
-    )
+    steps = CompiledSteps(kernel, plant, fc, pilot, recorder, n=n, interrupted=interrupted)
     return steps, ""
 
 
