@@ -165,11 +165,7 @@ class FlightComputer:
             args = (p_own, speed, nominal, rep[:, :3], rep[:, 3:])
             args += (axes if every else axes[known],)
             common = dict(look_ahead_s=self.look_ahead, margin=self.margin, current=v_own / speed)
-            dec = resolve(*args, mode=self.mode, seed=self.seed, **common)
-            if self.mode == "exact":  # fly only what the pitch limit lets it hold
-                dec = constrain_flight_path(
-                    dec, *args, max_flight_path_rad=self.pitch_limit, **common
-                )
+            dec = self.decide(args, common)
             direction = dec.direction
             self.plan_inputs = (args, common)
         else:
@@ -180,6 +176,16 @@ class FlightComputer:
         self.direction = direction
         self._d = direction.tolist()
         return True
+
+    def decide(self, args: tuple, common: dict) -> Decision:
+        """Guidance's decision on `plan_inputs`-shaped ``(args, common)``: `resolve` in
+        this mode and seed, then in exact mode the flight-path envelope (fly only what
+        the pitch limit lets it hold). What `guide` runs; a caller that checks a
+        decision re-plans with it (another margin in ``common``)."""
+        dec = resolve(*args, mode=self.mode, seed=self.seed, **common)
+        if self.mode == "exact":
+            dec = constrain_flight_path(dec, *args, max_flight_path_rad=self.pitch_limit, **common)
+        return dec
 
     @property
     def held_nominal(self) -> np.ndarray | None:

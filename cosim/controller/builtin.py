@@ -78,7 +78,7 @@ class PythonController:
         self.fc = flight_computer(scn, self.gains, self.margin)
         self.verifier: Verifier | None = None
         if self.plant is not None and self.link is not None:
-            self.verifier = make_verifier(scn, self.plant, self.fc.tracker, self.margin)
+            self.verifier = make_verifier(scn, self.plant, self.fc, self.margin)
         v = self.verifier
         self.verify = "off" if v is None else v.mode  # the look-ahead flown
         self.notes: tuple[str, ...] = () if v is None else v.notes

@@ -177,7 +177,9 @@ class PythonSteps:
     Each step: the controller's commands from the outputs last read
     (``controller.command``), written to the plant, ``do_step``, the step's record to
     every observer, then the outputs of the next step read and checked. Steps are at
-    ``t0 + k h``, ``n`` of them; ``interrupted()`` is asked after every step.
+    ``t0 + k h``, ``n`` of them; ``interrupted()`` is asked after every step. A failed
+    doStep raises RunError naming the step (``name_step`` False: as the plant raised it;
+    a fly-ahead's caller names the master's step instead).
     """
 
     kernel = None
@@ -192,10 +194,12 @@ class PythonSteps:
         t0: float,
         h: float,
         interrupted: Callable[[], bool],
+        name_step: bool = True,
     ) -> None:
         self.plant, self.controller, self.observers = plant, controller, observers
         self.n, self.t0, self.h = n, t0, h
         self.interrupted = interrupted
+        self.name_step = name_step
         self._x: list[float] = []
 
     def start(self, known) -> None:
@@ -225,6 +229,8 @@ class PythonSteps:
             try:
                 plant.do_step(t, h)
             except RunError as exc:
+                if not self.name_step:
+                    raise
                 raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}") from exc
             c5 = clock()
             timing[3] = c4 - c3

@@ -1,27 +1,30 @@
-"""Fly a guidance plan ahead: the engines (the plant itself, or its equations) and the loop.
+"""Fly a guidance plan ahead: the engines (the plant itself, or its equations) and the flight.
 
-The plant-verified look-ahead (:mod:`cosim.lookahead.verify`) asks "if guidance flies with this
-margin from now on, how close does the real UAV come to each target?". :func:`fly`
-answers it by running the master's loop ahead of time, with everything the real loop has
-except the observers:
+The plant-verified look-ahead (:mod:`cosim.lookahead.verify`) asks "if guidance flies
+with this margin from now on, how close does the real UAV come to each target?". :func:`fly`
+answers it by running the master's own loop (`cosim.kernel.loop.event_loop`, its runs of
+held steps in Python) ahead of time, with everything the real loop has except the
+observers:
 
-- the same tracker (a scratch copy, its state restored from the master's), the command
-  held over each step ``h``, guidance re-planning every ``guidance_every`` steps (the
-  direction held in between) with the same mode, margin, look-ahead, seed, pitch-limit
-  envelope and nominal (the goal included);
+- the master's flight computer, branched (`guidance.flight.FlightComputer.branch`):
+  the same guidance (mode, margin, look-ahead, seed, pitch-limit envelope, the nominal
+  and the goal) every ``guidance_every`` steps, the direction held in between, and the
+  same tracker law (a scratch tracker, its state restored from the master's), the
+  command held over each step ``h``;
 - the targets as guidance predicts them from its reports, ``p + v (t_j - t)`` from what
   it uses now (never the plant's own target states), both for its re-plans and for the
-  clearance;
-- the own UAV from an :class:`PlantEngine` (the plant itself: its state saved first and
+  clearance: a data link of predictions (`FlightSetup.seen`);
+- the own UAV from a :class:`PlantEngine` (the plant itself: its state saved first and
   restored after, FMI ``GetFMUstate`` / ``SetFMUstate``) or a :class:`ModelEngine` (the
   project's own equations of the plant, docs/method.md section 2, seeded with the own
-  state: for FMUs that cannot save their state).
+  state: for FMUs that cannot save their state); both are plants to the loop.
 
 It flies until guidance is clear again and every target that conflicted on the way
 (those of the first plan and of every re-plan) is past its closest approach (``B > 0`` in
 the metric scaled by the semi-axes), at least ``MIN_FLY_S``, and then ``TAIL_S`` longer;
-or until the horizon or the end of the run. Plain floats in the loop, no logging: it is the hot path
-(``benchmarks/verify.py``). Time is ``t0 + j h``, never summed.
+or until the horizon or the end of the run: the flight's controller ends the loop there.
+No logging: it is the hot path (``benchmarks/verify.py``). Time is ``t0 + j h``, never
+summed.
 """
 
 from __future__ import annotations
@@ -32,9 +35,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 import guidance
-from cosim.errors import RunError
+from cosim.kernel.loop import PythonSteps, event_loop
 from cosim.scenario import Scenario
-from guidance.envelope import constrain_flight_path
+from guidance.flight import FlightComputer
 from guidance.tracker import Tracker
 
 __all__ = [
@@ -48,7 +51,6 @@ __all__ = [
     "PlantEngine",
     "clearances",
     "fly",
-    "plan",
 ]
 
 G = 9.80665  # m/s^2, the built-in plant's gravity
@@ -59,19 +61,14 @@ _PHI_CLAMP = math.radians(85.0)  # the built-in plant's bank command clamp
 _TAU = 2.0 * math.pi
 
 
-def plan(mode: str, seed: int, pitch_limit: float, args: tuple, common: dict) -> guidance.Decision:
-    """Guidance's decision as the master takes it: ``resolve``, then in exact mode the
-    flight-path envelope. ``args`` and ``common`` are the master's arguments."""
-    dec = guidance.resolve(*args, mode=mode, seed=seed, **common)
-    if mode == "exact":
-        dec = constrain_flight_path(dec, *args, max_flight_path_rad=pitch_limit, **common)
-    return dec
+_NO_TARGETS = np.zeros((0, 6))  # the fly-ahead's plants report no targets: it predicts them
 
 
 class PlantEngine:
     """The plant itself: saved before a fly-ahead, restored after each try.
 
-    The plant's read buffers are overwritten while it flies ahead; `finish` restores the
+    A plant to the loop (``read``, ``write``, ``do_step``), without its targets. The
+    plant's read buffers are overwritten while it flies ahead; `finish` restores the
     state and reads it again, so the master's views of them hold the values of now.
     """
 
@@ -91,17 +88,14 @@ class PlantEngine:
             self.plant.restore_state()
         self._fresh = False
 
-    def step(self, j: int, phi_com: float, theta_com: float) -> list[float]:
-        plant = self.plant
-        plant.write(phi_com, theta_com)
-        plant.do_step(self.t0 + j * self.h, self.h)
-        own, _ = plant.read()
-        x = own.tolist()
-        if not math.isfinite(sum(x)):
-            raise RunError(
-                f"the plant returned non-finite outputs at t = {self.t0 + (j + 1) * self.h:.6f} s"
-            )
-        return x
+    def read(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.plant.read()[0], _NO_TARGETS
+
+    def write(self, phi_com: float, theta_com: float) -> None:
+        self.plant.write(phi_com, theta_com)
+
+    def do_step(self, t: float, h: float) -> None:
+        self.plant.do_step(t, h)
 
     def finish(self) -> None:
         self.plant.restore_state()
@@ -126,9 +120,11 @@ class ModelEngine:
 
     def begin(self, x: list[float]) -> None:
         self.seed = (x[0], x[1], x[2], x[6], x[8], x[7])
+        self._x0 = x
 
     def rewind(self) -> None:
         self.s = self.seed
+        self._x = self._x0
 
     def step(self, j: int, phi_com: float, theta_com: float) -> list[float]:
         V, tp, tt = self.V, self.tau_phi, self.tau_theta
@@ -177,6 +173,17 @@ class ModelEngine:
 
     def finish(self) -> None:
         pass
+
+    # -- a plant to the loop: the state `step` returns, the commands held over a step
+
+    def read(self) -> tuple[np.ndarray, np.ndarray]:
+        return np.array(self._x), _NO_TARGETS
+
+    def write(self, phi_com: float, theta_com: float) -> None:
+        self._u = (phi_com, theta_com)
+
+    def do_step(self, t: float, h: float) -> None:
+        self._x = self.step(0, *self._u)
 
 
 @dataclass
@@ -235,22 +242,6 @@ class Flight:
     hand_back: int | None = None  # the step guidance took over from a held escape
 
 
-def _nominal(scn: Scenario, x: list[float], held: np.ndarray | None):
-    """The flight computer's nominal (guidance.flight.FlightComputer.nominal_at) without
-    its side effects; returns ``(nominal, held)``."""
-    if scn.goal is None:
-        return scn.nominal_direction, held
-    if held is not None:
-        return held, held
-    d = scn.goal - np.array(x[:3])
-    norm = float(np.linalg.norm(d))
-    if norm <= scn.goal_capture_m:
-        v = np.array(x[3:6])
-        held = v / float(np.linalg.norm(v))
-        return held, held
-    return d / norm, held
-
-
 def _past(x: list[float], P: np.ndarray, VT: np.ndarray, axes: np.ndarray, idx) -> bool:
     """Whether every target in ``idx`` is past its closest approach (B > 0, scaled)."""
     for i in idx:
@@ -263,17 +254,18 @@ def _past(x: list[float], P: np.ndarray, VT: np.ndarray, axes: np.ndarray, idx) 
 
 def fly(
     engine,
+    fc: FlightComputer,
     tracker: Tracker,
     setup: FlightSetup,
     first: guidance.Decision,
-    x: list[float],
     margin: float,
     bail: bool = False,
     hold: tuple[float, float] | None = None,
     screen: bool = False,
 ) -> Flight:
-    """Fly guidance's plan ahead from step ``setup.k`` (own state ``x``, decision ``first``
-    taken there at ``margin``); the tracker must hold the master's state of step k (and
+    """Fly guidance's plan ahead from step ``setup.k`` (the engine's state, rewound),
+    decision ``first`` taken there at ``margin``, on a branch of the master's flight
+    computer ``fc`` flying ``tracker`` (which must hold the master's state of step k and
     the plan's reference shaping). With ``bail`` the flight stops at the first guidance
     update found deeper than ``BAIL_RHO`` inside a true region (the try has failed).
 
@@ -282,69 +274,115 @@ def fly(
     approach; there guidance takes over (the tracker's reference history restarted), or
     with ``screen`` the flight ends."""
     scn = setup.scn
-    h, t0, k = scn.step_s, scn.start_s, setup.k
-    g_every = scn.guidance_every
-    mode, seed, pitch = scn.guidance_mode, scn.seed, scn.pitch_limit_rad
-    speed = scn.speed
-    VT, axes = setup.VT, setup.axes
-    t_k = t0 + k * h
-    look = scn.look_ahead_s
-    held = setup.held
-    min_steps = math.ceil(MIN_FLY_S / h - 1e-9)
-    tail = math.ceil(TAIL_S / h - 1e-9)
-    fl = Flight(margin, [x])
-    fl.decisions[k] = None if hold is not None else first
-    fl.relevant.update(first.conflicting, first.inside, first.active, setup.near)
-    command, step = tracker.command, engine.step
-    d = first.direction.tolist()
-    end = setup.k_end
-    stopping = False
-    track = fl.track
-    holding = hold is not None
-    for j in range(k, setup.k_end):
-        if j >= end:
-            break
-        if j > k and (j - k) % g_every == 0:
-            P = setup.seen(j)
-            C = setup.C0 + VT * ((t0 + j * h) - t_k)  # where the targets are predicted
-            if holding:
-                if not _past(x, C, VT, axes, fl.relevant):
-                    fl.decisions[j] = None  # still escaping: no guidance
-                    x = step(j, *hold)
-                    track.append(x)
-                    continue
-                holding, fl.hand_back = False, j
-                if screen:
-                    break
-                tracker.restart_reference()
-            nominal, held = _nominal(scn, x, held)
-            v = np.array(x[3:6])
-            args = (np.array(x[:3]), speed, nominal, P, VT, axes)
-            common = {"look_ahead_s": look, "margin": margin, "current": v / speed}
-            dec = plan(mode, seed, pitch, args, common)
-            fl.decisions[j] = dec
-            fl.relevant.update(dec.conflicting, dec.inside)
-            d = dec.direction.tolist()
-            if bail:
-                q = (np.array(x[:3]) - C) / axes
-                if float(np.min(np.einsum("ij,ij->i", q, q))) < BAIL_RHO * BAIL_RHO:
-                    fl.bailed = True
-                    break
-            if (
-                not stopping
-                and j - k >= min_steps
-                and dec.status == "clear"
-                and _past(x, C, VT, axes, fl.relevant)
-            ):
-                stopping = True
-                end = min(end, j + tail)
-        if holding:
-            x = step(j, *hold)
-        else:
-            phi_com, theta_com = command(d, x[6], x[7], x[8], x[9])
-            x = step(j, phi_com, theta_com)
-        track.append(x)
-    return fl
+    branch = fc.branch(
+        first, tracker=tracker, semi_axes=setup.axes, margin=margin, held_nominal=setup.held
+    )
+    pilot = _Flight(branch, setup, first, margin, bail, hold, screen)
+    steps = PythonSteps(
+        engine, pilot, [pilot], n=setup.k_end, t0=scn.start_s, h=scn.step_s,
+        interrupted=_never, name_step=False,
+    )  # fmt: skip
+    event_loop(
+        steps, pilot, _Predictions(setup), [pilot], k0=setup.k, end=pilot.end_step,
+        t0=scn.start_s, h=scn.step_s, n_targets=len(setup.P0), direction=first.direction,
+        interrupted=_never,
+    )  # fmt: skip
+    return pilot.flight
+
+
+def _never() -> bool:
+    return False
+
+
+class _Predictions:
+    """The fly-ahead's data link: every known target reported, where guidance predicts
+    it (`FlightSetup.seen`), with its velocity."""
+
+    ideal = True
+    delivered_k = -1
+
+    def __init__(self, setup: FlightSetup) -> None:
+        self.setup = setup
+        self.known = np.ones(len(setup.P0), bool)
+        self.out = np.zeros((len(setup.P0), 6))
+
+    def update(self, k: int, t: float, own, targets) -> None:
+        self.out = np.concatenate((self.setup.seen(k), self.setup.VT), axis=1)
+
+    def next_update(self, k: int) -> None:
+        return None
+
+
+class _Flight:
+    """One fly-ahead as the loop sees it: its controller (the branched flight computer,
+    or an escape's held commands) and its one observer (the track), which also ends
+    the flight (module notes)."""
+
+    def __init__(self, fc, setup, first, margin, bail, hold, screen) -> None:
+        scn = setup.scn
+        self.fc, self.setup = fc, setup
+        self.k, self.every = setup.k, scn.guidance_every
+        self.h, self.t0 = scn.step_s, scn.start_s
+        self.bail, self.hold, self.screen = bail, hold, screen
+        self.holding = hold is not None
+        self.min_steps = math.ceil(MIN_FLY_S / self.h - 1e-9)
+        self.tail = math.ceil(TAIL_S / self.h - 1e-9)
+        self.end = setup.k_end
+        self.stopping = False
+        fl = self.flight = Flight(margin, [])
+        fl.decisions[self.k] = None if hold is not None else first
+        fl.relevant.update(first.conflicting, first.inside, first.active, setup.near)
+
+    def end_step(self) -> int:
+        return self.end
+
+    def next_guidance(self, j: int) -> int:
+        return self.k + ((j - self.k) // self.every + 1) * self.every
+
+    def guide(self, j: int, t: float, own, reports, known) -> None:
+        if j == self.k:  # the first decision is given
+            return None
+        setup, fl = self.setup, self.flight
+        x = own.tolist()
+        VT, axes = setup.VT, setup.axes
+        C = setup.C0 + VT * ((self.t0 + j * self.h) - (self.t0 + self.k * self.h))
+        if self.holding:
+            if not _past(x, C, VT, axes, fl.relevant):
+                fl.decisions[j] = None  # still escaping: no guidance
+                return None
+            self.holding, fl.hand_back = False, j
+            if self.screen:
+                self.end = j
+                return None
+            self.fc.tracker.restart_reference()
+        fc = self.fc
+        fc.guide(j, own, reports, known)
+        dec = fc.decision
+        fl.decisions[j] = dec
+        fl.relevant.update(dec.conflicting, dec.inside)
+        if self.bail:
+            q = (np.array(x[:3]) - C) / axes
+            if float(np.min(np.einsum("ij,ij->i", q, q))) < BAIL_RHO * BAIL_RHO:
+                fl.bailed = True
+                self.end = j
+                return None
+        if (
+            not self.stopping
+            and j - self.k >= self.min_steps
+            and dec.status == "clear"
+            and _past(x, C, VT, axes, fl.relevant)
+        ):
+            self.stopping = True
+            self.end = min(self.end, j + self.tail)
+        return None
+
+    def command(self, x: list[float]) -> tuple[float, float]:
+        if self.holding:
+            return self.hold
+        return self.fc.command(x[6], x[7], x[8], x[9])
+
+    def step_complete(self, rec) -> None:
+        self.flight.track.append(rec.own.tolist())
 
 
 def clearances(fl: Flight, setup: FlightSetup) -> list[tuple[float, int]]:

@@ -79,10 +79,11 @@ import numpy as np
 
 import guidance
 from cosim.errors import RunError
-from cosim.lookahead.flyahead import FlightSetup, ModelEngine, PlantEngine, clearances, fly, plan
+from cosim.lookahead.flyahead import FlightSetup, ModelEngine, PlantEngine, clearances, fly
 from cosim.lookahead.resolvability import escape_manoeuvres
 from cosim.margins import MAX_MARGIN
 from cosim.scenario import Scenario
+from guidance.flight import FlightComputer
 from guidance.resolution import angle_between
 from guidance.tracker import Tracker
 
@@ -129,8 +130,9 @@ def plant_verify_mode(plant) -> str:
     return "plant" if getattr(plant, "can_save_state", False) else "model"
 
 
-def make_verifier(scn: Scenario, plant, tracker: Tracker, margin: float) -> Verifier | None:
-    """The verifier a scenario asks for (None with ``guidance.verify: off`` or guidance off)."""
+def make_verifier(scn: Scenario, plant, fc: FlightComputer, margin: float) -> Verifier | None:
+    """The verifier a scenario asks for (None with ``guidance.verify: off`` or guidance
+    off), for the flight computer ``fc`` (its decisions, its tracker)."""
     if scn.verify == "off" or scn.guidance_mode == "off":
         return None
     mode, notes = scn.verify, ()
@@ -141,7 +143,7 @@ def make_verifier(scn: Scenario, plant, tracker: Tracker, margin: float) -> Veri
             "(the FMU's canGetAndSetFMUstate is false): the plan is flown ahead on the "
             "plant's equations instead (verify: model)",
         )
-    return Verifier(scn, plant, tracker, margin, mode, notes)
+    return Verifier(scn, plant, fc, margin, mode, notes)
 
 
 @dataclass(frozen=True)
@@ -215,7 +217,7 @@ class Verifier:
         self,
         scn: Scenario,
         plant,
-        tracker: Tracker,
+        fc: FlightComputer,
         margin: float,
         mode: str,
         notes: tuple[str, ...] = (),
@@ -227,7 +229,8 @@ class Verifier:
         self.notes = tuple(notes)
         self.base = float(margin)
         self.margin = float(margin)  # the margin guidance re-plans with
-        self.tracker = tracker  # the flight computer's
+        self.fc = fc  # the master's: it decides, the fly-aheads branch it
+        self.tracker = tracker = fc.tracker
         self.pilot = Pilot(tracker)  # what the controller commands with
         self._scratch = tracker.copy()
         self.engine = PlantEngine(plant, scn) if mode == "plant" else ModelEngine(scn)
@@ -355,10 +358,7 @@ class Verifier:
     # -- what ----------------------------------------------------------------------------
 
     def _decide(self, args: tuple, common: dict, margin: float) -> guidance.Decision:
-        scn = self.scn
-        return plan(
-            scn.guidance_mode, scn.seed, scn.pitch_limit_rad, args, {**common, "margin": margin}
-        )
+        return self.fc.decide(args, {**common, "margin": margin})
 
     def _verify(self, k, t, x, dec, args, common, held, known, trigger, near, datalink):
         scn = self.scn
@@ -455,7 +455,7 @@ class Verifier:
         scratch.restore(self._state)
         scratch.shape_reference = shaped
         bail = shaped and hold is None
-        fl = fly(self.engine, scratch, setup, d_i, self._x, margin, bail, hold, screen)
+        fl = fly(self.engine, self.fc, scratch, setup, d_i, margin, bail, hold, screen)
         self.flights += 1
         self.steps_flown += len(fl.track) - 1
         clr = clearances(fl, setup)
