@@ -91,11 +91,14 @@ def stepping_us(fmu: pathlib.Path, scn, steps: int = 2000) -> float:
         engine.rewind()
         tracker = Tracker(study_gains(scn), scn.bank_limit_rad, scn.pitch_limit_rad)
         d = [0.6, 0.7, 0.3]
-        command, step = tracker.command, engine.step
+        command = tracker.command
+        h, t0 = scn.step_s, scn.start_s
         start = time.perf_counter()
         for j in range(steps):
             phi_com, theta_com = command(d, x[6], x[7], x[8], x[9])
-            x = step(j, phi_com, theta_com)
+            engine.write(phi_com, theta_com)
+            engine.do_step(t0 + j * h, h)
+            x = engine.read()[0].tolist()
         elapsed = time.perf_counter() - start
         engine.finish()
     finally:

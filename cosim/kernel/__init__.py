@@ -1,11 +1,19 @@
-"""The compiled step loop: the steps between guidance updates made in C.
+"""The master's step loop: events in Python, the runs of held steps between them in Python or C.
 
-Wing of the master (:mod:`cosim.master`). ``stepper.c`` holds the loop and a C copy of
-`guidance.tracker.Tracker.command_angles`; :mod:`cosim.kernel.build` compiles it on first
-use, :mod:`cosim.kernel.binding` is its ctypes view, :mod:`cosim.kernel.loop` the master's
-loop around it. Runs the kernel cannot serve (a controller FMU, the plant-verified
-look-ahead, a port-mapped or multi-FMU plant, a per-step observer, no C compiler, or
-``COSIM_KERNEL=0``) use the Python loop; the provenance's ``step_loop`` says which ran.
+Wing of the master (:mod:`cosim.master`). :mod:`cosim.kernel.loop` holds the loop, written
+once (`event_loop`, which the plant-verified look-ahead's fly-ahead flies too), and its
+two implementations of a run of held steps: `PythonSteps` (any plant, controller and
+observer) and `CompiledSteps` (the C kernel). ``stepper.c`` is the C run of held steps
+with a C copy of `guidance.tracker.Tracker.command_angles`; :mod:`cosim.kernel.structs`
+declares its structs once (the tracker's from `guidance.tracker.TRACKER_CONSTANTS` and
+``TRACKER_STATE``), :mod:`cosim.kernel.build` generates their C header and compiles the
+kernel on first use, :mod:`cosim.kernel.binding` is its ctypes view. Runs the kernel
+cannot serve use the Python runs: a controller FMU, a port-mapped or multi-FMU plant, a
+per-step observer (pacer, live view), gains storing more than 16 commands, no C
+compiler, or ``COSIM_KERNEL=0``. The plant-verified look-ahead (``guidance.verify:
+plant | model``) does not force them: its fly-aheads step the plant from Python at a
+guidance decision, and the kernel flies the run, escape commands included. The
+provenance's ``step_loop`` says which ran.
 """
 
 __all__: list[str] = []

@@ -79,9 +79,9 @@ def _library() -> tuple[ctypes.CDLL | None, str]:
     lib.cosim_struct_sizes(sizes)
     for (name, view), size in zip(_VIEWS.items(), sizes, strict=True):
         if ctypes.sizeof(view) != size:  # a stale or foreign library: never call it
-            return (
-                None,
-                f"the step kernel's {name} is {size} bytes, its ctypes view {ctypes.sizeof(view)}",
+            return None, (
+                f"the step kernel's {name} is {size} bytes, its ctypes view "
+                f"{ctypes.sizeof(view)} (a stale library)"
             )
     lib.cosim_steps.restype = ctypes.c_int
     lib.cosim_steps.argtypes = [

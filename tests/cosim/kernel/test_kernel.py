@@ -1,9 +1,11 @@
-"""The compiled step loop (cosim.kernel) against its oracle, the Python loop.
+"""The step loop (cosim.kernel): the compiled runs of held steps against the Python ones.
 
 The kernel's tracker is checked against guidance.tracker.Tracker bit for bit on long
 random sequences (with and without delay memory, integral action, the rate estimate);
 whole runs of every scenario give the same log messages, byte for byte, with the kernel
-and with COSIM_KERNEL=0; the kernel is used exactly when the run allows it.
+and with COSIM_KERNEL=0, and with every step an event (no runs of held steps at all);
+the kernel is used exactly when the run allows it, and refuses a library whose structs
+are not the ones its views are generated from.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ from guidance.gains import DesignSpec
 from guidance.tracker import Tracker, reference_angles
 
 SCENARIOS = pathlib.Path(__file__).resolve().parents[3] / "scenarios"
+FLIGHT = pathlib.Path(__file__).resolve().parents[1] / "flight"
 NAMES = sorted(p.stem for p in SCENARIOS.glob("*.yaml"))
 
 
@@ -139,6 +142,58 @@ def test_every_scenario_logs_the_same_bytes_with_and_without_the_kernel(
     a, b = messages(logs["python"]), messages(logs["compiled"])
     assert len(a) == len(b) > 0
     assert a == b
+
+
+@pytest.mark.parametrize(
+    "path",
+    [SCENARIOS / "two_targets.yaml", FLIGHT / "popup_crossing_link.yaml"],
+    ids=["two_targets", "popup over a late link"],
+)
+def test_runs_of_held_steps_fly_as_every_step_an_event(path, tmp_path, monkeypatch):
+    """The oracle of the events: a controller that does not say when it guides next
+    makes every step an event (guidance asked and the data link updated at each); the
+    runs of held steps between the events the built-in controller names, in C, give the
+    same log bytes."""
+    from cosim.controller.builtin import PythonController
+
+    use_loop(monkeypatch, "compiled")
+    held = run_scenario(path, log_dir=tmp_path / "held", progress=False)
+    assert provenance_loop(pathlib.Path(held.log)) == "compiled"
+    use_loop(monkeypatch, "python")
+    monkeypatch.setattr(PythonController, "next_guidance", None)
+    each = run_scenario(path, log_dir=tmp_path / "each", progress=False)
+    assert messages(pathlib.Path(held.log)) == messages(pathlib.Path(each.log))
+
+
+def test_a_library_whose_structs_differ_from_the_views_is_refused(monkeypatch):
+    """The C header and the ctypes views come from one table (cosim.kernel.structs); a
+    library built from another (a stale cache) is never called."""
+    from cosim.kernel import binding
+
+    wider = type(
+        "Stop", (ctypes.Structure,), {"_fields_": [*binding.Stop._fields_, ("x", ctypes.c_double)]}
+    )
+    monkeypatch.setitem(binding._VIEWS, "Stop", wider)
+    binding._library.cache_clear()
+    try:
+        lib, why = binding._library()
+        assert lib is None
+        assert "Stop" in why and "stale" in why
+    finally:
+        binding._library.cache_clear()
+
+
+def test_the_tracker_structs_are_the_tracker_tables():
+    """Field for field, in order: the kernel's tracker structs are guidance.tracker's."""
+    from cosim.kernel.binding import TrackerConfig, TrackerState
+    from guidance.tracker import TRACKER_CONSTANTS, TRACKER_STATE
+
+    for view, table in ((TrackerConfig, TRACKER_CONSTANTS), (TrackerState, TRACKER_STATE)):
+        assert [f[0] for f in view._fields_] == [name for name, _ in table]
+    gains = design_gains(0.5, 0.5, 0.02, 120.0, delay_steps=2)
+    py = Tracker(gains, math.radians(60), math.radians(45))
+    assert list(py.law_constants()) == [name for name, _ in TRACKER_CONSTANTS]
+    assert len(py.snapshot()) == len(TRACKER_STATE)
 
 
 def test_fmi3_plant_runs_compiled_and_flies_the_same(tmp_path, monkeypatch):
