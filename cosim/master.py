@@ -14,20 +14,14 @@ time ``t = t0 + k h``, never summed):
 After the last step the final state (``k = n``) is read and shown to the observers too.
 Nothing inside the loop prints; progress, logging and the summary are observers.
 
-The loop is written once (`Master.run`). Steps 1 and 2 matter only on *event* steps: a
-guidance step of the controller (`Controller.next_guidance`; every step for a controller
-that does not say), a step the data link has to be updated on (`DataLink.next_update`)
-and the last step. Between two events the commands come from the tracker on the held
-direction alone, so the steps up to the next event are one *run of held steps*, made by
-:mod:`cosim.kernel.loop`: in Python (`PythonSteps`, any plant, controller and observer)
-or in C (`CompiledSteps`, when the run allows it). Both give the same results, bit for
-bit; the provenance's ``step_loop`` says which made the steps.
-
-Observers that work on many steps at once (the log, the summary) implement
-``steps_complete(trace)`` instead: a `TraceRecorder` copies each step's record into the
-rows of a `Trace` and hands them the filled trace every `TRACE_ROWS` steps and at the end
-(also after a fault or an interrupt, with the steps completed by then). That is one copy
-of each step for all of them, and one Python call per batch instead of one per step.
+The loop is written once (`cosim.kernel.loop.event_loop`). Steps 1 and 2 matter only
+on *event* steps: a guidance step of the controller (`Controller.next_guidance`; every
+step for a controller that does not say), a step the data link has to be updated on
+(`DataLink.next_update`) and the last step. Between two events the commands come from
+the tracker on the held direction alone, so the steps up to the next event are one *run
+of held steps*, made by :mod:`cosim.kernel.loop`: in Python (`PythonSteps`, any plant,
+controller and observer) or in C (`CompiledSteps`, when the run allows it). Both give
+the same results, bit for bit; the provenance's ``step_loop`` says which made the steps.
 """
 
 from __future__ import annotations
@@ -178,8 +172,8 @@ class Master:
         )
         self.semi_axes = np.array([t.semi_axes for t in scn.targets]).reshape(-1, 3)
         self.interrupted = False
-        #: use the compiled step loop when the run allows it (cosim.kernel.loop); False:
-        #: always the Python loop (the kernel's oracle)
+        #: make the runs of held steps in C when the run allows it (cosim.kernel.loop);
+        #: False: always in Python
         self.compiled = True
         self.kernel = None
         self.loop_note = ""
@@ -208,7 +202,6 @@ class Master:
         scn = self.scn
         plant = self.plant
         plant.setup(scn)
-        steps = None
         try:
             self.controller.setup(scn)
             steps = self._steps()

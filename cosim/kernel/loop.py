@@ -1,10 +1,12 @@
 """Runs of held steps: what the master does between two events, in Python or in C.
 
-The master's loop (:meth:`cosim.master.Master.run`) is written once. At an *event* step
-(a guidance step, a data-link sample or delivery, the last step, every step of a
-controller that is not the built-in one) it reads the outputs, updates the data link,
-runs guidance and records the decision; the steps up to the next event are a run of
-held steps, made by one of two implementations of one small interface:
+The master's loop is written once, `event_loop`; the master (:mod:`cosim.master`) runs it,
+and so does the plant-verified look-ahead's fly-ahead (:mod:`cosim.lookahead.flyahead`).
+At an *event* step (a guidance step, a data-link sample or delivery, the last step,
+every step of a controller that does not say when it guides next) it reads the outputs,
+updates the data link, runs guidance and records the decision; the steps up to the next
+event are a run of held steps, made by one of two implementations of one small
+interface:
 
 - ``read(k)``: the plant's outputs at step ``k``, checked (``own``, ``targets``, the
   read's time in ns);
@@ -21,7 +23,8 @@ calls doStep and fills the trace's rows, in C. `compiled_steps` says whether a r
 use it: the built-in controller (with or without the look-ahead of ``guidance.verify``,
 ``plant`` or ``model``), one FMU slave behind a `cosim.slaves.base.SlavePlant`, only
 batch observers (the log, the summary, the progress bar) and the kernel library at
-hand. The two give the same results bit for bit (tests/cosim/kernel/test_kernel.py runs both).
+hand. The two give the same results bit for bit (tests/cosim/kernel/test_kernel.py runs
+both).
 """
 
 from __future__ import annotations
