@@ -379,6 +379,8 @@ class CompiledSteps:
         first[0], first[1], first[2], first[3] = timing[0], timing[1], timing[2], timing[5]
         psi_ref, gamma_ref = reference_angles(self.fc.held_direction)
         while True:
+            if tr.n == 0:  # a fresh trace (handed over mid-run): its rows start here
+                tr.k0 = k
             k_end = min(k_to, tr.k0 + tr.rows)
             hold = None
             if pilot is not None:  # what cosim.lookahead.verify.Pilot.command does, a run at a time

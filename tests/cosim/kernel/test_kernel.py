@@ -165,6 +165,24 @@ def test_runs_of_held_steps_fly_as_every_step_an_event(path, tmp_path, monkeypat
     assert messages(pathlib.Path(held.log)) == messages(pathlib.Path(each.log))
 
 
+def test_guidance_off_one_run_of_held_steps_over_many_traces(tmp_path, monkeypatch):
+    """Guidance off and an ideal link: one run of held steps from the start to the end,
+    handed over to the log a trace (500 rows) at a time inside the run: the same log."""
+    path = SCENARIOS / "pairwise.yaml"
+    logs = {}
+    for loop in ("python", "compiled"):
+        use_loop(monkeypatch, loop)
+        scn = parse_scenario(
+            path.read_text(),
+            path=path,
+            overrides={"guidance.mode": "off", "simulation.duration_s": 23.45},
+        )
+        res = run_scenario(scn, log_dir=tmp_path / loop, progress=False)
+        logs[loop] = pathlib.Path(res.log)
+        assert provenance_loop(logs[loop]).startswith(loop)
+    assert messages(logs["python"]) == messages(logs["compiled"])
+
+
 def test_a_library_whose_structs_differ_from_the_views_is_refused(monkeypatch):
     """The C header and the ctypes views come from one table (cosim.kernel.structs); a
     library built from another (a stale cache) is never called."""
