@@ -277,17 +277,17 @@ def fly(
     branch = fc.branch(
         first, tracker=tracker, semi_axes=setup.axes, margin=margin, held_nominal=setup.held
     )
-    pilot = _Flight(branch, setup, first, margin, bail, hold, screen)
+    ahead = _Flight(branch, setup, first, margin, bail, hold, screen)
     steps = PythonSteps(
-        engine, pilot, [pilot], n=setup.k_end, t0=scn.start_s, h=scn.step_s,
+        engine, ahead, [ahead], n=setup.k_end, t0=scn.start_s, h=scn.step_s,
         interrupted=_never, name_step=False,
     )  # fmt: skip
     event_loop(
-        steps, pilot, _Predictions(setup), [pilot], k0=setup.k, end=pilot.end_step,
+        steps, ahead, _Predictions(setup), [ahead], k0=setup.k, end=ahead.end_step,
         t0=scn.start_s, h=scn.step_s, n_targets=len(setup.P0), direction=first.direction,
         interrupted=_never,
     )  # fmt: skip
-    return pilot.flight
+    return ahead.flight
 
 
 def _never() -> bool:

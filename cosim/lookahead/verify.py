@@ -391,7 +391,7 @@ class Verifier:
         self.pilot.release()  # an escape being flown ends with a new plan
         self.engine.begin(x)
         self._state = self.tracker.snapshot()
-        self._x, self._knownv = x, known
+        self._knownv = known
         tries: list[Try] = []
         flights: list = []
         self._skipped: tuple[float, float] | None = None
