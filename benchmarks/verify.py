@@ -78,7 +78,8 @@ def run_case(fmu: pathlib.Path, scn) -> tuple[float, object]:
 
 
 def stepping_us(fmu: pathlib.Path, scn, steps: int = 2000) -> float:
-    """The fly-ahead's inner loop on the FMU (cosim.lookahead.flyahead.PlantEngine), direction held."""
+    """The fly-ahead's inner steps on the FMU (cosim.lookahead.flyahead.PlantEngine as a
+    plant), direction held."""
     from cosim.lookahead.flyahead import PlantEngine
 
     plant = fmu_plant(fmu, scn)
