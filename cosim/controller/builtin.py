@@ -78,7 +78,7 @@ class PythonController:
         self.fc = flight_computer(scn, self.gains, self.margin)
         self.verifier: Verifier | None = None
         if self.plant is not None and self.link is not None:
-            self.verifier = make_verifier(scn, self.plant, self.fc.tracker, self.margin)
+            self.verifier = make_verifier(scn, self.plant, self.fc, self.margin)
         v = self.verifier
         self.verify = "off" if v is None else v.mode  # the look-ahead flown
         self.notes: tuple[str, ...] = () if v is None else v.notes
@@ -106,6 +106,12 @@ class PythonController:
             if dec is not fc.decision:
                 fc.replace_decision(dec)
         return GuidanceUpdate(fc.decision, fc.direction, reached != fc.goal_reached_k, report)
+
+    def next_guidance(self, k: int) -> int | None:
+        """The first step after ``k`` on which `guide` may return a decision (None: never,
+        guidance is off): between the two the master holds the direction."""
+        fc = self.fc
+        return None if fc.mode == "off" else (k // fc.every + 1) * fc.every
 
     def command(self, own: list[float]) -> tuple[float, float]:
         if self.verifier is not None:  # the tracker, or an escape's held commands
