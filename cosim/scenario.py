@@ -47,6 +47,7 @@ __all__ = [
     "MAX_SUBSTEPS",
     "MAX_TIME_S",
     "MIN_SEMI_AXIS_M",
+    "RESERVED_TARGET_NAMES",
     "ControllerSpec",
     "DataLinkSpec",
     "GuidanceSpec",
@@ -86,6 +87,10 @@ MAX_SPEED_MPS = 1e6
 MAX_TIME_S = 1e9
 # Most RK4 sub-steps one communication step may take (step_s / plant.max_substep_s).
 MAX_SUBSTEPS = 10_000
+
+# Frame names the log's /tf uses for the own UAV and the fixed frame: a target of one of
+# these names would give the scene two transforms of one frame, or world -> world.
+RESERVED_TARGET_NAMES = frozenset({"uav", "world"})
 
 # Numbers are strict: a boolean is not a number (YAML `true` would fly as 1) and a
 # quoted "2.0" is text, not a number. Integers are accepted where floats are.
@@ -654,6 +659,11 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         name = t.name or f"target{i + 1}"
         if name in names:
             problems.append(f"targets[{i}].name: duplicate name '{name}'")
+        elif name in RESERVED_TARGET_NAMES:
+            problems.append(
+                f"targets[{i}].name: '{name}' is reserved (the log's frames "
+                f"{', '.join(sorted(RESERVED_TARGET_NAMES))} are named so); give another name"
+            )
         names.add(name)
         tgt = Target(
             name=name,

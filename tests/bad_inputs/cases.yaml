@@ -444,6 +444,20 @@
   - duplicate_target_names.yaml
   - targets[1].name
   - duplicate name 'ahead'
+- id: reserved_target_name_uav
+  what: a target named uav, the own UAV's frame in the log's /tf (issue 29, item 15)
+  file: reserved_target_name_uav.yaml
+  expect:
+  - reserved_target_name_uav.yaml
+  - targets[0].name
+  - "'uav' is reserved"
+- id: reserved_target_name_world
+  what: a target named world, the log's fixed frame (issue 29, item 15)
+  file: reserved_target_name_world.yaml
+  expect:
+  - reserved_target_name_world.yaml
+  - targets[1].name
+  - "'world' is reserved"
 - id: too_many_targets
   what: '17 targets: the plant has 16 slots'
   file: too_many_targets.yaml

@@ -1,0 +1,16 @@
+# Bad input: a target named like the log's fixed frame.
+name: bad
+ownship:
+  position_m: [0, 0, 1000]
+  velocity_mps: [60, 0, 0]
+targets:
+  - name: ahead
+    position_m: [3000, 0, 1000]
+    velocity_mps: [-20, 0, 0]
+    semi_axes_m: [300, 300, 150]
+  - name: world
+    position_m: [6000, 0, 1000]
+    semi_axes_m: [300, 300, 150]
+simulation:
+  step_s: 0.05
+  duration_s: 2
