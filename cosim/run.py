@@ -167,11 +167,15 @@ def run_scenario(
 
 @contextlib.contextmanager
 def _watching(watch: Watchdog | None, master: Master, summary: SummaryObserver, hard: bool):
-    """Time the plant's doStep calls with ``watch`` (and, ``hard``, from its thread)."""
+    """Time the plant's and a controller FMU's doStep calls with ``watch`` (and,
+    ``hard``, from its thread)."""
     if watch is None:
         yield
         return
     slaves = [s for s in getattr(master.plant, "slaves", ()) if hasattr(s, "watch")]
+    fmu_controller = getattr(getattr(master, "controller", None), "slave", None)
+    if hasattr(fmu_controller, "watch"):  # a controller FMU steps like a plant's FMU
+        slaves.append(fmu_controller)
     for s in slaves:
         s.watch = watch
 

@@ -28,6 +28,7 @@ import importlib.metadata
 import json
 import os
 import pathlib
+import re
 import shutil
 import sys
 import tempfile
@@ -38,6 +39,7 @@ import guidance
 from cosim.errors import InputError, RunError
 from cosim.gains import scenario_gains
 from cosim.margins import MAX_MARGIN, lag_clearance_m
+from cosim.paths import safe_name
 from cosim.scenario import Scenario
 from guidance.design import design_gains
 from guidance.flight import STATUS_CODES
@@ -45,10 +47,12 @@ from guidance.gains import TrackerGains
 from plant.build import cache_dir
 
 __all__ = [
+    "BUILT_IN_PARAMETERS",
     "DEFAULT_DELAY_STEPS",
     "MODEL_NAME",
     "ControllerBuild",
     "build_controller_fmu",
+    "built_for_problems",
     "controller_config",
     "default_map",
     "timing_text",
@@ -144,6 +148,79 @@ def controller_config(scn: Scenario) -> dict:
         "default_delay_steps": DEFAULT_DELAY_STEPS,
         "status_codes": dict(STATUS_CODES),
     }
+
+
+#: the parameters of an exported UavController that hold what it was built for
+BUILT_IN_PARAMETERS = re.compile(
+    r"target\d+_[abc]|design_tau_(phi|theta)|(bank|pitch)_limit|speed|look_ahead|margin|"
+    r"guidance_(mode|every)|has_goal|goal_[xyz]|goal_capture|nominal_[xyz]|delay_steps"
+)
+
+
+def built_for_problems(values: dict, scn: Scenario, delay_steps: int) -> list[str]:
+    """What an exported UavController flies that differs from ``scn``: one line per
+    variable, from ``values`` (the FMU's parameters after set-up, by name: what it was
+    built with, or what its map set). Empty when it was built for this scenario.
+
+    Checked: the target slots and their semi-axes, the lags the tracker was designed
+    for, the bank and pitch limits, the guidance mode, rate, look-ahead and margin (for
+    ``delay_steps``), the own speed, the nominal direction and the goal.
+    """
+    problems: list[str] = []
+
+    def differ(a: float, b: float) -> bool:
+        return not abs(a - b) <= 1e-9 * max(1.0, abs(a), abs(b))
+
+    def real(name: str, want: float, what: str, unit: str = "") -> None:
+        got = values.get(name)
+        if got is not None and differ(float(got), float(want)):
+            problems.append(f"{name} = {float(got):.9g}{unit} but the scenario's {what} is "
+                            f"{float(want):.9g}{unit}")  # fmt: skip
+
+    slots = 0
+    while f"target{slots + 1}_a" in values:
+        slots += 1
+    if slots != len(scn.targets):
+        problems.append(
+            f"{slots} target slot(s) (target<k>_a/b/c) but the scenario has "
+            f"{len(scn.targets)} target(s)"
+        )
+    for k, t in enumerate(scn.targets[:slots], start=1):
+        for axis, want in zip("abc", t.semi_axes.tolist(), strict=True):
+            real(f"target{k}_{axis}", want, f"targets[{k - 1}].semi_axes_m ({t.name})", " m")
+    real("design_tau_phi", scn.tau_phi_s, "ownship.tau_phi_s", " s")
+    real("design_tau_theta", scn.tau_theta_s, "ownship.tau_theta_s", " s")
+    real("bank_limit", scn.bank_limit_rad, "ownship.bank_limit_deg (in rad)", " rad")
+    real("pitch_limit", scn.pitch_limit_rad, "ownship.pitch_limit_deg (in rad)", " rad")
+    real("speed", scn.speed, "own speed", " m/s")
+    real("look_ahead", scn.look_ahead_s, "guidance.look_ahead_s", " s")
+    real("margin", _margin_for(scn, delay_steps), f"guidance.margin ({scn.margin})")
+    mode = values.get("guidance_mode")
+    want_mode = {"off": 0, "exact": 1, "paper": 2}.get(scn.guidance_mode)
+    if mode is not None and want_mode is not None and int(mode) != want_mode:
+        problems.append(
+            f"guidance_mode = {int(mode)} but the scenario's guidance.mode is "
+            f"{scn.guidance_mode} ({want_mode}; 0 off, 1 exact, 2 paper)"
+        )
+    every = values.get("guidance_every")
+    if every is not None and int(every) != scn.guidance_every:
+        problems.append(
+            f"guidance_every = {int(every)} steps but the scenario's guidance.rate_hz "
+            f"{scn.guidance_rate_hz:g} is every {scn.guidance_every} steps"
+        )
+    has_goal = values.get("has_goal")
+    if has_goal is not None and bool(has_goal) != (scn.goal is not None):
+        problems.append(
+            f"has_goal = {bool(has_goal)} but the scenario has "
+            + ("a goal" if scn.goal is not None else "no goal")
+        )
+    elif scn.goal is not None:
+        for axis, want in zip("xyz", scn.goal.tolist(), strict=True):
+            real(f"goal_{axis}", want, "ownship.goal_m", " m")
+        real("goal_capture", scn.goal_capture_m or 0.0, "goal capture radius", " m")
+    for axis, want in zip("xyz", scn.nominal_direction.tolist(), strict=True):
+        real(f"nominal_{axis}", want, "nominal direction")
+    return problems
 
 
 def default_map(n_slots: int, *, margin: float | None = None) -> dict:
@@ -264,7 +341,7 @@ def build_controller_fmu(
     config = controller_config(scn)
     text = json.dumps(config, indent=1, sort_keys=True)
     digest = _source_digest(text)
-    stem = f"{MODEL_NAME}-{scn.name}"
+    stem = f"{MODEL_NAME}-{safe_name(scn.name)}"  # the same sanitiser as a run's log
     cache = cache_dir() / "controllers" / f"{stem}-{digest}"
     fmu, map_path = cache / f"{stem}.fmu", cache / f"{stem}.map.yaml"
     cached = fmu.is_file() and map_path.is_file() and not force
@@ -290,7 +367,8 @@ def build_controller_fmu(
                 raise RunError(f"pythonfmu could not build {stem}.fmu: {exc}") from exc
             header = (
                 f"# Controller map of {stem}.fmu (cosim controller build "
-                f"{scn.path or scn.name}):\n# fly it with `controller: {{fmu: {stem}.fmu, "
+                f"{scn.path or safe_name(scn.name)}):\n"
+                f"# fly it with `controller: {{fmu: {stem}.fmu, "
                 f"map: {stem}.map.yaml}}` in a scenario.\n# {timing_text(config)}\n"
             )
             data = default_map(len(scn.targets), margin=config["margin"]["0"])

@@ -146,6 +146,7 @@ class FMUController:
         self._has_dir = gd.direction is not None
         if self._has_dir:
             outputs += list(gd.direction.vars)
+            self._dir_names = list(gd.direction.vars)
         self._has_status = gd.status is not None
         self.guidance_note = None
         if not (self._has_dir or self._has_status):
@@ -197,6 +198,24 @@ class FMUController:
                     f"simulation.step_s is {scenario.step_s:g} s (rebuild it with "
                     "`cosim controller build` from a scenario with this step)"
                 )
+            self._check_built_for(scenario)
+
+    def _check_built_for(self, scenario: Scenario) -> None:
+        """An exported UavController flies the values it was built with: refuse one
+        built for another scenario (semi-axes, targets, lags, limits, guidance)."""
+        from cosim.controller.export import BUILT_IN_PARAMETERS, built_for_problems
+
+        names = [n for n in self.slave.variables if BUILT_IN_PARAMETERS.fullmatch(n)]
+        values = dict(zip(names, self.slave.get_values(names), strict=True))
+        delay = int(values.get("delay_steps", 0))
+        problems = built_for_problems(values, scenario, delay)
+        if problems:
+            where = scenario.path or scenario.name
+            raise InputError(
+                f"{self.path}: the controller FMU was built for another scenario than "
+                f"{where}: " + "; ".join(problems) + " (rebuild it with `cosim controller "
+                f"build {where}`, or set the value in the controller map's parameters)"
+            )
 
     def guide(
         self, k: int, t: float, own: np.ndarray, reports: np.ndarray, known: np.ndarray
@@ -236,7 +255,14 @@ class FMUController:
             f = self._frame
             d = [f.sign[i] * y[2 + f.perm[i]] for i in range(3)]
             norm = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
-            if math.isfinite(norm) and norm > 0:
+            if not math.isfinite(norm):
+                pairs = zip(self._dir_names, y[2:5], strict=True)
+                names = ", ".join(f"{n} = {v!r}" for n, v in pairs)
+                raise RunError(
+                    f"step {k} of {self._n} (t = {t:.6f} s): the controller FMU {self.name} "
+                    f"returned a non-finite direction ({names})"
+                )
+            if norm > 0:
                 direction = np.array(d) / norm
         else:  # the direction flown now stands in for the one asked
             direction = own[3:6] / float(np.linalg.norm(own[3:6]))
@@ -245,7 +271,14 @@ class FMUController:
             name, code = "unknown", None
         else:
             code = codes[0]
-            name = self.status_names.get(code, f"unknown {code}")
+            name = self.status_names.get(code)
+            if name is None:
+                known = ", ".join(f"{c} {n}" for c, n in sorted(self.status_names.items()))
+                raise RunError(
+                    f"step {k} of {self._n} (t = {t:.6f} s): the controller FMU {self.name} "
+                    f"returned status {code}, which its map's status_codes do not name "
+                    f"({known})"
+                )
         if name == "blind":
             return GuidanceUpdate(None, direction)
         dec = guidance.Decision(

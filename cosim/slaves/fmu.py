@@ -374,6 +374,22 @@ class FMUSlave:
             return list(self._fmu.getReal(vrs))
         return list(self._fmu.getFloat64(vrs))
 
+    def get_values(self, names: Sequence[str]) -> list[float | int | bool]:
+        """Values of any Real, Integer or Boolean variables by name, now, each as its
+        type (a slow path: for checks, not steps)."""
+        fmu, v2 = self._fmu, self.fmi_version == 2
+        out: list[float | int | bool] = []
+        for n in names:
+            var = self.variables[n]
+            vr = [var.valueReference]
+            if var.type == "Boolean":
+                out.append(bool(fmu.getBoolean(vr)[0]))
+            elif var.type in ("Integer", "Int32", "Int64", "Enumeration"):
+                out.append(int((fmu.getInteger if v2 else fmu.getInt32)(vr)[0]))
+            else:
+                out.append(float((fmu.getReal if v2 else fmu.getFloat64)(vr)[0]))
+        return out
+
     def write_bools(self, values: Sequence[bool]) -> None:
         """Set the configured Boolean inputs, in order."""
         n = len(self.bool_input_names)

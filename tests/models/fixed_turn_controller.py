@@ -60,7 +60,17 @@ class FixedTurnController(Fmi2Slave):
         self.bank_deg = 20.0
         self.turn_at_s = 5.0
         self.fail_at_s = 1e300
-        for name in ("bank_deg", "turn_at_s", "fail_at_s"):
+        # more injected faults (reliability tests): from these times on doStep sleeps
+        # (up to 60 s, a hang that still ends), returns a NaN direction, an unnamed code
+        self.hang_at_s = self.nan_at_s = self.bad_code_at_s = 1e300
+        for name in (
+            "bank_deg",
+            "turn_at_s",
+            "fail_at_s",
+            "hang_at_s",
+            "nan_at_s",
+            "bad_code_at_s",
+        ):
             self._real(
                 name,
                 Fmi2Causality.parameter,
@@ -93,6 +103,12 @@ class FixedTurnController(Fmi2Slave):
     def do_step(self, current_time, step_size):
         if current_time >= self.fail_at_s - 1e-9:
             raise RuntimeError(f"injected fault at t = {current_time:.6f} s")
+        if current_time >= self.hang_at_s - 1e-9:
+            import time
+
+            end = time.monotonic() + 60.0
+            while time.monotonic() < end:
+                time.sleep(0.05)
         if self._gamma0 is None:
             self._gamma0 = self.gamma_deg
         turning = current_time >= self.turn_at_s - 1e-9
@@ -103,4 +119,8 @@ class FixedTurnController(Fmi2Slave):
         self.dir_n = math.cos(g) * math.cos(h)
         self.dir_e = math.cos(g) * math.sin(h)
         self.dir_d = -math.sin(g)
+        if current_time >= self.nan_at_s - 1e-9:
+            self.dir_e = math.nan
+        if current_time >= self.bad_code_at_s - 1e-9:
+            self.mode_code = 7
         return True
