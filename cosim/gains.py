@@ -28,6 +28,7 @@ import yaml
 import guidance.design
 from cosim.errors import InputError
 from cosim.inputs import load_yaml, read_input_text, short_repr
+from cosim.paths import output_mode
 from cosim.scenario import Scenario
 from guidance.design import DesignReport, GainsFormatError, TrackerGains, design_gains
 from plant.build import cache_dir
@@ -92,6 +93,7 @@ def write_gains_yaml(
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        os.fchmod(fd, output_mode(path))  # the user's usual mode, not mkstemp's 0600
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
         os.replace(tmp, path)

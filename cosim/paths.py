@@ -25,6 +25,7 @@ __all__ = [
     "check_writable_folder",
     "inside",
     "nearest_existing",
+    "output_mode",
     "safe_name",
 ]
 
@@ -48,6 +49,19 @@ def safe_name(name: str) -> str:
     out = re.sub(r"[^A-Za-z0-9_.-]+", "_", str(name))
     out = re.sub(r"\.{2,}", "_", out).strip("_.")[:MAX_NAME_CHARS].strip("_.")
     return out or "run"
+
+
+def output_mode(path: str | os.PathLike) -> int:
+    """The permission bits an output file written over ``path`` gets: those of the file
+    it replaces, else what the user's umask leaves of 0666 (as ``open`` would give; a
+    temporary file from ``mkstemp`` is 0600, which a rename would keep)."""
+    try:
+        return os.stat(path).st_mode & 0o7777
+    except OSError:
+        pass
+    mask = os.umask(0o077)  # read it (there is no other portable way), then put it back
+    os.umask(mask)
+    return 0o666 & ~mask
 
 
 def check_inside(folder: str | os.PathLike, path: str | os.PathLike, what: str) -> pathlib.Path:

@@ -9,7 +9,7 @@ import sys
 import tempfile
 
 from cosim.errors import InputError, RunError
-from cosim.paths import NO_SPACE, check_writable_folder
+from cosim.paths import NO_SPACE, check_writable_folder, output_mode
 
 __all__ = [
     "add_cluster_options",
@@ -58,6 +58,7 @@ def write_output_file(path: pathlib.Path, text: str, flag: str) -> None:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        os.fchmod(fd, output_mode(path))  # the user's usual mode, not mkstemp's 0600
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
             f.flush()

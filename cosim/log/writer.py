@@ -88,6 +88,18 @@ def new_log_path(log_dir: str | pathlib.Path, scenario: str) -> pathlib.Path:
     return path
 
 
+def _next_free(path: pathlib.Path) -> pathlib.Path:
+    """``path`` with its counter (``name-<stamp>-<i>.mcap``) raised until free."""
+    stem = path.stem
+    head, sep, tail = stem.rpartition("-")
+    base, i = (head, int(tail)) if sep and tail.isdigit() and len(tail) < 6 else (stem, 1)
+    while True:
+        i += 1
+        candidate = path.with_name(f"{base}-{i}{path.suffix}")
+        if not candidate.exists():
+            return candidate
+
+
 def write_options(compression: str = "lz4"):
     """The MCAP writer's options for ``log.compression`` (lz4, zstd or none; the module
     docstring), else the SDK's defaults (1 MiB chunks, CRCs, message and chunk indexes,
@@ -118,12 +130,23 @@ class McapObserver:
         scn = ctx.scenario
         self.ctx = ctx
         self.context = foxglove.Context()
-        # Exclusive create: never overwrite an existing log.
+        # Exclusive create: never overwrite an existing log. A run that started in the
+        # same second into the same folder may have taken the name: the next free one
+        # (``-2``, ``-3``, ...) is taken instead, and the summary told.
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._file = open_guarded(self.path)  # a full disk: one RunError, see guard.py
+            for attempt in range(1, 1001):
+                try:
+                    self._file = open_guarded(self.path)  # a full disk: one RunError (guard.py)
+                    break
+                except FileExistsError:
+                    if attempt == 1000:
+                        raise
+                    self.path = _next_free(self.path)
         except OSError as exc:
             raise InputError(f"{self.path}: cannot create the log file ({exc})") from None
+        if self.summary is not None:
+            self.summary.log_path = str(self.path)
         self.writer = foxglove.open_mcap(
             self._file,
             context=self.context,
