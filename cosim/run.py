@@ -15,6 +15,7 @@ from collections.abc import Callable, Sequence
 
 from cosim.errors import InputError, RunError
 from cosim.gains import scenario_gains
+from cosim.kernel.binding import load_kernel
 from cosim.log.live import LiveObserver
 from cosim.log.writer import McapObserver, new_log_path
 from cosim.margins import scenario_margin
@@ -148,6 +149,10 @@ def run_scenario(
             timeout, source=source, start_s=scn.start_s, step_s=scn.step_s, n_steps=scn.n_steps
         )
     try:
+        if master.compiled and scn.controller_fmu is None:
+            # the step kernel is built (or taken from the cache) here, before the run's
+            # own signal handlers: SIGINT and SIGTERM stop a long compilation at once
+            load_kernel()
         with _interrupt_to_flag(master), _watching(watch, master, summary, hard_stop):
             try:
                 master.run()

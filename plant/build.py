@@ -24,6 +24,8 @@ import tempfile
 import uuid
 import zipfile
 
+from plant.cache import fallback_folder, find_recorded, notice, private_folder, record_as, verify
+
 __all__ = [
     "CFLAGS",
     "LDLIBS",
@@ -36,9 +38,11 @@ __all__ = [
     "PlantBuildError",
     "build_fmu",
     "cache_dir",
+    "compile_timeout_s",
     "compiler_identity",
     "find_compiler",
     "instantiation_token",
+    "recipe_hash",
     "source_hash",
 ]
 
@@ -80,9 +84,20 @@ class PlantBuildError(RuntimeError):
 
 
 def cache_dir() -> pathlib.Path:
-    """Return the FMU cache folder: ``$XDG_CACHE_HOME/uav-cosim`` or ``~/.cache/uav-cosim``."""
+    """Return the FMU cache folder: ``$XDG_CACHE_HOME/uav-cosim`` or ``~/.cache/uav-cosim``,
+    created mode 0700; one that is not the user's own and private (a link, another user's,
+    writable by others) is replaced by a private temporary folder (plant.cache)."""
     root = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return pathlib.Path(root) / "uav-cosim"
+    return private_folder(pathlib.Path(root) / "uav-cosim", "the FMU cache")
+
+
+def compile_timeout_s() -> float:
+    """Longest a compilation may take: ``$COSIM_COMPILE_TIMEOUT_S``, default 120 s."""
+    try:
+        value = float(os.environ.get("COSIM_COMPILE_TIMEOUT_S", "") or 120.0)
+    except ValueError:
+        value = 120.0
+    return value if 0 < value < float("inf") else 120.0
 
 
 def find_compiler() -> list[str]:
@@ -108,9 +123,20 @@ def compiler_identity(argv: tuple[str, ...]) -> bytes:
     """What ``argv --version`` prints (stdout and stderr): the compiler's identity in a
     build hash. Cached per process."""
     try:
-        out = subprocess.run([*argv, "--version"], capture_output=True, check=False, timeout=30)
-    except OSError as exc:
+        out = subprocess.run(
+            [*argv, "--version"],
+            capture_output=True,
+            check=False,
+            timeout=min(30.0, compile_timeout_s()),
+            stdin=subprocess.DEVNULL,
+        )
+    except (OSError, subprocess.TimeoutExpired) as exc:
         raise PlantBuildError(f"cannot run the C compiler {shlex.join(argv)}: {exc}") from exc
+    if out.returncode != 0:
+        raise PlantBuildError(
+            f"the C compiler {shlex.join(argv)} is not usable: `{shlex.join(argv)} --version` "
+            f"exited with {out.returncode}"
+        )
     return out.stdout + out.stderr
 
 
@@ -156,6 +182,17 @@ def source_hash(fmi_version: int, compiler: list[str] | None = None) -> str:
     """
     _check_version(fmi_version)
     compiler = compiler or find_compiler()
+    return _hash(fmi_version, compiler)
+
+
+def recipe_hash(fmi_version: int) -> str:
+    """:func:`source_hash` without the compiler: what a cached FMU was built from,
+    recorded beside it, so that a warm cache is found without a compiler."""
+    _check_version(fmi_version)
+    return _hash(fmi_version, None)
+
+
+def _hash(fmi_version: int, compiler: list[str] | None) -> str:
     digest = hashlib.sha256()
 
     def add(label: str, data: bytes) -> None:
@@ -164,8 +201,9 @@ def source_hash(fmi_version: int, compiler: list[str] | None = None) -> str:
     add("recipe", _RECIPE_VERSION)
     add("fmi", str(fmi_version).encode())
     add("platform", _platform_dir(fmi_version).encode())
-    add("compiler", shlex.join(compiler).encode())
-    add("compiler-version", compiler_identity(tuple(compiler)))
+    if compiler is not None:
+        add("compiler", shlex.join(compiler).encode())
+        add("compiler-version", compiler_identity(tuple(compiler)))
     add("flags", " ".join(CFLAGS + LDLIBS).encode())
     for path in _source_files():
         add(path.relative_to(PLANT_DIR).as_posix(), path.read_bytes())
@@ -195,9 +233,22 @@ def _compile(fmi_version: int, compiler: list[str], token: str, out: pathlib.Pat
         *LDLIBS,
     ]
     try:
-        result = subprocess.run(cmd, capture_output=True, text=True, check=False, timeout=300)
+        result = subprocess.run(
+            cmd,
+            capture_output=True,
+            text=True,
+            check=False,
+            timeout=compile_timeout_s(),
+            stdin=subprocess.DEVNULL,
+        )
     except OSError as exc:
         raise PlantBuildError(f"cannot run the C compiler {shlex.join(compiler)}: {exc}") from exc
+    except subprocess.TimeoutExpired:
+        raise PlantBuildError(
+            f"compiling the UAVPlant FMI {fmi_version} FMU took longer than "
+            f"{compile_timeout_s():g} s (COSIM_COMPILE_TIMEOUT_S); it was stopped.\n"
+            f"command: {shlex.join(cmd)}"
+        ) from None
     if result.returncode != 0 or not out.is_file():
         output = (result.stdout + result.stderr).strip() or "(no output)"
         raise PlantBuildError(
@@ -278,22 +329,38 @@ def build_fmu(
         command and its output).
     """
     _check_version(fmi_version)
-    compiler = find_compiler()
-    digest = source_hash(fmi_version, compiler)
     cache = cache_dir()
-    cache.mkdir(parents=True, exist_ok=True)
-    cached = cache / f"{MODEL_IDENTIFIER}-fmi{fmi_version}-{digest[:16]}.fmu"
-
-    if force or not cached.is_file():
-        token = instantiation_token(digest)
-        _remove_stale_builds(cache)
-        # removed on any exception, KeyboardInterrupt and SIGTERM (as cosim raises it) too
-        with tempfile.TemporaryDirectory(dir=cache, prefix=".build-") as tmp:
-            library = pathlib.Path(tmp) / _library_name()
-            _compile(fmi_version, compiler, token, library)
-            staged = pathlib.Path(tmp) / "staged.fmu"
-            _zip_fmu(fmi_version, library, token, staged)
-            os.replace(staged, cached)  # same file system: atomic
+    recipe = recipe_hash(fmi_version)
+    try:
+        compiler = find_compiler()
+        digest = source_hash(fmi_version, compiler)
+    except PlantBuildError as exc:
+        # no usable compiler: an FMU built from these sources (by any compiler) will do
+        warm = (
+            None
+            if force
+            else find_recorded(cache, f"{MODEL_IDENTIFIER}-fmi{fmi_version}-*.fmu", recipe)
+        )
+        if warm is None:
+            raise PlantBuildError(
+                f"{exc}; the UAVPlant FMI {fmi_version} FMU is not in the cache {cache} "
+                "either, so it cannot be built (install a C compiler, or set CC)"
+            ) from None
+        cached = warm
+    else:
+        cached = cache / f"{MODEL_IDENTIFIER}-fmi{fmi_version}-{digest[:16]}.fmu"
+        bad = verify(cached) if cached.exists() and not force else None
+        if bad is not None:
+            notice(f"the cached plant FMU {cached} is not used ({bad}): it is rebuilt")
+        if force or bad is not None or not cached.is_file():
+            try:
+                _build_into(cache, cached, fmi_version, compiler, digest, recipe)
+            except OSError as exc:  # a read-only cache: build into a private folder
+                why = f"cannot be written ({exc.strerror or exc})"
+                cache = fallback_folder(cache, "the FMU cache", why)
+                cached = cache / cached.name
+                if verify(cached) is not None:
+                    _build_into(cache, cached, fmi_version, compiler, digest, recipe)
 
     if out_dir is None:
         return cached
@@ -302,3 +369,24 @@ def build_fmu(
     target = out_dir / f"{MODEL_IDENTIFIER}-fmi{fmi_version}.fmu"
     _atomic_copy(cached, target)
     return target
+
+
+def _build_into(
+    cache: pathlib.Path,
+    cached: pathlib.Path,
+    fmi_version: int,
+    compiler: list[str],
+    digest: str,
+    recipe: str,
+) -> None:
+    """Compile and zip the FMU, record it (plant.cache) and move it into place."""
+    token = instantiation_token(digest)
+    _remove_stale_builds(cache)
+    # removed on any exception, KeyboardInterrupt and SIGTERM (as cosim raises it) too
+    with tempfile.TemporaryDirectory(dir=cache, prefix=".build-") as tmp:
+        library = pathlib.Path(tmp) / _library_name()
+        _compile(fmi_version, compiler, token, library)
+        staged = pathlib.Path(tmp) / "staged.fmu"
+        _zip_fmu(fmi_version, library, token, staged)
+        record_as(staged, cached, recipe)  # its size and hash, before it is in place
+        os.replace(staged, cached)  # same file system: atomic

@@ -43,7 +43,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def main(args: argparse.Namespace) -> int:
     from cosim.slaves.fmucheck import check_fmu
 
-    report = check_fmu(args.fmu, args.map)
+    report = check_fmu(args.fmu, args.map, load=True)  # the binary loaded in a child
     print(report.format(variables=not args.no_variables))
     if not report.ok:  # the report above lists them; one error line says so
         raise InputError(report.problem_text())

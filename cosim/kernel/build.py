@@ -3,8 +3,13 @@
 The library is cached next to the plant FMU (:func:`plant.build.cache_dir`), keyed by a
 SHA-256 of the source, the compiler's identity and the flags, and written under a
 temporary name and moved into place, so concurrent first runs (a sweep's workers) never
-load a half-written file. Without a C compiler there is no library and the master runs
-its Python loop (:func:`cosim.kernel.binding.load_kernel` says why).
+load a half-written file. Each library's size and hash are recorded beside it when it is
+built and checked before it is loaded (:mod:`plant.cache`): a truncated, emptied or
+replaced library is rebuilt, with a note, never handed to ``dlopen`` (which would kill
+the process with SIGBUS). Without a usable C compiler a library built from the same
+source and flags by any compiler is taken from the cache; without either, or when the
+compilation fails or takes longer than ``COSIM_COMPILE_TIMEOUT_S``, the master runs its
+Python loop, and one note on stderr says why (:func:`cosim.kernel.binding.load_kernel`).
 """
 
 from __future__ import annotations
@@ -17,7 +22,15 @@ import subprocess
 import sys
 import tempfile
 
-from plant.build import CFLAGS, PlantBuildError, cache_dir, compiler_identity, find_compiler
+from plant.build import (
+    CFLAGS,
+    PlantBuildError,
+    cache_dir,
+    compile_timeout_s,
+    compiler_identity,
+    find_compiler,
+)
+from plant.cache import find_recorded, notice, record_as, verify
 
 __all__ = ["KERNEL_CFLAGS", "KERNEL_SOURCE", "KernelBuildError", "build_kernel"]
 
@@ -38,39 +51,89 @@ def _suffix() -> str:
 
 
 def build_kernel() -> pathlib.Path:
-    """The step kernel's shared library: from the cache, or compiled now.
+    """The step kernel's shared library: from the cache (checked), or compiled now.
 
-    Raises KernelBuildError when there is no compiler or the compilation fails.
+    Raises KernelBuildError when there is no library and none can be built (no usable
+    compiler, a failed or too long compilation, a cache that cannot be written); a note
+    on stderr says so once, as the run goes on in the Python loop.
     """
+    try:
+        return _build_kernel()
+    except KernelBuildError as exc:
+        first = str(exc).splitlines()[0]
+        notice(f"the step kernel cannot be built ({first}): runs take the Python loop")
+        raise
+
+
+def _recipe(source: bytes) -> str:
+    """The source and flags without the compiler: what a cached library was built from."""
+    digest = hashlib.sha256(_RECIPE)
+    digest.update(len(source).to_bytes(8, "little") + source)
+    digest.update(" ".join(KERNEL_CFLAGS).encode())
+    return digest.hexdigest()
+
+
+def _build_kernel() -> pathlib.Path:
+    source = KERNEL_SOURCE.read_bytes()
+    recipe = _recipe(source)
+    cache = cache_dir()
     try:
         compiler = find_compiler()
         identity = compiler_identity(tuple(compiler))
     except PlantBuildError as exc:
+        warm = find_recorded(cache, f"cosim-kernel-*{_suffix()}", recipe)
+        if warm is not None:  # a warm cache needs no compiler
+            return warm
         raise KernelBuildError(str(exc)) from None
     digest = hashlib.sha256(_RECIPE)
-    for part in (KERNEL_SOURCE.read_bytes(), identity):
+    for part in (source, identity):
         digest.update(len(part).to_bytes(8, "little") + part)
     digest.update(" ".join(KERNEL_CFLAGS).encode())
-    cache = cache_dir()
-    cache.mkdir(parents=True, exist_ok=True)
     lib = cache / f"cosim-kernel-{digest.hexdigest()[:16]}{_suffix()}"
-    if lib.is_file():
-        return lib
-    fd, tmp = tempfile.mkstemp(dir=cache, prefix=".kernel-", suffix=_suffix())
+    if lib.exists():
+        bad = verify(lib)
+        if bad is None:
+            return lib
+        notice(f"the cached step kernel {lib} is not used ({bad}): it is rebuilt")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=cache, prefix=".kernel-", suffix=_suffix())
+    except OSError as exc:
+        raise KernelBuildError(
+            f"cannot write in the cache {cache}: {exc.strerror or exc}"
+        ) from None
     os.close(fd)
     cmd = [*compiler, *KERNEL_CFLAGS, str(KERNEL_SOURCE), "-o", tmp, "-lm"]
+    timeout = compile_timeout_s()
     try:
-        try:
-            res = subprocess.run(cmd, capture_output=True, text=True, check=False, timeout=300)
+        try:  # SIGINT and SIGTERM (as cosim raises them) stop the compiler too
+            res = subprocess.run(
+                cmd,
+                capture_output=True,
+                text=True,
+                check=False,
+                timeout=timeout,
+                stdin=subprocess.DEVNULL,
+            )
         except OSError as exc:
             raise KernelBuildError(f"cannot run the C compiler: {exc}") from None
+        except subprocess.TimeoutExpired:
+            raise KernelBuildError(
+                f"compiling the step kernel took longer than {timeout:g} s "
+                f"(COSIM_COMPILE_TIMEOUT_S) and was stopped; command: {shlex.join(cmd)}"
+            ) from None
         if res.returncode != 0:
             output = (res.stdout + res.stderr).strip() or "(no output)"
             raise KernelBuildError(
                 f"compiling the step kernel failed (exit {res.returncode}).\n"
                 f"command: {shlex.join(cmd)}\n{output}"
             )
-        os.replace(tmp, lib)
+        try:
+            record_as(tmp, lib, recipe)  # its size and hash, before it is in place
+            os.replace(tmp, lib)
+        except OSError as exc:
+            raise KernelBuildError(
+                f"cannot write in the cache {cache}: {exc.strerror or exc}"
+            ) from None
     finally:
         pathlib.Path(tmp).unlink(missing_ok=True)
     return lib

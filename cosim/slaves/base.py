@@ -33,6 +33,7 @@ __all__ = [
     "Plant",
     "Slave",
     "SlavePlant",
+    "builtin_fmu",
     "builtin_parameters",
     "check_outputs",
     "sha256_of",
@@ -207,6 +208,26 @@ class SlavePlant:
     def slaves(self) -> tuple[Slave, ...]:
         """The slaves this plant steps (one)."""
         return (self.slave,)
+
+
+def builtin_fmu(fmi_version: int) -> pathlib.Path:
+    """The built-in plant FMU from the cache, built now if it is not there; a RunError
+    that says why when it cannot be built (no usable C compiler and nothing cached, a
+    failed compilation): a compiler is needed only when the FMU is not cached."""
+    from plant.build import PlantBuildError, build_fmu
+
+    try:
+        return build_fmu(fmi_version=fmi_version)
+    except PlantBuildError as exc:
+        raise RunError(
+            f"the built-in plant FMU (FMI {fmi_version}) cannot be built: {exc}"
+        ) from None
+    except OSError as exc:
+        where = exc.filename or "the FMU cache"
+        raise RunError(
+            f"the built-in plant FMU (FMI {fmi_version}) cannot be built: {where}: "
+            f"{exc.strerror or exc}"
+        ) from None
 
 
 def sha256_of(path: pathlib.Path) -> str:

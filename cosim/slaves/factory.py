@@ -7,19 +7,18 @@ import pathlib
 
 from cosim.errors import InputError
 from cosim.scenario import Scenario
-from cosim.slaves.base import Plant, SlavePlant, sha256_of
+from cosim.slaves.base import Plant, SlavePlant, builtin_fmu, sha256_of
 from cosim.slaves.fmu import FMUSlave
 from cosim.slaves.fmucheck import check_fmu
 from cosim.slaves.portmap import load_port_map, resolve_fmu, target_counts
 from cosim.slaves.system import SystemPlant, build_system
-from plant.build import build_fmu
 
 __all__ = ["builtin_plant", "fmu_plant", "make_plant", "mapped_plant"]
 
 
 def builtin_plant(scn: Scenario) -> SlavePlant:
     """The built-in plant FMU (built on first use) for ``scn``'s FMI version."""
-    path = build_fmu(fmi_version=scn.fmi_version)
+    path = builtin_fmu(scn.fmi_version)
     return fmu_plant(path, scn)
 
 

@@ -43,7 +43,7 @@ from cosim.slaves.portmap import (
     role_conflicts,
     unit_of,
 )
-from cosim.slaves.unpack import binary_problem, check_archive
+from cosim.slaves.unpack import binary_problem, check_archive, load_problem
 
 __all__ = [
     "OUTPUT_CAUSALITIES",
@@ -207,7 +207,10 @@ def load_any_map(path: str | pathlib.Path) -> PortMap | ControllerMap:
 
 
 def check_fmu(
-    path: str | pathlib.Path, map: str | pathlib.Path | PortMap | ControllerMap | None = None
+    path: str | pathlib.Path,
+    map: str | pathlib.Path | PortMap | ControllerMap | None = None,
+    *,
+    load: bool = False,
 ) -> FmuReport:
     """Validate an FMU, list its variables and check a port map against it.
 
@@ -218,6 +221,9 @@ def check_fmu(
     map : path, PortMap or ControllerMap, optional
         A plant's port map (file or loaded; the FMUs of its target sources are checked
         too) or a controller map (a file is told apart by `load_any_map`).
+    load : bool
+        Also load the FMU's binary, in a child process (`cosim check-fmu`): one that
+        does not load, or kills its loader, is a problem of the FMU.
 
     Returns
     -------
@@ -235,6 +241,8 @@ def check_fmu(
     md = read_fmu(path)
     warnings = tuple(validate_fmu(str(path)))
     fmu_problems = [p for p in (binary_problem(path, md),) if p is not None]
+    if load and not fmu_problems:
+        fmu_problems += [p for p in (load_problem(path, md),) if p is not None]
     rows = tuple(
         VariableRow(
             name=v.name,

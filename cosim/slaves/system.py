@@ -23,7 +23,13 @@ import numpy as np
 
 from cosim.errors import InputError
 from cosim.scenario import Scenario
-from cosim.slaves.base import Slave, builtin_parameters, sha256_of, target_output_names
+from cosim.slaves.base import (
+    Slave,
+    builtin_fmu,
+    builtin_parameters,
+    sha256_of,
+    target_output_names,
+)
 from cosim.slaves.fmu import FMUSlave
 from cosim.slaves.portmap import (
     DynamicsPorts,
@@ -40,7 +46,6 @@ from cosim.slaves.portmap import (
     replace_targets,
     resolve_fmu,
 )
-from plant.build import build_fmu
 
 __all__ = [
     "START_TOL_M",
@@ -609,7 +614,7 @@ def _builtin_member(
     """A built-in plant instance with its own UAV disabled, carrying ``count`` targets."""
 
     version = src.fmi_version or scn.fmi_version
-    path = build_fmu(fmi_version=version)
+    path = builtin_fmu(version)
     key = f"targets_{number}"
     slave = FMUSlave(path, name=f"targets{number}")
     outputs: list[str] = []

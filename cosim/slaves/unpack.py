@@ -28,6 +28,7 @@ from typing import Any
 
 from cosim.errors import InputError, RunError
 from cosim.paths import NO_SPACE
+from plant.cache import private_folder
 
 __all__ = [
     "EXTRACT_PREFIX",
@@ -38,9 +39,11 @@ __all__ = [
     "binary_problem",
     "check_archive",
     "clean_stale_extractions",
+    "elf_problem",
     "extract_fmu",
     "extraction_root",
     "live_extractions",
+    "load_problem",
     "remove_all_extractions",
     "remove_extraction",
 ]
@@ -58,12 +61,17 @@ _LIVE: set[str] = set()  # this process's extraction folders
 
 
 def extraction_root() -> pathlib.Path:
-    """Where FMUs are unpacked: ``$COSIM_FMU_UNPACK_DIR``, else ``<tmp>/uav-cosim-<uid>``."""
+    """Where FMUs are unpacked: ``$COSIM_FMU_UNPACK_DIR``, else ``<tmp>/uav-cosim-<uid>``,
+    created mode 0700. A folder there that is not the user's own and private (another
+    user's, one anyone may write, a symbolic link, a plain file) is not used: a private
+    ``mkdtemp`` folder of this process is, with one warning (plant.cache.private_folder),
+    so another local user cannot swap a binary while it is unpacked and loaded."""
     env = os.environ.get("COSIM_FMU_UNPACK_DIR")
     if env:
-        return pathlib.Path(env)
+        return private_folder(pathlib.Path(env), "the FMU unpack folder")
     uid = os.getuid() if hasattr(os, "getuid") else 0
-    return pathlib.Path(tempfile.gettempdir()) / f"uav-cosim-{uid}"
+    root = pathlib.Path(tempfile.gettempdir()) / f"uav-cosim-{uid}"
+    return private_folder(root, "the FMU unpack folder")
 
 
 # --------------------------------------------------------------------------- checks
@@ -131,13 +139,58 @@ def binary_path(md: Any) -> str:
     return f"binaries/{platform}/{ident}{fmpy.sharedLibraryExtension}"
 
 
+#: Largest binary whose headers :func:`binary_problem` reads from the archive.
+MAX_CHECKED_BINARY_BYTES = 256 << 20
+
+
+def elf_problem(data: bytes) -> str | None:
+    """Why an ELF shared library (its bytes) cannot be loaded whole, or None: a file
+    cut short (a segment or the section table beyond its end) would be mapped by
+    ``dlopen`` past the end of the file, and the first touch of that page kills the
+    process with SIGBUS. Not an ELF file: None (the loader says what it thinks)."""
+    import struct
+
+    if data[:4] != b"\x7fELF":
+        return None
+    size = len(data)
+    if size < 52 or data[4] not in (1, 2) or data[5] not in (1, 2):
+        return f"it is {size:,} bytes, too short for its ELF header"
+    end = "<" if data[5] == 1 else ">"
+    if data[4] == 2:  # 64-bit
+        if size < 64:
+            return f"it is {size:,} bytes, too short for its ELF header"
+        phoff, shoff = struct.unpack_from(end + "QQ", data, 32)
+        phentsize, phnum, shentsize, shnum = struct.unpack_from(end + "HHHH", data, 54)
+        ph_fmt, ph_fields = end + "IIQQQQ", (0, 2, 5)  # type, offset, filesz
+    else:
+        phoff, shoff = struct.unpack_from(end + "II", data, 28)
+        phentsize, phnum, shentsize, shnum = struct.unpack_from(end + "HHHH", data, 42)
+        ph_fmt, ph_fields = end + "IIIIII", (0, 1, 4)
+    cut = f"it is cut short: {size:,} bytes, but"
+    if phoff + phentsize * phnum > size:
+        return f"{cut} its program headers end at byte {phoff + phentsize * phnum:,}"
+    for i in range(phnum):
+        fields = struct.unpack_from(ph_fmt, data, phoff + i * phentsize)
+        kind, offset, filesz = (fields[j] for j in ph_fields)
+        if kind == 1 and offset + filesz > size:  # PT_LOAD
+            return f"{cut} a segment it loads ends at byte {offset + filesz:,}"
+    if shoff and shoff + shentsize * shnum > size:
+        return f"{cut} its section table ends at byte {shoff + shentsize * shnum:,}"
+    return None
+
+
 def binary_problem(path: pathlib.Path, md: Any) -> str | None:
-    """Why the FMU cannot run on this platform (no binary for it), or None."""
+    """Why the FMU cannot run on this platform (no binary for it, or one cut short that
+    could not be loaded whole: :func:`elf_problem`), or None."""
     want = binary_path(md)
     try:
         with zipfile.ZipFile(path) as zf:
             names = zf.namelist()
-    except (zipfile.BadZipFile, OSError):  # pragma: no cover - read before, by fmpy
+            if want in names and zf.getinfo(want).file_size <= MAX_CHECKED_BINARY_BYTES:
+                why = elf_problem(zf.read(want))
+                if why is not None:
+                    return f"its binary {want} is damaged: {why}"
+    except (zipfile.BadZipFile, OSError, EOFError, ValueError):  # pragma: no cover - read before
         return None
     if want in names:
         return None
@@ -148,6 +201,55 @@ def binary_problem(path: pathlib.Path, md: Any) -> str | None:
     source = any(n.startswith("sources/") for n in names)
     hint = "; it holds sources: compile them first (fmpy can)" if source else ""
     return f"no binary for this platform: {want} is not in the FMU ({has}){hint}"
+
+
+#: The child process :func:`load_problem` loads a binary in (it ends with os._exit: no
+#: library finalizer of the FMU runs).
+_LOAD_CHILD = "import ctypes, os, sys; ctypes.CDLL(sys.argv[1]); os._exit(0)"
+#: Longest the child may take to load a binary.
+LOAD_TIMEOUT_S = 60.0
+
+
+def load_problem(path: pathlib.Path, md: Any) -> str | None:
+    """Why the FMU's binary does not load (``dlopen``), tried in a child process so that
+    a binary that kills its loader (SIGBUS, SIGSEGV in its initialisers) kills only the
+    child; None when it loads. For ``cosim check-fmu``: a run loads it in-process."""
+    import signal
+    import subprocess
+    import sys
+
+    want = binary_path(md)
+    folder = extract_fmu(path)
+    try:
+        lib = folder / want
+        if not lib.is_file():
+            return None  # binary_problem says so
+        try:
+            res = subprocess.run(
+                [sys.executable, "-c", _LOAD_CHILD, str(lib)],
+                capture_output=True,
+                text=True,
+                timeout=LOAD_TIMEOUT_S,
+                stdin=subprocess.DEVNULL,
+                check=False,
+            )
+        except subprocess.TimeoutExpired:
+            return (
+                f"its binary {want} did not load within {LOAD_TIMEOUT_S:g} s (in a child process)"
+            )
+        if res.returncode == 0:
+            return None
+        if res.returncode < 0:
+            try:
+                name = signal.Signals(-res.returncode).name
+            except ValueError:
+                name = f"signal {-res.returncode}"
+            return f"its binary {want} cannot be loaded: loading it (in a child) gave {name}"
+        last = (res.stderr.strip().splitlines() or ["(no message)"])[-1]
+        last = last.replace(f"{folder}{os.sep}", "")
+        return f"its binary {want} cannot be loaded: {last}"
+    finally:
+        remove_extraction(folder)
 
 
 # --------------------------------------------------------------------------- unpacking
@@ -162,11 +264,7 @@ def extract_fmu(path: pathlib.Path) -> pathlib.Path:
     """
     path = pathlib.Path(path)
     check_archive(path)
-    root = extraction_root()
-    try:
-        root.mkdir(mode=0o700, parents=True, exist_ok=True)
-    except OSError as exc:
-        raise RunError(f"{root}: cannot create the FMU unpack folder ({exc.strerror})") from None
+    root = extraction_root()  # the user's own, private (or a private mkdtemp folder)
     clean_stale_extractions(root)
     folder = pathlib.Path(tempfile.mkdtemp(prefix=f"{EXTRACT_PREFIX}{os.getpid()}-", dir=root))
     _LIVE.add(str(folder))

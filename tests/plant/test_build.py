@@ -42,7 +42,8 @@ def test_second_build_is_a_cache_hit(cache):
     stamp = first.stat().st_mtime_ns
     assert build_fmu(2) == first
     assert first.stat().st_mtime_ns == stamp  # not rewritten
-    assert sorted(p.name for p in cache.iterdir()) == [first.name]  # no temp files left
+    # no temp files left; the FMU and its record (size and hash, plant.cache)
+    assert sorted(p.name for p in cache.iterdir()) == [first.name, first.name + ".sha256"]
 
 
 def test_force_rebuilds_the_same_fmu(cache):
@@ -130,7 +131,7 @@ def test_two_processes_building_at_once(tmp_path):
     assert len(paths) == 1
     fmu = pathlib.Path(paths.pop())
     assert fmpy.validation.validate_fmu(str(fmu)) == []
-    assert [p.name for p in fmu.parent.iterdir()] == [fmu.name]
+    assert sorted(p.name for p in fmu.parent.iterdir()) == [fmu.name, fmu.name + ".sha256"]
 
 
 def test_cli_build_prints_the_path_last(cache, tmp_path, capsys):
