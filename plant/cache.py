@@ -168,8 +168,13 @@ def verify(path: str | os.PathLike) -> str | None:
         size, digest = _digest(path)
     except OSError as exc:
         return f"it cannot be read ({exc.strerror or exc})"
-    if size != rec.get("size"):
-        return f"it is {size:,} bytes, {rec.get('size')!s} when it was built"
+    want = rec.get("size")
+    if size != want:
+        return (
+            f"it is {size:,} bytes, {want:,} when it was built"
+            if isinstance(want, int)
+            else ("its record is damaged")
+        )
     if digest != rec.get("sha256"):
         return "its SHA-256 differs from the one recorded when it was built"
     return None
