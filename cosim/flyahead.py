@@ -57,6 +57,7 @@ TAIL_S = 2.0  # s: and this long after the last conflicting target is past its C
 BAIL_RHO = 0.95  # a bailing flight stops this deep inside a true region (normalised radius)
 _PHI_CLAMP = math.radians(85.0)  # the built-in plant's bank command clamp
 _TAU = 2.0 * math.pi
+_OWN = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")  # the own outputs
 
 
 def plan(mode: str, seed: int, pitch_limit: float, args: tuple, common: dict) -> guidance.Decision:
@@ -73,6 +74,11 @@ class PlantEngine:
 
     The plant's read buffers are overwritten while it flies ahead; `finish` restores the
     state and reads it again, so the master's views of them hold the values of now.
+    Every restore is checked: the outputs read after it must equal, bit for bit, those
+    read when the state was saved. An FMU that declares ``canGetAndSetFMUstate`` but
+    restores only part of its state is a RunError naming what differs, before the run
+    flies on from a state that is not the one it had (``guidance.verify: model`` flies
+    such an FMU).
     """
 
     kind = "plant"
@@ -84,11 +90,35 @@ class PlantEngine:
 
     def begin(self, x: list[float]) -> None:
         self.plant.save_state()
+        own, targets = self.plant.read()
+        self._saved = (own.tolist(), targets.tolist())
         self._fresh = True
+
+    def _check_restored(self) -> None:
+        own, targets = self.plant.read()
+        got = (own.tolist(), targets.tolist())
+        if got == self._saved:
+            return
+        names = [
+            f"{n} {a!r} -> {b!r}"
+            for n, a, b in zip(_OWN, self._saved[0], got[0], strict=False)
+            if a != b
+        ]
+        if not names:
+            names = ["the targets' outputs"]
+        slaves = getattr(self.plant, "slaves", None) or [getattr(self.plant, "slave", None)]
+        who = ", ".join(f"'{getattr(s, 'name', 'plant')}'" for s in slaves if s is not None)
+        raise RunError(
+            f"the plant FMU {who} declares canGetAndSetFMUstate but did not restore its "
+            f"state: after restoring the state it saved its outputs differ from those it "
+            f"had then ({', '.join(names[:4])}); the run cannot go on "
+            "from a state that is not its own: fly this FMU with guidance.verify: model"
+        )
 
     def rewind(self) -> None:
         if not self._fresh:
             self.plant.restore_state()
+            self._check_restored()
         self._fresh = False
 
     def step(self, j: int, phi_com: float, theta_com: float) -> list[float]:
@@ -105,7 +135,7 @@ class PlantEngine:
 
     def finish(self) -> None:
         self.plant.restore_state()
-        self.plant.read()
+        self._check_restored()
 
 
 class ModelEngine:

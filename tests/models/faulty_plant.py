@@ -22,6 +22,8 @@ rewrites that one file in a copy of the built FMU, so one build gives every vari
 - ``sleep``: the first step that starts at ``t >= at_s`` sleeps ``sleep_s`` seconds
   first (a stalled doStep), then steps as usual.
 - ``construct``: the model's constructor raises, so ``fmi2Instantiate`` fails.
+- ``partial_restore``: restoring a saved state (fmi2SetFMUstate) sets the inputs and
+  parameters back but neither the outputs nor the integrator's state.
 
 Parameters ``fault_mode`` (0 none, 1 error, 2 discard, 3 nan) and ``fault_at_s`` exist
 too, so a caller that can set parameters may choose the fault that way.
@@ -43,6 +45,7 @@ from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Intege
 N_SLOTS = 4
 OWN_OUTPUTS = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")
 MODES = {"none": 0, "error": 1, "discard": 2, "nan": 3, "huge": 4, "sleep": 5, "construct": 6}
+MODES["partial_restore"] = 7
 
 
 class FaultyPlant(Fmi2Slave):
@@ -133,6 +136,12 @@ class FaultyPlant(Fmi2Slave):
         state = super()._get_fmu_state()
         state["_s"] = list(self._s)
         return state
+
+    def _set_fmu_state(self, state):
+        if self.fault_mode == 7:
+            keep = set(OWN_OUTPUTS) | {"_s"}
+            state = {k: v for k, v in state.items() if k not in keep}
+        super()._set_fmu_state(state)
 
     def _param(self, name):
         self.register_variable(

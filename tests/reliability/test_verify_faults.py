@@ -89,3 +89,34 @@ def test_without_state_the_same_fault_comes_in_the_main_loop(tmp_path, make_faul
     runlog = read_log(path)
     assert runlog.steps == round(FAULT_AT / STEP)
     assert runlog.metadata["provenance"]["verify"] == "model"
+
+
+def test_a_state_restore_that_does_not_restore_is_a_fault(tmp_path, faulty_fmu, cli, clean_error):
+    """Issue 29, item 3: an FMU that declares canGetAndSetFMUstate but restores only part
+    of its state (its outputs and integrator stay where the fly-ahead left them) would
+    make the UAV jump; the restore is checked and the run stops at once, saying so."""
+    stateful_variant(faulty_fmu, tmp_path / "partial.fmu", "partial_restore", 0.0)
+    scn = tmp_path / "partial.yaml"
+    scn.write_text(scenario_text("partial.fmu"))
+    logs = tmp_path / "logs"
+    code, _, err = cli(["run", scn, "--log-dir", logs])
+    message = clean_error(code, err, expected_code=1)
+    assert f"step {VERIFY_STEP} of {round(DURATION / STEP)}" in message
+    assert "declares canGetAndSetFMUstate but did not restore its state" in message
+    assert "guidance.verify: model" in message and "x " in message
+    (path,) = sorted(logs.glob("*.mcap"))
+    runlog = read_log(path)
+    assert runlog.status == "failed" and runlog.steps == VERIFY_STEP
+    # no step of the log jumps: the fault came before the run flew on
+    own = np.column_stack([runlog.own[a] for a in "xyz"])
+    assert np.max(np.linalg.norm(np.diff(own, axis=0), axis=1)) < 60.0 * STEP * 1.01
+
+
+def test_a_state_restore_that_restores_passes_the_check(tmp_path, faulty_fmu, cli):
+    stateful_variant(faulty_fmu, tmp_path / "whole.fmu", "none", 1e300)
+    scn = tmp_path / "whole.yaml"
+    scn.write_text(scenario_text("whole.fmu"))
+    code, _, err = cli(["run", scn, "--log-dir", tmp_path / "logs"])
+    assert code == 0, err
+    (path,) = sorted((tmp_path / "logs").glob("*.mcap"))
+    assert read_log(path).metadata["provenance"]["verify"] == "plant"
