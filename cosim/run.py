@@ -49,20 +49,25 @@ def run_observers(
     ``live_host``, which calls ``announce`` with its address) after the pacer and before
     the log, so a port that is taken stops the run before the log file is created; the
     log (``log_path``, an MCAP file that does not exist yet); the progress bar; then
-    ``extra``, which see every step already logged.
+    ``extra``, which see every step already logged; last the live view's closer, which
+    stops its server once the log is finalised.
     """
     summary = SummaryObserver()
     obs: list[Observer] = [summary]
     if realtime is not None:
         obs.append(Pacer(realtime))
+    live = None
     if live_port is not None:
-        obs.append(LiveObserver(live_port, host=live_host, realtime=realtime, announce=announce))
+        live = LiveObserver(live_port, host=live_host, realtime=realtime, announce=announce)
+        obs.append(live)
     if log_path is not None:
         summary.log_path = str(log_path)
         obs.append(McapObserver(log_path, summary=summary))
     if progress:
         obs.append(ProgressObserver())
     obs.extend(extra)
+    if live is not None:
+        obs.append(live.closer)  # the live server stops last, once the log is finalised
     return summary, obs
 
 
