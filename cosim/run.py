@@ -26,7 +26,7 @@ from cosim.scenario import Scenario, load_scenario
 from cosim.slaves.base import Plant
 from cosim.slaves.factory import make_plant
 from cosim.slaves.unpack import remove_all_extractions
-from cosim.summary import RunResult, SummaryObserver
+from cosim.summary import RunResult, SummaryObserver, check_memory
 from cosim.watchdog import Watchdog
 
 __all__ = ["check_log_dir", "log_write_error", "run_observers", "run_scenario"]
@@ -122,6 +122,7 @@ def run_scenario(
         SIGINT comes during one. Never for a run inside another program.
     """
     scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    check_memory(scn)  # a trajectory that cannot fit is refused before anything runs
     logging = scn.log_mcap if log is None else log
     if logging:
         log_dir = check_log_dir(log_dir if log_dir is not None else scn.log_dir)

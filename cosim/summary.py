@@ -25,6 +25,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 import guidance
+from cosim.errors import InputError
 from cosim.margins import scenario_warnings
 from cosim.observers import RunContext, Trace
 from cosim.resolvability import assess_targets
@@ -32,14 +33,19 @@ from cosim.scenario import Scenario
 
 __all__ = [
     "REVERSAL_BAND_DEG",
+    "STEP_BYTES",
+    "TARGET_STEP_BYTES",
     "RunResult",
     "SummaryObserver",
     "TargetResult",
+    "available_memory",
+    "check_memory",
     "command_metrics",
     "format_table",
     "outcome_from_arrays",
     "path_deviation",
     "run_result",
+    "trajectory_bytes",
 ]
 
 REVERSAL_BAND_DEG = 2.0  # bank command sign changes count only outside +-this band
@@ -225,6 +231,61 @@ def run_result(
         goal_miss_m=goal_miss,
         warnings=scenario_warnings(scn, margin),
         **rest,
+    )
+
+
+#: Bytes the summary keeps per step (time 8, own state 80, commands 16) and per target
+#: and step (position 24, distance 8, known 1), in SummaryObserver's arrays.
+STEP_BYTES, TARGET_STEP_BYTES = 104, 33
+
+
+def trajectory_bytes(n_steps: int, n_targets: int) -> int:
+    """Memory a run's summary holds at its end (:class:`SummaryObserver`), bytes."""
+    return (n_steps + 1) * (STEP_BYTES + TARGET_STEP_BYTES * n_targets)
+
+
+def available_memory() -> int | None:
+    """Bytes this process may still allocate: the system's available memory
+    (``MemAvailable``), or less under an address-space limit (``ulimit -v``); None when
+    neither can be read."""
+    found: list[int] = []
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    found.append(int(line.split()[1]) * 1024)
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        import resource
+
+        soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+        if soft != resource.RLIM_INFINITY:
+            used = 0
+            with open("/proc/self/status", encoding="ascii") as f:
+                for line in f:
+                    if line.startswith("VmSize:"):
+                        used = int(line.split()[1]) * 1024
+            found.append(max(0, soft - used))
+    except (ImportError, OSError, ValueError, IndexError):
+        pass
+    return min(found) if found else None
+
+
+def check_memory(scn: Scenario) -> None:
+    """Refuse, before anything runs, a run whose trajectory cannot fit in memory
+    (:func:`trajectory_bytes` against 90 % of :func:`available_memory`)."""
+    need = trajectory_bytes(scn.n_steps, len(scn.targets))
+    avail = available_memory()
+    if avail is None or need <= 0.9 * avail:
+        return
+    where = scn.path or scn.name
+    raise InputError(
+        f"{where}: simulation.duration_s / simulation.step_s: {scn.n_steps:,} steps with "
+        f"{len(scn.targets)} target(s) keep about {need / 2**30:.2f} GiB of trajectory in "
+        f"memory ({STEP_BYTES} + {TARGET_STEP_BYTES} x targets bytes a step), more than "
+        f"the {avail / 2**30:.2f} GiB this process can use; shorten the run, take a longer "
+        "step, or fly fewer targets"
     )
 
 

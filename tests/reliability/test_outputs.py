@@ -100,3 +100,53 @@ def test_json_output_over_a_file_keeps_its_mode(tmp_path, cli):
     code, _, err = cli(["run", tmp_path / "s.yaml", "--no-log", "--json", out])
     assert code == 0, err
     assert stat.S_IMODE(out.stat().st_mode) == 0o640 and out.read_text() != "{}"
+
+
+def sixteen_targets(duration_s: float, step_s: float) -> str:
+    rows = "".join(
+        f"  - name: t{i}\n    position_m: [{5000 + 1000 * i}, 0, 1000]\n"
+        "    semi_axes_m: [300, 300, 150]\n"
+        for i in range(16)
+    )
+    return (
+        "name: big\nownship:\n  position_m: [0, 0, 1000]\n  velocity_mps: [60, 0, 0]\n"
+        f"targets:\n{rows}simulation: {{step_s: {step_s}, duration_s: {duration_s}}}\n"
+    )
+
+
+def test_a_run_that_cannot_fit_in_memory_is_refused_before_it_starts(tmp_path):
+    """Issue 29, note: 10 million steps with 16 targets keep about 5.9 GiB of trajectory;
+    under a 3 GiB address-space limit the run is refused at once (exit 2, one message,
+    no log), not killed or failed hours later."""
+    import resource
+
+    (tmp_path / "big.yaml").write_text(sixteen_targets(10000, 0.001))
+    limit = 3 << 30
+
+    def cap() -> None:
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+    env = dict(os.environ)
+    env.pop("PYTHONWARNINGS", None)
+    proc = subprocess.run(
+        [sys.executable, "-m", "cosim.cli", "run", "big.yaml", "--log-dir", "logs"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        stdin=subprocess.DEVNULL,
+        preexec_fn=cap,
+    )
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.count("cosim: error:") == 1 and "Traceback" not in proc.stderr
+    assert "10,000,000 steps with 16 target(s) keep about 5.89 GiB" in proc.stderr
+    assert "GiB this process can use" in proc.stderr
+    assert not (tmp_path / "logs").exists() or not list((tmp_path / "logs").iterdir())
+
+
+def test_the_memory_estimate_is_what_the_summary_keeps():
+    from cosim.summary import trajectory_bytes
+
+    arrays = 8 + 10 * 8 + 2 * 8 + 16 * (3 * 8 + 8 + 1)  # t, own, cmd; per target
+    assert trajectory_bytes(999, 16) == 1000 * arrays
