@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cosim.errors import InputError
+from cosim.portschema import Frame, Scalar, Vector, factors, frame_of, resolve_fmu
 from cosim.scenario import Scenario
 from cosim.slaves.base import (
     Slave,
@@ -33,18 +34,12 @@ from cosim.slaves.base import (
 from cosim.slaves.fmu import FMUSlave
 from cosim.slaves.portmap import (
     DynamicsPorts,
-    Frame,
     InitialPorts,
     OwnPorts,
     PortMap,
-    Scalar,
     TargetPorts,
     TargetSource,
-    Vector,
-    factors,
-    frame_of,
     replace_targets,
-    resolve_fmu,
 )
 
 __all__ = [
@@ -268,7 +263,7 @@ class SystemPlant:
 
     @property
     def can_save_state(self) -> bool:
-        """Whether every member can save and restore its state (cosim.verify)."""
+        """Whether every member can save and restore its state (cosim.lookahead.verify)."""
         return all(getattr(s, "can_save_state", False) for s in self._slaves)
 
     def save_state(self) -> None:
