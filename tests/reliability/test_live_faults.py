@@ -147,6 +147,31 @@ def handshake(port: int) -> socket.socket:
     return s
 
 
+def recv_exact(s: socket.socket, n: int) -> bytes:
+    data = b""
+    while len(data) < n:
+        chunk = s.recv(n - len(data))
+        assert chunk, "the server closed the connection"
+        data += chunk
+    return data
+
+
+def advertised(s: socket.socket) -> list[int]:
+    """Read the server's frames (unmasked) until its advertise message: the channel ids."""
+    while True:
+        head = recv_exact(s, 2)
+        n = head[1] & 127
+        if n == 126:
+            n = int.from_bytes(recv_exact(s, 2), "big")
+        elif n == 127:
+            n = int.from_bytes(recv_exact(s, 8), "big")
+        data = recv_exact(s, n)
+        if head[0] & 15 == 1:
+            msg = json.loads(data)
+            if msg.get("op") == "advertise":
+                return [c["id"] for c in msg["channels"]]
+
+
 def send_text(s: socket.socket, text: bytes) -> None:
     mask = os.urandom(4)
     n = len(text)
@@ -208,17 +233,19 @@ def rss_mb(pid: int) -> float:
 
 
 def test_clients_that_subscribe_and_never_read_cost_bounded_memory_and_time(live):
-    """20 clients subscribe to every channel and never read; the run (20 s simulated
-    at 10x, 400 steps of the scene and every topic) ends on time and its memory stays
-    within a bound (each client's queue holds at most BACKLOG messages)."""
+    """20 clients subscribe to every advertised channel and never read again; the run
+    (20 s simulated at 10x) ends on time and its memory stays within a bound (each
+    client's queue holds at most BACKLOG messages). A regression case: main at bce18e4
+    passes it at this size too (the issue saw the growth with 50 clients over 55 s)."""
     run = live(duration=20.0, realtime=10.0)
     run.wait_live()
     clients = []
     for _ in range(20):
         s = handshake(run.port)
-        subs = [{"id": i, "channelId": i} for i in range(1, 40)]
-        send_text(s, json.dumps({"op": "subscribe", "subscriptions": subs}).encode())
         s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+        ids = advertised(s)
+        subs = [{"id": j, "channelId": c} for j, c in enumerate(ids)]
+        send_text(s, json.dumps({"op": "subscribe", "subscriptions": subs}).encode())
         clients.append(s)
     start_mb = rss_mb(run.proc.pid)
     peak = start_mb
