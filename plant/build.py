@@ -3,9 +3,14 @@
 ``build_fmu`` compiles ``plant/uav`` and ``plant/src`` into one shared library, zips it
 with its model description, and caches the result under ``$XDG_CACHE_HOME/uav-cosim/``
 (default ``~/.cache/uav-cosim``), keyed by a SHA-256 of the sources, the FMI headers,
-the compiler's identity and the flags. A cache hit costs one ``cc --version`` call.
+the compiler's identity and the flags. A cache hit costs one ``cc --version`` call and
+a check of the FMU against the size and SHA-256 recorded when it was built
+(:mod:`plant.cache`: a damaged FMU is rebuilt); without a usable compiler an FMU built
+from the same sources by any compiler is taken from the cache. The cache folder is used
+only when it is the user's own and private (:func:`plant.cache.private_folder`).
 Every file is written to a temporary name and moved into place with ``os.replace``, so
 two processes building at once both succeed and never see a half-written FMU.
+Compilations are stopped after ``COSIM_COMPILE_TIMEOUT_S`` (default 120 s).
 
 The instantiation token (FMI 2 GUID) is derived from the same hash: a rebuilt binary
 never pairs with a stale model description.
