@@ -314,7 +314,7 @@ def test_datalink_first_step_at_appear_time():
         assert k == 0 or not appear <= scn.start_s + (k - 1) * scn.step_s + 1e-12
 
 
-def test_without_a_compiler_the_python_loop_runs_and_says_why(monkeypatch):
+def test_without_a_compiler_the_python_loop_runs_and_says_why(monkeypatch, tmp_path):
     from cosim.gains import scenario_gains
     from cosim.kernel import binding
     from cosim.margins import scenario_margin
@@ -328,6 +328,8 @@ def test_without_a_compiler_the_python_loop_runs_and_says_why(monkeypatch):
     )
     plant = make_plant(scn)  # built (or cached) with the real compiler
     monkeypatch.setenv("CC", "no-such-compiler-here")
+    # a cold cache: a warm one holds a kernel, which runs without a compiler (issue 29)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cold"))
     binding._library.cache_clear()
     try:
         summary = SummaryObserver()
