@@ -1,15 +1,18 @@
 """Build the compiled step loop (``stepper.c``) with the system C compiler, on first use.
 
-The library is cached next to the plant FMU (:func:`plant.build.cache_dir`), keyed by a
-SHA-256 of the source, the compiler's identity and the flags, and written under a
-temporary name and moved into place, so concurrent first runs (a sweep's workers) never
-load a half-written file. Each library's size and hash are recorded beside it when it is
-built and checked before it is loaded (:mod:`plant.cache`): a truncated, emptied or
-replaced library is rebuilt, with a note, never handed to ``dlopen`` (which would kill
-the process with SIGBUS). Without a usable C compiler a library built from the same
-source and flags by any compiler is taken from the cache; without either, or when the
-compilation fails or takes longer than ``COSIM_COMPILE_TIMEOUT_S``, the master runs its
-Python loop, and one note on stderr says why (:func:`cosim.kernel.binding.load_kernel`).
+Its structs come from one declaration: ``cosim_structs.h`` is generated from
+:mod:`cosim.kernel.structs` (`c_header`) into a scratch directory on the include path,
+never written by hand. The library is cached next to the plant FMU
+(:func:`plant.build.cache_dir`), keyed by a SHA-256 of the source, the generated header,
+the compiler's identity and the flags, and written under a temporary name and moved
+into place, so concurrent first runs (a sweep's workers) never load a half-written file.
+Each library's size and hash are recorded beside it when it is built and checked before
+it is loaded (:mod:`plant.cache`): a truncated, emptied or replaced library is rebuilt,
+with a note, never handed to ``dlopen`` (which would kill the process with SIGBUS).
+Without a usable C compiler a library built from the same source, header and flags by
+any compiler is taken from the cache; without either, or when the compilation fails or
+takes longer than ``COSIM_COMPILE_TIMEOUT_S``, the master runs its Python loop, and one
+note on stderr says why (:func:`cosim.kernel.binding.load_kernel`).
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ import subprocess
 import sys
 import tempfile
 
+from cosim.kernel.structs import c_header
 from plant.build import (
     CFLAGS,
     PlantBuildError,
@@ -39,7 +43,7 @@ KERNEL_SOURCE = pathlib.Path(__file__).resolve().parent / "stepper.c"
 #: the plant's flags (plant.build.CFLAGS: no fused multiply-add, so the tracker rounds as
 #: the Python one does) in C11, for <stdatomic.h>
 KERNEL_CFLAGS = (*("-std=c11" if f == "-std=c99" else f for f in CFLAGS), "-fno-fast-math")
-_RECIPE = b"uav-cosim step kernel 1"
+_RECIPE = b"uav-cosim step kernel 2"
 
 
 class KernelBuildError(RuntimeError):
@@ -65,17 +69,20 @@ def build_kernel() -> pathlib.Path:
         raise
 
 
-def _recipe(source: bytes) -> str:
-    """The source and flags without the compiler: what a cached library was built from."""
+def _recipe(source: bytes, header: bytes) -> str:
+    """The source, header and flags without the compiler: what a cached library was
+    built from (recorded beside it, so a warm cache is found without a compiler)."""
     digest = hashlib.sha256(_RECIPE)
-    digest.update(len(source).to_bytes(8, "little") + source)
+    for part in (source, header):
+        digest.update(len(part).to_bytes(8, "little") + part)
     digest.update(" ".join(KERNEL_CFLAGS).encode())
     return digest.hexdigest()
 
 
 def _build_kernel() -> pathlib.Path:
     source = KERNEL_SOURCE.read_bytes()
-    recipe = _recipe(source)
+    header = c_header().encode()
+    recipe = _recipe(source, header)
     cache = cache_dir()
     try:
         compiler = find_compiler()
@@ -86,7 +93,7 @@ def _build_kernel() -> pathlib.Path:
             return warm
         raise KernelBuildError(str(exc)) from None
     digest = hashlib.sha256(_RECIPE)
-    for part in (source, identity):
+    for part in (source, header, identity):
         digest.update(len(part).to_bytes(8, "little") + part)
     digest.update(" ".join(KERNEL_CFLAGS).encode())
     lib = cache / f"cosim-kernel-{digest.hexdigest()[:16]}{_suffix()}"
@@ -102,8 +109,15 @@ def _build_kernel() -> pathlib.Path:
             f"cannot write in the cache {cache}: {exc.strerror or exc}"
         ) from None
     os.close(fd)
-    cmd = [*compiler, *KERNEL_CFLAGS, str(KERNEL_SOURCE), "-o", tmp, "-lm"]
     timeout = compile_timeout_s()
+    try:
+        include = tempfile.TemporaryDirectory(dir=cache, prefix=".kernel-include-")
+        (pathlib.Path(include.name) / "cosim_structs.h").write_bytes(header)
+    except OSError as exc:
+        pathlib.Path(tmp).unlink(missing_ok=True)
+        why = exc.strerror or exc
+        raise KernelBuildError(f"cannot write in the cache {cache}: {why}") from None
+    cmd = [*compiler, *KERNEL_CFLAGS, "-I", include.name, str(KERNEL_SOURCE), "-o", tmp, "-lm"]
     try:
         try:  # SIGINT and SIGTERM (as cosim raises them) stop the compiler too
             res = subprocess.run(
@@ -136,4 +150,5 @@ def _build_kernel() -> pathlib.Path:
             ) from None
     finally:
         pathlib.Path(tmp).unlink(missing_ok=True)
+        include.cleanup()
     return lib
