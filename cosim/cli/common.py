@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import pathlib
 import sys
@@ -19,6 +20,8 @@ __all__ = [
     "check_scheduler_address",
     "check_table_path",
     "print_run",
+    "run_exit_code",
+    "worker_timeout",
     "write_output_file",
 ]
 
@@ -110,7 +113,32 @@ def add_cluster_options(p: argparse.ArgumentParser) -> None:
         action="store_true",
         help="continue an existing --out table: cases already in it are not run again",
     )
+    p.add_argument(
+        "--worker-timeout",
+        type=float,
+        default=None,
+        metavar="S",
+        help="stop when the cluster has had no worker for S seconds (default 300); the "
+        "table keeps every finished row and --resume runs the rest",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def worker_timeout(args: argparse.Namespace) -> float:
+    """``--worker-timeout`` in seconds (the runner's default when not given)."""
+    from cosim.studies.runner import WORKER_TIMEOUT_S
+
+    value = getattr(args, "worker_timeout", None)
+    return WORKER_TIMEOUT_S if value is None else float(value)
+
+
+def run_exit_code(run, rows) -> int:
+    """A sweep's exit code: 130 interrupted, 1 if the cluster was lost or a case failed."""
+    if run.interrupted:
+        return 130
+    if run.stopped is not None:
+        return 1
+    return 1 if any(r["status"] == "failed" for r in rows) else 0
 
 
 def check_cluster_options(args: argparse.Namespace) -> None:
@@ -118,6 +146,9 @@ def check_cluster_options(args: argparse.Namespace) -> None:
         raise InputError(f"--workers must be from 1 to 512, got {args.workers}")
     if args.batch is not None and not 1 <= args.batch <= 100_000:
         raise InputError(f"--batch must be from 1 to 100,000, got {args.batch}")
+    timeout = getattr(args, "worker_timeout", None)
+    if timeout is not None and not (math.isfinite(timeout) and 0 < timeout <= 86_400):
+        raise InputError(f"--worker-timeout must be from 0 to 86400 s (one day), got {timeout}")
     if args.workers is not None and args.scheduler is not None:
         raise InputError("--workers sizes a local cluster; it cannot be used with --scheduler")
     if args.scheduler is not None:
@@ -152,8 +183,14 @@ def print_run(run, stream=None) -> None:
     done = len(run.rows) + run.skipped
     state = "interrupted" if run.interrupted else "done"
     extra = f", {run.skipped} already in the table" if run.skipped else ""
+    if getattr(run, "stopped", None) is not None:
+        state = "stopped"
     print(
         f"{state}: {done}/{run.n_cases} cases ({counts or 'none run'}{extra}) in "
         f"{run.wall_time_s:.1f} s on {run.n_workers} worker(s)",
         file=stream,
     )
+    for note in getattr(run, "notes", ()):
+        print(f"cosim: warning: {note}", file=sys.stderr)
+    if getattr(run, "stopped", None) is not None:
+        print(f"cosim: error: {run.stopped}", file=sys.stderr)

@@ -15,6 +15,8 @@ from cosim.cli.common import (
     check_output_file,
     check_table_path,
     print_run,
+    run_exit_code,
+    worker_timeout,
     write_output_file,
 )
 from cosim.errors import InputError
@@ -249,6 +251,7 @@ def main(args: argparse.Namespace) -> int:
         mcap_dir=args.mcap,
         resume=args.resume,
         progress=not args.no_progress,
+        worker_timeout_s=worker_timeout(args),
     )
     rows = read_table(run.table)
     groups = [a.name for a in axes]
@@ -283,6 +286,4 @@ def main(args: argparse.Namespace) -> int:
         plots = args.plots or run.table.with_suffix("")
         for path in plot_encounters(rows, axes, plots, out.stem):
             print(f"plot: {path}")
-    if run.interrupted:
-        return 130
-    return 1 if any(r["status"] == "failed" for r in rows) else 0
+    return run_exit_code(run, rows)

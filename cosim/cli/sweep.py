@@ -12,6 +12,8 @@ from cosim.cli.common import (
     check_output_dir,
     check_table_path,
     print_run,
+    run_exit_code,
+    worker_timeout,
 )
 from cosim.errors import InputError
 
@@ -121,6 +123,7 @@ def main(args: argparse.Namespace) -> int:
         mcap_dir=args.mcap,
         resume=args.resume,
         progress=not args.no_progress,
+        worker_timeout_s=worker_timeout(args),
     )
     rows = read_table(run.table)
     labels = [a.name for a in sweep.axes]
@@ -140,6 +143,4 @@ def main(args: argparse.Namespace) -> int:
         plots = args.plots or run.table.with_suffix("")
         for path in plot_sweep(rows, sweep.axes, plots, sweep.name):
             print(f"plot: {path}")
-    if run.interrupted:
-        return 130
-    return 1 if any(r["status"] == "failed" for r in rows) else 0
+    return run_exit_code(run, rows)

@@ -250,6 +250,9 @@ class Case:
     labels: dict[str, Any]
     scenario: dict[str, Any]
     overrides: dict[str, Any] = field(default_factory=dict)
+    # the scenario's file, if it has one: relative paths in it (plant.fmu, plant.map,
+    # tracker.gains) are resolved against its folder, as ``cosim run`` does
+    path: str | None = None
 
 
 @dataclass(frozen=True)
@@ -261,6 +264,7 @@ class Sweep:
     origin: str
     axes: tuple[Axis, ...]
     fixed: dict[str, Any] = field(default_factory=dict)
+    path: str | None = None  # the base scenario's file (Case.path)
 
     @property
     def n_cases(self) -> int:
@@ -277,7 +281,15 @@ class Sweep:
                 labels[axis.name] = value
                 for key in axis.keys:
                     overrides[key] = value
-            out.append(Case(index=i, labels=labels, scenario=self.base, overrides=overrides))
+            out.append(
+                Case(
+                    index=i,
+                    labels=labels,
+                    scenario=self.base,
+                    overrides=overrides,
+                    path=self.path,
+                )
+            )
         return out
 
 
@@ -382,7 +394,8 @@ def load_sweep(
     both = sorted(varied & set(fixed))
     if both:
         raise InputError(f"--set: {', '.join(both)} is also varied; give it once")
-    sweep = Sweep(name=name, base=base, origin=origin, axes=axes, fixed=fixed)
+    where = str(pathlib.Path(origin).resolve())  # workers may run in another folder
+    sweep = Sweep(name=name, base=base, origin=origin, axes=axes, fixed=fixed, path=where)
     if sweep.n_cases > MAX_CASES:
         grid = " x ".join(f"{a.name} ({len(a.values)})" for a in axes)
         raise InputError(

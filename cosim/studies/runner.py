@@ -17,6 +17,8 @@ run and columns to its row (``cosim encounters`` adds the resolvability assessme
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
 import math
 import os
 import pathlib
@@ -51,6 +53,7 @@ __all__ = [
     "first_valid_case",
     "fly",
     "prebuild_plants",
+    "probe_scheduler",
     "run_batch",
     "run_case",
     "run_cases",
@@ -65,6 +68,16 @@ from cosim.studies.table import (
     sweep_fingerprint,
     table_columns,
 )
+
+#: ``_stream``'s ending when Ctrl-C or SIGTERM stopped it.
+INTERRUPTED = "interrupted"
+#: Seconds a sweep waits with no worker on its cluster before it stops (a batch system
+#: may take minutes to start the first worker: ``--worker-timeout``).
+WORKER_TIMEOUT_S = 300.0
+#: Seconds an existing scheduler has to answer as one before ``--scheduler`` is refused.
+SCHEDULER_TIMEOUT_S = 10.0
+#: Seconds between the checks for workers while a sweep runs.
+WORKER_CHECK_S = 1.0
 
 
 class CaseHook(Protocol):
@@ -144,7 +157,9 @@ def run_case(case: Case, options: WorkerOptions) -> dict[str, Any]:
         if options.mcap_dir is not None:
             base_name = overrides.get("name", case.scenario.get("name") or "sweep")
             overrides["name"] = f"{base_name}-case{case.index:05d}"
-        scn = parse_scenario(case.scenario, origin=f"case {case.index}", overrides=overrides)
+        scn = parse_scenario(
+            case.scenario, origin=f"case {case.index}", path=_path(case), overrides=overrides
+        )
         margin = scenario_margin(scn)
     except InputError as exc:
         return error_row(case, "invalid", str(exc), time.perf_counter() - t0)
@@ -167,6 +182,10 @@ def run_case(case: Case, options: WorkerOptions) -> dict[str, Any]:
     return row
 
 
+def _path(case: Case) -> pathlib.Path | None:
+    return None if case.path is None else pathlib.Path(case.path)
+
+
 def run_batch(cases: Sequence[Case], options: WorkerOptions) -> list[dict[str, Any]]:
     """Run several cases in one task (the unit Dask schedules)."""
     return [run_case(c, options) for c in cases]
@@ -183,6 +202,8 @@ class SweepRun:
     interrupted: bool
     wall_time_s: float
     n_workers: int
+    stopped: str | None = None  # why the sweep stopped early without being interrupted
+    notes: tuple[str, ...] = ()  # what the table writer could not do (the table is valid)
 
     @property
     def counts(self) -> dict[str, int]:
@@ -236,6 +257,7 @@ def run_cases(
     desc: str = "sweep",
     on_rows: Callable[[list[dict[str, Any]]], None] | None = None,
     origin: str | None = None,
+    worker_timeout_s: float = WORKER_TIMEOUT_S,
 ) -> SweepRun:
     """Run cases on Dask and stream their rows to the table file ``out``.
 
@@ -266,60 +288,81 @@ def run_cases(
         Called on the client with each finished task's rows (after they are written).
     origin : str, optional
         The scenario or sweep file, for messages (default ``desc``).
+    worker_timeout_s : float
+        Stop when the cluster has had no worker for this long (``stopped`` says so).
 
     Raises
     ------
     cosim.errors.InputError
-        When the loader refuses every case (:func:`first_valid_case`): nothing runs.
+        When the loader refuses every case (:func:`first_valid_case`), or the
+        ``scheduler`` does not answer as a Dask scheduler within
+        ``SCHEDULER_TIMEOUT_S``: nothing runs and nothing is written.
 
     Returns
     -------
     SweepRun
         Also when interrupted (Ctrl-C): ``interrupted`` is set and every row of every
-        finished task is in the table.
+        finished task is in the table; also when the cluster was lost (the connection
+        to the scheduler, or every worker for ``worker_timeout_s``): ``stopped`` says
+        what happened, the cases not run have no row and ``--resume`` runs them.
     """
     labels: list[str] = []
     for c in cases:
         for k in c.labels:
             if k not in labels:
                 labels.append(k)
-    if mcap_dir is not None:
-        try:
-            pathlib.Path(mcap_dir).mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise InputError(f"--mcap {mcap_dir}: cannot create the log folder ({exc})") from None
     extra = hook.columns if hook is not None else ()
     columns = table_columns([*labels, *extra], target_names)
     first_valid_case(cases, origin or desc)
     fingerprint = sweep_fingerprint(cases, columns)
-    writer = TableWriter(out, columns, resume=resume, fingerprint=fingerprint)
-    todo = [c for c in cases if c.index not in writer.done]
-    skipped = len(cases) - len(todo)
     rename = {
         f"#{i}.{f}": f"{name}.{f}" for i, name in enumerate(target_names) for f in TARGET_FIELDS
     }
     rows: list[dict[str, Any]] = []
     t0 = time.perf_counter()
     interrupted = False
+    stopped = None
     workers = 0
-    try:
-        if todo:
-            fmu_paths = prebuild_plants(todo)
-            options = WorkerOptions(
-                fmu_paths=fmu_paths,
-                mcap_dir=None if mcap_dir is None else str(pathlib.Path(mcap_dir).resolve()),
-                hook=hook,
-            )
-            with _client(scheduler, n_workers) as client:
-                workers = max(1, len(client.scheduler_info(n_workers=-1)["workers"]))
-                size = batch or auto_batch(len(todo), workers)
-                interrupted = _stream(
-                    client, todo, size, options, writer, rows, rename, progress, desc, on_rows
+    with contextlib.ExitStack() as stack:
+        # an existing scheduler is asked first: one that does not answer leaves no table
+        client = stack.enter_context(_client(scheduler, None)) if scheduler else None
+        if mcap_dir is not None:
+            try:
+                pathlib.Path(mcap_dir).mkdir(parents=True, exist_ok=True)
+            except OSError as exc:
+                raise InputError(
+                    f"--mcap {mcap_dir}: cannot create the log folder ({exc})"
+                ) from None
+        writer = TableWriter(out, columns, resume=resume, fingerprint=fingerprint)
+        stack.callback(writer.close)  # after the cluster: no rows come in any more
+        todo = [c for c in cases if c.index not in writer.done]
+        try:
+            if todo:
+                fmu_paths = prebuild_plants(todo)
+                options = WorkerOptions(
+                    fmu_paths=fmu_paths,
+                    mcap_dir=None if mcap_dir is None else str(pathlib.Path(mcap_dir).resolve()),
+                    hook=hook,
                 )
-    except KeyboardInterrupt:
-        interrupted = True
-    finally:
-        writer.close()
+                if client is None:
+                    client = stack.enter_context(_client(None, n_workers))
+                workers = max(1, _n_workers(client))
+                size = batch or auto_batch(len(todo), workers)
+                ending = _stream(
+                    client,
+                    todo,
+                    size,
+                    options,
+                    writer,
+                    rows,
+                    rename,
+                    _Feedback(progress, desc, on_rows, worker_timeout_s),
+                )
+                interrupted = ending == INTERRUPTED
+                stopped = None if ending in (None, INTERRUPTED) else ending
+        except KeyboardInterrupt:
+            interrupted = True
+    skipped = len(cases) - len(todo)
     rows.sort(key=lambda r: r["case"])
     return SweepRun(
         table=pathlib.Path(out),
@@ -329,6 +372,8 @@ def run_cases(
         interrupted=interrupted,
         wall_time_s=time.perf_counter() - t0,
         n_workers=workers,
+        stopped=stopped,
+        notes=() if writer.note is None else (writer.note,),
     )
 
 
@@ -345,7 +390,12 @@ def first_valid_case(cases: Sequence[Case], origin: str) -> int | None:
     first_error = None
     for case in cases[:PRECHECK_CASES]:
         try:
-            parse_scenario(case.scenario, origin=f"case {case.index}", overrides=case.overrides)
+            parse_scenario(
+                case.scenario,
+                origin=f"case {case.index}",
+                path=_path(case),
+                overrides=case.overrides,
+            )
         except InputError as exc:
             first_error = first_error or str(exc)
             continue
@@ -358,8 +408,31 @@ def first_valid_case(cases: Sequence[Case], origin: str) -> int | None:
     return None
 
 
-def _stream(client, todo, size, options, writer, rows, rename, progress, desc, on_rows) -> bool:
-    """Submit the batches and write rows as tasks finish; True if interrupted.
+@dataclass(frozen=True)
+class _Feedback:
+    """What ``_stream`` tells and watches besides the rows."""
+
+    progress: bool
+    desc: str
+    on_rows: Callable[[list[dict[str, Any]]], None] | None
+    worker_timeout_s: float
+
+
+def _n_workers(client) -> int:
+    """Workers the scheduler knows now (0 when it cannot be asked)."""
+    try:
+        return int(client.scheduler_info(n_workers=0).get("n_workers", 0))
+    except Exception:  # a client that lost its scheduler: no workers it can use
+        return 0
+
+
+def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str | None:
+    """Submit the batches and write rows as tasks finish.
+
+    Returns None when every task finished, ``INTERRUPTED``, or the message saying why
+    the sweep stopped early: the connection to the scheduler was lost (its tasks are
+    cancelled; their cases get no row), or no worker was left for
+    ``feedback.worker_timeout_s``.
 
     SIGINT (Ctrl-C) and SIGTERM only set a flag here (in the main thread): the loop
     polls for finished tasks, so it notices the flag within a fraction of a second
@@ -372,11 +445,21 @@ def _stream(client, todo, size, options, writer, rows, rename, progress, desc, o
     futures = []
     batches: dict[str, list[Case]] = {}
     for i, b in enumerate(_batches(todo, size)):
-        f = client.submit(run_batch, b, options, pure=False, key=f"{safe_name(desc)}-{token}-{i}")
+        key = f"{safe_name(feedback.desc)}-{token}-{i}"
+        f = client.submit(run_batch, b, options, pure=False, key=key)
         futures.append(f)
         batches[f.key] = b
-    bar = tqdm(total=len(todo), unit="case", desc=desc, disable=not progress, smoothing=0.1)
+    bar = tqdm(
+        total=len(todo),
+        unit="case",
+        desc=feedback.desc,
+        disable=not feedback.progress,
+        smoothing=0.1,
+    )
     stop = _StopFlag()
+    lost = 0  # cases whose task was cancelled (the scheduler connection was lost)
+    next_check = time.monotonic() + WORKER_CHECK_S
+    alone_since = None  # when the cluster was first seen without a worker
     try:
         with stop:
             pending = as_completed(futures)
@@ -385,9 +468,26 @@ def _stream(client, todo, size, options, writer, rows, rename, progress, desc, o
                     raise KeyboardInterrupt
                 finished = pending.next_batch(block=False)
                 if not finished:
+                    now = time.monotonic()
+                    if now >= next_check:
+                        next_check = now + WORKER_CHECK_S
+                        if _n_workers(client) > 0:
+                            alone_since = None
+                        elif alone_since is None:
+                            alone_since = now
+                        elif now - alone_since >= feedback.worker_timeout_s:
+                            client.cancel(futures)
+                            return (
+                                f"no Dask worker on the cluster for "
+                                f"{feedback.worker_timeout_s:g} s ({_not_run(todo, rows)}); "
+                                "start workers and continue with --resume"
+                            )
                     time.sleep(0.05)
                     continue
                 for fut in finished:
+                    if fut.status == "cancelled":  # not run: no row, --resume runs them
+                        lost += len(batches[fut.key])
+                        continue
                     batch_rows = _batch_rows(fut, batches[fut.key])
                     fixed = [{rename.get(k, k): v for k, v in r.items()} for r in batch_rows]
                     # a case with more targets than the header names keeps the first ones
@@ -395,14 +495,24 @@ def _stream(client, todo, size, options, writer, rows, rename, progress, desc, o
                     writer.write(fixed)
                     rows.extend(fixed)
                     bar.update(len(fixed))
-                    if on_rows is not None:
-                        on_rows(fixed)
+                    if feedback.on_rows is not None:
+                        feedback.on_rows(fixed)
     except KeyboardInterrupt:
         client.cancel(futures)
-        return True
+        return INTERRUPTED
     finally:
         bar.close()
-    return False
+    if lost:
+        return (
+            f"the connection to the Dask scheduler was lost ({_not_run(todo, rows)}); "
+            "continue with --resume once it is back"
+        )
+    return None
+
+
+def _not_run(todo: Sequence[Case], rows: Sequence[dict[str, Any]]) -> str:
+    left = len(todo) - len(rows)
+    return f"{left:,} of {len(todo):,} cases not run, {len(rows):,} rows in the table"
 
 
 def _batch_rows(fut, cases: Sequence[Case]) -> list[dict[str, Any]]:
@@ -417,6 +527,44 @@ def _batch_rows(fut, cases: Sequence[Case]) -> list[dict[str, Any]]:
         error = fut.exception()
     message = f"task failed: {type(error).__name__}: {error}"
     return [error_row(c, "failed", message, 0.0) for c in cases]
+
+
+async def _identity(address: str, timeout_s: float) -> dict:
+    from distributed.comm import connect
+
+    comm = await asyncio.wait_for(connect(address, timeout=timeout_s), timeout_s)
+    try:
+        await asyncio.wait_for(comm.write({"op": "identity", "reply": True}), timeout_s)
+        return await asyncio.wait_for(comm.read(), timeout_s)
+    finally:
+        comm.abort()
+
+
+def probe_scheduler(address: str, timeout_s: float = SCHEDULER_TIMEOUT_S) -> dict:
+    """Ask ``address`` who it is, within ``timeout_s`` in all; its identity if a Dask
+    scheduler answered, else InputError (``distributed.Client`` on a server that
+    accepts the connection but never answers waits for ever).
+    """
+    try:
+        info = asyncio.run(asyncio.wait_for(_identity(address, timeout_s), timeout_s + 1))
+    except TimeoutError:
+        raise InputError(
+            f"--scheduler {address}: no Dask scheduler answered within {timeout_s:g} s "
+            "(is it the address `dask scheduler` printed?)"
+        ) from None
+    except (ValueError, TypeError) as exc:  # not an address (the CLI checks first)
+        raise InputError(f"--scheduler {address!r}: not a Dask scheduler address ({exc})") from None
+    except Exception as exc:  # refused, reset, or bytes that are not Dask's protocol
+        raise InputError(
+            f"--scheduler {address}: cannot connect to a Dask scheduler "
+            f"({type(exc).__name__}: {str(exc)[:200] or 'no detail'})"
+        ) from None
+    if not isinstance(info, dict) or info.get("type") != "Scheduler":
+        kind = info.get("type") if isinstance(info, dict) else type(info).__name__
+        raise InputError(
+            f"--scheduler {address}: the server there is not a Dask scheduler ({kind})"
+        )
+    return info
 
 
 class _StopFlag:
@@ -463,8 +611,9 @@ class _client:
         from distributed import Client, LocalCluster
 
         if self.scheduler is not None:
+            probe_scheduler(self.scheduler)
             try:
-                self.client = Client(self.scheduler, timeout="10s")
+                self.client = Client(self.scheduler, timeout=f"{SCHEDULER_TIMEOUT_S:g}s")
             except (OSError, TimeoutError) as exc:
                 raise InputError(f"--scheduler {self.scheduler}: cannot connect ({exc})") from None
             except (ValueError, TypeError) as exc:  # not an address (the CLI checks first)
@@ -490,7 +639,12 @@ class _client:
 
 def run_sweep(sweep: Sweep, out: str | pathlib.Path, **kwargs: Any) -> SweepRun:
     """Run every case of ``sweep`` (see :func:`run_cases` for the options)."""
-    base = parse_scenario(sweep.base, origin=sweep.origin, overrides=sweep.fixed or None)
+    base = parse_scenario(
+        sweep.base,
+        origin=sweep.origin,
+        path=None if sweep.path is None else pathlib.Path(sweep.path),
+        overrides=sweep.fixed or None,
+    )
     kwargs.setdefault("desc", sweep.name)
     kwargs.setdefault("origin", sweep.origin)
     return run_cases(sweep.cases(), out, target_names=[t.name for t in base.targets], **kwargs)

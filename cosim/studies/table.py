@@ -32,11 +32,14 @@ axes would append rows of another sweep to the old table.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import hashlib
+import io
 import json
 import os
 import pathlib
+import tempfile
 import time
 from collections.abc import Iterable, Sequence
 from typing import Any
@@ -184,6 +187,13 @@ class TableWriter:
     Parquet file (pyarrow) on :meth:`close`, interrupted or not; any other suffix is CSV.
     With ``resume`` an existing table is continued: its header must match and, when
     ``fingerprint`` is given, its stored fingerprint (:func:`sweep_fingerprint`) too.
+
+    Rows are written whole or not at all: each call's rows are one ``write`` at the end
+    of the file, and a write that fails (a full disk) is cut back to where it started
+    before the error is raised (:class:`cosim.errors.RunError`, naming the table and
+    how many rows it keeps). A table whose last line was cut anyway (a machine that
+    lost power) is read back without that line. Files are replaced, never rewritten in
+    place: a sort or a Parquet conversion that fails leaves the table as it was.
     """
 
     def __init__(
@@ -203,8 +213,10 @@ class TableWriter:
             self.csv_path = self.path.with_name(self.path.name + ".partial.csv")
         else:
             self.csv_path = self.path
-        self.path.parent.mkdir(parents=True, exist_ok=True)
         self.done: set[int] = set()
+        self.rows_written = 0  # rows in the file (kept ones of a resumed table included)
+        self.note: str | None = None  # what close() could not do (the table stays valid)
+        self._fd: int | None = None
         existing = self.csv_path if self.csv_path.exists() else None
         if self.parquet and existing is None and self.path.exists():
             existing = self.path
@@ -213,7 +225,6 @@ class TableWriter:
                 f"{self.path}: the table exists; pass --resume to continue it, or choose "
                 "another --out"
             )
-        mode = "w"
         if existing is not None and fingerprint is not None:
             stored = read_fingerprint(self.path)
             if stored is None:
@@ -229,8 +240,9 @@ class TableWriter:
                     "scenario, the varied keys or their values changed); run this sweep into "
                     "a new --out"
                 )
+        self._guard(lambda: self.path.parent.mkdir(parents=True, exist_ok=True))
         if existing is not None:
-            header, rows = read_table_rows(existing)
+            header, rows = read_table_rows(existing, complete_lines=True)
             if header != self.columns:
                 raise InputError(
                     f"{existing}: cannot resume: its columns differ from this sweep's "
@@ -246,43 +258,134 @@ class TableWriter:
                 and r.get("status") in ("ok", "invalid", "failed")
             ]
             self.done = {int(r["case"]) for r in kept}
-            _write_csv(self.csv_path, self.columns, kept)
-            mode = "a"
-        self._file = open(self.csv_path, mode, newline="", encoding="utf-8")
-        self._writer = csv.DictWriter(self._file, fieldnames=self.columns, restval="")
-        if mode == "w":
-            self._writer.writeheader()
-            self._file.flush()
-            if fingerprint is not None:
-                _write_fingerprint(self.path, fingerprint)
+            self._guard(lambda: _replace_csv(self.csv_path, self.columns, kept))
+            self.rows_written = len(kept)
+            self._fd = self._guard(lambda: os.open(self.csv_path, os.O_WRONLY | os.O_APPEND))
+        else:
+            flags = os.O_WRONLY | os.O_APPEND | os.O_CREAT | os.O_TRUNC
+            self._fd = self._guard(lambda: os.open(self.csv_path, flags, 0o666))
+            try:
+                self._append(_csv_text(self.columns, [], header=True), 0)
+                if fingerprint is not None:
+                    self._guard(lambda: _write_fingerprint(self.path, fingerprint))
+            except BaseException:  # nothing half-made is left: no table, no fingerprint
+                os.close(self._fd)
+                self._fd = None
+                self.csv_path.unlink(missing_ok=True)
+                raise
+
+    def _guard(self, action):
+        """``action()``; an OSError becomes one clear error naming the table."""
+        try:
+            return action()
+        except OSError as exc:
+            raise _write_error(self.path, exc, self.rows_written) from None
+
+    def _append(self, text: str, n_rows: int) -> None:
+        """Append ``text`` (whole rows) at the end of the file, or nothing at all."""
+        assert self._fd is not None
+        data = text.encode("utf-8")
+        start = os.fstat(self._fd).st_size
+        try:
+            view = memoryview(data)
+            while view:
+                n = os.write(self._fd, view)
+                view = view[n:]
+        except OSError as exc:
+            with contextlib.suppress(OSError):  # cutting back needs no space
+                os.ftruncate(self._fd, start)
+            raise _write_error(self.path, exc, self.rows_written) from None
+        self.rows_written += n_rows
 
     def write(self, rows: Iterable[dict[str, Any]]) -> None:
-        for row in rows:
-            self._writer.writerow(row)
-            self.done.add(int(row["case"]))
-        self._file.flush()
+        """Append ``rows``: all of them, or (on an error) none."""
+        rows = list(rows)
+        if not rows:
+            return
+        self._append(_csv_text(self.columns, rows), len(rows))
+        self.done.update(int(row["case"]) for row in rows)
+
+    @property
+    def closed(self) -> bool:
+        return self._fd is None
 
     def close(self) -> None:
-        """Close the file, rewritten in case order (every row kept); Parquet if asked."""
-        if self._file.closed:
+        """Close the file, rewritten in case order (every row kept); Parquet if asked.
+
+        Never raises for a full disk: the table then stays as written (valid, in the
+        order the rows came; a Parquet table stays ``<table>.partial.csv``) and
+        :attr:`note` says so.
+        """
+        if self._fd is None:
             return
-        self._file.close()
-        header, rows = read_table_rows(self.csv_path)
-        rows.sort(key=lambda r: int(r["case"]))
-        tmp = self.csv_path.with_name(self.csv_path.name + ".sorting")
-        _write_csv(tmp, header, rows)
-        os.replace(tmp, self.csv_path)
+        os.close(self._fd)
+        self._fd = None
+        try:
+            header, rows = read_table_rows(self.csv_path, complete_lines=True)
+            rows.sort(key=lambda r: int(r["case"]))
+            _replace_csv(self.csv_path, header, rows)
+        except OSError as exc:
+            self.note = (
+                f"{self.csv_path}: left in the order the rows came (sorting it failed: "
+                f"{exc.strerror or exc})"
+            )
+            return
         if self.parquet:
             import pyarrow.csv as pacsv
             import pyarrow.parquet as pq
 
-            table = pacsv.read_csv(self.csv_path)
-            if self.fingerprint is not None:
-                meta = dict(table.schema.metadata or {})
-                meta[FINGERPRINT_KEY] = self.fingerprint.encode()
-                table = table.replace_schema_metadata(meta)
-            pq.write_table(table, self.path)
+            tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp")
+            try:
+                table = pacsv.read_csv(self.csv_path)
+                if self.fingerprint is not None:
+                    meta = dict(table.schema.metadata or {})
+                    meta[FINGERPRINT_KEY] = self.fingerprint.encode()
+                    table = table.replace_schema_metadata(meta)
+                pq.write_table(table, tmp)
+                os.replace(tmp, self.path)
+            except OSError as exc:  # pyarrow's errors are OSErrors too
+                tmp.unlink(missing_ok=True)
+                self.note = (
+                    f"{self.path}: not written ({exc}); the rows are in {self.csv_path.name}, "
+                    "which --resume continues"
+                )
+                return
             self.csv_path.unlink()
+
+
+def _write_error(table: pathlib.Path, exc: OSError, kept: int) -> Exception:
+    """The one error a failed table write becomes."""
+    from cosim.errors import RunError
+    from cosim.paths import NO_SPACE
+
+    what = "no space left on device" if exc.errno in NO_SPACE else (exc.strerror or str(exc))
+    return RunError(
+        f"{table}: cannot write the table: {what}; it keeps the {kept:,} whole rows written "
+        "before; free space and continue it with --resume"
+    )
+
+
+def _csv_text(columns: Sequence[str], rows: Iterable[dict], *, header: bool = False) -> str:
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(columns), restval="", lineterminator="\r\n")
+    if header:
+        w.writeheader()
+    for r in rows:
+        w.writerow(r)
+    return buf.getvalue()
+
+
+def _replace_csv(path: pathlib.Path, columns: Sequence[str], rows: Iterable[dict]) -> None:
+    """Write a CSV table to a temporary file beside ``path`` and move it into place;
+    on any error the temporary file goes and ``path`` is as it was."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".sorting")
+    try:
+        with os.fdopen(fd, "w", newline="", encoding="utf-8") as f:
+            f.write(_csv_text(columns, rows, header=True))
+        os.replace(tmp, path)
+    except BaseException:
+        pathlib.Path(tmp).unlink(missing_ok=True)
+        raise
 
 
 def _require_pyarrow() -> None:
@@ -294,16 +397,14 @@ def _require_pyarrow() -> None:
         ) from None
 
 
-def _write_csv(path: pathlib.Path, columns: Sequence[str], rows: Iterable[dict]) -> None:
-    with open(path, "w", newline="", encoding="utf-8") as f:
-        w = csv.DictWriter(f, fieldnames=list(columns), restval="")
-        w.writeheader()
-        for r in rows:
-            w.writerow(r)
+def read_table_rows(
+    path: str | pathlib.Path, *, complete_lines: bool = False
+) -> tuple[list[str], list[dict[str, str]]]:
+    """Header and rows (as strings) of a sweep table, CSV or Parquet.
 
-
-def read_table_rows(path: str | pathlib.Path) -> tuple[list[str], list[dict[str, str]]]:
-    """Header and rows (as strings) of a sweep table, CSV or Parquet."""
+    With ``complete_lines`` a CSV table's text after its last line end (a row cut by a
+    writer that died mid-write) is left out.
+    """
     path = pathlib.Path(path)
     if path.suffix == ".parquet":
         _require_pyarrow()
@@ -318,10 +419,12 @@ def read_table_rows(path: str | pathlib.Path) -> tuple[list[str], list[dict[str,
         return cols, [{k: "" if v is None else str(v) for k, v in r.items()} for r in data]
     reader = None
     try:
-        with open(path, newline="", encoding="utf-8") as f:
-            reader = csv.DictReader(f)
-            rows = list(reader)
-            header = list(reader.fieldnames or [])
+        data = path.read_bytes()
+        if complete_lines and not data.endswith(b"\n"):
+            data = data[: data.rfind(b"\n") + 1]
+        reader = csv.DictReader(io.StringIO(data.decode("utf-8"), newline=""))
+        rows = list(reader)
+        header = list(reader.fieldnames or [])
     except UnicodeDecodeError as exc:
         raise InputError(
             f"{path}: not a sweep table (it is not UTF-8 text: byte {exc.start})"
