@@ -324,6 +324,8 @@ def run_cases(
     stopped = None
     workers = 0
     with contextlib.ExitStack() as stack:
+        if scheduler:  # a lost connection is one message of ours, not Dask's tracebacks
+            stack.enter_context(_quiet_dask_client())
         # an existing scheduler is asked first: one that does not answer leaves no table
         client = stack.enter_context(_client(scheduler, None)) if scheduler else None
         if mcap_dir is not None:
@@ -442,13 +444,12 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
     from tqdm import tqdm
 
     token = uuid.uuid4().hex[:8]  # keys unique on a shared scheduler
-    futures = []
     batches: dict[str, list[Case]] = {}
+    pending = as_completed()
     for i, b in enumerate(_batches(todo, size)):
         key = f"{safe_name(feedback.desc)}-{token}-{i}"
-        f = client.submit(run_batch, b, options, pure=False, key=key)
-        futures.append(f)
-        batches[f.key] = b
+        pending.add(client.submit(run_batch, b, options, pure=False, key=key))
+        batches[key] = b
     bar = tqdm(
         total=len(todo),
         unit="case",
@@ -462,7 +463,6 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
     alone_since = None  # when the cluster was first seen without a worker
     try:
         with stop:
-            pending = as_completed(futures)
             while not pending.is_empty():
                 if stop.raised:
                     raise KeyboardInterrupt
@@ -476,7 +476,7 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
                         elif alone_since is None:
                             alone_since = now
                         elif now - alone_since >= feedback.worker_timeout_s:
-                            client.cancel(futures)
+                            _cancel(client, pending)
                             return (
                                 f"no Dask worker on the cluster for "
                                 f"{feedback.worker_timeout_s:g} s ({_not_run(todo, rows)}); "
@@ -485,10 +485,16 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
                     time.sleep(0.05)
                     continue
                 for fut in finished:
+                    cases = batches.pop(fut.key)
                     if fut.status == "cancelled":  # not run: no row, --resume runs them
-                        lost += len(batches[fut.key])
+                        lost += len(cases)
                         continue
-                    batch_rows = _batch_rows(fut, batches[fut.key])
+                    batch_rows = _batch_rows(fut, cases)
+                    # let the scheduler forget the result: a result still held for this
+                    # client is computed again when its worker dies (a killed worker cost
+                    # every task it had finished, not only the one it was running)
+                    fut.release()
+                    del fut
                     fixed = [{rename.get(k, k): v for k, v in r.items()} for r in batch_rows]
                     # a case with more targets than the header names keeps the first ones
                     fixed = [{k: v for k, v in r.items() if not k.startswith("#")} for r in fixed]
@@ -498,7 +504,7 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
                     if feedback.on_rows is not None:
                         feedback.on_rows(fixed)
     except KeyboardInterrupt:
-        client.cancel(futures)
+        _cancel(client, pending)
         return INTERRUPTED
     finally:
         bar.close()
@@ -508,6 +514,13 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
             "continue with --resume once it is back"
         )
     return None
+
+
+def _cancel(client, pending) -> None:
+    """Cancel the tasks not finished yet and forget them."""
+    with contextlib.suppress(Exception):  # a client that lost its scheduler
+        client.cancel(list(pending.futures))
+    pending.clear()
 
 
 def _not_run(todo: Sequence[Case], rows: Sequence[dict[str, Any]]) -> str:
@@ -596,6 +609,24 @@ class _StopFlag:
         for sig, handler in self._previous.items():
             signal.signal(sig, handler)
         self._previous.clear()
+
+
+@contextlib.contextmanager
+def _quiet_dask_client():
+    """Dask's client-side loggers only for critical records while a sweep runs: when the
+    scheduler goes away they log tracebacks the sweep's own message replaces."""
+    import logging
+
+    names = ("distributed.client", "distributed.core", "distributed.comm", "distributed.batched")
+    loggers = [logging.getLogger(n) for n in names]
+    levels = [lg.level for lg in loggers]
+    for lg in loggers:
+        lg.setLevel(logging.CRITICAL)
+    try:
+        yield
+    finally:
+        for lg, level in zip(loggers, levels, strict=True):
+            lg.setLevel(level)
 
 
 class _client:
