@@ -200,7 +200,20 @@ class SlavePlant:
     def restore_state(self) -> None:
         self.slave.restore_state()
 
+    #: When set (studies: one plant per worker for many runs), :meth:`terminate` ends
+    #: the run but keeps the slave's instance, which the next :meth:`setup` resets
+    #: instead of loading and instantiating the FMU again; :meth:`close` frees it.
+    keep_instance: bool = False
+
     def terminate(self) -> None:
+        end_run = getattr(self.slave, "end_run", None)
+        if self.keep_instance and end_run is not None:
+            end_run()
+        else:
+            self.slave.terminate()
+
+    def close(self) -> None:
+        """Free the slave's instance (also one kept with ``keep_instance``)."""
         self.slave.terminate()
 
     @property

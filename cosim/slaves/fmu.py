@@ -498,6 +498,21 @@ class FMUSlave:
             raise self._fail(f"set FMU state returned {_STATUS.get(status, status)}", status)
         self._k, self._t = self._state_kt
 
+    def end_run(self) -> None:
+        """End a run but keep the instance for the next (``setup`` resets it): what a
+        study's worker does between cases instead of :meth:`terminate`, which unpacks,
+        loads and instantiates again. A saved state is freed; after a fatal error
+        (nothing may be called) this is :meth:`terminate`."""
+        if self._fatal or self._fmu is None:
+            self.terminate()
+            return
+        if self._state is not None:
+            try:
+                self._c_state[2](self._comp, ctypes.byref(self._state))
+            except Exception:
+                pass
+            self._state = None
+
     def terminate(self) -> None:
         """Terminate, free the instance and remove the extracted files."""
         if self._fatal:  # after Fatal, no call at all (pythonfmu FMUs crash the process)

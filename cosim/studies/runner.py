@@ -119,7 +119,17 @@ def _plant_for(scn: Scenario, options: WorkerOptions) -> Plant | None:
     plant = _PLANTS.get(key)
     if plant is None:
         plant = _PLANTS[key] = fmu_plant(pathlib.Path(path), scn)
+        plant.keep_instance = True  # reset between cases, not loaded and instantiated
     return plant
+
+
+def _drop_plant(plant: Plant | None) -> None:
+    """Free a kept plant after a case that failed: the next case gets a fresh one."""
+    for key, kept in list(_PLANTS.items()):
+        if kept is plant:
+            del _PLANTS[key]
+            with contextlib.suppress(Exception):
+                kept.close()
 
 
 def fly(
@@ -167,13 +177,15 @@ def run_case(case: Case, options: WorkerOptions) -> dict[str, Any]:
         return error_row(case, "failed", f"{type(exc).__name__}: {exc}", time.perf_counter() - t0)
     hook = options.hook
     watch = hook.observers(scn) if hook is not None else []
+    plant = None
     try:
-        res = fly(
-            scn, margin, plant=_plant_for(scn, options), mcap_dir=options.mcap_dir, observers=watch
-        )
+        plant = _plant_for(scn, options)
+        res = fly(scn, margin, plant=plant, mcap_dir=options.mcap_dir, observers=watch)
     except InputError as exc:
+        _drop_plant(plant)
         row = error_row(case, "invalid", str(exc), time.perf_counter() - t0)
     except Exception as exc:
+        _drop_plant(plant)
         row = error_row(case, "failed", f"{type(exc).__name__}: {exc}", time.perf_counter() - t0)
     else:
         row = result_row(case, res, margin, time.perf_counter() - t0)
