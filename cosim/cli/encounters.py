@@ -227,13 +227,13 @@ def main(args: argparse.Namespace) -> int:
     check_cluster_options(args)
     kinds, encounters, fixed, axes = build(args)
     name = "-".join(kinds) if len(kinds) < 5 else "mixed"
-    out = args.out or default_table_path(name, prefix="encounters")
+    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
+    out = args.out or default_table_path(name, prefix="encounters", n_cases=n_cases)
     check_table_path(out)
     check_output_file(args.json, "--json")
     if not args.no_plots:
         check_output_dir(args.plots or out.with_suffix(""), "--plots")
     check_output_dir(args.mcap, "--mcap")
-    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
     print(
         f"encounters: {len(encounters)}"
         + "".join(f" x {len(a.values)} ({a.name})" for a in axes)

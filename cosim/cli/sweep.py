@@ -104,7 +104,7 @@ def main(args: argparse.Namespace) -> int:
 
     check_cluster_options(args)
     sweep = load_sweep(args.scenario, vary=args.vary, sets=args.sets)
-    out = args.out or default_table_path(sweep.name)
+    out = args.out or default_table_path(sweep.name, n_cases=sweep.n_cases)
     check_table_path(out)
     if not args.no_plots:
         check_output_dir(args.plots or out.with_suffix(""), "--plots")

@@ -50,11 +50,13 @@ from cosim.studies.keys import Case
 
 __all__ = [
     "FINGERPRINT_KEY",
+    "PARQUET_FROM_CASES",
     "STATUSES",
     "TARGET_FIELDS",
     "TableWriter",
     "cell",
     "decode_cell",
+    "default_suffix",
     "default_table_path",
     "error_row",
     "fingerprint_path",
@@ -461,10 +463,33 @@ def decode_cell(text: str) -> Any:
         return text
 
 
+#: Studies of at least this many cases write a Parquet table by default (when pyarrow
+#: is installed): a tenth of the CSV's size, and typed columns for the analysis.
+PARQUET_FROM_CASES = 10_000
+
+
+def default_suffix(n_cases: int | None) -> str:
+    """``.parquet`` for a study of ``PARQUET_FROM_CASES`` cases or more (pyarrow
+    installed), else ``.csv``."""
+    if n_cases is None or n_cases < PARQUET_FROM_CASES:
+        return ".csv"
+    try:
+        import pyarrow  # noqa: F401
+    except ImportError:
+        return ".csv"
+    return ".parquet"
+
+
 def default_table_path(
-    name: str, log_dir: str | pathlib.Path = "logs", suffix: str = ".csv", prefix: str = "sweep"
+    name: str,
+    log_dir: str | pathlib.Path = "logs",
+    suffix: str | None = None,
+    prefix: str = "sweep",
+    n_cases: int | None = None,
 ) -> pathlib.Path:
-    """``logs/<prefix>-<name>-<UTC time>.csv``."""
+    """``logs/<prefix>-<name>-<UTC time><suffix>``; the suffix by default from the number
+    of cases (:func:`default_suffix`)."""
+    suffix = default_suffix(n_cases) if suffix is None else suffix
     stamp = time.strftime("%Y%m%dT%H%M%SZ", time.gmtime())
     return pathlib.Path(log_dir) / f"{prefix}-{safe_name(name)}-{stamp}{suffix}"
 

@@ -28,3 +28,13 @@ def test_a_kept_plant_gives_the_rows_of_a_fresh_one():
         for key, value in fresh.items():
             if key != "wall_time_s":
                 assert row[key] == value, (case.index, key)
+
+
+def test_large_studies_default_to_parquet():
+    from cosim.studies.table import PARQUET_FROM_CASES, default_table_path
+
+    small = default_table_path("s", n_cases=PARQUET_FROM_CASES - 1)
+    large = default_table_path("s", prefix="encounters", n_cases=PARQUET_FROM_CASES)
+    assert small.suffix == ".csv" and large.suffix == ".parquet"
+    assert large.name.startswith("encounters-s-")
+    assert default_table_path("s", suffix=".csv", n_cases=10**6).suffix == ".csv"
