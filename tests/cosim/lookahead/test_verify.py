@@ -21,15 +21,15 @@ from mcap.reader import make_reader
 from cosim.errors import InputError
 from cosim.log.layouts import VERIFY_TOPIC
 from cosim.log.reader import read_log
+from cosim.lookahead.verify import GUARD_M
 from cosim.run import run_scenario
 from cosim.scenario import parse_scenario
 from cosim.slaves.factory import fmu_plant, make_plant
 from cosim.slaves.fmucheck import check_fmu
 from cosim.slaves.python_plant import python_plant
 from cosim.studies.encounters import EncounterConfig, generate
-from cosim.verify import GUARD_M
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 
 # the acceptance sweep's generator: 40 s, CPA at 55-75 %, detection 0.5-8 s ahead
 CFG = EncounterConfig(duration_s=40.0, lead_s=(0.5, 8.0), cpa_fraction=(0.55, 0.75))
@@ -76,33 +76,9 @@ def test_a_restored_state_steps_again_bit_for_bit(version, plant_fmu2, plant_fmu
         plant.terminate()
 
 
-def identity_map(fmu) -> dict:
-    """The built-in plant's own variables as a port map, targets from a second instance."""
-    return {
-        "ownship": {
-            "bank_cmd": "phi_com",
-            "pitch_cmd": "theta_com",
-            "position": ["x", "y", "z"],
-            "velocity": ["vx", "vy", "vz"],
-            "heading": "psi",
-            "bank": "phi",
-            "pitch": "theta",
-        },
-        "initial": {
-            "position": ["x0", "y0", "z0"],
-            "heading": "psi0",
-            "flight_path": "theta0",
-            "speed": "V",
-            "bank": "phi0",
-        },
-        "dynamics": {"tau_bank": "tau_phi", "tau_pitch": "tau_theta", "max_substep": "max_substep"},
-        "targets": [{"fmu": "builtin", "fmi_version": 3}],
-    }
-
-
-def test_a_system_saves_and_restores_every_member(plant_fmu2, tmp_path):
+def test_a_system_saves_and_restores_every_member(plant_fmu2, tmp_path, identity_map):
     path = tmp_path / "identity.map.yaml"
-    path.write_text(yaml.safe_dump(identity_map(plant_fmu2)))
+    path.write_text(yaml.safe_dump(identity_map("builtin")))
     enc = generate("head-on", 0, 77, CFG)
     over = {"plant.fmu": str(plant_fmu2), "plant.map": str(path), "guidance.margin": 1.0}
     scn = parse_scenario(enc.scenario, overrides=over)
@@ -142,7 +118,7 @@ def test_a_late_geometry_that_grazes_at_margin_1_clears_by_the_guard_when_verifi
     assert runs["plant"].path_deviation_m < runs["off"].path_deviation_m + 10.0
 
 
-def test_the_prediction_is_the_flight(plant_fmu2, tmp_path):
+def test_the_prediction_is_the_flight(plant_fmu2, tmp_path, lichtblick_definitions):
     """In plant mode, with targets at constant velocity, what the chosen try predicted is
     what the run then flies: the logged clearance and polyline match the flight."""
     scn = encounter("head-on", 0, **{"guidance.verify": "plant", "log.mcap": True})
@@ -163,7 +139,16 @@ def test_the_prediction_is_the_flight(plant_fmu2, tmp_path):
     assert chosen["margin"] == first["margin"]
     (tr,) = res.targets
     assert first["clearance_m"]["t1"] == pytest.approx(tr.min_miss_distance_m, abs=1e-6)
-    poly = np.array(first["polyline"])[:-1]  # every 0.5 s (25 steps), then the last point
+    # every message fits its schema, which Lichtblick's parser accepts (one type a field)
+    import jsonschema
+
+    from cosim.log.layouts import VERIFY_SCHEMA
+
+    lichtblick_definitions(VERIFY_SCHEMA)
+    for _, m in msgs:
+        jsonschema.Draft202012Validator(VERIFY_SCHEMA).validate(m)
+    # every 0.5 s (25 steps), then the last point
+    poly = np.array([[p["x"], p["y"], p["z"]] for p in first["polyline"]])[:-1]
     k = int(np.searchsorted(log.t, t - 1e-9))
     own = log.own_pos[k : k + 25 * len(poly) : 25]
     assert len(own) == len(poly) > 5
