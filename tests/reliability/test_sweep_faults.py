@@ -139,43 +139,6 @@ def test_an_unwritable_header_leaves_no_table(tmp_path, disk_fills):
 
 # --------------------------------------------------------------------------- paths
 
-IDENTITY_MAP = {
-    "frame": "ENU",
-    "ownship": {
-        "bank_cmd": "phi_com",
-        "pitch_cmd": "theta_com",
-        "position": ["x", "y", "z"],
-        "velocity": ["vx", "vy", "vz"],
-        "heading": "psi",
-        "bank": "phi",
-        "pitch": "theta",
-    },
-    "initial": {
-        "position": ["x0", "y0", "z0"],
-        "heading": "psi0",
-        "flight_path": "theta0",
-        "speed": "V",
-        "bank": "phi0",
-    },
-    "dynamics": {"tau_bank": "tau_phi", "tau_pitch": "tau_theta", "max_substep": "max_substep"},
-    "parameters": {"target1_active": True},
-    "targets": [
-        {
-            "fmu": "same",
-            "slots": [
-                {
-                    "position": ["target1_x", "target1_y", "target1_z"],
-                    "velocity": ["target1_vx", "target1_vy", "target1_vz"],
-                    "initial": {
-                        "position": ["target1_x0", "target1_y0", "target1_z0"],
-                        "velocity": ["target1_vx0", "target1_vy0", "target1_vz0"],
-                    },
-                }
-            ],
-        }
-    ],
-}
-
 SCENARIO = {
     "name": "mapped",
     "ownship": {"position_m": [0, 0, 1000], "velocity_mps": [60, 0, 0]},
@@ -193,7 +156,9 @@ SCENARIO = {
 }
 
 
-def test_sweep_resolves_plant_paths_against_the_scenario_folder(tmp_path, monkeypatch, cli):
+def test_sweep_resolves_plant_paths_against_the_scenario_folder(
+    tmp_path, monkeypatch, cli, identity_map
+):
     """``cosim run`` finds plant.fmu and plant.map beside the scenario; so must a sweep
     run from another folder (every case was ``invalid: port map file not found``)."""
     from plant.build import build_fmu
@@ -201,7 +166,7 @@ def test_sweep_resolves_plant_paths_against_the_scenario_folder(tmp_path, monkey
     folder = tmp_path / "study"
     (folder / "fmus").mkdir(parents=True)
     shutil.copy(build_fmu(fmi_version=2), folder / "fmus" / "plant.fmu")
-    (folder / "fmus" / "plant.map.yaml").write_text(yaml.safe_dump(IDENTITY_MAP))
+    (folder / "fmus" / "plant.map.yaml").write_text(yaml.safe_dump(identity_map()))
     scn = folder / "mapped.yaml"
     scn.write_text(yaml.safe_dump(SCENARIO))
     elsewhere = tmp_path / "elsewhere"
