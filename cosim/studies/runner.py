@@ -22,6 +22,7 @@ import contextlib
 import math
 import os
 import pathlib
+import threading
 import time
 import uuid
 from collections.abc import Callable, Iterator, Sequence
@@ -105,7 +106,9 @@ class WorkerOptions:
     hook: CaseHook | None = None
 
 
-_PLANTS: dict[tuple[str, int], Plant] = {}
+# (plant FMU, target count, thread) -> the plant kept for the cases a worker thread runs
+# (a worker with several threads runs several cases at once: one instance each)
+_PLANTS: dict[tuple[str, int, int], Plant] = {}
 
 
 def _plant_for(scn: Scenario, options: WorkerOptions) -> Plant | None:
@@ -115,7 +118,7 @@ def _plant_for(scn: Scenario, options: WorkerOptions) -> Plant | None:
     path = options.fmu_paths.get(scn.fmi_version)
     if path is None or not os.path.isfile(path):
         path = str(build_fmu(fmi_version=scn.fmi_version))  # a remote worker builds (cached)
-    key = (path, len(scn.targets))
+    key = (path, len(scn.targets), threading.get_ident())
     plant = _PLANTS.get(key)
     if plant is None:
         plant = _PLANTS[key] = fmu_plant(pathlib.Path(path), scn)
