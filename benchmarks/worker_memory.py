@@ -39,6 +39,7 @@ def main() -> int:
     p.add_argument("--duration", type=float, default=30.0)
     p.add_argument("--step", type=float, default=0.05)
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--every", type=int, default=1000, help="also print the RSS every N")
     args = p.parse_args()
 
     from cosim.errors import InputError
@@ -71,7 +72,8 @@ def main() -> int:
         rows = run_batch(cases, options)
         bad += sum(r["status"] != "ok" for r in rows)
         del encounters, cases, rows
-        for mark in (args.at, args.n):
+        every = [m for m in range(args.every, stop + 1, args.every) if m > start]
+        for mark in sorted({args.at, args.n, *every}):
             if start < mark <= stop and mark not in marks:
                 gc.collect()
                 marks[mark] = (rss_mib(), time.perf_counter() - t0)
