@@ -278,6 +278,7 @@ def main(args: argparse.Namespace) -> int:
             "n": len(encounters),
             "table": str(run.table),
             "interrupted": run.interrupted,
+            "stopped": run.stopped,  # why the cluster could not finish (None: it did)
             "overall": overall,
             "by_kind": by_kind,
         }

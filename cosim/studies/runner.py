@@ -438,7 +438,12 @@ class _Feedback:
 def _n_workers(client) -> int:
     """Workers the scheduler knows now (0 when it cannot be asked)."""
     try:
-        return int(client.scheduler_info(n_workers=0).get("n_workers", 0))
+        try:  # the count alone, without every worker's details
+            info = client.scheduler_info(n_workers=0)
+        except TypeError:  # a distributed without the argument
+            info = client.scheduler_info()
+        count = info.get("n_workers")
+        return int(count) if count is not None else len(info.get("workers") or {})
     except Exception:  # a client that lost its scheduler: no workers it can use
         return 0
 
