@@ -376,6 +376,22 @@ class FMUSlave:
             return list(self._fmu.getReal(vrs))
         return list(self._fmu.getFloat64(vrs))
 
+    def get_values(self, names: Sequence[str]) -> list[float | int | bool]:
+        """Values of any Real, Integer or Boolean variables by name, now, each as its
+        type (a slow path: for checks, not steps)."""
+        fmu, v2 = self._fmu, self.fmi_version == 2
+        out: list[float | int | bool] = []
+        for n in names:
+            var = self.variables[n]
+            vr = [var.valueReference]
+            if var.type == "Boolean":
+                out.append(bool(fmu.getBoolean(vr)[0]))
+            elif var.type in ("Integer", "Int32", "Int64", "Enumeration"):
+                out.append(int((fmu.getInteger if v2 else fmu.getInt32)(vr)[0]))
+            else:
+                out.append(float((fmu.getReal if v2 else fmu.getFloat64)(vr)[0]))
+        return out
+
     def write_bools(self, values: Sequence[bool]) -> None:
         """Set the configured Boolean inputs, in order."""
         n = len(self.bool_input_names)
@@ -499,6 +515,21 @@ class FMUSlave:
         if status > 1:
             raise self._fail(f"set FMU state returned {_STATUS.get(status, status)}", status)
         self._k, self._t = self._state_kt
+
+    def end_run(self) -> None:
+        """End a run but keep the instance for the next (``setup`` resets it): what a
+        study's worker does between cases instead of :meth:`terminate`, which unpacks,
+        loads and instantiates again. A saved state is freed; after a fatal error
+        (nothing may be called) this is :meth:`terminate`."""
+        if self._fatal or self._fmu is None:
+            self.terminate()
+            return
+        if self._state is not None:
+            try:
+                self._c_state[2](self._comp, ctypes.byref(self._state))
+            except Exception:
+                pass
+            self._state = None
 
     def terminate(self) -> None:
         """Terminate, free the instance and remove the extracted files."""
