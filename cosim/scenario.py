@@ -36,15 +36,10 @@ from pydantic import (
 )
 
 import guidance
+from cosim import traffic
 from cosim.errors import InputError
 from cosim.inputs import key_path, load_yaml, read_input_text, short_repr
-from cosim.traffic import (
-    TRACK_ATTACHMENT,
-    ManoeuvreSpec,
-    check_increasing,
-    check_motion,
-    target_motion,
-)
+from cosim.traffic import TRACK_ATTACHMENT, ManoeuvreSpec
 from guidance.design import G
 from plant.constants import MAX_MANOEUVRES
 from plant.model import Manoeuvre
@@ -196,7 +191,7 @@ class TargetSpec(_Strict):
     @field_validator("manoeuvres")
     @classmethod
     def _increasing(cls, value: list[ManoeuvreSpec]) -> list[ManoeuvreSpec]:
-        return check_increasing(value)
+        return traffic.check_increasing(value)
 
     track: Annotated[str, Field(min_length=1, strict=True)] | None = None
 
@@ -209,7 +204,7 @@ class TargetSpec(_Strict):
 
     @model_validator(mode="after")
     def _motion(self) -> TargetSpec:
-        return check_motion(self)
+        return traffic.check_motion(self)
 
     @field_validator("semi_axes_m")
     @classmethod
@@ -708,7 +703,9 @@ def _to_si(
             )
         names.add(name)
         try:
-            motion, found = target_motion(i, name, t, spec, speed, path, track_files, read_tracks)
+            motion, found = traffic.target_motion(
+                i, name, t, spec, speed, path, track_files, read_tracks
+            )
         except InputError as exc:  # the track could not be read
             problems.append(str(exc))
             continue
