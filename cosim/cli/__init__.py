@@ -28,6 +28,7 @@ COMMAND_MODULES = (
     "cosim.cli.design",
     "cosim.cli.sweep",
     "cosim.cli.encounters",
+    "cosim.cli.daa",
     "cosim.cli.check_fmu",
     "cosim.cli.plant",
     "cosim.cli.controller",

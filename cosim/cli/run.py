@@ -32,7 +32,16 @@ def register(sub: argparse._SubParsersAction) -> None:
             "even one that never returns; so are a full disk and FMU outputs beyond 1e12."
         ),
     )
-    p.add_argument("scenario", type=pathlib.Path, help="scenario YAML file")
+    p.add_argument(
+        "scenario", type=pathlib.Path, help="scenario YAML file, or a DAIDALUS .daa file"
+    )
+    p.add_argument(
+        "--semi-axes",
+        default=None,
+        metavar="A,B,C",
+        help="a .daa file's targets' region semi-axes, m (default: the DO-365 Phase I well "
+        "clear's 0.66 nmi, 0.66 nmi, 450 ft)",
+    )
     p.add_argument(
         "--log-dir",
         type=pathlib.Path,
@@ -109,6 +118,25 @@ def _announce(url: str) -> None:
     )
 
 
+def _daa_scenario(path: pathlib.Path, semi_axes: str | None):
+    """The scenario that flies a .daa file (cosim.daafile.scenario_data)."""
+    from cosim.daafile import read_daa, scenario_data
+    from cosim.scenario import parse_scenario
+
+    axes = None
+    if semi_axes is not None:
+        try:
+            axes = [float(x) for x in semi_axes.split(",")]
+        except ValueError:
+            axes = []
+        if len(axes) != 3 or not all(0 < x < float("inf") for x in axes):
+            raise InputError(
+                f"--semi-axes {semi_axes!r}: give three lengths > 0 in metres, e.g. 1222,1222,137"
+            )
+    daa = read_daa(path)
+    return parse_scenario(scenario_data(daa, semi_axes_m=axes), origin=str(path), path=path)
+
+
 def main(args: argparse.Namespace) -> int:
     from cosim.run import run_scenario
     from cosim.summary import format_table
@@ -123,8 +151,16 @@ def main(args: argparse.Namespace) -> int:
         raise InputError(
             f"--step-timeout: seconds must be from 0.001 (> 0) to 1e9, got {args.step_timeout}"
         )
+    scenario = args.scenario
+    if scenario.suffix.lower() == ".daa":
+        scenario = _daa_scenario(scenario, args.semi_axes)
+    elif args.semi_axes is not None:
+        raise InputError(
+            f"--semi-axes applies to a .daa file; {args.scenario} gives its targets' "
+            "semi_axes_m itself"
+        )
     result = run_scenario(
-        args.scenario,
+        scenario,
         log_dir=args.log_dir,
         log=False if args.no_log else None,
         progress=not args.no_progress and sys.stderr.isatty(),
