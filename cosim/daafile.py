@@ -271,10 +271,11 @@ def parse_daa(text: str, origin: str = "<daa>") -> DaaFile:
             names.append(name)
         recs.append((names.index(name), vals[-1], vals[:-1], j + 1))
     if not recs:
-        raise InputError(f"{origin}: no aircraft rows after the units line (line {units_line})")
+        raise InputError(
+            f"{origin}: no ownship: no aircraft rows after the units line (line {units_line}); "
+            "the first aircraft of the file is the ownship"
+        )
     times = np.array(sorted({r[1] for r in recs}))
-    if 0 not in {r[0] for r in recs}:  # cannot happen: the first row's name is aircraft 0
-        raise InputError(f"{origin}: no ownship")
     t_index = {t: i for i, t in enumerate(times.tolist())}
     T, A = len(times), len(names)
     vals = np.full((T, A, 6), np.nan)

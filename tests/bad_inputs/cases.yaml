@@ -1131,3 +1131,40 @@
   - '{tmp}/table.csv'
   expect:
   - '--vary tau: given twice'
+- id: daa_no_units_line
+  what: a .daa file whose header is followed by data, not the units line
+  file: daa_no_units_line.daa
+  expect:
+  - daa_no_units_line.daa
+  - line 2
+  - units line
+- id: daa_unknown_unit
+  what: a .daa column in a unit the reader does not know
+  file: daa_unknown_unit.daa
+  expect:
+  - daa_unknown_unit.daa
+  - line 2
+  - unknown unit [furlong]
+  - "'sz'"
+  - '[ft]'
+- id: daa_wrong_column_count
+  what: a .daa row with one value too few
+  file: daa_wrong_column_count.daa
+  expect:
+  - daa_wrong_column_count.daa
+  - line 4
+  - 7 values for 8 columns
+- id: daa_not_a_number
+  what: a .daa row with a word where a number belongs
+  file: daa_not_a_number.daa
+  expect:
+  - daa_not_a_number.daa
+  - line 4
+  - "'abc' is not a number"
+- id: daa_no_ownship
+  what: a .daa file with a header and units but no aircraft rows
+  file: daa_no_ownship.daa
+  expect:
+  - daa_no_ownship.daa
+  - no ownship
+  - line 3

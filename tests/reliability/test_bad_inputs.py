@@ -316,7 +316,7 @@ def test_corpus_is_large_and_every_file_is_used():
     assert len(CASES) >= 40
     assert len(BY_ID) == len(CASES), "case ids must be unique"
     used = {c["file"] for c in CASES if "file" in c}
-    on_disk = {p.name for p in CORPUS.glob("*.yaml")} - {"cases.yaml"}
+    on_disk = {p.name for p in [*CORPUS.glob("*.yaml"), *CORPUS.glob("*.daa")]} - {"cases.yaml"}
     assert used == on_disk
     for c in CASES:
         assert c.get("expect"), c["id"]
