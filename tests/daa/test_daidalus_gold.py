@@ -56,7 +56,10 @@ def _compare(path: pathlib.Path):
         "vmd": (daa.vmd(ss, vv), g["Projected VMD"]),
         "tcpa": (daa.tcpa(ss, vv), g["Projected TCPA"]),
         "h_sep": (np.hypot(ss[:, 0], ss[:, 1]), g["Horizontal Separation"]),
-        "t_corrective": (daa.time_to_loss(ss, vv, daa.DO365_PHASE1), g["Time to Volume of Alert(2)"]),
+        "t_corrective": (
+            daa.time_to_loss(ss, vv, daa.DO365_PHASE1),
+            g["Time to Volume of Alert(2)"],
+        ),
     }
 
 
