@@ -52,7 +52,7 @@ intr 0 0 2000 180 200 -600 0.5 1
     # track 90 deg: east; 180 deg: south
     assert d.velocity[0, 0] == pytest.approx([100 * KNOT, 0.0, 600 * FPM], abs=1e-12)
     assert d.velocity[0, 1] == pytest.approx([0.0, -200 * KNOT, -600 * FPM], abs=1e-12)
-    s, v = relative_states(d)
+    s, _ = relative_states(d)
     assert s.shape == (2, 1, 3) and s[0, 0] == pytest.approx([NMI, 2000.0, -1000 * FT])
 
 
