@@ -453,8 +453,9 @@ class AlertState:
             fresh = np.full((int(gap.sum()), f.n), -1, dtype=np.int64)
             fresh[:, : f.m] = raw[gap, None]
             self.window[gap] = fresh
-            self.last_out[gap] = -1
-            self.raised_t[gap] = np.nan
+            # new arrays, never writes into them: the caller keeps the returned levels
+            self.last_out = np.where(gap, -1, self.last_out)
+            self.raised_t = np.where(gap, np.nan, self.raised_t)
         self.window = np.concatenate([self.window[:, 1:], raw[:, None]], axis=1)
         # M of N: the highest level k with at least m window entries >= k
         top = int(max(self.window.max(initial=0), 0))
@@ -481,6 +482,36 @@ class AlertState:
         return self.update_raw(t, lambda prev: _raw_from_times(t_in, self.levels, prev))
 
 
+def _scan_levels(t_in, levels, previous):
+    """Output levels (K, N) of the identity filter from per-level times to loss (L, K, N).
+
+    The one dependence on the past is the early alerting time: with p the previous output,
+    out[k] = max(g0[k], p if level p's loss is within its early alerting time else 0),
+    g0 the level with no early time. Each step is a map of {0..L} to itself; their
+    running composition (a prefix scan of log2(K) rounds) gives every step's output.
+    """
+    n_lv, n_k = t_in.shape[0], t_in.shape[1]
+    zero = np.zeros(t_in.shape[1:], dtype=np.int64)
+    g0 = _raw_from_times(t_in, levels, zero)  # (K, N)
+    maps = np.empty((*g0.shape, n_lv + 1), dtype=np.int64)  # maps[k, i, p] = out | prev p
+    maps[..., 0] = g0
+    for p in range(1, n_lv + 1):
+        lv = levels[p - 1]
+        hold = (t_in[p - 1] == 0) | (t_in[p - 1] < lv.early_s)
+        maps[..., p] = np.maximum(g0, np.where(hold, p, 0))
+    shift = 1
+    while shift < n_k:  # maps[k] <- maps[k] o maps[k - shift]
+        maps[shift:] = np.take_along_axis(maps[shift:], maps[:-shift], axis=-1)
+        shift *= 2
+    prev = np.clip(np.asarray(previous, dtype=np.int64), 0, n_lv)
+    prev = np.broadcast_to(prev, g0.shape[1:])
+    return np.take_along_axis(maps, np.broadcast_to(prev, g0.shape)[..., None], axis=-1)[..., 0]
+
+
+def _identity(filt: AlertFilter) -> bool:
+    return filt.m == 1 and filt.n == 1 and filt.persistence_s == 0
+
+
 def alert_levels(
     t,
     s,
@@ -488,11 +519,15 @@ def alert_levels(
     levels=DO365B_PHASE1_ALERTS,
     filt: AlertFilter = AlertFilter(),
     look_ahead_s: float = 180.0,
+    previous=None,
 ) -> np.ndarray:
     """Output alert levels over a time series: t shape (T,), s and v shape (T, N, 3).
 
-    Returns int array (T, N). The per-level times to loss are computed for all samples at
-    once; only the small state machine steps through time.
+    Returns int array (T, N). ``previous`` (N,) is the output level at the update before
+    the first row (None: no previous update), so a long series can be taken in batches.
+    The per-level times to loss are computed for all samples at once; with the identity
+    filter (m = n = 1, no persistence) the early alerting times are applied by a prefix
+    scan, otherwise the `AlertState` machine steps through time.
     """
     s, v = _sv(s, v)
     t = np.asarray(t, dtype=float)
@@ -501,12 +536,22 @@ def alert_levels(
             f"alert_levels needs t (T,) and s, v (T, N, 3), got {t.shape}, {s.shape}, {v.shape}"
         )
     levels = tuple(levels)
+    if t.shape[0] == 0:
+        return np.zeros(s.shape[:2], dtype=np.int64)
     t_in = _level_times(s, v, levels, look_ahead_s)  # (L, T, N)
+    prev0 = np.zeros(s.shape[1], dtype=np.int64) if previous is None else previous
+    if _identity(filt):
+        return _scan_levels(t_in, levels, prev0)
     state = AlertState(s.shape[1], levels, filt, look_ahead_s)
+    if previous is not None:
+        state.last_out = np.asarray(previous, dtype=np.int64).copy()
+        state.last_t = np.full(s.shape[1], t[0] - 1.0)
     out = np.zeros(s.shape[:2], dtype=np.int64)
     for k in range(t.shape[0]):
         tk = t_in[:, k]
-        out[k] = state.update_raw(
-            float(t[k]), lambda prev, tk=tk: _raw_from_times(tk, levels, prev)
-        )
+
+        def raw(prev, tk=tk):
+            return _raw_from_times(tk, levels, prev)
+
+        out[k] = state.update_raw(float(t[k]), raw)
     return out

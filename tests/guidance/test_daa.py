@@ -166,3 +166,39 @@ def test_m_of_n_and_persistence():
     assert run(AlertFilter(hysteresis_s=0.0, persistence_s=3.0), raws) == raws
     with pytest.raises(ValueError, match="m <= n"):
         AlertFilter(m=3, n=2)
+
+
+def _noisy_series(k=1500, n=4, seed=0):
+    rng = np.random.default_rng(seed)
+    t = np.arange(k) * 0.1
+    s0 = rng.uniform(-9000, 9000, (n, 3))
+    s0[:, 2] = rng.uniform(-300, 300, n)
+    v = -s0 / rng.uniform(60, 150, (n, 1)) + rng.normal(0, 10, (n, 3))
+    s = s0[None] + v[None] * t[:, None, None] + rng.normal(0, 30, (k, n, 3))
+    vv = np.broadcast_to(v, (k, n, 3)) + rng.normal(0, 3, (k, n, 3))
+    return t, s, vv
+
+
+def test_scan_equals_the_state_machine_and_batches_chain():
+    t, s, v = _noisy_series()
+    fast = daa.alert_levels(t, s, v)
+    st = AlertState(s.shape[1])
+    ref = np.array([st.update(t[k], s[k], v[k]) for k in range(len(t))])
+    assert np.array_equal(fast, ref)
+    assert set(np.unique(fast).tolist()) == {0, 1, 2, 3}
+    # the early alerting time matters on this series: without it the levels differ
+    plain = tuple(
+        daa.AlertLevel(lv.name, lv.volume, lv.alerting_time_s) for lv in daa.DO365B_PHASE1_ALERTS
+    )
+    assert not np.array_equal(daa.alert_levels(t, s, v, plain), fast)
+    # in two batches, the second told the first's last level
+    k = 700
+    first = daa.alert_levels(t[:k], s[:k], v[:k])
+    second = daa.alert_levels(t[k:], s[k:], v[k:], previous=first[-1])
+    assert np.array_equal(np.concatenate([first, second]), fast)
+    # a non-identity filter goes through the state machine, batches chain there too
+    f = AlertFilter(hysteresis_s=None, m=2, n=3)
+    whole = daa.alert_levels(t, s, v, filt=f)
+    st = AlertState(s.shape[1], filt=f)
+    ref = np.array([st.update(t[j], s[j], v[j]) for j in range(len(t))])
+    assert np.array_equal(whole, ref)
