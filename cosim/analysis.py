@@ -128,6 +128,7 @@ def analyze_log(path: str | pathlib.Path) -> tuple[RunLog, RunResult]:
         runlog.target_pos,
         known,
         cmd,
+        target_vel=_target_vel(runlog),
         status=runlog.status,
         steps=len(t) - 1,
         sim_time_s=sim_time,
@@ -482,3 +483,13 @@ def _timing_figure(runlog: RunLog):
     ax.legend(fontsize=8)
     fig.suptitle(_title(runlog, f"step timing by phase ({runlog.steps} steps)"))
     return fig
+
+
+def _target_vel(runlog) -> np.ndarray:
+    """The targets' logged velocities (K, N, 3) [m/s] (for the DO-365 figures)."""
+    if not runlog.targets:
+        return np.zeros((len(runlog.t), 0, 3))
+    return np.stack(
+        [np.column_stack([tg["vx"], tg["vy"], tg["vz"]]) for tg in runlog.targets.values()],
+        axis=1,
+    )

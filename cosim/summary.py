@@ -25,6 +25,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 import guidance
+from cosim.daa import daa_outcome
 from cosim.lookahead.resolvability import assess_targets
 from cosim.margins import scenario_warnings
 from cosim.observers import RunContext, Trace
@@ -58,6 +59,17 @@ class TargetResult:
     resolvable: bool | None = None  # could any guidance keep out (cosim.lookahead.resolvability)
     unresolvable_reason: str = ""  # faster-target | late-detection, "" when resolvable
     known_from_s: float | None = None  # first guidance update that knew the target
+    # DO-365 (cosim.daa): Phase I well clear lost, for how long, NMAC; the first time at
+    # or above each DO-365B alert level (None: never) and the time at each level
+    lowc: bool | None = None
+    lowc_time_s: float = 0.0
+    nmac: bool | None = None
+    first_preventive_s: float | None = None
+    first_corrective_s: float | None = None
+    first_warning_s: float | None = None
+    time_preventive_s: float = 0.0
+    time_corrective_s: float = 0.0
+    time_warning_s: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -178,14 +190,20 @@ def run_result(
     ``known`` (K, N) what guidance knew, ``cmd`` (K, 2) ``phi_com, theta_com`` held over
     each step (the final row's is not flown); ``rest``: status, steps, sim_time_s,
     wall_time_s, realtime_factor, log, error, and optionally ``miss`` (K, N), the miss
-    distances when the caller has them (the run's, from its traces).
+    distances when the caller has them (the run's, from its traces), and ``target_vel``
+    (K, N, 3), the targets' velocities, for the DO-365 figures (cosim.daa; without it
+    they stay None).
     """
     m = len(t)
     pos = own[:, :3]
     miss = rest.pop("miss", None)
+    target_vel = rest.pop("target_vel", None)
     targets = (
         outcome_from_arrays(names, t, pos, target_pos, semi_axes, predicted, miss) if m else ()
     )
+    if targets and target_vel is not None:
+        daa = daa_outcome(t, own, target_pos, target_vel)
+        targets = tuple(dataclasses.replace(tr, **d) for tr, d in zip(targets, daa, strict=True))
     if targets:
         rows = _first_known(scn, known)
         react = [None if r is None else float(t[r]) for r in rows]
@@ -242,6 +260,7 @@ class SummaryObserver:
         self.t = np.empty(n)
         self.own = np.empty((n, 10))
         self.tgt = np.empty((n, len(scn.targets), 3))
+        self.tgv = np.empty((n, len(scn.targets), 3))
         self.known = np.zeros((n, len(scn.targets)), bool)
         self.cmd = np.zeros((n, 2))
         self.miss = np.empty((n, len(scn.targets)))
@@ -254,6 +273,7 @@ class SummaryObserver:
         self.t[i:j] = trace.t[:m]
         self.own[i:j] = trace.own[:m]
         self.tgt[i:j] = trace.targets[:m, :, :3]
+        self.tgv[i:j] = trace.targets[:m, :, 3:6]
         self.known[i:j] = trace.known[:m]
         self.cmd[i:j] = trace.cmd[:m]
         if self.miss.shape[1]:
@@ -278,6 +298,7 @@ class SummaryObserver:
             self.known[:m],
             self.cmd[:m],
             miss=self.miss[:m],
+            target_vel=self.tgv[:m],
             status=status,
             steps=max(m - 1, 0),
             sim_time_s=sim_time,
@@ -328,10 +349,32 @@ def format_table(res: RunResult) -> str:
             )
             + f", closest {res.goal_miss_m:.1f} m"
         )
+    daa_line = _daa_line(res.targets)
+    if daa_line:
+        lines.append(daa_line)
     lines.extend(f"warning: {w}" for w in res.warnings)
     if res.log:
         lines.append(f"log: {res.log}")
     return "\n".join(lines)
+
+
+def _daa_line(targets: tuple[TargetResult, ...]) -> str:
+    """The DO-365 line: loss of well clear per target and the first time of each alert."""
+    if not targets or any(tr.lowc is None for tr in targets):
+        return ""
+    lost = [f"{tr.name} {tr.lowc_time_s:.1f} s" for tr in targets if tr.lowc]
+    first = []
+    for level in ("preventive", "corrective", "warning"):
+        times = [getattr(tr, f"first_{level}_s") for tr in targets]
+        times = [x for x in times if x is not None]
+        first.append(f"{level} {min(times):.1f} s" if times else f"{level} -")
+    nmac = [tr.name for tr in targets if tr.nmac]
+    return (
+        "well clear (DO-365): "
+        + (f"lost with {', '.join(lost)}" if lost else "kept")
+        + f"; first alert: {', '.join(first)}"
+        + (f"; NMAC with {', '.join(nmac)}" if nmac else "")
+    )
 
 
 def _verdict(tr: TargetResult) -> str:
