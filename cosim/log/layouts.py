@@ -37,6 +37,8 @@ __all__ = [
     "CDR_LE_HEADER",
     "CONTROL",
     "CONTROL_TOPIC",
+    "DAA",
+    "DAA_PREFIX",
     "FIELD_NAME",
     "GUIDANCE_PROPERTIES",
     "GUIDANCE_TOPIC",
@@ -65,6 +67,7 @@ VERIFY_TOPIC = "/guidance/verify"  # only when guidance.verify is on (cosim.look
 SCENE_TOPIC = "/scene"
 TF_TOPIC = "/tf"
 TARGET_PREFIX = "/targets/"
+DAA_PREFIX = "/daa/"  # per target, every step: DO-365 well clear and alerting (cosim.daa)
 REQUIRED_TOPICS = (OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC)
 
 CDR_LE_HEADER = b"\x00\x01\x00\x00"
@@ -189,6 +192,20 @@ TARGET = CdrLayout(
     ),
     ("known", "upcoming", "conflict"),
     units=_UNITS,
+)
+DAA = CdrLayout(
+    "cosim/msg/WellClear",
+    ("alert_level", "time_to_loss_s", "h_sep_m", "v_sep_m", "hmd_m", "vmd_m", "tcpa_s"),
+    ("well_clear_lost", "nmac"),
+    units=(
+        ("alert_level", "0 none, 1 preventive, 2 corrective, 3 warning (DO-365B Phase I)"),
+        ("time_to_loss_s", "s, to loss of DO-365 Phase I well clear; 0 lost, nan none"),
+        ("h_sep_m", "m, horizontal separation"),
+        ("v_sep_m", "m, vertical separation"),
+        ("hmd_m", "m, projected horizontal miss distance"),
+        ("vmd_m", "m, projected vertical miss distance"),
+        ("tcpa_s", "s, time of horizontal closest approach"),
+    ),
 )
 TIMING = CdrLayout(
     "cosim/msg/Timing", (*[f"{p}_us" for p in PHASES], "total_us", "late_us"), units=_UNITS

@@ -20,7 +20,7 @@ from __future__ import annotations
 import json
 import pathlib
 import struct
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -28,6 +28,8 @@ from cosim.errors import InputError
 from cosim.log.layouts import (
     CONTROL,
     CONTROL_TOPIC,
+    DAA,
+    DAA_PREFIX,
     GUIDANCE_TOPIC,
     LEGACY_FIELDS,
     OWN,
@@ -89,6 +91,10 @@ class RunLog:
         The chunks that could not be decoded (a failed CRC, damaged compressed data),
         one description each; the chunks after them were read all the same (through
         the MCAP index when the damage broke the record stream).
+    daa : dict of str to dict of str to ndarray (K,)
+        Per target name, the ``/daa/<name>`` columns (cosim.daa): ``alert_level``,
+        ``time_to_loss_s``, ``h_sep_m``, ``v_sep_m``, ``hmd_m``, ``vmd_m``, ``tcpa_s``,
+        ``well_clear_lost``, ``nmac``; empty for logs written before them.
     lost_steps : int
         Steps missing because of those chunks (counted against the file's statistics
         when it has them, else against the step grid between the first and last step).
@@ -109,6 +115,7 @@ class RunLog:
     note: str = ""
     corrupt: tuple[str, ...] = ()
     lost_steps: int = 0
+    daa: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def steps(self) -> int:
@@ -300,6 +307,10 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         key=lambda tp: by_topic[tp],  # channel order = scenario order
     )
     per_step += target_topics
+    daa_topics = sorted(
+        (tp for tp in by_topic if tp.startswith(DAA_PREFIX)), key=lambda tp: by_topic[tp]
+    )
+    per_step += daa_topics
     lost = 0
     if corrupt:  # steps are missing in the middle: keep those every per-step topic has
         lost = _align_by_time(by_topic, bodies, times, per_step, expected)
@@ -329,6 +340,7 @@ def read_log(path: str | pathlib.Path) -> RunLog:
     targets = {}
     for tp in target_topics:
         targets[tp[len(TARGET_PREFIX) :]] = decode(TARGET, tp)
+    daa = {tp[len(DAA_PREFIX) :]: decode(DAA, tp) for tp in daa_topics}
 
     guidance: list[dict] = []
     if GUIDANCE_TOPIC in by_topic:
@@ -355,6 +367,7 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         note=note,
         corrupt=tuple(corrupt),
         lost_steps=lost,
+        daa=daa,
     )
 
 

@@ -10,6 +10,10 @@ so a viewer that jumps to any time shows the full picture:
                    (guidance has no report of it yet), red ``conflicting`` (in the latest
                    guidance decision's conflicting list), green ``clear`` (known, not in
                    conflict); the state is also the entity's metadata ``state``
+``daa/<name>``     the DO-365 Phase I well-clear cylinder around the target (radius
+                   0.66 nmi, 450 ft above and below), coloured by the alert level of
+                   the step (:mod:`cosim.daa`): faint grey none, yellow preventive,
+                   orange corrective, red warning; the level is its metadata ``alert``
 ``uav``            an arrow along the own UAV's heading and pitch
 ``command``        an arrow along the direction guidance commands
 ``trail``          the own UAV's path from the start, one point about every second of
@@ -45,6 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.observers import RunContext
+from guidance.daa import DO365_PHASE1
 
 __all__ = ["STATES", "TRAIL_POINTS", "TRAIL_SPACING_S", "SceneBuilder", "attitude_quaternion"]
 
@@ -59,6 +64,19 @@ _STATE_RGB = {
     "clear": (0.2, 0.75, 0.3),
 }
 _ALPHA = (0.4, 0.12, 1.0)  # ellipsoid, margin shell, label
+# the well-clear cylinder per alert level 0..3: r, g, b, a
+_ALERT_RGBA = (
+    (0.6, 0.6, 0.6, 0.05),
+    (1.0, 0.85, 0.1, 0.18),
+    (1.0, 0.5, 0.0, 0.22),
+    (0.95, 0.1, 0.1, 0.28),
+)
+_ALERT_NAMES = ("none", "preventive", "corrective", "warning")
+
+
+def _levels(alert) -> list[int]:
+    """Alert levels as ints 0..3 (anything else clipped)."""
+    return [min(max(int(x), 0), 3) for x in np.asarray(alert).tolist()]
 
 
 def attitude_quaternion(psi: float, theta: float, phi: float) -> tuple[float, float, float, float]:
@@ -85,6 +103,7 @@ def attitude_quaternion(psi: float, theta: float, phi: float) -> tuple[float, fl
 # fields encoded here; the parts that never change are encoded by the SDK (__init__).
 _ENTITY_TIMESTAMP = 1  # SceneEntity.timestamp; FrameTransform.timestamp is 1 as well
 _ENTITY_ARROWS, _ENTITY_SPHERES, _ENTITY_LINES, _ENTITY_TEXTS = 7, 9, 11, 13
+_ENTITY_CYLINDERS = 10
 _PRIMITIVE_POSE = 1  # SpherePrimitive, TextPrimitive, ArrowPrimitive: pose = 1
 _LINE_POINTS, _LINE_COLOR = 5, 6
 _POSE_POSITION, _POSE_ORIENTATION = 1, 2
@@ -194,6 +213,10 @@ class SceneBuilder:
         self.level = fg.Quaternion(w=1.0)
         self.blue = fg.Color(r=0.1, g=0.5, b=1.0, a=1.0)
         self.green = fg.Color(r=0.1, g=0.85, b=0.35, a=1.0)
+        wc = (2 * DO365_PHASE1.dthr_m, 2 * DO365_PHASE1.dthr_m, 2 * DO365_PHASE1.zthr_m)
+        self.wc_size = fg.Vector3(x=wc[0], y=wc[1], z=wc[2])
+        self.alert_colors = [fg.Color(r=r, g=g, b=b, a=a) for r, g, b, a in _ALERT_RGBA]
+        self.alert_meta = [[fg.KeyValuePair(key="alert", value=n)] for n in _ALERT_NAMES]
         self.trail: list[tuple[float, float, float]] = []  # the thinned path
         self.trail_every = TRAIL_SPACING_S
         self.trail_next = -math.inf
@@ -247,12 +270,14 @@ class SceneBuilder:
         known: np.ndarray,
         conflicting: np.ndarray,
         direction,
+        alert: np.ndarray | None = None,
     ) -> tuple[object, object]:
         """The SceneUpdate and FrameTransforms at time ``t`` [s], as SDK objects.
 
         ``own`` is the own state (x, y, z, vx, vy, vz, psi, theta, phi, ...), ``targets``
         (N, 6) the true target states, ``known`` and ``conflicting`` (N,) flags,
-        ``direction`` the commanded unit direction.
+        ``direction`` the commanded unit direction, ``alert`` (N,) the DO-365 alert
+        levels 0-3 (None: no well-clear cylinders).
         """
         fg = self.fg
         fr = self._frame(t, own, targets, known, conflicting, direction)
@@ -321,6 +346,26 @@ class SceneBuilder:
                 ],
             )
         )
+        if alert is not None:
+            for name, pos, lv in zip(self.names, fr.targets, _levels(alert), strict=True):
+                centre = fg.Vector3(x=pos[0], y=pos[1], z=pos[2])
+                ents.append(
+                    fg.SceneEntity(
+                        timestamp=ts,
+                        frame_id="world",
+                        id=f"daa/{name}",
+                        metadata=self.alert_meta[lv],
+                        cylinders=[
+                            fg.CylinderPrimitive(
+                                pose=fg.Pose(position=centre, orientation=level),
+                                size=self.wc_size,
+                                bottom_scale=1.0,
+                                top_scale=1.0,
+                                color=self.alert_colors[lv],
+                            )
+                        ],
+                    )
+                )
         tfs.insert(
             0,
             fg.FrameTransform(
@@ -411,6 +456,21 @@ class SceneBuilder:
             "command": self._arrow_primitive(600.0, self.green).encode(),
         }
         self._trail_head = fg.SceneEntity(frame_id="world", id="trail").encode()
+        # the well-clear cylinders: entity fields 2, 3, 6 per target and level, and the
+        # cylinder's fields after its pose (size, scales, colour) per level
+        self._daa_head = [
+            [
+                fg.SceneEntity(frame_id="world", id=f"daa/{n}", metadata=meta).encode()
+                for meta in self.alert_meta
+            ]
+            for n in self.names
+        ]
+        self._cylinder_tail = [
+            fg.CylinderPrimitive(
+                size=self.wc_size, bottom_scale=1.0, top_scale=1.0, color=c
+            ).encode()
+            for c in self.alert_colors
+        ]
         # the line: fields 3, 4 (thickness, scale_invariant), then the points (5), then
         # the colour (6)
         self._line_head = fg.LinePrimitive(thickness=3.0, scale_invariant=True).encode()
@@ -424,6 +484,7 @@ class SceneBuilder:
         known: np.ndarray,
         conflicting: np.ndarray,
         direction,
+        alert: np.ndarray | None = None,
     ) -> tuple[bytes, bytes]:
         """The SceneUpdate and FrameTransforms at time ``t`` [s] as protobuf bytes: what
         ``update`` with the same arguments returns, encoded (the module docstring)."""
@@ -453,6 +514,14 @@ class SceneBuilder:
             ents.append(stamp + self._arrow_head[name] + _field(_ENTITY_ARROWS, arrow))
         line = self._line_head + self._trail_pb + _field(_LINE_POINTS, at) + self._line_tail
         ents.append(stamp + self._trail_head + _field(_ENTITY_LINES, line))
+        if alert is not None:
+            for i, (pos, lv) in enumerate(zip(fr.targets, _levels(alert), strict=True)):
+                pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, _xyz(*pos)) + level)
+                ents.append(
+                    stamp
+                    + self._daa_head[i][lv]
+                    + _field(_ENTITY_CYLINDERS, pose + self._cylinder_tail[lv])
+                )
         tfs.insert(0, self._transform(stamp, 0, at, _quaternion(fr.attitude)))
         scene = b"".join(_field(_UPDATE_ENTITIES, e) for e in ents)
         tf = b"".join(_field(_TFS_TRANSFORMS, f) for f in tfs)

@@ -11,6 +11,8 @@ the same topics, schemas and bytes as the log.
 ``/control``         every step: phi_com, phi, theta_com, theta [rad] (commanded vs achieved)
 ``/guidance``        each guidance update: mode, status, desired direction, heading and
                      flight-path commands, conflicting and known targets, predicted entries
+``/daa/<name>``      every step: DO-365 well clear lost, NMAC, alert level 0-3, time to
+                     loss, separations, projected HMD/VMD, TCPA (:mod:`cosim.daa`)
 ``/targets/<name>``  every step: true position and velocity, whether guidance knows it,
                      conflict data (a_vv, b_rv, c_rr, upcoming, conflict, t_entry_s,
                      t_exit_s) of the current own velocity against the true ellipsoid,
@@ -42,9 +44,12 @@ import numpy as np
 import orjson
 
 import guidance
+from cosim.daa import DaaTracker
 from cosim.log.layouts import (
     CONTROL,
     CONTROL_TOPIC,
+    DAA,
+    DAA_PREFIX,
     GUIDANCE_TOPIC,
     OWN,
     OWN_TOPIC,
@@ -131,6 +136,8 @@ class RunTopics:
         self.ch_ctl = channel(CONTROL_TOPIC, CONTROL)
         self.ch_tm = channel(TIMING_TOPIC, TIMING)
         self.ch_tg = [channel(TARGET_PREFIX + name, TARGET) for name in self.names]
+        self.ch_daa = [channel(DAA_PREFIX + name, DAA) for name in self.names]
+        self.daa = DaaTracker(len(self.names))
         # no /guidance when the controller has no guidance outputs (the provenance says why)
         self.ch_gd = None
         if ctx.guidance_note is None:
@@ -173,6 +180,9 @@ class RunTopics:
             scenes.append(m - 1)
         events = iter(trace.guidance)
         ev = next(events, None)
+        # DO-365 well clear and alerting of the batch (cosim.daa): the /daa topics and
+        # the colours of the scene's well-clear cylinders
+        daa = self.daa.batch(trace.t[:m], trace.own[:m], trace.targets[:m])
         for row in scenes:
             while ev is not None and ev.k <= k0 + row:
                 self._log_guidance(ev)
@@ -185,6 +195,7 @@ class RunTopics:
                 trace.known[row],
                 self.conflicting,
                 self.direction,
+                daa.alert_level[row] if self.names else None,
             )
             ns = _ns(t)
             self.ch_scene.log(scene, ns)
@@ -192,7 +203,7 @@ class RunTopics:
         while ev is not None:
             self._log_guidance(ev)
             ev = next(events, None)
-        self._drain(trace)
+        self._drain(trace, daa)
         self.last_t = float(trace.t[m - 1])
 
     def _log_guidance(self, ev: GuidanceEvent) -> None:
@@ -209,7 +220,7 @@ class RunTopics:
         if ev.verify is not None and self.ch_vf is not None:
             self.ch_vf.log(verify_message(ev.verify, self.names), ns)
 
-    def _drain(self, trace: Trace) -> None:
+    def _drain(self, trace: Trace, b) -> None:
         m = trace.n
         t = trace.t[:m]
         own = trace.own[:m]
@@ -255,6 +266,15 @@ class RunTopics:
                 rows[name] = cols[f][:, i]
             rows["miss_distance_m"] = miss[:, i]
             rows["known"] = trace.known[:m, i]
+            _log_rows(ch.log, rows, times)
+        # DO-365 well clear and alerting (cosim.daa), the alert level carried over batches
+        for i, ch in enumerate(self.ch_daa):
+            rows = DAA.empty(m)
+            rows["alert_level"] = b.alert_level[:, i]
+            for f in ("time_to_loss_s", "h_sep_m", "v_sep_m", "hmd_m", "vmd_m", "tcpa_s"):
+                rows[f] = getattr(b, f)[:, i]
+            rows["well_clear_lost"] = b.well_clear_lost[:, i]
+            rows["nmac"] = b.nmac[:, i]
             _log_rows(ch.log, rows, times)
 
 

@@ -313,8 +313,11 @@ def test_real_run_cut_at_60_percent(real_run, tmp_path):
     )
     # the outcome of the complete steps; the verdict is the whole run's (known from t0)
     verdict = ("resolvable", "unresolvable_reason", "known_from_s")
+    # (and the DO-365 figures, which outcome_from_arrays leaves out: tests/daa)
+    daa_fields = ("lowc", "lowc_time_s", "nmac", "first_preventive_s", "first_corrective_s")
+    daa_fields += ("first_warning_s", "time_preventive_s", "time_corrective_s", "time_warning_s")
     assert [
-        dataclasses.replace(g, **{f: getattr(w, f) for f in verdict})
+        dataclasses.replace(g, **{f: getattr(w, f) for f in verdict + daa_fields})
         for g, w in zip(got.targets, want, strict=True)
     ] == list(want)
     assert [(g.resolvable, g.known_from_s) for g in got.targets] == [

@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from cosim.log.layouts import (
+    DAA,
     LEGACY_FIELDS,
     OWN,
     TARGET,
@@ -82,6 +83,7 @@ def test_every_ros2_schema_parses_and_every_message_decodes(runs, name):
             decoders[schema.id] = factory.decoder_for("cdr", schema)  # raises if refused
         decoded.setdefault(channel.topic, []).append(decoders[schema.id](msg.data))
     topics = {"/ownship/state", "/control", "/timing"} | {f"/targets/{t.name}" for t in scn.targets}
+    topics |= {f"/daa/{t.name}" for t in scn.targets}
     assert set(decoded) == topics
     assert {len(v) for v in decoded.values()} == {scn.n_steps + 1}
     # mcap_ros2 decodes what the reader decodes, field by field
@@ -93,6 +95,10 @@ def test_every_ros2_schema_parses_and_every_message_decodes(runs, name):
         for field in TARGET.fields:
             got = np.array([getattr(m, field) for m in decoded[f"/targets/{t.name}"]])
             np.testing.assert_array_equal(got, log.targets[t.name][field], err_msg=field)
+    for t in scn.targets:
+        for field in DAA.fields:
+            got = np.array([getattr(m, field) for m in decoded[f"/daa/{t.name}"]])
+            np.testing.assert_array_equal(got, log.daa[t.name][field], err_msg=field)
     assert all(m.total_us > 0 for m in decoded["/timing"])
 
 
@@ -166,7 +172,9 @@ def test_scene_shows_states_shells_labels_trail_and_command(runs):
     trail_lengths = []
     for ns, update in scenes:
         ents = {e.id: e for e in update.entities}
-        assert set(ents) == {f"target/{n}" for n in names} | {"uav", "command", "trail"}
+        assert set(ents) == {f"target/{n}" for n in names} | {"uav", "command", "trail"} | {
+            f"daa/{n}" for n in names
+        }
         assert {e.frame_id for e in ents.values()} == {"world"}
         k = int(np.searchsorted(log.t, ns / 1e9 - 1e-9))
         assert log.t[k] == pytest.approx(ns / 1e9)
@@ -189,6 +197,13 @@ def test_scene_shows_states_shells_labels_trail_and_command(runs):
             (meta,) = e.metadata
             assert meta.key == "state"
             states[t.name].append(meta.value)
+            # the DO-365 well-clear cylinder, its alert level that of /daa at this step
+            (cyl,) = ents[f"daa/{t.name}"].cylinders
+            assert cyl.size.x == pytest.approx(2 * 0.66 * 1852.0)
+            assert cyl.pose.position.x == pytest.approx(tg["x"][k])
+            (alert,) = ents[f"daa/{t.name}"].metadata
+            levels = ("none", "preventive", "corrective", "warning")
+            assert alert.value == levels[int(log.daa[t.name]["alert_level"][k])]
         (line,) = ents["trail"].lines
         trail_lengths.append(len(line.points))
         last = line.points[-1]

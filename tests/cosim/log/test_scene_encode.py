@@ -71,6 +71,29 @@ def test_encode_is_the_sdk_encoding_of_update(n_targets):
     assert count == len(frames)
 
 
+@pytest.mark.parametrize("n_targets", [1, 2])
+def test_encode_with_well_clear_cylinders(n_targets):
+    # the DO-365 cylinders (cosim.daa): every alert level, zeros in positions
+    ctx = _ctx(n_targets)
+    rng = np.random.default_rng(27)
+    n = len(ctx.target_names)
+    frames = []
+    for k in range(200):
+        targets = rng.normal(0, 3000, (n, 6))
+        if k % 5 == 0:
+            targets[0, :3] = 0.0
+        d = rng.normal(size=3)
+        alert = rng.integers(0, 4, n)
+        known = rng.random(n) < 0.6
+        frames.append(
+            (k * 0.2, rng.normal(0, 3000, 10), targets, known, known, d / np.linalg.norm(d), alert)
+        )
+    got_all = list(_both(ctx, frames))
+    assert all(got == want for got, want in got_all)
+    scene, _ = got_all[3][1]
+    assert b"daa/" in scene and b"alert" in scene
+
+
 def test_protobuf_helpers():
     assert _varint(0) == b"\x00"
     assert _varint(300) == b"\xac\x02"
