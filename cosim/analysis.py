@@ -15,6 +15,10 @@ Figures (PNG, echoing the paper's Figs. 6-10; positions and miss distances in km
 ``bank_pitch.png``     commanded against achieved bank and pitch: the actuator lag, over the
                        whole run and zoomed on the largest lag
 ``timing.png``         histogram of each phase's wall-clock time per step [us]
+``daa.png``            DO-365 per target against time: the alert level (0 none, 1
+                       preventive, 2 corrective, 3 warning) with loss of well clear shaded,
+                       the time to loss of well clear, and the horizontal separation with
+                       the 0.66 nmi threshold (cosim.daa, from the logged states)
 """
 
 from __future__ import annotations
@@ -26,11 +30,13 @@ import pathlib
 
 import numpy as np
 
+from cosim.daa import daa_batch
 from cosim.errors import InputError
 from cosim.log.reader import RunLog, read_log
 from cosim.margins import scenario_margin
 from cosim.scenario import Scenario, parse_scenario, predicted_entries
 from cosim.summary import RunResult, run_result
+from guidance.daa import DO365_PHASE1, NMI
 
 __all__ = [
     "FIGURE_DPI",
@@ -228,6 +234,7 @@ def write_figures(runlog: RunLog, out_dir: str | pathlib.Path) -> list[pathlib.P
         ("miss_distance.png", _miss_figure(runlog, predicted)),
         ("bank_pitch.png", _control_figure(runlog, scn)),
         ("timing.png", _timing_figure(runlog)),
+        ("daa.png", _daa_figure(runlog)),
     ]
     paths = []
     for name, fig in figures:
@@ -482,6 +489,41 @@ def _timing_figure(runlog: RunLog):
     ax.grid(True, alpha=0.3, which="both")
     ax.legend(fontsize=8)
     fig.suptitle(_title(runlog, f"step timing by phase ({runlog.steps} steps)"))
+    return fig
+
+
+def _daa_figure(runlog: RunLog):
+    """Alert level, time to loss and horizontal separation per target (cosim.daa)."""
+    names = runlog.target_names
+    fig = _new_figure(8.0, 8.0)
+    axs = fig.subplots(3, 1, sharex=True)
+    t = runlog.t
+    if not names:
+        axs[0].text(0.5, 0.5, "no targets", ha="center", va="center", transform=axs[0].transAxes)
+    else:
+        own = np.column_stack([runlog.own[f] for f in ("x", "y", "z", "vx", "vy", "vz")])
+        tg = np.concatenate([runlog.target_pos, _target_vel(runlog)], axis=-1)
+        b = daa_batch(t, own, tg)
+        for i, name in enumerate(names):
+            color = _TARGET_COLORS[i % len(_TARGET_COLORS)]
+            axs[0].step(t, b.alert_level[:, i] + 0.04 * i, where="post", color=color, label=name)
+            lost = b.well_clear_lost[:, i]
+            if lost.any():
+                axs[0].fill_between(
+                    t, 0, 3.2, where=lost, color=color, alpha=0.15, lw=0, step="post"
+                )
+            axs[1].plot(t, b.time_to_loss_s[:, i], color=color, lw=1.2)
+            axs[2].plot(t, b.h_sep_m[:, i] / NMI, color=color, lw=1.2)
+        axs[0].legend(fontsize=8, loc="upper right")
+    axs[0].set_yticks([0, 1, 2, 3], ["none", "preventive", "corrective", "warning"])
+    axs[0].set_ylabel("DO-365B alert level\n(shaded: well clear lost)")
+    axs[1].set_ylabel("time to loss of\nwell clear [s]")
+    axs[2].axhline(DO365_PHASE1.dthr_m / NMI, color="0.3", ls=":", lw=1)
+    axs[2].set_ylabel("horizontal\nseparation [nmi]")
+    for ax in axs:
+        ax.grid(True, alpha=0.3)
+    axs[-1].set_xlabel("time [s]")
+    fig.suptitle(_title(runlog, "DO-365 well clear and alerting"))
     return fig
 
 

@@ -132,7 +132,7 @@ def test_figures_are_written_without_pyplot_state(pairwise, tmp_path):
     runlog = read_log(pairwise[0])
     paths = write_figures(runlog, tmp_path / "figs")
     names = [p.name for p in paths]
-    assert names == ["trace.png", "miss_distance.png", "bank_pitch.png", "timing.png"]
+    assert names == ["trace.png", "miss_distance.png", "bank_pitch.png", "timing.png", "daa.png"]
     for p in paths:
         assert p.parent == tmp_path / "figs"
         img = imread(p)
@@ -159,6 +159,7 @@ def test_cli_prints_summary_writes_figures_and_json(pairwise, tmp_path, capsys):
     assert captured.err == ""
     assert sorted(p.name for p in out.iterdir()) == [
         "bank_pitch.png",
+        "daa.png",
         "miss_distance.png",
         "timing.png",
         "trace.png",
