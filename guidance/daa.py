@@ -555,3 +555,87 @@ def alert_levels(
 
         out[k] = state.update_raw(float(t[k]), raw)
     return out
+
+
+# -- horizontal-direction bands -------------------------------------------------------------
+
+
+def direction_bands(
+    so,
+    vo,
+    si,
+    vi,
+    turn_rate_rps: float,
+    levels=DO365B_PHASE1_ALERTS,
+    step_deg: float = 1.0,
+    span_deg: float = 180.0,
+    banded=(2, 3),
+    early_level=None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Kinematic horizontal-direction bands: the alert level of each reachable track.
+
+    The own aircraft (position ``so``, velocity ``vo``, shape (3,)) turns at
+    ``turn_rate_rps`` (rad/s) at constant speed to a track ``k * step_deg`` left or right
+    of its own (k = 0 .. span/step), then flies straight; the traffic (``si``, ``vi``,
+    (N, 3)) flies straight. A track is in conflict with a level when, from the moment the
+    turn reaches it, the straight line loses that level's volume within its alerting
+    time (against any traffic aircraft); tracks past the first turn step along which the
+    well clear (the most severe banded level's volume) is lost within one step are
+    unreachable and count as in conflict at the most severe banded level. Only the levels
+    in ``banded`` are shown (DO-365B: corrective and warning; the preventive level has no
+    band). Against a traffic aircraft whose alert level is ``early_level`` (int or (N,),
+    None for none), that level is judged over its early alerting time, as the alerting
+    does.
+
+    Returns the track offsets (M,) in degrees (negative left, i.e. counter-clockwise) and
+    the level of each (M,) int, 0 for a conflict-free track.
+    """
+    so, vo = np.asarray(so, float), np.asarray(vo, float)
+    si, vi = np.atleast_2d(np.asarray(si, float)), np.atleast_2d(np.asarray(vi, float))
+    n = round(span_deg / step_deg)
+    k = np.arange(n + 1)
+    early = np.broadcast_to(np.asarray(-1 if early_level is None else early_level), si.shape[:1])
+    gs = math.hypot(vo[0], vo[1])
+    psi0 = math.atan2(vo[1], vo[0])  # from +x counter-clockwise
+    step = math.radians(step_deg)
+    t_k = k * step / turn_rate_rps if turn_rate_rps > 0 else np.zeros(n + 1)
+    offsets, result = [], []
+    for side in (1, -1):  # +1 left (counter-clockwise), -1 right
+        ang = side * k * step
+        psi = psi0 + ang
+        if turn_rate_rps > 0:
+            radius = gs / turn_rate_rps
+            # centre of the turn to the side of the turn, then along the circle
+            cx = so[0] - side * radius * math.sin(psi0)
+            cy = so[1] + side * radius * math.cos(psi0)
+            px = cx + side * radius * np.sin(psi)
+            py = cy - side * radius * np.cos(psi)
+        else:
+            px = np.full(n + 1, so[0])
+            py = np.full(n + 1, so[1])
+        pz = so[2] + vo[2] * t_k
+        pos = np.stack([px, py, pz], axis=-1)  # (K, 3) own position when the track is reached
+        vel = np.stack([gs * np.cos(psi), gs * np.sin(psi), np.full(n + 1, vo[2])], axis=-1)
+        tpos = si[None] + vi[None] * t_k[:, None, None]  # (K, N, 3)
+        s = pos[:, None, :] - tpos
+        v = vel[:, None, :] - vi[None]
+        lv = np.zeros(n + 1, dtype=np.int64)
+        for level in sorted(banded):
+            al = levels[level - 1]
+            horizon = np.where(early == level, al.early_s, al.alerting_time_s)  # (N,)
+            t_in, _ = violation_interval(s, v, al.volume, float(horizon.max()))
+            red = ((t_in == 0) | (t_in < horizon[None, :])).any(axis=1)
+            lv = np.where(red, level, lv)
+        top = max(banded)
+        dt = step / turn_rate_rps if turn_rate_rps > 0 else 0.0
+        t_in, _ = violation_interval(s, v, levels[top - 1].volume, dt)
+        los = (~np.isnan(t_in)).any(axis=1) if dt > 0 else np.zeros(n + 1, bool)
+        first = int(np.argmax(los)) if los.any() else n + 1
+        lv[first:] = top
+        if side == 1:
+            offsets.append(-np.degrees(ang)[::-1])
+            result.append(lv[::-1])
+        else:
+            offsets.append(-np.degrees(ang)[1:])
+            result.append(lv[1:])
+    return np.concatenate(offsets), np.concatenate(result)
