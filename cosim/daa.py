@@ -25,10 +25,12 @@ import numpy as np
 
 from guidance import daa as wc
 
-__all__ = ["DAA_LOOK_AHEAD_S", "DaaBatch", "DaaTracker", "daa_batch", "daa_outcome"]
+__all__ = ["DAA_LOOK_AHEAD_S", "DaaBatch", "daa_batch", "daa_outcome", "outcome_of_columns"]
 
 #: The look-ahead of the DAA figures (DAIDALUS's DO-365B configuration uses 180 s).
 DAA_LOOK_AHEAD_S = 180.0
+_CORRECTIVE = 1  # index of the corrective level, whose volume is DO-365 Phase I's
+assert wc.DO365B_PHASE1_ALERTS[_CORRECTIVE].volume == wc.DO365_PHASE1
 
 
 @dataclass(frozen=True)
@@ -54,12 +56,16 @@ def daa_batch(t, own, targets, previous=None) -> DaaBatch:
     t = np.asarray(t, dtype=float)
     s = own[:, None, :3] - targets[:, :, :3]
     v = own[:, None, 3:6] - targets[:, :, 3:6]
-    levels = wc.alert_levels(t, s, v, look_ahead_s=DAA_LOOK_AHEAD_S, previous=previous)
+    levels = wc.DO365B_PHASE1_ALERTS
+    times = wc.level_times(s, v, levels, DAA_LOOK_AHEAD_S)
+    alert = wc.alert_levels(
+        t, s, v, levels, look_ahead_s=DAA_LOOK_AHEAD_S, previous=previous, times=times
+    )
     return DaaBatch(
         well_clear_lost=wc.well_clear_lost(s, v),
         nmac=wc.nmac(s),
-        alert_level=levels,
-        time_to_loss_s=wc.time_to_loss(s, v, wc.DO365_PHASE1, DAA_LOOK_AHEAD_S),
+        alert_level=alert,
+        time_to_loss_s=times[_CORRECTIVE],  # the corrective level's volume is the DWC
         h_sep_m=np.hypot(s[..., 0], s[..., 1]),
         v_sep_m=np.abs(s[..., 2]),
         hmd_m=wc.hmd(s, v, DAA_LOOK_AHEAD_S),
@@ -68,47 +74,43 @@ def daa_batch(t, own, targets, previous=None) -> DaaBatch:
     )
 
 
-class DaaTracker:
-    """Batches of a run in order, the alert level carried from one to the next."""
-
-    def __init__(self, n_targets: int) -> None:
-        self.previous: np.ndarray | None = None
-        self.n = n_targets
-
-    def batch(self, t, own, targets) -> DaaBatch:
-        b = daa_batch(t, own, targets, self.previous)
-        if len(t):
-            self.previous = b.alert_level[-1].copy()
-        return b
-
-
 def daa_outcome(t, own, target_pos, target_vel) -> list[dict]:
-    """Per-target DAA summary of a whole run (the RunResult's DAA fields).
+    """Per-target DAA summary of a whole run from its states (see `outcome_of_columns`).
 
-    ``t`` (K,), ``own`` (K, >= 6), ``target_pos`` and ``target_vel`` (K, N, 3). For each
-    target: first time at or above each alert level (None for never), time at each level
-    (steps times their spacing), loss of well clear (yes/no and for how long), NMAC.
+    ``t`` (K,), ``own`` (K, >= 6), ``target_pos`` and ``target_vel`` (K, N, 3).
     """
     t = np.asarray(t, dtype=float)
-    n = target_pos.shape[1]
+    if len(t) == 0:
+        return [{} for _ in range(target_pos.shape[1])]
+    b = daa_batch(t, own, np.concatenate([target_pos, target_vel], axis=-1))
+    return outcome_of_columns(t, b.alert_level, b.well_clear_lost, b.nmac)
+
+
+def outcome_of_columns(t, alert_level, well_clear_lost, nmac) -> list[dict]:
+    """Per-target DAA summary from the per-step columns (K, N) of a run.
+
+    For each target: first time at or above each alert level (None for never), time at
+    each level (each sample standing for its spacing to the next), loss of well clear
+    (yes/no and for how long), NMAC.
+    """
+    t = np.asarray(t, dtype=float)
+    n = alert_level.shape[1]
     if len(t) == 0:
         return [{} for _ in range(n)]
-    tg = np.concatenate([target_pos, target_vel], axis=-1)
-    b = daa_batch(t, own, tg)
     # the time a sample stands for: its spacing to the next (the last one: the previous)
     dt = np.diff(t, append=t[-1] + (t[-1] - t[-2] if len(t) > 1 else 0.0))
     out = []
     for i in range(n):
-        lv = b.alert_level[:, i]
+        lv = alert_level[:, i]
         row: dict = {}
         for k, name in enumerate(wc.LEVEL_NAMES[1:], start=1):
             hit = np.flatnonzero(lv >= k)
             row[f"first_{name}_s"] = float(t[hit[0]]) if hit.size else None
         for k, name in enumerate(wc.LEVEL_NAMES[1:], start=1):
             row[f"time_{name}_s"] = round(float(dt[lv == k].sum()), 9)
-        lost = b.well_clear_lost[:, i]
+        lost = well_clear_lost[:, i]
         row["lowc"] = bool(lost.any())
         row["lowc_time_s"] = round(float(dt[lost].sum()), 9)
-        row["nmac"] = bool(b.nmac[:, i].any())
+        row["nmac"] = bool(nmac[:, i].any())
         out.append(row)
     return out

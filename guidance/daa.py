@@ -67,6 +67,7 @@ __all__ = [
     "WellClear",
     "alert_levels",
     "hmd",
+    "level_times",
     "nmac",
     "raw_alert_level",
     "tcpa",
@@ -264,24 +265,34 @@ def _clip(lo, hi, w0, w1):
     return np.where(ok, lo2, np.nan), np.where(ok, hi2, np.nan)
 
 
-def violation_interval(
-    s, v, volume: WellClear = DO365_PHASE1, look_ahead_s: float = 180.0
-) -> tuple[np.ndarray, np.ndarray]:
-    """First interval [t_in, t_out] within [0, look_ahead_s] with `volume` lost, s.
+def _horizontal_pieces(r2, sv, a, det, vol: WellClear):
+    """The horizontal loss along the whole line as (at most) two pieces, unclipped.
 
-    For straight-line relative motion s + v t. Both are nan where the well clear is not
-    lost within the look-ahead (a touch of zero length does not count); t_in is 0 where
-    it is lost now and the loss continues.
+    Piece 1, the DTHR circle's crossing; piece 2, before tcpa, outside DMOD, with
+    tau_mod <= TTHR and the line within HMD*: q(t) = a t^2 + (2 sv + TTHR a) t
+    + (r2 + TTHR sv - DMOD^2) <= 0. nan where a piece is empty.
     """
-    s, v = _sv(s, v)
-    look_ahead_s = float(look_ahead_s)
-    if not (math.isfinite(look_ahead_s) and look_ahead_s >= 0):
-        raise ValueError(f"look_ahead_s must be a finite number >= 0, got {look_ahead_s!r}")
-    r2, sv, a, det = _horizontal_terms(s, v)
-    sz, vz = s[..., 2], v[..., 2]
-    vol = volume
+    c_in, c_out = _circle_times(r2, sv, a, det, vol.dthr_m)
+    qb = 2 * sv + vol.tthr_s * a
+    qc = r2 + vol.tthr_s * sv - vol.dmod_m**2
+    disc = qb * qb - 4 * a * qc
+    moving = a > 0
+    tau_ok = moving & (disc >= 0) & (det * det <= vol.hmd_m**2 * a)
+    a1 = np.where(moving, a, 1.0)
+    t1, t2 = _roots(a1, qb, qc, disc)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t_cpa = -sv / a1
+    if vol.dmod_m == vol.dthr_m:
+        d_in = c_in
+    else:
+        d_in, _ = _circle_times(r2, sv, a, det, vol.dmod_m)
+    end2 = np.minimum(np.minimum(t2, t_cpa), np.where(np.isnan(d_in), np.inf, d_in))
+    return c_in, c_out, np.where(tau_ok, t1, np.nan), np.where(tau_ok, end2, np.nan)
 
-    # vertical slab: entry with the TCOA-widened height while closing, exit at ZTHR
+
+def _vertical_window(sz, vz, vol: WellClear, look_ahead_s: float):
+    """[w0, w1]: the vertical loss (entry with the TCOA-widened height while closing,
+    exit at ZTHR) within [0, look_ahead_s]; w0 > w1 or nan where empty."""
     with np.errstate(divide="ignore", invalid="ignore"):
         h_act = (
             vol.zthr_m if vol.tcoa_s is None else np.maximum(vol.zthr_m, np.abs(vz) * vol.tcoa_s)
@@ -290,30 +301,19 @@ def violation_interval(
         tz_in = (-sgn * h_act - sz) / vz
         tz_out = (sgn * vol.zthr_m - sz) / vz
     level = vz == 0
-    in_slab = np.abs(sz) <= vol.zthr_m
-    tz_in = np.where(level, np.where(in_slab, -np.inf, np.nan), tz_in)
-    tz_out = np.where(level, np.where(in_slab, np.inf, np.nan), tz_out)
-    w0 = np.maximum(tz_in, 0.0)
-    w1 = np.minimum(tz_out, look_ahead_s)
+    if level.any():
+        in_slab = np.abs(sz) <= vol.zthr_m
+        tz_in = np.where(level, np.where(in_slab, -np.inf, np.nan), tz_in)
+        tz_out = np.where(level, np.where(in_slab, np.inf, np.nan), tz_out)
+    return np.maximum(tz_in, 0.0), np.minimum(tz_out, look_ahead_s)
 
-    # horizontal piece 1: the DTHR circle
-    c_in, c_out = _circle_times(r2, sv, a, det, vol.dthr_m)
-    # horizontal piece 2: before tcpa, outside DMOD, with tau_mod <= TTHR and the line
-    # within HMD*: q(t) = a t^2 + (2 sv + TTHR a) t + (r2 + TTHR sv - DMOD^2) <= 0
-    qb = 2 * sv + vol.tthr_s * a
-    qc = r2 + vol.tthr_s * sv - vol.dmod_m**2
-    disc = qb * qb - 4 * a * qc
-    moving = a > 0
-    tau_ok = moving & (disc >= 0) & (det * det <= vol.hmd_m**2 * a)
-    t1, t2 = _roots(np.where(moving, a, 1.0), qb, qc, disc)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t_cpa = -sv / np.where(moving, a, 1.0)
-    d_in, _ = _circle_times(r2, sv, a, det, vol.dmod_m)
-    end2 = np.minimum(np.minimum(t2, t_cpa), np.where(np.isnan(d_in), np.inf, d_in))
-    p_in, p_out = _clip(np.where(tau_ok, t1, np.nan), np.where(tau_ok, end2, np.nan), w0, w1)
+
+def _first_interval(pieces, w0, w1):
+    """The first loss interval: the two horizontal pieces clipped to the vertical window,
+    the earlier one merged with the other where they touch."""
+    c_in, c_out, p_lo, p_hi = pieces
+    p_in, p_out = _clip(p_lo, p_hi, w0, w1)
     k_in, k_out = _clip(c_in, c_out, w0, w1)
-
-    # the first of the (at most two) pieces, merged with the other where they touch
     p_first = np.isnan(k_in) | (p_in < k_in)
     f_in = np.where(p_first, p_in, k_in)
     f_out = np.where(p_first, p_out, k_out)
@@ -324,6 +324,52 @@ def violation_interval(
     f_in = np.where(np.isnan(f_in), o_in, f_in)
     f_out = np.where(np.isnan(f_out), o_out, f_out)
     return f_in, f_out
+
+
+def _check_look_ahead(look_ahead_s) -> float:
+    look_ahead_s = float(look_ahead_s)
+    if not (math.isfinite(look_ahead_s) and look_ahead_s >= 0):
+        raise ValueError(f"look_ahead_s must be a finite number >= 0, got {look_ahead_s!r}")
+    return look_ahead_s
+
+
+def violation_interval(
+    s, v, volume: WellClear = DO365_PHASE1, look_ahead_s: float = 180.0
+) -> tuple[np.ndarray, np.ndarray]:
+    """First interval [t_in, t_out] within [0, look_ahead_s] with `volume` lost, s.
+
+    For straight-line relative motion s + v t. Both are nan where the well clear is not
+    lost within the look-ahead (a touch of zero length does not count); t_in is 0 where
+    it is lost now and the loss continues.
+    """
+    s, v = _sv(s, v)
+    look_ahead_s = _check_look_ahead(look_ahead_s)
+    r2, sv, a, det = _horizontal_terms(s, v)
+    pieces = _horizontal_pieces(r2, sv, a, det, volume)
+    w0, w1 = _vertical_window(s[..., 2], v[..., 2], volume, look_ahead_s)
+    return _first_interval(pieces, w0, w1)
+
+
+def level_times(s, v, levels=DO365B_PHASE1_ALERTS, look_ahead_s: float = 180.0) -> np.ndarray:
+    """Time to loss of each level's volume, shape (len(levels), ...) (nan: none).
+
+    The same as `time_to_loss` per level; the horizontal part is computed once for the
+    levels that share it (DO-365B's three levels differ only in ZTHR).
+    """
+    s, v = _sv(s, v)
+    look_ahead_s = _check_look_ahead(look_ahead_s)
+    r2, sv, a, det = _horizontal_terms(s, v)
+    sz, vz = s[..., 2], v[..., 2]
+    horizontal: dict = {}
+    out = []
+    for lv in levels:
+        vol = lv.volume
+        key = (vol.dthr_m, vol.tthr_s, vol.dmod_m, vol.hmd_m)
+        if key not in horizontal:
+            horizontal[key] = _horizontal_pieces(r2, sv, a, det, vol)
+        w0, w1 = _vertical_window(sz, vz, vol, look_ahead_s)
+        out.append(_first_interval(horizontal[key], w0, w1)[0])
+    return np.stack(out)
 
 
 def time_to_loss(s, v, volume: WellClear = DO365_PHASE1, look_ahead_s: float = 180.0) -> np.ndarray:
@@ -359,11 +405,6 @@ def vmd(s, v, look_ahead_s: float = 180.0) -> np.ndarray:
     return np.where(converging, np.where(t_coalt <= look_ahead_s, 0.0, at_end), np.abs(sz))
 
 
-def _level_times(s, v, levels, look_ahead_s):
-    """Time to loss of each level's volume, shape (len(levels), ...)."""
-    return np.stack([time_to_loss(s, v, lv.volume, look_ahead_s) for lv in levels])
-
-
 def _raw_from_times(t_in, levels, previous):
     """Raw alert level from the per-level times to loss and the previous output level."""
     raw = np.zeros(t_in.shape[1:], dtype=np.int64)
@@ -383,7 +424,7 @@ def raw_alert_level(
     `previous` (same shape, or None) is the previous output level: where it equals a
     level, that level's early alerting time applies.
     """
-    t_in = _level_times(s, v, levels, look_ahead_s)
+    t_in = level_times(s, v, levels, look_ahead_s)
     prev = np.zeros(t_in.shape[1:], dtype=np.int64) if previous is None else np.asarray(previous)
     return _raw_from_times(t_in, levels, prev)
 
@@ -478,7 +519,7 @@ class AlertState:
 
     def update(self, t: float, s, v) -> np.ndarray:
         """Output alert level per target at time t for relative states s, v (n, 3)."""
-        t_in = _level_times(s, v, self.levels, self.look_ahead_s)
+        t_in = level_times(s, v, self.levels, self.look_ahead_s)
         return self.update_raw(t, lambda prev: _raw_from_times(t_in, self.levels, prev))
 
 
@@ -495,10 +536,15 @@ def _scan_levels(t_in, levels, previous):
     g0 = _raw_from_times(t_in, levels, zero)  # (K, N)
     maps = np.empty((*g0.shape, n_lv + 1), dtype=np.int64)  # maps[k, i, p] = out | prev p
     maps[..., 0] = g0
+    matters = False
     for p in range(1, n_lv + 1):
         lv = levels[p - 1]
         hold = (t_in[p - 1] == 0) | (t_in[p - 1] < lv.early_s)
-        maps[..., p] = np.maximum(g0, np.where(hold, p, 0))
+        held = hold & (g0 < p)  # where a previous level p would be kept
+        matters = matters or bool(held.any())
+        maps[..., p] = np.where(held, p, g0)
+    if not matters:  # no step where the previous level counts: each step's own level
+        return g0
     shift = 1
     while shift < n_k:  # maps[k] <- maps[k] o maps[k - shift]
         maps[shift:] = np.take_along_axis(maps[shift:], maps[:-shift], axis=-1)
@@ -520,8 +566,12 @@ def alert_levels(
     filt: AlertFilter = AlertFilter(),
     look_ahead_s: float = 180.0,
     previous=None,
+    times=None,
 ) -> np.ndarray:
     """Output alert levels over a time series: t shape (T,), s and v shape (T, N, 3).
+
+    ``times``: `level_times` of the same s, v, levels and look-ahead, if the caller has
+    them (they are not recomputed).
 
     Returns int array (T, N). ``previous`` (N,) is the output level at the update before
     the first row (None: no previous update), so a long series can be taken in batches.
@@ -538,7 +588,7 @@ def alert_levels(
     levels = tuple(levels)
     if t.shape[0] == 0:
         return np.zeros(s.shape[:2], dtype=np.int64)
-    t_in = _level_times(s, v, levels, look_ahead_s)  # (L, T, N)
+    t_in = level_times(s, v, levels, look_ahead_s) if times is None else times  # (L, T, N)
     prev0 = np.zeros(s.shape[1], dtype=np.int64) if previous is None else previous
     if _identity(filt):
         return _scan_levels(t_in, levels, prev0)

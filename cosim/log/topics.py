@@ -44,7 +44,6 @@ import numpy as np
 import orjson
 
 import guidance
-from cosim.daa import DaaTracker
 from cosim.log.layouts import (
     CONTROL,
     CONTROL_TOPIC,
@@ -137,7 +136,6 @@ class RunTopics:
         self.ch_tm = channel(TIMING_TOPIC, TIMING)
         self.ch_tg = [channel(TARGET_PREFIX + name, TARGET) for name in self.names]
         self.ch_daa = [channel(DAA_PREFIX + name, DAA) for name in self.names]
-        self.daa = DaaTracker(len(self.names))
         # no /guidance when the controller has no guidance outputs (the provenance says why)
         self.ch_gd = None
         if ctx.guidance_note is None:
@@ -182,7 +180,7 @@ class RunTopics:
         ev = next(events, None)
         # DO-365 well clear and alerting of the batch (cosim.daa): the /daa topics and
         # the colours of the scene's well-clear cylinders
-        daa = self.daa.batch(trace.t[:m], trace.own[:m], trace.targets[:m])
+        daa = trace.daa()
         for row in scenes:
             while ev is not None and ev.k <= k0 + row:
                 self._log_guidance(ev)
