@@ -30,13 +30,13 @@ import pathlib
 
 import numpy as np
 
-from cosim.daa import daa_batch
+from cosim.daa import daa_batch, sample_rows
 from cosim.errors import InputError
 from cosim.log.reader import RunLog, read_log
 from cosim.margins import scenario_margin
 from cosim.scenario import Scenario, parse_scenario, predicted_entries
 from cosim.summary import RunResult, run_result
-from guidance.daa import DO365_PHASE1, NMI
+from guidance.daa import DO365_PHASE1, NMI, well_clear_lost
 
 __all__ = [
     "FIGURE_DPI",
@@ -503,17 +503,25 @@ def _daa_figure(runlog: RunLog):
     else:
         own = np.column_stack([runlog.own[f] for f in ("x", "y", "z", "vx", "vy", "vz")])
         tg = np.concatenate([runlog.target_pos, _target_vel(runlog)], axis=-1)
-        b = daa_batch(t, own, tg)
+        rows = sample_rows(t, float(t[0]), final=True)  # the run's alerting samples
+        b = daa_batch(t[rows], own[rows], tg[rows])
+        lost_all = well_clear_lost(own[:, None, :3] - tg[..., :3], own[:, None, 3:6] - tg[..., 3:])
+        ta = t[rows]
         for i, name in enumerate(names):
             color = _TARGET_COLORS[i % len(_TARGET_COLORS)]
-            axs[0].step(t, b.alert_level[:, i] + 0.04 * i, where="post", color=color, label=name)
-            lost = b.well_clear_lost[:, i]
+            axs[0].step(ta, b.alert_level[:, i] + 0.04 * i, where="post", color=color, label=name)
+            lost = lost_all[:, i]
             if lost.any():
                 axs[0].fill_between(
                     t, 0, 3.2, where=lost, color=color, alpha=0.15, lw=0, step="post"
                 )
-            axs[1].plot(t, b.time_to_loss_s[:, i], color=color, lw=1.2)
-            axs[2].plot(t, b.h_sep_m[:, i] / NMI, color=color, lw=1.2)
+            axs[1].plot(ta, b.time_to_loss_s[:, i], color=color, lw=1.2)
+            axs[2].plot(
+                t,
+                np.hypot(own[:, 0] - tg[:, i, 0], own[:, 1] - tg[:, i, 1]) / NMI,
+                color=color,
+                lw=1.2,
+            )
         axs[0].legend(fontsize=8, loc="upper right")
     axs[0].set_yticks([0, 1, 2, 3], ["none", "preventive", "corrective", "warning"])
     axs[0].set_ylabel("DO-365B alert level\n(shaded: well clear lost)")

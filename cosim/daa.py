@@ -1,10 +1,12 @@
 """The run's detect-and-avoid view: DO-365 well clear and alerting per target.
 
-Computed from the trace in batches (vectorised over steps and targets, `guidance.daa`),
-never inside the stepping loop: the log's ``/daa/<name>`` topics, the scene's well-clear
-cylinders and the summary's DAA figures all come from here.
+Never inside the stepping loop: the observers keep the samples and evaluate them once, at
+the end of the run, vectorised over samples and targets (`guidance.daa`). Alerting runs at
+:data:`DAA_RATE_HZ` (the steps at whole seconds from the start, and the last step), the
+rate DO-365 alerting and DAIDALUS work at; the loss of well clear and NMAC are judged at
+every step. The log's ``/daa/<name>`` topics and the summary's DAA figures come from here.
 
-Per step and target (own minus target, the true states):
+Per sample and target (own minus target, the true states):
 
 ``well_clear_lost``   the DO-365 Phase I well clear is lost now
 ``nmac``              near mid-air collision (< 500 ft horizontally and < 100 ft vertically)
@@ -25,10 +27,20 @@ import numpy as np
 
 from guidance import daa as wc
 
-__all__ = ["DAA_LOOK_AHEAD_S", "DaaBatch", "daa_batch", "daa_outcome", "outcome_of_columns"]
+__all__ = [
+    "DAA_LOOK_AHEAD_S",
+    "DAA_RATE_HZ",
+    "DaaBatch",
+    "daa_batch",
+    "daa_outcome",
+    "outcome_of_columns",
+    "sample_rows",
+]
 
 #: The look-ahead of the DAA figures (DAIDALUS's DO-365B configuration uses 180 s).
 DAA_LOOK_AHEAD_S = 180.0
+#: The alerting rate, Hz.
+DAA_RATE_HZ = 1.0
 _CORRECTIVE = 1  # index of the corrective level, whose volume is DO-365 Phase I's
 assert wc.DO365B_PHASE1_ALERTS[_CORRECTIVE].volume == wc.DO365_PHASE1
 
@@ -74,43 +86,65 @@ def daa_batch(t, own, targets, previous=None) -> DaaBatch:
     )
 
 
+def sample_rows(t, t0: float, final: bool = False) -> np.ndarray:
+    """Indices of the rows of ``t`` at whole periods of DAA_RATE_HZ after ``t0`` (and the
+    last row when ``final``): the alerting samples."""
+    t = np.asarray(t, dtype=float)
+    x = (t - t0) * DAA_RATE_HZ
+    rows = np.flatnonzero(np.abs(x - np.rint(x)) < 1e-6)
+    if final and len(t) and (not rows.size or rows[-1] != len(t) - 1):
+        rows = np.append(rows, len(t) - 1)
+    return rows
+
+
 def daa_outcome(t, own, target_pos, target_vel) -> list[dict]:
     """Per-target DAA summary of a whole run from its states (see `outcome_of_columns`).
 
-    ``t`` (K,), ``own`` (K, >= 6), ``target_pos`` and ``target_vel`` (K, N, 3).
+    ``t`` (K,), ``own`` (K, >= 6), ``target_pos`` and ``target_vel`` (K, N, 3). The alert
+    levels at the alerting samples (`sample_rows`), the well clear and NMAC every step.
     """
     t = np.asarray(t, dtype=float)
     if len(t) == 0:
         return [{} for _ in range(target_pos.shape[1])]
-    b = daa_batch(t, own, np.concatenate([target_pos, target_vel], axis=-1))
-    return outcome_of_columns(t, b.alert_level, b.well_clear_lost, b.nmac)
+    s = own[:, None, :3] - target_pos
+    v = own[:, None, 3:6] - target_vel
+    rows = sample_rows(t, float(t[0]), final=True)
+    tg = np.concatenate([target_pos[rows], target_vel[rows]], axis=-1)
+    b = daa_batch(t[rows], own[rows], tg)
+    return outcome_of_columns(t, wc.well_clear_lost(s, v), wc.nmac(s), t[rows], b.alert_level)
 
 
-def outcome_of_columns(t, alert_level, well_clear_lost, nmac) -> list[dict]:
-    """Per-target DAA summary from the per-step columns (K, N) of a run.
+def outcome_of_columns(t, well_clear_lost, nmac, t_alert, alert_level) -> list[dict]:
+    """Per-target DAA summary from the columns of a run.
 
-    For each target: first time at or above each alert level (None for never), time at
-    each level (each sample standing for its spacing to the next), loss of well clear
-    (yes/no and for how long), NMAC.
+    ``t`` (K,) with ``well_clear_lost`` and ``nmac`` (K, N) every step; ``t_alert`` (M,)
+    with ``alert_level`` (M, N) at the alerting samples. For each target: the first time
+    at or above each alert level (None for never), the time at each level (each sample
+    standing for its spacing to the next), loss of well clear (yes/no and for how long,
+    each step standing for its spacing to the next), NMAC.
     """
-    t = np.asarray(t, dtype=float)
-    n = alert_level.shape[1]
+    n = well_clear_lost.shape[1]
     if len(t) == 0:
         return [{} for _ in range(n)]
-    # the time a sample stands for: its spacing to the next (the last one: the previous)
-    dt = np.diff(t, append=t[-1] + (t[-1] - t[-2] if len(t) > 1 else 0.0))
+    dt = _spans(np.asarray(t, dtype=float))
+    da = _spans(np.asarray(t_alert, dtype=float))
     out = []
     for i in range(n):
         lv = alert_level[:, i]
         row: dict = {}
         for k, name in enumerate(wc.LEVEL_NAMES[1:], start=1):
             hit = np.flatnonzero(lv >= k)
-            row[f"first_{name}_s"] = float(t[hit[0]]) if hit.size else None
+            row[f"first_{name}_s"] = float(t_alert[hit[0]]) if hit.size else None
         for k, name in enumerate(wc.LEVEL_NAMES[1:], start=1):
-            row[f"time_{name}_s"] = round(float(dt[lv == k].sum()), 9)
+            row[f"time_{name}_s"] = round(float(da[lv == k].sum()), 9)
         lost = well_clear_lost[:, i]
         row["lowc"] = bool(lost.any())
         row["lowc_time_s"] = round(float(dt[lost].sum()), 9)
         row["nmac"] = bool(nmac[:, i].any())
         out.append(row)
     return out
+
+
+def _spans(t: np.ndarray) -> np.ndarray:
+    """The time each sample stands for: its spacing to the next (the last: 0)."""
+    return np.diff(t, append=t[-1]) if len(t) else t

@@ -18,7 +18,6 @@ from typing import Protocol
 import numpy as np
 
 import guidance
-from cosim.daa import daa_batch
 from cosim.errors import InputError
 from cosim.scenario import Scenario
 
@@ -136,21 +135,6 @@ class Trace:
         self.late_us = np.zeros(rows)
         self.guidance: list[GuidanceEvent] = []
         self._miss: tuple[tuple[int, int, int], np.ndarray] | None = None
-        self._daa = None  # (k0, n) and the batch's DO-365 columns (cosim.daa)
-        self._daa_prev = None  # the alert level at the step before the current batch
-
-    def daa(self):
-        """The batch's DO-365 well clear and alerting columns (`cosim.daa.DaaBatch`),
-        computed once per batch for every observer that asks (the log, the summary);
-        the alert level is carried from one batch to the next."""
-        key = (self.k0, self.n)
-        if self._daa is None or self._daa[0] != key:
-            n = self.n
-            b = daa_batch(self.t[:n], self.own[:n], self.targets[:n], self._daa_prev)
-            if n:
-                self._daa_prev = b.alert_level[-1].copy()
-            self._daa = (key, b)
-        return self._daa[1]
 
     def miss_distances(self, semi_axes: np.ndarray) -> np.ndarray:
         """``(n, N)`` signed miss distance of each row's own position to each target's

@@ -25,7 +25,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 import guidance
-from cosim.daa import daa_outcome, outcome_of_columns
+from cosim.daa import daa_outcome
 from cosim.lookahead.resolvability import assess_targets
 from cosim.margins import scenario_warnings
 from cosim.observers import RunContext, Trace
@@ -192,23 +192,17 @@ def run_result(
     wall_time_s, realtime_factor, log, error, and optionally ``miss`` (K, N), the miss
     distances when the caller has them (the run's, from its traces), and ``target_vel``
     (K, N, 3), the targets' velocities, for the DO-365 figures (cosim.daa; without it
-    they stay None), or ``daa_columns`` (alert level, well clear lost, NMAC, each (K, N)),
-    those figures' per-step columns when the caller has them.
+    they stay None).
     """
     m = len(t)
     pos = own[:, :3]
     miss = rest.pop("miss", None)
     target_vel = rest.pop("target_vel", None)
-    daa_columns = rest.pop("daa_columns", None)
     targets = (
         outcome_from_arrays(names, t, pos, target_pos, semi_axes, predicted, miss) if m else ()
     )
-    daa = None
-    if targets and daa_columns is not None:
-        daa = outcome_of_columns(t, *daa_columns)
-    elif targets and target_vel is not None:
+    if targets and target_vel is not None:
         daa = daa_outcome(t, own, target_pos, target_vel)
-    if daa is not None:
         targets = tuple(dataclasses.replace(tr, **d) for tr, d in zip(targets, daa, strict=True))
     if targets:
         rows = _first_known(scn, known)
@@ -266,9 +260,7 @@ class SummaryObserver:
         self.t = np.empty(n)
         self.own = np.empty((n, 10))
         self.tgt = np.empty((n, len(scn.targets), 3))
-        self.alert = np.zeros((n, len(scn.targets)), np.int64)
-        self.lost = np.zeros((n, len(scn.targets)), bool)
-        self.nmac = np.zeros((n, len(scn.targets)), bool)
+        self.tgv = np.empty((n, len(scn.targets), 3))
         self.known = np.zeros((n, len(scn.targets)), bool)
         self.cmd = np.zeros((n, 2))
         self.miss = np.empty((n, len(scn.targets)))
@@ -281,11 +273,7 @@ class SummaryObserver:
         self.t[i:j] = trace.t[:m]
         self.own[i:j] = trace.own[:m]
         self.tgt[i:j] = trace.targets[:m, :, :3]
-        if self.alert.shape[1]:
-            b = trace.daa()  # the batch's DO-365 columns, shared with the log
-            self.alert[i:j] = b.alert_level
-            self.lost[i:j] = b.well_clear_lost
-            self.nmac[i:j] = b.nmac
+        self.tgv[i:j] = trace.targets[:m, :, 3:6]
         self.known[i:j] = trace.known[:m]
         self.cmd[i:j] = trace.cmd[:m]
         if self.miss.shape[1]:
@@ -310,7 +298,7 @@ class SummaryObserver:
             self.known[:m],
             self.cmd[:m],
             miss=self.miss[:m],
-            daa_columns=(self.alert[:m], self.lost[:m], self.nmac[:m]),
+            target_vel=self.tgv[:m],
             status=status,
             steps=max(m - 1, 0),
             sim_time_s=sim_time,

@@ -92,9 +92,10 @@ class RunLog:
         one description each; the chunks after them were read all the same (through
         the MCAP index when the damage broke the record stream).
     daa : dict of str to dict of str to ndarray (K,)
-        Per target name, the ``/daa/<name>`` columns (cosim.daa): ``alert_level``,
-        ``time_to_loss_s``, ``h_sep_m``, ``v_sep_m``, ``hmd_m``, ``vmd_m``, ``tcpa_s``,
-        ``well_clear_lost``, ``nmac``; empty for logs written before them.
+        Per target name, the ``/daa/<name>`` columns (cosim.daa, at 1 Hz): ``t`` [s],
+        ``alert_level``, ``time_to_loss_s``, ``h_sep_m``, ``v_sep_m``, ``hmd_m``,
+        ``vmd_m``, ``tcpa_s``, ``well_clear_lost``, ``nmac``; empty for logs written
+        before them (or a run killed before its end).
     lost_steps : int
         Steps missing because of those chunks (counted against the file's statistics
         when it has them, else against the step grid between the first and last step).
@@ -310,7 +311,6 @@ def read_log(path: str | pathlib.Path) -> RunLog:
     daa_topics = sorted(
         (tp for tp in by_topic if tp.startswith(DAA_PREFIX)), key=lambda tp: by_topic[tp]
     )
-    per_step += daa_topics
     lost = 0
     if corrupt:  # steps are missing in the middle: keep those every per-step topic has
         lost = _align_by_time(by_topic, bodies, times, per_step, expected)
@@ -340,7 +340,13 @@ def read_log(path: str | pathlib.Path) -> RunLog:
     targets = {}
     for tp in target_topics:
         targets[tp[len(TARGET_PREFIX) :]] = decode(TARGET, tp)
-    daa = {tp[len(DAA_PREFIX) :]: decode(DAA, tp) for tp in daa_topics}
+    daa = {}
+    for tp in daa_topics:  # at their own times (cosim.daa: 1 Hz)
+        cid = by_topic[tp]
+        _check_fields(DAA, defs.get(schemas.get(cid, 0)), path, tp)
+        cols = _decode(DAA, bodies[cid], path, tp)
+        cols["t"] = step_times(tp) / 1e9
+        daa[tp[len(DAA_PREFIX) :]] = cols
 
     guidance: list[dict] = []
     if GUIDANCE_TOPIC in by_topic:

@@ -11,8 +11,10 @@ the same topics, schemas and bytes as the log.
 ``/control``         every step: phi_com, phi, theta_com, theta [rad] (commanded vs achieved)
 ``/guidance``        each guidance update: mode, status, desired direction, heading and
                      flight-path commands, conflicting and known targets, predicted entries
-``/daa/<name>``      every step: DO-365 well clear lost, NMAC, alert level 0-3, time to
-                     loss, separations, projected HMD/VMD, TCPA (:mod:`cosim.daa`)
+``/daa/<name>``      at 1 Hz (cosim.daa.DAA_RATE_HZ: the steps at whole seconds and the
+                     last), written when the run ends: DO-365 well clear lost, NMAC,
+                     alert level 0-3, time to loss, separations, projected HMD/VMD, TCPA
+                     (:mod:`cosim.daa`)
 ``/targets/<name>``  every step: true position and velocity, whether guidance knows it,
                      conflict data (a_vv, b_rv, c_rr, upcoming, conflict, t_entry_s,
                      t_exit_s) of the current own velocity against the true ellipsoid,
@@ -44,6 +46,7 @@ import numpy as np
 import orjson
 
 import guidance
+from cosim.daa import daa_batch, sample_rows
 from cosim.log.layouts import (
     CONTROL,
     CONTROL_TOPIC,
@@ -136,6 +139,10 @@ class RunTopics:
         self.ch_tm = channel(TIMING_TOPIC, TIMING)
         self.ch_tg = [channel(TARGET_PREFIX + name, TARGET) for name in self.names]
         self.ch_daa = [channel(DAA_PREFIX + name, DAA) for name in self.names]
+        self.t0 = ctx.scenario.start_s
+        self.daa_t: list[np.ndarray] = []  # the DO-365 samples, until finish()
+        self.daa_own: list[np.ndarray] = []
+        self.daa_tg: list[np.ndarray] = []
         # no /guidance when the controller has no guidance outputs (the provenance says why)
         self.ch_gd = None
         if ctx.guidance_note is None:
@@ -178,9 +185,12 @@ class RunTopics:
             scenes.append(m - 1)
         events = iter(trace.guidance)
         ev = next(events, None)
-        # DO-365 well clear and alerting of the batch (cosim.daa): the /daa topics and
-        # the colours of the scene's well-clear cylinders
-        daa = trace.daa()
+        # the DO-365 samples (cosim.daa): kept, evaluated once when the run ends (finish)
+        rows = sample_rows(trace.t[:m], self.t0, final=trace.final)
+        if rows.size and self.names:
+            self.daa_t.append(trace.t[rows].copy())
+            self.daa_own.append(trace.own[rows, :6].copy())
+            self.daa_tg.append(trace.targets[rows].copy())
         for row in scenes:
             while ev is not None and ev.k <= k0 + row:
                 self._log_guidance(ev)
@@ -193,7 +203,6 @@ class RunTopics:
                 trace.known[row],
                 self.conflicting,
                 self.direction,
-                daa.alert_level[row] if self.names else None,
             )
             ns = _ns(t)
             self.ch_scene.log(scene, ns)
@@ -201,7 +210,7 @@ class RunTopics:
         while ev is not None:
             self._log_guidance(ev)
             ev = next(events, None)
-        self._drain(trace, daa)
+        self._drain(trace)
         self.last_t = float(trace.t[m - 1])
 
     def _log_guidance(self, ev: GuidanceEvent) -> None:
@@ -218,7 +227,24 @@ class RunTopics:
         if ev.verify is not None and self.ch_vf is not None:
             self.ch_vf.log(verify_message(ev.verify, self.names), ns)
 
-    def _drain(self, trace: Trace, b) -> None:
+    def finish(self) -> None:
+        """Log the /daa topics: the run's DO-365 samples evaluated at once (cosim.daa)."""
+        if not self.daa_t:
+            return
+        t = np.concatenate(self.daa_t)
+        b = daa_batch(t, np.concatenate(self.daa_own), np.concatenate(self.daa_tg))
+        self.daa_t, self.daa_own, self.daa_tg = [], [], []
+        times = np.rint(t * 1e9).astype(np.int64).tolist()
+        for i, ch in enumerate(self.ch_daa):
+            rows = DAA.empty(len(t))
+            rows["alert_level"] = b.alert_level[:, i]
+            for f in ("time_to_loss_s", "h_sep_m", "v_sep_m", "hmd_m", "vmd_m", "tcpa_s"):
+                rows[f] = getattr(b, f)[:, i]
+            rows["well_clear_lost"] = b.well_clear_lost[:, i]
+            rows["nmac"] = b.nmac[:, i]
+            _log_rows(ch.log, rows, times)
+
+    def _drain(self, trace: Trace) -> None:
         m = trace.n
         t = trace.t[:m]
         own = trace.own[:m]
@@ -264,15 +290,6 @@ class RunTopics:
                 rows[name] = cols[f][:, i]
             rows["miss_distance_m"] = miss[:, i]
             rows["known"] = trace.known[:m, i]
-            _log_rows(ch.log, rows, times)
-        # DO-365 well clear and alerting (cosim.daa), the alert level carried over batches
-        for i, ch in enumerate(self.ch_daa):
-            rows = DAA.empty(m)
-            rows["alert_level"] = b.alert_level[:, i]
-            for f in ("time_to_loss_s", "h_sep_m", "v_sep_m", "hmd_m", "vmd_m", "tcpa_s"):
-                rows[f] = getattr(b, f)[:, i]
-            rows["well_clear_lost"] = b.well_clear_lost[:, i]
-            rows["nmac"] = b.nmac[:, i]
             _log_rows(ch.log, rows, times)
 
 

@@ -180,6 +180,7 @@ class McapObserver:
         if self.writer is None:
             return
         try:
+            self.topics.finish()  # the /daa topics, evaluated once (cosim.daa)
             end = _ns(self.topics.last_t)
             run = {
                 "status": status,

@@ -85,7 +85,12 @@ def test_every_ros2_schema_parses_and_every_message_decodes(runs, name):
     topics = {"/ownship/state", "/control", "/timing"} | {f"/targets/{t.name}" for t in scn.targets}
     topics |= {f"/daa/{t.name}" for t in scn.targets}
     assert set(decoded) == topics
-    assert {len(v) for v in decoded.values()} == {scn.n_steps + 1}
+    per_step = {k: v for k, v in decoded.items() if not k.startswith("/daa/")}
+    assert {len(v) for v in per_step.values()} == {scn.n_steps + 1}
+    # /daa at 1 Hz: every whole second and the last step
+    assert {len(v) for k, v in decoded.items() if k.startswith("/daa/")} == {
+        int(scn.duration_s) + 1 + (scn.duration_s % 1 > 0)
+    }
     # mcap_ros2 decodes what the reader decodes, field by field
     for field in OWN.fields:
         got = np.array([getattr(m, field) for m in decoded["/ownship/state"]])
@@ -172,9 +177,7 @@ def test_scene_shows_states_shells_labels_trail_and_command(runs):
     trail_lengths = []
     for ns, update in scenes:
         ents = {e.id: e for e in update.entities}
-        assert set(ents) == {f"target/{n}" for n in names} | {"uav", "command", "trail"} | {
-            f"daa/{n}" for n in names
-        }
+        assert set(ents) == {f"target/{n}" for n in names} | {"uav", "command", "trail"}
         assert {e.frame_id for e in ents.values()} == {"world"}
         k = int(np.searchsorted(log.t, ns / 1e9 - 1e-9))
         assert log.t[k] == pytest.approx(ns / 1e9)
@@ -197,13 +200,6 @@ def test_scene_shows_states_shells_labels_trail_and_command(runs):
             (meta,) = e.metadata
             assert meta.key == "state"
             states[t.name].append(meta.value)
-            # the DO-365 well-clear cylinder, its alert level that of /daa at this step
-            (cyl,) = ents[f"daa/{t.name}"].cylinders
-            assert cyl.size.x == pytest.approx(2 * 0.66 * 1852.0)
-            assert cyl.pose.position.x == pytest.approx(tg["x"][k])
-            (alert,) = ents[f"daa/{t.name}"].metadata
-            levels = ("none", "preventive", "corrective", "warning")
-            assert alert.value == levels[int(log.daa[t.name]["alert_level"][k])]
         (line,) = ents["trail"].lines
         trail_lengths.append(len(line.points))
         last = line.points[-1]
