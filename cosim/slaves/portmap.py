@@ -21,7 +21,7 @@ file that says which variable of an FMU plays each role, in which unit and frame
     targets: builtin                # or FMUs mapped to target roles
 
 The shared parts (ports, units, frames) are in :mod:`cosim.portschema`. The full
-format is in README.md ("Bring your own plant FMU"). Conversions are a gather,
+format is in docs/byo-fmu.md. Conversions are a gather,
 a scale and an offset applied to the slave's output buffer once per step
 (:mod:`cosim.slaves.system`), plus the axis swap and heading convention of the frame; commands
 are converted on write.
@@ -375,7 +375,7 @@ def role_conflicts(spec: MapSpec) -> list[str]:
 
 
 def load_port_map(path: str | pathlib.Path) -> PortMap:
-    """Load and validate a port map file (format in README.md, "Bring your own plant FMU")."""
+    """Load and validate a port map file (format in docs/byo-fmu.md)."""
     path = pathlib.Path(path)
     text = read_input_text(path, "port map")
     return parse_port_map(text, origin=str(path), path=path)
