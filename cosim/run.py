@@ -15,6 +15,7 @@ from collections.abc import Callable, Sequence
 
 from cosim.errors import InputError, RunError
 from cosim.gains import scenario_gains
+from cosim.kernel.binding import load_kernel
 from cosim.log.live import LiveObserver
 from cosim.log.writer import McapObserver, new_log_path
 from cosim.margins import scenario_margin
@@ -25,7 +26,7 @@ from cosim.scenario import Scenario, load_scenario
 from cosim.slaves.base import Plant
 from cosim.slaves.factory import make_plant
 from cosim.slaves.unpack import remove_all_extractions
-from cosim.summary import RunResult, SummaryObserver
+from cosim.summary import RunResult, SummaryObserver, check_memory
 from cosim.watchdog import Watchdog
 
 __all__ = ["check_log_dir", "log_write_error", "run_observers", "run_scenario"]
@@ -48,20 +49,25 @@ def run_observers(
     ``live_host``, which calls ``announce`` with its address) after the pacer and before
     the log, so a port that is taken stops the run before the log file is created; the
     log (``log_path``, an MCAP file that does not exist yet); the progress bar; then
-    ``extra``, which see every step already logged.
+    ``extra``, which see every step already logged; last the live view's closer, which
+    stops its server once the log is finalised.
     """
     summary = SummaryObserver()
     obs: list[Observer] = [summary]
     if realtime is not None:
         obs.append(Pacer(realtime))
+    live = None
     if live_port is not None:
-        obs.append(LiveObserver(live_port, host=live_host, realtime=realtime, announce=announce))
+        live = LiveObserver(live_port, host=live_host, realtime=realtime, announce=announce)
+        obs.append(live)
     if log_path is not None:
         summary.log_path = str(log_path)
         obs.append(McapObserver(log_path, summary=summary))
     if progress:
         obs.append(ProgressObserver())
     obs.extend(extra)
+    if live is not None:
+        obs.append(live.closer)  # the live server stops last, once the log is finalised
     return summary, obs
 
 
@@ -116,6 +122,7 @@ def run_scenario(
         SIGINT comes during one. Never for a run inside another program.
     """
     scn = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    check_memory(scn)  # a trajectory that cannot fit is refused before anything runs
     logging = scn.log_mcap if log is None else log
     if logging:
         log_dir = check_log_dir(log_dir if log_dir is not None else scn.log_dir)
@@ -148,6 +155,10 @@ def run_scenario(
             timeout, source=source, start_s=scn.start_s, step_s=scn.step_s, n_steps=scn.n_steps
         )
     try:
+        if master.compiled and scn.controller_fmu is None:
+            # the step kernel is built (or taken from the cache) here, before the run's
+            # own signal handlers: SIGINT and SIGTERM stop a long compilation at once
+            load_kernel()
         with _interrupt_to_flag(master), _watching(watch, master, summary, hard_stop):
             try:
                 master.run()
@@ -167,11 +178,15 @@ def run_scenario(
 
 @contextlib.contextmanager
 def _watching(watch: Watchdog | None, master: Master, summary: SummaryObserver, hard: bool):
-    """Time the plant's doStep calls with ``watch`` (and, ``hard``, from its thread)."""
+    """Time the plant's and a controller FMU's doStep calls with ``watch`` (and,
+    ``hard``, from its thread)."""
     if watch is None:
         yield
         return
     slaves = [s for s in getattr(master.plant, "slaves", ()) if hasattr(s, "watch")]
+    fmu_controller = getattr(getattr(master, "controller", None), "slave", None)
+    if hasattr(fmu_controller, "watch"):  # a controller FMU steps like a plant's FMU
+        slaves.append(fmu_controller)
     for s in slaves:
         s.watch = watch
 

@@ -24,7 +24,13 @@ import numpy as np
 from cosim.errors import InputError
 from cosim.portschema import Frame, Scalar, Vector, factors, frame_of, resolve_fmu
 from cosim.scenario import Scenario
-from cosim.slaves.base import Slave, builtin_parameters, sha256_of, target_output_names
+from cosim.slaves.base import (
+    Slave,
+    builtin_fmu,
+    builtin_parameters,
+    sha256_of,
+    target_output_names,
+)
 from cosim.slaves.fmu import FMUSlave
 from cosim.slaves.portmap import (
     DynamicsPorts,
@@ -35,7 +41,6 @@ from cosim.slaves.portmap import (
     TargetSource,
     replace_targets,
 )
-from plant.build import build_fmu
 
 __all__ = [
     "START_TOL_M",
@@ -604,7 +609,7 @@ def _builtin_member(
     """A built-in plant instance with its own UAV disabled, carrying ``count`` targets."""
 
     version = src.fmi_version or scn.fmi_version
-    path = build_fmu(fmi_version=version)
+    path = builtin_fmu(version)
     key = f"targets_{number}"
     slave = FMUSlave(path, name=f"targets{number}")
     outputs: list[str] = []
