@@ -132,7 +132,7 @@ def test_figures_are_written_without_pyplot_state(pairwise, tmp_path):
     runlog = read_log(pairwise[0])
     paths = write_figures(runlog, tmp_path / "figs")
     names = [p.name for p in paths]
-    assert names == ["trace.png", "miss_distance.png", "bank_pitch.png", "timing.png"]
+    assert names == ["trace.png", "miss_distance.png", "bank_pitch.png", "timing.png", "daa.png"]
     for p in paths:
         assert p.parent == tmp_path / "figs"
         img = imread(p)
@@ -159,6 +159,7 @@ def test_cli_prints_summary_writes_figures_and_json(pairwise, tmp_path, capsys):
     assert captured.err == ""
     assert sorted(p.name for p in out.iterdir()) == [
         "bank_pitch.png",
+        "daa.png",
         "miss_distance.png",
         "timing.png",
         "trace.png",
@@ -313,8 +314,11 @@ def test_real_run_cut_at_60_percent(real_run, tmp_path):
     )
     # the outcome of the complete steps; the verdict is the whole run's (known from t0)
     verdict = ("resolvable", "unresolvable_reason", "known_from_s")
+    # (and the DO-365 figures, which outcome_from_arrays leaves out: tests/daa)
+    daa_fields = ("lowc", "lowc_time_s", "nmac", "first_preventive_s", "first_corrective_s")
+    daa_fields += ("first_warning_s", "time_preventive_s", "time_corrective_s", "time_warning_s")
     assert [
-        dataclasses.replace(g, **{f: getattr(w, f) for f in verdict})
+        dataclasses.replace(g, **{f: getattr(w, f) for f in verdict + daa_fields})
         for g, w in zip(got.targets, want, strict=True)
     ] == list(want)
     assert [(g.resolvable, g.known_from_s) for g in got.targets] == [

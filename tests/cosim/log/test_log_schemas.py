@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from cosim.log.layouts import (
+    DAA,
     LEGACY_FIELDS,
     OWN,
     TARGET,
@@ -82,8 +83,14 @@ def test_every_ros2_schema_parses_and_every_message_decodes(runs, name):
             decoders[schema.id] = factory.decoder_for("cdr", schema)  # raises if refused
         decoded.setdefault(channel.topic, []).append(decoders[schema.id](msg.data))
     topics = {"/ownship/state", "/control", "/timing"} | {f"/targets/{t.name}" for t in scn.targets}
+    topics |= {f"/daa/{t.name}" for t in scn.targets}
     assert set(decoded) == topics
-    assert {len(v) for v in decoded.values()} == {scn.n_steps + 1}
+    per_step = {k: v for k, v in decoded.items() if not k.startswith("/daa/")}
+    assert {len(v) for v in per_step.values()} == {scn.n_steps + 1}
+    # /daa at 1 Hz: every whole second and the last step
+    assert {len(v) for k, v in decoded.items() if k.startswith("/daa/")} == {
+        int(scn.duration_s) + 1 + (scn.duration_s % 1 > 0)
+    }
     # mcap_ros2 decodes what the reader decodes, field by field
     for field in OWN.fields:
         got = np.array([getattr(m, field) for m in decoded["/ownship/state"]])
@@ -93,6 +100,10 @@ def test_every_ros2_schema_parses_and_every_message_decodes(runs, name):
         for field in TARGET.fields:
             got = np.array([getattr(m, field) for m in decoded[f"/targets/{t.name}"]])
             np.testing.assert_array_equal(got, log.targets[t.name][field], err_msg=field)
+    for t in scn.targets:
+        for field in DAA.fields:
+            got = np.array([getattr(m, field) for m in decoded[f"/daa/{t.name}"]])
+            np.testing.assert_array_equal(got, log.daa[t.name][field], err_msg=field)
     assert all(m.total_us > 0 for m in decoded["/timing"])
 
 
