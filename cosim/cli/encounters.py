@@ -53,10 +53,40 @@ def register(sub: argparse._SubParsersAction) -> None:
         ),
     )
     p.add_argument(
+        "--model",
+        choices=("uniform", "uncor"),
+        default="uniform",
+        help="uniform: the project's own random geometries of --kind (default); uncor: "
+        "intruders from MIT LL's uncorrelated encounter model, paired by importance "
+        "sampling, each flown equipped and with guidance.mode off, scored by NMAC and "
+        "DO-365 loss of well clear (docs/traffic.md)",
+    )
+    p.add_argument(
         "--kind",
-        default="mixed",
+        default=None,
         help=f"{' | '.join(KINDS)} | mixed, or a comma-separated list (default: mixed; "
-        "with several, encounter i is of kind i mod their number)",
+        "with several, encounter i is of kind i mod their number); uniform model only",
+    )
+    p.add_argument(
+        "--intruder-manoeuvres",
+        choices=("model", "none"),
+        default="model",
+        help="uncor: the model's turn-rate, vertical-rate and acceleration changes "
+        "(default), or none (each intruder keeps its initial rates)",
+    )
+    p.add_argument(
+        "--proposal",
+        choices=("ll", "close"),
+        default="ll",
+        help="uncor: the HMD/VMD proposal distributions: ll (MIT LL's example, default) "
+        "or close (more encounters near NMAC; the weights correct either)",
+    )
+    p.add_argument(
+        "--bootstrap",
+        type=int,
+        default=2000,
+        metavar="N",
+        help="uncor: bootstrap replicates of the 95 %% intervals (default 2000)",
     )
     p.add_argument("--n", type=int, default=100, help="number of encounters (default 100)")
     p.add_argument("--seed", type=int, default=0, help="seed (default 0)")
@@ -149,7 +179,9 @@ def build(args: argparse.Namespace):
         parse_assignment,
     )
 
-    kinds = parse_kinds(args.kind)
+    if args.model == "uncor":
+        return _build_uncor(args)
+    kinds = parse_kinds(args.kind if args.kind is not None else "mixed")
     if not 1 <= args.n <= MAX_ENCOUNTERS:  # before generating: --n 1e9 took minutes silently
         raise InputError(f"--n must be from 1 to {MAX_ENCOUNTERS:,}, got {args.n:,}")
     if not 0 <= args.seed < 2**63:
@@ -207,6 +239,109 @@ def build(args: argparse.Namespace):
     return kinds, encounters, fixed, axes
 
 
+def _uncor_config(args: argparse.Namespace):
+    from cosim.studies.uncor import PROPOSALS, UncorConfig
+
+    if args.kind is not None:
+        raise InputError("--kind is for --model uniform; the uncor model draws its own intruders")
+    if args.intruder_manoeuvres == "model" and not _manoeuvres_supported():
+        raise InputError(
+            "--model uncor: this build's targets cannot manoeuvre yet "
+            "(targets[].manoeuvres); use --intruder-manoeuvres none for constant-rate intruders"
+        )
+    return UncorConfig(
+        duration_s=args.duration,
+        step_s=args.step,
+        speed_mps=_pair(args.speed, "--speed"),
+        semi_axis_m=_pair(args.semi_axis, "--semi-axis"),
+        cpa_fraction=_pair(args.cpa, "--cpa"),
+        manoeuvres=args.intruder_manoeuvres == "model",
+        hmd_edges_ft=PROPOSALS[args.proposal][0],
+        hmd_weights=PROPOSALS[args.proposal][1],
+        vmd_edges_ft=PROPOSALS[args.proposal][2],
+        vmd_weights=PROPOSALS[args.proposal][3],
+    )
+
+
+def _manoeuvres_supported() -> bool:
+    from cosim.scenario import TargetSpec
+
+    return "manoeuvres" in TargetSpec.model_fields
+
+
+def _build_uncor(args: argparse.Namespace):
+    """Encounters, fixed overrides and axes for ``--model uncor``: every encounter twice,
+    equipped (the scenario's guidance mode) and unequipped (``guidance.mode: off``)."""
+    from cosim.scenario import parse_scenario
+    from cosim.studies.encounters import MAX_ENCOUNTERS
+    from cosim.studies.keys import (
+        MAX_CASES,
+        Axis,
+        check_axes_apart,
+        check_key,
+        expand_key,
+        make_axis,
+        parse_assignment,
+    )
+    from cosim.studies.uncor import generate_uncor_many
+
+    cfg = _uncor_config(args)
+    if not 1 <= args.n <= MAX_ENCOUNTERS:
+        raise InputError(f"--n must be from 1 to {MAX_ENCOUNTERS:,}, got {args.n:,}")
+    if not 0 <= args.seed < 2**63:
+        raise InputError(f"--seed must be a whole number from 0 to 2**63 - 1, got {args.seed}")
+    if not 0 < args.duration <= 1e5 or not 0 < args.step <= args.duration:
+        raise InputError(
+            f"--duration and --step must be > 0, the step no longer than the duration "
+            f"(got {args.duration:g} and {args.step:g})"
+        )
+    if not 1 <= args.bootstrap <= 100_000:
+        raise InputError(f"--bootstrap must be from 1 to 100,000, got {args.bootstrap:,}")
+    axes_cases = 2
+    for text in args.vary:
+        _, values = parse_assignment(text, option="--vary")
+        axes_cases *= len(values)
+    if args.n * axes_cases > MAX_CASES:
+        raise InputError(
+            f"--n {args.n:,} x 2 (equipped, unequipped) x the --vary grid = "
+            f"{args.n * axes_cases:,} cases, more than the {MAX_CASES:,} one command may run"
+        )
+    encounters = generate_uncor_many(args.n, args.seed, cfg)
+    base = encounters[0].scenario
+    margin = args.margin if args.margin == "auto" else _margin(args.margin)
+    fixed: dict = {"guidance.margin": margin}
+    for text in args.sets:
+        key, values = parse_assignment(text, option="--set")
+        if len(values) != 1:
+            raise InputError(f"--set {text!r}: give one value (use --vary for several)")
+        for k in expand_key(key):
+            if k in fixed and k != "guidance.margin":
+                raise InputError(f"--set {key}: given twice; give each key once")
+            check_key(k, base, origin="--set")
+            fixed[k] = "off" if k == "guidance.mode" and values[0] is False else values[0]
+    mode = fixed.pop("guidance.mode", "exact")
+    if mode == "off":
+        raise InputError(
+            "--model uncor flies each encounter with and without guidance; "
+            "--set guidance.mode to exact or paper, not off"
+        )
+    axes = []
+    for text in args.vary:
+        key, values = parse_assignment(text, option="--vary")
+        if "guidance.mode" in expand_key(key):
+            raise InputError("--model uncor varies guidance.mode itself (equipped, off)")
+        if any(a.name == key for a in axes):
+            raise InputError(f"--vary {key}: given twice; give each key once, with all its values")
+        axes.append(make_axis(key, values, base, origin="--vary"))
+    axes.append(Axis(name="guidance.mode", keys=("guidance.mode",), values=(mode, "off")))
+    check_axes_apart(axes)
+    both = sorted({k for a in axes for k in a.keys} & set(fixed))
+    if both:
+        raise InputError(f"{', '.join(both)} is both set and varied; give it once")
+    parse_scenario(base, origin="encounter 0", overrides=fixed)
+    return ("uncor",), encounters, fixed, axes
+
+
 def _margin(text: str) -> float:
     try:
         value = float(text)
@@ -224,6 +359,8 @@ def main(args: argparse.Namespace) -> int:
 
     check_cluster_options(args)
     kinds, encounters, fixed, axes = build(args)
+    if args.model == "uncor":
+        return _main_uncor(args, encounters, fixed, axes)
     name = "-".join(kinds) if len(kinds) < 5 else "mixed"
     out = args.out or default_table_path(name, prefix="encounters")
     check_table_path(out)
@@ -282,6 +419,82 @@ def main(args: argparse.Namespace) -> int:
     if not args.no_plots and rows:
         plots = args.plots or run.table.with_suffix("")
         for path in plot_encounters(rows, axes, plots, out.stem):
+            print(f"plot: {path}")
+    if run.interrupted:
+        return 130
+    return 1 if any(r["status"] == "failed" for r in rows) else 0
+
+
+def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
+    from cosim.studies.encounters import run_encounters
+    from cosim.studies.metrics import MetricsHook, format_study, study_metrics
+    from cosim.studies.plots import plot_study
+    from cosim.studies.table import default_table_path, read_table
+
+    out = args.out or default_table_path("uncor", prefix="encounters")
+    check_table_path(out)
+    check_output_file(args.json, "--json")
+    if not args.no_plots:
+        check_output_dir(args.plots or out.with_suffix(""), "--plots")
+    check_output_dir(args.mcap, "--mcap")
+    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
+    print(
+        f"encounters: {len(encounters)} from the uncorrelated model x 2 (guidance "
+        f"{axes[-1].values[0]}, off)"
+        + "".join(f" x {len(a.values)} ({a.name})" for a in axes[:-1])
+        + f" = {n_cases} cases, seed {args.seed}",
+        file=sys.stderr,
+    )
+    run = run_encounters(
+        encounters,
+        out,
+        fixed=fixed,
+        axes=axes,
+        hook=MetricsHook(),
+        scheduler=args.scheduler,
+        n_workers=args.workers,
+        batch=args.batch,
+        mcap_dir=args.mcap,
+        resume=args.resume,
+        progress=not args.no_progress,
+    )
+    rows = read_table(run.table)
+    groups = [a.name for a in axes[:-1]]
+    results = []
+    by: dict[tuple, list] = {}
+    for r in rows:
+        by.setdefault(tuple(str(r.get(g)) for g in groups), []).append(r)
+    for key, rs in sorted(by.items()):
+        m = study_metrics(rs, n_boot=args.bootstrap, seed=args.seed)
+        if groups:
+            print(", ".join(f"{g} = {v}" for g, v in zip(groups, key, strict=True)))
+        print(format_study(m))
+        results.append((dict(zip(groups, key, strict=True)), m))
+    print_run(run)
+    print(f"table: {run.table}")
+    bad = [r for r in rows if r["status"] in ("invalid", "failed")]
+    for r in bad[:10]:
+        print(f"case {r['case']} {r['status']}: {r['error']}", file=sys.stderr)
+    if rows and all(r["status"] == "invalid" for r in rows):
+        raise InputError(
+            f"encounters: none of the {len(rows):,} cases is valid (case {rows[0]['case']}: "
+            f"{rows[0]['error']})"
+        )
+    if args.json is not None:
+        doc = {
+            "model": "uncor",
+            "seed": args.seed,
+            "n": len(encounters),
+            "table": str(run.table),
+            "interrupted": run.interrupted,
+        }
+        if not groups:
+            doc.update(results[0][1].as_json())
+        doc["groups"] = [{**g, **m.as_json()} for g, m in results]
+        write_output_file(args.json, json.dumps(doc, indent=2, default=str) + "\n", "--json")
+    if not args.no_plots and rows and not groups:
+        plots = args.plots or run.table.with_suffix("")
+        for path in plot_study(rows, results[0][1], plots, out.stem):
             print(f"plot: {path}")
     if run.interrupted:
         return 130

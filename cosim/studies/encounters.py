@@ -429,10 +429,10 @@ def run_encounters(
     """Run encounters through :func:`cosim.studies.runner.run_cases` with the assessment columns."""
     cases = encounter_cases(encounters, fixed=fixed, axes=axes)
     kwargs.setdefault("desc", "encounters")
+    kwargs.setdefault("hook", AssessHook())  # the uncor model passes its metrics hook
     return run_cases(
         cases,
         out,
         target_names=target_columns(encounters),
-        hook=AssessHook(),
         **kwargs,
     )

@@ -15,7 +15,15 @@ from cosim.paths import safe_name as slug
 from cosim.resolvability import ESCAPE_GUARD
 from cosim.studies.keys import Axis, expand_key
 
-__all__ = ["axes_from_table", "is_numeric", "plot_encounters", "plot_sweep", "slug", "value_key"]
+__all__ = [
+    "axes_from_table",
+    "is_numeric",
+    "plot_encounters",
+    "plot_study",
+    "plot_sweep",
+    "slug",
+    "value_key",
+]
 
 
 def is_numeric(values: Sequence[Any]) -> bool:
@@ -264,4 +272,74 @@ def plot_encounters(
         fig.savefig(path, dpi=110)
         plt.close(fig)
         written.append(path)
+    return written
+
+
+def plot_study(rows: Sequence[dict[str, Any]], metrics, out_dir, stem: str) -> list:
+    """PNG plots of an equipped-versus-unequipped study (``cosim encounters --model uncor``).
+
+    ``<stem>-metrics.png``: the weighted P(NMAC) and P(LoWC) equipped and unequipped with
+    their 95 % bootstrap intervals, and the risk and LoWC ratios with theirs;
+    ``<stem>-separation.png``: the weighted distribution of the smallest horizontal
+    separation, equipped and unequipped, with the NMAC and well-clear thresholds.
+    """
+    import pathlib
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from cosim.studies.metrics import DMOD_M, NMAC_H_M
+
+    out_dir = pathlib.Path(out_dir)
+    stem = slug(stem)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    v = metrics.values
+    written = []
+    fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(9.6, 4.0), constrained_layout=True)
+    names = ["NMAC", "LoWC"]
+    x = np.arange(2)
+    for off, side, colour in ((-0.18, "equipped", "tab:blue"), (0.18, "unequipped", "tab:red")):
+        p = np.array([v[f"p_nmac_{side}"], v[f"p_lowc_{side}"]], float)
+        ci = np.array([v[f"p_nmac_{side}_ci95"], v[f"p_lowc_{side}_ci95"]], float)
+        err = np.abs(np.vstack([p - ci[:, 0], ci[:, 1] - p]))
+        ax0.bar(x + off, p, 0.36, color=colour, label=side)
+        ax0.errorbar(x + off, p, yerr=np.nan_to_num(err), fmt="none", ecolor="k", capsize=4)
+    ax0.set_xticks(x, names)
+    ax0.set_ylabel("weighted probability per encounter (-)")
+    ax0.set_title(f"{v['encounters']} encounters, 95 % bootstrap intervals")
+    ax0.legend()
+    r = np.array([v["risk_ratio"], v["lowc_ratio"]], float)
+    rci = np.array([v["risk_ratio_ci95"], v["lowc_ratio_ci95"]], float)
+    rerr = np.abs(np.vstack([r - rci[:, 0], rci[:, 1] - r]))
+    ax1.bar(x, np.nan_to_num(r), 0.5, color="tab:gray")
+    ax1.errorbar(x, np.nan_to_num(r), yerr=np.nan_to_num(rerr), fmt="none", ecolor="k", capsize=4)
+    ax1.axhline(1.0, color="k", lw=0.8, ls=":")
+    ax1.set_xticks(x, ["risk ratio (NMAC)", "LoWC ratio"])
+    ax1.set_ylabel("equipped / unequipped (-)")
+    path = out_dir / f"{stem}-metrics.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    written.append(path)
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2), constrained_layout=True)
+    ok = [r for r in rows if r.get("status") == "ok" and r.get("min_hsep_m") is not None]
+    hi = max([float(r["min_hsep_m"]) for r in ok] + [2 * DMOD_M])
+    bins = np.linspace(0.0, min(hi, 10 * DMOD_M), 61)
+    for side, colour in (("equipped", "tab:blue"), ("unequipped", "tab:red")):
+        sel = [r for r in ok if (str(r.get("guidance.mode")) == "off") == (side == "unequipped")]
+        h = np.array([float(r["min_hsep_m"]) for r in sel])
+        w = np.array([float(r.get("weight") or 1.0) for r in sel])
+        if h.size:
+            ax.hist(h, bins=bins, weights=w / w.sum(), histtype="step", color=colour, label=side)
+    ax.axvline(NMAC_H_M, color="k", ls="--", lw=0.8, label="NMAC 500 ft")
+    ax.axvline(DMOD_M, color="k", ls=":", lw=0.8, label="DMOD 0.66 nmi")
+    ax.set_xlabel("smallest horizontal separation (m)")
+    ax.set_ylabel("weighted share of encounters (-)")
+    ax.legend()
+    path = out_dir / f"{stem}-separation.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    written.append(path)
     return written
