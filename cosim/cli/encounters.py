@@ -72,7 +72,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         choices=("model", "none"),
         default="model",
         help="uncor: the model's turn-rate, vertical-rate and acceleration changes "
-        "(default), or none (each intruder keeps its initial rates)",
+        "(default), or none (each intruder flies straight at its initial velocity)",
     )
     p.add_argument(
         "--proposal",

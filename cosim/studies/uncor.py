@@ -189,8 +189,9 @@ def sample_intruder(
 ) -> IntruderTrack:
     """Draw one intruder (module notes); ``layer`` (0-based) conditions the altitude layer.
 
-    With ``manoeuvres=False`` the initial rates are kept for the whole encounter (the
-    transition network is not stepped): a constant-rate intruder."""
+    With ``manoeuvres=False`` the intruder flies at constant velocity (its initial speed
+    and vertical rate; no turn, no acceleration; the transition network is not
+    stepped)."""
     model = model or uncor_model()
     iL, iv = model.index("L"), model.index("v")
     idv, idh, ipsi = model.index("\\dot v"), model.index("\\dot h"), model.index("\\dot \\psi")
@@ -210,8 +211,9 @@ def sample_intruder(
         alt_ft = float(model.value_in_bin(rng, iL, np.array(bins[iL])))
         if manoeuvres:
             series = _rates_series(model, rng, bins, vals, T)
-        else:
-            series = np.tile(np.array(vals), (T, 1))
+        else:  # constant velocity: the initial speed and vertical rate, no turn, no accel
+            still = [v if i == idh else 0.0 for i, v in zip(dyn, vals, strict=True)]
+            series = np.tile(np.array(still), (T, 1))
         k_dv, k_dh, k_psi = (dyn.index(i) for i in (idv, idh, ipsi))
         dh = series[:, k_dh] * FPM_MPS
         v0 = v_kt * KT_MPS
