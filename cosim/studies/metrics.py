@@ -37,6 +37,8 @@ from typing import Any
 
 import numpy as np
 
+from guidance import daa
+
 __all__ = [
     "DMOD_M",
     "METRIC_COLUMNS",
@@ -56,12 +58,11 @@ __all__ = [
     "well_clear_lost",
 ]
 
-FT = 0.3048
-NMAC_H_M = 500 * FT
-NMAC_V_M = 100 * FT
-DMOD_M = 0.66 * 1852.0  # DO-365 Phase I DTHR, used as DMOD and HMD*
-TTHR_S = 35.0
-ZTHR_M = 450 * FT
+NMAC_H_M = daa.NMAC_H_M  # 500 ft
+NMAC_V_M = daa.NMAC_V_M  # 100 ft
+DMOD_M = daa.DO365_PHASE1.dmod_m  # 0.66 nmi, DO-365 Phase I DTHR = DMOD = HMD*
+TTHR_S = daa.DO365_PHASE1.tthr_s  # 35 s
+ZTHR_M = daa.DO365_PHASE1.zthr_m  # 450 ft
 
 METRIC_COLUMNS = ("nmac", "lowc", "min_hsep_m", "min_vsep_m", "vsep_at_min_hsep_m")
 
@@ -78,30 +79,20 @@ STUDY_KEYS = (
 
 
 def nmac(s: np.ndarray) -> np.ndarray:
-    """NMAC at each relative position ``s`` (..., 3), m (own minus intruder)."""
-    s = np.asarray(s, dtype=float)
-    return (np.hypot(s[..., 0], s[..., 1]) < NMAC_H_M) & (np.abs(s[..., 2]) < NMAC_V_M)
+    """NMAC at each relative position ``s`` (..., 3), m (own minus intruder):
+    :func:`guidance.daa.nmac`."""
+    return daa.nmac(s)
 
 
 def well_clear_lost(s: np.ndarray, v: np.ndarray) -> np.ndarray:
     """DO-365 Phase I well-clear violation at each relative state (own minus intruder):
-    position ``s`` (..., 3) m, velocity ``v`` (..., 3) m/s.
+    position ``s`` (..., 3) m, velocity ``v`` (..., 3) m/s (:func:`guidance.daa.well_clear_lost`,
+    the project's one definition).
 
     Horizontal: inside DMOD, or closing (s.v < 0) with the modified tau
     ``(DMOD^2 - |s|^2) / (s.v)`` within [0, 35 s] and the horizontal miss distance at
     the horizontal CPA within HMD* (= DMOD). Vertical: |dz| within ZTHR (no TCOA)."""
-    s = np.asarray(s, dtype=float)
-    v = np.asarray(v, dtype=float)
-    sx, sy, vx, vy = s[..., 0], s[..., 1], v[..., 0], v[..., 1]
-    r2 = sx * sx + sy * sy
-    sv = sx * vx + sy * vy
-    vv = vx * vx + vy * vy
-    with np.errstate(divide="ignore", invalid="ignore"):
-        tcpa = np.where(vv > 0, -sv / np.where(vv > 0, vv, 1.0), 0.0)
-        hmd2 = (sx + tcpa * vx) ** 2 + (sy + tcpa * vy) ** 2
-        taumod = np.where(sv < 0, (DMOD_M**2 - r2) / np.where(sv < 0, sv, -1.0), -1.0)
-    horizontal = (r2 <= DMOD_M**2) | ((hmd2 <= DMOD_M**2) & (taumod >= 0) & (taumod <= TTHR_S))
-    return horizontal & (np.abs(s[..., 2]) <= ZTHR_M)
+    return daa.well_clear_lost(s, v, daa.DO365_PHASE1)
 
 
 # --------------------------------------------------------------------------- observer
