@@ -317,4 +317,11 @@ def format_study(m: StudyMetrics) -> str:
         f"{'LoWC count (unweighted)':<28}{v['lowc_count_equipped']:>14}"
         f"{v['lowc_count_unequipped']:>14}",
     ]
+    for what, count in (("NMAC", "nmac_count"), ("LoWC", "lowc_count")):
+        if v[f"{count}_equipped"] == 0 and v[f"{count}_unequipped"] > 0:
+            lines.append(
+                f"no equipped {what} among {v['encounters']} encounters: every bootstrap "
+                f"replicate's ratio is 0, so the interval [0, 0] bounds nothing; run more "
+                f"encounters (or --proposal close) for an upper bound"
+            )
     return "\n".join(lines)
