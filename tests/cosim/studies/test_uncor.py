@@ -375,3 +375,53 @@ def test_cli_uncor_errors(capsys):
     assert main([*args, "--set", "guidance.mode=off"]) == 2
     assert "not off" in capsys.readouterr().err
     assert main([*args, "--vary", "guidance.mode=exact,paper"]) == 2
+
+
+def test_cli_uncor_runs_equipped_and_unequipped_and_writes_the_metrics(tmp_path, capsys):
+    import json
+
+    from cosim.cli import main
+    from cosim.studies.metrics import STUDY_KEYS
+    from cosim.studies.table import read_table
+
+    out, js = tmp_path / "unc.csv", tmp_path / "unc.json"
+    code = main(
+        [
+            "encounters",
+            "--model",
+            "uncor",
+            "--intruder-manoeuvres",
+            "none",
+            "--proposal",
+            "close",
+            "--n",
+            "3",
+            "--seed",
+            "2",
+            "--duration",
+            "40",
+            "--bootstrap",
+            "50",
+            "--out",
+            str(out),
+            "--json",
+            str(js),
+            "--workers",
+            "1",
+            "--no-progress",
+        ]
+    )
+    cap = capsys.readouterr()
+    assert code == 0, cap.out + cap.err
+    rows = read_table(out)
+    assert len(rows) == 6 and all(r["status"] == "ok" for r in rows)
+    assert sorted(r["guidance.mode"] for r in rows) == ["exact"] * 3 + ["off"] * 3
+    for enc in range(3):
+        pair_rows = [r for r in rows if r["encounter"] == enc]
+        assert len({r["weight"] for r in pair_rows}) == 1  # one encounter, one weight
+        assert all(r["min_hsep_m"] >= 0 and r["nmac"] in (True, False) for r in pair_rows)
+    doc = json.loads(js.read_text())
+    assert set(STUDY_KEYS) <= set(doc) and doc["n"] == 3 and doc["encounters"] == 3
+    assert "P(NMAC)" in cap.out and "P(LoWC, DO-365 Phase I)" in cap.out
+    plots = {p.name for p in (tmp_path / "unc").glob("*.png")}
+    assert plots == {"unc-metrics.png", "unc-separation.png"}
