@@ -1,10 +1,13 @@
 """Generate ``plant/uav/FMI2.xml`` and ``plant/uav/FMI3.xml`` from one variable table.
 
-The 16 target slots make the descriptions long and FMI 2 refers to outputs by their
-position in the variable list, so both files are written from the table below rather
-than by hand. Run ``python -m plant.xmlgen`` after changing the table, and commit the
-result; ``python -m plant.xmlgen --check`` exits 1 if the files are stale (a test runs
-the same check). Value references here must agree with ``plant/uav/config.h``; a test
+Start values, the slot count and the value-reference layout come from the one table,
+``plant.constants``. The 16 target slots make the descriptions long and FMI 2 refers to
+outputs by their position in the variable list, so both files are written from the table
+below rather than by hand. Run ``python -m plant.xmlgen`` after changing the table, and commit the
+result (``plant.build`` generates the description it zips the same way, so the committed
+files are for readers); ``python -m plant.xmlgen --check`` exits 1 if the files are stale
+(a test runs the same check). Value references here must agree with
+``plant/uav/config.h``; a test
 reads the XML back with fmpy and compares it with that header.
 
 The instantiation token (FMI 2 GUID) is the placeholder ``@INSTANTIATION_TOKEN@``;
@@ -25,13 +28,24 @@ import sys
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
+from plant.constants import (
+    DEFAULTS,
+    MANOEUVRE_BASE,
+    MANOEUVRE_FIELDS,
+    MAX_MANOEUVRES,
+    NUM_TARGETS,
+    TARGET_AXIS_DEFAULT,
+    TF_MANOEUVRES,
+    VR_TARGET_BASE,
+    VR_TARGET_STRIDE,
+)
+
 __all__ = [
     "DESCRIPTION",
     "GENERATED",
     "MODEL_DIR",
     "MODEL_IDENTIFIER",
     "NUM_TARGETS",
-    "PHI_CLAMP_DEFAULT",
     "TARGET_FIELDS",
     "TOKEN_PLACEHOLDER",
     "UNITS",
@@ -49,13 +63,10 @@ __all__ = [
 MODEL_DIR = pathlib.Path(__file__).resolve().parent / "uav"
 TOKEN_PLACEHOLDER = "@INSTANTIATION_TOKEN@"
 MODEL_IDENTIFIER = "UAVPlant"
-NUM_TARGETS = 16
-VR_TARGET_BASE = 100
-VR_TARGET_STRIDE = 100
 
 DESCRIPTION = (
     "Own UAV (constant-speed point mass, coordinated turn, first-order bank and pitch lags) "
-    "and 16 constant-velocity targets with ellipsoidal protection regions"
+    "and 16 targets, at constant velocity or manoeuvring, with ellipsoidal protection regions"
 )
 
 
@@ -70,37 +81,39 @@ class Variable:
     unit: str | None = None
     start: float | bool | None = None
     boolean: bool = False
+    integer: bool = False
 
     @property
     def variability(self) -> str:
         return "fixed" if self.causality == "parameter" else "continuous"
 
 
-# Own-UAV defaults: the paper's start, (10, 20, 7) km with velocity (-70, -130, -115) m/s.
-_V0 = math.sqrt(70.0**2 + 130.0**2 + 115.0**2)
-_PSI0 = math.atan2(-130.0, -70.0)
-_THETA0 = math.asin(-115.0 / _V0)
-PHI_CLAMP_DEFAULT = 1.4835298641951802  # 85 deg
-
-
 def _own_variables() -> list[Variable]:
     v = Variable
+    d = DEFAULTS
     return [
         v("time", 0, "independent", "Simulation time", "s"),
         v("phi_com", 1, "input", "Commanded bank angle (clamped to +-phi_clamp)", "rad", 0.0),
         v("theta_com", 2, "input", "Commanded flight-path angle, positive up", "rad", 0.0),
-        v("V", 10, "parameter", "Own speed (constant)", "m/s", _V0),
-        v("tau_phi", 11, "parameter", "Bank lag time constant", "s", 0.5),
-        v("tau_theta", 12, "parameter", "Flight-path angle lag time constant", "s", 0.5),
-        v("g", 13, "parameter", "Gravitational acceleration", "m/s2", 9.80665),
-        v("x0", 14, "parameter", "Initial position east", "m", 10000.0),
-        v("y0", 15, "parameter", "Initial position north", "m", 20000.0),
-        v("z0", 16, "parameter", "Initial altitude (z up)", "m", 7000.0),
-        v("psi0", 17, "parameter", "Initial heading from +x, counter-clockwise", "rad", _PSI0),
-        v("theta0", 18, "parameter", "Initial flight-path angle, positive up", "rad", _THETA0),
-        v("phi0", 19, "parameter", "Initial bank angle", "rad", 0.0),
-        v("max_substep", 20, "parameter", "Largest RK4 sub-step inside doStep", "s", 0.01),
-        v("phi_clamp", 21, "parameter", "Bank limit, in (0, pi/2)", "rad", PHI_CLAMP_DEFAULT),
+        v("V", 10, "parameter", "Own speed (constant)", "m/s", d["V"]),
+        v("tau_phi", 11, "parameter", "Bank lag time constant", "s", d["tau_phi"]),
+        v("tau_theta", 12, "parameter", "Flight-path angle lag time constant", "s", d["tau_theta"]),
+        v("g", 13, "parameter", "Gravitational acceleration", "m/s2", d["g"]),
+        v("x0", 14, "parameter", "Initial position east", "m", d["x0"]),
+        v("y0", 15, "parameter", "Initial position north", "m", d["y0"]),
+        v("z0", 16, "parameter", "Initial altitude (z up)", "m", d["z0"]),
+        v("psi0", 17, "parameter", "Initial heading from +x, counter-clockwise", "rad", d["psi0"]),
+        v("theta0", 18, "parameter", "Initial flight-path angle, positive up", "rad", d["theta0"]),
+        v("phi0", 19, "parameter", "Initial bank angle", "rad", d["phi0"]),
+        v(
+            "max_substep",
+            20,
+            "parameter",
+            "Largest RK4 sub-step inside doStep",
+            "s",
+            d["max_substep"],
+        ),
+        v("phi_clamp", 21, "parameter", "Bank limit, in (0, pi/2)", "rad", d["phi_clamp"]),
         v(
             "ownship_active",
             22,
@@ -125,32 +138,42 @@ def _own_variables() -> list[Variable]:
 # Target fields in value-reference order: (suffix, causality, unit, start, description).
 TARGET_FIELDS: tuple[tuple[str, str, str | None, float | bool | None, str], ...] = (
     ("active", "parameter", None, False, "Slot in use"),
-    ("x0", "parameter", "m", 0.0, "Position east at t = 0"),
-    ("y0", "parameter", "m", 0.0, "Position north at t = 0"),
-    ("z0", "parameter", "m", 0.0, "Altitude at t = 0"),
+    ("x0", "parameter", "m", 0.0, "Position east at the start time"),
+    ("y0", "parameter", "m", 0.0, "Position north at the start time"),
+    ("z0", "parameter", "m", 0.0, "Altitude at the start time"),
     ("vx0", "parameter", "m/s", 0.0, "Velocity east (constant)"),
     ("vy0", "parameter", "m/s", 0.0, "Velocity north (constant)"),
     ("vz0", "parameter", "m/s", 0.0, "Vertical velocity (constant)"),
-    ("a", "parameter", "m", 1000.0, "Ellipsoid semi-axis along x"),
-    ("b", "parameter", "m", 1000.0, "Ellipsoid semi-axis along y"),
-    ("c", "parameter", "m", 1000.0, "Ellipsoid semi-axis along z"),
-    ("x", "output", "m", None, "Position east, x0 + vx0 t"),
-    ("y", "output", "m", None, "Position north, y0 + vy0 t"),
-    ("z", "output", "m", None, "Altitude, z0 + vz0 t"),
+    ("a", "parameter", "m", TARGET_AXIS_DEFAULT, "Ellipsoid semi-axis along x"),
+    ("b", "parameter", "m", TARGET_AXIS_DEFAULT, "Ellipsoid semi-axis along y"),
+    ("c", "parameter", "m", TARGET_AXIS_DEFAULT, "Ellipsoid semi-axis along z"),
+    ("x", "output", "m", None, "Position east, x0 + vx0 (t - t_start)"),
+    ("y", "output", "m", None, "Position north, y0 + vy0 (t - t_start)"),
+    ("z", "output", "m", None, "Altitude, z0 + vz0 (t - t_start)"),
     ("vx", "output", "m/s", None, "Velocity east"),
     ("vy", "output", "m/s", None, "Velocity north"),
     ("vz", "output", "m/s", None, "Vertical velocity"),
 )
 
 
+# Manoeuvre fields, in MANOEUVRE_FIELDS order: (unit, description).
+MANOEUVRE_TEXT = {
+    "at": ("s", "start time (FMU time); its rates hold until the next manoeuvre's"),
+    "turn_rate": ("rad/s", "turn rate of the course, counter-clockwise seen from above"),
+    "vertical_rate": ("m/s", "vertical speed (up)"),
+    "accel": ("m/s2", "horizontal acceleration along the course"),
+}
+
+
 def _target_variables() -> list[Variable]:
     out = []
     for k in range(1, NUM_TARGETS + 1):
+        base = VR_TARGET_BASE + VR_TARGET_STRIDE * (k - 1)
         for field, (suffix, causality, unit, start, text) in enumerate(TARGET_FIELDS):
             out.append(
                 Variable(
                     name=f"target{k}_{suffix}",
-                    vr=VR_TARGET_BASE + VR_TARGET_STRIDE * (k - 1) + field,
+                    vr=base + field,
                     causality=causality,
                     description=f"Target {k}: {text}",
                     unit=unit,
@@ -158,6 +181,30 @@ def _target_variables() -> list[Variable]:
                     boolean=suffix == "active",
                 )
             )
+        out.append(
+            Variable(
+                name=f"target{k}_manoeuvres",
+                vr=base + TF_MANOEUVRES,
+                causality="parameter",
+                description=f"Target {k}: manoeuvres in use (0..{MAX_MANOEUVRES}); "
+                "0 flies at constant velocity",
+                start=0,
+                integer=True,
+            )
+        )
+        for j in range(1, MAX_MANOEUVRES + 1):
+            for q, quantity in enumerate(MANOEUVRE_FIELDS):
+                unit, text = MANOEUVRE_TEXT[quantity]
+                out.append(
+                    Variable(
+                        name=f"target{k}_m{j}_{quantity}",
+                        vr=base + MANOEUVRE_BASE + len(MANOEUVRE_FIELDS) * (j - 1) + q,
+                        causality="parameter",
+                        description=f"Target {k}, manoeuvre {j}: {text}",
+                        unit=unit,
+                        start=0.0,
+                    )
+                )
     return out
 
 
@@ -168,6 +215,7 @@ UNITS = (
     ("m/s", 'm="1" s="-1"'),
     ("m/s2", 'm="1" s="-2"'),
     ("rad", 'rad="1"'),
+    ("rad/s", 'rad="1" s="-1"'),
     ("s", 's="1"'),
 )
 
@@ -175,6 +223,8 @@ UNITS = (
 def _start(value: float | bool) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
     return repr(float(value))
 
 
@@ -241,6 +291,8 @@ def fmi2_xml() -> str:
         lines.append(f"    <ScalarVariable {_attrs(v)}>")
         if v.boolean:
             lines.append(f'      <Boolean start="{_start(v.start)}"/>')
+        elif v.integer:
+            lines.append(f'      <Integer start="{_start(v.start)}"/>')
         else:
             attrs = [f'unit="{v.unit}"'] if v.unit else []
             if v.unit == "rad":
@@ -283,6 +335,9 @@ def fmi3_xml() -> str:
         attrs = _attrs(v)
         if v.boolean:
             lines.append(f'    <Boolean {attrs} start="{_start(v.start)}"/>')
+            continue
+        if v.integer:
+            lines.append(f'    <Int32 {attrs} start="{_start(v.start)}"/>')
             continue
         extra = [f'unit="{v.unit}"'] if v.unit else []
         if v.unit == "rad":

@@ -10,8 +10,8 @@
 
 #define MESSAGE_SIZE 1024
 
-/* Largest number of RK4 sub-steps one doStep may take. */
-#define MAX_SUBSTEPS 1e9
+/* FMU_MAX_SUBSTEPS (most RK4 sub-steps one doStep may take) and SUBSTEP_SLACK come
+ * from plant_constants.h, generated from plant/constants.py. */
 
 #define MASK(mode) (1u << (unsigned)(mode))
 #define ANY_MODE 0xffu
@@ -169,7 +169,8 @@ Status instance_do_step(ModelInstance *comp, double currentCommunicationPoint,
         return Error;
     }
     if (!isfinite(currentCommunicationPoint) ||
-        fabs(currentCommunicationPoint - comp->time) > 1e-9 * fmax(1.0, fabs(comp->time))) {
+        fabs(currentCommunicationPoint - comp->time) >
+            TIME_SLACK * fmax(1.0, fabs(comp->time))) {
         logError(comp,
                  "%s: currentCommunicationPoint = %.17g s does not match the FMU time "
                  "%.17g s (the end of the previous step).",
@@ -179,14 +180,14 @@ Status instance_do_step(ModelInstance *comp, double currentCommunicationPoint,
     if (!model_is_frozen(&comp->M)) {
         const double ratio = h / model_max_substep(&comp->M);
         unsigned long n;
-        if (ratio > MAX_SUBSTEPS) {
+        if (ratio > FMU_MAX_SUBSTEPS) {
             logError(comp,
                      "%s: communicationStepSize = %g s would need more than %g sub-steps "
                      "of max_substep = %g s.",
-                     caller, h, MAX_SUBSTEPS, model_max_substep(&comp->M));
+                     caller, h, FMU_MAX_SUBSTEPS, model_max_substep(&comp->M));
             return Error;
         }
-        n = (unsigned long)ceil(ratio - 1e-9);
+        n = (unsigned long)ceil(ratio - SUBSTEP_SLACK);
         if (n < 1) {
             n = 1;
         }
@@ -198,6 +199,7 @@ Status instance_do_step(ModelInstance *comp, double currentCommunicationPoint,
             return Error;
         }
     }
+    model_step_targets(&comp->M, currentCommunicationPoint, h);
     comp->time = currentCommunicationPoint + h;
     return OK;
 }
@@ -263,6 +265,35 @@ Status instance_set_boolean(ModelInstance *comp, const unsigned *vr, size_t nvr,
     }
     for (i = 0; i < nvr; i++) {
         if (model_set_boolean(comp, vr[i], value[i]) != OK) {
+            return Error;
+        }
+    }
+    return OK;
+}
+
+Status instance_get_int32(ModelInstance *comp, const unsigned *vr, size_t nvr, int *value,
+                          const char *caller) {
+    size_t i;
+    if (!allowed(comp, ANY_MODE, caller) || !arrays_given(comp, vr, nvr, value, caller)) {
+        return Error;
+    }
+    for (i = 0; i < nvr; i++) {
+        if (model_get_int32(comp, vr[i], &value[i]) != OK) {
+            return Error;
+        }
+    }
+    return OK;
+}
+
+Status instance_set_int32(ModelInstance *comp, const unsigned *vr, size_t nvr,
+                          const int *value, const char *caller) {
+    size_t i;
+    const unsigned modes = MASK(ModeInstantiated) | MASK(ModeInitialization) | MASK(ModeStep);
+    if (!allowed(comp, modes, caller) || !arrays_given(comp, vr, nvr, value, caller)) {
+        return Error;
+    }
+    for (i = 0; i < nvr; i++) {
+        if (model_set_int32(comp, vr[i], value[i]) != OK) {
             return Error;
         }
     }
