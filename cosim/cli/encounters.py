@@ -244,11 +244,6 @@ def _uncor_config(args: argparse.Namespace):
 
     if args.kind is not None:
         raise InputError("--kind is for --model uniform; the uncor model draws its own intruders")
-    if args.intruder_manoeuvres == "model" and not _manoeuvres_supported():
-        raise InputError(
-            "--model uncor: this build's targets cannot manoeuvre yet "
-            "(targets[].manoeuvres); use --intruder-manoeuvres none for constant-rate intruders"
-        )
     return UncorConfig(
         duration_s=args.duration,
         step_s=args.step,
@@ -256,6 +251,7 @@ def _uncor_config(args: argparse.Namespace):
         semi_axis_m=_pair(args.semi_axis, "--semi-axis"),
         cpa_fraction=_pair(args.cpa, "--cpa"),
         manoeuvres=args.intruder_manoeuvres == "model",
+        max_breakpoints=_manoeuvre_slots(),
         hmd_edges_ft=PROPOSALS[args.proposal][0],
         hmd_weights=PROPOSALS[args.proposal][1],
         vmd_edges_ft=PROPOSALS[args.proposal][2],
@@ -263,10 +259,11 @@ def _uncor_config(args: argparse.Namespace):
     )
 
 
-def _manoeuvres_supported() -> bool:
-    from cosim.scenario import TargetSpec
+def _manoeuvre_slots() -> int:
+    """Manoeuvre breakpoints one target may have (the plant's slots)."""
+    from plant.constants import MAX_MANOEUVRES
 
-    return "manoeuvres" in TargetSpec.model_fields
+    return MAX_MANOEUVRES
 
 
 def _build_uncor(args: argparse.Namespace):

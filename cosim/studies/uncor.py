@@ -117,6 +117,7 @@ UNCOR_LABEL_COLUMNS = (
     "airspace",
     "altitude_layer",
     "n_manoeuvres",
+    "dropped_manoeuvres",
 )
 
 
@@ -154,6 +155,19 @@ class IntruderTrack:
     vertical_rate_mps: np.ndarray
     accel_mps2: np.ndarray
     per_second: np.ndarray = field(repr=False)  # (T, 3): dv kt/s, dh ft/min, dpsi deg/s
+    dropped: int = 0  # rate changes left out to fit ``max_breakpoints``
+
+
+def _cap(series: np.ndarray, max_breakpoints: int) -> tuple[np.ndarray, int]:
+    """Hold the rates from the ``max_breakpoints``-th change on; the changes dropped."""
+    change = np.flatnonzero(np.any(series[1:] != series[:-1], axis=1)) + 1
+    keep = max(0, max_breakpoints - 1)  # the first breakpoint is at 0 s
+    if change.size <= keep:
+        return series, 0
+    out = series.copy()
+    cut = change[keep]
+    out[cut:] = series[cut - 1]
+    return out, int(change.size - keep)
 
 
 def _rates_series(
@@ -184,6 +198,7 @@ def sample_intruder(
     min_speed_kt: float = 10.0,
     max_speed_mps: float = math.inf,
     manoeuvres: bool = True,
+    max_breakpoints: int | None = None,
     model: EncounterModel | None = None,
     max_tries: int = 10_000,
 ) -> IntruderTrack:
@@ -191,7 +206,9 @@ def sample_intruder(
 
     With ``manoeuvres=False`` the intruder flies at constant velocity (its initial speed
     and vertical rate; no turn, no acceleration; the transition network is not
-    stepped)."""
+    stepped). ``max_breakpoints`` caps the schedule (the plant's slots per target): the
+    rates after the last kept breakpoint are held, and ``dropped`` counts the changes
+    left out."""
     model = model or uncor_model()
     iL, iv = model.index("L"), model.index("v")
     idv, idh, ipsi = model.index("\\dot v"), model.index("\\dot h"), model.index("\\dot \\psi")
@@ -209,8 +226,11 @@ def sample_intruder(
         vals = [float(model.value_in_bin(rng, i, np.array(bins[i]))) for i in dyn]
         v_kt = float(model.value_in_bin(rng, iv, np.array(bins[iv])))
         alt_ft = float(model.value_in_bin(rng, iL, np.array(bins[iL])))
+        dropped = 0
         if manoeuvres:
             series = _rates_series(model, rng, bins, vals, T)
+            if max_breakpoints is not None:
+                series, dropped = _cap(series, max_breakpoints)
         else:  # constant velocity: the initial speed and vertical rate, no turn, no accel
             still = [v if i == idh else 0.0 for i, v in zip(dyn, vals, strict=True)]
             series = np.tile(np.array(still), (T, 1))
@@ -243,6 +263,7 @@ def sample_intruder(
             vertical_rate_mps=dh[at],
             accel_mps2=accel[at],
             per_second=series,
+            dropped=dropped,
         )
     raise InputError(f"uncor: no acceptable intruder in {max_tries} draws (layer {layer})")
 
@@ -367,6 +388,7 @@ class UncorConfig:
     vmd_weights: tuple[float, ...] = PROPOSALS["ll"][3]
     min_speed_kt: float = 10.0
     manoeuvres: bool = True
+    max_breakpoints: int | None = None  # the plant's manoeuvre slots per target
     # the project's guidance avoids only slower targets: draw intruders slower than the
     # own UAV (this fraction of its speed) throughout, unless False
     slower_than_own: bool = True
@@ -523,6 +545,7 @@ def generate_uncor(index: int, seed: int, cfg: UncorConfig = UncorConfig()):
             min_speed_kt=cfg.min_speed_kt,
             max_speed_mps=cfg.slower_factor * V if cfg.slower_than_own else math.inf,
             manoeuvres=cfg.manoeuvres,
+            max_breakpoints=cfg.max_breakpoints,
         )
         a = rng.uniform(*cfg.semi_axis_m)
         axes = np.array([a, a * rng.uniform(0.7, 1.0), a * rng.uniform(0.3, 0.7)])
@@ -567,6 +590,7 @@ def generate_uncor(index: int, seed: int, cfg: UncorConfig = UncorConfig()):
         "airspace": int(track.bins[model.index("A")]) + 1,
         "altitude_layer": int(track.bins[model.index("L")]) + 1,
         "n_manoeuvres": len(track.at_s) - 1 if cfg.manoeuvres else 0,
+        "dropped_manoeuvres": track.dropped,
     }
     return Encounter(index=index, kind="uncor", scenario=scenario, labels=labels)
 

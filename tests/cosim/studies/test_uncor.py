@@ -390,8 +390,6 @@ def test_cli_uncor_runs_equipped_and_unequipped_and_writes_the_metrics(tmp_path,
             "encounters",
             "--model",
             "uncor",
-            "--intruder-manoeuvres",
-            "none",
             "--proposal",
             "close",
             "--n",
@@ -420,8 +418,35 @@ def test_cli_uncor_runs_equipped_and_unequipped_and_writes_the_metrics(tmp_path,
         pair_rows = [r for r in rows if r["encounter"] == enc]
         assert len({r["weight"] for r in pair_rows}) == 1  # one encounter, one weight
         assert all(r["min_hsep_m"] >= 0 and r["nmac"] in (True, False) for r in pair_rows)
+        off = next(r for r in pair_rows if r["guidance.mode"] == "off")
+        # the plant flies the manoeuvring intruder where the pairing put it (the drawn
+        # HMD within MIT LL's acceptance, 500 ft; to the metre without a late manoeuvre)
+        assert abs(off["min_hsep_m"] - abs(off["hmd_m"])) < 500 * FT_M
     doc = json.loads(js.read_text())
     assert set(STUDY_KEYS) <= set(doc) and doc["n"] == 3 and doc["encounters"] == 3
     assert "P(NMAC)" in cap.out and "P(LoWC, DO-365 Phase I)" in cap.out
     plots = {p.name for p in (tmp_path / "unc").glob("*.png")}
     assert plots == {"unc-metrics.png", "unc-separation.png"}
+
+
+def test_schedule_capped_to_the_plants_slots_holds_the_last_rates():
+    from plant.constants import MAX_MANOEUVRES
+
+    rng = np.random.default_rng(21)
+    capped = 0
+    for _ in range(300):
+        tr = sample_intruder(rng, 120.0, max_breakpoints=MAX_MANOEUVRES)
+        assert len(tr.at_s) <= MAX_MANOEUVRES
+        s = tr.per_second
+        changes = np.flatnonzero(np.any(s[1:] != s[:-1], axis=1)) + 1
+        assert len(changes) == len(tr.at_s) - 1  # the schedule is the whole series
+        capped += tr.dropped > 0
+    assert capped > 10  # the cap is exercised (about 1 in 7 intruders)
+
+
+def test_uncor_scenarios_with_manoeuvres_load():
+    from plant.constants import MAX_MANOEUVRES
+
+    for enc in generate_uncor_many(20, 4, UncorConfig(max_breakpoints=MAX_MANOEUVRES)):
+        scn = parse_scenario(enc.scenario, origin="test")
+        assert len(scn.targets[0].manoeuvres) == enc.labels["n_manoeuvres"] + 1
