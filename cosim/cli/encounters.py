@@ -68,6 +68,20 @@ def register(sub: argparse._SubParsersAction) -> None:
         "with several, encounter i is of kind i mod their number); uniform model only",
     )
     p.add_argument(
+        "--turn-rate",
+        default=None,
+        metavar="LOW,HIGH",
+        help="uniform: every target turns towards the own UAV late, at a rate drawn from "
+        "LOW..HIGH deg/s (default: none, straight targets)",
+    )
+    p.add_argument(
+        "--turn-start",
+        default="3,10",
+        metavar="LOW,HIGH",
+        help="uniform, with --turn-rate: the turn starts LOW..HIGH s before the target's "
+        "closest approach (default 3,10)",
+    )
+    p.add_argument(
         "--intruder-manoeuvres",
         choices=("model", "none"),
         default="model",
@@ -207,6 +221,8 @@ def build(args: argparse.Namespace):
         semi_axis_m=_pair(args.semi_axis, "--semi-axis"),
         lead_s=_pair(args.lead, "--lead"),
         cpa_fraction=_pair(args.cpa, "--cpa"),
+        turn_rate_dps=None if args.turn_rate is None else _pair(args.turn_rate, "--turn-rate"),
+        turn_start_s=_pair(args.turn_start, "--turn-start"),
     )
     encounters = generate_many(kinds, args.n, args.seed, cfg)
     base = encounters[0].scenario
@@ -242,8 +258,11 @@ def build(args: argparse.Namespace):
 def _uncor_config(args: argparse.Namespace):
     from cosim.studies.uncor import PROPOSALS, UncorConfig
 
-    if args.kind is not None:
-        raise InputError("--kind is for --model uniform; the uncor model draws its own intruders")
+    if args.kind is not None or args.turn_rate is not None:
+        raise InputError(
+            "--kind and --turn-rate are for --model uniform; the uncor model draws its own "
+            "intruders and their manoeuvres"
+        )
     return UncorConfig(
         duration_s=args.duration,
         step_s=args.step,

@@ -126,8 +126,24 @@ class EncounterConfig:
     rho_max: float = 0.9
     lead_s: tuple[float, float] = (2.0, 45.0)  # detection before the straight-path entry
     altitude_m: float = 3000.0
+    # late turns towards the own UAV (issue 25): |turn rate| deg/s, and how long before
+    # the target's CPA the turn starts, s; None: every target flies straight
+    turn_rate_dps: tuple[float, float] | None = None
+    turn_start_s: tuple[float, float] = (3.0, 10.0)
 
     def check(self) -> None:
+        if self.turn_rate_dps is not None:
+            lo, hi = self.turn_rate_dps
+            if not 0 < lo <= hi <= 90:
+                raise InputError(
+                    f"encounters: --turn-rate must be 0 < LOW <= HIGH <= 90 deg/s, got {lo}, {hi}"
+                )
+            lo, hi = self.turn_start_s
+            if not 0 <= lo <= hi:
+                raise InputError(
+                    f"encounters: --turn-start must be 0 <= LOW <= HIGH (s before the CPA), "
+                    f"got {lo}, {hi}"
+                )
         for name, flag, top in (
             ("speed_mps", "--speed", 1e4),
             ("semi_axis_m", "--semi-axis", 1e6),
@@ -196,6 +212,25 @@ def _ellipsoid_radius(e: np.ndarray, s: np.ndarray) -> float:
     return 1.0 / math.sqrt(float(np.sum((e / s) ** 2)))
 
 
+def _late_turn(seed, index, j, cfg, t_cpa, own0, own_v, p_t0, v_t) -> dict[str, float]:
+    """A turn of the target towards the own UAV, starting ``turn_start_s`` before its CPA
+    (never before the start; a whole step), at a rate drawn from ``turn_rate_dps``; the
+    target keeps its speed and vertical rate. Drawn from its own stream, so the
+    encounter's geometry is that of the same seed without turns."""
+    rng = np.random.default_rng([int(seed), int(index), 0x7E, int(j)])
+    rate = rng.uniform(*cfg.turn_rate_dps)
+    start = max(0.0, t_cpa - rng.uniform(*cfg.turn_start_s))
+    start = math.floor(start / cfg.step_s) * cfg.step_s
+    rel = (own0 + own_v * start) - (p_t0 + v_t * start)  # target -> own at the turn
+    towards = 1.0 if v_t[0] * rel[1] - v_t[1] * rel[0] >= 0 else -1.0  # counter-clockwise
+    return {
+        "at_s": round(start, 9),
+        "turn_rate_dps": round(towards * rate, 9),
+        "vertical_rate_mps": round(float(v_t[2]), 9),
+        "accel_mps2": 0.0,
+    }
+
+
 def generate(
     kind: str, index: int, seed: int, cfg: EncounterConfig = EncounterConfig()
 ) -> Encounter:
@@ -212,6 +247,7 @@ def generate(
     n_targets = int(rng.integers(2, 5)) if kind == "multi" else 1
     targets = []
     rhos, cpas, leads, closing, axes_min = [], [], [], [], []
+    turns: list[dict[str, float]] = []
     for j in range(n_targets):
         tkind = PAIR_KINDS[int(rng.integers(0, 4))] if kind == "multi" else kind
         t_cpa = t_cpa0 + (rng.uniform(-8, 8) if j else 0.0)
@@ -240,15 +276,18 @@ def generate(
         p_own_cpa = own0 + V * u * t_cpa
         p_t_cpa = p_own_cpa - r_cpa
         p_t0 = p_t_cpa - v_t * t_cpa
-        targets.append(
-            {
-                "name": f"t{j + 1}",
-                "position_m": [round(float(x), 6) for x in p_t0],
-                "velocity_mps": [round(float(x), 9) for x in v_t],
-                "semi_axes_m": [round(float(x), 6) for x in s],
-                "appear_s": round(appear, 9),
-            }
-        )
+        target = {
+            "name": f"t{j + 1}",
+            "position_m": [round(float(x), 6) for x in p_t0],
+            "velocity_mps": [round(float(x), 9) for x in v_t],
+            "semi_axes_m": [round(float(x), 6) for x in s],
+            "appear_s": round(appear, 9),
+        }
+        if cfg.turn_rate_dps is not None:
+            turn = _late_turn(seed, index, j, cfg, t_cpa, own0, V * u, p_t0, v_t)
+            target["manoeuvres"] = [turn]
+            turns.append(turn)
+        targets.append(target)
         rhos.append(rho)
         cpas.append(t_cpa)
         leads.append(t_entry - appear)
@@ -277,6 +316,9 @@ def generate(
         "t_cpa_s": round(t_cpa0, 3),
         "lead_s": round(min(leads), 3),
     }
+    if turns:  # the first target's turn (the one of a pair)
+        labels["turn_rate_dps"] = turns[0]["turn_rate_dps"]
+        labels["turn_start_s"] = turns[0]["at_s"]
     return Encounter(index=index, kind=kind, scenario=scenario, labels=labels)
 
 
