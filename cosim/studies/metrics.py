@@ -245,7 +245,8 @@ def study_metrics(
             dropped += 1
             continue
         keep.append((e, u))
-    w = np.array([float(e.get("weight") or 1.0) for e, _ in keep])
+    # an encounter without an importance weight (the uniform model) counts once
+    w = np.array([1.0 if e.get("weight") is None else float(e["weight"]) for e, _ in keep])
     ne = np.array([_truthy(e["nmac"]) for e, _ in keep], float)
     nu = np.array([_truthy(u["nmac"]) for _, u in keep], float)
     le = np.array([_truthy(e["lowc"]) for e, _ in keep], float)
