@@ -263,6 +263,20 @@ def study_metrics(
     rr_ci, rr_undef = ci(ne, nu)
     lr_ci, lr_undef = ci(le, lu)
     ess = float(w.sum() ** 2 / (w**2).sum()) if n else math.nan
+    # unresolved: the equipped run keeps the unequipped NMAC; induced: a new one
+    unresolved = int((ne * nu).sum())
+    induced = int((ne * (1 - nu)).sum())
+    k = int(nu.sum())
+    from scipy.stats import beta
+
+    share_ci = (
+        (
+            float(beta.ppf(0.025, unresolved, k - unresolved + 1)) if unresolved else 0.0,
+            float(beta.ppf(0.975, unresolved + 1, k - unresolved)) if unresolved < k else 1.0,
+        )
+        if k
+        else (math.nan, math.nan)
+    )
     values = {
         "encounters": n,
         "encounters_left_out": dropped,
@@ -283,6 +297,9 @@ def study_metrics(
         "lowc_ratio_undefined_replicates": lr_undef,
         "p_intrusion_equipped": weighted_mean(ie, w),
         "p_intrusion_unequipped": weighted_mean(iu, w),
+        "nmac_unresolved": unresolved,
+        "nmac_unresolved_share_ci95": share_ci,
+        "nmac_induced": induced,
         "nmac_count_equipped": int(ne.sum()),
         "nmac_count_unequipped": int(nu.sum()),
         "lowc_count_equipped": int(le.sum()),
@@ -318,11 +335,17 @@ def format_study(m: StudyMetrics) -> str:
         f"{'LoWC count (unweighted)':<28}{v['lowc_count_equipped']:>14}"
         f"{v['lowc_count_unequipped']:>14}",
     ]
-    for what, count in (("NMAC", "nmac_count"), ("LoWC", "lowc_count")):
-        if v[f"{count}_equipped"] == 0 and v[f"{count}_unequipped"] > 0:
-            lines.append(
-                f"no equipped {what} among {v['encounters']} encounters: every bootstrap "
-                f"replicate's ratio is 0, so the interval [0, 0] bounds nothing; run more "
-                f"encounters (or --proposal close) for an upper bound"
-            )
+    k = v["nmac_count_unequipped"]
+    if k:
+        lo, hi = v["nmac_unresolved_share_ci95"]
+        lines.append(
+            f"unequipped NMACs the equipped run kept: {v['nmac_unresolved']} of {k} "
+            f"(95 % Clopper-Pearson [{lo:.3g}, {hi:.3g}], unweighted); NMACs induced: "
+            f"{v['nmac_induced']}"
+        )
+    if v["nmac_count_equipped"] == 0 and k:
+        lines.append(
+            "no equipped NMAC: every bootstrap replicate's risk ratio is 0, so its interval "
+            "[0, 0] bounds nothing; the line above bounds the unresolved share"
+        )
     return "\n".join(lines)

@@ -208,3 +208,19 @@ def test_no_unequipped_nmac_leaves_the_ratio_undefined():
     m = study_metrics(_rows(np.ones(5), [0] * 5, [0] * 5), n_boot=50)
     assert math.isnan(m.values["risk_ratio"])
     assert m.as_json()["risk_ratio"] is None and m.as_json()["risk_ratio_ci95"] == [None, None]
+
+
+def test_unresolved_and_induced_nmacs_with_clopper_pearson():
+    nu = np.array([1] * 20 + [0] * 30)
+    ne = np.array([1] * 2 + [0] * 18 + [1] + [0] * 29)  # 2 kept, 1 induced
+    m = study_metrics(_rows(np.ones(50), ne, nu), n_boot=20).values
+    assert m["nmac_unresolved"] == 2 and m["nmac_induced"] == 1
+    lo, hi = m["nmac_unresolved_share_ci95"]
+    from scipy.stats import binomtest
+
+    ref = binomtest(2, 20).proportion_ci(0.95, method="exact")
+    assert (lo, hi) == pytest.approx((ref.low, ref.high), rel=1e-9)
+    none = study_metrics(_rows(np.ones(50), np.zeros(50), nu), n_boot=20).values
+    assert none["nmac_unresolved_share_ci95"][0] == 0.0
+    assert none["nmac_unresolved_share_ci95"][1] == pytest.approx(1 - 0.025 ** (1 / 20))
+    assert "bounds nothing" in format_study(study_metrics(_rows(np.ones(50), np.zeros(50), nu)))
