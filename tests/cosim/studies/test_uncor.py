@@ -370,7 +370,7 @@ def test_cli_uncor_errors(capsys):
     from cosim.cli import main
 
     assert main(["encounters", "--model", "uncor", "--kind", "head-on", "--n", "2"]) == 2
-    assert "--kind is for --model uniform" in capsys.readouterr().err
+    assert "--kind and --turn-rate are for --model uniform" in capsys.readouterr().err
     args = ["encounters", "--model", "uncor", "--intruder-manoeuvres", "none", "--n", "2"]
     assert main([*args, "--set", "guidance.mode=off"]) == 2
     assert "not off" in capsys.readouterr().err
