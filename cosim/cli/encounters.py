@@ -15,6 +15,8 @@ from cosim.cli.common import (
     check_output_file,
     check_table_path,
     print_run,
+    run_exit_code,
+    worker_timeout,
     write_output_file,
 )
 from cosim.errors import InputError
@@ -378,13 +380,13 @@ def main(args: argparse.Namespace) -> int:
     if args.model == "uncor":
         return _main_uncor(args, encounters, fixed, axes)
     name = "-".join(kinds) if len(kinds) < 5 else "mixed"
-    out = args.out or default_table_path(name, prefix="encounters")
+    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
+    out = args.out or default_table_path(name, prefix="encounters", n_cases=n_cases)
     check_table_path(out)
     check_output_file(args.json, "--json")
     if not args.no_plots:
         check_output_dir(args.plots or out.with_suffix(""), "--plots")
     check_output_dir(args.mcap, "--mcap")
-    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
     print(
         f"encounters: {len(encounters)}"
         + "".join(f" x {len(a.values)} ({a.name})" for a in axes)
@@ -402,6 +404,7 @@ def main(args: argparse.Namespace) -> int:
         mcap_dir=args.mcap,
         resume=args.resume,
         progress=not args.no_progress,
+        worker_timeout_s=worker_timeout(args),
     )
     rows = read_table(run.table)
     groups = [a.name for a in axes]
@@ -428,6 +431,7 @@ def main(args: argparse.Namespace) -> int:
             "n": len(encounters),
             "table": str(run.table),
             "interrupted": run.interrupted,
+            "stopped": run.stopped,  # why the cluster could not finish (None: it did)
             "overall": overall,
             "by_kind": by_kind,
         }
@@ -436,9 +440,7 @@ def main(args: argparse.Namespace) -> int:
         plots = args.plots or run.table.with_suffix("")
         for path in plot_encounters(rows, axes, plots, out.stem):
             print(f"plot: {path}")
-    if run.interrupted:
-        return 130
-    return 1 if any(r["status"] == "failed" for r in rows) else 0
+    return run_exit_code(run, rows)
 
 
 def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
@@ -447,13 +449,13 @@ def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
     from cosim.studies.plots import plot_study
     from cosim.studies.table import default_table_path, read_table
 
-    out = args.out or default_table_path("uncor", prefix="encounters")
+    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
+    out = args.out or default_table_path("uncor", prefix="encounters", n_cases=n_cases)
     check_table_path(out)
     check_output_file(args.json, "--json")
     if not args.no_plots:
         check_output_dir(args.plots or out.with_suffix(""), "--plots")
     check_output_dir(args.mcap, "--mcap")
-    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
     print(
         f"encounters: {len(encounters)} from the uncorrelated model x 2 (guidance "
         f"{axes[-1].values[0]}, off)"
@@ -473,6 +475,7 @@ def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
         mcap_dir=args.mcap,
         resume=args.resume,
         progress=not args.no_progress,
+        worker_timeout_s=worker_timeout(args),
     )
     rows = read_table(run.table)
     groups = [a.name for a in axes[:-1]]
@@ -503,6 +506,7 @@ def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
             "n": len(encounters),
             "table": str(run.table),
             "interrupted": run.interrupted,
+            "stopped": run.stopped,  # why the cluster could not finish (None: it did)
         }
         if not groups:
             doc.update(results[0][1].as_json())
@@ -512,6 +516,4 @@ def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
         plots = args.plots or run.table.with_suffix("")
         for path in plot_study(rows, results[0][1], plots, out.stem):
             print(f"plot: {path}")
-    if run.interrupted:
-        return 130
-    return 1 if any(r["status"] == "failed" for r in rows) else 0
+    return run_exit_code(run, rows)
