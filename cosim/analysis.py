@@ -15,6 +15,10 @@ Figures (PNG, echoing the paper's Figs. 6-10; positions and miss distances in km
 ``bank_pitch.png``     commanded against achieved bank and pitch: the actuator lag, over the
                        whole run and zoomed on the largest lag
 ``timing.png``         histogram of each phase's wall-clock time per step [us]
+``daa.png``            DO-365 per target against time: the alert level (0 none, 1
+                       preventive, 2 corrective, 3 warning) with loss of well clear shaded,
+                       the time to loss of well clear, and the horizontal separation with
+                       the 0.66 nmi threshold (cosim.daa, from the logged states)
 """
 
 from __future__ import annotations
@@ -26,11 +30,13 @@ import pathlib
 
 import numpy as np
 
+from cosim.daa import daa_batch, sample_rows
 from cosim.errors import InputError
 from cosim.log.reader import RunLog, read_log
 from cosim.margins import scenario_margin
 from cosim.scenario import Scenario, parse_scenario, predicted_entries
 from cosim.summary import RunResult, run_result
+from guidance.daa import DO365_PHASE1, NMI, well_clear_lost
 
 __all__ = [
     "FIGURE_DPI",
@@ -128,6 +134,7 @@ def analyze_log(path: str | pathlib.Path) -> tuple[RunLog, RunResult]:
         runlog.target_pos,
         known,
         cmd,
+        target_vel=_target_vel(runlog),
         status=runlog.status,
         steps=len(t) - 1,
         sim_time_s=sim_time,
@@ -227,6 +234,7 @@ def write_figures(runlog: RunLog, out_dir: str | pathlib.Path) -> list[pathlib.P
         ("miss_distance.png", _miss_figure(runlog, predicted)),
         ("bank_pitch.png", _control_figure(runlog, scn)),
         ("timing.png", _timing_figure(runlog)),
+        ("daa.png", _daa_figure(runlog)),
     ]
     paths = []
     for name, fig in figures:
@@ -482,3 +490,56 @@ def _timing_figure(runlog: RunLog):
     ax.legend(fontsize=8)
     fig.suptitle(_title(runlog, f"step timing by phase ({runlog.steps} steps)"))
     return fig
+
+
+def _daa_figure(runlog: RunLog):
+    """Alert level, time to loss and horizontal separation per target (cosim.daa)."""
+    names = runlog.target_names
+    fig = _new_figure(8.0, 8.0)
+    axs = fig.subplots(3, 1, sharex=True)
+    t = runlog.t
+    if not names:
+        axs[0].text(0.5, 0.5, "no targets", ha="center", va="center", transform=axs[0].transAxes)
+    else:
+        own = np.column_stack([runlog.own[f] for f in ("x", "y", "z", "vx", "vy", "vz")])
+        tg = np.concatenate([runlog.target_pos, _target_vel(runlog)], axis=-1)
+        rows = sample_rows(t, float(t[0]), final=True)  # the run's alerting samples
+        b = daa_batch(t[rows], own[rows], tg[rows])
+        lost_all = well_clear_lost(own[:, None, :3] - tg[..., :3], own[:, None, 3:6] - tg[..., 3:])
+        ta = t[rows]
+        for i, name in enumerate(names):
+            color = _TARGET_COLORS[i % len(_TARGET_COLORS)]
+            axs[0].step(ta, b.alert_level[:, i] + 0.04 * i, where="post", color=color, label=name)
+            lost = lost_all[:, i]
+            if lost.any():
+                axs[0].fill_between(
+                    t, 0, 3.2, where=lost, color=color, alpha=0.15, lw=0, step="post"
+                )
+            axs[1].plot(ta, b.time_to_loss_s[:, i], color=color, lw=1.2)
+            axs[2].plot(
+                t,
+                np.hypot(own[:, 0] - tg[:, i, 0], own[:, 1] - tg[:, i, 1]) / NMI,
+                color=color,
+                lw=1.2,
+            )
+        axs[0].legend(fontsize=8, loc="upper right")
+    axs[0].set_yticks([0, 1, 2, 3], ["none", "preventive", "corrective", "warning"])
+    axs[0].set_ylabel("DO-365B alert level\n(shaded: well clear lost)")
+    axs[1].set_ylabel("time to loss of\nwell clear [s]")
+    axs[2].axhline(DO365_PHASE1.dthr_m / NMI, color="0.3", ls=":", lw=1)
+    axs[2].set_ylabel("horizontal\nseparation [nmi]")
+    for ax in axs:
+        ax.grid(True, alpha=0.3)
+    axs[-1].set_xlabel("time [s]")
+    fig.suptitle(_title(runlog, "DO-365 well clear and alerting"))
+    return fig
+
+
+def _target_vel(runlog) -> np.ndarray:
+    """The targets' logged velocities (K, N, 3) [m/s] (for the DO-365 figures)."""
+    if not runlog.targets:
+        return np.zeros((len(runlog.t), 0, 3))
+    return np.stack(
+        [np.column_stack([tg["vx"], tg["vy"], tg["vz"]]) for tg in runlog.targets.values()],
+        axis=1,
+    )

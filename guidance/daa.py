@@ -67,6 +67,7 @@ __all__ = [
     "WellClear",
     "alert_levels",
     "hmd",
+    "level_times",
     "nmac",
     "raw_alert_level",
     "tcpa",
@@ -264,24 +265,34 @@ def _clip(lo, hi, w0, w1):
     return np.where(ok, lo2, np.nan), np.where(ok, hi2, np.nan)
 
 
-def violation_interval(
-    s, v, volume: WellClear = DO365_PHASE1, look_ahead_s: float = 180.0
-) -> tuple[np.ndarray, np.ndarray]:
-    """First interval [t_in, t_out] within [0, look_ahead_s] with `volume` lost, s.
+def _horizontal_pieces(r2, sv, a, det, vol: WellClear):
+    """The horizontal loss along the whole line as (at most) two pieces, unclipped.
 
-    For straight-line relative motion s + v t. Both are nan where the well clear is not
-    lost within the look-ahead (a touch of zero length does not count); t_in is 0 where
-    it is lost now and the loss continues.
+    Piece 1, the DTHR circle's crossing; piece 2, before tcpa, outside DMOD, with
+    tau_mod <= TTHR and the line within HMD*: q(t) = a t^2 + (2 sv + TTHR a) t
+    + (r2 + TTHR sv - DMOD^2) <= 0. nan where a piece is empty.
     """
-    s, v = _sv(s, v)
-    look_ahead_s = float(look_ahead_s)
-    if not (math.isfinite(look_ahead_s) and look_ahead_s >= 0):
-        raise ValueError(f"look_ahead_s must be a finite number >= 0, got {look_ahead_s!r}")
-    r2, sv, a, det = _horizontal_terms(s, v)
-    sz, vz = s[..., 2], v[..., 2]
-    vol = volume
+    c_in, c_out = _circle_times(r2, sv, a, det, vol.dthr_m)
+    qb = 2 * sv + vol.tthr_s * a
+    qc = r2 + vol.tthr_s * sv - vol.dmod_m**2
+    disc = qb * qb - 4 * a * qc
+    moving = a > 0
+    tau_ok = moving & (disc >= 0) & (det * det <= vol.hmd_m**2 * a)
+    a1 = np.where(moving, a, 1.0)
+    t1, t2 = _roots(a1, qb, qc, disc)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t_cpa = -sv / a1
+    if vol.dmod_m == vol.dthr_m:
+        d_in = c_in
+    else:
+        d_in, _ = _circle_times(r2, sv, a, det, vol.dmod_m)
+    end2 = np.minimum(np.minimum(t2, t_cpa), np.where(np.isnan(d_in), np.inf, d_in))
+    return c_in, c_out, np.where(tau_ok, t1, np.nan), np.where(tau_ok, end2, np.nan)
 
-    # vertical slab: entry with the TCOA-widened height while closing, exit at ZTHR
+
+def _vertical_window(sz, vz, vol: WellClear, look_ahead_s: float):
+    """[w0, w1]: the vertical loss (entry with the TCOA-widened height while closing,
+    exit at ZTHR) within [0, look_ahead_s]; w0 > w1 or nan where empty."""
     with np.errstate(divide="ignore", invalid="ignore"):
         h_act = (
             vol.zthr_m if vol.tcoa_s is None else np.maximum(vol.zthr_m, np.abs(vz) * vol.tcoa_s)
@@ -290,30 +301,19 @@ def violation_interval(
         tz_in = (-sgn * h_act - sz) / vz
         tz_out = (sgn * vol.zthr_m - sz) / vz
     level = vz == 0
-    in_slab = np.abs(sz) <= vol.zthr_m
-    tz_in = np.where(level, np.where(in_slab, -np.inf, np.nan), tz_in)
-    tz_out = np.where(level, np.where(in_slab, np.inf, np.nan), tz_out)
-    w0 = np.maximum(tz_in, 0.0)
-    w1 = np.minimum(tz_out, look_ahead_s)
+    if level.any():
+        in_slab = np.abs(sz) <= vol.zthr_m
+        tz_in = np.where(level, np.where(in_slab, -np.inf, np.nan), tz_in)
+        tz_out = np.where(level, np.where(in_slab, np.inf, np.nan), tz_out)
+    return np.maximum(tz_in, 0.0), np.minimum(tz_out, look_ahead_s)
 
-    # horizontal piece 1: the DTHR circle
-    c_in, c_out = _circle_times(r2, sv, a, det, vol.dthr_m)
-    # horizontal piece 2: before tcpa, outside DMOD, with tau_mod <= TTHR and the line
-    # within HMD*: q(t) = a t^2 + (2 sv + TTHR a) t + (r2 + TTHR sv - DMOD^2) <= 0
-    qb = 2 * sv + vol.tthr_s * a
-    qc = r2 + vol.tthr_s * sv - vol.dmod_m**2
-    disc = qb * qb - 4 * a * qc
-    moving = a > 0
-    tau_ok = moving & (disc >= 0) & (det * det <= vol.hmd_m**2 * a)
-    t1, t2 = _roots(np.where(moving, a, 1.0), qb, qc, disc)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t_cpa = -sv / np.where(moving, a, 1.0)
-    d_in, _ = _circle_times(r2, sv, a, det, vol.dmod_m)
-    end2 = np.minimum(np.minimum(t2, t_cpa), np.where(np.isnan(d_in), np.inf, d_in))
-    p_in, p_out = _clip(np.where(tau_ok, t1, np.nan), np.where(tau_ok, end2, np.nan), w0, w1)
+
+def _first_interval(pieces, w0, w1):
+    """The first loss interval: the two horizontal pieces clipped to the vertical window,
+    the earlier one merged with the other where they touch."""
+    c_in, c_out, p_lo, p_hi = pieces
+    p_in, p_out = _clip(p_lo, p_hi, w0, w1)
     k_in, k_out = _clip(c_in, c_out, w0, w1)
-
-    # the first of the (at most two) pieces, merged with the other where they touch
     p_first = np.isnan(k_in) | (p_in < k_in)
     f_in = np.where(p_first, p_in, k_in)
     f_out = np.where(p_first, p_out, k_out)
@@ -324,6 +324,52 @@ def violation_interval(
     f_in = np.where(np.isnan(f_in), o_in, f_in)
     f_out = np.where(np.isnan(f_out), o_out, f_out)
     return f_in, f_out
+
+
+def _check_look_ahead(look_ahead_s) -> float:
+    look_ahead_s = float(look_ahead_s)
+    if not (math.isfinite(look_ahead_s) and look_ahead_s >= 0):
+        raise ValueError(f"look_ahead_s must be a finite number >= 0, got {look_ahead_s!r}")
+    return look_ahead_s
+
+
+def violation_interval(
+    s, v, volume: WellClear = DO365_PHASE1, look_ahead_s: float = 180.0
+) -> tuple[np.ndarray, np.ndarray]:
+    """First interval [t_in, t_out] within [0, look_ahead_s] with `volume` lost, s.
+
+    For straight-line relative motion s + v t. Both are nan where the well clear is not
+    lost within the look-ahead (a touch of zero length does not count); t_in is 0 where
+    it is lost now and the loss continues.
+    """
+    s, v = _sv(s, v)
+    look_ahead_s = _check_look_ahead(look_ahead_s)
+    r2, sv, a, det = _horizontal_terms(s, v)
+    pieces = _horizontal_pieces(r2, sv, a, det, volume)
+    w0, w1 = _vertical_window(s[..., 2], v[..., 2], volume, look_ahead_s)
+    return _first_interval(pieces, w0, w1)
+
+
+def level_times(s, v, levels=DO365B_PHASE1_ALERTS, look_ahead_s: float = 180.0) -> np.ndarray:
+    """Time to loss of each level's volume, shape (len(levels), ...) (nan: none).
+
+    The same as `time_to_loss` per level; the horizontal part is computed once for the
+    levels that share it (DO-365B's three levels differ only in ZTHR).
+    """
+    s, v = _sv(s, v)
+    look_ahead_s = _check_look_ahead(look_ahead_s)
+    r2, sv, a, det = _horizontal_terms(s, v)
+    sz, vz = s[..., 2], v[..., 2]
+    horizontal: dict = {}
+    out = []
+    for lv in levels:
+        vol = lv.volume
+        key = (vol.dthr_m, vol.tthr_s, vol.dmod_m, vol.hmd_m)
+        if key not in horizontal:
+            horizontal[key] = _horizontal_pieces(r2, sv, a, det, vol)
+        w0, w1 = _vertical_window(sz, vz, vol, look_ahead_s)
+        out.append(_first_interval(horizontal[key], w0, w1)[0])
+    return np.stack(out)
 
 
 def time_to_loss(s, v, volume: WellClear = DO365_PHASE1, look_ahead_s: float = 180.0) -> np.ndarray:
@@ -359,11 +405,6 @@ def vmd(s, v, look_ahead_s: float = 180.0) -> np.ndarray:
     return np.where(converging, np.where(t_coalt <= look_ahead_s, 0.0, at_end), np.abs(sz))
 
 
-def _level_times(s, v, levels, look_ahead_s):
-    """Time to loss of each level's volume, shape (len(levels), ...)."""
-    return np.stack([time_to_loss(s, v, lv.volume, look_ahead_s) for lv in levels])
-
-
 def _raw_from_times(t_in, levels, previous):
     """Raw alert level from the per-level times to loss and the previous output level."""
     raw = np.zeros(t_in.shape[1:], dtype=np.int64)
@@ -383,7 +424,7 @@ def raw_alert_level(
     `previous` (same shape, or None) is the previous output level: where it equals a
     level, that level's early alerting time applies.
     """
-    t_in = _level_times(s, v, levels, look_ahead_s)
+    t_in = level_times(s, v, levels, look_ahead_s)
     prev = np.zeros(t_in.shape[1:], dtype=np.int64) if previous is None else np.asarray(previous)
     return _raw_from_times(t_in, levels, prev)
 
@@ -453,8 +494,9 @@ class AlertState:
             fresh = np.full((int(gap.sum()), f.n), -1, dtype=np.int64)
             fresh[:, : f.m] = raw[gap, None]
             self.window[gap] = fresh
-            self.last_out[gap] = -1
-            self.raised_t[gap] = np.nan
+            # new arrays, never writes into them: the caller keeps the returned levels
+            self.last_out = np.where(gap, -1, self.last_out)
+            self.raised_t = np.where(gap, np.nan, self.raised_t)
         self.window = np.concatenate([self.window[:, 1:], raw[:, None]], axis=1)
         # M of N: the highest level k with at least m window entries >= k
         top = int(max(self.window.max(initial=0), 0))
@@ -477,8 +519,43 @@ class AlertState:
 
     def update(self, t: float, s, v) -> np.ndarray:
         """Output alert level per target at time t for relative states s, v (n, 3)."""
-        t_in = _level_times(s, v, self.levels, self.look_ahead_s)
+        t_in = level_times(s, v, self.levels, self.look_ahead_s)
         return self.update_raw(t, lambda prev: _raw_from_times(t_in, self.levels, prev))
+
+
+def _scan_levels(t_in, levels, previous):
+    """Output levels (K, N) of the identity filter from per-level times to loss (L, K, N).
+
+    The one dependence on the past is the early alerting time: with p the previous output,
+    out[k] = max(g0[k], p if level p's loss is within its early alerting time else 0),
+    g0 the level with no early time. Each step is a map of {0..L} to itself; their
+    running composition (a prefix scan of log2(K) rounds) gives every step's output.
+    """
+    n_lv, n_k = t_in.shape[0], t_in.shape[1]
+    zero = np.zeros(t_in.shape[1:], dtype=np.int64)
+    g0 = _raw_from_times(t_in, levels, zero)  # (K, N)
+    maps = np.empty((*g0.shape, n_lv + 1), dtype=np.int64)  # maps[k, i, p] = out | prev p
+    maps[..., 0] = g0
+    matters = False
+    for p in range(1, n_lv + 1):
+        lv = levels[p - 1]
+        hold = (t_in[p - 1] == 0) | (t_in[p - 1] < lv.early_s)
+        held = hold & (g0 < p)  # where a previous level p would be kept
+        matters = matters or bool(held.any())
+        maps[..., p] = np.where(held, p, g0)
+    if not matters:  # no step where the previous level counts: each step's own level
+        return g0
+    shift = 1
+    while shift < n_k:  # maps[k] <- maps[k] o maps[k - shift]
+        maps[shift:] = np.take_along_axis(maps[shift:], maps[:-shift], axis=-1)
+        shift *= 2
+    prev = np.clip(np.asarray(previous, dtype=np.int64), 0, n_lv)
+    prev = np.broadcast_to(prev, g0.shape[1:])
+    return np.take_along_axis(maps, np.broadcast_to(prev, g0.shape)[..., None], axis=-1)[..., 0]
+
+
+def _identity(filt: AlertFilter) -> bool:
+    return filt.m == 1 and filt.n == 1 and filt.persistence_s == 0
 
 
 def alert_levels(
@@ -488,11 +565,19 @@ def alert_levels(
     levels=DO365B_PHASE1_ALERTS,
     filt: AlertFilter = AlertFilter(),
     look_ahead_s: float = 180.0,
+    previous=None,
+    times=None,
 ) -> np.ndarray:
     """Output alert levels over a time series: t shape (T,), s and v shape (T, N, 3).
 
-    Returns int array (T, N). The per-level times to loss are computed for all samples at
-    once; only the small state machine steps through time.
+    ``times``: `level_times` of the same s, v, levels and look-ahead, if the caller has
+    them (they are not recomputed).
+
+    Returns int array (T, N). ``previous`` (N,) is the output level at the update before
+    the first row (None: no previous update), so a long series can be taken in batches.
+    The per-level times to loss are computed for all samples at once; with the identity
+    filter (m = n = 1, no persistence) the early alerting times are applied by a prefix
+    scan, otherwise the `AlertState` machine steps through time.
     """
     s, v = _sv(s, v)
     t = np.asarray(t, dtype=float)
@@ -501,12 +586,106 @@ def alert_levels(
             f"alert_levels needs t (T,) and s, v (T, N, 3), got {t.shape}, {s.shape}, {v.shape}"
         )
     levels = tuple(levels)
-    t_in = _level_times(s, v, levels, look_ahead_s)  # (L, T, N)
+    if t.shape[0] == 0:
+        return np.zeros(s.shape[:2], dtype=np.int64)
+    t_in = level_times(s, v, levels, look_ahead_s) if times is None else times  # (L, T, N)
+    prev0 = np.zeros(s.shape[1], dtype=np.int64) if previous is None else previous
+    if _identity(filt):
+        return _scan_levels(t_in, levels, prev0)
     state = AlertState(s.shape[1], levels, filt, look_ahead_s)
+    if previous is not None:
+        state.last_out = np.asarray(previous, dtype=np.int64).copy()
+        state.last_t = np.full(s.shape[1], t[0] - 1.0)
     out = np.zeros(s.shape[:2], dtype=np.int64)
     for k in range(t.shape[0]):
         tk = t_in[:, k]
-        out[k] = state.update_raw(
-            float(t[k]), lambda prev, tk=tk: _raw_from_times(tk, levels, prev)
-        )
+
+        def raw(prev, tk=tk):
+            return _raw_from_times(tk, levels, prev)
+
+        out[k] = state.update_raw(float(t[k]), raw)
     return out
+
+
+# -- horizontal-direction bands -------------------------------------------------------------
+
+
+def direction_bands(
+    so,
+    vo,
+    si,
+    vi,
+    turn_rate_rps: float,
+    levels=DO365B_PHASE1_ALERTS,
+    step_deg: float = 1.0,
+    span_deg: float = 180.0,
+    banded=(2, 3),
+    early_level=None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Kinematic horizontal-direction bands: the alert level of each reachable track.
+
+    The own aircraft (position ``so``, velocity ``vo``, shape (3,)) turns at
+    ``turn_rate_rps`` (rad/s) at constant speed to a track ``k * step_deg`` left or right
+    of its own (k = 0 .. span/step), then flies straight; the traffic (``si``, ``vi``,
+    (N, 3)) flies straight. A track is in conflict with a level when, from the moment the
+    turn reaches it, the straight line loses that level's volume within its alerting
+    time (against any traffic aircraft); tracks past the first turn step along which the
+    well clear (the most severe banded level's volume) is lost within one step are
+    unreachable and count as in conflict at the most severe banded level. Only the levels
+    in ``banded`` are shown (DO-365B: corrective and warning; the preventive level has no
+    band). Against a traffic aircraft whose alert level is ``early_level`` (int or (N,),
+    None for none), that level is judged over its early alerting time, as the alerting
+    does.
+
+    Returns the track offsets (M,) in degrees (negative left, i.e. counter-clockwise) and
+    the level of each (M,) int, 0 for a conflict-free track.
+    """
+    so, vo = np.asarray(so, float), np.asarray(vo, float)
+    si, vi = np.atleast_2d(np.asarray(si, float)), np.atleast_2d(np.asarray(vi, float))
+    n = round(span_deg / step_deg)
+    k = np.arange(n + 1)
+    early = np.broadcast_to(np.asarray(-1 if early_level is None else early_level), si.shape[:1])
+    gs = math.hypot(vo[0], vo[1])
+    psi0 = math.atan2(vo[1], vo[0])  # from +x counter-clockwise
+    step = math.radians(step_deg)
+    t_k = k * step / turn_rate_rps if turn_rate_rps > 0 else np.zeros(n + 1)
+    offsets, result = [], []
+    for side in (1, -1):  # +1 left (counter-clockwise), -1 right
+        ang = side * k * step
+        psi = psi0 + ang
+        if turn_rate_rps > 0:
+            radius = gs / turn_rate_rps
+            # centre of the turn to the side of the turn, then along the circle
+            cx = so[0] - side * radius * math.sin(psi0)
+            cy = so[1] + side * radius * math.cos(psi0)
+            px = cx + side * radius * np.sin(psi)
+            py = cy - side * radius * np.cos(psi)
+        else:
+            px = np.full(n + 1, so[0])
+            py = np.full(n + 1, so[1])
+        pz = so[2] + vo[2] * t_k
+        pos = np.stack([px, py, pz], axis=-1)  # (K, 3) own position when the track is reached
+        vel = np.stack([gs * np.cos(psi), gs * np.sin(psi), np.full(n + 1, vo[2])], axis=-1)
+        tpos = si[None] + vi[None] * t_k[:, None, None]  # (K, N, 3)
+        s = pos[:, None, :] - tpos
+        v = vel[:, None, :] - vi[None]
+        lv = np.zeros(n + 1, dtype=np.int64)
+        for level in sorted(banded):
+            al = levels[level - 1]
+            horizon = np.where(early == level, al.early_s, al.alerting_time_s)  # (N,)
+            t_in, _ = violation_interval(s, v, al.volume, float(horizon.max()))
+            red = ((t_in == 0) | (t_in < horizon[None, :])).any(axis=1)
+            lv = np.where(red, level, lv)
+        top = max(banded)
+        dt = step / turn_rate_rps if turn_rate_rps > 0 else 0.0
+        t_in, _ = violation_interval(s, v, levels[top - 1].volume, dt)
+        los = (~np.isnan(t_in)).any(axis=1) if dt > 0 else np.zeros(n + 1, bool)
+        first = int(np.argmax(los)) if los.any() else n + 1
+        lv[first:] = top
+        if side == 1:
+            offsets.append(-np.degrees(ang)[::-1])
+            result.append(lv[::-1])
+        else:
+            offsets.append(-np.degrees(ang)[1:])
+            result.append(lv[1:])
+    return np.concatenate(offsets), np.concatenate(result)
