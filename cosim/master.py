@@ -33,10 +33,13 @@ import guidance
 from cosim.controller.base import Controller
 from cosim.controller.factory import make_controller
 from cosim.errors import RunError
+from cosim.estimation import TargetFilter
 from cosim.kernel.loop import compiled_plan, run_compiled
 from cosim.observers import Observer, RunContext, StepRecord, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
 from cosim.slaves.base import Plant, check_outputs
+from cosim.surveillance import ErrorSource
+from guidance.prediction import predict_states, transition
 
 __all__ = [
     "DataLink",
@@ -50,7 +53,18 @@ class DataLink:
     Reports of all targets are sampled every ``every`` steps and delivered
     ``latency_steps`` later; a target is reported only once it has appeared
     (``appear_s``) and, with a sensor range, while it is within range. With
-    ``extrapolate`` the receiver dead-reckons each report to the current time.
+    ``extrapolate`` the receiver dead-reckons each report to the current time
+    (`guidance.prediction.predict_states`).
+
+    With report errors (``scn.report_errors``, :mod:`cosim.surveillance`) each sample
+    gets its seeded error and may be missed; with an estimator (``scn.estimator``,
+    :mod:`cosim.estimation`) every delivered report goes to its target's filter and
+    ``out`` is each filter's estimate predicted to the current time (whatever
+    ``extrapolate`` says). Then ``cov`` (N, 6, 6) is what guidance knows of each
+    estimate's uncertainty (the filter's covariance; without a filter the report error's,
+    carried forward by the dead-reckoning) and ``turn_rates`` (N,) the estimated turn
+    rates; both, and ``out``, are brought up to date on guidance steps and deliveries,
+    the steps guidance reads them on. Without errors or an estimator ``cov`` is None.
     """
 
     def __init__(self, scn: Scenario) -> None:
@@ -78,6 +92,23 @@ class DataLink:
         t0, h = scn.start_s, scn.step_s
         self.appear_k = [_first_step_at(a, t0, h) for a in self.appear.tolist()]
         self.all_known_k = max(self.appear_k, default=0)  # from here on all are reported
+        # surveillance: report errors, the estimator (None: neither, today's link)
+        self.source: ErrorSource | None = None
+        self.filters: list[TargetFilter] | None = None
+        self.cov: np.ndarray | None = None
+        self.turn_rates = np.zeros(n)
+        errs = tuple(scn.report_errors)
+        if n and (scn.noisy_link or scn.estimator != "off"):
+            self.ideal = self.instant = False
+            if scn.noisy_link:
+                self.source = ErrorSource(errs, self.every * h, scn.seed)
+            self.R = np.array([e.covariance for e in errs]).reshape(n, 6, 6)
+            self.cov = np.zeros((n, 6, 6))
+            self.guide_every = scn.guidance_every
+            if scn.estimator != "off":
+                q_h, q_v = scn.estimator_noise
+                self.filters = [TargetFilter(scn.estimator, R, q_h, q_v) for R in self.R]
+                self.extrapolate = True  # the filters predict to the current time
 
     def next_update(self, k: int) -> int | None:
         """The first step after ``k`` on which `update` has to run for the link to be in
@@ -111,11 +142,17 @@ class DataLink:
             if self.extrapolate:
                 out[:, :3] += targets[:, 3:] * 0.0  # as `+= v * (t - t)`: the same bits
             return
+        delivered = False
         if k % self.every == 0:
             visible = self.appear <= t + 1e-12
             if self.range is not None:
                 visible &= np.linalg.norm(targets[:, :3] - own[:3], axis=1) <= self.range
-            self.queue.append((k + self.latency, t, targets.copy(), visible))
+            states = targets.copy()
+            if self.source is not None:  # the report's error, and whether it is missed
+                err, missed = self.source.draw()
+                states += err
+                visible &= ~missed
+            self.queue.append((k + self.latency, t, states, visible))
         while self.queue and self.queue[0][0] <= k:
             _, ts, states, visible = self.queue.popleft()
             self.reports[visible] = states[visible]
@@ -123,10 +160,38 @@ class DataLink:
             self.known |= visible
             if visible.any():
                 self.delivered_k = k
+                delivered = True
+            if self.filters is not None:
+                for i in np.flatnonzero(visible).tolist():
+                    self.filters[i].update(ts, states[i])
+        if self.cov is not None:
+            if delivered or k % self.guide_every == 0:
+                self._uncertain(t)
+            return
         self.out[:] = self.reports
         if self.extrapolate and self.known.any():
             dt = np.where(self.known, t - self.report_t, 0.0)
-            self.out[:, :3] += self.reports[:, 3:] * dt[:, None]
+            predict_states(self.reports, dt, out=self.out)
+
+    def _uncertain(self, t: float) -> None:
+        """``out``, ``cov`` and ``turn_rates`` at ``t`` with report errors or an estimator."""
+        known = np.flatnonzero(self.known).tolist()
+        if self.filters is not None:
+            for i in known:
+                est = self.filters[i].estimate(t)
+                self.out[i, :3] = est.position
+                self.out[i, 3:] = est.velocity
+                self.cov[i] = est.covariance
+                self.turn_rates[i] = est.turn_rate
+            return
+        self.out[:] = self.reports
+        for i in known:  # the report's error, carried forward by the dead-reckoning
+            if self.extrapolate:
+                F = transition(t - float(self.report_t[i]))
+                self.out[i] = F @ self.reports[i]
+                self.cov[i] = F @ self.R[i] @ F.T
+            else:
+                self.cov[i] = self.R[i]
 
 
 def _first_step_at(appear_s: float, t0: float, h: float) -> int:
@@ -263,7 +328,7 @@ class Master:
             x = own.tolist()
             check_outputs(k, t, own, x, targets)
             rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
-            rec.decision = rec.verify = None
+            rec.decision = rec.verify = rec.picture = None
             rec.final = k == n
             c1 = clock()
             if n_t:
@@ -274,7 +339,7 @@ class Master:
             upd = None if rec.final else controller.guide(k, t, own, datalink.out, datalink.known)
             if upd is not None:
                 dec, direction = upd.decision, upd.direction
-                rec.verify = upd.verify
+                rec.verify, rec.picture = upd.verify, upd.picture
                 rec.cause = _cause(dec, last, datalink.delivered_k > last_k, upd.goal_reached)
                 last, last_k = dec, k
                 rec.decision = dec

@@ -54,6 +54,8 @@ class StepRecord:
     decision: guidance.Decision | None = None  # set on steps where guidance ran
     cause: str = ""  # why the command may have changed (set with decision, master._cause)
     verify: object | None = None  # cosim.verify.VerifyReport on steps that verified a plan
+    # guidance.prediction.TargetPicture on guidance steps of a link with uncertainty
+    picture: object | None = None
     timing_ns: np.ndarray = field(default_factory=lambda: np.zeros(len(PHASES), np.int64))
     late_us: float = 0.0  # with --realtime: how far the step ended behind the wall clock
     final: bool = False
@@ -109,6 +111,7 @@ class GuidanceEvent:
     known: np.ndarray  # (N,) bool: targets guidance knew at this step
     cause: str = ""  # why the command may have changed (master._cause)
     verify: object | None = None  # cosim.verify.VerifyReport when the plan was verified
+    picture: object | None = None  # guidance.prediction.TargetPicture (link uncertainty)
 
 
 class Trace:
@@ -187,6 +190,7 @@ class TraceRecorder:
                     rec.known.copy(),
                     rec.cause,
                     rec.verify,
+                    rec.picture,
                 )
             )
         tr.n = i + 1

@@ -21,7 +21,7 @@ from __future__ import annotations
 import difflib
 import math
 import pathlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Annotated, Any, Literal
 
 import numpy as np
@@ -38,7 +38,9 @@ from pydantic import (
 import guidance
 from cosim.errors import InputError
 from cosim.inputs import key_path, load_yaml, read_input_text, short_repr
+from cosim.surveillance import PRESETS, ReportErrors
 from guidance.design import G
+from guidance.prediction import Inflation
 
 __all__ = [
     "MAX_LENGTH_M",
@@ -49,10 +51,13 @@ __all__ = [
     "MIN_SEMI_AXIS_M",
     "ControllerSpec",
     "DataLinkSpec",
+    "EstimatorSpec",
     "GuidanceSpec",
+    "InflationSpec",
     "LogSpec",
     "OwnshipSpec",
     "PlantSpec",
+    "ReportErrorsSpec",
     "Scenario",
     "ScenarioSpec",
     "SimulationSpec",
@@ -167,12 +172,29 @@ class OwnshipSpec(_Strict):
         return self
 
 
+Sigma = Annotated[float, Field(ge=0, le=MAX_LENGTH_M, allow_inf_nan=False, strict=True)]
+Probability = Annotated[float, Field(ge=0, le=1, allow_inf_nan=False, strict=True)]
+
+
+class ReportErrorsSpec(_Strict):
+    """Report errors (cosim.surveillance.ReportErrors); a key left out keeps the link's
+    value (for a target) or the preset's (for the link)."""
+
+    sigma_h_m: Sigma | None = None
+    sigma_v_m: Sigma | None = None
+    sigma_vel_h_mps: Sigma | None = None
+    sigma_vel_v_mps: Sigma | None = None
+    correlation_s: TimeOrZero | None = None
+    p_miss: Probability | None = None
+
+
 class TargetSpec(_Strict):
     name: str | None = None
     position_m: Vec3
     velocity_mps: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
     semi_axes_m: Vec3
     appear_s: TimeOrZero = 0.0
+    report_errors: ReportErrorsSpec | None = None
 
     @field_validator("position_m", "velocity_mps")
     @classmethod
@@ -191,6 +213,18 @@ class TargetSpec(_Strict):
         return value
 
 
+ZScore = Annotated[float, Field(ge=0, le=100, allow_inf_nan=False, strict=True)]
+
+
+class InflationSpec(_Strict):
+    """Z-scores of the regions' growth with the uncertainty (guidance.prediction.Inflation)."""
+
+    h_pos_z: ZScore = 1.5
+    h_vel_z: ZScore = 0.75
+    v_pos_z: ZScore = 0.75
+    v_vel_z: ZScore = 1.5
+
+
 class GuidanceSpec(_Strict):
     mode: Literal["exact", "paper", "off"] = "exact"
     rate_hz: Positive = 10.0
@@ -199,6 +233,14 @@ class GuidanceSpec(_Strict):
     range_m: Annotated[float, Field(gt=0, le=MAX_LENGTH_M, strict=True)] | None = None
     # the plant-verified look-ahead (cosim.verify); a bare YAML `off` is read as "off"
     verify: Literal["off", "plant", "model"] = "off"
+    # regions grown by each target's uncertainty: off, on (the default z-scores) or z-scores
+    inflation: Literal["off", "on"] | InflationSpec = "off"
+
+    @field_validator("inflation", mode="before")
+    @classmethod
+    def _yaml_on_off(cls, value: Any) -> Any:
+        # YAML 1.1 reads bare `on` / `off` as booleans
+        return {True: "on", False: "off"}.get(value, value) if isinstance(value, bool) else value
 
     @field_validator("mode", "verify", mode="before")
     @classmethod
@@ -216,10 +258,31 @@ class ControllerSpec(_Strict):
     map: str | None = None
 
 
+Accel = Annotated[float, Field(gt=0, le=1e6, allow_inf_nan=False, strict=True)]
+
+
+class EstimatorSpec(_Strict):
+    """The state estimator (cosim.estimation) and its process noise."""
+
+    model: Literal["kalman", "imm"]
+    accel_noise_h_m2ps3: Accel = 0.05
+    accel_noise_v_m2ps3: Accel = 0.02
+
+
 class DataLinkSpec(_Strict):
+    preset: Literal[tuple(PRESETS)] | None = None  # type: ignore[valid-type]
     rate_hz: Positive | None = None
     latency_s: TimeOrZero = 0.0
     extrapolate: Flag = True
+    errors: ReportErrorsSpec | None = None
+    # every sigma times this (0: the preset's rate and latency without its errors)
+    error_scale: Annotated[float, Field(ge=0, le=1e3, allow_inf_nan=False, strict=True)] = 1.0
+    estimator: Literal["off", "kalman", "imm"] | EstimatorSpec = "off"
+
+    @field_validator("estimator", mode="before")
+    @classmethod
+    def _yaml_off(cls, value: Any) -> Any:
+        return "off" if value is False else value
 
 
 class SimulationSpec(_Strict):
@@ -345,6 +408,18 @@ class Scenario:
     log_compression: str
     seed: int
     spec: ScenarioSpec = field(repr=False)
+    # surveillance (cosim.surveillance, cosim.estimation): one ReportErrors per target
+    # (the link's, the target's own keys over it, times datalink.error_scale)
+    report_errors: tuple[ReportErrors, ...] = ()
+    estimator: str = "off"  # off | kalman | imm
+    estimator_noise: tuple[float, float] = (0.05, 0.02)  # q_h, q_v, m^2/s^3
+    inflation: Inflation | None = None  # None: guidance avoids the true-size regions
+    datalink_preset: str | None = None
+
+    @property
+    def noisy_link(self) -> bool:
+        """True when some target's reports have errors or may be missed."""
+        return any(e.noisy for e in self.report_errors)
 
     @property
     def speed(self) -> float:
@@ -596,12 +671,22 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
     n_steps = _whole(sim.duration_s, h, "simulation.duration_s", origin)
     g_period = 1.0 / gd.rate_hz
     guidance_every = _whole(g_period, h, "1 / guidance.rate_hz", origin)
-    datalink_every = (
-        1 if dl.rate_hz is None else _whole(1.0 / dl.rate_hz, h, "1 / datalink.rate_hz", origin)
-    )
+    rate_hz, latency_s, link_errors = dl.rate_hz, dl.latency_s, ReportErrors()
+    if dl.preset is not None:  # the preset's figures where the scenario gives none
+        p_rate, p_latency, link_errors = PRESETS[dl.preset]
+        if "rate_hz" not in dl.model_fields_set and p_rate is not None:
+            rate_hz = p_rate
+        if "latency_s" not in dl.model_fields_set and p_latency is not None:
+            latency_s = p_latency
+    what = "1 / datalink.rate_hz" + ("" if dl.rate_hz == rate_hz else f" (preset {dl.preset})")
+    datalink_every = 1 if rate_hz is None else _whole(1.0 / rate_hz, h, what, origin)
     latency_steps = 0
-    if dl.latency_s > 0:
-        latency_steps = _whole(dl.latency_s, h, "datalink.latency_s", origin)
+    if latency_s > 0:
+        what = "datalink.latency_s"
+        if dl.latency_s != latency_s:
+            what += f" (preset {dl.preset})"
+        latency_steps = _whole(latency_s, h, what, origin)
+    link_errors = _errors_over(link_errors, dl.errors)
     if h / spec.plant.max_substep_s > MAX_SUBSTEPS:
         raise InputError(
             f"{origin}: plant.max_substep_s = {spec.plant.max_substep_s:g} s is "
@@ -710,8 +795,8 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         gains_path=spec.tracker.gains,
         controller_fmu=None if spec.controller is None else spec.controller.fmu,
         controller_map=None if spec.controller is None else spec.controller.map,
-        datalink_rate_hz=dl.rate_hz,
-        datalink_latency_s=dl.latency_s,
+        datalink_rate_hz=rate_hz,
+        datalink_latency_s=latency_s,
         datalink_extrapolate=dl.extrapolate,
         step_s=h,
         duration_s=sim.duration_s,
@@ -727,7 +812,32 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         log_compression=spec.log.compression,
         seed=spec.seed,
         spec=spec,
+        report_errors=tuple(
+            _errors_over(link_errors, t.report_errors).scaled(dl.error_scale) for t in spec.targets
+        ),
+        estimator=dl.estimator if isinstance(dl.estimator, str) else dl.estimator.model,
+        estimator_noise=(0.05, 0.02)
+        if isinstance(dl.estimator, str)
+        else (dl.estimator.accel_noise_h_m2ps3, dl.estimator.accel_noise_v_m2ps3),
+        inflation=_inflation(gd.inflation),
+        datalink_preset=dl.preset,
     )
+
+
+def _errors_over(base: ReportErrors, spec: ReportErrorsSpec | None) -> ReportErrors:
+    """``base`` with the keys ``spec`` gives (validated by the spec already)."""
+    if spec is None:
+        return base
+    given = {k: getattr(spec, k) for k in spec.model_fields_set if getattr(spec, k) is not None}
+    return replace(base, **given)
+
+
+def _inflation(spec: str | InflationSpec) -> Inflation | None:
+    if spec == "off":
+        return None
+    if spec == "on":
+        return Inflation()
+    return Inflation(spec.h_pos_z, spec.h_vel_z, spec.v_pos_z, spec.v_vel_z)
 
 
 def predicted_entries(scn: Scenario) -> np.ndarray:

@@ -23,6 +23,7 @@ import numpy as np
 
 from guidance.envelope import constrain_flight_path
 from guidance.gains import TrackerGains
+from guidance.prediction import Inflation, inflated_semi_axes
 from guidance.resolution import Decision, resolve
 from guidance.tracker import Tracker
 
@@ -75,6 +76,9 @@ class FlightComputer:
         Capture distance of the goal, m (required with a goal).
     seed : int
         Seed of the paper mode's perturbation.
+    inflation : guidance.prediction.Inflation, optional
+        Grow each target's region by its estimate's uncertainty (the covariances given
+        to `guide`) with these z-scores; None: the true-size regions.
     """
 
     def __init__(
@@ -94,6 +98,7 @@ class FlightComputer:
         goal=None,
         goal_capture_m: float | None = None,
         seed: int = 0,
+        inflation: Inflation | None = None,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -112,6 +117,9 @@ class FlightComputer:
         self.look_ahead = float(look_ahead_s)
         self.pitch_limit = float(pitch_limit_rad)
         self.seed = int(seed)
+        self.inflation = inflation
+        #: the semi-axes (N, 3) guidance avoided at its latest run, before the margin
+        self.axes_used = self.axes
         self.nominal = np.asarray(nominal_direction, float)  # as given: a unit vector
         self.goal = None if goal is None else np.asarray(goal, float)
         self.goal_capture = None if goal_capture_m is None else float(goal_capture_m)
@@ -142,20 +150,38 @@ class FlightComputer:
             return self._held
         return d / norm
 
-    def guide(self, k: int, own: np.ndarray, reports: np.ndarray, known: np.ndarray) -> bool:
+    def guide(
+        self,
+        k: int,
+        own: np.ndarray,
+        reports: np.ndarray,
+        known: np.ndarray,
+        covariances: np.ndarray | None = None,
+    ) -> bool:
         """Run guidance if step ``k`` is a guidance step; True if it ran.
 
         ``own`` (10,): x, y, z, vx, vy, vz, psi, theta, phi, V_H (SI, ENU); ``reports``
-        (N, 6): each slot's reported position and velocity; ``known`` (N,) bool: which
-        slots guidance may use. After a run, ``direction`` is the new desired unit
-        direction and ``decision`` the `Decision` (None when no target is known: the
-        direction is then the nominal one).
+        (N, 6): each slot's reported (or estimated) position and velocity; ``known`` (N,)
+        bool: which slots guidance may use; ``covariances`` (N, 6, 6): each one's
+        uncertainty (None: exact), which grows the regions when ``inflation`` is set.
+        After a run, ``direction`` is the new desired unit direction and ``decision`` the
+        `Decision` (None when no target is known: the direction is then the nominal one).
         """
         if self.mode == "off" or k % self.every:
             return False
         speed = self.speed
         axes = self.axes
         p_own, v_own = own[:3], own[3:6]
+        if covariances is not None and self.inflation is not None and len(axes):
+            # a velocity error counts until the closest approach (within the look-ahead)
+            r = p_own - reports[:, :3]
+            v = v_own - reports[:, 3:]
+            vv = np.einsum("ij,ij->i", v, v)
+            rv = np.einsum("ij,ij->i", r, v)
+            horizon = np.where(vv > 0, -rv / np.where(vv > 0, vv, 1.0), 0.0)
+            horizon = np.clip(horizon, 0.0, self.look_ahead)
+            axes = inflated_semi_axes(axes, covariances, self.inflation, horizon)
+        self.axes_used = axes
         self._own_velocity = v_own
         nominal = self.nominal_at(k, p_own)
         flags = known.tolist()  # any() and all() of a few flags: cheaper as a list

@@ -40,13 +40,16 @@ class GuidanceUpdate(NamedTuple):
     ``direction``: the desired unit direction from this step on (a new array each
     update); ``goal_reached``: the goal was captured at this update; ``verify``: the
     `cosim.verify.VerifyReport` when the built-in controller flew the plan ahead first
-    (``guidance.verify``), else None.
+    (``guidance.verify``), else None; ``picture``: the
+    `guidance.prediction.TargetPicture` guidance decided on when the link has report
+    errors or an estimator (the log's ``/estimates``), else None.
     """
 
     decision: guidance.Decision | None
     direction: np.ndarray
     goal_reached: bool = False
     verify: object | None = None
+    picture: object | None = None
 
 
 class Controller(Protocol):

@@ -22,6 +22,7 @@ from cosim.scenario import Scenario
 from cosim.verify import Verifier, make_verifier
 from guidance.flight import FlightComputer
 from guidance.gains import TrackerGains
+from guidance.prediction import TargetPicture
 
 __all__ = ["PythonController", "flight_computer"]
 
@@ -43,6 +44,7 @@ def flight_computer(scn: Scenario, gains: TrackerGains, margin: float) -> Flight
         goal=scn.goal,
         goal_capture_m=scn.goal_capture_m,
         seed=scn.seed,
+        inflation=scn.inflation,
     )
 
 
@@ -95,7 +97,8 @@ class PythonController:
         reached = fc.goal_reached_k
         if v is not None:  # the margin the last verification chose
             fc.margin = v.margin
-        if not fc.guide(k, own, reports, known):
+        cov = None if self.link is None else getattr(self.link, "cov", None)
+        if not fc.guide(k, own, reports, known, cov):
             return None
         report = None
         if v is not None and fc.decision is not None:  # fly the plan ahead first
@@ -105,7 +108,15 @@ class PythonController:
             )
             if dec is not fc.decision:
                 fc.replace_decision(dec)
-        return GuidanceUpdate(fc.decision, fc.direction, reached != fc.goal_reached_k, report)
+        picture = None
+        if cov is not None:  # what guidance knew of each target (the log's /estimates)
+            picture = TargetPicture(
+                t, reports.copy(), cov.copy(), self.link.turn_rates.copy(), known.copy(),
+                np.array(fc.axes_used, float),
+            )  # fmt: skip
+        return GuidanceUpdate(
+            fc.decision, fc.direction, reached != fc.goal_reached_k, report, picture
+        )
 
     def command(self, own: list[float]) -> tuple[float, float]:
         if self.verifier is not None:  # the tracker, or an escape's held commands

@@ -181,6 +181,7 @@ def run_compiled(master, kernel: StepKernel, cause: Callable) -> None:
                     GuidanceEvent(
                         k, t, dec, direction,
                         link.known.copy(), why, None if upd is None else upd.verify,
+                        None if upd is None else upd.picture,
                     )
                 )  # fmt: skip
             k_end = min(_next_event(k, n, fc, link, n_t), tr.k0 + tr.rows)

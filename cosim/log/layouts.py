@@ -37,6 +37,9 @@ __all__ = [
     "CDR_LE_HEADER",
     "CONTROL",
     "CONTROL_TOPIC",
+    "ESTIMATE",
+    "ESTIMATE_PREFIX",
+    "ESTIMATE_STATE",
     "FIELD_NAME",
     "GUIDANCE_PROPERTIES",
     "GUIDANCE_TOPIC",
@@ -53,6 +56,7 @@ __all__ = [
     "TIMING_TOPIC",
     "TYPE_NAME",
     "CdrLayout",
+    "cov_field",
     "guidance_schema",
     "schema_fields",
 ]
@@ -65,6 +69,7 @@ VERIFY_TOPIC = "/guidance/verify"  # only when guidance.verify is on (cosim.veri
 SCENE_TOPIC = "/scene"
 TF_TOPIC = "/tf"
 TARGET_PREFIX = "/targets/"
+ESTIMATE_PREFIX = "/estimates/"  # only with a link that has report errors or an estimator
 REQUIRED_TOPICS = (OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC)
 
 CDR_LE_HEADER = b"\x00\x01\x00\x00"
@@ -193,6 +198,45 @@ TARGET = CdrLayout(
 TIMING = CdrLayout(
     "cosim/msg/Timing", (*[f"{p}_us" for p in PHASES], "total_us", "late_us"), units=_UNITS
 )
+# /estimates/<name>: what guidance knew of a target at each guidance step (cosim.master
+# DataLink with report errors or an estimator): the estimate, its covariance (upper
+# triangle of the 6x6 over x, y, z, vx, vy, vz), the turn rate and the region guidance
+# avoided (grown by the uncertainty when guidance.inflation is on; before the margin)
+ESTIMATE_STATE = ("x", "y", "z", "vx", "vy", "vz")
+
+
+def cov_field(i: int, j: int) -> str:
+    """The /estimates field of the covariance entry (i, j), i <= j: ``cov_x_vx``."""
+    return f"cov_{ESTIMATE_STATE[i]}_{ESTIMATE_STATE[j]}"
+
+
+_COV_UNIT = {0: "m", 1: "m/s"}
+ESTIMATE = CdrLayout(
+    "cosim/msg/TargetEstimate",
+    (
+        "t",
+        *ESTIMATE_STATE,
+        "turn_rate",
+        *(cov_field(i, j) for i in range(6) for j in range(i, 6)),
+        "a_m",
+        "b_m",
+        "c_m",
+    ),
+    ("known",),
+    units=(
+        *_UNITS[:7],
+        ("turn_rate", "rad/s, counter-clockwise from above"),
+        *(
+            (cov_field(i, j), f"{_COV_UNIT[i // 3]} * {_COV_UNIT[j // 3]}")
+            for i in range(6)
+            for j in range(i, 6)
+        ),
+        ("a_m", "m, region semi-axis along x guidance avoided"),
+        ("b_m", "m, along y"),
+        ("c_m", "m, along z"),
+    ),
+)
+
 LAYOUTS = {OWN_TOPIC: OWN, CONTROL_TOPIC: CONTROL, TIMING_TOPIC: TIMING}
 
 # /guidance's fields, one line each: a new field is one more line here (and its value

@@ -20,7 +20,7 @@ from __future__ import annotations
 import json
 import pathlib
 import struct
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -28,6 +28,8 @@ from cosim.errors import InputError
 from cosim.log.layouts import (
     CONTROL,
     CONTROL_TOPIC,
+    ESTIMATE,
+    ESTIMATE_PREFIX,
     GUIDANCE_TOPIC,
     LEGACY_FIELDS,
     OWN,
@@ -109,6 +111,10 @@ class RunLog:
     note: str = ""
     corrupt: tuple[str, ...] = ()
     lost_steps: int = 0
+    #: per target name, the /estimates/<name> columns at each guidance update (``t``,
+    #: ``x`` ... ``vz``, ``turn_rate``, ``cov_x_x`` ... ``cov_vz_vz``, ``a_m``, ``b_m``,
+    #: ``c_m``, ``known``); empty for a link without report errors or an estimator
+    estimates: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def steps(self) -> int:
@@ -330,6 +336,14 @@ def read_log(path: str | pathlib.Path) -> RunLog:
     for tp in target_topics:
         targets[tp[len(TARGET_PREFIX) :]] = decode(TARGET, tp)
 
+    estimates = {}
+    for tp in sorted(
+        (tp for tp in by_topic if tp.startswith(ESTIMATE_PREFIX)), key=lambda tp: by_topic[tp]
+    ):
+        cid = by_topic[tp]
+        _check_fields(ESTIMATE, defs.get(schemas.get(cid, 0)), path, tp)
+        estimates[tp[len(ESTIMATE_PREFIX) :]] = _decode(ESTIMATE, bodies.get(cid, []), path, tp)
+
     guidance: list[dict] = []
     if GUIDANCE_TOPIC in by_topic:
         gt = step_times(GUIDANCE_TOPIC)
@@ -355,6 +369,7 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         note=note,
         corrupt=tuple(corrupt),
         lost_steps=lost,
+        estimates=estimates,
     )
 
 

@@ -17,6 +17,9 @@ the same topics, schemas and bytes as the log.
                      signed miss distance
 ``/guidance/verify`` each plant-verified look-ahead (``guidance.verify`` on; not logged
                      when off): why, every try, the choice, its predicted track
+``/estimates/<name>`` each guidance update, only with a link that has report errors or
+                     an estimator: what guidance knew of the target (estimate, covariance,
+                     turn rate) and the region it avoided (inflated by the uncertainty)
 ``/timing``          every step: wall-clock microseconds of each phase of the step
 ``/scene``           foxglove.SceneUpdate at ``log.scene_rate_hz`` (:mod:`cosim.log.scene`)
 ``/tf``              foxglove.FrameTransforms with each scene: world -> uav, world -> <target>
@@ -45,6 +48,8 @@ import guidance
 from cosim.log.layouts import (
     CONTROL,
     CONTROL_TOPIC,
+    ESTIMATE,
+    ESTIMATE_PREFIX,
     GUIDANCE_TOPIC,
     OWN,
     OWN_TOPIC,
@@ -63,7 +68,7 @@ from cosim.log.scene import SceneBuilder
 from cosim.observers import PHASES, GuidanceEvent, RunContext, Trace
 from cosim.verify import GUARD_M, VerifyReport
 
-__all__ = ["CONFLICT_FIELDS", "RunTopics", "guidance_message", "verify_message"]
+__all__ = ["CONFLICT_FIELDS", "RunTopics", "estimate_rows", "guidance_message", "verify_message"]
 
 # guidance.ConflictArrays fields -> /targets/<name> fields
 CONFLICT_FIELDS = {
@@ -136,6 +141,10 @@ class RunTopics:
             self.ch_gd = foxglove.Channel(
                 GUIDANCE_TOPIC, schema=guidance_schema(self.names), context=context
             ).base
+        self.ch_es = []  # /estimates/<name>: only with an uncertain link (cosim.surveillance)
+        scn = ctx.scenario
+        if self.names and (scn.noisy_link or scn.estimator != "off"):
+            self.ch_es = [channel(ESTIMATE_PREFIX + name, ESTIMATE) for name in self.names]
         self.ch_vf = None  # /guidance/verify: only when the look-ahead is on (cosim.verify)
         if ctx.verify != "off":
             self.ch_vf = foxglove.Channel(VERIFY_TOPIC, schema=VERIFY_SCHEMA, context=context).base
@@ -205,6 +214,9 @@ class RunTopics:
             self.ch_gd.log(orjson.dumps(msg), ns)
         if ev.verify is not None and self.ch_vf is not None:
             self.ch_vf.log(verify_message(ev.verify, self.names), ns)
+        if ev.picture is not None and self.ch_es:
+            for ch, row in zip(self.ch_es, estimate_rows(ev.picture), strict=True):
+                ch.log(row, ns)
 
     def _drain(self, trace: Trace) -> None:
         m = trace.n
@@ -253,6 +265,26 @@ class RunTopics:
             rows["miss_distance_m"] = miss[:, i]
             rows["known"] = trace.known[:m, i]
             _log_rows(ch.log, rows, times)
+
+
+def estimate_rows(picture) -> list[bytes]:
+    """The /estimates/<name> message of each target slot of a `TargetPicture`."""
+    n = len(picture.known)
+    rows = ESTIMATE.empty(n)
+    rows["t"] = picture.t
+    for j, f in enumerate(ESTIMATE.floats[1:7]):
+        rows[f] = picture.states[:, j]
+    rows["turn_rate"] = picture.turn_rates
+    cov = picture.covariances
+    f = 8
+    for i in range(6):
+        for j in range(i, 6):
+            rows[ESTIMATE.floats[f]] = cov[:, i, j]
+            f += 1
+    for j, name in enumerate(("a_m", "b_m", "c_m")):
+        rows[name] = picture.semi_axes[:, j]
+    rows["known"] = picture.known
+    return rows.view(f"V{rows.itemsize}").tolist()
 
 
 def verify_message(report: VerifyReport, names: tuple[str, ...]) -> bytes:
