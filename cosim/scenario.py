@@ -234,13 +234,22 @@ class GuidanceSpec(_Strict):
     # the plant-verified look-ahead (cosim.verify); a bare YAML `off` is read as "off"
     verify: Literal["off", "plant", "model"] = "off"
     # regions grown by each target's uncertainty: off, on (the default z-scores) or z-scores
-    inflation: Literal["off", "on"] | InflationSpec = "off"
+    inflation: InflationSpec | None = None
 
     @field_validator("inflation", mode="before")
     @classmethod
-    def _yaml_on_off(cls, value: Any) -> Any:
+    def _inflation(cls, value: Any) -> Any:
         # YAML 1.1 reads bare `on` / `off` as booleans
-        return {True: "on", False: "off"}.get(value, value) if isinstance(value, bool) else value
+        if value is False or value == "off" or value is None:
+            return None
+        if value is True or value == "on":
+            return {}
+        if not isinstance(value, dict):
+            raise ValueError(
+                f"give off, on (the default z-scores) or a mapping of h_pos_z, h_vel_z, "
+                f"v_pos_z, v_vel_z (got {short_repr(value)})"
+            )
+        return value
 
     @field_validator("mode", "verify", mode="before")
     @classmethod
@@ -277,12 +286,21 @@ class DataLinkSpec(_Strict):
     errors: ReportErrorsSpec | None = None
     # every sigma times this (0: the preset's rate and latency without its errors)
     error_scale: Annotated[float, Field(ge=0, le=1e3, allow_inf_nan=False, strict=True)] = 1.0
-    estimator: Literal["off", "kalman", "imm"] | EstimatorSpec = "off"
+    estimator: EstimatorSpec | None = None
 
     @field_validator("estimator", mode="before")
     @classmethod
-    def _yaml_off(cls, value: Any) -> Any:
-        return "off" if value is False else value
+    def _estimator(cls, value: Any) -> Any:
+        if value is False or value == "off" or value is None:  # YAML 1.1: bare off is false
+            return None
+        if value in ("kalman", "imm"):
+            return {"model": value}
+        if not isinstance(value, dict):
+            raise ValueError(
+                f"give off, kalman, imm or a mapping {{model: kalman | imm, "
+                f"accel_noise_h_m2ps3, accel_noise_v_m2ps3}} (got {short_repr(value)})"
+            )
+        return value
 
 
 class SimulationSpec(_Strict):
@@ -815,9 +833,9 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         report_errors=tuple(
             _errors_over(link_errors, t.report_errors).scaled(dl.error_scale) for t in spec.targets
         ),
-        estimator=dl.estimator if isinstance(dl.estimator, str) else dl.estimator.model,
+        estimator="off" if dl.estimator is None else dl.estimator.model,
         estimator_noise=(0.05, 0.02)
-        if isinstance(dl.estimator, str)
+        if dl.estimator is None
         else (dl.estimator.accel_noise_h_m2ps3, dl.estimator.accel_noise_v_m2ps3),
         inflation=_inflation(gd.inflation),
         datalink_preset=dl.preset,
@@ -832,11 +850,9 @@ def _errors_over(base: ReportErrors, spec: ReportErrorsSpec | None) -> ReportErr
     return replace(base, **given)
 
 
-def _inflation(spec: str | InflationSpec) -> Inflation | None:
-    if spec == "off":
+def _inflation(spec: InflationSpec | None) -> Inflation | None:
+    if spec is None:
         return None
-    if spec == "on":
-        return Inflation()
     return Inflation(spec.h_pos_z, spec.h_vel_z, spec.v_pos_z, spec.v_vel_z)
 
 
