@@ -15,6 +15,10 @@ Figures (PNG, echoing the paper's Figs. 6-10; positions and miss distances in km
 ``bank_pitch.png``     commanded against achieved bank and pitch: the actuator lag, over the
                        whole run and zoomed on the largest lag
 ``timing.png``         histogram of each phase's wall-clock time per step [us]
+``estimate_error.png`` only for a log with ``/estimates`` (report errors or an estimator):
+                       per target, the error of what guidance knew (estimate minus the true
+                       state at the same time) in east, north and up position and in
+                       horizontal speed, against time, with the estimate's own 2-sigma band
 """
 
 from __future__ import annotations
@@ -35,6 +39,7 @@ from cosim.summary import RunResult, run_result
 __all__ = [
     "FIGURE_DPI",
     "analyze_log",
+    "estimate_errors",
     "log_scenario",
     "result_dict",
     "summary_differences",
@@ -228,6 +233,8 @@ def write_figures(runlog: RunLog, out_dir: str | pathlib.Path) -> list[pathlib.P
         ("bank_pitch.png", _control_figure(runlog, scn)),
         ("timing.png", _timing_figure(runlog)),
     ]
+    if runlog.estimates:
+        figures.append(("estimate_error.png", _estimate_figure(runlog)))
     paths = []
     for name, fig in figures:
         path = out / name
@@ -414,6 +421,49 @@ def _miss_figure(runlog: RunLog, predicted: np.ndarray):
         ax.grid(True, alpha=0.3)
     axs[-1].set_xlabel("time [s]")
     fig.suptitle(_title(runlog, "miss distance to each protected region"))
+    return fig
+
+
+def estimate_errors(runlog: RunLog, name: str) -> dict[str, np.ndarray]:
+    """The error of each logged estimate of target ``name`` against its true state at
+    the same step: ``t`` [s], ``x``, ``y``, ``z`` [m], ``vx``, ``vy``, ``vz`` [m/s] and
+    each one's standard deviation ``sd_<field>`` from the estimate's covariance (known
+    estimates only)."""
+    est = runlog.estimates[name]
+    true = runlog.targets[name]
+    known = np.asarray(est["known"], bool)
+    t = np.asarray(est["t"])[known]
+    i = np.clip(np.searchsorted(runlog.t, t - 1e-9), 0, len(runlog.t) - 1)
+    out = {"t": t}
+    for f in ("x", "y", "z", "vx", "vy", "vz"):
+        out[f] = np.asarray(est[f])[known] - np.asarray(true[f])[i]
+        out[f"sd_{f}"] = np.sqrt(np.maximum(np.asarray(est[f"cov_{f}_{f}"])[known], 0.0))
+    return out
+
+
+def _estimate_figure(runlog: RunLog):
+    names = list(runlog.estimates)
+    rows = (("x", "east error [m]"), ("y", "north error [m]"), ("z", "up error [m]"))
+    rows += (("vx", "east velocity error [m/s]"), ("vy", "north velocity error [m/s]"))
+    fig = _new_figure(max(7.0, 4.2 * len(names) + 1.0), 2.0 * len(rows) + 0.8)
+    axs = fig.subplots(len(rows), len(names), sharex=True, squeeze=False)
+    for j, name in enumerate(names):
+        e = estimate_errors(runlog, name)
+        color = _TARGET_COLORS[j % len(_TARGET_COLORS)]
+        for r, (f, label) in enumerate(rows):
+            ax = axs[r, j]
+            band = 2.0 * e[f"sd_{f}"]
+            ax.fill_between(e["t"], -band, band, color=color, alpha=0.2, lw=0, label="2 sigma")
+            ax.plot(e["t"], e[f], color=color, lw=1.0, label="estimate - truth")
+            ax.axhline(0.0, color="k", lw=0.6)
+            ax.grid(True, alpha=0.3)
+            if j == 0:
+                ax.set_ylabel(label)
+            if r == 0:
+                ax.set_title(name)
+                ax.legend(fontsize=7, loc="upper right")
+        axs[-1, j].set_xlabel("time [s]")
+    fig.suptitle(_title(runlog, "estimate error and its 2-sigma band"))
     return fig
 
 

@@ -41,6 +41,7 @@ __all__ = [
     "Q_H",
     "Q_V",
     "R_FLOOR",
+    "STAY",
     "TURN_RATE",
     "TargetFilter",
 ]
@@ -54,7 +55,7 @@ Q_V = 0.02
 #: smallest variance a report is given, (m or m/s)^2
 R_FLOOR = 1e-4
 # IMM mode switching per report: stay with 0.95, go to each other mode with 0.025
-_STAY = 0.95
+STAY = 0.95
 
 
 class TargetFilter:
@@ -72,8 +73,8 @@ class TargetFilter:
         self.imm = None
         if kind == "imm":
             m = len(self.rates)
-            M = np.full((m, m), (1.0 - _STAY) / (m - 1))
-            np.fill_diagonal(M, _STAY)
+            M = np.full((m, m), (1.0 - STAY) / (m - 1))
+            np.fill_diagonal(M, STAY)
             mu = np.array([0.8, 0.1, 0.1])
             self.imm = IMMEstimator(self.filters, mu, M)
         self.t: float | None = None  # the time of the state (the latest report's sample)

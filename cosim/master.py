@@ -100,6 +100,7 @@ class DataLink:
         errs = tuple(scn.report_errors)
         if n and (scn.noisy_link or scn.estimator != "off"):
             self.ideal = self.instant = False
+            self.known[:] = False  # known from the first report delivered
             if scn.noisy_link:
                 self.source = ErrorSource(errs, self.every * h, scn.seed)
             self.R = np.array([e.covariance for e in errs]).reshape(n, 6, 6)

@@ -102,7 +102,7 @@ def predict(position, velocity, dt: float, turn_rate: float = 0.0):
     p = np.asarray(position, float)
     v = np.asarray(velocity, float)
     wt = turn_rate * dt
-    if abs(wt) < _STRAIGHT:
+    if turn_rate == 0.0 or abs(wt) < _STRAIGHT:
         return p + v * dt, v.copy()
     s, c = math.sin(wt), math.cos(wt)
     vx, vy, vz = float(v[0]), float(v[1]), float(v[2])
@@ -134,7 +134,7 @@ def transition(dt: float, turn_rate: float = 0.0) -> np.ndarray:
     """The 6x6 state transition of :func:`predict` for the state ``[p, v]``."""
     F = np.eye(6)
     wt = turn_rate * dt
-    if abs(wt) < _STRAIGHT:
+    if turn_rate == 0.0 or abs(wt) < _STRAIGHT:
         F[0, 3] = F[1, 4] = F[2, 5] = dt
         return F
     w = turn_rate

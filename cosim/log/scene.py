@@ -12,6 +12,11 @@ so a viewer that jumps to any time shows the full picture:
                    conflict); the state is also the entity's metadata ``state``
 ``uav``            an arrow along the own UAV's heading and pitch
 ``command``        an arrow along the direction guidance commands
+``estimate/<name>`` only with a link that has report errors or an estimator, for each
+                   known target: where guidance believed it at its latest decision (the
+                   true-size region at the estimated position, magenta) and the region
+                   guidance avoided there (inflated by the uncertainty when
+                   ``guidance.inflation`` is on, times the margin: a fainter shell)
 ``trail``          the own UAV's path from the start, one point about every second of
                    simulated time (at most :data:`TRAIL_POINTS`; beyond that every other
                    point is dropped and the spacing doubles), then the current position
@@ -194,6 +199,12 @@ class SceneBuilder:
         self.level = fg.Quaternion(w=1.0)
         self.blue = fg.Color(r=0.1, g=0.5, b=1.0, a=1.0)
         self.green = fg.Color(r=0.1, g=0.85, b=0.35, a=1.0)
+        self.magenta = (
+            fg.Color(r=0.85, g=0.2, b=0.85, a=0.3),
+            fg.Color(r=0.85, g=0.2, b=0.85, a=0.1),
+        )
+        self.true_axes = axes
+        self.margin = margin
         self.trail: list[tuple[float, float, float]] = []  # the thinned path
         self.trail_every = TRAIL_SPACING_S
         self.trail_next = -math.inf
@@ -247,12 +258,14 @@ class SceneBuilder:
         known: np.ndarray,
         conflicting: np.ndarray,
         direction,
+        estimate=None,
     ) -> tuple[object, object]:
         """The SceneUpdate and FrameTransforms at time ``t`` [s], as SDK objects.
 
         ``own`` is the own state (x, y, z, vx, vy, vz, psi, theta, phi, ...), ``targets``
         (N, 6) the true target states, ``known`` and ``conflicting`` (N,) flags,
-        ``direction`` the commanded unit direction.
+        ``direction`` the commanded unit direction, ``estimate`` the latest
+        `guidance.prediction.TargetPicture` (None: no estimate entities).
         """
         fg = self.fg
         fr = self._frame(t, own, targets, known, conflicting, direction)
@@ -331,7 +344,44 @@ class SceneBuilder:
                 rotation=quat(fr.attitude),
             ),
         )
+        ents += self._estimates(fr.ns, estimate)
         return fg.SceneUpdate(entities=ents), fg.FrameTransforms(transforms=tfs)
+
+    def _estimates(self, ns: int, picture) -> list:
+        """The ``estimate/<name>`` entities of a TargetPicture (SDK objects)."""
+        if picture is None:
+            return []
+        fg = self.fg
+        ts = fg.Timestamp(*divmod(ns, 1_000_000_000))
+        out = []
+        m = self.margin
+        for i, name in enumerate(self.names):
+            if not bool(picture.known[i]):
+                continue
+            x, y, z = (float(c) for c in picture.states[i, :3])
+            a, b, c = (float(v) for v in self.true_axes[i])
+            ai, bi, ci = (float(v) * m for v in picture.semi_axes[i])
+            pose = fg.Pose(position=fg.Vector3(x=x, y=y, z=z), orientation=self.level)
+            out.append(
+                fg.SceneEntity(
+                    timestamp=ts,
+                    frame_id="world",
+                    id=f"estimate/{name}",
+                    spheres=[
+                        fg.SpherePrimitive(
+                            pose=pose,
+                            size=fg.Vector3(x=2 * a, y=2 * b, z=2 * c),
+                            color=self.magenta[0],
+                        ),
+                        fg.SpherePrimitive(
+                            pose=pose,
+                            size=fg.Vector3(x=2 * ai, y=2 * bi, z=2 * ci),
+                            color=self.magenta[1],
+                        ),
+                    ],
+                )
+            )
+        return out
 
     def _arrow(self, ts, name: str, at, quat, length: float, color=None) -> object:
         fg = self.fg
@@ -424,9 +474,11 @@ class SceneBuilder:
         known: np.ndarray,
         conflicting: np.ndarray,
         direction,
+        estimate=None,
     ) -> tuple[bytes, bytes]:
         """The SceneUpdate and FrameTransforms at time ``t`` [s] as protobuf bytes: what
-        ``update`` with the same arguments returns, encoded (the module docstring)."""
+        ``update`` with the same arguments returns, encoded (the module docstring). The
+        estimate entities (only with an uncertain link) are encoded by the SDK itself."""
         fr = self._frame(t, own, targets, known, conflicting, direction)
         stamp = _field(_ENTITY_TIMESTAMP, _timestamp(fr.ns))
         level = self._level_field
@@ -454,6 +506,7 @@ class SceneBuilder:
         line = self._line_head + self._trail_pb + _field(_LINE_POINTS, at) + self._line_tail
         ents.append(stamp + self._trail_head + _field(_ENTITY_LINES, line))
         tfs.insert(0, self._transform(stamp, 0, at, _quaternion(fr.attitude)))
+        ents += [e.encode() for e in self._estimates(fr.ns, estimate)]
         scene = b"".join(_field(_UPDATE_ENTITIES, e) for e in ents)
         tf = b"".join(_field(_TFS_TRANSFORMS, f) for f in tfs)
         return scene, tf

@@ -165,6 +165,7 @@ class RunTopics:
         scn = ctx.scenario
         self.conflicting = np.zeros(len(self.names), bool)  # as of the latest decision
         self.conflicting_idx: list[int] = []  # the same, as target indices
+        self.picture = None  # what guidance knew at its latest decision (uncertain link)
         self.direction = scn.velocity / scn.speed
         self.last_t = scn.start_s  # simulated time of the last step logged [s]
 
@@ -191,6 +192,7 @@ class RunTopics:
                 trace.known[row],
                 self.conflicting,
                 self.direction,
+                self.picture,
             )
             ns = _ns(t)
             self.ch_scene.log(scene, ns)
@@ -208,6 +210,8 @@ class RunTopics:
             self.conflicting[:] = False
             self.conflicting[conflicting] = True
         self.direction = ev.direction.copy()
+        if ev.picture is not None:
+            self.picture = ev.picture
         ns = _ns(ev.t)
         if self.ch_gd is not None:
             # orjson: 0.3 us a message against json's 5 (the same JSON, compact)

@@ -1131,3 +1131,47 @@
   - '{tmp}/table.csv'
   expect:
   - '--vary tau: given twice'
+- id: datalink_negative_sigma
+  what: a negative report position sigma on the link (over a preset)
+  file: datalink_negative_sigma.yaml
+  expect:
+  - datalink_negative_sigma.yaml
+  - datalink.errors.sigma_h_m (line 16)
+  - greater than or equal to 0
+- id: target_negative_velocity_sigma
+  what: a negative report velocity sigma on one target
+  file: target_negative_velocity_sigma.yaml
+  expect:
+  - target_negative_velocity_sigma.yaml
+  - targets[0].report_errors.sigma_vel_h_mps (line 11)
+  - greater than or equal to 0
+- id: datalink_p_miss_above_one
+  what: a missed-report probability outside [0, 1]
+  file: datalink_p_miss_above_one.yaml
+  expect:
+  - datalink_p_miss_above_one.yaml
+  - datalink.errors.p_miss (line 15)
+  - less than or equal to 1
+- id: datalink_unknown_preset
+  what: a data-link preset that does not exist
+  file: datalink_unknown_preset.yaml
+  expect:
+  - datalink_unknown_preset.yaml
+  - datalink.preset (line 15)
+  - "'noise_free' or 'adsb'"
+  - radar9000
+- id: datalink_unknown_estimator
+  what: a state estimator that does not exist
+  file: datalink_unknown_estimator.yaml
+  expect:
+  - datalink_unknown_estimator.yaml
+  - datalink.estimator (line 15)
+  - off, kalman, imm
+  - particle
+- id: inflation_negative_z
+  what: a negative region-inflation z-score
+  file: inflation_negative_z.yaml
+  expect:
+  - inflation_negative_z.yaml
+  - guidance.inflation.h_pos_z (line 15)
+  - greater than or equal to 0

@@ -175,3 +175,35 @@ def test_timing_is_the_only_topic_that_differs(tmp_path, plant_fmu2):
             return [bytes(m.data) for _, ch, m in make_reader(fh).iter_messages(topics=["/timing"])]
 
     assert timing(logs[0]) != timing(logs[1])
+
+
+# issue 26: seeded report errors (Gauss-Markov correlated, missed reports), the IMM
+# estimator and the inflated regions: still the same bytes for the same seed
+SURVEILLANCE = (
+    SCENARIO.format(mode="exact")
+    .replace("duration_s: 50", "duration_s: 30")
+    .replace(
+        "datalink: {rate_hz: 5, latency_s: 0.1, extrapolate: true}",
+        "datalink:\n  preset: adsb\n  estimator: imm\n"
+        "  errors: {correlation_s: 5, p_miss: 0.1}\n"
+        "guidance: {mode: exact, rate_hz: 10, look_ahead_s: 60, margin: 1.1, inflation: on}",
+    )
+    .replace("guidance: {mode: exact, rate_hz: 10, look_ahead_s: 60, margin: 1.1}\n", "", 1)
+)
+
+
+def test_same_seed_logs_the_same_noisy_reports_and_estimates(tmp_path, plant_fmu2):
+    scenario = tmp_path / "surveillance.yaml"
+    scenario.write_text(SURVEILLANCE)
+    scn = load_scenario(scenario)
+    assert scn.noisy_link and scn.estimator == "imm" and scn.inflation is not None
+    first = run_scenario(scn, log_dir=tmp_path / "a")
+    second = run_scenario(load_scenario(scenario), log_dir=tmp_path / "b")
+    a = log_content(first.log)
+    assert len(a["messages"]["/estimates/oncoming"]) > 100  # the estimates are there
+    assert_same(a, log_content(second.log))
+    # another seed draws other errors: the comparison sees them
+    other = tmp_path / "other.yaml"
+    other.write_text(SURVEILLANCE.replace("seed: 7", "seed: 8"))
+    c = log_content(run_scenario(other, log_dir=tmp_path / "c").log)
+    assert c["messages"]["/estimates/oncoming"] != a["messages"]["/estimates/oncoming"]
