@@ -348,6 +348,12 @@ class ScenarioSpec(_Strict):
                 "tracker.gains applies to the built-in controller; with controller.fmu the "
                 "controller FMU brings its own tracker: give one of them"
             )
+        if self.controller is not None and self.guidance.inflation is not None:
+            raise ValueError(
+                "guidance.inflation: the built-in guidance grows the regions by the "
+                "estimates' uncertainty; a controller FMU gets the estimates without it: "
+                "with controller.fmu give guidance.inflation: off"
+            )
         if self.controller is not None and self.guidance.verify != "off":
             raise ValueError(
                 "guidance.verify: the look-ahead flies the built-in controller ahead; with "

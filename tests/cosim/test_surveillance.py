@@ -97,6 +97,17 @@ def test_bad_configuration_is_one_error_naming_the_key(datalink, key):
     assert key in msg and "problems" not in msg, msg
 
 
+def test_inflation_needs_the_built_in_controller():
+    text = BASE.format(
+        datalink="datalink: {preset: adsb}\ncontroller: {fmu: c.fmu}",
+        guidance=", inflation: on",
+        seed=1,
+        duration=10,
+    )
+    with pytest.raises(InputError, match="guidance.inflation"):
+        parse_scenario(text)
+
+
 def test_report_errors_refuse_bad_values_directly():
     with pytest.raises(ValueError, match="sigma_h_m"):
         ReportErrors(sigma_h_m=-1.0)
