@@ -104,7 +104,7 @@ def test_inflation_needs_the_built_in_controller():
         seed=1,
         duration=10,
     )
-    with pytest.raises(InputError, match="guidance.inflation"):
+    with pytest.raises(InputError, match=r"guidance\.inflation"):
         parse_scenario(text)
 
 
