@@ -32,7 +32,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from filterpy.kalman import IMMEstimator, KalmanFilter
 
 from guidance.prediction import TargetEstimate, process_noise, transition
 
@@ -65,6 +64,10 @@ class TargetFilter:
     def __init__(self, kind: str, R: np.ndarray, q_h: float = Q_H, q_v: float = Q_V) -> None:
         if kind not in ESTIMATORS[1:]:
             raise ValueError(f"estimator must be one of {', '.join(ESTIMATORS[1:])}, got {kind!r}")
+        # filterpy (and the scipy.stats it imports) only when a run has an estimator:
+        # importing it costs about a second, which every other run would pay
+        from filterpy.kalman import IMMEstimator
+
         self.kind = kind
         self.q_h, self.q_v = float(q_h), float(q_v)
         self.R = np.asarray(R, float) + R_FLOOR * np.eye(6)
@@ -79,7 +82,9 @@ class TargetFilter:
             self.imm = IMMEstimator(self.filters, mu, M)
         self.t: float | None = None  # the time of the state (the latest report's sample)
 
-    def _kf(self) -> KalmanFilter:
+    def _kf(self):
+        from filterpy.kalman import KalmanFilter
+
         kf = KalmanFilter(dim_x=6, dim_z=6)
         kf.H = np.eye(6)
         kf.R = self.R.copy()
