@@ -39,8 +39,8 @@ class GuidanceUpdate(NamedTuple):
     ``decision``: the `guidance.Decision` (None when no target was known);
     ``direction``: the desired unit direction from this step on (a new array each
     update); ``goal_reached``: the goal was captured at this update; ``verify``: the
-    `cosim.verify.VerifyReport` when the built-in controller flew the plan ahead first
-    (``guidance.verify``), else None; ``picture``: the
+    `cosim.lookahead.verify.VerifyReport` when the built-in controller flew the plan ahead
+    first (``guidance.verify``), else None; ``picture``: the
     `guidance.prediction.TargetPicture` guidance decided on when the link has report
     errors or an estimator (the log's ``/estimates``), else None.
     """
