@@ -21,7 +21,7 @@ from __future__ import annotations
 import difflib
 import math
 import pathlib
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Annotated, Any, Literal
 
 import numpy as np
@@ -38,7 +38,19 @@ from pydantic import (
 import guidance
 from cosim.errors import InputError
 from cosim.inputs import key_path, load_yaml, read_input_text, short_repr
-from cosim.surveillance import PRESETS, ReportErrors
+from cosim.surveillance import (
+    PRESETS,
+    EstimatorSpec,
+    InflationSpec,
+    ReportErrors,
+    ReportErrorsSpec,
+    errors_over,
+    estimator_of,
+    estimator_value,
+    inflation_of,
+    inflation_value,
+    link_figures,
+)
 from guidance.design import G
 from guidance.prediction import Inflation
 
@@ -51,13 +63,10 @@ __all__ = [
     "MIN_SEMI_AXIS_M",
     "ControllerSpec",
     "DataLinkSpec",
-    "EstimatorSpec",
     "GuidanceSpec",
-    "InflationSpec",
     "LogSpec",
     "OwnshipSpec",
     "PlantSpec",
-    "ReportErrorsSpec",
     "Scenario",
     "ScenarioSpec",
     "SimulationSpec",
@@ -172,22 +181,6 @@ class OwnshipSpec(_Strict):
         return self
 
 
-Sigma = Annotated[float, Field(ge=0, le=MAX_LENGTH_M, allow_inf_nan=False, strict=True)]
-Probability = Annotated[float, Field(ge=0, le=1, allow_inf_nan=False, strict=True)]
-
-
-class ReportErrorsSpec(_Strict):
-    """Report errors (cosim.surveillance.ReportErrors); a key left out keeps the link's
-    value (for a target) or the preset's (for the link)."""
-
-    sigma_h_m: Sigma | None = None
-    sigma_v_m: Sigma | None = None
-    sigma_vel_h_mps: Sigma | None = None
-    sigma_vel_v_mps: Sigma | None = None
-    correlation_s: TimeOrZero | None = None
-    p_miss: Probability | None = None
-
-
 class TargetSpec(_Strict):
     name: str | None = None
     position_m: Vec3
@@ -213,18 +206,6 @@ class TargetSpec(_Strict):
         return value
 
 
-ZScore = Annotated[float, Field(ge=0, le=100, allow_inf_nan=False, strict=True)]
-
-
-class InflationSpec(_Strict):
-    """Z-scores of the regions' growth with the uncertainty (guidance.prediction.Inflation)."""
-
-    h_pos_z: ZScore = 1.5
-    h_vel_z: ZScore = 0.75
-    v_pos_z: ZScore = 0.75
-    v_vel_z: ZScore = 1.5
-
-
 class GuidanceSpec(_Strict):
     mode: Literal["exact", "paper", "off"] = "exact"
     rate_hz: Positive = 10.0
@@ -236,20 +217,7 @@ class GuidanceSpec(_Strict):
     # regions grown by each target's uncertainty: off, on (the default z-scores) or z-scores
     inflation: InflationSpec | None = None
 
-    @field_validator("inflation", mode="before")
-    @classmethod
-    def _inflation(cls, value: Any) -> Any:
-        # YAML 1.1 reads bare `on` / `off` as booleans
-        if value is False or value == "off" or value is None:
-            return None
-        if value is True or value == "on":
-            return {}
-        if not isinstance(value, dict):
-            raise ValueError(
-                f"give off, on (the default z-scores) or a mapping of h_pos_z, h_vel_z, "
-                f"v_pos_z, v_vel_z (got {short_repr(value)})"
-            )
-        return value
+    _inflation = field_validator("inflation", mode="before")(staticmethod(inflation_value))
 
     @field_validator("mode", "verify", mode="before")
     @classmethod
@@ -267,17 +235,6 @@ class ControllerSpec(_Strict):
     map: str | None = None
 
 
-Accel = Annotated[float, Field(gt=0, le=1e6, allow_inf_nan=False, strict=True)]
-
-
-class EstimatorSpec(_Strict):
-    """The state estimator (cosim.estimation) and its process noise."""
-
-    model: Literal["kalman", "imm"]
-    accel_noise_h_m2ps3: Accel = 0.05
-    accel_noise_v_m2ps3: Accel = 0.02
-
-
 class DataLinkSpec(_Strict):
     preset: Literal[tuple(PRESETS)] | None = None  # type: ignore[valid-type]
     rate_hz: Positive | None = None
@@ -288,19 +245,7 @@ class DataLinkSpec(_Strict):
     error_scale: Annotated[float, Field(ge=0, le=1e3, allow_inf_nan=False, strict=True)] = 1.0
     estimator: EstimatorSpec | None = None
 
-    @field_validator("estimator", mode="before")
-    @classmethod
-    def _estimator(cls, value: Any) -> Any:
-        if value is False or value == "off" or value is None:  # YAML 1.1: bare off is false
-            return None
-        if value in ("kalman", "imm"):
-            return {"model": value}
-        if not isinstance(value, dict):
-            raise ValueError(
-                f"give off, kalman, imm or a mapping {{model: kalman | imm, "
-                f"accel_noise_h_m2ps3, accel_noise_v_m2ps3}} (got {short_repr(value)})"
-            )
-        return value
+    _estimator = field_validator("estimator", mode="before")(staticmethod(estimator_value))
 
 
 class SimulationSpec(_Strict):
@@ -695,22 +640,12 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
     n_steps = _whole(sim.duration_s, h, "simulation.duration_s", origin)
     g_period = 1.0 / gd.rate_hz
     guidance_every = _whole(g_period, h, "1 / guidance.rate_hz", origin)
-    rate_hz, latency_s, link_errors = dl.rate_hz, dl.latency_s, ReportErrors()
-    if dl.preset is not None:  # the preset's figures where the scenario gives none
-        p_rate, p_latency, link_errors = PRESETS[dl.preset]
-        if "rate_hz" not in dl.model_fields_set and p_rate is not None:
-            rate_hz = p_rate
-        if "latency_s" not in dl.model_fields_set and p_latency is not None:
-            latency_s = p_latency
-    what = "1 / datalink.rate_hz" + ("" if dl.rate_hz == rate_hz else f" (preset {dl.preset})")
+    rate_hz, latency_s, link_errors = link_figures(dl)  # the preset's, the keys' over it
+    named = f" (preset {dl.preset})"
+    what = "1 / datalink.rate_hz" + ("" if dl.rate_hz == rate_hz else named)
     datalink_every = 1 if rate_hz is None else _whole(1.0 / rate_hz, h, what, origin)
-    latency_steps = 0
-    if latency_s > 0:
-        what = "datalink.latency_s"
-        if dl.latency_s != latency_s:
-            what += f" (preset {dl.preset})"
-        latency_steps = _whole(latency_s, h, what, origin)
-    link_errors = _errors_over(link_errors, dl.errors)
+    what = "datalink.latency_s" + ("" if dl.latency_s == latency_s else named)
+    latency_steps = _whole(latency_s, h, what, origin) if latency_s > 0 else 0
     if h / spec.plant.max_substep_s > MAX_SUBSTEPS:
         raise InputError(
             f"{origin}: plant.max_substep_s = {spec.plant.max_substep_s:g} s is "
@@ -837,29 +772,13 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         seed=spec.seed,
         spec=spec,
         report_errors=tuple(
-            _errors_over(link_errors, t.report_errors).scaled(dl.error_scale) for t in spec.targets
+            errors_over(link_errors, t.report_errors).scaled(dl.error_scale) for t in spec.targets
         ),
-        estimator="off" if dl.estimator is None else dl.estimator.model,
-        estimator_noise=(0.05, 0.02)
-        if dl.estimator is None
-        else (dl.estimator.accel_noise_h_m2ps3, dl.estimator.accel_noise_v_m2ps3),
-        inflation=_inflation(gd.inflation),
+        estimator=estimator_of(dl.estimator)[0],
+        estimator_noise=estimator_of(dl.estimator)[1],
+        inflation=inflation_of(gd.inflation),
         datalink_preset=dl.preset,
     )
-
-
-def _errors_over(base: ReportErrors, spec: ReportErrorsSpec | None) -> ReportErrors:
-    """``base`` with the keys ``spec`` gives (validated by the spec already)."""
-    if spec is None:
-        return base
-    given = {k: getattr(spec, k) for k in spec.model_fields_set if getattr(spec, k) is not None}
-    return replace(base, **given)
-
-
-def _inflation(spec: InflationSpec | None) -> Inflation | None:
-    if spec is None:
-        return None
-    return Inflation(spec.h_pos_z, spec.h_vel_z, spec.v_pos_z, spec.v_vel_z)
 
 
 def predicted_entries(scn: Scenario) -> np.ndarray:

@@ -27,10 +27,29 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import Annotated, Any, Literal
 
 import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
 
-__all__ = ["PRESETS", "ErrorSource", "ReportErrors", "preset"]
+from cosim.inputs import short_repr
+from guidance.prediction import Inflation
+
+__all__ = [
+    "PRESETS",
+    "ErrorSource",
+    "EstimatorSpec",
+    "InflationSpec",
+    "ReportErrors",
+    "ReportErrorsSpec",
+    "errors_over",
+    "estimator_of",
+    "estimator_value",
+    "inflation_of",
+    "inflation_value",
+    "link_figures",
+    "preset",
+]
 
 
 @dataclass(frozen=True)
@@ -139,3 +158,110 @@ class ErrorSource:
             err = self.a[:, None] * self.state + self.b[:, None] * w
         self.state = err
         return err, u < self.p_miss
+
+
+# -- the scenario's keys (cosim.scenario validates them with these models) ---------------
+
+Sigma = Annotated[float, Field(ge=0, le=1e9, allow_inf_nan=False, strict=True)]
+Probability = Annotated[float, Field(ge=0, le=1, allow_inf_nan=False, strict=True)]
+Seconds = Annotated[float, Field(ge=0, le=1e9, allow_inf_nan=False, strict=True)]
+ZScore = Annotated[float, Field(ge=0, le=100, allow_inf_nan=False, strict=True)]
+Accel = Annotated[float, Field(gt=0, le=1e6, allow_inf_nan=False, strict=True)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class ReportErrorsSpec(_Strict):
+    """``datalink.errors`` and ``targets[i].report_errors``: a key left out keeps the
+    link's value (for a target) or the preset's (for the link)."""
+
+    sigma_h_m: Sigma | None = None
+    sigma_v_m: Sigma | None = None
+    sigma_vel_h_mps: Sigma | None = None
+    sigma_vel_v_mps: Sigma | None = None
+    correlation_s: Seconds | None = None
+    p_miss: Probability | None = None
+
+
+class InflationSpec(_Strict):
+    """``guidance.inflation``: z-scores of the regions' growth (guidance.prediction.Inflation)."""
+
+    h_pos_z: ZScore = 1.5
+    h_vel_z: ZScore = 0.75
+    v_pos_z: ZScore = 0.75
+    v_vel_z: ZScore = 1.5
+
+
+class EstimatorSpec(_Strict):
+    """``datalink.estimator``: the state estimator (cosim.estimation), its process noise."""
+
+    model: Literal["kalman", "imm"]
+    accel_noise_h_m2ps3: Accel = 0.05
+    accel_noise_v_m2ps3: Accel = 0.02
+
+
+def inflation_value(value: Any) -> Any:
+    """``guidance.inflation`` as its model takes it: off (None), on (the defaults) or a
+    mapping; ValueError for anything else. YAML 1.1 reads bare on/off as booleans."""
+    if value is False or value == "off" or value is None:
+        return None
+    if value is True or value == "on":
+        return {}
+    if not isinstance(value, dict):
+        raise ValueError(
+            f"give off, on (the default z-scores) or a mapping of h_pos_z, h_vel_z, "
+            f"v_pos_z, v_vel_z (got {short_repr(value)})"
+        )
+    return value
+
+
+def estimator_value(value: Any) -> Any:
+    """``datalink.estimator`` as its model takes it: off (None), kalman, imm or a mapping."""
+    if value is False or value == "off" or value is None:
+        return None
+    if value in ("kalman", "imm"):
+        return {"model": value}
+    if not isinstance(value, dict):
+        raise ValueError(
+            f"give off, kalman, imm or a mapping {{model: kalman | imm, "
+            f"accel_noise_h_m2ps3, accel_noise_v_m2ps3}} (got {short_repr(value)})"
+        )
+    return value
+
+
+def errors_over(base: ReportErrors, spec: ReportErrorsSpec | None) -> ReportErrors:
+    """``base`` with the keys ``spec`` gives (validated by the spec already)."""
+    if spec is None:
+        return base
+    given = {k: getattr(spec, k) for k in spec.model_fields_set if getattr(spec, k) is not None}
+    return replace(base, **given)
+
+
+def inflation_of(spec: InflationSpec | None) -> Inflation | None:
+    """The guidance.prediction.Inflation of ``guidance.inflation`` (None: off)."""
+    if spec is None:
+        return None
+    return Inflation(spec.h_pos_z, spec.h_vel_z, spec.v_pos_z, spec.v_vel_z)
+
+
+def link_figures(spec) -> tuple[float | None, float, ReportErrors]:
+    """``(rate_hz, latency_s, errors)`` of a ``datalink`` section (cosim.scenario's
+    DataLinkSpec): the preset's figures where the section gives none, its ``errors``
+    keys over them (``error_scale`` is applied per target, after a target's own keys)."""
+    rate_hz, latency_s, errors = spec.rate_hz, spec.latency_s, ReportErrors()
+    if spec.preset is not None:
+        p_rate, p_latency, errors = PRESETS[spec.preset]
+        if "rate_hz" not in spec.model_fields_set and p_rate is not None:
+            rate_hz = p_rate
+        if "latency_s" not in spec.model_fields_set and p_latency is not None:
+            latency_s = p_latency
+    return rate_hz, latency_s, errors_over(errors, spec.errors)
+
+
+def estimator_of(spec: EstimatorSpec | None) -> tuple[str, tuple[float, float]]:
+    """``(model, (q_h, q_v))`` of ``datalink.estimator`` ("off" when None)."""
+    if spec is None:
+        return "off", (0.05, 0.02)
+    return spec.model, (spec.accel_noise_h_m2ps3, spec.accel_noise_v_m2ps3)
