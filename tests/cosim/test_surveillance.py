@@ -256,6 +256,17 @@ def test_inflated_regions_are_logged_and_the_miss_is_to_the_true_region(tmp_path
     true_miss = miss_distance(own, tg, np.array([300.0, 300.0, 150.0]))
     assert np.allclose(log.targets["ahead"]["miss_distance_m"], true_miss)
     assert res.targets[0].min_miss_distance_m == pytest.approx(float(np.min(true_miss)))
+    # a legal ROS 2 schema: mcap-ros2-support's parser takes it and decodes every message
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+
+    factory, n = DecoderFactory(), 0
+    with open(res.log, "rb") as fh:
+        for schema, _, msg in make_reader(fh).iter_messages(topics=["/estimates/ahead"]):
+            decoded = factory.decoder_for("cdr", schema)(msg.data)
+            assert decoded.a_m == pytest.approx(est["a_m"][n]) and decoded.known == est["known"][n]
+            n += 1
+    assert n == len(est["t"])
     # without inflation the same estimates leave the region at its true size
     plain = read_log(
         run_scenario(
