@@ -14,30 +14,32 @@ time ``t = t0 + k h``, never summed):
 After the last step the final state (``k = n``) is read and shown to the observers too.
 Nothing inside the loop prints; progress, logging and the summary are observers.
 
-Observers that work on many steps at once (the log, the summary) implement
-``steps_complete(trace)`` instead: a `TraceRecorder` copies each step's record into the
-rows of a `Trace` and hands them the filled trace every `TRACE_ROWS` steps and at the end
-(also after a fault or an interrupt, with the steps completed by then). That is one copy
-of each step for all of them, and one Python call per batch instead of one per step.
+The loop is written once (`cosim.kernel.loop.event_loop`). Steps 1 and 2 matter only
+on *event* steps: a guidance step of the controller (`Controller.next_guidance`; every
+step for a controller that does not say), a step the data link has to be updated on
+(`DataLink.next_update`) and the last step. Between two events the commands come from
+the tracker on the held direction alone, so the steps up to the next event are one *run
+of held steps*, made by :mod:`cosim.kernel.loop`: in Python (`PythonSteps`, any plant,
+controller and observer) or in C (`CompiledSteps`, when the run allows it). Both give
+the same results, bit for bit; the provenance's ``step_loop`` says which made the steps.
 """
 
 from __future__ import annotations
 
 import math
-import time
 from collections import deque
 
 import numpy as np
 
-import guidance
 from cosim.controller.base import Controller
+from cosim.controller.builtin import PythonController
 from cosim.controller.factory import make_controller
 from cosim.errors import RunError
 from cosim.estimation import TargetFilter
-from cosim.kernel.loop import compiled_plan, run_compiled
-from cosim.observers import Observer, RunContext, StepRecord, TraceRecorder
+from cosim.kernel.loop import PythonSteps, compiled_steps, event_loop
+from cosim.observers import Observer, RunContext, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
-from cosim.slaves.base import Plant, check_outputs
+from cosim.slaves.base import Plant
 from cosim.surveillance import ErrorSource
 from guidance.prediction import predict_states, transition
 
@@ -236,8 +238,8 @@ class Master:
         )
         self.semi_axes = np.array([t.semi_axes for t in scn.targets]).reshape(-1, 3)
         self.interrupted = False
-        #: use the compiled step loop when the run allows it (cosim.kernel.loop); False:
-        #: always the Python loop (the kernel's oracle)
+        #: make the runs of held steps in C when the run allows it (cosim.kernel.loop);
+        #: False: always in Python
         self.compiled = True
         self.kernel = None
         self.loop_note = ""
@@ -268,10 +270,7 @@ class Master:
         plant.setup(scn)
         try:
             self.controller.setup(scn)
-            # the compiled step loop (cosim.kernel) when this run can use it
-            self.kernel, self.loop_note = (
-                compiled_plan(self) if self.compiled else (None, "the Python loop was asked for")
-            )
+            steps = self._steps()
             ctx = self.context()
             for obs in self.observers:
                 obs.simulation_initialized(ctx)
@@ -281,10 +280,11 @@ class Master:
             raise
         status, error = "complete", None
         try:
-            if self.kernel is not None:
-                run_compiled(self, self.kernel, _cause)
-            else:
-                self._loop()
+            try:
+                steps.start(self.datalink.known)
+                self._loop(steps)
+            finally:
+                steps.close()
             if self.interrupted:
                 status = "interrupted"
         except KeyboardInterrupt:
@@ -302,94 +302,47 @@ class Master:
             plant.terminate()
         return status
 
-    def _loop(self) -> None:
+    def _steps(self):
+        """The runs of held steps for this run: compiled when the run allows it (and
+        `compiled` is true), else in Python; sets `kernel` and `loop_note`."""
         scn = self.scn
-        plant, controller, datalink = self.plant, self.controller, self.datalink
-        observers = self.observers
-        n, h, t0 = scn.n_steps, scn.step_s, scn.start_s
-        speed = scn.speed
-        n_t = len(scn.targets)
-        clock = time.perf_counter_ns
+        timing = dict(n=scn.n_steps, t0=scn.start_s, h=scn.step_s)
+        interrupted = self._interrupted
+        ctl = self.controller
+        if not self.compiled:
+            steps, self.loop_note = None, "the Python loop was asked for"
+        elif type(ctl) is not PythonController:
+            steps, self.loop_note = None, "the controller is not the built-in one"
+        else:
+            pilot = None if ctl.verifier is None else ctl.verifier.pilot
+            steps, self.loop_note = compiled_steps(
+                self.plant, ctl.fc, pilot, self.observers, **timing, interrupted=interrupted
+            )
+        if steps is None:
+            steps = PythonSteps(
+                self.plant, self.controller, self.observers, **timing, interrupted=interrupted
+            )
+        self.kernel = steps.kernel
+        return steps
 
-        own0, tg0 = plant.read()
-        rec = StepRecord(
-            k=0, t=t0, own=own0, targets=tg0, known=datalink.known, reports=datalink.out
+    def _interrupted(self) -> bool:
+        return self.interrupted
+
+    def _loop(self, steps) -> None:
+        scn = self.scn
+        event_loop(
+            steps,
+            self.controller,
+            self.datalink,
+            self.observers,
+            k0=0,
+            end=lambda: scn.n_steps,
+            t0=scn.start_s,
+            h=scn.step_s,
+            n_targets=len(scn.targets),
+            direction=scn.velocity / scn.speed,
+            interrupted=self._interrupted,
         )
-        timing = rec.timing_ns
-        direction = scn.velocity / speed
-        rec.direction = direction
-        phi_com = theta_com = 0.0
-        last: guidance.Decision | None = None  # the previous guidance decision
-        last_k = -1
-        for k in range(n + 1):
-            c0 = clock()
-            t = t0 + k * h
-            own, targets = plant.read()
-            # Python floats for the scalar code (tracker, checks): faster than numpy scalars.
-            x = own.tolist()
-            check_outputs(k, t, own, x, targets)
-            rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
-            rec.decision = rec.verify = rec.picture = None
-            rec.final = k == n
-            c1 = clock()
-            if n_t:
-                datalink.update(k, t, own, targets)
-                rec.reports = datalink.out
-            c2 = clock()
-            # the controller seam (cosim.controller): guidance, then the commands
-            upd = None if rec.final else controller.guide(k, t, own, datalink.out, datalink.known)
-            if upd is not None:
-                dec, direction = upd.decision, upd.direction
-                rec.verify, rec.picture = upd.verify, upd.picture
-                rec.cause = _cause(dec, last, datalink.delivered_k > last_k, upd.goal_reached)
-                last, last_k = dec, k
-                rec.decision = dec
-                rec.direction = direction
-            c3 = clock()
-            if not rec.final:
-                phi_com, theta_com = controller.command(x)
-                rec.phi_com, rec.theta_com = phi_com, theta_com
-                plant.write(phi_com, theta_com)
-            c4 = clock()
-            if not rec.final:
-                try:
-                    plant.do_step(t, h)
-                except RunError as exc:
-                    raise RunError(f"step {k} of {n} (t = {t:.6f} s): {exc}") from exc
-            c5 = clock()
-            timing[0] = c1 - c0
-            timing[1] = c2 - c1
-            timing[2] = c3 - c2
-            timing[3] = c4 - c3
-            timing[4] = c5 - c4
-            for obs in observers:
-                obs.step_complete(rec)
-            timing[5] = clock() - c5  # observers see the previous step's observer time
-            if self.interrupted:
-                return
-
-
-def _cause(
-    dec: guidance.Decision | None, last: guidance.Decision | None, report: bool, goal: bool
-) -> str:
-    """Why guidance's command may have changed at this update (the log's /guidance cause).
-
-    ``goal``: the goal was reached (the nominal is held from now on); ``report``: a
-    data-link report arrived since the last update; then a change of status or of the
-    conflicting targets; else the same decision re-planned from the new state ("graze
-    refinement" while avoiding, "nominal" while clear).
-    """
-    if goal:
-        return "goal reached"
-    if report:
-        return "new report"
-    if dec is None or last is None:
-        return "start" if last is None else "no target known"
-    if dec.status != last.status:
-        return f"status {last.status} -> {dec.status}"
-    if dec.conflicting != last.conflicting:
-        return "conflict set changed"
-    return "nominal" if dec.status == "clear" else "graze refinement"
 
 
 def _with_recorder(observers: list) -> list:
