@@ -74,15 +74,22 @@ def compare(paths: list[pathlib.Path]) -> str:
 
 
 def by_value(paths: list[pathlib.Path], column: str) -> str:
+    """Per value of ``column``: the figures, the path deviation's ratio to the first
+    value's median and the intrusions among the geometries the first value's runs call
+    resolvable (matched by ``encounter``)."""
     lines = [HEAD.replace("| run |", f"| run, {column} |")]
     for path in paths:
         rows = read_table(path)
         values = sorted({r.get(column) for r in rows}, key=lambda v: float(v))
-        ref = None
+        first = {r["encounter"]: r for r in _ok(rows) if r.get(column) == values[0]}
+        ref = figures(list(first.values()))["median_path_deviation_m"]
         for v in values:
+            same = [r for r in _ok(rows) if r.get(column) == v and r["encounter"] in first]
+            res = [r for r in same if first[r["encounter"]].get("resolvable") is True]
+            verdict = f"{sum(r.get('intruded') is True for r in res)} / {len(res)}"
             f = figures([r for r in rows if r.get(column) == v])
-            ref = f["median_path_deviation_m"] if ref is None else ref
-            lines.append(_row(f"{path.stem}, {v}", f, f["median_path_deviation_m"] / ref))
+            ratio = f["median_path_deviation_m"] / ref
+            lines.append(_row(f"{path.stem}, {v}", f, ratio, verdict))
     return "\n".join(lines)
 
 
