@@ -15,6 +15,8 @@ from cosim.cli.common import (
     check_output_file,
     check_table_path,
     print_run,
+    run_exit_code,
+    worker_timeout,
     write_output_file,
 )
 from cosim.errors import InputError
@@ -225,13 +227,13 @@ def main(args: argparse.Namespace) -> int:
     check_cluster_options(args)
     kinds, encounters, fixed, axes = build(args)
     name = "-".join(kinds) if len(kinds) < 5 else "mixed"
-    out = args.out or default_table_path(name, prefix="encounters")
+    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
+    out = args.out or default_table_path(name, prefix="encounters", n_cases=n_cases)
     check_table_path(out)
     check_output_file(args.json, "--json")
     if not args.no_plots:
         check_output_dir(args.plots or out.with_suffix(""), "--plots")
     check_output_dir(args.mcap, "--mcap")
-    n_cases = len(encounters) * math.prod(len(a.values) for a in axes)
     print(
         f"encounters: {len(encounters)}"
         + "".join(f" x {len(a.values)} ({a.name})" for a in axes)
@@ -249,6 +251,7 @@ def main(args: argparse.Namespace) -> int:
         mcap_dir=args.mcap,
         resume=args.resume,
         progress=not args.no_progress,
+        worker_timeout_s=worker_timeout(args),
     )
     rows = read_table(run.table)
     groups = [a.name for a in axes]
@@ -275,6 +278,7 @@ def main(args: argparse.Namespace) -> int:
             "n": len(encounters),
             "table": str(run.table),
             "interrupted": run.interrupted,
+            "stopped": run.stopped,  # why the cluster could not finish (None: it did)
             "overall": overall,
             "by_kind": by_kind,
         }
@@ -283,6 +287,4 @@ def main(args: argparse.Namespace) -> int:
         plots = args.plots or run.table.with_suffix("")
         for path in plot_encounters(rows, axes, plots, out.stem):
             print(f"plot: {path}")
-    if run.interrupted:
-        return 130
-    return 1 if any(r["status"] == "failed" for r in rows) else 0
+    return run_exit_code(run, rows)
