@@ -36,21 +36,9 @@ from pydantic import (
 )
 
 import guidance
+from cosim import surveillance as sv
 from cosim.errors import InputError
 from cosim.inputs import key_path, load_yaml, read_input_text, short_repr
-from cosim.surveillance import (
-    PRESETS,
-    EstimatorSpec,
-    InflationSpec,
-    ReportErrors,
-    ReportErrorsSpec,
-    errors_over,
-    estimator_of,
-    estimator_value,
-    inflation_of,
-    inflation_value,
-    link_figures,
-)
 from guidance.design import G
 from guidance.prediction import Inflation
 
@@ -192,7 +180,7 @@ class TargetSpec(_Strict):
     velocity_mps: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
     semi_axes_m: Vec3
     appear_s: TimeOrZero = 0.0
-    report_errors: ReportErrorsSpec | None = None
+    report_errors: sv.ReportErrorsSpec | None = None
 
     @field_validator("position_m", "velocity_mps")
     @classmethod
@@ -220,9 +208,9 @@ class GuidanceSpec(_Strict):
     # the plant-verified look-ahead (cosim.lookahead.verify); a bare YAML `off` is read as "off"
     verify: Literal["off", "plant", "model"] = "off"
     # regions grown by each target's uncertainty: off, on (the default z-scores) or z-scores
-    inflation: InflationSpec | None = None
+    inflation: sv.InflationSpec | None = None
 
-    _inflation = field_validator("inflation", mode="before")(staticmethod(inflation_value))
+    _inflation = field_validator("inflation", mode="before")(staticmethod(sv.inflation_value))
 
     @field_validator("mode", "verify", mode="before")
     @classmethod
@@ -241,16 +229,16 @@ class ControllerSpec(_Strict):
 
 
 class DataLinkSpec(_Strict):
-    preset: Literal[tuple(PRESETS)] | None = None  # type: ignore[valid-type]
+    preset: Literal[tuple(sv.PRESETS)] | None = None  # type: ignore[valid-type]
     rate_hz: Positive | None = None
     latency_s: TimeOrZero = 0.0
     extrapolate: Flag = True
-    errors: ReportErrorsSpec | None = None
+    errors: sv.ReportErrorsSpec | None = None
     # every sigma times this (0: the preset's rate and latency without its errors)
     error_scale: Annotated[float, Field(ge=0, le=1e3, allow_inf_nan=False, strict=True)] = 1.0
-    estimator: EstimatorSpec | None = None
+    estimator: sv.EstimatorSpec | None = None
 
-    _estimator = field_validator("estimator", mode="before")(staticmethod(estimator_value))
+    _estimator = field_validator("estimator", mode="before")(staticmethod(sv.estimator_value))
 
 
 class SimulationSpec(_Strict):
@@ -384,7 +372,7 @@ class Scenario:
     spec: ScenarioSpec = field(repr=False)
     # surveillance (cosim.surveillance, cosim.estimation): one ReportErrors per target
     # (the link's, the target's own keys over it, times datalink.error_scale)
-    report_errors: tuple[ReportErrors, ...] = ()
+    report_errors: tuple[sv.ReportErrors, ...] = ()
     estimator: str = "off"  # off | kalman | imm
     estimator_noise: tuple[float, float] = (0.05, 0.02)  # q_h, q_v, m^2/s^3
     inflation: Inflation | None = None  # None: guidance avoids the true-size regions
@@ -645,7 +633,7 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
     n_steps = _whole(sim.duration_s, h, "simulation.duration_s", origin)
     g_period = 1.0 / gd.rate_hz
     guidance_every = _whole(g_period, h, "1 / guidance.rate_hz", origin)
-    rate_hz, latency_s, link_errors = link_figures(dl)  # the preset's, the keys' over it
+    rate_hz, latency_s, link_errors = sv.link_figures(dl)  # the preset's, the keys' over it
     named = f" (preset {dl.preset})"
     what = "1 / datalink.rate_hz" + ("" if dl.rate_hz == rate_hz else named)
     datalink_every = 1 if rate_hz is None else _whole(1.0 / rate_hz, h, what, origin)
@@ -782,11 +770,12 @@ def _to_si(spec: ScenarioSpec, *, source: str, origin: str, path: pathlib.Path |
         seed=spec.seed,
         spec=spec,
         report_errors=tuple(
-            errors_over(link_errors, t.report_errors).scaled(dl.error_scale) for t in spec.targets
+            sv.errors_over(link_errors, t.report_errors).scaled(dl.error_scale)
+            for t in spec.targets
         ),
-        estimator=estimator_of(dl.estimator)[0],
-        estimator_noise=estimator_of(dl.estimator)[1],
-        inflation=inflation_of(gd.inflation),
+        estimator=sv.estimator_of(dl.estimator)[0],
+        estimator_noise=sv.estimator_of(dl.estimator)[1],
+        inflation=sv.inflation_of(gd.inflation),
         datalink_preset=dl.preset,
     )
 
