@@ -28,6 +28,8 @@ from cosim.errors import InputError
 from cosim.log.layouts import (
     CONTROL,
     CONTROL_TOPIC,
+    DAA,
+    DAA_PREFIX,
     ESTIMATE,
     ESTIMATE_PREFIX,
     GUIDANCE_TOPIC,
@@ -91,6 +93,11 @@ class RunLog:
         The chunks that could not be decoded (a failed CRC, damaged compressed data),
         one description each; the chunks after them were read all the same (through
         the MCAP index when the damage broke the record stream).
+    daa : dict of str to dict of str to ndarray (K,)
+        Per target name, the ``/daa/<name>`` columns (cosim.daa, at 1 Hz): ``t`` [s],
+        ``alert_level``, ``time_to_loss_s``, ``h_sep_m``, ``v_sep_m``, ``hmd_m``,
+        ``vmd_m``, ``tcpa_s``, ``well_clear_lost``, ``nmac``; empty for logs written
+        before them (or a run killed before its end).
     lost_steps : int
         Steps missing because of those chunks (counted against the file's statistics
         when it has them, else against the step grid between the first and last step).
@@ -111,6 +118,7 @@ class RunLog:
     note: str = ""
     corrupt: tuple[str, ...] = ()
     lost_steps: int = 0
+    daa: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
     #: per target name, the /estimates/<name> columns at each guidance update (``t``,
     #: ``x`` ... ``vz``, ``turn_rate``, ``cov_x_x`` ... ``cov_vz_vz``, ``a_m``, ``b_m``,
     #: ``c_m``, ``known``); empty for a link without report errors or an estimator
@@ -306,6 +314,9 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         key=lambda tp: by_topic[tp],  # channel order = scenario order
     )
     per_step += target_topics
+    daa_topics = sorted(
+        (tp for tp in by_topic if tp.startswith(DAA_PREFIX)), key=lambda tp: by_topic[tp]
+    )
     lost = 0
     if corrupt:  # steps are missing in the middle: keep those every per-step topic has
         lost = _align_by_time(by_topic, bodies, times, per_step, expected)
@@ -335,6 +346,13 @@ def read_log(path: str | pathlib.Path) -> RunLog:
     targets = {}
     for tp in target_topics:
         targets[tp[len(TARGET_PREFIX) :]] = decode(TARGET, tp)
+    daa = {}
+    for tp in daa_topics:  # at their own times (cosim.daa: 1 Hz)
+        cid = by_topic[tp]
+        _check_fields(DAA, defs.get(schemas.get(cid, 0)), path, tp)
+        cols = _decode(DAA, bodies[cid], path, tp)
+        cols["t"] = step_times(tp) / 1e9
+        daa[tp[len(DAA_PREFIX) :]] = cols
 
     estimates = {}
     for tp in sorted(
@@ -369,6 +387,7 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         note=note,
         corrupt=tuple(corrupt),
         lost_steps=lost,
+        daa=daa,
         estimates=estimates,
     )
 

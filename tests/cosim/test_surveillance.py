@@ -304,8 +304,8 @@ def test_scene_shows_the_estimated_and_inflated_regions(tmp_path):
     )
     args = (2.0, np.zeros(10), np.zeros((1, 6)), np.array([True]), np.array([False]), (1, 0, 0))
     fast, ref = SceneBuilder(ctx), SceneBuilder(ctx)
-    scene, _ = fast.encode(*args, pic)
-    obj, _ = ref.update(*args, pic)
+    scene, _ = fast.encode(*args, estimate=pic)
+    obj, _ = ref.update(*args, estimate=pic)
     assert scene == obj.encode()  # the fast path gives the SDK's bytes
     ent = [e for e in SceneUpdate.FromString(scene).entities if e.id == "estimate/ahead"]
     (est,) = ent
@@ -316,5 +316,5 @@ def test_scene_shows_the_estimated_and_inflated_regions(tmp_path):
     # an unknown target, or no picture, shows no estimate
     pic_unknown = TargetPicture(2.0, pic.states, None, pic.turn_rates, np.array([False]), axes)
     for p in (None, pic_unknown):
-        scene, _ = SceneBuilder(ctx).encode(*args, p)
+        scene, _ = SceneBuilder(ctx).encode(*args, estimate=p)
         assert not any(e.id.startswith("estimate/") for e in SceneUpdate.FromString(scene).entities)
