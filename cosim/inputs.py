@@ -18,12 +18,14 @@ its size or nesting.
 
 from __future__ import annotations
 
+import difflib
 import pathlib
 import re
 import reprlib
 from typing import Any
 
 import yaml
+from pydantic import BaseModel
 
 from cosim.errors import InputError
 
@@ -32,12 +34,15 @@ __all__ = [
     "MAX_YAML_DEPTH",
     "MAX_YAML_NODES",
     "SafeLoader",
+    "describe_error",
     "duplicate_keys",
     "key_path",
     "load_yaml",
+    "model_at",
     "read_input_bytes",
     "read_input_text",
     "short_repr",
+    "yaml_line",
 ]
 
 #: Largest input file read as text (a scenario with 16 targets is about 3 kB).
@@ -258,3 +263,87 @@ def short_repr(value: Any, limit: int = 80) -> str:
     except Exception:  # a value whose repr fails: say what it is
         text = f"<{type(value).__name__}>"
     return text if len(text) <= limit else text[: limit - 4] + " ..."
+
+
+# --------------------------------------------------------------------------- errors
+
+
+def model_at(root: type[BaseModel], loc: tuple[Any, ...]) -> type[BaseModel] | None:
+    """The pydantic model class under ``root`` that owns the last key of ``loc``."""
+    model: Any = root
+    for item in loc[:-1]:
+        if isinstance(item, int):
+            continue
+        fld = model.model_fields.get(item) if hasattr(model, "model_fields") else None
+        if fld is None:
+            return None
+        found = None
+        stack = [fld.annotation]
+        while stack:
+            ann = stack.pop()
+            if isinstance(ann, type) and issubclass(ann, BaseModel):
+                found = ann
+                break
+            stack.extend(getattr(ann, "__args__", ()))
+        if found is None:
+            return None
+        model = found
+    return model
+
+
+def yaml_line(node: yaml.Node | None, loc: tuple[Any, ...]) -> int | None:
+    """Line number (1-based) of the key at ``loc`` in the composed YAML tree."""
+    line = None
+    for item in loc:
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                if key.value == item:
+                    line = key.start_mark.line + 1
+                    node = value
+                    break
+            else:
+                return line
+        elif isinstance(node, yaml.SequenceNode) and isinstance(item, int):
+            if item >= len(node.value):
+                return line
+            node = node.value[item]
+            line = node.start_mark.line + 1
+        else:
+            return line
+    return line
+
+
+def describe_error(err: dict[str, Any], root: type[BaseModel]) -> str:
+    """One pydantic error of a model under ``root`` as a line for people."""
+    loc = tuple(err["loc"])
+    kind = err["type"]
+    if kind == "extra_forbidden":
+        model = model_at(root, loc)
+        valid = sorted(model.model_fields) if model else []
+        close = difflib.get_close_matches(str(loc[-1]), valid, n=1)
+        hint = f"; did you mean '{close[0]}'?" if close else ""
+        return f"unknown key{hint} (valid keys here: {', '.join(valid)})"
+    if kind == "missing":
+        return "required key is missing"
+    msg = str(err["msg"])
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, ") :]
+    if kind == "literal_error":
+        return f"{msg} (got {short_repr(err.get('input'))})"
+    if "input" in err and kind not in ("value_error",):
+        value = err["input"]
+        hint = ""
+        if kind in ("float_type", "int_type") and isinstance(value, bool):
+            hint = ": a boolean is not a number"
+        elif kind in ("float_type", "int_type") and isinstance(value, str) and _numeric(value):
+            hint = ": a quoted number is text; write it without quotes"
+        return f"{msg} (got {short_repr(value)}){hint}"
+    return msg
+
+
+def _numeric(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True

@@ -53,9 +53,10 @@ class StepRecord:
     direction: np.ndarray = field(default_factory=lambda: np.zeros(3))
     decision: guidance.Decision | None = None  # set on steps where guidance ran
     cause: str = ""  # why the command may have changed (kernel.loop.decision_cause)
-    verify: object | None = (
-        None  # cosim.lookahead.verify.VerifyReport on steps that verified a plan
-    )
+    # cosim.lookahead.verify.VerifyReport on steps that verified a plan
+    verify: object | None = None
+    # guidance.prediction.TargetPicture on guidance steps of a link with uncertainty
+    picture: object | None = None
     timing_ns: np.ndarray = field(default_factory=lambda: np.zeros(len(PHASES), np.int64))
     late_us: float = 0.0  # with --realtime: how far the step ended behind the wall clock
     final: bool = False
@@ -110,7 +111,8 @@ class GuidanceEvent:
     direction: np.ndarray  # (3,) desired unit direction from this step on
     known: np.ndarray  # (N,) bool: targets guidance knew at this step
     cause: str = ""  # why the command may have changed (kernel.loop.decision_cause)
-    verify: object | None = None  # cosim.lookahead.verify.VerifyReport when the plan was verified
+    verify: object | None = None  # cosim.lookahead.verify.VerifyReport when verified
+    picture: object | None = None  # guidance.prediction.TargetPicture (link uncertainty)
 
 
 class Trace:
@@ -189,6 +191,7 @@ class TraceRecorder:
                     rec.known.copy(),
                     rec.cause,
                     rec.verify,
+                    rec.picture,
                 )
             )
         tr.n = i + 1

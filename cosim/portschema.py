@@ -53,8 +53,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from cosim.errors import InputError
-from cosim.inputs import load_yaml, read_input_text
-from cosim.scenario import describe_error, yaml_line
+from cosim.inputs import describe_error, load_yaml, read_input_text, yaml_line
 from guidance.flight import STATUS_CODES
 
 __all__ = [

@@ -36,11 +36,20 @@ from pydantic import (
 )
 
 import guidance
+from cosim import surveillance as sv
 from cosim import traffic
 from cosim.errors import InputError
-from cosim.inputs import key_path, load_yaml, read_input_text, short_repr
+from cosim.inputs import (
+    describe_error,
+    key_path,
+    load_yaml,
+    model_at,
+    read_input_text,
+    yaml_line,
+)
 from cosim.traffic import TRACK_ATTACHMENT, ManoeuvreSpec
 from guidance.design import G
+from guidance.prediction import Inflation
 from plant.constants import MAX_MANOEUVRES
 from plant.model import Manoeuvre
 
@@ -67,12 +76,9 @@ __all__ = [
     "TargetSpec",
     "TrackerSpec",
     "apply_overrides",
-    "describe_error",
     "load_scenario",
-    "model_at",
     "parse_scenario",
     "predicted_entries",
-    "yaml_line",
 ]
 
 
@@ -194,6 +200,7 @@ class TargetSpec(_Strict):
         return traffic.check_increasing(value)
 
     track: Annotated[str, Field(min_length=1, strict=True)] | None = None
+    report_errors: sv.ReportErrorsSpec | None = None
 
     @field_validator("position_m", "velocity_mps")
     @classmethod
@@ -225,6 +232,10 @@ class GuidanceSpec(_Strict):
     range_m: Annotated[float, Field(gt=0, le=MAX_LENGTH_M, strict=True)] | None = None
     # the plant-verified look-ahead (cosim.lookahead.verify); a bare YAML `off` is read as "off"
     verify: Literal["off", "plant", "model"] = "off"
+    # regions grown by each target's uncertainty: off, on (the default z-scores) or z-scores
+    inflation: sv.InflationSpec | None = None
+
+    _inflation = field_validator("inflation", mode="before")(staticmethod(sv.inflation_value))
 
     @field_validator("mode", "verify", mode="before")
     @classmethod
@@ -243,9 +254,16 @@ class ControllerSpec(_Strict):
 
 
 class DataLinkSpec(_Strict):
+    preset: Literal[tuple(sv.PRESETS)] | None = None  # type: ignore[valid-type]
     rate_hz: Positive | None = None
     latency_s: TimeOrZero = 0.0
     extrapolate: Flag = True
+    errors: sv.ReportErrorsSpec | None = None
+    # every sigma times this (0: the preset's rate and latency without its errors)
+    error_scale: Annotated[float, Field(ge=0, le=1e3, allow_inf_nan=False, strict=True)] = 1.0
+    estimator: sv.EstimatorSpec | None = None
+
+    _estimator = field_validator("estimator", mode="before")(staticmethod(sv.estimator_value))
 
 
 class SimulationSpec(_Strict):
@@ -292,6 +310,12 @@ class ScenarioSpec(_Strict):
             raise ValueError(
                 "tracker.gains applies to the built-in controller; with controller.fmu the "
                 "controller FMU brings its own tracker: give one of them"
+            )
+        if self.controller is not None and self.guidance.inflation is not None:
+            raise ValueError(
+                "guidance.inflation: the built-in guidance grows the regions by the "
+                "estimates' uncertainty; a controller FMU gets the estimates without it: "
+                "with controller.fmu give guidance.inflation: off"
             )
         if self.controller is not None and self.guidance.verify != "off":
             raise ValueError(
@@ -375,6 +399,18 @@ class Scenario:
     spec: ScenarioSpec = field(repr=False)
     # the track files as read (targets[].track -> bytes), attached to the log
     track_files: dict[str, bytes] = field(default_factory=dict, repr=False)
+    # surveillance (cosim.surveillance, cosim.estimation): one ReportErrors per target
+    # (the link's, the target's own keys over it, times datalink.error_scale)
+    report_errors: tuple[sv.ReportErrors, ...] = ()
+    estimator: str = "off"  # off | kalman | imm
+    estimator_noise: tuple[float, float] = (0.05, 0.02)  # q_h, q_v, m^2/s^3
+    inflation: Inflation | None = None  # None: guidance avoids the true-size regions
+    datalink_preset: str | None = None
+
+    @property
+    def noisy_link(self) -> bool:
+        """True when some target's reports have errors or may be missed."""
+        return any(e.noisy for e in self.report_errors)
 
     @property
     def speed(self) -> float:
@@ -389,89 +425,8 @@ class Scenario:
 # --------------------------------------------------------------------------- errors
 
 
-def model_at(root: type[BaseModel], loc: tuple[Any, ...]) -> type[BaseModel] | None:
-    """The pydantic model class under ``root`` that owns the last key of ``loc``."""
-    model: Any = root
-    for item in loc[:-1]:
-        if isinstance(item, int):
-            continue
-        fld = model.model_fields.get(item) if hasattr(model, "model_fields") else None
-        if fld is None:
-            return None
-        found = None
-        stack = [fld.annotation]
-        while stack:
-            ann = stack.pop()
-            if isinstance(ann, type) and issubclass(ann, BaseModel):
-                found = ann
-                break
-            stack.extend(getattr(ann, "__args__", ()))
-        if found is None:
-            return None
-        model = found
-    return model
-
-
 def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
     return model_at(ScenarioSpec, loc)
-
-
-def yaml_line(node: yaml.Node | None, loc: tuple[Any, ...]) -> int | None:
-    """Line number (1-based) of the key at ``loc`` in the composed YAML tree."""
-    line = None
-    for item in loc:
-        if isinstance(node, yaml.MappingNode):
-            for key, value in node.value:
-                if key.value == item:
-                    line = key.start_mark.line + 1
-                    node = value
-                    break
-            else:
-                return line
-        elif isinstance(node, yaml.SequenceNode) and isinstance(item, int):
-            if item >= len(node.value):
-                return line
-            node = node.value[item]
-            line = node.start_mark.line + 1
-        else:
-            return line
-    return line
-
-
-def describe_error(err: dict[str, Any], root: type[BaseModel]) -> str:
-    """One pydantic error of a model under ``root`` as a line for people."""
-    loc = tuple(err["loc"])
-    kind = err["type"]
-    if kind == "extra_forbidden":
-        model = model_at(root, loc)
-        valid = sorted(model.model_fields) if model else []
-        close = difflib.get_close_matches(str(loc[-1]), valid, n=1)
-        hint = f"; did you mean '{close[0]}'?" if close else ""
-        return f"unknown key{hint} (valid keys here: {', '.join(valid)})"
-    if kind == "missing":
-        return "required key is missing"
-    msg = str(err["msg"])
-    if msg.startswith("Value error, "):
-        msg = msg[len("Value error, ") :]
-    if kind == "literal_error":
-        return f"{msg} (got {short_repr(err.get('input'))})"
-    if "input" in err and kind not in ("value_error",):
-        value = err["input"]
-        hint = ""
-        if kind in ("float_type", "int_type") and isinstance(value, bool):
-            hint = ": a boolean is not a number"
-        elif kind in ("float_type", "int_type") and isinstance(value, str) and _numeric(value):
-            hint = ": a quoted number is text; write it without quotes"
-        return f"{msg} (got {short_repr(value)}){hint}"
-    return msg
-
-
-def _numeric(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
 
 
 def _fail(origin: str, problems: list[str]) -> InputError:
@@ -637,12 +592,12 @@ def _to_si(
     n_steps = _whole(sim.duration_s, h, "simulation.duration_s", origin)
     g_period = 1.0 / gd.rate_hz
     guidance_every = _whole(g_period, h, "1 / guidance.rate_hz", origin)
-    datalink_every = (
-        1 if dl.rate_hz is None else _whole(1.0 / dl.rate_hz, h, "1 / datalink.rate_hz", origin)
-    )
-    latency_steps = 0
-    if dl.latency_s > 0:
-        latency_steps = _whole(dl.latency_s, h, "datalink.latency_s", origin)
+    rate_hz, latency_s, link_errors = sv.link_figures(dl)  # the preset's, the keys' over it
+    named = f" (preset {dl.preset})"
+    what = "1 / datalink.rate_hz" + ("" if dl.rate_hz == rate_hz else named)
+    datalink_every = 1 if rate_hz is None else _whole(1.0 / rate_hz, h, what, origin)
+    what = "datalink.latency_s" + ("" if dl.latency_s == latency_s else named)
+    latency_steps = _whole(latency_s, h, what, origin) if latency_s > 0 else 0
     if h / spec.plant.max_substep_s > MAX_SUBSTEPS:
         raise InputError(
             f"{origin}: plant.max_substep_s = {spec.plant.max_substep_s:g} s is "
@@ -764,8 +719,8 @@ def _to_si(
         gains_path=spec.tracker.gains,
         controller_fmu=None if spec.controller is None else spec.controller.fmu,
         controller_map=None if spec.controller is None else spec.controller.map,
-        datalink_rate_hz=dl.rate_hz,
-        datalink_latency_s=dl.latency_s,
+        datalink_rate_hz=rate_hz,
+        datalink_latency_s=latency_s,
         datalink_extrapolate=dl.extrapolate,
         step_s=h,
         duration_s=sim.duration_s,
@@ -782,6 +737,7 @@ def _to_si(
         seed=spec.seed,
         spec=spec,
         track_files=read_tracks,
+        **sv.scenario_fields(link_errors, dl, gd, spec.targets),
     )
 
 

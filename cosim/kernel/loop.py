@@ -116,7 +116,7 @@ def event_loop(
         c2 = clock()
         rec.k, rec.t, rec.own, rec.targets = k, t, own, targets
         rec.reports = link.out
-        rec.decision = rec.verify = None
+        rec.decision = rec.verify = rec.picture = None
         timing[0], timing[1] = read_ns, c2 - c1
         n = end()
         if k < n:
@@ -125,7 +125,7 @@ def event_loop(
             if upd is not None:
                 dec = rec.decision = upd.decision
                 rec.direction = upd.direction
-                rec.verify = upd.verify
+                rec.verify, rec.picture = upd.verify, upd.picture
                 rec.cause = decision_cause(dec, last, link.delivered_k > last_k, upd.goal_reached)
                 last, last_k = dec, k
             n = end()
@@ -371,7 +371,7 @@ class CompiledSteps:
             tr.guidance.append(
                 GuidanceEvent(
                     k, rec.t, rec.decision, rec.direction, rec.known.copy(), rec.cause,
-                    rec.verify,
+                    rec.verify, rec.picture,
                 )
             )  # fmt: skip
         timing, first = rec.timing_ns, kernel.first

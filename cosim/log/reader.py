@@ -30,6 +30,8 @@ from cosim.log.layouts import (
     CONTROL_TOPIC,
     DAA,
     DAA_PREFIX,
+    ESTIMATE,
+    ESTIMATE_PREFIX,
     GUIDANCE_TOPIC,
     LEGACY_FIELDS,
     OWN,
@@ -117,6 +119,10 @@ class RunLog:
     corrupt: tuple[str, ...] = ()
     lost_steps: int = 0
     daa: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+    #: per target name, the /estimates/<name> columns at each guidance update (``t``,
+    #: ``x`` ... ``vz``, ``turn_rate``, ``cov_x_x`` ... ``cov_vz_vz``, ``a_m``, ``b_m``,
+    #: ``c_m``, ``known``); empty for a link without report errors or an estimator
+    estimates: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def steps(self) -> int:
@@ -348,6 +354,14 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         cols["t"] = step_times(tp) / 1e9
         daa[tp[len(DAA_PREFIX) :]] = cols
 
+    estimates = {}
+    for tp in sorted(
+        (tp for tp in by_topic if tp.startswith(ESTIMATE_PREFIX)), key=lambda tp: by_topic[tp]
+    ):
+        cid = by_topic[tp]
+        _check_fields(ESTIMATE, defs.get(schemas.get(cid, 0)), path, tp)
+        estimates[tp[len(ESTIMATE_PREFIX) :]] = _decode(ESTIMATE, bodies.get(cid, []), path, tp)
+
     guidance: list[dict] = []
     if GUIDANCE_TOPIC in by_topic:
         gt = step_times(GUIDANCE_TOPIC)
@@ -374,6 +388,7 @@ def read_log(path: str | pathlib.Path) -> RunLog:
         corrupt=tuple(corrupt),
         lost_steps=lost,
         daa=daa,
+        estimates=estimates,
     )
 
 

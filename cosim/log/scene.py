@@ -16,6 +16,11 @@ so a viewer that jumps to any time shows the full picture:
                    orange corrective, red warning; the level is its metadata ``alert``
 ``uav``            an arrow along the own UAV's heading and pitch
 ``command``        an arrow along the direction guidance commands
+``estimate/<name>`` only with a link that has report errors or an estimator, for each
+                   known target: where guidance believed it at its latest decision (the
+                   true-size region at the estimated position, magenta) and the region
+                   guidance avoided there (inflated by the uncertainty when
+                   ``guidance.inflation`` is on, times the margin: a fainter shell)
 ``trail``          the own UAV's path from the start, one point about every second of
                    simulated time (at most :data:`TRAIL_POINTS`; beyond that every other
                    point is dropped and the spacing doubles), then the current position
@@ -217,6 +222,12 @@ class SceneBuilder:
         self.wc_size = fg.Vector3(x=wc[0], y=wc[1], z=wc[2])
         self.alert_colors = [fg.Color(r=r, g=g, b=b, a=a) for r, g, b, a in _ALERT_RGBA]
         self.alert_meta = [[fg.KeyValuePair(key="alert", value=n)] for n in _ALERT_NAMES]
+        self.magenta = (
+            fg.Color(r=0.85, g=0.2, b=0.85, a=0.3),
+            fg.Color(r=0.85, g=0.2, b=0.85, a=0.1),
+        )
+        self.true_axes = axes
+        self.margin = margin
         self.trail: list[tuple[float, float, float]] = []  # the thinned path
         self.trail_every = TRAIL_SPACING_S
         self.trail_next = -math.inf
@@ -271,13 +282,15 @@ class SceneBuilder:
         conflicting: np.ndarray,
         direction,
         alert: np.ndarray | None = None,
+        estimate=None,
     ) -> tuple[object, object]:
         """The SceneUpdate and FrameTransforms at time ``t`` [s], as SDK objects.
 
         ``own`` is the own state (x, y, z, vx, vy, vz, psi, theta, phi, ...), ``targets``
         (N, 6) the true target states, ``known`` and ``conflicting`` (N,) flags,
         ``direction`` the commanded unit direction, ``alert`` (N,) the DO-365 alert
-        levels 0-3 (None: no well-clear cylinders).
+        levels 0-3 (None: no well-clear cylinders), ``estimate`` the latest
+        `guidance.prediction.TargetPicture` (None: no estimate entities).
         """
         fg = self.fg
         fr = self._frame(t, own, targets, known, conflicting, direction)
@@ -376,7 +389,44 @@ class SceneBuilder:
                 rotation=quat(fr.attitude),
             ),
         )
+        ents += self._estimates(fr.ns, estimate)
         return fg.SceneUpdate(entities=ents), fg.FrameTransforms(transforms=tfs)
+
+    def _estimates(self, ns: int, picture) -> list:
+        """The ``estimate/<name>`` entities of a TargetPicture (SDK objects)."""
+        if picture is None:
+            return []
+        fg = self.fg
+        ts = fg.Timestamp(*divmod(ns, 1_000_000_000))
+        out = []
+        m = self.margin
+        for i, name in enumerate(self.names):
+            if not bool(picture.known[i]):
+                continue
+            x, y, z = (float(c) for c in picture.states[i, :3])
+            a, b, c = (float(v) for v in self.true_axes[i])
+            ai, bi, ci = (float(v) * m for v in picture.semi_axes[i])
+            pose = fg.Pose(position=fg.Vector3(x=x, y=y, z=z), orientation=self.level)
+            out.append(
+                fg.SceneEntity(
+                    timestamp=ts,
+                    frame_id="world",
+                    id=f"estimate/{name}",
+                    spheres=[
+                        fg.SpherePrimitive(
+                            pose=pose,
+                            size=fg.Vector3(x=2 * a, y=2 * b, z=2 * c),
+                            color=self.magenta[0],
+                        ),
+                        fg.SpherePrimitive(
+                            pose=pose,
+                            size=fg.Vector3(x=2 * ai, y=2 * bi, z=2 * ci),
+                            color=self.magenta[1],
+                        ),
+                    ],
+                )
+            )
+        return out
 
     def _arrow(self, ts, name: str, at, quat, length: float, color=None) -> object:
         fg = self.fg
@@ -485,9 +535,11 @@ class SceneBuilder:
         conflicting: np.ndarray,
         direction,
         alert: np.ndarray | None = None,
+        estimate=None,
     ) -> tuple[bytes, bytes]:
         """The SceneUpdate and FrameTransforms at time ``t`` [s] as protobuf bytes: what
-        ``update`` with the same arguments returns, encoded (the module docstring)."""
+        ``update`` with the same arguments returns, encoded (the module docstring). The
+        estimate entities (only with an uncertain link) are encoded by the SDK itself."""
         fr = self._frame(t, own, targets, known, conflicting, direction)
         stamp = _field(_ENTITY_TIMESTAMP, _timestamp(fr.ns))
         level = self._level_field
@@ -523,6 +575,7 @@ class SceneBuilder:
                     + _field(_ENTITY_CYLINDERS, pose + self._cylinder_tail[lv])
                 )
         tfs.insert(0, self._transform(stamp, 0, at, _quaternion(fr.attitude)))
+        ents += [e.encode() for e in self._estimates(fr.ns, estimate)]
         scene = b"".join(_field(_UPDATE_ENTITIES, e) for e in ents)
         tf = b"".join(_field(_TFS_TRANSFORMS, f) for f in tfs)
         return scene, tf

@@ -21,6 +21,9 @@ the same topics, schemas and bytes as the log.
                      signed miss distance
 ``/guidance/verify`` each plant-verified look-ahead (``guidance.verify`` on; not logged
                      when off): why, every try, the choice, its predicted track
+``/estimates/<name>`` each guidance update, only with a link that has report errors or
+                     an estimator: what guidance knew of the target (estimate, covariance,
+                     turn rate) and the region it avoided (inflated by the uncertainty)
 ``/timing``          every step: wall-clock microseconds of each phase of the step
 ``/scene``           foxglove.SceneUpdate at ``log.scene_rate_hz`` (:mod:`cosim.log.scene`)
 ``/tf``              foxglove.FrameTransforms with each scene: world -> uav, world -> <target>
@@ -52,6 +55,8 @@ from cosim.log.layouts import (
     CONTROL_TOPIC,
     DAA,
     DAA_PREFIX,
+    ESTIMATE,
+    ESTIMATE_PREFIX,
     GUIDANCE_TOPIC,
     OWN,
     OWN_TOPIC,
@@ -70,7 +75,7 @@ from cosim.log.scene import SceneBuilder
 from cosim.lookahead.verify import GUARD_M, VerifyReport
 from cosim.observers import PHASES, GuidanceEvent, RunContext, Trace
 
-__all__ = ["CONFLICT_FIELDS", "RunTopics", "guidance_message", "verify_message"]
+__all__ = ["CONFLICT_FIELDS", "RunTopics", "estimate_rows", "guidance_message", "verify_message"]
 
 # guidance.ConflictArrays fields -> /targets/<name> fields
 CONFLICT_FIELDS = {
@@ -149,9 +154,12 @@ class RunTopics:
             self.ch_gd = foxglove.Channel(
                 GUIDANCE_TOPIC, schema=guidance_schema(self.names), context=context
             ).base
-        self.ch_vf = (
-            None  # /guidance/verify: only when the look-ahead is on (cosim.lookahead.verify)
-        )
+        self.ch_es = []  # /estimates/<name>: only with an uncertain link (cosim.surveillance)
+        scn = ctx.scenario
+        if self.names and (scn.noisy_link or scn.estimator != "off"):
+            self.ch_es = [channel(ESTIMATE_PREFIX + name, ESTIMATE) for name in self.names]
+        # /guidance/verify: only when the look-ahead is on (cosim.lookahead.verify)
+        self.ch_vf = None
         if ctx.verify != "off":
             self.ch_vf = foxglove.Channel(VERIFY_TOPIC, schema=VERIFY_SCHEMA, context=context).base
 
@@ -171,6 +179,7 @@ class RunTopics:
         scn = ctx.scenario
         self.conflicting = np.zeros(len(self.names), bool)  # as of the latest decision
         self.conflicting_idx: list[int] = []  # the same, as target indices
+        self.picture = None  # what guidance knew at its latest decision (uncertain link)
         self.direction = scn.velocity / scn.speed
         self.last_t = scn.start_s  # simulated time of the last step logged [s]
 
@@ -203,6 +212,7 @@ class RunTopics:
                 trace.known[row],
                 self.conflicting,
                 self.direction,
+                estimate=self.picture,
             )
             ns = _ns(t)
             self.ch_scene.log(scene, ns)
@@ -220,12 +230,17 @@ class RunTopics:
             self.conflicting[:] = False
             self.conflicting[conflicting] = True
         self.direction = ev.direction.copy()
+        if ev.picture is not None:
+            self.picture = ev.picture
         ns = _ns(ev.t)
         if self.ch_gd is not None:
             # orjson: 0.3 us a message against json's 5 (the same JSON, compact)
             self.ch_gd.log(orjson.dumps(msg), ns)
         if ev.verify is not None and self.ch_vf is not None:
             self.ch_vf.log(verify_message(ev.verify, self.names), ns)
+        if ev.picture is not None and self.ch_es:
+            for ch, row in zip(self.ch_es, estimate_rows(ev.picture), strict=True):
+                ch.log(row, ns)
 
     def finish(self) -> None:
         """Log the /daa topics: the run's DO-365 samples evaluated at once (cosim.daa)."""
@@ -291,6 +306,26 @@ class RunTopics:
             rows["miss_distance_m"] = miss[:, i]
             rows["known"] = trace.known[:m, i]
             _log_rows(ch.log, rows, times)
+
+
+def estimate_rows(picture) -> list[bytes]:
+    """The /estimates/<name> message of each target slot of a `TargetPicture`."""
+    n = len(picture.known)
+    rows = ESTIMATE.empty(n)
+    rows["t"] = picture.t
+    for j, f in enumerate(ESTIMATE.floats[1:7]):
+        rows[f] = picture.states[:, j]
+    rows["turn_rate"] = picture.turn_rates
+    cov = picture.covariances
+    f = 8
+    for i in range(6):
+        for j in range(i, 6):
+            rows[ESTIMATE.floats[f]] = cov[:, i, j]
+            f += 1
+    for j, name in enumerate(("a_m", "b_m", "c_m")):
+        rows[name] = picture.semi_axes[:, j]
+    rows["known"] = picture.known
+    return rows.view(f"V{rows.itemsize}").tolist()
 
 
 def verify_message(report: VerifyReport, names: tuple[str, ...]) -> bytes:
