@@ -44,6 +44,7 @@ from cosim.scenario import Scenario
 from guidance.design import design_gains
 from guidance.flight import STATUS_CODES
 from guidance.gains import TrackerGains
+from plant import constants as plant_constants
 from plant.build import cache_dir
 
 __all__ = [
@@ -279,6 +280,7 @@ def _source_digest(config_text: str) -> str:
     for path in sorted(root.rglob("*.py")):
         digest.update(path.relative_to(root).as_posix().encode())
         digest.update(path.read_bytes())
+    digest.update(pathlib.Path(plant_constants.__file__).read_bytes())
     digest.update(_SCRIPT.read_bytes())
     digest.update(pathlib.Path(__file__).read_bytes())  # the build options and the map
     try:
@@ -286,6 +288,17 @@ def _source_digest(config_text: str) -> str:
     except importlib.metadata.PackageNotFoundError:  # pragma: no cover - a dependency
         pass
     return digest.hexdigest()[:16]
+
+
+def _plant_constants(tmp: pathlib.Path) -> pathlib.Path:
+    """A ``plant`` package holding only the plant's table of constants (guidance reads
+    g from it), for the FMU's copy of guidance: the rest of plant/ builds FMUs and is
+    not needed inside one."""
+    out = tmp / "plant"
+    out.mkdir()
+    (out / "__init__.py").write_text("__all__: list[str] = []\n", encoding="utf-8")
+    shutil.copyfile(pathlib.Path(plant_constants.__file__), out / "constants.py")
+    return out
 
 
 def _pythonfmu_build(script: pathlib.Path, dest: pathlib.Path, files: list[pathlib.Path]):
@@ -361,7 +374,7 @@ def build_controller_fmu(
                 built = _pythonfmu_build(
                     script,
                     staged / f"{stem}.fmu",
-                    [pathlib.Path(guidance.__file__).parent, cfg],
+                    [pathlib.Path(guidance.__file__).parent, _plant_constants(tmp), cfg],
                 )
             except Exception as exc:  # pythonfmu raises what its model script raised
                 raise RunError(f"pythonfmu could not build {stem}.fmu: {exc}") from exc

@@ -256,26 +256,19 @@ def test_the_verify_key():
 def test_encounters_take_guidance_verify_like_any_key():
     import argparse
 
-    from cosim.cli.encounters import build
+    from cosim.cli.encounters import build, register
 
-    args = argparse.Namespace(
-        kind="head-on",
-        n=2,
-        seed=1,
-        duration=40.0,
-        step=0.02,
-        speed="60,150",
-        semi_axis="150,600",
-        lead="0.5,8",
-        cpa="0.55,0.75",
-        margin="1.0",
-        sets=["guidance.verify=plant"],
-        vary=[],
-    )
-    _, _, fixed, axes = build(args)
+    parser = argparse.ArgumentParser()
+    register(parser.add_subparsers())
+
+    def args(*extra):  # the command line's own defaults, so the test follows its options
+        base = ["encounters", "--kind", "head-on", "--n", "2", "--seed", "1"]
+        return parser.parse_args([*base, "--duration", "40", "--lead", "0.5,8", *extra])
+
+    _, _, fixed, axes = build(args("--margin", "1.0", "--set", "guidance.verify=plant"))
     assert fixed["guidance.verify"] == "plant" and not axes
-    args.sets, args.vary = [], ["verify=off,model"]  # the alias; a bare off is YAML's false
-    _, _, fixed, axes = build(args)
+    # the alias; a bare off is YAML's false
+    _, _, fixed, axes = build(args("--margin", "1.0", "--vary", "verify=off,model"))
     assert axes[0].keys == ("guidance.verify",) and axes[0].values == ("off", "model")
 
 
