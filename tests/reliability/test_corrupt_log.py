@@ -60,9 +60,15 @@ def _chunks(path):
         )
 
 
+def _third(path):
+    """The chunk of steps 2,000 to 2,999 (t = 20 to 29.99 s; the run's end writes its
+    1 Hz /daa topics in chunks of their own, which start at t = 0)."""
+    return next(c for c in _chunks(path) if c.message_start_time == 20_000_000_000)
+
+
 def _damaged(log, tmp_path, how: str):
     data = bytearray(log.read_bytes())
-    ci = _chunks(log)[2]  # t = 20 to 29.99 s
+    ci = _third(log)
     if how == "data":  # inside the compressed data: the chunk fails its CRC
         for i in range(ci.chunk_start_offset + 4000, ci.chunk_start_offset + 4064):
             data[i] ^= 0xFF
@@ -79,7 +85,7 @@ def test_a_corrupt_chunk_in_the_middle(log, tmp_path, cli, clean_error):
     message = clean_error(code, err, expected_code=1)
     assert str(path) in message and "the log is corrupt" in message
     assert "1,000 steps lost" in message and "4,001 steps that could be read" in message
-    damaged = DAMAGED[_chunks(log)[2].compression]
+    damaged = DAMAGED[_third(log).compression]
     assert f"the chunk of t = 20 to 29.99 s is corrupt ({damaged}" in err
     assert "footer" not in err
     assert "chunks: complete" in out  # the summary of what was read
