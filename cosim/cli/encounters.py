@@ -360,6 +360,27 @@ def _build_uncor(args: argparse.Namespace):
     return ("uncor",), encounters, fixed, axes
 
 
+def _run(args: argparse.Namespace, encounters, out, fixed, axes, **extra):
+    """The encounters run through the sweep machinery with the command line's cluster,
+    batch, log, resume and progress options (``extra``: e.g. the metrics hook)."""
+    from cosim.studies.encounters import run_encounters
+
+    return run_encounters(
+        encounters,
+        out,
+        fixed=fixed,
+        axes=axes,
+        scheduler=args.scheduler,
+        n_workers=args.workers,
+        batch=args.batch,
+        mcap_dir=args.mcap,
+        resume=args.resume,
+        progress=not args.no_progress,
+        worker_timeout_s=worker_timeout(args),
+        **extra,
+    )
+
+
 def _margin(text: str) -> float:
     try:
         value = float(text)
@@ -371,7 +392,7 @@ def _margin(text: str) -> float:
 
 
 def main(args: argparse.Namespace) -> int:
-    from cosim.studies.encounters import format_summary, run_encounters, summarize
+    from cosim.studies.encounters import format_summary, summarize
     from cosim.studies.plots import plot_encounters
     from cosim.studies.table import default_table_path, read_table
 
@@ -393,19 +414,7 @@ def main(args: argparse.Namespace) -> int:
         + f" = {n_cases} cases, seed {args.seed}, kinds {', '.join(kinds)}",
         file=sys.stderr,
     )
-    run = run_encounters(
-        encounters,
-        out,
-        fixed=fixed,
-        axes=axes,
-        scheduler=args.scheduler,
-        n_workers=args.workers,
-        batch=args.batch,
-        mcap_dir=args.mcap,
-        resume=args.resume,
-        progress=not args.no_progress,
-        worker_timeout_s=worker_timeout(args),
-    )
+    run = _run(args, encounters, out, fixed, axes)
     rows = read_table(run.table)
     groups = [a.name for a in axes]
     overall = summarize(rows, groups)
@@ -444,7 +453,6 @@ def main(args: argparse.Namespace) -> int:
 
 
 def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
-    from cosim.studies.encounters import run_encounters
     from cosim.studies.metrics import MetricsHook, format_study, study_metrics
     from cosim.studies.plots import plot_study
     from cosim.studies.table import default_table_path, read_table
@@ -463,20 +471,7 @@ def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
         + f" = {n_cases} cases, seed {args.seed}",
         file=sys.stderr,
     )
-    run = run_encounters(
-        encounters,
-        out,
-        fixed=fixed,
-        axes=axes,
-        hook=MetricsHook(),
-        scheduler=args.scheduler,
-        n_workers=args.workers,
-        batch=args.batch,
-        mcap_dir=args.mcap,
-        resume=args.resume,
-        progress=not args.no_progress,
-        worker_timeout_s=worker_timeout(args),
-    )
+    run = _run(args, encounters, out, fixed, axes, hook=MetricsHook())
     rows = read_table(run.table)
     groups = [a.name for a in axes[:-1]]
     results = []
