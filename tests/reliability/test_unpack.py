@@ -78,7 +78,8 @@ def test_an_internal_error_after_instantiation_leaves_nothing(tmp_path, root, cl
     code, _, err = cli(["run", _scenario(tmp_path), "--no-log"])
     assert code == 1 and "internal error: KeyError" in err
     assert _left(root) == []
-    assert unpack.live_extractions() == ()
+    # Plants kept for reuse by earlier tests of this process live under another root.
+    assert [f for f in unpack.live_extractions() if f.startswith(str(root))] == []
 
 
 def test_instantiation_failure_leaves_nothing_and_the_cwd(tmp_path, root, cli, make_fault_variant):
