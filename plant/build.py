@@ -184,8 +184,13 @@ def _source_files() -> list[pathlib.Path]:
     return sorted(files, key=lambda p: p.relative_to(PLANT_DIR).as_posix())
 
 
+@functools.cache
 def _generated(fmi_version: int) -> dict[str, bytes]:
-    """The files generated from the tables: the C constants header and the description."""
+    """The files generated from the tables: the C constants header and the description.
+
+    They depend on the Python tables alone, so they are made once per process (every run
+    hashes them to find its FMU in the cache).
+    """
     from plant import constants, xmlgen
 
     return {

@@ -29,6 +29,27 @@ __all__ = ["FMUSlave"]
 
 _monotonic = time.monotonic
 _STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
+_DESCRIPTIONS: dict[tuple, object] = {}  # (path, size, mtime) -> fmpy ModelDescription
+
+
+def _model_description(path: pathlib.Path):
+    """fmpy's parsed model description, read once per file version in a process.
+
+    A sweep or a benchmark runs the same FMU many times; parsing its description is a
+    good part of a short run's set-up. The key holds the file's size and modification
+    time, so a rebuilt or replaced FMU is read again. Callers only read the object.
+    """
+    import fmpy
+
+    st = path.stat()
+    key = (str(path.resolve()), st.st_size, st.st_mtime_ns, st.st_ino)
+    md = _DESCRIPTIONS.get(key)
+    if md is None:
+        md = fmpy.read_model_description(str(path))
+        if len(_DESCRIPTIONS) >= 64:
+            _DESCRIPTIONS.clear()
+        _DESCRIPTIONS[key] = md
+    return md
 
 
 class FMUSlave:
@@ -48,7 +69,6 @@ class FMUSlave:
     def __init__(
         self, path: str | pathlib.Path, name: str = "plant", *, logging_on: bool = False
     ) -> None:
-        import fmpy
         from fmpy.model_description import ModelDescription
 
         self.path = pathlib.Path(path)
@@ -58,7 +78,7 @@ class FMUSlave:
             raise InputError(f"{self.path}: FMU file not found")
         check_archive(self.path)  # unsafe entry names, zip bombs: before fmpy reads it
         try:
-            md: ModelDescription = fmpy.read_model_description(str(self.path))
+            md: ModelDescription = _model_description(self.path)
         except Exception as exc:  # fmpy raises plain Exceptions for bad archives
             raise InputError(f"{self.path}: not a readable FMU ({exc})") from None
         if md.coSimulation is None:
