@@ -41,12 +41,18 @@ from cosim.observers import Observer, RunContext, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
 from cosim.slaves.base import Plant
 from cosim.surveillance import ErrorSource
-from guidance.prediction import predict_states, transition
+from guidance.prediction import TurnRateEstimator, predict_arcs, predict_states, transition
 
 __all__ = [
+    "TURN_WINDOW_S",
     "DataLink",
     "Master",
 ]
+
+
+#: s: with report errors the turning prediction's turn rate is the heading's slope over
+#: the reports of this window (noise-free reports: the two latest)
+TURN_WINDOW_S = 2.0
 
 
 class DataLink:
@@ -99,6 +105,12 @@ class DataLink:
         self.filters: list[TargetFilter] | None = None
         self.cov: np.ndarray | None = None
         self.turn_rates = np.zeros(n)
+        # the turning prediction (guidance.prediction: turning): each slot's turn rate from
+        # its delivered reports (noisy reports: over TURN_WINDOW_S), guidance's to use
+        self.turns: TurnRateEstimator | None = None
+        if n and scn.prediction == "turning":
+            window = TURN_WINDOW_S if scn.noisy_link else 0.0
+            self.turns = TurnRateEstimator(n, window)
         errs = tuple(scn.report_errors)
         if n and (scn.noisy_link or scn.estimator != "off"):
             self.ideal = self.instant = False
@@ -132,6 +144,8 @@ class DataLink:
         """Sample and deliver reports for step ``k`` at time ``t``."""
         if self.ideal:
             self.out = targets  # no copy: guidance reads it before the plant steps again
+            if self.turns is not None:
+                self._observe_turns(t, targets, range(len(targets)))
             return
         if self.instant and k >= self.all_known_k:
             # every target has appeared: what the general path below does then, without
@@ -140,6 +154,8 @@ class DataLink:
             self.report_t.fill(t)
             self.known[:] = True
             self.delivered_k = k
+            if self.turns is not None:
+                self._observe_turns(t, targets, range(len(targets)))
             out = self.out
             out[:] = targets
             if self.extrapolate:
@@ -164,6 +180,8 @@ class DataLink:
             if visible.any():
                 self.delivered_k = k
                 delivered = True
+                if self.turns is not None:
+                    self._observe_turns(ts, states, np.flatnonzero(visible).tolist())
             if self.filters is not None:
                 for i in np.flatnonzero(visible).tolist():
                     self.filters[i].update(ts, states[i])
@@ -175,6 +193,23 @@ class DataLink:
         if self.extrapolate and self.known.any():
             dt = np.where(self.known, t - self.report_t, 0.0)
             predict_states(self.reports, dt, out=self.out)
+            if self.turns is not None:  # dead-reckoned along the arcs
+                for i in np.flatnonzero(self.known & (self.turns.rates != 0.0)).tolist():
+                    rep = self.reports[i : i + 1]
+                    pos, vel = predict_arcs(
+                        rep[:, :3], rep[:, 3:], self.turns.rates[i : i + 1], dt[i : i + 1]
+                    )
+                    self.out[i, :3], self.out[i, 3:] = pos[0, 0], vel[0, 0]
+
+    @property
+    def turn_estimates(self) -> np.ndarray | None:
+        """Each slot's turn rate as the turning prediction estimates it from the reports,
+        rad/s (None: constant-velocity prediction)."""
+        return None if self.turns is None else self.turns.rates
+
+    def _observe_turns(self, ts: float, states: np.ndarray, slots) -> None:
+        for i in slots:
+            self.turns.observe(i, ts, states[i, 3:])
 
     def _uncertain(self, t: float) -> None:
         """``out``, ``cov`` and ``turn_rates`` at ``t`` with report errors or an estimator."""
@@ -188,9 +223,10 @@ class DataLink:
                 self.turn_rates[i] = est.turn_rate
             return
         self.out[:] = self.reports
+        w = self.turns.rates if self.turns is not None else np.zeros(len(self.out))
         for i in known:  # the report's error, carried forward by the dead-reckoning
             if self.extrapolate:
-                F = transition(t - float(self.report_t[i]))
+                F = transition(t - float(self.report_t[i]), float(w[i]))
                 self.out[i] = F @ self.reports[i]
                 self.cov[i] = F @ self.R[i] @ F.T
             else:

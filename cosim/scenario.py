@@ -232,6 +232,9 @@ class GuidanceSpec(_Strict):
     range_m: Annotated[float, Field(gt=0, le=MAX_LENGTH_M, strict=True)] | None = None
     # the plant-verified look-ahead (cosim.lookahead.verify); a bare YAML `off` is read as "off"
     verify: Literal["off", "plant", "model"] = "off"
+    # how guidance predicts its targets: straight on, or along arcs at their estimated
+    # turn rates (guidance.prediction.tangent_lines; docs/method.md)
+    prediction: Literal["constant_velocity", "turning"] = "constant_velocity"
     # regions grown by each target's uncertainty: off, on (the default z-scores) or z-scores
     inflation: sv.InflationSpec | None = None
 
@@ -322,6 +325,12 @@ class ScenarioSpec(_Strict):
                 "guidance.verify: the look-ahead flies the built-in controller ahead; with "
                 "controller.fmu give guidance.verify: off"
             )
+        if self.controller is not None and self.guidance.prediction != "constant_velocity":
+            raise ValueError(
+                "guidance.prediction: turning is the built-in guidance's (it estimates the "
+                "targets' turn rates from the link's reports); a controller FMU predicts its "
+                "own way: with controller.fmu give guidance.prediction: constant_velocity"
+            )
         return self
 
 
@@ -406,6 +415,8 @@ class Scenario:
     estimator_noise: tuple[float, float] = (0.05, 0.02)  # q_h, q_v, m^2/s^3
     inflation: Inflation | None = None  # None: guidance avoids the true-size regions
     datalink_preset: str | None = None
+    # guidance.prediction: constant_velocity | turning (guidance.prediction.PREDICTIONS)
+    prediction: str = "constant_velocity"
 
     @property
     def noisy_link(self) -> bool:
@@ -737,6 +748,7 @@ def _to_si(
         seed=spec.seed,
         spec=spec,
         track_files=read_tracks,
+        prediction=gd.prediction,
         **sv.scenario_fields(link_errors, dl, gd, spec.targets),
     )
 

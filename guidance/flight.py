@@ -23,7 +23,7 @@ import numpy as np
 
 from guidance.envelope import constrain_flight_path
 from guidance.gains import TrackerGains
-from guidance.prediction import Inflation, inflated_semi_axes
+from guidance.prediction import Inflation, inflated_semi_axes, tangent_lines
 from guidance.resolution import Decision, resolve
 from guidance.tracker import Tracker
 
@@ -157,13 +157,16 @@ class FlightComputer:
         reports: np.ndarray,
         known: np.ndarray,
         covariances: np.ndarray | None = None,
+        turn_rates: np.ndarray | None = None,
     ) -> bool:
         """Run guidance if step ``k`` is a guidance step; True if it ran.
 
         ``own`` (10,): x, y, z, vx, vy, vz, psi, theta, phi, V_H (SI, ENU); ``reports``
         (N, 6): each slot's reported (or estimated) position and velocity; ``known`` (N,)
         bool: which slots guidance may use; ``covariances`` (N, 6, 6): each one's
-        uncertainty (None: exact), which grows the regions when ``inflation`` is set.
+        uncertainty (None: exact), which grows the regions when ``inflation`` is set;
+        ``turn_rates`` (N,) rad/s: each one's estimated turn rate for the turning
+        prediction (None: constant velocity; module notes of `predicted_args`).
         After a run, ``direction`` is the new desired unit direction and ``decision`` the
         `Decision` (None when no target is known: the direction is then the nominal one).
         """
@@ -191,6 +194,9 @@ class FlightComputer:
             args = (p_own, speed, nominal, rep[:, :3], rep[:, 3:])
             args += (axes if every else axes[known],)
             common = dict(look_ahead_s=self.look_ahead, margin=self.margin, current=v_own / speed)
+            if turn_rates is not None:
+                w = np.asarray(turn_rates, float)
+                common["turn_rates"] = w.copy() if every else w[known]
             dec = self.decide(args, common)
             direction = dec.direction
             self.plan_inputs = (args, common)
@@ -207,11 +213,35 @@ class FlightComputer:
         """Guidance's decision on `plan_inputs`-shaped ``(args, common)``: `resolve` in
         this mode and seed, then in exact mode the flight-path envelope (fly only what
         the pitch limit lets it hold). What `guide` runs; a caller that checks a
-        decision re-plans with it (another margin in ``common``)."""
+        decision re-plans with it (another margin in ``common``). With ``turn_rates`` in
+        ``common`` the targets are first replaced by `predicted_args`' lines."""
+        if "turn_rates" in common:
+            args = self.predicted_args(args, common)
+            common = {key: v for key, v in common.items() if key != "turn_rates"}
         dec = resolve(*args, mode=self.mode, seed=self.seed, **common)
         if self.mode == "exact":
             dec = constrain_flight_path(dec, *args, max_flight_path_rad=self.pitch_limit, **common)
         return dec
+
+    @staticmethod
+    def predicted_args(args: tuple, common: dict) -> tuple:
+        """``args`` with the targets as the straight-line conflict test sees them.
+
+        Without ``turn_rates`` in ``common`` (constant-velocity prediction) ``args`` as
+        given. With them (the turning prediction) each turning target's position and
+        velocity are replaced by the line tangent to its predicted arc where the arc
+        comes closest to the own UAV flying on at its current velocity, within the
+        look-ahead, in the metric of the margined regions
+        (`guidance.prediction.tangent_lines`): exact there, approximate before and after.
+        """
+        w = common.get("turn_rates")
+        if w is None:
+            return args
+        p_own, speed, nominal, P, V, axes = args
+        v_own = speed * np.asarray(common["current"], float)
+        S = np.asarray(axes, float) * common["margin"]
+        P2, V2 = tangent_lines(p_own, v_own, P, V, w, S, common["look_ahead_s"])
+        return (p_own, speed, nominal, P2, V2, axes)
 
     @property
     def held_nominal(self) -> np.ndarray | None:

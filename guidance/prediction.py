@@ -36,18 +36,30 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = [
+    "ARC_SAMPLE_S",
     "MODELS",
+    "PREDICTIONS",
     "Inflation",
     "TargetEstimate",
     "TargetPicture",
+    "TurnRateEstimator",
     "inflated_semi_axes",
     "predict",
+    "predict_arcs",
     "predict_states",
     "process_noise",
+    "tangent_lines",
     "transition",
 ]
 
 MODELS = ("cv", "turn")
+#: how guidance predicts its targets (``guidance.prediction``): straight lines, or arcs at
+#: each target's estimated turn rate (:func:`tangent_lines` for the conflict test)
+PREDICTIONS = ("constant_velocity", "turning")
+#: sampling interval of the arc in :func:`tangent_lines`, s
+ARC_SAMPLE_S = 0.25
+#: the longest arc :func:`tangent_lines` samples, s (a longer look-ahead is cut here)
+MAX_ARC_S = 300.0
 _STRAIGHT = 1e-9  # |w dt| below this is flown as a straight line
 
 
@@ -218,3 +230,124 @@ def inflated_semi_axes(
     out[:, 1] += grow_h
     out[:, 2] += grow_v
     return out
+
+
+def predict_arcs(positions, velocities, turn_rates, dt) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`predict` of many targets at many times: ``positions``, ``velocities`` (n, 3),
+    ``turn_rates`` (n,) rad/s, ``dt`` (K,) s; positions and velocities (K, n, 3).
+
+    Rows whose ``|w dt|`` is below the straight-flight threshold get ``p + v dt`` (for a
+    zero turn rate the constant-velocity prediction, bit for bit)."""
+    P = np.asarray(positions, float).reshape(-1, 3)
+    V = np.asarray(velocities, float).reshape(-1, 3)
+    w = np.asarray(turn_rates, float).reshape(-1)[None, :]  # (1, n)
+    t = np.asarray(dt, float).reshape(-1)[:, None]  # (K, 1)
+    wt = w * t
+    turning = np.abs(wt) >= _STRAIGHT
+    safe_w = np.where(turning, w, 1.0)
+    s, c = np.sin(wt), np.cos(wt)
+    vx, vy = V[None, :, 0], V[None, :, 1]
+    pos = P[None, :, :] + V[None, :, :] * t[:, :, None]
+    vel = np.broadcast_to(V[None, :, :], pos.shape).copy()
+    ax = (s * vx - (1.0 - c) * vy) / safe_w
+    ay = ((1.0 - c) * vx + s * vy) / safe_w
+    pos[..., 0] = np.where(turning, P[None, :, 0] + ax, pos[..., 0])
+    pos[..., 1] = np.where(turning, P[None, :, 1] + ay, pos[..., 1])
+    vel[..., 0] = np.where(turning, c * vx - s * vy, vel[..., 0])
+    vel[..., 1] = np.where(turning, s * vx + c * vy, vel[..., 1])
+    return pos, vel
+
+
+def tangent_lines(
+    p_own,
+    v_own,
+    positions,
+    velocities,
+    turn_rates,
+    semi_axes,
+    horizon_s: float,
+    sample_s: float = ARC_SAMPLE_S,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Straight lines that stand for turning targets in a straight-line conflict test.
+
+    Each target ``i`` flies the arc of :func:`predict` at ``turn_rates[i]``; the own UAV
+    flies on at ``v_own`` (3,) from ``p_own``. On samples ``sample_s`` apart over
+    ``[0, horizon_s]`` (at most ``MAX_ARC_S``) the time ``t_i`` where the arc comes
+    closest to the own UAV (in the metric scaled by ``semi_axes`` (n, 3)) is found, and
+    the target is replaced by the
+    line tangent to its arc there: position ``p_i(t_i) - v_i(t_i) t_i`` and velocity
+    ``v_i(t_i)`` at time 0. The line is exact at ``t_i`` and off the arc by about
+    ``|v_h| |w| (t - t_i)^2 / 2`` elsewhere (docs/method.md). Targets with a zero turn
+    rate keep their position and velocity as given. Returns ``(positions, velocities)``
+    (n, 3) each.
+    """
+    P = np.array(positions, float).reshape(-1, 3)
+    V = np.array(velocities, float).reshape(-1, 3)
+    w = np.asarray(turn_rates, float).reshape(-1)
+    turning = np.flatnonzero(w != 0.0)
+    if not len(turning):
+        return P, V
+    horizon = min(max(0.0, float(horizon_s)), MAX_ARC_S)
+    k = max(1, math.ceil(horizon / sample_s - 1e-9))
+    dt = np.arange(k + 1) * (horizon / k)
+    Pt, Vt = P[turning], V[turning]
+    pos, vel = predict_arcs(Pt, Vt, w[turning], dt)  # (K, m, 3)
+    own = np.asarray(p_own, float)[None, :] + np.outer(dt, np.asarray(v_own, float))
+    S = np.broadcast_to(np.asarray(semi_axes, float), P.shape)[turning]
+    q = (own[:, None, :] - pos) / S[None, :, :]
+    j = np.argmin(np.einsum("kmi,kmi->km", q, q), axis=0)  # (m,)
+    cols = np.arange(len(turning))
+    t_ref = dt[j][:, None]
+    p_ref, v_ref = pos[j, cols], vel[j, cols]
+    P[turning] = p_ref - v_ref * t_ref
+    V[turning] = v_ref
+    return P, V
+
+
+class TurnRateEstimator:
+    """Each target slot's turn rate from its reports: the slope of the reported heading.
+
+    ``observe(i, t, velocity)`` takes slot ``i``'s report sampled at ``t`` (s; reports in
+    sample order, a report not newer than the last is ignored). The heading
+    ``atan2(vy, vx)`` is unwrapped along the reports; the turn rate (rad/s) is the
+    least-squares slope of heading over time of the reports of the last ``window_s``
+    seconds, at least the two latest (``window_s = 0``: the difference of the two latest
+    reports, exact for noise-free reports of a constant turn; a longer window trades lag
+    for noise). Below ``MIN_SPEED`` horizontal speed the heading is undefined and the
+    history restarts. The vertical rate needs no estimate: it is the report's ``vz``.
+    """
+
+    MIN_SPEED = 1e-6  # m/s
+
+    def __init__(self, n: int, window_s: float = 0.0) -> None:
+        self.window = float(window_s)
+        self.history: list[list[tuple[float, float]]] = [[] for _ in range(n)]
+        self.rates = np.zeros(n)
+
+    def observe(self, i: int, t: float, velocity) -> None:
+        vx, vy = float(velocity[0]), float(velocity[1])
+        hist = self.history[i]
+        if hist and t <= hist[-1][0]:
+            return
+        if math.hypot(vx, vy) < self.MIN_SPEED:
+            hist.clear()
+            self.rates[i] = 0.0
+            return
+        psi = math.atan2(vy, vx)
+        if hist:  # unwrap against the previous heading
+            prev = hist[-1][1]
+            psi = prev + math.remainder(psi - prev, 2.0 * math.pi)
+        hist.append((float(t), psi))
+        while len(hist) > 2 and hist[0][0] < t - self.window - 1e-9:
+            hist.pop(0)
+        if len(hist) < 2:
+            self.rates[i] = 0.0
+            return
+        if len(hist) == 2:
+            (t0, a0), (t1, a1) = hist
+            self.rates[i] = (a1 - a0) / (t1 - t0)
+            return
+        ts = np.array([h[0] for h in hist])
+        ps = np.array([h[1] for h in hist])
+        tc = ts - ts.mean()
+        self.rates[i] = float(np.dot(tc, ps - ps.mean()) / np.dot(tc, tc))

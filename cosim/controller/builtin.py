@@ -98,7 +98,8 @@ class PythonController:
         if v is not None:  # the margin the last verification chose
             fc.margin = v.margin
         cov = None if self.link is None else getattr(self.link, "cov", None)
-        if not fc.guide(k, own, reports, known, cov):
+        turns = None if self.link is None else getattr(self.link, "turn_estimates", None)
+        if not fc.guide(k, own, reports, known, cov, turns):
             return None
         report = None
         if v is not None and fc.decision is not None:  # fly the plan ahead first

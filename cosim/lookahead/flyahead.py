@@ -39,6 +39,7 @@ from cosim.errors import RunError
 from cosim.kernel.loop import PythonSteps, event_loop
 from cosim.scenario import Scenario
 from guidance.flight import FlightComputer
+from guidance.prediction import predict_arcs
 from guidance.tracker import Tracker
 from plant import model as plant_model
 
@@ -196,10 +197,22 @@ class FlightSetup:
     near: tuple[int, ...] = ()  # targets to fly past besides the conflicting ones
     C0: np.ndarray | None = None  # (n, 3) predicted positions at step k (default P0)
     stale: tuple[int, int, np.ndarray] | None = None  # (every, latency, t_report (n,))
+    W: np.ndarray | None = None  # (n,) turn rates of the turning prediction, rad/s
+    # (None: constant velocity; the targets then fly ``C0 + VT dt``)
 
     def __post_init__(self) -> None:
         if self.C0 is None:
             self.C0 = self.P0
+
+    def predicted(self, dt) -> tuple[np.ndarray, np.ndarray]:
+        """Positions and velocities (K, n, 3) of the known targets ``dt`` (K,) seconds
+        after step k as guidance predicts them: straight on, or along the arc of their
+        turn rates ``W``."""
+        dt = np.asarray(dt, float).reshape(-1)
+        if self.W is None:
+            pos = self.C0[None, :, :] + self.VT[None, :, :] * dt[:, None, None]
+            return pos, np.broadcast_to(self.VT[None], pos.shape)
+        return predict_arcs(self.C0, self.VT, self.W, dt)
 
     def seen(self, j: int) -> np.ndarray:
         """The target positions guidance uses at step ``j`` (m, (n, 3))."""
@@ -207,6 +220,8 @@ class FlightSetup:
         h, t0 = scn.step_s, scn.start_s
         t_k = t0 + self.k * h
         if self.stale is None:
+            if self.W is not None:
+                return self.predicted([(t0 + j * h) - t_k])[0][0]
             return self.P0 + self.VT * ((t0 + j * h) - t_k)
         every, latency, t_rep = self.stale
         s = (j - latency) // every * every  # the newest sample delivered by step j
@@ -294,7 +309,14 @@ class _Predictions:
         self.out = np.zeros((len(setup.P0), 6))
 
     def update(self, k: int, t: float, own, targets) -> None:
-        self.out = np.concatenate((self.setup.seen(k), self.setup.VT), axis=1)
+        setup = self.setup
+        if setup.W is not None and setup.stale is None:  # along the arcs
+            scn = setup.scn
+            dt = (scn.start_s + k * scn.step_s) - (scn.start_s + setup.k * scn.step_s)
+            pos, vel = setup.predicted([dt])
+            self.out = np.concatenate((pos[0], vel[0]), axis=1)
+            return
+        self.out = np.concatenate((setup.seen(k), setup.VT), axis=1)
 
     def next_update(self, k: int) -> None:
         return None
@@ -332,7 +354,11 @@ class _Flight:
         setup, fl = self.setup, self.flight
         x = own.tolist()
         VT, axes = setup.VT, setup.axes
-        C = setup.C0 + VT * ((self.t0 + j * self.h) - (self.t0 + self.k * self.h))
+        dt = (self.t0 + j * self.h) - (self.t0 + self.k * self.h)
+        if setup.W is None:
+            C = setup.C0 + VT * dt
+        else:  # along the arcs: the position and the velocity now
+            C, VT = (a[0] for a in setup.predicted([dt]))
         if self.holding:
             if not _past(x, C, VT, axes, fl.relevant):
                 fl.decisions[j] = None  # still escaping: no guidance
@@ -343,7 +369,7 @@ class _Flight:
                 return None
             self.fc.tracker.restart_reference()
         fc = self.fc
-        fc.guide(j, own, reports, known)
+        fc.guide(j, own, reports, known, None, setup.W)
         dec = fc.decision
         fl.decisions[j] = dec
         fl.relevant.update(dec.conflicting, dec.inside)
@@ -385,7 +411,7 @@ def clearances(fl: Flight, setup: FlightSetup) -> list[tuple[float, int]]:
     K = len(X)
     h, t0 = scn.step_s, scn.start_s
     dt = (t0 + (setup.k + np.arange(K)) * h) - (t0 + setup.k * h)  # as fly's t_j - t_k
-    C = setup.C0[None, :, :] + setup.VT[None, :, :] * dt[:, None, None]  # (K, n, 3)
+    C = setup.predicted(dt)[0]  # (K, n, 3)
     q = (X[:, None, :] - C) / setup.axes[None]
     rho2 = np.einsum("kni,kni->kn", q, q)
     out = []

@@ -84,6 +84,7 @@ from cosim.lookahead.resolvability import escape_manoeuvres
 from cosim.margins import MAX_MARGIN
 from cosim.scenario import Scenario
 from guidance.flight import FlightComputer
+from guidance.prediction import predict_arcs
 from guidance.resolution import angle_between
 from guidance.tracker import Tracker
 
@@ -262,10 +263,11 @@ class Verifier:
         held since the goal, ``datalink`` the master's `cosim.master.DataLink`. Raises
         RunError, naming the step, if the plant fails while flying ahead."""
         known = tuple(np.flatnonzero(datalink.known).tolist())
+        self._turn_rates = common.get("turn_rates")
         trigger = self._trigger(k, dec, known, args)
         if trigger is None:
             return dec, None
-        near = self._near(x, args)
+        near = self._near(x, self.fc.predicted_args(args, common))
         if dec.status == "clear" and not near:
             self._pred, self._known = None, known
             self.pilot.release()  # nothing to protect: back to the plain plan
@@ -331,10 +333,13 @@ class Verifier:
         h, t0 = scn.step_s, scn.start_s
         dt = (t0 + (k + np.arange(len(rest))) * h) - (t0 + k * h)
         S = np.broadcast_to(np.asarray(args[5], float), np.shape(args[3]))
+        W = self._turn_rates
         for i, g in enumerate(known):
             if g in self._known:
                 continue
             c = np.asarray(args[3][i], float) + np.asarray(args[4][i], float) * dt[:, None]
+            if W is not None and i < len(W) and W[i] != 0.0:  # along its arc
+                c = predict_arcs(args[3][i], args[4][i], W[i : i + 1], dt)[0][:, 0]
             q = (rest - c) / (S[i] * self.margin)
             if float(np.min(np.einsum("ij,ij->i", q, q))) < NEAR_RHO * NEAR_RHO:
                 return True
@@ -376,6 +381,9 @@ class Verifier:
             t_rep = np.asarray(datalink.report_t, float)[list(known)]
             C0 = P0 + VT * (t - t_rep)[:, None]  # the reports, dead-reckoned to now
             stale = (datalink.every, datalink.latency, t_rep)
+        W = common.get("turn_rates")  # the turning prediction (None: constant velocity)
+        if W is not None and (stale is not None or not np.any(W)):
+            W = None  # without dead-reckoning the fly-ahead predicts straight on
         self.setup = FlightSetup(
             scn=scn,
             k=k,
@@ -387,6 +395,7 @@ class Verifier:
             near=near,
             C0=C0,
             stale=stale,
+            W=None if W is None else np.array(W, float),
         )
         self.pilot.release()  # an escape being flown ends with a new plan
         self.engine.begin(x)
@@ -559,7 +568,9 @@ class Verifier:
         j = k_min - setup.k
         p = np.array(fl.track[j][:3])
         dt = (scn.start_s + k_min * scn.step_s) - (scn.start_s + setup.k * scn.step_s)
-        e = p - (setup.C0[i] + setup.VT[i] * dt)
+        e = p - (
+            setup.C0[i] + setup.VT[i] * dt if setup.W is None else setup.predicted([dt])[0][0, i]
+        )
         norm = float(np.linalg.norm(e))
         s = setup.axes[i]
         return float(np.min(s)) if norm == 0.0 else 1.0 / float(np.linalg.norm(e / norm / s))
