@@ -755,7 +755,9 @@ def _to_si(
 
 def predicted_entries(scn: Scenario) -> np.ndarray:
     """Entry time of each target's ellipsoid along the unmodified straight path (s): at
-    the own speed along the nominal direction (towards the goal, when there is one)."""
+    the own speed along the nominal direction (towards the goal, when there is one);
+    against a manoeuvring target's true track (``cosim.traffic.sampled_entry``, sampled
+    every 0.05 s), not its initial velocity."""
     if not scn.targets:
         return np.zeros(0)
     p_t = np.array([t.position for t in scn.targets])
@@ -764,4 +766,8 @@ def predicted_entries(scn: Scenario) -> np.ndarray:
     v_own = scn.speed * scn.nominal_direction
     data = guidance.conflicts(scn.position - p_t, v_own - v_t, axes)
     t_entry = np.where(data.conflict & (data.t_exit >= 0), np.maximum(data.t_entry, 0.0), np.nan)
+    for i, tgt in enumerate(scn.targets):  # a manoeuvring target: along its true track
+        if not traffic.flies_straight(tgt):
+            t_i = traffic.sampled_entry(scn, i, v_own, axes[i])
+            t_entry[i] = np.nan if t_i is None else t_i
     return scn.start_s + t_entry

@@ -27,7 +27,7 @@ import numpy as np
 import guidance
 from cosim.daa import daa_outcome
 from cosim.errors import InputError
-from cosim.lookahead.resolvability import assess_targets
+from cosim.lookahead.resolvability import assess_targets, manoeuvre_known
 from cosim.margins import scenario_warnings
 from cosim.observers import RunContext, Trace
 from cosim.scenario import Scenario
@@ -210,11 +210,18 @@ def run_result(
     if targets and target_vel is not None:
         daa = daa_outcome(t, own, target_pos, target_vel)
         targets = tuple(dataclasses.replace(tr, **d) for tr, d in zip(targets, daa, strict=True))
+    manoeuvre_notes: tuple[str, ...] = ()
     if targets:
         rows = _first_known(scn, known)
         react = [None if r is None else float(t[r]) for r in rows]
         states = {i: (float(t[r]), own[r].copy()) for i, r in enumerate(rows) if r is not None}
+        for i in range(len(scn.targets)):  # the own state when each manoeuvre could be known
+            for j, t_m in manoeuvre_known(scn, i):
+                r = int(np.searchsorted(t, t_m - 1e-9))
+                if r < m:
+                    states[(i, j)] = (float(t[r]), own[r].copy())
         verdicts = assess_targets(scn, margin, states, react)
+        manoeuvre_notes = _verdict_warnings(names, verdicts)
         targets = tuple(
             dataclasses.replace(
                 tr,
@@ -247,9 +254,26 @@ def run_result(
         time_at_limits_s=at_limits,
         goal_reached_s=goal_reached,
         goal_miss_m=goal_miss,
-        warnings=scenario_warnings(scn, margin),
+        warnings=scenario_warnings(scn, margin) + manoeuvre_notes,
         **rest,
     )
+
+
+def _verdict_warnings(names, verdicts) -> tuple[str, ...]:
+    """A warning per target whose manoeuvres (or recorded track) changed its resolvability
+    verdict from the one its initial velocity gives."""
+    out = []
+    for name, v in zip(names, verdicts, strict=True):
+        if v.straight_resolvable is None or v.straight_resolvable == v.resolvable:
+            continue
+        word = {True: "resolvable", False: "unresolvable"}
+        when = "" if v.judged_from_s is None else f" (judged from {v.judged_from_s:.2f} s)"
+        out.append(
+            f"target '{name}': its manoeuvres change the resolvability verdict: "
+            f"{word[v.straight_resolvable]} at its initial velocity, "
+            f"{word[v.resolvable]} along its true track{when}"
+        )
+    return tuple(out)
 
 
 #: Bytes the summary keeps per step (time 8, own state 80, commands 16) and per target

@@ -17,7 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from cosim.errors import InputError
 from plant.constants import MAX_TRACK_SAMPLES
-from plant.model import Manoeuvre, TrackMotion
+from plant.model import Manoeuvre, TargetMotion, TrackMotion
 
 __all__ = [
     "MAX_ACCEL_MPS2",
@@ -31,12 +31,15 @@ __all__ = [
     "ManoeuvreSpec",
     "check_increasing",
     "check_motion",
+    "flies_straight",
     "load_track",
     "manoeuvre_problems",
     "read_track",
+    "sampled_entry",
     "speed_range",
     "target_motion",
     "track_problems",
+    "true_positions",
 ]
 
 # Largest position (m) accepted in a track (as cosim.scenario's positions), and the
@@ -330,3 +333,57 @@ def check_motion(t):
     if t.manoeuvres:
         raise ValueError("give track or manoeuvres, not both")
     return t
+
+
+def flies_straight(tgt) -> bool:
+    """Whether a target flies at its initial velocity (no manoeuvres, no track)."""
+    return not tgt.manoeuvres and tgt.track is None
+
+
+def true_positions(scn, target_index: int, t: np.ndarray) -> np.ndarray:
+    """The target's true positions (K, 3), m, at the increasing times ``t`` (K,), s: its
+    straight line, its manoeuvres flown as the plant flies them (:class:`plant.model.
+    TargetMotion`, the same integrator), or its recorded track (:class:`plant.model.
+    TrackMotion`)."""
+    tgt = scn.targets[target_index]
+    t = np.asarray(t, float)
+    if flies_straight(tgt):
+        return tgt.position + np.outer(t - scn.start_s, tgt.velocity)
+    if tgt.track is not None:
+        motion = TrackMotion(tgt.track)
+        return np.array([motion.outputs(float(tk))[:3] for tk in t.tolist()]).reshape(-1, 3)
+    motion = TargetMotion(
+        tgt.position,
+        tgt.velocity,
+        tgt.manoeuvres,
+        start_s=scn.start_s,
+        max_substep=scn.max_substep_s,
+    )
+    out = np.empty((len(t), 3))
+    now = scn.start_s
+    for k, tk in enumerate(t.tolist()):
+        if tk > now:
+            motion.step(now, tk - now)
+            now = tk
+        out[k] = motion.outputs(now)[:3]
+    return out
+
+
+def sampled_entry(scn, target_index: int, v_own, semi_axes, dt: float = 0.05) -> float | None:
+    """Entry time (s after the start) of the own straight path ``position + v_own t`` into
+    the region ``semi_axes`` around the target's true track (:func:`true_positions`),
+    None if never within the run: sampled every ``dt`` s, the crossing interpolated
+    linearly in the normalised radius squared (0 when inside at the start)."""
+    s = np.asarray(semi_axes, float)
+    t = scn.start_s + np.arange(0.0, scn.duration_s + 0.5 * dt, dt)
+    own = scn.position + np.outer(t - scn.start_s, np.asarray(v_own, float))
+    q = (own - true_positions(scn, target_index, t)) / s
+    rho2 = np.einsum("ij,ij->i", q, q)
+    inside = np.flatnonzero(rho2 <= 1.0)
+    if not inside.size:
+        return None
+    j = int(inside[0])
+    if j == 0:
+        return 0.0
+    a, b = rho2[j - 1] - 1.0, rho2[j] - 1.0
+    return float(t[j - 1] - scn.start_s + dt * a / (a - b))

@@ -21,6 +21,17 @@ of a target's protected region, for one of these reasons (first that applies):
     closest normalised radius of the best escape is ``escape_rho`` (compare it with
     ``1.1 * margin``).
 
+A target that manoeuvres (``targets[].manoeuvres``) or follows a recorded track
+(``targets[].track``) is judged against its *true* track, not the straight line of its
+initial velocity: the escapes must keep out of the region where the target really is.
+A manoeuvre is judged from the moment guidance could know it (:func:`manoeuvre_known`:
+the second data-link sample after its start, since a turn rate takes two reports, plus
+the latency, rounded up to the guidance period): from the own state then, the 8
+escapes are flown again against the true tracks; the target is resolvable when the
+check passes at its first reaction time and at each of its manoeuvres' moments within
+the run. ``straight_resolvable`` is the verdict the scenario's initial velocities alone
+give (None for a target that flies straight); a run's summary warns where the two differ.
+
 An encounter is unresolvable when the check fails for any target. In a sweep the own
 state at each reaction time is taken from the run itself (:class:`ReactionStates`), so a
 target that appears while the UAV is already turning away from another is judged from
@@ -39,6 +50,7 @@ import numpy as np
 
 import guidance
 from cosim.scenario import Scenario
+from cosim.traffic import flies_straight, sampled_entry, true_positions
 from plant import model as plant_model
 
 __all__ = [
@@ -51,9 +63,12 @@ __all__ = [
     "assess_targets",
     "escape_manoeuvres",
     "escape_paths",
+    "manoeuvre_known",
     "reaction_time",
     "straight_entry",
     "straight_state",
+    "true_entry",
+    "true_positions",
 ]
 
 # The best escape must clear the margined region with this much to spare (relative):
@@ -69,6 +84,7 @@ ASSESS_COLUMNS = (
     "detect_lead_s",
     "escape_rho",
     "escape_miss_m",
+    "resolvable_straight",
 )
 
 
@@ -96,15 +112,59 @@ class Assessment:
     detect_lead_s: float  # min over targets: straight-path entry minus reaction time, s
     escape_rho: float  # min over targets of the best escape's closest normalised radius
     escape_miss_m: float  # min over targets of the best escape's miss distance (true), m
+    # the verdict against the targets' initial velocities (straight tracks): differs from
+    # ``resolvable`` only where a manoeuvre or a recorded track changed it
+    straight_resolvable: bool | None = None
 
     def as_columns(self) -> dict[str, Any]:
+        straight = self.resolvable if self.straight_resolvable is None else self.straight_resolvable
         return {
             "resolvable": self.resolvable,
             "unresolvable_reason": self.reason,
             "detect_lead_s": self.detect_lead_s,
             "escape_rho": self.escape_rho,
             "escape_miss_m": self.escape_miss_m,
+            "resolvable_straight": straight,
         }
+
+
+def _update_after_sample(scn, k: int) -> float | None:
+    """The first guidance update that has the data-link sample of step ``k`` (plus the
+    latency, rounded up to the guidance period), s; None after the run."""
+    k += scn.latency_steps
+    g = scn.guidance_every
+    k = math.ceil(k / g - 1e-9) * g
+    if k > scn.n_steps:
+        return None
+    return scn.start_s + k * scn.step_s
+
+
+def manoeuvre_known(scn, target_index: int) -> list[tuple[int, float]]:
+    """``(j, t)`` for each manoeuvre ``j`` of the target that guidance could know within
+    the run: ``t`` the first guidance update with the second data-link sample at or after
+    the manoeuvre's start (a turn rate takes two reports of the turn), plus the latency,
+    rounded up to the guidance period, s. (The sensor range is not applied here.)"""
+    h, t0, k_dl = scn.step_s, scn.start_s, scn.datalink_every
+    out = []
+    for j, m in enumerate(scn.targets[target_index].manoeuvres):
+        k = math.ceil((m.at_s - t0) / h - 1e-9)
+        k = max(0, math.ceil(k / k_dl - 1e-9) * k_dl) + k_dl
+        t = _update_after_sample(scn, k)
+        if t is not None:
+            out.append((j, t))
+    return out
+
+
+def true_entry(scn, target_index: int, semi_axes, dt: float = 0.05) -> float | None:
+    """Entry time (s after the start) of the own UAV's straight start path into the
+    region ``semi_axes`` around the target's true track (None if never within the run):
+    :func:`straight_entry` for a target flying straight; else
+    :func:`cosim.traffic.sampled_entry` (every ``dt``, the crossing interpolated)."""
+    tgt = scn.targets[target_index]
+    s = np.asarray(semi_axes, float)
+    if flies_straight(tgt):
+        return straight_entry(scn.position - tgt.position, scn.velocity - tgt.velocity, s)
+    return sampled_entry(scn, target_index, scn.velocity, s, dt)
 
 
 def reaction_time(scn, target_index: int) -> float | None:
@@ -185,14 +245,20 @@ def _own_parameters(scn) -> plant_model.OwnParameters:
 
 
 class ReactionStates:
-    """Observer: the own state at each target's reaction time (:func:`reaction_time`),
+    """Observer: the own state at each target's reaction time (:func:`reaction_time`)
+    and at each moment one of its manoeuvres could be known (:func:`manoeuvre_known`),
     so :func:`assess` can start the escapes from where the UAV really was."""
 
     def __init__(self, scn) -> None:
-        self.pending = sorted(
+        pending: list[tuple[float, Any]] = [
             (t, i) for i in range(len(scn.targets)) if (t := reaction_time(scn, i)) is not None
-        )
-        self.states: dict[int, tuple[float, np.ndarray]] = {}
+        ]
+        for i in range(len(scn.targets)):  # the moments each manoeuvre could be known
+            pending += [(t, (i, j)) for j, t in manoeuvre_known(scn, i)]
+        self.pending = sorted(pending, key=lambda p: p[0])
+        # target index -> (t, state) at its reaction time; (target, manoeuvre) -> the
+        # same at the moment that manoeuvre could be known
+        self.states: dict[Any, tuple[float, np.ndarray]] = {}
 
     def simulation_initialized(self, ctx) -> None:
         pass
@@ -222,12 +288,15 @@ class TargetAssessment:
     detect_lead_s: float  # straight-path entry (margined) minus reaction time, s (inf: none)
     escape_rho: float  # the best escape's closest normalised radius, times the margin
     escape_miss_m: float  # the best escape's miss distance (true regions), m
+    # the verdict against the initial velocities alone (None: the target flies straight)
+    straight_resolvable: bool | None = None
+    judged_from_s: float | None = None  # the moment of the failing (else worst) check, s
 
 
 def assess_targets(
     scn: Scenario,
     margin: float,
-    states: dict[int, tuple[float, np.ndarray]] | None = None,
+    states: dict[Any, tuple[float, np.ndarray]] | None = None,
     react: list[float | None] | None = None,
 ) -> list[TargetAssessment]:
     """Per target: can its geometry be resolved for the guidance margin ``margin``?
@@ -236,9 +305,13 @@ def assess_targets(
     in ``states``) the 8 hardest escapes are flown from the own state then (``states``,
     as :class:`ReactionStates` records them; default: the straight start path, checked
     against that target alone) and checked against every target known by then, each
-    scaled by ``margin``; the target is resolvable when at least one escape keeps out of
-    all of them with the guard ``ESCAPE_GUARD``. A target whose straight path never
-    meets its margined region is resolvable (lead and rho infinite).
+    scaled by ``margin`` and on its true track (:func:`true_positions`); the target is
+    resolvable when at least one escape keeps out of all of them with the guard
+    ``ESCAPE_GUARD``. A manoeuvring target is checked again from each moment one of its
+    manoeuvres could be known (``states[(i, j)]``, else the straight start path), and is
+    resolvable when every check passes (module notes). A target whose straight path
+    never meets its margined region (along its true track) is resolvable (lead and rho
+    infinite).
     """
     V = scn.speed
     n = len(scn.targets)
@@ -253,40 +326,81 @@ def assess_targets(
         react = [reaction_time(scn, i) for i in range(n)]
     out = []
     for i, tgt in enumerate(scn.targets):
+        straight = flies_straight(tgt)
         v_rel = scn.velocity - tgt.velocity
         r0 = scn.position - tgt.position
-        t_entry = straight_entry(r0, v_rel, tgt.semi_axes * margin)
-        if t_entry is None:  # the straight path never meets this target's margined region
-            out.append(TargetAssessment(True, "", math.inf, math.inf, math.inf))
-            continue
+        t_straight = straight_entry(r0, v_rel, tgt.semi_axes * margin)
+        t_entry = t_straight if straight else true_entry(scn, i, tgt.semi_axes * margin)
         t_i = react[i] if react[i] is not None else t_end
+        verdict_straight = None
+        if not straight:  # the verdict the initial velocities alone give
+            if t_straight is None:
+                verdict_straight = True
+            else:
+                rho_s, _ = _best_escape(scn, margin, i, t_i, react, states, True)
+                verdict_straight = rho_s >= margin * (1.0 + ESCAPE_GUARD)
+        if t_entry is None:  # the straight path never meets this target's margined region
+            out.append(TargetAssessment(True, "", math.inf, math.inf, math.inf, verdict_straight))
+            continue
         lead = t_entry + scn.start_s - t_i
-        state = None
-        if states is not None and i in states:
-            t_i, state = states[i]
-        pos, t = escape_paths(scn, t_i, state)
-        if state is None:  # no run: the straight path, this target on its own
-            known = [i]
-        else:
-            known = [j for j in range(n) if react[j] is not None and react[j] <= t_i + 1e-9]
-            known = known if i in known else [*known, i]
-        rho = np.full(len(pos), np.inf)  # per escape: closest approach / margin, all known
-        for j in known:
-            tj = scn.targets[j]
-            centre = tj.position + np.outer(t - scn.start_s, tj.velocity)
-            rel = (pos - centre[None]) / (tj.semi_axes * margin)
-            rho = np.minimum(rho, np.sqrt(np.min(np.sum(rel * rel, axis=-1), axis=1)))
-        best = int(np.argmax(rho))
-        best_rho = float(rho[best]) * margin
-        miss = math.inf
-        for j in known:  # miss distance (true ellipsoids) of the best escape
-            tj = scn.targets[j]
-            centre = tj.position + np.outer(t - scn.start_s, tj.velocity)
-            d = guidance.miss_distance(pos[best], centre, tj.semi_axes)
-            miss = min(miss, float(np.min(d)))
+        checks = [(t_i, i)]
+        if not straight:
+            checks += [(t_m, (i, j)) for j, t_m in manoeuvre_known(scn, i) if t_m > t_i]
+        worst = None
+        for t_c, key in checks:
+            rho, miss = _best_escape(scn, margin, i, t_c, react, states, False, key)
+            if worst is None or rho < worst[0]:
+                worst = (rho, miss, t_c)
+        best_rho, miss, t_w = worst
         ok = best_rho >= margin * (1.0 + ESCAPE_GUARD)
-        out.append(TargetAssessment(ok, "" if ok else "late-detection", lead, best_rho, miss))
+        out.append(
+            TargetAssessment(
+                ok,
+                "" if ok else "late-detection",
+                lead,
+                best_rho,
+                miss,
+                verdict_straight,
+                None if straight else t_w,
+            )
+        )
     return out
+
+
+def _best_escape(scn, margin, i, t_i, react, states, straight_tracks, key=None):
+    """The best escape's closest normalised radius (times the margin) and its true miss
+    distance, m, flown from ``t_i`` (the own state ``states[key]`` when recorded, else the
+    straight start path) against every target known by then; ``straight_tracks``: each
+    target at its initial velocity (the verdict of the straight tracks) instead of its
+    true track."""
+    n = len(scn.targets)
+    key = i if key is None else key
+    state = None
+    if states is not None and key in states:
+        t_i, state = states[key]
+    pos, t = escape_paths(scn, t_i, state)
+    if state is None:  # no run: the straight path, this target on its own
+        known = [i]
+    else:
+        known = [j for j in range(n) if react[j] is not None and react[j] <= t_i + 1e-9]
+        known = known if i in known else [*known, i]
+    centres = {}
+    for j in known:
+        tj = scn.targets[j]
+        if straight_tracks or flies_straight(tj):
+            centres[j] = tj.position + np.outer(t - scn.start_s, tj.velocity)
+        else:
+            centres[j] = true_positions(scn, j, t)
+    rho = np.full(len(pos), np.inf)  # per escape: closest approach / margin, all known
+    for j in known:
+        rel = (pos - centres[j][None]) / (scn.targets[j].semi_axes * margin)
+        rho = np.minimum(rho, np.sqrt(np.min(np.sum(rel * rel, axis=-1), axis=1)))
+    best = int(np.argmax(rho))
+    miss = math.inf
+    for j in known:  # miss distance (true ellipsoids) of the best escape
+        d = guidance.miss_distance(pos[best], centres[j], scn.targets[j].semi_axes)
+        miss = min(miss, float(np.min(d)))
+    return float(rho[best]) * margin, miss
 
 
 def assess(
@@ -297,10 +411,15 @@ def assess(
     per = assess_targets(scn, margin, states)
     if any(a.reason == "faster-target" for a in per):
         return Assessment(False, "faster-target", math.nan, math.nan, math.nan)
+    straight = None
+    if any(a.straight_resolvable is not None for a in per):
+        straight = all(
+            a.resolvable if a.straight_resolvable is None else a.straight_resolvable for a in per
+        )
     rho = min((a.escape_rho for a in per), default=math.inf)
     if not math.isfinite(rho):
-        return Assessment(True, "", math.inf, math.inf, math.inf)
+        return Assessment(True, "", math.inf, math.inf, math.inf, straight)
     miss = min(a.escape_miss_m for a in per)
     lead = min(a.detect_lead_s for a in per)
     ok = rho >= margin * (1.0 + ESCAPE_GUARD)
-    return Assessment(ok, "" if ok else "late-detection", lead, rho, miss)
+    return Assessment(ok, "" if ok else "late-detection", lead, rho, miss, straight)
