@@ -7,6 +7,7 @@ pass; :mod:`cosim.scenario` calls them. The motion itself is :mod:`plant.model`'
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import pathlib
@@ -28,6 +29,7 @@ __all__ = [
     "TRACK_ATTACHMENT",
     "TRACK_COLUMNS",
     "TRACK_VELOCITY_COLUMNS",
+    "TRUE_TRACK_S",
     "ManoeuvreSpec",
     "check_increasing",
     "check_motion",
@@ -340,33 +342,66 @@ def flies_straight(tgt) -> bool:
     return not tgt.manoeuvres and tgt.track is None
 
 
+#: s: the grid on which :func:`true_positions` flies a manoeuvring or recorded target once
+#: (cubic Hermite between its samples, from their positions and velocities)
+TRUE_TRACK_S = 0.05
+
+
 def true_positions(scn, target_index: int, t: np.ndarray) -> np.ndarray:
-    """The target's true positions (K, 3), m, at the increasing times ``t`` (K,), s: its
-    straight line, its manoeuvres flown as the plant flies them (:class:`plant.model.
-    TargetMotion`, the same integrator), or its recorded track (:class:`plant.model.
-    TrackMotion`)."""
+    """The target's true positions (K, 3), m, at the times ``t`` (K,), s, within the run:
+    its straight line (exact), or its manoeuvres flown by the plant's integrator
+    (:class:`plant.model.TargetMotion`, RK4 sub-steps of at most ``TRUE_TRACK_S``), or
+    its recorded track (:class:`plant.model.TrackMotion`), each sampled once every
+    ``TRUE_TRACK_S`` from the start and interpolated by cubic Hermite from the sampled
+    positions and velocities (off the plant's track by far less than a millimetre at any
+    turn rate a manoeuvre accepts below 60 deg/s)."""
     tgt = scn.targets[target_index]
     t = np.asarray(t, float)
     if flies_straight(tgt):
         return tgt.position + np.outer(t - scn.start_s, tgt.velocity)
     if tgt.track is not None:
-        motion = TrackMotion(tgt.track)
-        return np.array([motion.outputs(float(tk))[:3] for tk in t.tolist()]).reshape(-1, 3)
-    motion = TargetMotion(
-        tgt.position,
-        tgt.velocity,
-        tgt.manoeuvres,
-        start_s=scn.start_s,
-        max_substep=scn.max_substep_s,
-    )
-    out = np.empty((len(t), 3))
-    now = scn.start_s
-    for k, tk in enumerate(t.tolist()):
-        if tk > now:
-            motion.step(now, tk - now)
-            now = tk
-        out[k] = motion.outputs(now)[:3]
-    return out
+        key: tuple = ("track", np.asarray(tgt.track, float).tobytes(), tgt.track.shape)
+    else:
+        key = ("motion", tuple(tgt.position.tolist()), tuple(tgt.velocity.tolist()), tgt.manoeuvres)
+    grid_t, pos, vel = _sampled_track(key, float(scn.start_s), float(scn.duration_s))
+    return _hermite(grid_t, pos, vel, t)
+
+
+@functools.lru_cache(maxsize=64)
+def _sampled_track(key: tuple, start_s: float, duration_s: float):
+    """``(t, positions, velocities)`` of a target on the ``TRUE_TRACK_S`` grid covering the
+    run (one sample past its end)."""
+    k = math.ceil(duration_s / TRUE_TRACK_S - 1e-9) + 1
+    t = start_s + np.arange(k + 1) * TRUE_TRACK_S
+    out = np.empty((k + 1, 6))
+    if key[0] == "track":
+        samples = np.frombuffer(key[1], float).reshape(key[2])
+        motion = TrackMotion(samples)
+        for j, tj in enumerate(t.tolist()):
+            out[j] = motion.outputs(tj)
+    else:
+        motion = TargetMotion(
+            np.array(key[1]), np.array(key[2]), key[3], start_s=start_s, max_substep=TRUE_TRACK_S
+        )
+        out[0] = motion.outputs(start_s)
+        for j in range(k):
+            motion.step(float(t[j]), TRUE_TRACK_S)
+            out[j + 1] = motion.outputs(float(t[j + 1]))
+    return t, out[:, :3], out[:, 3:]
+
+
+def _hermite(grid_t, pos, vel, t) -> np.ndarray:
+    """Cubic Hermite interpolation of samples (positions, velocities on ``grid_t``) at
+    ``t``; held at the ends outside the grid."""
+    h = float(grid_t[1] - grid_t[0])
+    tt = np.clip(t, grid_t[0], grid_t[-1])
+    j = np.clip(((tt - grid_t[0]) / h).astype(int), 0, len(grid_t) - 2)
+    s = ((tt - grid_t[j]) / h)[:, None]
+    h00 = 2 * s**3 - 3 * s**2 + 1
+    h10 = s**3 - 2 * s**2 + s
+    h01 = -2 * s**3 + 3 * s**2
+    h11 = s**3 - s**2
+    return h00 * pos[j] + h10 * h * vel[j] + h01 * pos[j + 1] + h11 * h * vel[j + 1]
 
 
 def sampled_entry(scn, target_index: int, v_own, semi_axes, dt: float = 0.05) -> float | None:

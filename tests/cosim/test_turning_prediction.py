@@ -110,7 +110,7 @@ def test_true_positions_are_the_plants_targets(tmp_path):
     res = run_scenario(scn, log_dir=tmp_path)
     log = read_log(res.log)
     got = true_positions(scn, 0, log.t)
-    np.testing.assert_allclose(got, log.target_pos[:, 0], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(got, log.target_pos[:, 0], rtol=0, atol=1e-6)
 
 
 def test_the_verdict_and_the_predicted_conflict_follow_the_true_track():
