@@ -453,7 +453,7 @@ def main(args: argparse.Namespace) -> int:
 
 
 def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
-    from cosim.studies.metrics import MetricsHook, format_study, study_metrics
+    from cosim.studies.metrics import format_study, study_metrics
     from cosim.studies.plots import plot_study
     from cosim.studies.table import default_table_path, read_table
 
@@ -471,7 +471,7 @@ def _main_uncor(args: argparse.Namespace, encounters, fixed, axes) -> int:
         + f" = {n_cases} cases, seed {args.seed}",
         file=sys.stderr,
     )
-    run = _run(args, encounters, out, fixed, axes, hook=MetricsHook())
+    run = _run(args, encounters, out, fixed, axes)  # the metrics and the verdicts
     rows = read_table(run.table)
     groups = [a.name for a in axes[:-1]]
     results = []

@@ -47,6 +47,7 @@ from cosim.errors import InputError
 from cosim.lookahead.resolvability import ASSESS_COLUMNS, ReactionStates, assess, straight_entry
 from cosim.scenario import Scenario
 from cosim.studies.keys import Case
+from cosim.studies.metrics import METRIC_COLUMNS, MetricsHook
 from cosim.studies.runner import run_cases
 
 __all__ = [
@@ -55,6 +56,7 @@ __all__ = [
     "MAX_ENCOUNTERS",
     "PAIR_KINDS",
     "AssessHook",
+    "AssessMetricsHook",
     "Encounter",
     "EncounterConfig",
     "encounter_cases",
@@ -427,6 +429,22 @@ class AssessHook:
         return assess(scn, margin, observers[0].states).as_columns()
 
 
+class AssessMetricsHook:
+    """:class:`AssessHook` and :class:`cosim.studies.metrics.MetricsHook` in one: the
+    resolvability columns and the field's metrics (NMAC, DO-365 loss of well clear,
+    separations) in each row, for either encounter model."""
+
+    columns = ASSESS_COLUMNS + METRIC_COLUMNS
+
+    def observers(self, scn: Scenario) -> list:
+        return [ReactionStates(scn), *MetricsHook().observers(scn)]
+
+    def row(self, scn: Scenario, margin: float, observers: list) -> dict[str, Any]:
+        row = assess(scn, margin, observers[0].states).as_columns()
+        row.update(MetricsHook().row(scn, margin, observers[1:]))
+        return row
+
+
 def encounter_cases(
     encounters: Sequence[Encounter],
     *,
@@ -471,7 +489,7 @@ def run_encounters(
     """Run encounters through :func:`cosim.studies.runner.run_cases` with the assessment columns."""
     cases = encounter_cases(encounters, fixed=fixed, axes=axes)
     kwargs.setdefault("desc", "encounters")
-    kwargs.setdefault("hook", AssessHook())  # the uncor model passes its metrics hook
+    kwargs.setdefault("hook", AssessMetricsHook())
     return run_cases(
         cases,
         out,
