@@ -9,7 +9,8 @@ left out): the runs completed, the ellipsoid intrusions over all of them, the
 geometries the manoeuvre-aware verdict calls resolvable and the intrusions among them,
 the geometries whose verdict the manoeuvres changed (``resolvable_straight`` differs),
 NMAC and DO-365 loss of well clear (unweighted counts, and for tables with a
-``weight`` column the weighted probabilities), and the median clearance. Prints one
+``weight`` column the weighted probabilities), the median clearance and the median
+path deviation. Prints one
 Markdown table.
 """
 
@@ -24,7 +25,8 @@ from cosim.studies.table import read_table
 
 HEADER = (
     "| cell | prediction | runs | intrusions | resolvable | intrusions (resolvable) "
-    "| verdict changed | NMAC | LoWC | P(NMAC) | P(LoWC) | median clearance (m) |"
+    "| verdict changed | NMAC | LoWC | P(NMAC) | P(LoWC) | median clearance (m) "
+    "| median path deviation (m) |"
 )
 
 
@@ -53,11 +55,12 @@ def cell_rows(path: pathlib.Path) -> list[str]:
         p_nmac = f"{_weighted(rs, 'nmac'):.4g}" if weighted else "-"
         p_lowc = f"{_weighted(rs, 'lowc'):.4g}" if weighted else "-"
         clear = np.median([float(r["min_miss_m"]) for r in rs])
+        dev = np.median([float(r["path_deviation_m"]) for r in rs])
         out.append(
             f"| {path.stem} | {pred} | {len(rs)} | {sum(r['intruded'] is True for r in rs)} "
             f"| {len(res)} | {sum(r['intruded'] is True for r in res)} | {changed} "
             f"| {sum(r['nmac'] is True for r in rs)} | {sum(r['lowc'] is True for r in rs)} "
-            f"| {p_nmac} | {p_lowc} | {clear:.1f} |"
+            f"| {p_nmac} | {p_lowc} | {clear:.1f} | {dev:.1f} |"
         )
     return out
 
