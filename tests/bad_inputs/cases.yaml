@@ -1242,3 +1242,12 @@
   - inflation_negative_z.yaml
   - guidance.inflation.h_pos_z (line 15)
   - greater than or equal to 0
+- id: prediction_unknown
+  what: a target prediction that does not exist
+  file: prediction_unknown.yaml
+  expect:
+  - prediction_unknown.yaml
+  - guidance.prediction (line 15)
+  - constant_velocity
+  - turning
+  - circular
