@@ -83,6 +83,7 @@ class Watchdog:
         # a compiled loop (cosim.kernel) making the doStep calls: its view replaces
         # the slaves' stamps (see attach)
         self.kernel: object = None
+        self._kernel_slaves: tuple = ()
         self._lock = threading.Lock()
         self._thread: threading.Thread | None = None
         self._pipe: tuple[int, int] | None = None
@@ -114,15 +115,17 @@ class Watchdog:
 
     # -- a compiled loop's side (cosim.kernel.loop) -------------------------------------
 
-    def attach(self, kernel: object, slave: object = None) -> None:
+    def attach(self, kernel: object, *slaves: object) -> None:
         """The step kernel (a `cosim.kernel.binding.StepKernel` built with ``watched``)
-        makes ``slave``'s doStep calls from now on: the thread reads the doStep in
-        progress from the kernel's view, and takes the run over through it (an atomic
-        exchange, so a step that returns at that moment either sees it or is not taken
-        over). ``None``: back to the slaves' own stamps."""
+        makes the doStep calls of ``slaves`` (in its stepping order) from now on: the
+        thread reads the doStep in progress, and which slave's it is, from the kernel's
+        view, and takes the run over through it (an atomic exchange, so a step that
+        returns at that moment either sees it or is not taken over). ``None``: back to
+        the slaves' own stamps."""
         self.kernel = kernel
-        if slave is not None:
-            self.slave = slave
+        self._kernel_slaves = slaves
+        if slaves:
+            self.slave = slaves[0]
 
     def overrun(self, slave: object, t: float, took_s: float) -> str:
         """The message of a doStep at ``t`` that took ``took_s`` (what `done` raises)."""
@@ -148,6 +151,9 @@ class Watchdog:
             if seq > 0 and seq % 2 == 1:
                 view = kernel.watch
                 self.t = view.t
+                slaves = self._kernel_slaves
+                if slaves:  # the FMU whose doStep this is
+                    self.slave = slaves[kernel.fmu_of(seq) % len(slaves)]
                 return ("kernel", seq), kernel.elapsed_s(view.since)
         since = self.since
         if since is None:

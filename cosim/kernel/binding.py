@@ -1,7 +1,9 @@
 """ctypes view of the step kernel (``stepper.c``): its structs and one call per run of steps.
 
-`StepKernel` holds, for one run, the kernel's small explicit objects: the FMU's functions
-and value references (:meth:`cosim.slaves.fmu.FMUSlave.c_interface`), the timing, the
+`StepKernel` holds, for one run, the kernel's small explicit objects: the plant (each
+FMU's functions, value references and output buffer,
+:meth:`cosim.slaves.fmu.FMUSlave.c_interface`, and, for a port-mapped plant or target
+FMUs, the gather, scales and offsets that make the roles of their outputs), the timing, the
 tracker's constants and state, the watchdog's view of the doStep in progress, and the
 rows of the trace it fills. Every struct is declared once, in :mod:`cosim.kernel.structs`
 (the tracker's in `guidance.tracker.TRACKER_CONSTANTS` and ``TRACKER_STATE``); the C
@@ -34,6 +36,7 @@ __all__ = [
     "TAKEN_OVER",
     "TIMED_OUT",
     "Fmu",
+    "Plant",
     "Rows",
     "Run",
     "StepKernel",
@@ -58,6 +61,7 @@ _VIEWS = {name: ctypes_struct(name) for name in STRUCTS}  # in COSIM_STRUCTS' or
 TrackerConfig = _VIEWS["TrackerConfig"]
 TrackerState = _VIEWS["TrackerState"]
 Fmu = _VIEWS["Fmu"]
+Plant = _VIEWS["Plant"]
 Timing = _VIEWS["Timing"]
 Rows = _VIEWS["Rows"]
 Run = _VIEWS["Run"]
@@ -85,13 +89,18 @@ def _library() -> tuple[ctypes.CDLL | None, str]:
             )
     lib.cosim_steps.restype = ctypes.c_int
     lib.cosim_steps.argtypes = [
-        ptr(Fmu), ptr(Timing), ptr(TrackerConfig), ptr(TrackerState), ptr(WatchView),
+        ptr(Plant), ptr(Timing), ptr(TrackerConfig), ptr(TrackerState), ptr(WatchView),
         ptr(Rows), ptr(Run), ptr(Stop),
     ]  # fmt: skip
     lib.cosim_tracker_command.restype = None
     lib.cosim_tracker_command.argtypes = [
         ptr(TrackerConfig), ptr(TrackerState), _d, _d, _d, _d, _d, _d, dp, dp,
     ]  # fmt: skip
+    for name in ("cosim_hypot",):
+        getattr(lib, name).restype = _d
+        getattr(lib, name).argtypes = [_d, _d]
+    lib.cosim_wrap_heading.restype = _d
+    lib.cosim_wrap_heading.argtypes = [_d]
     lib.cosim_watch_take_over.restype = ctypes.c_int
     lib.cosim_watch_take_over.argtypes = [ptr(WatchView), _i64]
     lib.cosim_watch_seq.restype = _i64
@@ -150,18 +159,22 @@ def store_state(state: TrackerState, tracker) -> None:
 
 
 class StepKernel:
-    """One run's compiled step loop over one FMU slave with one tracker.
+    """One run's compiled step loop over a plant's FMU slaves with one tracker.
 
-    ``iface`` is :meth:`cosim.slaves.fmu.FMUSlave.c_interface`; steps are at
-    ``t0 + k h``; ``timeout_s`` the watchdog's doStep limit (None: none). Call `bind`
-    with the trace whose rows it fills, `load_tracker` before stepping and
+    ``ifaces`` are the slaves' :meth:`cosim.slaves.fmu.FMUSlave.c_interface`, in stepping
+    order (the own UAV's first: it takes the two commands). ``mapping`` None: the first
+    FMU's outputs are the roles (10 own, 6 a target: the built-in names); else
+    :meth:`cosim.slaves.system.SystemPlant.kernel_plan`: where each role comes from (FMU,
+    output), its scale and offset, and the buffers the roles go to. Steps are at
+    ``t0 + k h``; ``timeout_s`` the watchdog's limit on each doStep (None: none). Call
+    `bind` with the trace whose rows it fills, `load_tracker` before stepping and
     `store_tracker` after.
     """
 
     def __init__(
         self,
         lib: ctypes.CDLL,
-        iface: dict,
+        ifaces: list[dict],
         tracker,
         *,
         n_targets: int,
@@ -170,25 +183,47 @@ class StepKernel:
         output_bound: float,
         watched: bool = False,
         timeout_s: float | None = None,
+        mapping: dict | None = None,
     ) -> None:
-        if iface["n_in"] != 2:
+        if not ifaces:
+            raise ValueError("no FMU to step")
+        if ifaces[0]["n_in"] != 2:
             raise ValueError("the kernel writes exactly two inputs (phi_com, theta_com)")
+        if any(iface["n_in"] != 0 for iface in ifaces[1:]):
+            raise ValueError("only the own UAV's FMU takes inputs")
         self.lib = lib
-        self.iface = iface  # keeps the value-reference arrays and the buffer alive
-        fmu = self.fmu = Fmu()
-        fmu.fmi_version = int(iface["fmi_version"])
-        fmu.component = iface["component"]
-        fmu.get_real = iface["get_real"]
-        fmu.set_real = iface["set_real"]
-        fmu.do_step = iface["do_step"]
-        fmu.out_vr = ctypes.cast(iface["out_vr"], _p)
-        fmu.in_vr = ctypes.cast(iface["in_vr"], _p)
-        fmu.n_out = int(iface["n_out"])
-        fmu.n_targets = int(n_targets)
-        if fmu.n_out != 10 + 6 * n_targets:
-            raise ValueError(f"{fmu.n_out} outputs; the kernel reads 10 + 6 per target")
-        fmu.output_bound = float(output_bound)
-        fmu.timeout_s = math.inf if timeout_s is None else float(timeout_s)
+        self.ifaces = ifaces  # keeps the value-reference arrays and the buffers alive
+        self.fmus = (Fmu * len(ifaces))()
+        for fmu, iface in zip(self.fmus, ifaces, strict=True):
+            fmu.fmi_version = int(iface["fmi_version"])
+            fmu.component = iface["component"]
+            fmu.get_real = iface["get_real"]
+            fmu.set_real = iface["set_real"]
+            fmu.do_step = iface["do_step"]
+            fmu.out_vr = ctypes.cast(iface["out_vr"], _p)
+            fmu.in_vr = ctypes.cast(iface["in_vr"], _p)
+            fmu.n_out = int(iface["n_out"])
+            fmu.n_in = int(iface["n_in"])
+            fmu.y = ctypes.cast(iface["out_buf"], _p)
+        plant = self.plant = Plant()
+        plant.fmus = ctypes.addressof(self.fmus)
+        plant.n_fmu = len(ifaces)
+        plant.n_targets = int(n_targets)
+        plant.output_bound = float(output_bound)
+        plant.timeout_s = math.inf if timeout_s is None else float(timeout_s)
+        self.n_fmu = len(ifaces)
+        self.n_targets = int(n_targets)
+        if mapping is None:
+            if self.fmus[0].n_out != 10 + 6 * n_targets or len(ifaces) != 1:
+                raise ValueError(
+                    f"{self.fmus[0].n_out} outputs; the kernel reads 10 + 6 per target"
+                )
+            y = ctypes.addressof(ifaces[0]["out_buf"])
+            plant.mapped = 0
+            plant.own, plant.targets = y, y + 10 * 8
+            plant.cmd_scale[:] = (1.0, 1.0)
+        else:
+            self._map(mapping)
         self.timing = Timing(float(t0), float(h))
         self.cfg = TrackerConfig()
         tracker_config(self.cfg, tracker)
@@ -196,23 +231,63 @@ class StepKernel:
         self.watch = WatchView() if watched else None
         self.stop = Stop()
         self.rows = Rows()
-        self.rows.y = ctypes.cast(iface["out_buf"], _p)
         #: the run of steps `steps` asks for; its ``first_ns`` (the first row's read,
         #: datalink, guidance and observers times, ns) set by the caller before each call
         self.run = Run()
         self.first = self.run.first_ns
         ref = ctypes.byref
         self._args = (
-            ref(fmu), ref(self.timing), ref(self.cfg), ref(self.state),
+            ref(plant), ref(self.timing), ref(self.cfg), ref(self.state),
             None if self.watch is None else ref(self.watch),
             ref(self.rows), ref(self.run), ref(self.stop),
         )  # fmt: skip
         self._watch_p = None if self.watch is None else ctypes.pointer(self.watch)
         self._call = lib.cosim_steps
 
+    def _map(self, mapping: dict) -> None:
+        """The gather of a port-mapped plant: the address of each role's FMU output."""
+        plant, n_t = self.plant, self.n_targets
+        own_buf, targets_buf = mapping["own_buf"], mapping["targets_buf"]
+        for arr, shape in ((own_buf, (10,)), (targets_buf, (n_t, 6))):
+            if arr.shape != shape or arr.dtype != np.float64 or not arr.flags.c_contiguous:
+                raise ValueError(f"a role buffer is {arr.dtype}{list(arr.shape)}, not {shape}")
+        n_out = [int(f.n_out) for f in self.fmus]
+        bases = [ctypes.addressof(iface["out_buf"]) for iface in self.ifaces]
+
+        def gather(src, n: int):
+            if len(src) != n:
+                raise ValueError(f"{len(src)} gathered roles, {n} expected")
+            for m, i in src:
+                if not (0 <= m < self.n_fmu and 0 <= i < n_out[m]):
+                    raise ValueError(f"output {i} of FMU {m} is not one the kernel reads")
+            return (ctypes.c_void_p * max(n, 1))(*[bases[m] + 8 * int(i) for m, i in src])
+
+        def doubles(values, n: int):
+            if len(values) != n:
+                raise ValueError(f"{len(values)} factors, {n} expected")
+            return (_d * max(n, 1))(*[float(v) for v in values])
+
+        # kept alive with the kernel: the C side holds their addresses
+        self._own_src = gather(mapping["own_src"], 9)
+        self._own_scale = doubles(mapping["own_scale"], 9)
+        self._own_offset = doubles(mapping["own_offset"], 9)
+        self._target_src = gather(mapping["target_src"], 6 * n_t)
+        self._target_scale = doubles(mapping["target_scale"], 6 * n_t)
+        self._role_bufs = (own_buf, targets_buf)
+        plant.mapped = 1
+        plant.own, plant.targets = own_buf.ctypes.data, targets_buf.ctypes.data
+        plant.own_src = ctypes.addressof(self._own_src)
+        plant.own_scale = ctypes.addressof(self._own_scale)
+        plant.own_offset = ctypes.addressof(self._own_offset)
+        plant.target_src = ctypes.addressof(self._target_src)
+        plant.target_scale = ctypes.addressof(self._target_scale)
+        plant.polar = int(bool(mapping["polar"]))
+        plant.has_heading = int(bool(mapping["has_heading"]))
+        plant.cmd_scale[:] = [float(c) for c in mapping["cmd_scale"]]
+
     def bind(self, trace) -> None:
         """Fill the rows of this `cosim.observers.Trace` (its arrays are reused)."""
-        rows, n_t = trace.rows, int(self.fmu.n_targets)
+        rows, n_t = trace.rows, self.n_targets
         shapes = {  # what the kernel writes, row by row: it must fit
             "t": ((rows,), np.float64),
             "own": ((rows, 10), np.float64),
@@ -235,7 +310,7 @@ class StepKernel:
     def bind_known(self, known: np.ndarray) -> None:
         """The data link's known flags (N,) bool, copied into every row (kept in place:
         the link updates this array, never replaces it)."""
-        n_t = int(self.fmu.n_targets)
+        n_t = self.n_targets
         if known.shape != (n_t,) or known.dtype != np.bool_ or not known.flags.c_contiguous:
             raise ValueError(
                 f"the known flags are {known.dtype}{list(known.shape)}; the kernel reads "
@@ -283,8 +358,13 @@ class StepKernel:
     # -- the watchdog thread's side ------------------------------------------------
 
     def watch_seq(self) -> int:
-        """The doStep in progress: odd ``2k + 1`` during step ``k``'s doStep."""
+        """The doStep in progress: odd ``2 (k n + m) + 1`` during FMU ``m``'s doStep of
+        step ``k`` (``n`` FMUs)."""
         return int(self.lib.cosim_watch_seq(self._watch_p))
+
+    def fmu_of(self, seq: int) -> int:
+        """Which FMU's doStep (its index in the stepping order) ``seq`` names."""
+        return ((seq - 1) // 2) % self.n_fmu
 
     def take_over(self, seq: int) -> bool:
         """Take the run over from the doStep ``seq`` names, unless it has returned. Then
@@ -292,7 +372,7 @@ class StepKernel:
         step's row and guidance decision are not complete)."""
         if not self.lib.cosim_watch_take_over(self._watch_p, seq):
             return False
-        k = (seq - 1) // 2  # the stuck step
+        k = ((seq - 1) // 2) // self.n_fmu  # the stuck step
         tr = self._trace
         tr.n = max(0, k - tr.k0)
         tr.guidance = [ev for ev in tr.guidance if ev.k < k]

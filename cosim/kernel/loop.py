@@ -21,9 +21,10 @@ interface:
 (or an escape's held commands, :class:`cosim.lookahead.verify.Pilot`), writes the commands,
 calls doStep and fills the trace's rows, in C. `compiled_steps` says whether a run can
 use it: the built-in controller (with or without the look-ahead of ``guidance.verify``,
-``plant`` or ``model``), one FMU slave behind a `cosim.slaves.base.SlavePlant`, only
-batch observers (the log, the summary, the progress bar) and the kernel library at
-hand. The two give the same results bit for bit (tests/cosim/kernel/test_kernel.py runs
+``plant`` or ``model``), a plant made of FMU slaves (one behind a
+`cosim.slaves.base.SlavePlant`, or a port-mapped `cosim.slaves.system.SystemPlant` with
+any target FMUs: the kernel converts their outputs as it does), only batch observers
+(the log, the summary, the progress bar) and the kernel library at hand. The two give the same results bit for bit (tests/cosim/kernel/test_kernel.py runs
 both).
 """
 
@@ -267,9 +268,14 @@ def compiled_steps(
     master's (one `TraceRecorder` holding every batch observer, or none at all).
     """
     from cosim.slaves.fmu import FMUSlave
+    from cosim.slaves.system import SystemPlant
 
-    if type(plant) is not SlavePlant or type(plant.slave) is not FMUSlave:
-        return None, "the plant is not one FMU without a port map"
+    if type(plant) is SlavePlant and type(plant.slave) is FMUSlave:
+        slaves, mapping = [plant.slave], None
+    elif type(plant) is SystemPlant and all(type(s) is FMUSlave for s in plant.slaves):
+        slaves, mapping = list(plant.slaves), plant.kernel_plan()
+    else:
+        return None, "the plant is not made of FMU slaves"
     if len(observers) > 1 or any(type(o) is not TraceRecorder for o in observers):
         return None, "a per-step observer (pacer, live view) watches the run"
     tracker = fc.tracker
@@ -278,15 +284,20 @@ def compiled_steps(
     lib, why = load_kernel()
     if lib is None:
         return None, why
-    slave = plant.slave
-    iface = slave.c_interface()
-    if iface is None:
-        return None, "the FMU's calls are not its C functions"
-    watch = slave.watch
+    ifaces = []
+    for slave in slaves:
+        iface = slave.c_interface()
+        if iface is None:
+            return None, f"the calls of FMU '{slave.name}' are not its C functions"
+        ifaces.append(iface)
+    watches = {id(s.watch) for s in slaves}
+    watch = slaves[0].watch
+    if len(watches) > 1:
+        return None, "the plant's FMUs have different watchdogs"
     try:
         kernel = StepKernel(
             lib,
-            iface,
+            ifaces,
             tracker,
             n_targets=plant.n_targets,
             t0=t0,
@@ -294,6 +305,7 @@ def compiled_steps(
             output_bound=OUTPUT_BOUND,
             watched=watch is not None,
             timeout_s=None if watch is None else watch.timeout,
+            mapping=mapping,
         )
     except ValueError as exc:  # a slave configured other than the kernel reads and writes
         return None, f"the step kernel cannot drive this FMU ({exc})"
@@ -303,11 +315,12 @@ def compiled_steps(
 
 
 class CompiledSteps:
-    """Runs of held steps in C (`StepKernel`) over one FMU slave, into the rows of the
-    master's one `TraceRecorder`.
+    """Runs of held steps in C (`StepKernel`) over a plant's FMU slaves, into the rows of
+    the master's one `TraceRecorder`.
 
-    Its explicit objects: the kernel (the FMU's functions, the timing, the tracker's
-    constants and state), the plant (its output views and slave), the flight computer
+    Its explicit objects: the kernel (the FMUs' functions, the gather of a port-mapped
+    plant, the timing, the tracker's constants and state), the plant (its role views and
+    slaves, the own UAV's first), the flight computer
     (``fc``: its tracker and the direction it holds), the look-ahead's pilot (None
     without ``guidance.verify``: it may hold an escape's commands; the Python tracker is
     then brought up to date after every run, as the look-ahead flies a copy of it at the
@@ -318,7 +331,7 @@ class CompiledSteps:
     def __init__(
         self,
         kernel: StepKernel,
-        plant: SlavePlant,
+        plant,
         fc,
         pilot,
         recorder: TraceRecorder,
@@ -326,12 +339,13 @@ class CompiledSteps:
         n: int,
         interrupted: Callable[[], bool],
     ) -> None:
-        self.kernel, self.plant, self.slave = kernel, plant, plant.slave
+        self.kernel, self.plant = kernel, plant
+        self.slaves = list(plant.slaves)  # in stepping order: the kernel's FMUs
         self.fc, self.pilot, self.recorder = fc, pilot, recorder
         self.n = n
         self.t0, self.h = kernel.timing.t0, kernel.timing.h
         self.interrupted = interrupted
-        self.watch = self.slave.watch
+        self.watch = self.slaves[0].watch
         self._fresh = False  # the kernel has read and checked the outputs at the stop
         self._started = False
 
@@ -340,7 +354,7 @@ class CompiledSteps:
         take the tracker's state, attach the watchdog."""
         rec = self.recorder
         if not hasattr(rec, "trace"):  # no observers: a trace of its own
-            rec.trace = Trace(TRACE_ROWS, int(self.kernel.fmu.n_targets))
+            rec.trace = Trace(TRACE_ROWS, self.kernel.n_targets)
         kernel, watch = self.kernel, self.watch
         kernel.bind(rec.trace)
         kernel.bind_known(known)
@@ -348,7 +362,7 @@ class CompiledSteps:
         if (watch is None) != (kernel.watch is None):  # the thread would read a view not there
             raise RunError("the step kernel was built for another watchdog than the slave's")
         if watch is not None:
-            watch.attach(kernel, self.slave)
+            watch.attach(kernel, *self.slaves)
         self._started = True
 
     def read(self, k: int):
@@ -361,7 +375,7 @@ class CompiledSteps:
         return own, targets, time.perf_counter_ns() - c0
 
     def run(self, rec: StepRecord, k_to: int) -> Stopped:
-        kernel, slave, pilot, tracker = self.kernel, self.slave, self.pilot, self.fc.tracker
+        kernel, pilot, tracker = self.kernel, self.pilot, self.fc.tracker
         tr = self.recorder.trace
         t0, h = self.t0, self.h
         k = rec.k
@@ -403,7 +417,7 @@ class CompiledSteps:
             tr.n = k_stop - tr.k0
             if k_stop > k or code in (SET_FAILED, STEP_FAILED, TIMED_OUT):
                 rec.phi_com, rec.theta_com = stop.phi_com, stop.theta_com
-            slave.stepped_to(k_stop, t0 + (k_stop - 1) * h, h)
+            self._stepped_to(code, k_stop)
             if code not in (DONE, STOPPED):
                 # the step at k_stop did not complete: nor did its guidance decision
                 # (the Python runs record both when the step is done)
@@ -433,10 +447,21 @@ class CompiledSteps:
         if self.watch is not None:
             self.watch.attach(None)
 
+    def _stepped_to(self, code: int, k_stop: int) -> None:
+        """Tell each slave how far it has stepped (where its messages place its outputs):
+        to ``k_stop``, or, where a doStep failed, the FMUs before it one step further (as
+        the Python runs leave them)."""
+        t0, h = self.t0, self.h
+        done = self.kernel.stop.fmu if code in (STEP_FAILED, TIMED_OUT, TAKEN_OVER) else 0
+        for m, slave in enumerate(self.slaves):
+            k = k_stop + 1 if m < done else k_stop
+            slave.stepped_to(k, t0 + (k - 1) * h, h)
+
     def _stopped(self, code: int) -> None:
         """Act on a run of steps the kernel ended early: raise what the Python runs
         raise, or return to let the next read report bad outputs."""
-        stop, slave, watch, n = self.kernel.stop, self.slave, self.watch, self.n
+        stop, watch, n = self.kernel.stop, self.watch, self.n
+        slave = self.slaves[stop.fmu]
         k = stop.k
         t = self.t0 + k * self.h
         if code == BAD_OUTPUTS:

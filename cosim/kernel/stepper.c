@@ -4,9 +4,11 @@
  * Between two guidance updates the master does the same few things every step: read
  * the plant's outputs, check them, run the tracker on the held direction, write the two
  * commands, call doStep, and copy the step into the rows of the log's trace. This file
- * does exactly that for a run of steps, calling the FMU's own FMI 2.0 or 3.0 functions
+ * does exactly that for a run of steps, calling the FMUs' own FMI 2.0 or 3.0 functions
  * through the pointers fmpy resolved, so Python is entered once per run of steps instead
- * of a dozen times per step.
+ * of a dozen times per step. The plant is one FMU with the built-in names or several
+ * (a port-mapped plant, target FMUs): their outputs become the master's roles with a
+ * gather, a scale and an offset, as cosim.slaves.system does it, operation for operation.
  *
  * The tracker is guidance.tracker.Tracker.command_angles, line for line: the same
  * operations in the same order on IEEE doubles, the same libm functions CPython's math
@@ -182,44 +184,138 @@ EXPORT void cosim_tracker_command(const TrackerConfig *c, TrackerState *s, doubl
     *theta_com = v_sat;
 }
 
-static int get_outputs(const Fmu *c, double *y) {
-    if (c->fmi_version == 2)
-        return ((fmi2_get_real)c->get_real)(c->component, c->out_vr, (size_t)c->n_out, y);
-    return ((fmi3_get_f64)c->get_real)(c->component, c->out_vr, (size_t)c->n_out, y,
-                                       (size_t)c->n_out);
+static int get_outputs(const Fmu *f) {
+    if (f->fmi_version == 2)
+        return ((fmi2_get_real)f->get_real)(f->component, f->out_vr, (size_t)f->n_out, f->y);
+    return ((fmi3_get_f64)f->get_real)(f->component, f->out_vr, (size_t)f->n_out, f->y,
+                                       (size_t)f->n_out);
 }
 
 /* Finite and within the output bound (cosim.slaves.base.OUTPUT_BOUND): what the master's
  * and the slave's per-step checks accept. */
-static bool outputs_ok(const Fmu *c, const double *y) {
-    for (int64_t i = 0; i < c->n_out; i++) {
-        if (!(fabs(y[i]) <= c->output_bound)) return false; /* NaN fails too */
+static bool outputs_ok(const Fmu *f, double bound) {
+    for (int64_t i = 0; i < f->n_out; i++) {
+        if (!(fabs(f->y[i]) <= bound)) return false; /* NaN fails too */
     }
     return true;
+}
+
+/* math.hypot(x, y) of CPython 3.11, bit for bit: the correctly rounded norm. The squares
+ * are summed with their rounding errors kept (fma gives each product's error exactly),
+ * after a scaling by a power of two that loses nothing; the square root is then corrected
+ * by one Newton step computed in the same extended arithmetic. glibc's hypot rounds
+ * differently in about one case in 300. Finite arguments only (the outputs are checked). */
+typedef struct {
+    double hi, lo;
+} two_double;
+
+static two_double sum_exact(double a, double b) { /* |a| >= |b| */
+    const double x = a + b;
+    const two_double r = {x, (a - x) + b};
+    return r;
+}
+
+static two_double product_exact(double a, double b) {
+    const double z = a * b;
+    const two_double r = {z, fma(a, b, -z)};
+    return r;
+}
+
+EXPORT double cosim_hypot(double a, double b) {
+    a = fabs(a);
+    b = fabs(b);
+    if (isinf(a) || isinf(b)) return INFINITY;
+    if (isnan(a) || isnan(b)) return NAN;
+    double big = a > b ? a : b;
+    if (big == 0.0) return big;
+    int e;
+    frexp(big, &e);
+    double lift = 1.0;
+    if (e < -1023) { /* subnormal: scale up first (ldexp(1, -e) would overflow) */
+        lift = 2.2250738585072014e-308; /* DBL_MIN */
+        a /= lift;
+        b /= lift;
+        big /= lift;
+        frexp(big, &e);
+    }
+    const double scale = ldexp(1.0, -e);
+    double csum = 1.0, frac1 = 0.0, frac2 = 0.0;
+    const double v[2] = {a * scale, b * scale};
+    two_double pr, sm;
+    for (int i = 0; i < 2; i++) {
+        pr = product_exact(v[i], v[i]);
+        sm = sum_exact(csum, pr.hi);
+        csum = sm.hi;
+        frac1 += pr.lo;
+        frac2 += sm.lo;
+    }
+    double h = sqrt(csum - 1.0 + (frac1 + frac2));
+    pr = product_exact(-h, h);
+    sm = sum_exact(csum, pr.hi);
+    csum = sm.hi;
+    frac1 += pr.lo;
+    frac2 += sm.lo;
+    const double x = csum - 1.0 + (frac1 + frac2);
+    h += x / (2.0 * h);
+    return lift == 1.0 ? h / scale : lift * (h / scale);
+}
+
+/* cosim.slaves.system's heading wrap into (-pi, pi]: math.remainder is exact, so C's
+ * remainder gives the same double. */
+EXPORT double cosim_wrap_heading(double psi) {
+    const double tau = 2.0 * PI;
+    const double w = remainder(psi, tau);
+    return w <= -PI ? w + tau : w;
+}
+
+/* The roles from the FMUs' outputs just read: cosim.slaves.system.SystemPlant.read, the
+ * same operations in the same order (a gather, a scale and, for the own state, an offset;
+ * then the derived heading, velocity and V_H). */
+static void convert(const Plant *p) {
+    double *o = p->own;
+    for (int64_t i = 0; i < 9; i++) o[i] = *p->own_src[i] * p->own_scale[i] + p->own_offset[i];
+    if (p->polar) {
+        const double psi = cosim_wrap_heading(o[6]);
+        const double gamma = o[3], speed = o[4];
+        const double vh = speed * cos(gamma);
+        o[3] = vh * cos(psi);
+        o[4] = vh * sin(psi);
+        o[5] = speed * sin(gamma);
+        o[6] = psi;
+        o[9] = vh;
+    } else {
+        const double vx = o[3], vy = o[4];
+        o[6] = p->has_heading ? cosim_wrap_heading(o[6]) : atan2(vy, vx);
+        o[9] = cosim_hypot(vx, vy);
+    }
+    const int64_t n_tg = 6 * p->n_targets;
+    for (int64_t j = 0; j < n_tg; j++) p->targets[j] = *p->target_src[j] * p->target_scale[j];
 }
 
 /*
  * Steps run->k_from .. run->k_to - 1 with the held reference (psi_ref, gamma_ref), rad.
  *
- * On entry `rows->y` holds the outputs at k_from (read and checked); each step then
- * commands, steps, and reads and checks the outputs at k + 1 into `y`, so on a DONE
- * return `y` holds the checked outputs at k_to and `stop->read_ns` the time their read
- * took. For each step k, row k - k_row0 of the trace gets t, the own state, the target
- * states, the known flags (`known_now`, one byte a target), the commands and the phase
- * times; the first row's read, datalink, guidance and observers times are the caller's
- * (`first_ns`). `vertical`: the held direction has no horizontal part (the tracker then
- * keeps its previous heading reference, or the current heading before its first
- * command). `hold`: command (hold_phi, hold_theta) instead, the tracker left alone (an
- * escape manoeuvre of the plant-verified look-ahead).
+ * On entry `p->own` and `p->targets` hold the roles at k_from (read and checked); each
+ * step then commands the first FMU, steps every FMU in order, reads and checks the
+ * outputs of each and converts them into the roles at k + 1, so on a DONE return the
+ * roles (and each FMU's output buffer) are the checked ones at k_to and `stop->read_ns`
+ * the time their read took. For each step k, row k - k_row0 of the trace gets t, the own
+ * state, the target states, the known flags (`known_now`, one byte a target), the
+ * commands and the phase times; the first row's read, datalink, guidance and observers
+ * times are the caller's (`first_ns`). `vertical`: the held direction has no horizontal
+ * part (the tracker then keeps its previous heading reference, or the current heading
+ * before its first command). `hold`: command (hold_phi, hold_theta) instead, the tracker
+ * left alone (an escape manoeuvre of the plant-verified look-ahead). A failed call stops
+ * the run with the FMU's index in `stop->fmu`.
  */
-EXPORT int cosim_steps(const Fmu *c, const Timing *tm, const TrackerConfig *tc, TrackerState *s,
-                       Watch *w, const Rows *rows, const Run *run, Stop *stop) {
-    const int64_t n_own = 10, n_t = c->n_targets, n_tg = 6 * n_t;
+EXPORT int cosim_steps(const Plant *p, const Timing *tm, const TrackerConfig *tc,
+                       TrackerState *s, Watch *w, const Rows *rows, const Run *run, Stop *stop) {
+    const int64_t n_own = 10, n_t = p->n_targets, n_tg = 6 * n_t, n_fmu = p->n_fmu;
     const int64_t k_from = run->k_from, k_to = run->k_to, k_row0 = run->k_row0;
     const double psi_ref = run->psi_ref, gamma_ref = run->gamma_ref;
     const int64_t *first = run->first_ns;
-    double *y = rows->y;
-    bool fmi3 = c->fmi_version == 3;
+    const Fmu *own_fmu = &p->fmus[0];
+    const double *y = p->own, *yt = p->targets;
     bool ev = false, term = false, early = false;
     double last = 0.0;
     int64_t read_ns = first[0];
@@ -232,7 +328,7 @@ EXPORT int cosim_steps(const Fmu *c, const Timing *tm, const TrackerConfig *tc, 
         double *own = rows->own + row * n_own;
         for (int64_t i = 0; i < n_own; i++) own[i] = y[i];
         double *tg = rows->targets + row * n_tg;
-        for (int64_t i = 0; i < n_tg; i++) tg[i] = y[n_own + i];
+        for (int64_t i = 0; i < n_tg; i++) tg[i] = yt[i];
         uint8_t *kn = rows->known + row * n_t;
         for (int64_t i = 0; i < n_t; i++) kn[i] = rows->known_now[i];
 
@@ -251,41 +347,57 @@ EXPORT int cosim_steps(const Fmu *c, const Timing *tm, const TrackerConfig *tc, 
         stop->theta_com = u[1];
         int64_t c2 = now_ns();
 
+        /* in the FMU's units and sign convention (1.0 for the built-in names: exact) */
+        const double u_fmu[2] = {u[0] * p->cmd_scale[0], u[1] * p->cmd_scale[1]};
         int st;
-        if (fmi3)
-            st = ((fmi3_set_f64)c->set_real)(c->component, c->in_vr, 2, u, 2);
+        if (own_fmu->fmi_version == 3)
+            st = ((fmi3_set_f64)own_fmu->set_real)(own_fmu->component, own_fmu->in_vr, 2, u_fmu,
+                                                   2);
         else
-            st = ((fmi2_set_real)c->set_real)(c->component, c->in_vr, 2, u);
+            st = ((fmi2_set_real)own_fmu->set_real)(own_fmu->component, own_fmu->in_vr, 2, u_fmu);
         if (st > 1) {
             stop->k = k;
+            stop->fmu = 0;
             stop->status = st;
             return SET_FAILED;
         }
-        if (w != NULL) {
-            struct timespec ts;
-            clock_gettime(CLOCK_MONOTONIC, &ts);
-            w->since = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-            w->t = t;
-            atomic_store(&w->seq, 2 * k + 1);
-        }
-        if (fmi3)
-            st = ((fmi3_do_step)c->do_step)(c->component, t, tm->h, true, &ev, &term, &early,
-                                            &last);
-        else
-            st = ((fmi2_do_step)c->do_step)(c->component, t, tm->h, 1);
-        if (w != NULL) {
-            int64_t odd = 2 * k + 1;
-            if (!atomic_compare_exchange_strong(&w->seq, &odd, 2 * k + 2)) {
-                stop->k = k;
-                return TAKEN_OVER; /* the thread is finalising the run: touch nothing */
+        for (int64_t m = 0; m < n_fmu; m++) {
+            const Fmu *f = &p->fmus[m];
+            const int64_t odd = 2 * (k * n_fmu + m) + 1;
+            if (w != NULL) {
+                struct timespec ts;
+                clock_gettime(CLOCK_MONOTONIC, &ts);
+                w->since = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+                w->t = t;
+                atomic_store(&w->seq, odd);
             }
-            struct timespec ts;
-            clock_gettime(CLOCK_MONOTONIC, &ts);
-            double took = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec - w->since;
-            if (took > c->timeout_s) {
+            if (f->fmi_version == 3)
+                st = ((fmi3_do_step)f->do_step)(f->component, t, tm->h, true, &ev, &term, &early,
+                                                &last);
+            else
+                st = ((fmi2_do_step)f->do_step)(f->component, t, tm->h, 1);
+            if (w != NULL) {
+                int64_t expected = odd;
+                if (!atomic_compare_exchange_strong(&w->seq, &expected, odd + 1)) {
+                    stop->k = k;
+                    stop->fmu = m;
+                    return TAKEN_OVER; /* the thread is finalising the run: touch nothing */
+                }
+                struct timespec ts;
+                clock_gettime(CLOCK_MONOTONIC, &ts);
+                double took = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec - w->since;
+                if (took > p->timeout_s) {
+                    stop->k = k;
+                    stop->fmu = m;
+                    stop->took_s = took;
+                    return TIMED_OUT; /* the step is not complete: its row is not counted */
+                }
+            }
+            if (st > 1) { /* the row's times are not needed: the step is not complete */
                 stop->k = k;
-                stop->took_s = took;
-                return TIMED_OUT; /* the step is not complete: its row is not counted */
+                stop->fmu = m;
+                stop->status = st;
+                return STEP_FAILED;
             }
         }
         int64_t c3 = now_ns();
@@ -302,23 +414,24 @@ EXPORT int cosim_steps(const Fmu *c, const Timing *tm, const TrackerConfig *tc, 
         }
         timing[3] = c2 - c1;
         timing[4] = c3 - c2;
-        if (st > 1) {
-            stop->k = k;
-            stop->status = st;
-            return STEP_FAILED;
-        }
         /* the outputs at k + 1 (the next row's, or the caller's at k_to) */
-        st = get_outputs(c, y);
+        for (int64_t m = 0; m < n_fmu; m++) {
+            const Fmu *f = &p->fmus[m];
+            st = get_outputs(f);
+            if (st > 1) {
+                stop->k = k + 1;
+                stop->fmu = m;
+                stop->status = st;
+                return GET_FAILED;
+            }
+            if (!outputs_ok(f, p->output_bound)) {
+                stop->k = k + 1;
+                stop->fmu = m;
+                return BAD_OUTPUTS;
+            }
+        }
+        if (p->mapped) convert(p);
         read_ns = now_ns() - c3;
-        if (st > 1) {
-            stop->k = k + 1;
-            stop->status = st;
-            return GET_FAILED;
-        }
-        if (!outputs_ok(c, y)) {
-            stop->k = k + 1;
-            return BAD_OUTPUTS;
-        }
         if (w != NULL && atomic_load(&w->stop) && k + 1 < k_to) {
             stop->k = k + 1; /* a signal: back to Python at this step boundary */
             stop->read_ns = read_ns;

@@ -10,7 +10,9 @@ are written down once, in the Python tracker.
 
 Kinds: ``f64`` (double), ``i64`` (int64_t), ``f64[N]`` / ``i64[N]`` (arrays of ``N``
 elements, ``N`` a number or ``MAX_DELAY``), ``atomic i64``, and pointers: ``void*``,
-``fn`` (an FMI function), ``u32*`` (value references), ``f64*``, ``i64*``, ``u8*``.
+``fn`` (an FMI function), ``u32*`` (value references), ``f64*``, ``i64*``, ``u8*``,
+``f64**`` (an array of addresses of doubles: a gather) and ``Fmu*`` (an array of
+``Fmu``, declared before the struct that points to it).
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ STRUCTS: dict[str, tuple[tuple[str, str], ...]] = {
     "TrackerConfig": tuple((name, _FROM_TRACKER[kind]) for name, kind in TRACKER_CONSTANTS),
     # guidance.tracker.Tracker.snapshot
     "TrackerState": tuple((name, _FROM_TRACKER[kind]) for name, kind in TRACKER_STATE),
-    # the FMU as the kernel calls it (cosim.slaves.fmu.FMUSlave.c_interface)
+    # one FMU as the kernel calls it (cosim.slaves.fmu.FMUSlave.c_interface)
     "Fmu": (
         ("fmi_version", "i64"),
         ("component", "void*"),
@@ -40,16 +42,34 @@ STRUCTS: dict[str, tuple[tuple[str, str], ...]] = {
         ("do_step", "fn"),
         ("out_vr", "u32*"),
         ("in_vr", "u32*"),
-        ("n_out", "i64"),  # 10 own outputs, then 6 per target
+        ("n_out", "i64"),
+        ("n_in", "i64"),  # 2 (the commands) for the own UAV's FMU, 0 for a target FMU
+        ("y", "f64*"),  # its output buffer (the slave's): each read fills it
+    ),
+    # the plant: its FMUs in stepping order and how the roles come from their outputs
+    # (cosim.slaves.system.SystemPlant.kernel_plan: a gather, a scale and an offset)
+    "Plant": (
+        ("fmus", "Fmu*"),  # the own UAV's FMU first (it takes the commands), then the others
+        ("n_fmu", "i64"),
         ("n_targets", "i64"),
-        ("output_bound", "f64"),  # cosim.slaves.base.OUTPUT_BOUND
-        ("timeout_s", "f64"),  # the doStep watchdog's limit; inf: none
+        ("output_bound", "f64"),  # cosim.slaves.base.OUTPUT_BOUND, on every FMU output
+        ("timeout_s", "f64"),  # the doStep watchdog's limit, each doStep; inf: none
+        ("mapped", "i64"),  # 0: the roles are the first FMU's outputs (10 own, 6 a target)
+        ("own", "f64*"),  # the roles, SI and ENU: 10 own (x .. V_H), then 6 per target
+        ("targets", "f64*"),
+        ("own_src", "f64**"),  # own[i] = *own_src[i] * own_scale[i] + own_offset[i], i < 9
+        ("own_scale", "f64*"),
+        ("own_offset", "f64*"),
+        ("polar", "i64"),  # own[3], own[4]: flight-path angle and speed (velocity derived)
+        ("has_heading", "i64"),  # else the heading is atan2(vy, vx)
+        ("target_src", "f64**"),  # targets[j] = *target_src[j] * target_scale[j]
+        ("target_scale", "f64*"),
+        ("cmd_scale", "f64[2]"),  # the FMU's commands = cmd_scale * the master's
     ),
     # step k is at t0 + k h (never summed)
     "Timing": (("t0", "f64"), ("h", "f64")),
-    # where the steps go: the FMU's output buffer and the rows of a cosim.observers.Trace
+    # where the steps go: the rows of a cosim.observers.Trace
     "Rows": (
-        ("y", "f64*"),  # the outputs: at k_from on entry, at the stop on return
         ("t", "f64*"),
         ("own", "f64*"),
         ("targets", "f64*"),
@@ -73,7 +93,8 @@ STRUCTS: dict[str, tuple[tuple[str, str], ...]] = {
     ),
     # the doStep in progress as the watchdog thread (cosim.watchdog) sees it
     "Watch": (
-        ("seq", "atomic i64"),  # 2k + 1 during step k's doStep, even between, -1 taken over
+        # 2 (k n_fmu + m) + 1 during FMU m's doStep of step k, even between, -1 taken over
+        ("seq", "atomic i64"),
         ("since", "f64"),  # CLOCK_MONOTONIC, s
         ("t", "f64"),
         ("stop", "atomic i64"),  # a signal: end the run of steps
@@ -81,6 +102,7 @@ STRUCTS: dict[str, tuple[tuple[str, str], ...]] = {
     # where a run of steps stopped, and why
     "Stop": (
         ("k", "i64"),  # the step it stopped at (k_to when DONE)
+        ("fmu", "i64"),  # the FMU whose call failed (its index in Plant.fmus)
         ("status", "i64"),  # the FMI status of the failed call
         ("took_s", "f64"),  # TIMED_OUT: how long the doStep took
         ("phi_com", "f64"),  # the last commands written
@@ -99,13 +121,15 @@ _C_SCALAR = {
     "f64*": "double *",
     "i64*": "int64_t *",
     "u8*": "uint8_t *",
+    "f64**": "const double *const *",
+    "Fmu*": "const Fmu *",
 }
 _CTYPES = {
     "f64": ctypes.c_double,
     "i64": ctypes.c_int64,
     "atomic i64": ctypes.c_int64,  # the same size and alignment on the platforms built for
 }
-_POINTERS = ("void*", "fn", "u32*", "f64*", "i64*", "u8*")
+_POINTERS = ("void*", "fn", "u32*", "f64*", "i64*", "u8*", "f64**", "Fmu*")
 
 
 def _split(kind: str) -> tuple[str, str | None]:

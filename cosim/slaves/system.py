@@ -226,6 +226,40 @@ class SystemPlant:
                 np.multiply(view, scale, out=view)
         return self._own, self._targets
 
+    def last_read(self) -> tuple[np.ndarray, np.ndarray]:
+        """The role buffers `read` fills (the compiled loop, cosim.kernel, fills and checks
+        them itself between its reads)."""
+        return self._own, self._targets
+
+    def kernel_plan(self) -> dict:
+        """How the roles come from the slaves' outputs, for a compiled loop that reads them
+        itself (cosim.kernel.binding.StepKernel): for each of the nine own roles before
+        ``V_H`` and each target component, ``(slave, output)`` with ``slave`` an index
+        into `slaves` (the stepping order), its scale (and the own roles' offsets); the
+        derived quantities (``polar``, ``has_heading``), the command scales, and the role
+        buffers `read` fills."""
+        c = self._conv
+        n_t = self.n_targets
+        target_src: list[tuple[int, int]] = [(0, 0)] * (6 * n_t)
+        target_scale = [0.0] * (6 * n_t)
+        for m, member in enumerate(self.members):
+            for t in member.targets:
+                for j, (i, s) in enumerate(zip(t.idx.tolist(), t.scale.tolist(), strict=True)):
+                    target_src[6 * t.first + j] = (m, i)
+                    target_scale[6 * t.first + j] = s
+        return {
+            "own_src": [(0, i) for i in c.idx.tolist()],  # the own member steps first
+            "own_scale": c.scale.tolist(),
+            "own_offset": c.offset.tolist(),
+            "polar": c.polar,
+            "has_heading": c.has_heading,
+            "target_src": target_src,
+            "target_scale": target_scale,
+            "cmd_scale": tuple(c.cmd_scale),
+            "own_buf": self._own,
+            "targets_buf": self._targets,
+        }
+
     def _finish_own(self) -> None:
         o = self._own
         c = self._conv
