@@ -24,7 +24,8 @@ use it: the built-in controller (with or without the look-ahead of ``guidance.ve
 ``plant`` or ``model``), a plant made of FMU slaves (one behind a
 `cosim.slaves.base.SlavePlant`, or a port-mapped `cosim.slaves.system.SystemPlant` with
 any target FMUs: the kernel converts their outputs as it does), only batch observers
-(the log, the summary, the progress bar) and the kernel library at hand. The two give the same results bit for bit (tests/cosim/kernel/test_kernel.py runs
+(the log, the summary, the progress bar) and the kernel library at hand. The two give
+the same results bit for bit (tests/cosim/kernel/test_kernel.py and test_systems.py run
 both).
 """
 
@@ -377,7 +378,6 @@ class CompiledSteps:
     def run(self, rec: StepRecord, k_to: int) -> Stopped:
         kernel, pilot, tracker = self.kernel, self.pilot, self.fc.tracker
         tr = self.recorder.trace
-        t0, h = self.t0, self.h
         k = rec.k
         if tr.n == 0:
             tr.k0 = k
