@@ -204,3 +204,53 @@ def test_the_kernel_plan_gathers_what_read_converts(plant_fmu2, identity_map, tm
         assert plant.last_read()[0] is plan["own_buf"]
     finally:
         plant.terminate()
+
+
+def test_the_look_ahead_on_a_mapped_plant_with_a_target_fmu_flies_the_same(
+    tmp_path, monkeypatch, plant_fmu2, identity_map
+):
+    """guidance.verify: plant saves and restores both FMUs at a decision and flies ahead
+    from Python; the kernel then goes on from the restored roles: the same log bytes."""
+    path = write_map(tmp_path, identity_map("builtin"))
+    a, b = both_loops(
+        SCENARIOS / "pairwise.yaml",
+        tmp_path,
+        monkeypatch,
+        **{
+            "plant.fmu": str(plant_fmu2),
+            "plant.map": str(path),
+            "guidance.verify": "plant",
+            "simulation.duration_s": 60,
+        },
+    )
+    assert a == b
+
+
+def test_an_fmu_whose_calls_are_not_c_functions_keeps_the_python_loop(
+    tmp_path, monkeypatch, plant_fmu2, identity_map
+):
+    """A target FMU whose calls the kernel cannot make itself (a test wraps one in
+    Python): the run takes the Python loop and its provenance says which FMU and why."""
+    from cosim.slaves.fmu import FMUSlave
+
+    real = FMUSlave.c_interface
+
+    def c_interface(self):
+        return None if self.name == "targets1" else real(self)
+
+    monkeypatch.setattr(FMUSlave, "c_interface", c_interface)
+    monkeypatch.delenv("COSIM_KERNEL", raising=False)
+    path = write_map(tmp_path, identity_map("builtin"))
+    scn_path = SCENARIOS / "pairwise.yaml"
+    scn = parse_scenario(
+        scn_path.read_text(),
+        path=scn_path,
+        overrides={
+            "plant.fmu": str(plant_fmu2),
+            "plant.map": str(path),
+            "simulation.duration_s": 2,
+        },
+    )
+    res = run_scenario(scn, log_dir=tmp_path, progress=False)
+    step_loop = read_log(res.log).metadata["provenance"]["step_loop"]
+    assert step_loop == "python (the calls of FMU 'targets1' are not its C functions)"
