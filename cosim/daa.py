@@ -17,10 +17,19 @@ Per sample and target (own minus target, the true states):
 ``h_sep_m, v_sep_m``  horizontal and vertical separation now
 ``hmd_m, vmd_m``      projected horizontal and vertical miss distances within the look-ahead
 ``tcpa_s``            time of horizontal closest approach (0 when diverging)
+
+The bands (`bands_message`, the log's ``/bands``): at the alerting samples at which some
+known target is at alert level 1 (preventive) or above, the horizontal-direction bands
+(1 deg steps, 180 deg each way, the own turn rate at its bank limit at its horizontal
+speed then) and the vertical-speed bands (100 fpm steps between minus and plus the own
+speed times the sine of its pitch limit, changed at :data:`BANDS_VERTICAL_ACCEL_MPS2`),
+against every target guidance knows, with recovery candidates when every candidate is
+in conflict (`guidance.daa.direction_bands`, `guidance.daa.vertical_speed_bands`).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,9 +37,12 @@ import numpy as np
 from guidance import daa as wc
 
 __all__ = [
+    "BANDS_VERTICAL_ACCEL_MPS2",
+    "BAND_REGIONS",
     "DAA_LOOK_AHEAD_S",
     "DAA_RATE_HZ",
     "DaaBatch",
+    "bands_message",
     "daa_batch",
     "daa_outcome",
     "outcome_of_columns",
@@ -41,6 +53,11 @@ __all__ = [
 DAA_LOOK_AHEAD_S = 180.0
 #: The alerting rate, Hz.
 DAA_RATE_HZ = 1.0
+#: The vertical acceleration of the vertical-speed bands' manoeuvre: a quarter g, as
+#: DAIDALUS's DO-365B configurations assume, m/s^2.
+BANDS_VERTICAL_ACCEL_MPS2 = 0.25 * 9.80665
+#: A band's value (0, 2, 3, or guidance.daa.RECOVERY) -> its region name in /bands.
+BAND_REGIONS = {0: "none", 2: "corrective", 3: "warning", wc.RECOVERY: "recovery"}
 _CORRECTIVE = 1  # index of the corrective level, whose volume is DO-365 Phase I's
 assert wc.DO365B_PHASE1_ALERTS[_CORRECTIVE].volume == wc.DO365_PHASE1
 
@@ -148,3 +165,74 @@ def outcome_of_columns(t, well_clear_lost, nmac, t_alert, alert_level) -> list[d
 def _spans(t: np.ndarray) -> np.ndarray:
     """The time each sample stands for: its spacing to the next (the last: 0)."""
     return np.diff(t, append=t[-1]) if len(t) else t
+
+
+def bands_message(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: float) -> dict:
+    """The ``/bands`` message of one sample (a JSON-ready dict, one type a field).
+
+    ``own`` (>= 6,) the own state, ``targets`` (N, 6) the targets guidance knows, ``alert``
+    (N,) their alert levels at the sample (the early alerting times of those levels
+    apply). Directions are compass tracks (clockwise from north), degrees; the offsets
+    of the nearest conflict-free track to the left and right (degrees, >= 0) and the
+    nearest conflict-free vertical speeds above and below are left out where there is
+    none.
+    """
+    own = np.asarray(own, dtype=float)
+    so, vo = own[:3], own[3:6]
+    si, vi = targets[:, :3], targets[:, 3:6]
+    gs = math.hypot(vo[0], vo[1])
+    speed = math.sqrt(gs * gs + vo[2] * vo[2])
+    turn = 9.80665 * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0
+    off, lv = wc.direction_bands(so, vo, si, vi, turn, early_level=alert, recovery=True)
+    track0 = math.degrees(math.atan2(vo[0], vo[1])) % 360.0
+    vs_max = speed * math.sin(pitch_limit_rad)
+    vs, vlv = wc.vertical_speed_bands(
+        so,
+        vo,
+        si,
+        vi,
+        BANDS_VERTICAL_ACCEL_MPS2,
+        -vs_max,
+        vs_max,
+        early_level=alert,
+        recovery=True,
+    )
+    msg: dict = {
+        "own_track_deg": track0,
+        "turn_rate_dps": math.degrees(turn),
+        "own_vs_mps": float(vo[2]),
+        "vertical_accel_mps2": BANDS_VERTICAL_ACCEL_MPS2,
+        "level_ahead": int(lv[np.argmin(np.abs(off))]),
+        "recovery": bool((lv == wc.RECOVERY).any()),
+    }
+    free = (lv == 0) | (lv == wc.RECOVERY)
+    left = free & (off <= 0)
+    right = free & (off >= 0)
+    if left.any():
+        msg["free_left_deg"] = float(-off[left].max())
+    if right.any():
+        msg["free_right_deg"] = float(off[right].min()) + 0.0  # never -0.0
+    msg["directions"] = [
+        {
+            "from_deg": (track0 + a) % 360.0,
+            "to_deg": (track0 + b) % 360.0,
+            "level": v,
+            "region": BAND_REGIONS[v],
+        }
+        for a, b, v in wc.band_intervals(off, lv)
+    ]
+    now = int(np.argmin(np.abs(vs - vo[2])))
+    msg["level_vs_now"] = int(vlv[now])
+    msg["vs_recovery"] = bool((vlv == wc.RECOVERY).any())
+    vfree = (vlv == 0) | (vlv == wc.RECOVERY)
+    up = vfree & (vs >= vo[2])
+    down = vfree & (vs <= vo[2])
+    if up.any():
+        msg["free_up_mps"] = float(vs[up].min())
+    if down.any():
+        msg["free_down_mps"] = float(vs[down].max())
+    msg["vertical_speeds"] = [
+        {"from_mps": a, "to_mps": b, "level": v, "region": BAND_REGIONS[v]}
+        for a, b, v in wc.band_intervals(vs, vlv)
+    ]
+    return msg

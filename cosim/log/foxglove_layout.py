@@ -9,7 +9,10 @@
   (commanded against achieved: the actuator lag);
 - each target's signed miss distance (``/targets/<name>.miss_distance_m``);
 - the wall-clock time of each phase of a step (``/timing``);
-- the raw ``/guidance`` messages.
+- the raw ``/guidance`` messages;
+- the DAA bands (``/bands``, while a target alerts): the nearest conflict-free track
+  to the left and to the right of the own one, and the nearest conflict-free vertical
+  speeds above and below the own one.
 
 The repository ships the layout for the paper scenarios' targets (``target1``,
 ``target2``) as ``docs/foxglove/cosim-layout.json``, written by ``cosim layout``; a
@@ -22,6 +25,7 @@ from __future__ import annotations
 import json
 
 from cosim.log.layouts import (
+    BANDS_TOPIC,
     CONTROL_TOPIC,
     GUIDANCE_TOPIC,
     SCENE_TOPIC,
@@ -108,6 +112,16 @@ def build_layout(target_names: tuple[str, ...] | list[str] = PAPER_TARGETS):
         "m",
     )
     timing = plot("step phases (wall clock)", [(f"{TIMING_TOPIC}.{p}_us", p) for p in PHASES], "us")
+    bands_h = plot(
+        "DAA bands: nearest conflict-free track",
+        [(f"{BANDS_TOPIC}.free_left_deg", "left"), (f"{BANDS_TOPIC}.free_right_deg", "right")],
+        "deg",
+    )
+    bands_v = plot(
+        "DAA bands: nearest conflict-free vertical speed",
+        [(f"{BANDS_TOPIC}.free_up_mps", "above"), (f"{BANDS_TOPIC}.free_down_mps", "below")],
+        "m/s",
+    )
     raw = fl.RawMessagesPanel(
         title="guidance", config=fl.RawMessagesConfig(topic_path=GUIDANCE_TOPIC, expansion="all")
     )
@@ -123,6 +137,16 @@ def build_layout(target_names: tuple[str, ...] | list[str] = PAPER_TARGETS):
                     tabs=[
                         fl.TabItem(title="guidance", content=raw),
                         fl.TabItem(title="timing", content=timing),
+                        fl.TabItem(
+                            title="DAA bands",
+                            content=fl.SplitContainer(
+                                direction="column",
+                                items=[
+                                    fl.SplitItem(content=bands_h),
+                                    fl.SplitItem(content=bands_v),
+                                ],
+                            ),
+                        ),
                     ]
                 ),
             ),

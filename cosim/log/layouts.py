@@ -34,6 +34,8 @@ import numpy as np
 from cosim.observers import PHASES
 
 __all__ = [
+    "BANDS_SCHEMA",
+    "BANDS_TOPIC",
     "CDR_LE_HEADER",
     "CONTROL",
     "CONTROL_TOPIC",
@@ -71,6 +73,7 @@ VERIFY_TOPIC = "/guidance/verify"  # only when guidance.verify is on (cosim.look
 SCENE_TOPIC = "/scene"
 TF_TOPIC = "/tf"
 TARGET_PREFIX = "/targets/"
+BANDS_TOPIC = "/bands"  # at the alerting samples with an alert: DAA bands (cosim.daa)
 DAA_PREFIX = "/daa/"  # per target, every step: DO-365 well clear and alerting (cosim.daa)
 ESTIMATE_PREFIX = "/estimates/"  # only with a link that has report errors or an estimator
 REQUIRED_TOPICS = (OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC)
@@ -309,6 +312,51 @@ def schema_fields(text: str | bytes) -> tuple[str, ...]:
         if len(parts) >= 2 and "=" not in line:
             out.append(parts[1])
     return tuple(out)
+
+
+def _band_items(lo: str, hi: str, unit: str) -> dict:
+    return {
+        "type": "array",
+        "items": {
+            "type": "object",
+            "properties": {
+                lo: {"type": "number", "description": f"where the band starts, {unit}"},
+                hi: {"type": "number", "description": f"where it ends, {unit}"},
+                "level": {
+                    "type": "integer",
+                    "description": "0 conflict-free, 2 corrective, 3 warning, -1 recovery",
+                },
+                "region": {"type": "string", "description": "none|corrective|warning|recovery"},
+            },
+        },
+    }
+
+
+BANDS_SCHEMA = {
+    "title": "cosim.DaaBands",
+    "description": "DAA bands of one alerting sample against the known targets (cosim.daa)",
+    "type": "object",
+    "properties": {
+        "targets": {"type": "array", "items": {"type": "string"}},
+        "own_track_deg": {"type": "number", "description": "clockwise from north, deg"},
+        "turn_rate_dps": {"type": "number", "description": "own turn rate at the bank limit"},
+        "own_vs_mps": {"type": "number"},
+        "vertical_accel_mps2": {"type": "number"},
+        "level_ahead": {"type": "integer", "description": "band level of the own track"},
+        "recovery": {"type": "boolean", "description": "directions: none conflict-free"},
+        "free_left_deg": {
+            "type": "number",
+            "description": "nearest conflict-free (else recovery) track to the left, deg",
+        },
+        "free_right_deg": {"type": "number", "description": "the same to the right, deg"},
+        "directions": _band_items("from_deg", "to_deg", "deg (track, left to right)"),
+        "level_vs_now": {"type": "integer", "description": "band level of the own vs"},
+        "vs_recovery": {"type": "boolean", "description": "vertical: none conflict-free"},
+        "free_up_mps": {"type": "number", "description": "nearest free vs above, m/s"},
+        "free_down_mps": {"type": "number", "description": "nearest free vs below, m/s"},
+        "vertical_speeds": _band_items("from_mps", "to_mps", "m/s"),
+    },
+}
 
 
 VERIFY_SCHEMA = {

@@ -15,6 +15,9 @@ the same topics, schemas and bytes as the log.
                      last), written when the run ends: DO-365 well clear lost, NMAC,
                      alert level 0-3, time to loss, separations, projected HMD/VMD, TCPA
                      (:mod:`cosim.daa`)
+``/bands``           at the alerting samples (1 Hz) at which a known target is at alert
+                     level 1 or above: the horizontal-direction and vertical-speed bands
+                     against the known targets, as JSON (:func:`cosim.daa.bands_message`)
 ``/targets/<name>``  every step: true position and velocity, whether guidance knows it,
                      conflict data (a_vv, b_rv, c_rr, upcoming, conflict, t_entry_s,
                      t_exit_s) of the current own velocity against the true ellipsoid,
@@ -49,8 +52,10 @@ import numpy as np
 import orjson
 
 import guidance
-from cosim.daa import daa_batch, sample_rows
+from cosim.daa import DAA_LOOK_AHEAD_S, bands_message, daa_batch, sample_rows
 from cosim.log.layouts import (
+    BANDS_SCHEMA,
+    BANDS_TOPIC,
     CONTROL,
     CONTROL_TOPIC,
     DAA,
@@ -74,6 +79,7 @@ from cosim.log.layouts import (
 from cosim.log.scene import SceneBuilder
 from cosim.lookahead.verify import GUARD_M, VerifyReport
 from cosim.observers import PHASES, GuidanceEvent, RunContext, Trace
+from guidance import daa as wc
 
 __all__ = ["CONFLICT_FIELDS", "RunTopics", "estimate_rows", "guidance_message", "verify_message"]
 
@@ -148,6 +154,11 @@ class RunTopics:
         self.daa_t: list[np.ndarray] = []  # the DO-365 samples, until finish()
         self.daa_own: list[np.ndarray] = []
         self.daa_tg: list[np.ndarray] = []
+        # the alert levels as the run goes, at the same samples (for /scene and /bands)
+        self.alert = np.zeros(len(self.names), dtype=np.int64)  # at the latest sample
+        self.ch_bands = None
+        if self.names:
+            self.ch_bands = foxglove.Channel(BANDS_TOPIC, schema=BANDS_SCHEMA, context=context).base
         # no /guidance when the controller has no guidance outputs (the provenance says why)
         self.ch_gd = None
         if ctx.guidance_note is None:
@@ -196,11 +207,17 @@ class RunTopics:
         ev = next(events, None)
         # the DO-365 samples (cosim.daa): kept, evaluated once when the run ends (finish)
         rows = sample_rows(trace.t[:m], self.t0, final=trace.final)
+        levels = None
         if rows.size and self.names:
             self.daa_t.append(trace.t[rows].copy())
             self.daa_own.append(trace.own[rows, :6].copy())
             self.daa_tg.append(trace.targets[rows].copy())
+            levels = self._alert_levels(trace, rows)
+        done = 0  # samples whose level the scenes have taken
         for row in scenes:
+            while levels is not None and done < rows.size and rows[done] <= row:
+                self.alert = levels[done]
+                done += 1
             while ev is not None and ev.k <= k0 + row:
                 self._log_guidance(ev)
                 ev = next(events, None)
@@ -212,6 +229,7 @@ class RunTopics:
                 trace.known[row],
                 self.conflicting,
                 self.direction,
+                alert=self.alert if self.names else None,
                 estimate=self.picture,
             )
             ns = _ns(t)
@@ -220,8 +238,36 @@ class RunTopics:
         while ev is not None:
             self._log_guidance(ev)
             ev = next(events, None)
+        if levels is not None:
+            self.alert = levels[-1]
         self._drain(trace)
         self.last_t = float(trace.t[m - 1])
+
+    def _alert_levels(self, trace: Trace, rows: np.ndarray) -> np.ndarray:
+        """The alert levels (len(rows), N) at the batch's alerting samples, carried on from
+        the previous batch's (the same as the /daa topics' at the end), and the /bands of
+        the samples at which a known target is at level 1 or above."""
+        own = trace.own[rows, :6]
+        tg = trace.targets[rows]
+        s = own[:, None, :3] - tg[:, :, :3]
+        v = own[:, None, 3:6] - tg[:, :, 3:6]
+        levels = wc.alert_levels(
+            trace.t[rows], s, v, look_ahead_s=DAA_LOOK_AHEAD_S, previous=self.alert
+        )
+        known = trace.known[rows]
+        near = ((levels >= 1) & known).any(axis=1)
+        if self.ch_bands is not None and near.any():
+            scn = self.ctx.scenario
+            for j in np.flatnonzero(near).tolist():
+                kn = known[j]
+                msg = {"targets": [n for n, k in zip(self.names, kn.tolist(), strict=True) if k]}
+                msg.update(
+                    bands_message(
+                        own[j], tg[j][kn], levels[j][kn], scn.bank_limit_rad, scn.pitch_limit_rad
+                    )
+                )
+                self.ch_bands.log(orjson.dumps(msg), _ns(float(trace.t[rows[j]])))
+        return levels
 
     def _log_guidance(self, ev: GuidanceEvent) -> None:
         msg, conflicting = guidance_message(ev, self.names, self.mode)

@@ -372,11 +372,17 @@ def test_attachments_and_metadata_carry_simulated_time(runs):
 
 def _log_paths(path: pathlib.Path) -> dict[str, set[str]]:
     """Topics of a log, each with the fields its schema names (empty for non-ros2msg)."""
+    from mcap.reader import make_reader
+
     out: dict[str, set[str]] = {}
-    for schema, channel, _ in _messages(path):
-        if channel.topic not in out:
-            ros = schema.encoding == "ros2msg"
-            out[channel.topic] = set(schema_fields(schema.data)) if ros else set()
+    # every channel the log declares (a topic such as /bands may have no message in a
+    # run without an alert), from the summary
+    with open(path, "rb") as f:
+        summary = make_reader(f).get_summary()
+    for channel in summary.channels.values():
+        schema = summary.schemas[channel.schema_id]
+        ros = schema.encoding == "ros2msg"
+        out[channel.topic] = set(schema_fields(schema.data)) if ros else set()
     return out
 
 
