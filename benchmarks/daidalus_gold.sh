@@ -51,8 +51,9 @@ for m in "$TMP"/enc/*.mcap; do
   b=$(basename "$m"); b=${b%%-case*}
   "$PY" -m cosim.cli export-daa "$m" --out "$OUT/encounters/$b.daa" --rate 1 > /dev/null
 done
-# 3. DAIDALUS on every .daa: the alerting CSV, and the horizontal-direction bands from
-#    DaidalusBatch's report (its "Time:" lines and "Horizontal Direction Bands:" blocks)
+# 3. DAIDALUS on every .daa: the alerting CSV, and the horizontal-direction and the
+#    vertical-speed bands from DaidalusBatch's report (its "Time:" lines and "Horizontal
+#    Direction Bands:" and "Vertical Speed Bands:" blocks)
 for f in "$OUT"/daidalus/*.daa "$OUT"/encounters/*.daa; do
   g=${f%.daa}
   "$D/C++/DaidalusAlerting" "${CONF[@]}" --out "$g.alerting.csv" "$f" 2> /dev/null
@@ -62,5 +63,10 @@ for f in "$OUT"/daidalus/*.daa "$OUT"/encounters/*.daa; do
        /^Horizontal Direction Bands:/{keep=1; print; next}
        keep && /^  \[/{print; next}
        {keep=0}' "$TMP/batch.out" > "$g.hdir.txt"
+  awk '/^Time: /{print; next}
+       /^Ownship Vertical Speed:/{print; next}
+       /^Vertical Speed Bands:/{keep=1; print; next}
+       keep && /^  \[/{print; next}
+       {keep=0}' "$TMP/batch.out" > "$g.vs.txt"
 done
 echo "gold files in $OUT: $(ls "$OUT"/*/*.daa | wc -l) encounters"

@@ -73,7 +73,7 @@ VERIFY_TOPIC = "/guidance/verify"  # only when guidance.verify is on (cosim.look
 SCENE_TOPIC = "/scene"
 TF_TOPIC = "/tf"
 TARGET_PREFIX = "/targets/"
-BANDS_TOPIC = "/bands"  # at the alerting samples with an alert: DAA bands (cosim.daa)
+BANDS_TOPIC = "/bands"  # at the alerting samples (1 Hz): DAA bands while alerting (cosim.daa)
 DAA_PREFIX = "/daa/"  # per target, every step: DO-365 well clear and alerting (cosim.daa)
 ESTIMATE_PREFIX = "/estimates/"  # only with a link that has report errors or an estimator
 REQUIRED_TOPICS = (OWN_TOPIC, CONTROL_TOPIC, TIMING_TOPIC)
@@ -338,6 +338,11 @@ BANDS_SCHEMA = {
     "type": "object",
     "properties": {
         "targets": {"type": "array", "items": {"type": "string"}},
+        "computed": {
+            "type": "boolean",
+            "description": "bands computed (a known target at alert level 1 or above); "
+            "when false no other key follows",
+        },
         "own_track_deg": {"type": "number", "description": "clockwise from north, deg"},
         "turn_rate_dps": {"type": "number", "description": "own turn rate at the bank limit"},
         "own_vs_mps": {"type": "number"},

@@ -15,9 +15,10 @@ the same topics, schemas and bytes as the log.
                      last), written when the run ends: DO-365 well clear lost, NMAC,
                      alert level 0-3, time to loss, separations, projected HMD/VMD, TCPA
                      (:mod:`cosim.daa`)
-``/bands``           at the alerting samples (1 Hz) at which a known target is at alert
-                     level 1 or above: the horizontal-direction and vertical-speed bands
-                     against the known targets, as JSON (:func:`cosim.daa.bands_message`)
+``/bands``           at the alerting samples (1 Hz), JSON: the known targets, and where one
+                     of them is at alert level 1 or above (``computed``) the
+                     horizontal-direction and vertical-speed bands against them
+                     (:func:`cosim.daa.bands_message`)
 ``/targets/<name>``  every step: true position and velocity, whether guidance knows it,
                      conflict data (a_vv, b_rv, c_rr, upcoming, conflict, t_entry_s,
                      t_exit_s) of the current own velocity against the true ellipsoid,
@@ -255,17 +256,24 @@ class RunTopics:
             trace.t[rows], s, v, look_ahead_s=DAA_LOOK_AHEAD_S, previous=self.alert
         )
         known = trace.known[rows]
-        near = ((levels >= 1) & known).any(axis=1)
-        if self.ch_bands is not None and near.any():
+        near = ((levels >= 1) & known).any(axis=1).tolist()
+        if self.ch_bands is not None:
             scn = self.ctx.scenario
-            for j in np.flatnonzero(near).tolist():
-                kn = known[j]
-                msg = {"targets": [n for n, k in zip(self.names, kn.tolist(), strict=True) if k]}
-                msg.update(
-                    bands_message(
-                        own[j], tg[j][kn], levels[j][kn], scn.bank_limit_rad, scn.pitch_limit_rad
+            for j, kn in enumerate(known):
+                msg = {
+                    "targets": [n for n, k in zip(self.names, kn.tolist(), strict=True) if k],
+                    "computed": near[j],
+                }
+                if near[j]:  # the bands' cost only while a target alerts
+                    msg.update(
+                        bands_message(
+                            own[j],
+                            tg[j][kn],
+                            levels[j][kn],
+                            scn.bank_limit_rad,
+                            scn.pitch_limit_rad,
+                        )
                     )
-                )
                 self.ch_bands.log(orjson.dumps(msg), _ns(float(trace.t[rows[j]])))
         return levels
 

@@ -33,6 +33,7 @@ from cosim.log.reader import read_log
 from cosim.log.scene import TRAIL_POINTS, attitude_quaternion
 from cosim.run import run_scenario
 from cosim.scenario import parse_scenario
+from guidance.daa import LEVEL_NAMES
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 START_S = 5.0  # a start time that is not 0, so sim-time stamps are told from zeros
@@ -174,13 +175,22 @@ def test_scene_shows_states_shells_labels_trail_and_command(runs):
     margin = float(log.metadata["provenance"]["margin"])
     names = [t.name for t in scn.targets]
     states = {n: [] for n in names}
+    alerts = {n: set() for n in names}
     trail_lengths = []
     for ns, update in scenes:
         ents = {e.id: e for e in update.entities}
-        assert set(ents) == {f"target/{n}" for n in names} | {"uav", "command", "trail"}
+        daa = {f"daa/{n}" for n in names}
+        assert set(ents) == {f"target/{n}" for n in names} | {"uav", "command", "trail"} | daa
         assert {e.frame_id for e in ents.values()} == {"world"}
         k = int(np.searchsorted(log.t, ns / 1e9 - 1e-9))
         assert log.t[k] == pytest.approx(ns / 1e9)
+        for n in names:  # the alert level of the latest 1 Hz sample, as /daa/<name> has it
+            cols = log.daa[n]
+            j = int(np.searchsorted(cols["t"], ns / 1e9 + 1e-9)) - 1
+            (meta,) = ents[f"daa/{n}"].metadata
+            assert meta.key == "alert"
+            assert meta.value == LEVEL_NAMES[int(cols["alert_level"][j])], (n, ns)
+            alerts[n].add(meta.value)
         for t in scn.targets:
             e = ents[f"target/{t.name}"]
             body, shell = e.spheres
@@ -208,6 +218,8 @@ def test_scene_shows_states_shells_labels_trail_and_command(runs):
         np.testing.assert_allclose([first.x, first.y, first.z], log.own_pos[0])
         (arrow,) = ents["command"].arrows
         assert arrow.shaft_length > 0
+    # (the colours changing with the alert: tests/daa/test_run_bands.py, a longer run)
+    assert set(alerts) == set(names)
     # target 2 is unknown until it appears at 2 s; target 1 conflicts from the start
     assert states["target2"][0] == "unknown" and states["target2"][-1] != "unknown"
     assert set(states["target1"]) <= {"conflicting", "clear"}
