@@ -1,11 +1,18 @@
-"""Horizontal-direction bands (guidance.daa.direction_bands) against DAIDALUS v2.0.4.
+"""Horizontal-direction and vertical-speed bands (guidance.daa) against DAIDALUS v2.0.4.
 
 The gold files are DaidalusBatch's `Horizontal Direction Bands:` (tests/daa/data/README.md):
 kinematic bands at 3 deg/s, DO-365B without SUM, hysteresis off. At every time, every
 1-deg track offset more than 1 deg from a DAIDALUS band edge must have DAIDALUS's region
 (NONE 0, MID corrective 2, NEAR warning 3): the band edges agree within 1 deg. Times at
-which DAIDALUS shows recovery bands (every track in conflict) are left out: the project
-does not compute recovery bands.
+which DAIDALUS shows recovery bands (every track in conflict) are left out: the project's
+recovery rule is its own (guidance.daa: the candidates that regain the well clear
+soonest), not DAIDALUS's.
+
+The vertical-speed gold files are DaidalusBatch's `Vertical Speed Bands:` with the same
+configuration (-6000 to 6000 fpm in 100 fpm steps, vertical acceleration 0.25 g): every
+100-fpm candidate more than 100 fpm from a DAIDALUS band edge must have DAIDALUS's
+region, recovery times and the times DAIDALUS gives no bands (the ownship's vertical
+speed outside its range) left out.
 """
 
 from __future__ import annotations
@@ -104,3 +111,63 @@ def test_bands_shape_and_level():
         [0, 0, 0], [100, 0, 0], [[6000, 0, 0]], [[-100, 0, 0]], math.radians(3.0)
     )
     assert (lv == 3).all()
+
+
+VS_LINE = re.compile(r"\s*\[(\S+) \[fpm\], (\S+) \[fpm\]\] (\w+)")
+
+
+def _vs_bands(path):
+    out, t = {}, None
+    for line in path.read_text().splitlines():
+        if line.startswith("Time:"):
+            t = float(line.split()[1])
+            out[t] = []
+        elif line.startswith("  ["):
+            m = VS_LINE.match(line)
+            out[t].append((float(m[1]), float(m[2]), m[3]))
+    return out
+
+
+def _compare_vs(path, every=2):
+    d = read_daa(path)
+    gold = _vs_bands(path.with_suffix(".vs.txt"))
+    s, v = relative_states(d)
+    alert = daa.alert_levels(d.times, s, v)
+    n = agree = 0
+    lim = 6000 * daa.FPM
+    for i in range(0, len(d.times), every):
+        bands = gold[float(d.times[i])]
+        if not bands or any(r == "RECOVERY" for *_, r in bands):
+            continue
+        vs, lv = daa.vertical_speed_bands(
+            d.position[i, 0],
+            d.velocity[i, 0],
+            d.position[i, 1:],
+            d.velocity[i, 1:],
+            0.25 * 9.80665,
+            -lim,
+            lim,
+            early_level=alert[i],
+        )
+        fpm = vs / daa.FPM
+        edges = np.array([e for a, b, _ in bands for e in (a, b)])
+        near = np.abs(edges[None, :] - fpm[:, None]).min(axis=1) <= 100.0 + 1e-6
+        lo = np.array([a for a, _, _ in bands])
+        hi = np.array([b for _, b, _ in bands])
+        reg = np.array([REGION[r] for *_, r in bands])
+        inside = (fpm[:, None] >= lo[None]) & (fpm[:, None] <= hi[None])
+        ref = reg[np.argmax(inside, axis=1)]
+        keep = ~near
+        n += int(keep.sum())
+        agree += int((ref[keep] == lv[keep]).sum())
+    return n, agree
+
+
+def test_vertical_speed_bands_match_daidalus():
+    files = sorted(DATA.glob("*/*.daa"))
+    assert len(files) >= 50 and all(f.with_suffix(".vs.txt").exists() for f in files)
+    counts = [_compare_vs(f) for f in files]
+    n = sum(c[0] for c in counts)
+    agree = sum(c[1] for c in counts)
+    assert n > 100_000
+    assert agree / n >= 0.99, f"{agree / n:.4%} of {n} vertical-speed samples agree"
