@@ -225,7 +225,8 @@ class TargetSpec(_Strict):
 
 
 class GuidanceSpec(_Strict):
-    mode: Literal["exact", "paper", "off"] = "exact"
+    # bands: steer by the DAA bands (guidance.bands), the industry's baseline
+    mode: Literal["exact", "paper", "bands", "off"] = "exact"
     rate_hz: Positive = 10.0
     look_ahead_s: Time = 120.0
     margin: Annotated[float, Field(ge=1.0, le=10.0, strict=True)] | Literal["auto"] = 1.05
@@ -242,6 +243,15 @@ class GuidanceSpec(_Strict):
     def _yaml_off(cls, value: Any) -> Any:
         # YAML 1.1 reads a bare `off` as false; it means the mode "off" here.
         return "off" if value is False else value
+
+    @model_validator(mode="after")
+    def _bands_alone(self):
+        if self.mode == "bands" and self.verify != "off":
+            raise ValueError(
+                f"verify: {self.verify} re-plans at other margins, which guidance.mode: bands "
+                "has none of; use verify: off with mode bands (or mode exact or paper)"
+            )
+        return self
 
 
 class TrackerSpec(_Strict):

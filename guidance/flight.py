@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from guidance.bands import resolve_bands
 from guidance.envelope import constrain_flight_path
 from guidance.gains import TrackerGains
 from guidance.prediction import Inflation, inflated_semi_axes
@@ -29,7 +30,7 @@ from guidance.tracker import Tracker
 
 __all__ = ["MODES", "STATUS_CODES", "STATUS_NAMES", "FlightComputer", "status_name"]
 
-MODES = ("exact", "paper", "off")
+MODES = ("exact", "paper", "bands", "off")
 
 #: The guidance status as an integer (the controller FMU's ``status`` output): a
 #: `Decision.status`, "blind" (targets exist but none is known yet: flying the nominal)
@@ -57,8 +58,9 @@ class FlightComputer:
         True semi-axes of each target slot's ellipsoid, m (the margin is applied here).
     margin : float
         Semi-axis scale factor guidance uses (>= 1; ``auto`` resolved by the caller).
-    mode : {"exact", "paper", "off"}
-        Guidance mode; "off" flies the start direction.
+    mode : {"exact", "paper", "bands", "off"}
+        Guidance mode; "off" flies the start direction; "bands" steers by the DAA bands
+        (`guidance.bands`: the regions, margin and look-ahead are not used).
     guidance_every : int
         Guidance runs on the steps ``k`` with ``k % guidance_every == 0``.
     look_ahead_s : float
@@ -109,6 +111,9 @@ class FlightComputer:
         if goal is not None and not (goal_capture_m is not None and goal_capture_m > 0):
             raise ValueError(f"a goal needs goal_capture_m > 0, got {goal_capture_m!r}")
         self.tracker = Tracker(gains, bank_limit_rad, pitch_limit_rad)
+        self.bank_limit = float(bank_limit_rad)
+        #: bands mode: each slot's alert level at the previous update (the early times)
+        self.alert_levels = np.zeros(len(np.asarray(semi_axes, float).reshape(-1, 3)), int)
         self.speed = float(speed_mps)
         self.axes = np.asarray(semi_axes, float).reshape(-1, 3)
         self.margin = float(margin)
@@ -191,9 +196,25 @@ class FlightComputer:
             args = (p_own, speed, nominal, rep[:, :3], rep[:, 3:])
             args += (axes if every else axes[known],)
             common = dict(look_ahead_s=self.look_ahead, margin=self.margin, current=v_own / speed)
-            dec = self.decide(args, common)
+            if self.mode == "bands":
+                prev = self.alert_levels if every else self.alert_levels[known]
+                dec, levels = resolve_bands(
+                    p_own,
+                    v_own,
+                    nominal,
+                    rep[:, :3],
+                    rep[:, 3:],
+                    self.bank_limit,
+                    self.pitch_limit,
+                    previous=prev,
+                )
+                self.alert_levels = np.where(known, 0, self.alert_levels)
+                self.alert_levels[known] = levels
+                self.plan_inputs = None  # no re-planning at another margin
+            else:
+                dec = self.decide(args, common)
+                self.plan_inputs = (args, common)
             direction = dec.direction
-            self.plan_inputs = (args, common)
         else:
             dec = None
             direction = nominal

@@ -197,11 +197,11 @@ def built_for_problems(values: dict, scn: Scenario, delay_steps: int) -> list[st
     real("look_ahead", scn.look_ahead_s, "guidance.look_ahead_s", " s")
     real("margin", _margin_for(scn, delay_steps), f"guidance.margin ({scn.margin})")
     mode = values.get("guidance_mode")
-    want_mode = {"off": 0, "exact": 1, "paper": 2}.get(scn.guidance_mode)
+    want_mode = {"off": 0, "exact": 1, "paper": 2, "bands": 3}.get(scn.guidance_mode)
     if mode is not None and want_mode is not None and int(mode) != want_mode:
         problems.append(
             f"guidance_mode = {int(mode)} but the scenario's guidance.mode is "
-            f"{scn.guidance_mode} ({want_mode}; 0 off, 1 exact, 2 paper)"
+            f"{scn.guidance_mode} ({want_mode}; 0 off, 1 exact, 2 paper, 3 bands)"
         )
     every = values.get("guidance_every")
     if every is not None and int(every) != scn.guidance_every:

@@ -18,7 +18,7 @@ Variables (SI; names as the built-in plant's, so the plant's outputs connect by 
   direction ``dir_x, dir_y, dir_z`` (ENU);
 - parameters: ``delay_steps`` (0 or 1: which designed tracker runs, below), ``margin``,
   ``look_ahead`` [s], ``bank_limit``, ``pitch_limit`` [rad], ``speed`` [m/s],
-  ``guidance_mode`` (0 off, 1 exact, 2 paper), ``guidance_every`` (steps),
+  ``guidance_mode`` (0 off, 1 exact, 2 paper, 3 bands), ``guidance_every`` (steps),
   ``target<k>_a/b/c`` [m], the nominal direction ``nominal_x/y/z``, the goal
   ``has_goal``, ``goal_x/y/z`` [m], ``goal_capture`` [m], ``seed``;
 - calculated parameters (what the gains were designed for): ``design_step`` [s],
@@ -51,7 +51,7 @@ from guidance.gains import TrackerGains
 __all__ = ["CONFIG_FILE", "DESCRIPTION", "MODE_CODES", "UavController"]
 
 CONFIG_FILE = "controller.json"
-MODE_CODES = {"off": 0, "exact": 1, "paper": 2}
+MODE_CODES = {"off": 0, "exact": 1, "paper": 2, "bands": 3}
 OWN = ("x", "y", "z", "vx", "vy", "vz", "psi", "theta", "phi", "V_H")
 OWN_UNITS = ("m", "m", "m", "m/s", "m/s", "m/s", "rad", "rad", "rad", "m/s")
 FIELDS = ("x", "y", "z", "vx", "vy", "vz")
@@ -162,7 +162,7 @@ class UavController(Fmi2Slave):
         self.speed = float(cfg["speed_mps"])
         self._real("speed", Fmi2Causality.parameter, fixed, "m/s", "own constant speed")
         self.guidance_mode = MODE_CODES[cfg["mode"]]
-        self._integer("guidance_mode", "0 off, 1 exact, 2 paper")
+        self._integer("guidance_mode", "0 off, 1 exact, 2 paper, 3 bands")
         self.guidance_every = int(cfg["guidance_every"])
         self._integer("guidance_every", "guidance runs every this many steps")
         for k, axes in enumerate(cfg["semi_axes"], start=1):
@@ -253,7 +253,7 @@ class UavController(Fmi2Slave):
         modes = {c: m for m, c in MODE_CODES.items()}
         if self.guidance_mode not in modes:
             problems.append(
-                f"guidance_mode = {self.guidance_mode}: accepted 0 off, 1 exact, 2 paper"
+                f"guidance_mode = {self.guidance_mode}: accepted 0 off, 1 exact, 2 paper, 3 bands"
             )
         if self.guidance_every < 1:
             problems.append(f"guidance_every = {self.guidance_every}: accepted an integer >= 1")

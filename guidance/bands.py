@@ -1,0 +1,179 @@
+"""The industry's resolution as a baseline: steer by the DAA bands (``guidance.mode: bands``).
+
+At each guidance update the own UAV computes the DO-365B alert level of every known
+target and the kinematic bands against them (`guidance.daa.direction_bands` at the turn
+rate of its bank limit, `guidance.daa.vertical_speed_bands` over minus to plus its speed
+times the sine of its pitch limit, a quarter g), and flies, in this order:
+
+1. the nominal direction, when its track and its vertical speed are both conflict-free
+   (status "clear"; while the UAV flies the nominal, within 0.5 deg and 50 fpm, and no
+   target is at a banded level, the bands of the nominal are its alert levels and are
+   not computed);
+2. else the conflict-free track closest to the nominal track (ties: the one closer to
+   the current track), at the nominal vertical speed if that is conflict-free, else at
+   the conflict-free vertical speed closest to it, else at the current one ("avoiding");
+3. else, with no track free, the current track at the conflict-free vertical speed
+   closest to the nominal one ("avoiding");
+4. else the recovery track closest to the nominal (the tracks that regain the well clear
+   soonest), at the recovery vertical speed closest to the nominal one, or the current
+   one if the vertical bands have none ("recovering").
+
+The chosen track and vertical speed make the commanded unit direction at the own speed
+(flight-path angle asin(vs / V)); the tracker, its lags and timing are those of the other
+modes. The early alerting times apply against a target whose level at the previous
+update was that level (``previous``), as in the alerting. Pure numerics, no I/O.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from guidance import daa
+from guidance.decision import Decision, angle_between
+
+__all__ = ["BANDS_LOOK_AHEAD_S", "BANDS_VERTICAL_ACCEL_MPS2", "resolve_bands"]
+
+G = 9.80665  # m/s^2
+#: The alerting and recovery look-ahead, s (DAIDALUS's DO-365B configurations: 180 s).
+BANDS_LOOK_AHEAD_S = 180.0
+#: The vertical acceleration of the vertical-speed bands' manoeuvre (a quarter g), m/s^2.
+BANDS_VERTICAL_ACCEL_MPS2 = 0.25 * G
+
+
+def _closest(values: np.ndarray, ok: np.ndarray, want: float, tie) -> int | None:
+    """Index of the value nearest ``want`` among ``ok`` (ties: smallest ``tie``), or None."""
+    idx = np.flatnonzero(ok)
+    if idx.size == 0:
+        return None
+    key = np.lexsort((tie[idx], np.round(np.abs(values[idx] - want), 9)))
+    return int(idx[key[0]])
+
+
+def resolve_bands(
+    p_own,
+    v_own,
+    nominal,
+    p_targets,
+    v_targets,
+    bank_limit_rad: float,
+    pitch_limit_rad: float,
+    previous=None,
+) -> tuple[Decision, np.ndarray]:
+    """The bands resolution (module notes): the `Decision` and each target's alert level.
+
+    ``p_own``, ``v_own`` (3,) the own position and velocity; ``nominal`` (3,) the unit
+    direction it wants to fly; ``p_targets``, ``v_targets`` (N, 3); ``previous`` (N,) the
+    targets' alert levels at the previous update (None: none). The Decision's
+    ``conflicting`` are the targets at level 2 (corrective) or above, by time to loss of
+    well clear, and its ``t_entry_s`` the time to loss of the DO-365 Phase I well clear
+    along the current straight line (nan: none within the look-ahead).
+    """
+    p = np.asarray(p_own, float)
+    v = np.asarray(v_own, float)
+    n = np.asarray(nominal, float)
+    P = np.asarray(p_targets, float).reshape(-1, 3)
+    VT = np.asarray(v_targets, float).reshape(-1, 3)
+    s, w = p - P, v - VT
+    levels = daa.raw_alert_level(s, w, look_ahead_s=BANDS_LOOK_AHEAD_S, previous=previous)
+    t_loss = daa.time_to_loss(s, w, daa.DO365_PHASE1, BANDS_LOOK_AHEAD_S)
+    hot = np.flatnonzero(levels >= 2)
+    conflicting = tuple(hot[np.argsort(t_loss[hot], kind="stable")].tolist())
+
+    speed = float(np.linalg.norm(v))
+    gs = math.hypot(v[0], v[1])
+    psi0 = math.atan2(v[1], v[0])  # counter-clockwise from east
+    psi_n = math.atan2(n[1], n[0])
+    vs_max = speed * math.sin(pitch_limit_rad)
+    vs_n = float(np.clip(speed * n[2], -vs_max, vs_max))
+    vz = float(v[2])
+    # flying the nominal with no target at a banded level: the nominal's bands (no
+    # manoeuvre) are the alert levels, all free; the bands need not be computed
+    on_nominal = (
+        abs(math.remainder(psi_n - psi0, 2 * math.pi)) <= math.radians(0.5)
+        and abs(vs_n - vz) <= 50.0 * daa.FPM
+    )
+    if on_nominal and not (levels >= 2).any():
+        dec = Decision(
+            n,
+            "clear",
+            "bands",
+            conflicting,
+            t_loss,
+            considered=tuple(range(len(P))),
+            reason="flying the nominal, no alert",
+        )
+        return dec, levels
+    turn = G * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0
+    off, lv = daa.direction_bands(p, v, P, VT, turn, early_level=levels, recovery=True)
+    vs, vlv = daa.vertical_speed_bands(
+        p,
+        v,
+        P,
+        VT,
+        BANDS_VERTICAL_ACCEL_MPS2,
+        -vs_max,
+        vs_max,
+        early_level=levels,
+        recovery=True,
+    )
+    # the nominal track as an offset of the bands (negative: left, counter-clockwise)
+    off_n = -math.degrees(math.remainder(psi_n - psi0, 2 * math.pi))
+    k_n = int(np.argmin(np.abs(off - off_n)))
+    j_n = int(np.argmin(np.abs(vs - vs_n))) if vs.size else None
+    track_free = lv == 0
+    vs_free = vlv == 0
+    nominal_free = bool(track_free[k_n]) and (j_n is None or bool(vs_free[j_n]))
+    tie_h = np.abs(off)
+    tie_v = np.abs(vs - vz)
+    if nominal_free:
+        dec = Decision(
+            n,
+            "clear",
+            "bands",
+            conflicting,
+            t_loss,
+            considered=tuple(range(len(P))),
+            reason="nominal track and vertical speed free",
+        )
+        return dec, levels
+    status, reason = "avoiding", ""
+    k = _closest(off, track_free, off_n, tie_h)
+    if k is not None:
+        if j_n is None or vs_free[j_n]:
+            v_cmd = vs_n
+        else:
+            j = _closest(vs, vs_free, vs_n, tie_v)
+            v_cmd = vz if j is None else float(vs[j])
+        track = psi0 - math.radians(off[k])
+        reason = f"free track {off[k]:+.0f} deg from the current"
+    else:
+        j = _closest(vs, vs_free, vs_n, tie_v)
+        if j is not None:
+            track, v_cmd = psi0, float(vs[j])
+            reason = f"no free track; free vertical speed {v_cmd:+.2f} m/s"
+        else:
+            status = "recovering"
+            k = _closest(off, lv == daa.RECOVERY, off_n, tie_h)
+            k = int(np.argmin(np.abs(off))) if k is None else k
+            track = psi0 - math.radians(off[k])
+            j = _closest(vs, vlv == daa.RECOVERY, vs_n, tie_v)
+            v_cmd = vz if j is None else float(vs[j])
+            reason = f"no free band; recovery track {off[k]:+.0f} deg"
+    gamma = math.asin(max(-1.0, min(1.0, v_cmd / speed))) if speed > 0 else 0.0
+    d = np.array(
+        [math.cos(gamma) * math.cos(track), math.cos(gamma) * math.sin(track), math.sin(gamma)]
+    )
+    dec = Decision(
+        d,
+        status,
+        "bands",
+        conflicting,
+        t_loss,
+        considered=tuple(range(len(P))),
+        clears=status != "recovering",
+        turn_rad=angle_between(n, d),
+        reason=reason,
+    )
+    return dec, levels
