@@ -10,8 +10,8 @@ times the sine of its pitch limit, a quarter g), and flies, in this order:
    target is at a banded level, the bands of the nominal are its alert levels and are
    not computed);
 2. else the conflict-free track closest to the nominal track (ties: the one closer to
-   the current track), at the nominal vertical speed if that is conflict-free, else at
-   the conflict-free vertical speed closest to it, else at the current one ("avoiding");
+   the current track), at the nominal vertical speed (the vertical-speed bands hold the
+   current track, so they say nothing of another) ("avoiding");
 3. else, with no track free, the current track at the conflict-free vertical speed
    closest to the nominal one ("avoiding");
 4. else the recovery track closest to the nominal (the tracks that regain the well clear
@@ -141,11 +141,7 @@ def resolve_bands(
     status, reason = "avoiding", ""
     k = _closest(off, track_free, off_n, tie_h)
     if k is not None:
-        if j_n is None or vs_free[j_n]:
-            v_cmd = vs_n
-        else:
-            j = _closest(vs, vs_free, vs_n, tie_v)
-            v_cmd = vz if j is None else float(vs[j])
+        v_cmd = vs_n  # the vertical bands are those of the current track, not this one
         track = psi0 - math.radians(off[k])
         reason = f"free track {off[k]:+.0f} deg from the current"
     else:
