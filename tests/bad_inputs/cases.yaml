@@ -164,7 +164,7 @@
   expect:
   - type_guidance_mode.yaml
   - guidance.mode (line 14)
-  - '''exact'', ''paper'' or ''off'''
+  - '''exact'', ''paper'', ''bands'' or ''off'''
   - '''fast'''
 - id: type_semi_axis_word
   what: a word inside the semi-axes
@@ -1242,3 +1242,11 @@
   - inflation_negative_z.yaml
   - guidance.inflation.h_pos_z (line 15)
   - greater than or equal to 0
+- id: guidance_bands_verify
+  what: the bands mode with the plant-verified look-ahead
+  file: guidance_bands_verify.yaml
+  expect:
+  - guidance_bands_verify.yaml
+  - guidance
+  - verify
+  - mode bands

@@ -86,3 +86,31 @@ def test_scene_cylinders_take_the_alert_level_of_the_latest_sample(crossing):
         assert meta.value == LEVEL_NAMES[int(cols["alert_level"][j])]
         seen.add(meta.value)
     assert {"none", "warning"} <= seen
+
+
+@pytest.mark.parametrize("name", ["overtaking", "head_on"])
+def test_bands_mode_keeps_more_separation_than_flying_straight(name, plant_fmu2, tmp_path):
+    """guidance.mode: bands through the same tracker and plant: the logged decisions are
+    the bands mode's, it manoeuvres, and the closest horizontal approach is wider than
+    with guidance off."""
+    path = ROOT / "scenarios" / f"{name}.yaml"
+    sep = {}
+    for mode in ("bands", "off"):
+        scn = parse_scenario(
+            path.read_text(), origin=str(path), path=path, overrides={"guidance.mode": mode}
+        )
+        log = read_log(run_scenario(scn, log_dir=tmp_path / mode).log)
+        tg = next(iter(log.targets.values()))
+        dx = log.own_pos[:, 0] - tg["x"]
+        dy = log.own_pos[:, 1] - tg["y"]
+        sep[mode] = float(np.hypot(dx, dy).min())
+        if mode == "bands":
+            msgs = [json.loads(d) for _, d in _messages(run_path(tmp_path / mode), "/guidance")]
+            assert {m["mode"] for m in msgs} == {"bands"}
+            assert {"avoiding", "recovering"} & {m["status"] for m in msgs}
+    assert sep["bands"] > sep["off"] + 300.0, sep
+
+
+def run_path(folder):
+    (log,) = folder.glob("*.mcap")
+    return log
