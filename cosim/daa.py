@@ -24,7 +24,7 @@ known target is at alert level 1 (preventive) or above, the horizontal-direction
 speed then) and the vertical-speed bands (100 fpm steps between minus and plus the own
 speed times the sine of its pitch limit, changed at :data:`BANDS_VERTICAL_ACCEL_MPS2`),
 against every target guidance knows, with recovery candidates when every candidate is
-in conflict (`guidance.daa.direction_bands`, `guidance.daa.vertical_speed_bands`).
+in conflict (`guidance.daa_bands.direction_bands`, `guidance.daa_bands.vertical_speed_bands`).
 """
 
 from __future__ import annotations
@@ -35,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from guidance import daa as wc
+from guidance import daa_bands as db
 
 __all__ = [
     "BANDS_VERTICAL_ACCEL_MPS2",
@@ -56,8 +57,8 @@ DAA_RATE_HZ = 1.0
 #: The vertical acceleration of the vertical-speed bands' manoeuvre: a quarter g, as
 #: DAIDALUS's DO-365B configurations assume, m/s^2.
 BANDS_VERTICAL_ACCEL_MPS2 = 0.25 * 9.80665
-#: A band's value (0, 2, 3, or guidance.daa.RECOVERY) -> its region name in /bands.
-BAND_REGIONS = {0: "none", 2: "corrective", 3: "warning", wc.RECOVERY: "recovery"}
+#: A band's value (0, 2, 3, or guidance.daa_bands.RECOVERY) -> its region name in /bands.
+BAND_REGIONS = {0: "none", 2: "corrective", 3: "warning", db.RECOVERY: "recovery"}
 _CORRECTIVE = 1  # index of the corrective level, whose volume is DO-365 Phase I's
 assert wc.DO365B_PHASE1_ALERTS[_CORRECTIVE].volume == wc.DO365_PHASE1
 
@@ -183,10 +184,10 @@ def bands_message(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: f
     gs = math.hypot(vo[0], vo[1])
     speed = math.sqrt(gs * gs + vo[2] * vo[2])
     turn = 9.80665 * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0
-    off, lv = wc.direction_bands(so, vo, si, vi, turn, early_level=alert, recovery=True)
+    off, lv = db.direction_bands(so, vo, si, vi, turn, early_level=alert, recovery=True)
     track0 = math.degrees(math.atan2(vo[0], vo[1])) % 360.0
     vs_max = speed * math.sin(pitch_limit_rad)
-    vs, vlv = wc.vertical_speed_bands(
+    vs, vlv = db.vertical_speed_bands(
         so,
         vo,
         si,
@@ -203,9 +204,9 @@ def bands_message(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: f
         "own_vs_mps": float(vo[2]),
         "vertical_accel_mps2": BANDS_VERTICAL_ACCEL_MPS2,
         "level_ahead": int(lv[np.argmin(np.abs(off))]),
-        "recovery": bool((lv == wc.RECOVERY).any()),
+        "recovery": bool((lv == db.RECOVERY).any()),
     }
-    free = (lv == 0) | (lv == wc.RECOVERY)
+    free = (lv == 0) | (lv == db.RECOVERY)
     left = free & (off <= 0)
     right = free & (off >= 0)
     if left.any():
@@ -219,12 +220,12 @@ def bands_message(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: f
             "level": v,
             "region": BAND_REGIONS[v],
         }
-        for a, b, v in wc.band_intervals(off, lv)
+        for a, b, v in db.band_intervals(off, lv)
     ]
     now = int(np.argmin(np.abs(vs - vo[2])))
     msg["level_vs_now"] = int(vlv[now])
-    msg["vs_recovery"] = bool((vlv == wc.RECOVERY).any())
-    vfree = (vlv == 0) | (vlv == wc.RECOVERY)
+    msg["vs_recovery"] = bool((vlv == db.RECOVERY).any())
+    vfree = (vlv == 0) | (vlv == db.RECOVERY)
     up = vfree & (vs >= vo[2])
     down = vfree & (vs <= vo[2])
     if up.any():
@@ -233,6 +234,6 @@ def bands_message(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: f
         msg["free_down_mps"] = float(vs[down].max())
     msg["vertical_speeds"] = [
         {"from_mps": a, "to_mps": b, "level": v, "region": BAND_REGIONS[v]}
-        for a, b, v in wc.band_intervals(vs, vlv)
+        for a, b, v in db.band_intervals(vs, vlv)
     ]
     return msg

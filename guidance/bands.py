@@ -1,8 +1,8 @@
 """The industry's resolution as a baseline: steer by the DAA bands (``guidance.mode: bands``).
 
 At each guidance update the own UAV computes the DO-365B alert level of every known
-target and the kinematic bands against them (`guidance.daa.direction_bands` at the turn
-rate of its bank limit, `guidance.daa.vertical_speed_bands` over minus to plus its speed
+target and the kinematic bands against them (`guidance.daa_bands.direction_bands` at the turn
+rate of its bank limit, `guidance.daa_bands.vertical_speed_bands` over minus to plus its speed
 times the sine of its pitch limit, a quarter g), and flies, in this order:
 
 1. the nominal direction, when its track and its vertical speed are both conflict-free
@@ -30,7 +30,7 @@ import math
 
 import numpy as np
 
-from guidance import daa
+from guidance import daa, daa_bands
 from guidance.decision import Decision, angle_between
 
 __all__ = ["BANDS_LOOK_AHEAD_S", "BANDS_VERTICAL_ACCEL_MPS2", "resolve_bands"]
@@ -106,8 +106,8 @@ def resolve_bands(
         )
         return dec, levels
     turn = G * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0
-    off, lv = daa.direction_bands(p, v, P, VT, turn, early_level=levels, recovery=True)
-    vs, vlv = daa.vertical_speed_bands(
+    off, lv = daa_bands.direction_bands(p, v, P, VT, turn, early_level=levels, recovery=True)
+    vs, vlv = daa_bands.vertical_speed_bands(
         p,
         v,
         P,
@@ -151,10 +151,10 @@ def resolve_bands(
             reason = f"no free track; free vertical speed {v_cmd:+.2f} m/s"
         else:
             status = "recovering"
-            k = _closest(off, lv == daa.RECOVERY, off_n, tie_h)
+            k = _closest(off, lv == daa_bands.RECOVERY, off_n, tie_h)
             k = int(np.argmin(np.abs(off))) if k is None else k
             track = psi0 - math.radians(off[k])
-            j = _closest(vs, vlv == daa.RECOVERY, vs_n, tie_v)
+            j = _closest(vs, vlv == daa_bands.RECOVERY, vs_n, tie_v)
             v_cmd = vz if j is None else float(vs[j])
             reason = f"no free band; recovery track {off[k]:+.0f} deg"
     gamma = math.asin(max(-1.0, min(1.0, v_cmd / speed))) if speed > 0 else 0.0

@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 from cosim.daafile import read_daa, relative_states
-from guidance import daa
+from guidance import daa, daa_bands
 
 DATA = pathlib.Path(__file__).parent / "data"
 REGION = {"NONE": 0, "FAR": 1, "MID": 2, "NEAR": 3}
@@ -57,7 +57,7 @@ def _compare(path, every=1):
         if any(r == "RECOVERY" for *_, r in bands):
             recovery += 1
             continue
-        off, lv = daa.direction_bands(
+        off, lv = daa_bands.direction_bands(
             d.position[i, 0],
             d.velocity[i, 0],
             d.position[i, 1:],
@@ -97,7 +97,7 @@ def test_direction_bands_match_daidalus(compared):
 def test_bands_shape_and_level():
     # head-on at the same altitude, 15 km apart, 100 m/s each: the loss is 39 s ahead,
     # a corrective band around the own track, the rest free
-    off, lv = daa.direction_bands(
+    off, lv = daa_bands.direction_bands(
         [0, 0, 0], [100, 0, 0], [[15000, 0, 0]], [[-100, 0, 0]], math.radians(3.0)
     )
     assert off.shape == lv.shape == (361,)
@@ -107,7 +107,7 @@ def test_bands_shape_and_level():
     # a symmetric geometry gives symmetric bands
     assert np.array_equal(lv, lv[::-1])
     # 6 km apart every track is in conflict (DAIDALUS would show recovery bands)
-    _, lv = daa.direction_bands(
+    _, lv = daa_bands.direction_bands(
         [0, 0, 0], [100, 0, 0], [[6000, 0, 0]], [[-100, 0, 0]], math.radians(3.0)
     )
     assert (lv == 3).all()
@@ -139,7 +139,7 @@ def _compare_vs(path, every=2):
         bands = gold[float(d.times[i])]
         if not bands or any(r == "RECOVERY" for *_, r in bands):
             continue
-        vs, lv = daa.vertical_speed_bands(
+        vs, lv = daa_bands.vertical_speed_bands(
             d.position[i, 0],
             d.velocity[i, 0],
             d.position[i, 1:],

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from guidance import daa
+from guidance import daa_bands
 from guidance.bands import BANDS_VERTICAL_ACCEL_MPS2, resolve_bands
 
 BANK = math.radians(30.0)
@@ -37,7 +37,7 @@ def test_head_on_turns_to_the_closest_free_track():
     assert dec.status == "avoiding" and dec.conflicting == (0,)
     assert levels[0] >= 2
     turn = 9.80665 * math.tan(BANK) / 100.0
-    off, lv = daa.direction_bands(p, v, P, VT, turn, early_level=levels, recovery=True)
+    off, lv = daa_bands.direction_bands(p, v, P, VT, turn, early_level=levels, recovery=True)
     free = off[lv == 0]
     want = free[np.argmin(np.abs(free))]
     assert _track_offset(dec.direction, v) == pytest.approx(want, abs=1e-9)
@@ -55,8 +55,8 @@ def test_vertical_speed_when_no_track_is_free_and_recovery_when_nothing_is():
     slow = math.radians(2.0)
     dec, levels = resolve_bands(p, v, [1, 0, 0], P, VT, slow, math.radians(45.0))
     turn = 9.80665 * math.tan(slow) / 100.0
-    _, lv = daa.direction_bands(p, v, P, VT, turn, early_level=levels)
-    vs, vlv = daa.vertical_speed_bands(
+    _, lv = daa_bands.direction_bands(p, v, P, VT, turn, early_level=levels)
+    vs, vlv = daa_bands.vertical_speed_bands(
         p, v, P, VT, BANDS_VERTICAL_ACCEL_MPS2, -100 * math.sin(math.radians(45.0)),
         100 * math.sin(math.radians(45.0)), early_level=levels,
     )  # fmt: skip
@@ -69,7 +69,7 @@ def test_vertical_speed_when_no_track_is_free_and_recovery_when_nothing_is():
     P = np.array([[6000.0, 0.0, 0.0]])
     dec, levels = resolve_bands(p, v, [1, 0, 0], P, VT, slow, math.radians(45.0))
     assert dec.status == "recovering" and not dec.clears
-    off, lv = daa.direction_bands(p, v, P, VT, turn, early_level=levels, recovery=True)
+    off, lv = daa_bands.direction_bands(p, v, P, VT, turn, early_level=levels, recovery=True)
     assert (lv != 0).all()
-    rec = off[lv == daa.RECOVERY]
+    rec = off[lv == daa_bands.RECOVERY]
     assert _track_offset(dec.direction, v) == pytest.approx(rec[np.argmin(np.abs(rec))], abs=1e-9)

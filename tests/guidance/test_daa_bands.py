@@ -1,4 +1,4 @@
-"""guidance.daa bands: vertical-speed bands, recovery candidates, band intervals.
+"""guidance.daa_bands: vertical-speed bands, recovery candidates, band intervals.
 
 The direction bands' own checks and the comparison of both kinds with DAIDALUS are in
 tests/daa/test_daidalus_bands.py.
@@ -11,8 +11,9 @@ import math
 import numpy as np
 import pytest
 
-from guidance import daa
-from guidance.daa import FPM, RECOVERY
+from guidance import daa, daa_bands
+from guidance.daa import FPM
+from guidance.daa_bands import RECOVERY
 
 G = 9.80665
 
@@ -38,12 +39,12 @@ def test_the_current_manoeuvre_has_the_raw_alert_level(kind):
     seen = set()
     for so, vo, si, vi in _geometries(400, 3):
         if kind == "direction":
-            values, lv = daa.direction_bands(so, vo, si, vi, math.radians(3.0))
+            values, lv = daa_bands.direction_bands(so, vo, si, vi, math.radians(3.0))
             now = int(np.argmin(np.abs(values)))
         else:
             vo = vo.copy()
             vo[2] = round(vo[2] / (100 * FPM)) * 100 * FPM  # on the grid
-            values, lv = daa.vertical_speed_bands(so, vo, si, vi, G / 4, -30.0, 30.0)
+            values, lv = daa_bands.vertical_speed_bands(so, vo, si, vi, G / 4, -30.0, 30.0)
             now = int(np.argmin(np.abs(values - vo[2])))
         raw = int(daa.raw_alert_level(so - si, vo - vi)[0])
         want = raw if raw >= 2 else 0
@@ -57,10 +58,10 @@ def test_vertical_bands_grid_and_symmetry():
     # a level target straight ahead, 200 ft above: climbing is the conflict, a descent of
     # a few thousand fpm is free; the mirror geometry (target below) gives mirror bands
     so, vo = np.zeros(3), np.array([100.0, 0.0, 0.0])
-    up = daa.vertical_speed_bands(
+    up = daa_bands.vertical_speed_bands(
         so, vo, [[12000, 0, 200 * 0.3048]], [[-100, 0, 0]], G / 4, -6000 * FPM, 6000 * FPM
     )
-    down = daa.vertical_speed_bands(
+    down = daa_bands.vertical_speed_bands(
         so, vo, [[12000, 0, -200 * 0.3048]], [[-100, 0, 0]], G / 4, -6000 * FPM, 6000 * FPM
     )
     vs, lv = up
@@ -68,13 +69,13 @@ def test_vertical_bands_grid_and_symmetry():
     np.testing.assert_allclose(np.diff(vs), 100 * FPM)
     # one warning band around level flight, reaching further up (to pass above the target
     # the climb must clear 650 ft by the encounter 60 s ahead, a descent only 250 ft)
-    ((lo, hi, level),) = [b for b in daa.band_intervals(vs / FPM, lv) if b[2]]
+    ((lo, hi, level),) = [b for b in daa_bands.band_intervals(vs / FPM, lv) if b[2]]
     assert level == 3 and lo < 0 < hi and hi > -lo
     assert lv[0] == 0 and lv[-1] == 0
     np.testing.assert_allclose(down[0], -vs[::-1])
     assert np.array_equal(down[1], lv[::-1])
     with pytest.raises(ValueError, match="vertical_accel_mps2"):
-        daa.vertical_speed_bands(so, vo, [[1, 0, 0]], [[0, 0, 0]], 0.0, -1.0, 1.0)
+        daa_bands.vertical_speed_bands(so, vo, [[1, 0, 0]], [[0, 0, 0]], 0.0, -1.0, 1.0)
 
 
 def _regain_by_sampling(s, v, t_k, look_ahead_s, dt=0.05):
@@ -101,8 +102,8 @@ def test_recovery_directions_regain_the_well_clear_soonest():
     so, vo = np.zeros(3), np.array([100.0, 0.0, 0.0])
     si, vi = np.array([[6000.0, 300.0, 0.0]]), np.array([[-100.0, 0.0, 0.0]])
     turn = math.radians(3.0)
-    _, plain = daa.direction_bands(so, vo, si, vi, turn, step_deg=10.0)
-    off, lv = daa.direction_bands(so, vo, si, vi, turn, step_deg=10.0, recovery=True)
+    _, plain = daa_bands.direction_bands(so, vo, si, vi, turn, step_deg=10.0)
+    off, lv = daa_bands.direction_bands(so, vo, si, vi, turn, step_deg=10.0, recovery=True)
     assert (plain > 0).all()
     rec = lv == RECOVERY
     assert rec.any() and not rec.all()
@@ -120,25 +121,25 @@ def test_recovery_directions_regain_the_well_clear_soonest():
     v = vel[:, None] - vi[None]
     regain = _regain_by_sampling(s, v, t_k, 180.0)
     best = regain.min()
-    assert (regain[rec] <= best + daa.RECOVERY_TOLERANCE_S + 0.1).all()
-    assert (regain[~rec] > best + daa.RECOVERY_TOLERANCE_S - 0.1).all()
+    assert (regain[rec] <= best + daa_bands.RECOVERY_TOLERANCE_S + 0.1).all()
+    assert (regain[~rec] > best + daa_bands.RECOVERY_TOLERANCE_S - 0.1).all()
     # with some track free there is no recovery
-    _, lv = daa.direction_bands(so, vo, [[15000, 0, 0]], vi, turn, recovery=True)
+    _, lv = daa_bands.direction_bands(so, vo, [[15000, 0, 0]], vi, turn, recovery=True)
     assert (lv != RECOVERY).all() and (lv == 0).any()
 
 
 def test_vertical_recovery_when_every_speed_is_in_conflict():
     so, vo = np.zeros(3), np.array([100.0, 0.0, 0.0])
-    _, lv = daa.vertical_speed_bands(
+    _, lv = daa_bands.vertical_speed_bands(
         so, vo, [[2500, 0, 0]], [[-100, 0, 0]], G / 4, -2000 * FPM, 2000 * FPM, recovery=True
     )
     assert (lv != 0).all() and (lv == RECOVERY).any()
 
 
 def test_band_intervals():
-    assert daa.band_intervals([1, 2, 3, 4, 5], [0, 0, 2, 2, 0]) == [
+    assert daa_bands.band_intervals([1, 2, 3, 4, 5], [0, 0, 2, 2, 0]) == [
         (1.0, 2.0, 0),
         (3.0, 4.0, 2),
         (5.0, 5.0, 0),
     ]
-    assert daa.band_intervals([], []) == []
+    assert daa_bands.band_intervals([], []) == []
