@@ -34,8 +34,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from guidance import bands as gb
 from guidance import daa as wc
 from guidance import daa_bands as db
+from guidance.gains import G
 
 __all__ = [
     "BANDS_VERTICAL_ACCEL_MPS2",
@@ -56,7 +58,7 @@ DAA_LOOK_AHEAD_S = 180.0
 DAA_RATE_HZ = 1.0
 #: The vertical acceleration of the vertical-speed bands' manoeuvre: a quarter g, as
 #: DAIDALUS's DO-365B configurations assume, m/s^2.
-BANDS_VERTICAL_ACCEL_MPS2 = 0.25 * 9.80665
+BANDS_VERTICAL_ACCEL_MPS2 = gb.BANDS_VERTICAL_ACCEL_MPS2
 #: A band's value (0, 2, 3, or guidance.daa_bands.RECOVERY) -> its region name in /bands.
 BAND_REGIONS = {0: "none", 2: "corrective", 3: "warning", db.RECOVERY: "recovery"}
 _CORRECTIVE = 1  # index of the corrective level, whose volume is DO-365 Phase I's
@@ -183,7 +185,7 @@ def bands_message(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: f
     si, vi = targets[:, :3], targets[:, 3:6]
     gs = math.hypot(vo[0], vo[1])
     speed = math.sqrt(gs * gs + vo[2] * vo[2])
-    turn = 9.80665 * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0
+    turn = G * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0
     off, lv = db.direction_bands(so, vo, si, vi, turn, early_level=alert, recovery=True)
     track0 = math.degrees(math.atan2(vo[0], vo[1])) % 360.0
     vs_max = speed * math.sin(pitch_limit_rad)

@@ -32,10 +32,10 @@ import numpy as np
 
 from guidance import daa, daa_bands
 from guidance.decision import Decision, angle_between
+from guidance.gains import G
 
 __all__ = ["BANDS_LOOK_AHEAD_S", "BANDS_VERTICAL_ACCEL_MPS2", "resolve_bands"]
 
-G = 9.80665  # m/s^2
 #: The alerting and recovery look-ahead, s (DAIDALUS's DO-365B configurations: 180 s).
 BANDS_LOOK_AHEAD_S = 180.0
 #: The vertical acceleration of the vertical-speed bands' manoeuvre (a quarter g), m/s^2.
