@@ -401,3 +401,28 @@ def test_a_controller_map_goes_through_the_bounded_loader(tmp_path):
     bounded = r"bomb\.map\.yaml: line \d+: the YAML anchors and aliases"
     with pytest.raises(InputError, match=bounded):
         load_controller_map(path)
+
+
+def test_the_exported_controller_flies_the_bands_mode_like_python(tmp_path):
+    """guidance.mode: bands (mode code 3) in the controller FMU's copy of guidance: the
+    same flight as the built-in controller."""
+    path = ROOT / "scenarios" / "overtaking.yaml"
+    scn = scenario(path, **{"guidance.mode": "bands"})
+    ref = run_scenario(scn)
+    b = build_controller_fmu(scn)
+    res = run_scenario(
+        scenario(
+            path,
+            **{
+                "guidance.mode": "bands",
+                "controller.fmu": str(b.path),
+                "controller.map": str(b.map_path),
+            },
+        )
+    )
+    assert res.status == "complete"
+    (a,) = ref.targets
+    (c,) = res.targets
+    assert c.min_miss_distance_m == pytest.approx(a.min_miss_distance_m, rel=0.01)
+    assert abs(c.time_of_min_miss_s - a.time_of_min_miss_s) <= 0.5
+    assert a.min_miss_distance_m > 500.0  # it manoeuvred (straight on, it flies through)
