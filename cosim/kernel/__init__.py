@@ -12,10 +12,10 @@ any plant made of FMU slaves: one FMU with the built-in names, or a port-mapped 
 any target FMUs, whose outputs it converts into the roles as
 :mod:`cosim.slaves.system` does. Runs the kernel cannot serve use the Python runs: a
 controller FMU, a plant that is not FMUs, a per-step observer (pacer, live view), gains
-storing more than 16 commands, no C compiler, or ``COSIM_KERNEL=0``. The plant-verified look-ahead (``guidance.verify:
-plant | model``) does not force them: its fly-aheads step the plant from Python at a
-guidance decision, and the kernel flies the run, escape commands included. The
-provenance's ``step_loop`` says which ran.
+storing more than 16 commands, no C compiler, or ``COSIM_KERNEL=0``. The plant-verified
+look-ahead (``guidance.verify: plant | model``) does not force them: its fly-aheads step
+the plant from Python at a guidance decision, and the kernel flies the run, escape
+commands included. The provenance's ``step_loop`` says which ran.
 """
 
 __all__: list[str] = []
