@@ -36,6 +36,7 @@ from functools import lru_cache
 import numpy as np
 
 from guidance._checks import vecdot
+from guidance.orientation import to_body, to_world
 
 __all__ = [
     "Cones",
@@ -65,14 +66,21 @@ class Cones:
     e1: np.ndarray  # (K, 3)
     e2: np.ndarray  # (K, 3)
     v_t: np.ndarray  # (K, 3) target velocities, m/s
+    #: (K, 3, 3) each region's orientation (guidance.orientation; columns its axes in
+    #: world coordinates), or None: aligned with x, y, z. With it, qh, e1, e2 are in the
+    #: region's scaled own axes (x -> R^T x / s) and the curves' rays come back as R (s w).
+    rot: np.ndarray | None = None
 
     def __len__(self) -> int:
         return int(self.s.shape[0])
 
 
-def make_cones(r: np.ndarray, s: np.ndarray, v_t: np.ndarray | None = None) -> Cones:
-    """Cones of K targets from relative positions r (K, 3) outside (or on) the ellipsoids."""
-    q = r / s
+def make_cones(
+    r: np.ndarray, s: np.ndarray, v_t: np.ndarray | None = None, rot: np.ndarray | None = None
+) -> Cones:
+    """Cones of K targets from relative positions r (K, 3) outside (or on) the ellipsoids;
+    ``rot`` (K, 3, 3) the regions' orientations (None: aligned with x, y, z)."""
+    q = (r if rot is None else to_body(rot, r)) / s
     nq = np.sqrt(vecdot(q, q))
     qh = q / nq[:, None]
     sin_a = 1.0 / nq
@@ -86,7 +94,7 @@ def make_cones(r: np.ndarray, s: np.ndarray, v_t: np.ndarray | None = None) -> C
     e2[:, 2] = qh[:, 0] * e1[:, 1] - qh[:, 1] * e1[:, 0]
     if v_t is None:
         v_t = np.zeros_like(r)
-    return Cones(s, qh, cos_a, sin_a, e1, e2, v_t)
+    return Cones(s, qh, cos_a, sin_a, e1, e2, v_t, rot)
 
 
 @lru_cache(maxsize=16)
@@ -149,7 +157,8 @@ def cone_function(cones: Cones, x: np.ndarray) -> np.ndarray:
         kappa / sin(alpha): > 0 inside the forward cone (conflict), about the angle by which
         (x - v_t)/s lies inside, rad. -(1 + cos(alpha))/sin(alpha) for zero relative velocity.
     """
-    rel = (x[..., None, :] - cones.v_t) / cones.s  # (..., K, 3)
+    rel = x[..., None, :] - cones.v_t  # (..., K, 3)
+    rel = (rel if cones.rot is None else to_body(cones.rot, rel)) / cones.s
     nr = np.sqrt(vecdot(rel, rel))
     cos_t = np.divide(-vecdot(rel, cones.qh), nr, out=np.full_like(nr, -1.0), where=nr > 0.0)
     return (cos_t - cones.cos_a) / cones.sin_a
@@ -165,9 +174,10 @@ def cone_function_of(cones: Cones, j: np.ndarray):
     cones' data gathered once (for iterations against the same cones)."""
     vt, s, qh = cones.v_t[j], cones.s[j], cones.qh[j]
     cos_a, sin_a = cones.cos_a[j], cones.sin_a[j]
+    rot = None if cones.rot is None else cones.rot[j]
 
     def kappa(x: np.ndarray) -> np.ndarray:
-        rel = (x - vt) / s
+        rel = ((x - vt) if rot is None else to_body(rot, x - vt)) / s
         nr = np.sqrt(vecdot(rel, rel))
         cos_t = np.divide(-vecdot(rel, qh), nr, out=np.full_like(nr, -1.0), where=nr > 0.0)
         return (cos_t - cos_a) / sin_a
@@ -192,6 +202,10 @@ class Curves:
         self.c0s = -cones.cos_a[:, None] * cones.qh * s
         self.e1s = cones.sin_a[:, None] * cones.e1 * s
         self.e2s = cones.sin_a[:, None] * cones.e2 * s
+        if cones.rot is not None:  # the rays in world coordinates
+            self.c0s = to_world(cones.rot, self.c0s)
+            self.e1s = to_world(cones.rot, self.e1s)
+            self.e2s = to_world(cones.rot, self.e2s)
         self.cc = speed * speed - vecdot(cones.v_t, cones.v_t)  # V^2 - |v_t|^2
         self.branches = 1 if (self.cc > 0.0).all() else 2
 

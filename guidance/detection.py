@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from guidance._checks import as_positive_scalar, as_rows, as_semi_axes, as_vector
+from guidance.orientation import to_body
 
 __all__ = ["ConflictArrays", "ConflictData", "conflict", "conflict_fields", "conflicts"]
 
@@ -109,7 +110,7 @@ def _roots_scalar(A: float, B: float, C: float, D: float) -> tuple[float, float]
     return (t1, t2) if t1 <= t2 else (t2, t1)
 
 
-def conflict(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictData:
+def conflict(r, v, semi_axes, *, look_ahead_s: float = math.inf, rotation=None) -> ConflictData:
     """Conflict test of eq. 6 for one target.
 
     Parameters
@@ -122,6 +123,9 @@ def conflict(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictData
         Semi-axes of the target's ellipsoid along x, y, z, m (> 0).
     look_ahead_s : float, optional
         A conflict counts only when it starts no later than this, s (default: inf).
+    rotation : array_like, shape (3, 3), optional
+        The region's orientation (guidance.orientation): columns its own axes in world
+        coordinates; the test runs on ``R^T r, R^T v``. None: aligned with x, y, z.
 
     Returns
     -------
@@ -129,6 +133,9 @@ def conflict(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictData
     """
     r = as_vector(r, "r")
     v = as_vector(v, "v")
+    if rotation is not None:
+        rot = np.asarray(rotation, dtype=float).reshape(3, 3)
+        r, v = to_body(rot, r), to_body(rot, v)
     s = as_semi_axes(semi_axes)
     look = as_positive_scalar(look_ahead_s, "look_ahead_s", allow_inf=True)
     return ConflictData(*conflict_fields(r.tolist(), v.tolist(), (1.0 / (s * s)).tolist(), look))
@@ -153,7 +160,7 @@ def conflict_fields(r: list[float], v: list[float], m: list[float], look: float)
     return A, B, C, D, B <= 0.0, C < 0.0, hit, t1, t2, t_closest
 
 
-def conflicts(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictArrays:
+def conflicts(r, v, semi_axes, *, look_ahead_s: float = math.inf, rotations=None) -> ConflictArrays:
     """Vectorised `conflict` for N targets.
 
     Parameters
@@ -164,6 +171,8 @@ def conflicts(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictArr
         Semi-axes per target, or one set shared by all, m (> 0).
     look_ahead_s : float, optional
         A conflict counts only when it starts no later than this, s.
+    rotations : array_like, shape (N, 3, 3) or (3, 3), optional
+        Each region's orientation (see `conflict`); None: aligned with x, y, z.
 
     Returns
     -------
@@ -172,6 +181,11 @@ def conflicts(r, v, semi_axes, *, look_ahead_s: float = math.inf) -> ConflictArr
     """
     r = as_rows(r, "r")
     v = as_rows(v, "v", r.shape[0])
+    if rotations is not None:
+        rot = np.asarray(rotations, dtype=float)
+        if rot.shape not in ((3, 3), (r.shape[0], 3, 3)):
+            raise ValueError(f"rotations must have shape (N, 3, 3) or (3, 3), got {rot.shape}")
+        r, v = to_body(rot, r), to_body(rot, v)
     s = np.asarray(semi_axes, dtype=float)
     s = as_semi_axes(s, shape=(3,) if s.shape == (3,) else r.shape)
     look = as_positive_scalar(look_ahead_s, "look_ahead_s", allow_inf=True)

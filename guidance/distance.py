@@ -40,6 +40,7 @@ import math
 import numpy as np
 
 from guidance._checks import as_points, vecdot
+from guidance.orientation import to_body, to_world
 
 __all__ = ["closest_point", "miss_distance"]
 
@@ -192,7 +193,7 @@ def _closest_one(p: np.ndarray, c: np.ndarray, s: np.ndarray) -> tuple[np.ndarra
     return np.array(x) + c, (-dist if inside else dist)
 
 
-def closest_point(p, center, semi_axes) -> tuple[np.ndarray, np.ndarray]:
+def closest_point(p, center, semi_axes, rotation=None) -> tuple[np.ndarray, np.ndarray]:
     """Nearest point of the ellipsoid surface and the signed distance to it.
 
     Parameters
@@ -203,6 +204,10 @@ def closest_point(p, center, semi_axes) -> tuple[np.ndarray, np.ndarray]:
         Ellipsoid centres, m (broadcast against `p`).
     semi_axes : array_like, shape (..., 3)
         Semi-axes along x, y, z, m (> 0, broadcast against `p`).
+    rotation : array_like, shape (..., 3, 3), optional
+        Each ellipsoid's orientation (guidance.orientation: its semi-axes lie along the
+        columns), broadcast against `p`; solved in the ellipsoid's own axes. None: the
+        semi-axes lie along x, y, z.
 
     Returns
     -------
@@ -211,6 +216,11 @@ def closest_point(p, center, semi_axes) -> tuple[np.ndarray, np.ndarray]:
     d : ndarray or float, shape (...)
         Signed distance |p - x|, negative inside, m.
     """
+    if rotation is not None:
+        p, c, s = _prepare(p, center, semi_axes)
+        rot = np.asarray(rotation, dtype=float)
+        xb, d = closest_point(to_body(rot, p - c), np.zeros(3), s)
+        return to_world(rot, xb) + c, d
     p, c, s = _prepare(p, center, semi_axes)
     shape = p.shape[:-1]
     if shape == ():
@@ -231,7 +241,7 @@ def closest_point(p, center, semi_axes) -> tuple[np.ndarray, np.ndarray]:
     return x, (float(d) if d.ndim == 0 else d)
 
 
-def miss_distance(p, center, semi_axes):
+def miss_distance(p, center, semi_axes, rotation=None):
     """Signed Euclidean distance from points to an ellipsoid surface, negative inside.
 
     Parameters
@@ -242,6 +252,8 @@ def miss_distance(p, center, semi_axes):
         Ellipsoid centres (target positions), m, broadcast against `p`.
     semi_axes : array_like, shape (..., 3)
         Semi-axes along x, y, z, m (> 0), broadcast against `p`.
+    rotation : array_like, shape (..., 3, 3), optional
+        Each ellipsoid's orientation, as in `closest_point`.
 
     Returns
     -------
@@ -249,4 +261,4 @@ def miss_distance(p, center, semi_axes):
         The distance in m: a float for one point, an array otherwise. Accurate to about
         1e-12 relative (plus rounding of the inputs); see the module notes.
     """
-    return closest_point(p, center, semi_axes)[1]
+    return closest_point(p, center, semi_axes, rotation)[1]

@@ -109,12 +109,14 @@ def constrain_flight_path(
     look_ahead_s: float = math.inf,
     margin: float = 1.0,
     current=None,
+    rotations=None,
 ) -> Decision:
     """Return ``decision`` if it is inside the band, else the best band direction.
 
-    Arguments as for `guidance.resolve` (exact mode) plus ``max_flight_path_rad``
-    (0 < g_max <= pi/2). Only the targets in ``decision.considered`` shape the answer,
-    as in the exact mode.
+    Arguments as for `guidance.resolve` (exact mode, ``rotations`` the regions'
+    orientations) plus ``max_flight_path_rad`` (0 < g_max <= pi/2). Only the targets in
+    ``decision.considered`` shape the answer, as in the exact mode. The band is the
+    world's (flight-path angle about the ENU horizontal), whatever the regions' axes.
     """
     g_max = float(max_flight_path_rad)
     if not (0.0 < g_max <= 0.5 * math.pi):
@@ -135,7 +137,10 @@ def constrain_flight_path(
     VT = np.asarray(v_targets, float).reshape(-1, 3)[idx]
     S = S_all[idx] * (1.0 + INFLATE)
     K = idx.size
-    cones = make_cones(r, S, VT)
+    rot = None
+    if rotations is not None:
+        rot = np.broadcast_to(np.asarray(rotations, float), (P.shape[0], 3, 3))[idx]
+    cones = make_cones(r, S, VT, rot)
     zmax = math.sin(g_max)
 
     def clear_of(U: np.ndarray, skip: np.ndarray | None = None) -> np.ndarray:
@@ -191,12 +196,12 @@ def constrain_flight_path(
         sel = np.flatnonzero(ok)
         i = sel[pick_closest(U[sel], n, cur)]
         return _decided(decision, U[i], n, g_max, True, "clears every considered cone")
-    clear = ~conflicts_many(U, V, r, VT, 1.0 / (S * S), look_ahead_s).any(axis=1)
+    clear = ~conflicts_many(U, V, r, VT, 1.0 / (S * S), look_ahead_s, rot).any(axis=1)
     if clear.any():
         sel = np.flatnonzero(clear)
         i = sel[pick_closest(U[sel], n, cur)]
         return _decided(decision, U[i], n, g_max, True, "clears the look-ahead only")
-    first = first_entry(U, V, r, VT, 1.0 / (S * S))
+    first = first_entry(U, V, r, VT, 1.0 / (S * S), rot)
     i = int(np.argmax(first + 1e-9 * f))
     return replace(
         _decided(decision, U[i], n, g_max, False, "no band direction clears the look-ahead"),

@@ -23,6 +23,7 @@ import numpy as np
 
 from guidance.envelope import constrain_flight_path
 from guidance.gains import TrackerGains
+from guidance.orientation import velocity_frames
 from guidance.prediction import Inflation, inflated_semi_axes
 from guidance.resolution import Decision, resolve
 from guidance.tracker import Tracker
@@ -42,6 +43,32 @@ STATUS_NAMES = {code: name for name, code in STATUS_CODES.items()}
 def status_name(code: int) -> str:
     """The status name of a code of `STATUS_CODES` ("unknown <code>" for any other)."""
     return STATUS_NAMES.get(int(code), f"unknown {int(code)}")
+
+
+def _orientations(orientations, n: int):
+    """``(rotations (N, 3, 3) or None, by_velocity (N,) bool or None)`` of the
+    `FlightComputer` argument: both None when every region is aligned."""
+    if orientations is None:
+        return None, None
+    items = list(orientations)
+    if len(items) != n:
+        raise ValueError(
+            f"orientations must give one entry per target slot ({n}), got {len(items)}"
+        )
+    rots = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()
+    by_velocity = np.zeros(n, dtype=bool)
+    for i, item in enumerate(items):
+        if isinstance(item, str):
+            if item != "velocity":
+                raise ValueError(
+                    f"orientations[{i}] must be None, 'velocity' or (3, 3), got {item!r}"
+                )
+            by_velocity[i] = True
+        elif item is not None:
+            rots[i] = np.asarray(item, dtype=float).reshape(3, 3)
+    if not by_velocity.any() and (rots == np.eye(3)).all():
+        return None, None
+    return rots, (by_velocity if by_velocity.any() else None)
 
 
 class FlightComputer:
@@ -79,6 +106,11 @@ class FlightComputer:
     inflation : guidance.prediction.Inflation, optional
         Grow each target's region by its estimate's uncertainty (the covariances given
         to `guide`) with these z-scores; None: the true-size regions.
+    orientations : sequence, optional
+        Each target slot's region orientation: None (aligned with x, y, z), a rotation
+        matrix (3, 3) (guidance.orientation) or "velocity" (the frame of the slot's
+        reported velocity at each guidance run, held over the straight-line prediction).
+        None for the whole argument, or every slot None: aligned, today's code path.
     """
 
     def __init__(
@@ -99,6 +131,7 @@ class FlightComputer:
         goal_capture_m: float | None = None,
         seed: int = 0,
         inflation: Inflation | None = None,
+        orientations=None,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -118,6 +151,9 @@ class FlightComputer:
         self.pitch_limit = float(pitch_limit_rad)
         self.seed = int(seed)
         self.inflation = inflation
+        self.rotations, self.by_velocity = _orientations(orientations, len(self.axes))
+        #: the orientations (N, 3, 3) guidance used at its latest run (None: aligned)
+        self.rotations_used: np.ndarray | None = self.rotations
         #: the semi-axes (N, 3) guidance avoided at its latest run, before the margin
         self.axes_used = self.axes
         self.nominal = np.asarray(nominal_direction, float)  # as given: a unit vector
@@ -172,6 +208,17 @@ class FlightComputer:
         speed = self.speed
         axes = self.axes
         p_own, v_own = own[:3], own[3:6]
+        rots = self.rotations
+        if self.by_velocity is not None:
+            rots = rots.copy()
+            rots[self.by_velocity] = velocity_frames(reports[self.by_velocity, 3:])
+        self.rotations_used = rots
+        if rots is not None and covariances is not None and self.inflation is not None:
+            # the uncertainty in each region's own axes (position and velocity blocks)
+            big = np.zeros((len(rots), 6, 6))
+            big[:, :3, :3] = rots
+            big[:, 3:, 3:] = rots
+            covariances = np.einsum("nji,njk,nkl->nil", big, covariances, big)
         if covariances is not None and self.inflation is not None and len(axes):
             # a velocity error counts until the closest approach (within the look-ahead)
             r = p_own - reports[:, :3]
@@ -191,6 +238,8 @@ class FlightComputer:
             args = (p_own, speed, nominal, rep[:, :3], rep[:, 3:])
             args += (axes if every else axes[known],)
             common = dict(look_ahead_s=self.look_ahead, margin=self.margin, current=v_own / speed)
+            if rots is not None:
+                common["rotations"] = rots if every else rots[known]
             dec = self.decide(args, common)
             direction = dec.direction
             self.plan_inputs = (args, common)

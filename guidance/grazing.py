@@ -58,6 +58,7 @@ from guidance._checks import (
     vecdot,
 )
 from guidance.cones import Cones, Curves, circle, cone_function, make_cones
+from guidance.orientation import to_body, to_world
 
 __all__ = [
     "LagrangeConvergenceError",
@@ -447,7 +448,7 @@ def _check_nonzero(v: np.ndarray, name: str) -> None:
         raise ValueError(f"{name} must be a non-zero vector (a direction to stay close to)")
 
 
-def grazing_directions(r, v, semi_axes) -> np.ndarray:
+def grazing_directions(r, v, semi_axes, rotations=None) -> np.ndarray:
     """Vectorised `grazing_direction` (global solve) for N targets.
 
     Parameters
@@ -458,12 +459,18 @@ def grazing_directions(r, v, semi_axes) -> np.ndarray:
         Relative velocities (m/s) or any non-zero reference directions.
     semi_axes : array_like, shape (N, 3) or (3,)
         Semi-axes, m (> 0).
+    rotations : array_like, shape (N, 3, 3) or (3, 3), optional
+        Each region's orientation, as in `grazing_direction`.
 
     Returns
     -------
     ndarray, shape (N, 3)
         Unit grazing directions.
     """
+    if rotations is not None:
+        rot = np.asarray(rotations, dtype=float)
+        r, v = as_rows(r, "r"), as_rows(v, "v")
+        return to_world(rot, grazing_directions(to_body(rot, r), to_body(rot, v), semi_axes))
     r = as_rows(r, "r")
     v = as_rows(v, "v", r.shape[0])
     s = np.asarray(semi_axes, dtype=float)
@@ -477,7 +484,7 @@ def grazing_directions(r, v, semi_axes) -> np.ndarray:
     return _directions(cones, _global_phi(cones, v))
 
 
-def grazing_direction(r, v, semi_axes, method: str = "global") -> np.ndarray:
+def grazing_direction(r, v, semi_axes, method: str = "global", rotation=None) -> np.ndarray:
     """The grazing direction closest to v: the paper's eq. 7-8 solved globally.
 
     Among the unit vectors u whose line from r grazes the ellipsoid (B^2 - A C = 0 with
@@ -497,6 +504,9 @@ def grazing_direction(r, v, semi_axes, method: str = "global") -> np.ndarray:
         "global": the closed-form curve and the degree-6 stationarity polynomial (exact,
         see the module notes). "lagrange": the paper's eq. 9-10 with scipy's root finder, a
         reference that can converge to the wrong point or not at all (`lagrange_grazing`).
+    rotation : array_like, shape (3, 3), optional
+        The region's orientation (guidance.orientation): solved on ``R^T r, R^T v`` in
+        its own axes, the direction returned as ``R u``. None: aligned with x, y, z.
 
     Returns
     -------
@@ -514,6 +524,9 @@ def grazing_direction(r, v, semi_axes, method: str = "global") -> np.ndarray:
         raise ValueError(f"method must be 'global' or 'lagrange', got {method!r}")
     r = as_vector(r, "r")
     v = as_vector(v, "v")
+    if rotation is not None:
+        rot = np.asarray(rotation, dtype=float).reshape(3, 3)
+        return to_world(rot, grazing_direction(to_body(rot, r), to_body(rot, v), semi_axes, method))
     s = as_semi_axes(semi_axes)
     if method == "lagrange":
         res = lagrange_grazing(r, v, s)
@@ -650,7 +663,7 @@ class SpeedGrazing:
 
 
 def grazing_direction_at_speed(
-    r, v_target, speed, semi_axes, nominal, *, samples: int = 256
+    r, v_target, speed, semi_axes, nominal, *, samples: int = 256, rotation=None
 ) -> SpeedGrazing:
     """Own direction u at constant own speed whose relative velocity V u - v_t grazes.
 
@@ -675,6 +688,10 @@ def grazing_direction_at_speed(
         Direction to stay close to (non-zero; normalised here).
     samples : int
         Samples per branch of the curve (default 256).
+    rotation : array_like, shape (3, 3), optional
+        The region's orientation (guidance.orientation): solved on ``R^T r``,
+        ``R^T v_target`` and ``R^T nominal`` in its own axes, the direction returned as
+        ``R u``. None: aligned with x, y, z.
 
     Returns
     -------
@@ -682,6 +699,13 @@ def grazing_direction_at_speed(
     """
     r = as_vector(r, "r")
     vt = as_vector(v_target, "v_target")
+    if rotation is not None:
+        rot = np.asarray(rotation, dtype=float).reshape(3, 3)
+        body = (to_body(rot, r), to_body(rot, vt), speed, semi_axes)
+        res = grazing_direction_at_speed(
+            *body, to_body(rot, as_vector(nominal, "nominal")), samples=samples
+        )
+        return SpeedGrazing(to_world(rot, res.direction), res.exists, res.reason)
     V = as_positive_scalar(speed, "speed")
     s = as_semi_axes(semi_axes)
     n = as_vector(nominal, "nominal")

@@ -87,6 +87,7 @@ from guidance.decision import (
 from guidance.detection import conflict_fields, conflicts_arrays
 from guidance.distance import closest_point
 from guidance.grazing import global_grazing_one, speed_grazing_maxima
+from guidance.orientation import to_body, to_world
 from guidance.single import (
     exact_one,
     one_target,
@@ -135,6 +136,7 @@ def resolve(
     current=None,
     seed: int = 0,
     iterations: int = 1,
+    rotations=None,
 ) -> Decision:
     """Own velocity direction that avoids every target, closest to the nominal one.
 
@@ -164,6 +166,10 @@ def resolve(
         Seed of the paper mode's perturbation.
     iterations : int
         Paper mode: iterations of the vector-sum rule per call (default 1).
+    rotations : array_like, shape (N, 3, 3) or (3, 3), optional
+        Each region's orientation (guidance.orientation: columns its semi-axes'
+        directions in world coordinates); every test of a target runs in its own axes.
+        None (default): aligned with x, y, z, and the plain-float fast paths apply.
 
     Returns
     -------
@@ -171,6 +177,11 @@ def resolve(
     """
     if mode not in ("exact", "paper"):
         raise ValueError(f"mode must be 'exact' or 'paper', got {mode!r}")
+    if rotations is not None:
+        return _resolve_rotated(
+            p_own, speed, nominal, p_targets, v_targets, semi_axes, mode, look_ahead_s,
+            margin, current, seed, iterations, rotations,
+        )  # fmt: skip
     if FAST_PATHS and mode == "exact" and type(iterations) is int and iterations >= 1:
         # one target, arguments as guidance.flight passes them: no arrays on the way
         args = (p_own, speed, nominal, p_targets, v_targets, semi_axes)
@@ -207,10 +218,54 @@ def resolve(
         return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, fm)
 
 
-def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin) -> Decision:
+def _resolve_rotated(
+    p_own, speed, nominal, p_targets, v_targets, semi_axes, mode, look_ahead_s, margin,
+    current, seed, iterations, rotations,
+) -> Decision:  # fmt: skip
+    """`resolve` with oriented regions: the same checks, then `_resolve` with ``rot``
+    (the numpy paths, each target's tests in its own axes)."""
+    P = as_rows(p_targets, "p_targets")
+    k_all = P.shape[0]
+    rot = np.asarray(rotations, dtype=float)
+    if rot.shape == (3, 3):
+        rot = np.broadcast_to(rot, (k_all, 3, 3))
+    if rot.shape != (k_all, 3, 3) or not np.isfinite(rot).all():
+        raise ValueError(f"rotations must be finite, of shape (N, 3, 3) or (3, 3), got {rot.shape}")
+    p = as_vector(p_own, "p_own")
+    V = as_positive_scalar(speed, "speed")
+    n = as_direction(nominal, "nominal")
+    VT = as_rows(v_targets, "v_targets", k_all)
+    S = np.asarray(semi_axes, dtype=float)
+    S = as_semi_axes(S, shape=(3,) if S.shape == (3,) else (k_all, 3))
+    look = as_positive_scalar(look_ahead_s, "look_ahead_s", allow_inf=True)
+    try:
+        fm = float(margin)
+    except (TypeError, ValueError):
+        fm = math.nan
+    if not (1.0 <= fm < math.inf):
+        raise ValueError(f"margin must be a finite factor >= 1, got {margin!r}")
+    cur = n if current is None else as_direction(current, "current")
+    if isinstance(iterations, bool) or not isinstance(iterations, int) or iterations < 1:
+        raise ValueError(f"iterations must be an integer >= 1, got {iterations!r}")
+    S = np.broadcast_to(S * fm, (k_all, 3))
+    with np.errstate(all="ignore"):
+        return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, fm, rot)
+
+
+def _relative(r, v, rot):
+    """r, v in each region's own axes (unchanged without orientations)."""
+    return (r, v) if rot is None else (to_body(rot, r), to_body(rot, v))
+
+
+def _normal(r, m, rot):
+    """Outward normal direction (not normalised) of a region at relative position r."""
+    return r * m if rot is None else to_world(rot, to_body(rot, r) * m)
+
+
+def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, rot=None) -> Decision:
     r = p - P
     m = 1.0 / (S * S)
-    cd = conflicts_arrays(r, V * n - VT, m, look)
+    cd = conflicts_arrays(*_relative(r, V * n - VT, rot), m, look)
     t_entry = np.where(cd.t_exit > 0.0, cd.t_entry, np.nan)
     hit = cd.conflict.nonzero()[0]
     if not hit.size:
@@ -221,11 +276,13 @@ def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin) -> De
     if inside.size:
         rho = np.sqrt(np.maximum(cd.C[inside] + 1.0, 0.0))  # 1 on the margin surface
         if margin <= 1.0 or float(rho.min()) * margin <= 1.0:  # inside a true region
-            return _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look)
-        return _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, inside, rho)
+            return _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look, rot)
+        return _recover(
+            p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, inside, rho, rot
+        )
     if mode == "paper":
-        return _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry)
-    return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry)
+        return _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry, rot)
+    return _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, rot)
 
 
 def _few_exact(p, V, n, P, VT, S, look, cur) -> Decision | None:
@@ -258,7 +315,7 @@ def _few_exact(p, V, n, P, VT, S, look, cur) -> Decision | None:
         return _exact(p - P, V, n, VT, S, 1.0 / (S * S), look, cur, conflicting, t_entry)
 
 
-def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, inside, rho):
+def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, inside, rho, rot=None):
     """Inside a margin surface but outside the true region: degrade continuously.
 
     The margined regions the own UAV is in are shrunk to pass (just) outside it, the
@@ -269,18 +326,24 @@ def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, insid
     """
     S2 = S.copy()
     S2[inside] *= (rho * (1.0 - 1e-9))[:, None]
-    inner = _resolve(p, V, n, P, VT, S2, mode, look, cur, seed, iterations, 1.0)
+    inner = _resolve(p, V, n, P, VT, S2, mode, look, cur, seed, iterations, 1.0, rot)
     j = int(np.argmin(rho))
     k = int(inside[j])
     depth = min(1.0, max(0.0, (1.0 - float(rho[j])) / (1.0 - 1.0 / margin)))
-    x, _ = closest_point(p[None, :], P[k][None, :], S[k][None, :])
+    rk = None if rot is None else rot[k][None]
+    x, _ = closest_point(p[None, :], P[k][None, :], S[k][None, :], rk)
     out = x[0] - p
     norm = float(np.linalg.norm(out))
-    u_out = out / norm if norm > 0.0 else _unit((p - P[k]) / (S[k] * S[k]))
+    if norm > 0.0:
+        u_out = out / norm
+    elif rot is None:
+        u_out = _unit((p - P[k]) / (S[k] * S[k]))
+    else:
+        u_out = _unit(_normal(p - P[k], 1.0 / (S[k] * S[k]), rot[k]))
     u = _unit((1.0 - depth) * inner.direction + depth * u_out)
     m = 1.0 / (S * S)
     r = p - P
-    ok, cd = _clears(u, V, r, VT, m, look)
+    ok, cd = _clears(u, V, r, VT, m, look, rot)
     t_entry = np.where(cd.t_exit > 0.0, cd.t_entry, np.nan)
     return Decision(
         u,
@@ -300,21 +363,23 @@ def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, insid
     )
 
 
-def _clears(u, V, r, VT, m, look) -> tuple[bool, np.ndarray]:
-    cd = conflicts_arrays(r, V * u - VT, m, look)
+def _clears(u, V, r, VT, m, look, rot=None) -> tuple[bool, np.ndarray]:
+    cd = conflicts_arrays(*_relative(r, V * u - VT, rot), m, look)
     return not cd.conflict.any(), cd
 
 
-def _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look) -> Decision:
-    x, d = closest_point(np.broadcast_to(p, (inside.size, 3)), P[inside], S[inside])
+def _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look, rot=None):
+    ri = None if rot is None else rot[inside]
+    x, d = closest_point(np.broadcast_to(p, (inside.size, 3)), P[inside], S[inside], ri)
     j = int(np.argmin(d))
     out = x[j] - p
     norm = float(np.linalg.norm(out))
     if norm > 0.0:
         u = out / norm
     else:  # on the surface to rounding: the outward normal
-        u = _unit(r[inside[j]] * m[inside[j]])
-    ok, _ = _clears(u, V, r, VT, m, look)
+        i = inside[j]
+        u = _unit(_normal(r[i], m[i], None if rot is None else rot[i]))
+    ok, _ = _clears(u, V, r, VT, m, look, rot)
     return Decision(
         u,
         "infeasible",
@@ -332,10 +397,15 @@ def _escape(p, n, P, S, inside, mode, conflicting, t_entry, r, V, VT, m, look) -
 # ------------------------------------------------------------------------------ paper
 
 
-def _speed_grazing(r, vt, s, V, u, curves_one):
-    """Own-speed grazing direction of one target closest to u (guidance.grazing)."""
+def _speed_grazing(r, vt, s, V, u, curves_one, rot=None):
+    """Own-speed grazing direction of one target closest to u (guidance.grazing); ``rot``
+    (3, 3) the region's orientation (None: aligned)."""
     if not vt.any():
-        return np.array(global_grazing_one(r.tolist(), u.tolist(), (s * (1.0 + INFLATE)).tolist()))
+        si = (s * (1.0 + INFLATE)).tolist()
+        if rot is None:
+            return np.array(global_grazing_one(r.tolist(), u.tolist(), si))
+        g = global_grazing_one(to_body(rot, r).tolist(), to_body(rot, u).tolist(), si)
+        return to_world(rot, np.array(g))
     f, ug = speed_grazing_maxima(curves_one, u, 128, 3)
     if f.size:
         return ug[int(np.argmax(f))]
@@ -344,17 +414,20 @@ def _speed_grazing(r, vt, s, V, u, curves_one):
     return u  # faster target that no direction at this speed meets
 
 
-def _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry) -> Decision:
+def _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry, rot=None):
     pair = conflicting[:2]
     idx = np.array(pair)
-    cones = make_cones(r[idx], S[idx] * (1.0 + INFLATE), VT[idx])
+    cones = make_cones(r[idx], S[idx] * (1.0 + INFLATE), VT[idx], None if rot is None else rot[idx])
     ones = [Curves(_subset(cones, slice(k, k + 1)), V) for k in range(len(pair))]
     u = cur
     perturbed = False
     rng = np.random.default_rng(seed)
     side = 1.0 if rng.random() < 0.5 else -1.0
     for _ in range(iterations):
-        g = [_speed_grazing(r[i], VT[i], S[i], V, u, ones[k]) for k, i in enumerate(pair)]
+        g = [
+            _speed_grazing(r[i], VT[i], S[i], V, u, ones[k], None if rot is None else rot[i])
+            for k, i in enumerate(pair)
+        ]
         if len(g) == 1:
             u = _unit(g[0])
             continue
@@ -375,7 +448,7 @@ def _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry)
             perturbed = True
         else:
             u = total / tn
-    ok, _ = _clears(u, V, r, VT, m, look)
+    ok, _ = _clears(u, V, r, VT, m, look, rot)
     return Decision(
         u,
         "avoiding",
@@ -393,7 +466,8 @@ def _paper(r, V, n, VT, S, m, look, cur, seed, iterations, conflicting, t_entry)
 
 
 def _subset(cones: Cones, k) -> Cones:
-    return Cones(*(getattr(cones, name)[k] for name in Cones.__dataclass_fields__))
+    fields = (getattr(cones, name) for name in Cones.__dataclass_fields__)
+    return Cones(*(None if x is None else x[k] for x in fields))
 
 
 def _any_perpendicular(u: np.ndarray) -> np.ndarray:
@@ -409,11 +483,11 @@ def _samples_for(S: np.ndarray) -> int:
     return samples_for_rows(S.tolist())
 
 
-def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
-    """Exact mode (module notes)."""
+def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, rot=None) -> Decision:
+    """Exact mode (module notes); ``rot`` (N, 3, 3) the regions' orientations or None."""
     k_all = r.shape[0]
     rel = np.arange(k_all)
-    rc, VTc, Sc = r, VT, S  # the considered targets
+    rc, VTc, Sc, rotc = r, VT, S, rot  # the considered targets
     if math.isfinite(look):
         gap = np.sqrt(vecdot(r, r)) - S.max(axis=1)
         reach = (V + np.sqrt(vecdot(VT, VT))) * look
@@ -421,15 +495,18 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
         if not near.all():
             rel = near.nonzero()[0]
             rc, VTc, Sc = r[rel], VT[rel], S[rel]
+            rotc = None if rot is None else rot[rel]
     considered = tuple(rel.tolist())
-    if FAST_PATHS and len(considered) == 1:  # else, or if it declines: the code below
+    if (
+        FAST_PATHS and len(considered) == 1 and rot is None
+    ):  # else, or if it declines: the code below
         vt = VTc[0].tolist()
         if V * V - (vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]) > 0.0:  # a slower target
             r0, s0, nl, cl = rc[0].tolist(), Sc[0].tolist(), n.tolist(), cur.tolist()
             one = exact_one(r0, V, nl, vt, s0, cl, considered, conflicting, t_entry)
             if one is not None:
                 return one
-    cones = make_cones(rc, Sc * (1.0 + INFLATE), VTc)
+    cones = make_cones(rc, Sc * (1.0 + INFLATE), VTc, rotc)
     curves = Curves(cones, V)
     M = _samples_for(Sc)
     K = rel.size
@@ -524,7 +601,7 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
     # 3. No direction clears every whole cone: test the conflicts within the look-ahead
     #    only, over the candidates, all curve samples and a fixed set of probe directions.
     pool = np.concatenate([U, u[valid], _fibonacci(256), n[None, :]])
-    clear = ~conflicts_many(pool, V, r, VT, m, look).any(axis=1)
+    clear = ~conflicts_many(pool, V, r, VT, m, look, rot).any(axis=1)
     if clear.any():
         sel = np.flatnonzero(clear)
         i = sel[pick_closest(pool[sel], n, cur)]
@@ -540,7 +617,7 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry) -> Decision:
             turn_rad=angle_between(n, uu),
             reason="clears the look-ahead only: no direction clears every whole cone",
         )
-    first = first_entry(pool, V, r, VT, m)
+    first = first_entry(pool, V, r, VT, m, rot)
     i = int(np.argmax(first + 1e-9 * (pool @ n)))
     uu = _unit(pool[i])
     return Decision(
@@ -604,12 +681,14 @@ def pick_closest(U: np.ndarray, n: np.ndarray, cur: np.ndarray) -> int:
     return int(idx[np.argmax(U[idx] @ cur)]) if idx.size > 1 else int(idx[0])
 
 
-def conflicts_many(U, V, r, VT, m, look) -> np.ndarray:
-    """(L, N) conflict flags of own directions U (L, 3) against all targets."""
+def conflicts_many(U, V, r, VT, m, look, rot=None) -> np.ndarray:
+    """(L, N) conflict flags of own directions U (L, 3) against all targets (``rot``
+    (N, 3, 3) their regions' orientations, or None)."""
     L, N = U.shape[0], r.shape[0]
     vel = (V * U)[:, None, :] - VT[None, :, :]
+    rr, vel = _relative(np.broadcast_to(r, (L, N, 3)), vel, rot)
     cd = conflicts_arrays(
-        np.broadcast_to(r, (L, N, 3)).reshape(-1, 3),
+        np.broadcast_to(rr, (L, N, 3)).reshape(-1, 3),
         vel.reshape(-1, 3),
         np.broadcast_to(m, (L, N, 3)).reshape(-1, 3),
         look,
@@ -617,12 +696,13 @@ def conflicts_many(U, V, r, VT, m, look) -> np.ndarray:
     return cd.conflict.reshape(L, N)
 
 
-def first_entry(U, V, r, VT, m) -> np.ndarray:
+def first_entry(U, V, r, VT, m, rot=None) -> np.ndarray:
     """Earliest future entry time over all targets for each own direction, s (inf: none)."""
     L, N = U.shape[0], r.shape[0]
     vel = (V * U)[:, None, :] - VT[None, :, :]
+    rr, vel = _relative(np.broadcast_to(r, (L, N, 3)), vel, rot)
     cd = conflicts_arrays(
-        np.broadcast_to(r, (L, N, 3)).reshape(-1, 3),
+        np.broadcast_to(rr, (L, N, 3)).reshape(-1, 3),
         vel.reshape(-1, 3),
         np.broadcast_to(m, (L, N, 3)).reshape(-1, 3),
         math.inf,
