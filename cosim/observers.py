@@ -18,6 +18,7 @@ from typing import Protocol
 import numpy as np
 
 import guidance
+from cosim import regions
 from cosim.errors import InputError
 from cosim.scenario import Scenario
 
@@ -138,17 +139,26 @@ class Trace:
         self.guidance: list[GuidanceEvent] = []
         self._miss: tuple[tuple[int, int, int], np.ndarray] | None = None
 
-    def miss_distances(self, semi_axes: np.ndarray) -> np.ndarray:
+    def miss_distances(self, semi_axes: np.ndarray, targets=()) -> np.ndarray:
         """``(n, N)`` signed miss distance of each row's own position to each target's
         ellipsoid with ``semi_axes`` (N, 3) (`guidance.miss_distance`), m: computed once
-        per batch, for every observer that asks (the log and the summary)."""
+        per batch, for every observer that asks (the log and the summary). ``targets``
+        (the scenario's) orient the regions (cosim.regions; default: aligned)."""
         key = (self.k0, self.n, id(semi_axes))
         if self._miss is None or self._miss[0] != key:
             n = self.n
             own = self.own[:n, None, :3]
-            d = guidance.miss_distance(own, self.targets[:n, :, :3], semi_axes)
+            rot = self.rotations(targets)
+            d = guidance.miss_distance(own, self.targets[:n, :, :3], semi_axes, rot)
             self._miss = (key, np.asarray(d, float).reshape(n, -1))
         return self._miss[1]
+
+    def rotations(self, targets) -> np.ndarray | None:
+        """``(n, N, 3, 3)`` each row's region orientations from the targets' true
+        velocities (cosim.regions), or None when every region is aligned."""
+        if not regions.any_oriented(targets):
+            return None
+        return regions.rotations(targets, self.targets[: self.n, :, 3:])
 
 
 class TraceRecorder:

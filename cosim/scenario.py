@@ -36,8 +36,8 @@ from pydantic import (
 )
 
 import guidance
+from cosim import regions, traffic
 from cosim import surveillance as sv
-from cosim import traffic
 from cosim.errors import InputError
 from cosim.inputs import (
     describe_error,
@@ -201,6 +201,26 @@ class TargetSpec(_Strict):
 
     track: Annotated[str, Field(min_length=1, strict=True)] | None = None
     report_errors: sv.ReportErrorsSpec | None = None
+    # the region's axes (cosim.regions): fixed to ENU ("axes", the default), turning with
+    # the target's velocity ("velocity"), or rotated by orientation_deg
+    orientation: Literal["axes", "velocity"] = "axes"
+    orientation_deg: Vec3 | None = None
+
+    @field_validator("orientation_deg")
+    @classmethod
+    def _angles(cls, value: list[float] | None) -> list[float] | None:
+        if value is not None:
+            regions.check_angles(value)
+        return value
+
+    @model_validator(mode="after")
+    def _one_orientation(self) -> TargetSpec:
+        if self.orientation == "velocity" and self.orientation_deg is not None:
+            raise ValueError(
+                "give orientation: velocity or orientation_deg, not both (orientation_deg "
+                "fixes the region's rotation; velocity turns it with the target)"
+            )
+        return self
 
     @field_validator("position_m", "velocity_mps")
     @classmethod
@@ -339,6 +359,9 @@ class Target:
     appear_s: float
     manoeuvres: tuple[Manoeuvre, ...] = ()  # SI; none: constant velocity
     track: np.ndarray | None = None  # (n, 4) t, x, y, z or (n, 7) with vx, vy, vz; SI
+    #: the region's orientation (cosim.regions): None (aligned with ENU), "velocity", or
+    #: a fixed rotation (3, 3) whose columns are the semi-axes' directions
+    orientation: str | np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -669,9 +692,14 @@ def _to_si(
             name=name,
             semi_axes=np.array(t.semi_axes_m, dtype=float),
             appear_s=float(t.appear_s),
+            orientation=regions.orientation_of(t.orientation, t.orientation_deg),
             **motion,
         )
-        inside = float(np.sum(((position - tgt.position) / tgt.semi_axes) ** 2))
+        rel = position - tgt.position
+        rot0 = regions.rotations([tgt], tgt.velocity[None, :])
+        if rot0 is not None:
+            rel = rot0[0].T @ rel
+        inside = float(np.sum((rel / tgt.semi_axes) ** 2))
         if inside <= 1.0:
             problems.append(
                 f"targets[{i}] ({name}): the own UAV starts inside this target's ellipsoid "
@@ -687,6 +715,13 @@ def _to_si(
                 "guidance.mode: off to fly the scenario without guidance)"
             )
         targets.append(tgt)
+    if spec.guidance.verify != "off" and regions.any_oriented(targets):
+        i = next(i for i, tg in enumerate(targets) if tg.orientation is not None)
+        problems.append(
+            f"guidance.verify: {spec.guidance.verify}: the plant-verified look-ahead does not "
+            f"support oriented regions yet (targets[{i}] sets orientation or orientation_deg); "
+            "use guidance.verify: off with oriented regions, or align the regions with ENU"
+        )
     if problems:
         raise _fail(origin, problems)
 
@@ -750,6 +785,7 @@ def predicted_entries(scn: Scenario) -> np.ndarray:
     v_t = np.array([t.velocity for t in scn.targets])
     axes = np.array([t.semi_axes for t in scn.targets])
     v_own = scn.speed * scn.nominal_direction
-    data = guidance.conflicts(scn.position - p_t, v_own - v_t, axes)
+    rot = regions.rotations(scn.targets, v_t)  # at the start, held along the straight line
+    data = guidance.conflicts(scn.position - p_t, v_own - v_t, axes, rotations=rot)
     t_entry = np.where(data.conflict & (data.t_exit >= 0), np.maximum(data.t_entry, 0.0), np.nan)
     return scn.start_s + t_entry

@@ -25,6 +25,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 import guidance
+from cosim import regions
 from cosim.daa import daa_outcome
 from cosim.errors import InputError
 from cosim.lookahead.resolvability import assess_targets
@@ -119,18 +120,21 @@ def outcome_from_arrays(
     semi_axes: np.ndarray,
     predicted: np.ndarray,
     miss: np.ndarray | None = None,
+    rotations: np.ndarray | None = None,
 ) -> tuple[TargetResult, ...]:
     """Per-target outcome from sampled positions (shared by the run and `cosim analyze`).
 
     ``t`` (K,), ``own_pos`` (K, 3), ``target_pos`` (K, N, 3), ``semi_axes`` (N, 3);
-    ``miss`` (K, N): the miss distances, when the caller has them already.
+    ``miss`` (K, N): the miss distances, when the caller has them already; ``rotations``
+    (K, N, 3, 3): the regions' orientations at each sample (None: aligned with ENU).
     """
     out = []
     for i, name in enumerate(names):
         if miss is not None:
             d = miss[:, i]
         else:
-            d = guidance.miss_distance(own_pos, target_pos[:, i, :], semi_axes[i])
+            rot = None if rotations is None else rotations[:, i]
+            d = guidance.miss_distance(own_pos, target_pos[:, i, :], semi_axes[i], rot)
         j = int(np.argmin(d))
         pred = float(predicted[i]) if np.isfinite(predicted[i]) else None
         out.append(
@@ -204,8 +208,14 @@ def run_result(
     pos = own[:, :3]
     miss = rest.pop("miss", None)
     target_vel = rest.pop("target_vel", None)
+    rot = None
+    if miss is None and regions.any_oriented(scn.targets):
+        if target_vel is None:
+            raise ValueError("oriented regions need the targets' velocities (target_vel)")
+        by_name = {tg.name: tg for tg in scn.targets}
+        rot = regions.rotations([by_name[n] for n in names], target_vel)
     targets = (
-        outcome_from_arrays(names, t, pos, target_pos, semi_axes, predicted, miss) if m else ()
+        outcome_from_arrays(names, t, pos, target_pos, semi_axes, predicted, miss, rot) if m else ()
     )
     if targets and target_vel is not None:
         daa = daa_outcome(t, own, target_pos, target_vel)
@@ -339,7 +349,7 @@ class SummaryObserver:
         self.known[i:j] = trace.known[:m]
         self.cmd[i:j] = trace.cmd[:m]
         if self.miss.shape[1]:
-            self.miss[i:j] = trace.miss_distances(self.ctx.semi_axes)
+            self.miss[i:j] = trace.miss_distances(self.ctx.semi_axes, self.ctx.scenario.targets)
         self.count = j
 
     def simulation_finished(self, status: str, error: str | None) -> None:

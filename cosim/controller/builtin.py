@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cosim import regions
 from cosim.controller.base import GuidanceUpdate
 from cosim.lookahead.verify import Verifier, make_verifier
 from cosim.scenario import Scenario
@@ -45,6 +46,7 @@ def flight_computer(scn: Scenario, gains: TrackerGains, margin: float) -> Flight
         goal_capture_m=scn.goal_capture_m,
         seed=scn.seed,
         inflation=scn.inflation,
+        orientations=regions.controller_orientations(scn.targets),
     )
 
 

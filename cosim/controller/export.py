@@ -145,10 +145,19 @@ def controller_config(scn: Scenario) -> dict:
         "seed": int(scn.seed),
         "target_names": [t.name for t in scn.targets],
         "semi_axes": [[float(x) for x in t.semi_axes] for t in scn.targets],
+        # each region's orientation (cosim.regions): null, "velocity" or a rotation matrix
+        "orientations": [_orientation_json(t.orientation) for t in scn.targets],
         "gains": {d: g.to_dict() for d, g in gains.items()},
         "default_delay_steps": DEFAULT_DELAY_STEPS,
         "status_codes": dict(STATUS_CODES),
     }
+
+
+def _orientation_json(orientation):
+    """`Target.orientation` as JSON: None, "velocity" or a (3, 3) list of lists."""
+    if orientation is None or isinstance(orientation, str):
+        return orientation
+    return [[float(x) for x in row] for row in orientation]
 
 
 #: the parameters of an exported UavController that hold what it was built for

@@ -285,6 +285,8 @@ class UavController(Fmi2Slave):
             goal=goal,
             goal_capture_m=self.goal_capture if self.has_goal else None,
             seed=self.seed,
+            # the regions' orientations built in (absent from an FMU built before them)
+            orientations=cfg.get("orientations"),
         )
         self.status = STATUS_CODES[self.fc.status]
         # until the first step: hold the attitude the inputs show now

@@ -102,6 +102,36 @@ def attitude_quaternion(psi: float, theta: float, phi: float) -> tuple[float, fl
     )
 
 
+def matrix_quaternion(rot) -> tuple[float, float, float, float]:
+    """(x, y, z, w) of a rotation matrix (3, 3) (a region's orientation, cosim.regions)."""
+    m = np.asarray(rot, dtype=float)
+    tr = float(m[0, 0] + m[1, 1] + m[2, 2])
+    if tr > 0.0:
+        s = 2.0 * math.sqrt(tr + 1.0)
+        q = ((m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, s / 4)
+    elif m[0, 0] >= m[1, 1] and m[0, 0] >= m[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+        q = (s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s)
+    elif m[1, 1] >= m[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+        q = ((m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s)
+    else:
+        s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+        q = ((m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4, (m[1, 0] - m[0, 1]) / s)
+    return tuple(float(c) for c in q)
+
+
+def region_quaternion(orientation, velocity) -> tuple[float, float, float, float] | None:
+    """(x, y, z, w) of a region's orientation (`Target.orientation`) for a target
+    velocity (3,) m/s, or None when the region is aligned with ENU."""
+    if orientation is None:
+        return None
+    if isinstance(orientation, str):  # "velocity": Rz(yaw) Ry(-pitch), as the body frame
+        vx, vy, vz = (float(c) for c in velocity)
+        return attitude_quaternion(math.atan2(vy, vx), math.atan2(vz, math.hypot(vx, vy)), 0.0)
+    return matrix_quaternion(orientation)
+
+
 # -- protobuf wire format: what the fast path encodes by hand --------------------------
 #
 # Field numbers of the foxglove schemas (foxglove/schemas, the .proto files) for the
@@ -228,6 +258,9 @@ class SceneBuilder:
         )
         self.true_axes = axes
         self.margin = margin
+        #: each region's orientation (`Target.orientation`), or None: all aligned
+        kinds = [t.orientation for t in ctx.scenario.targets]
+        self.orient = None if all(k is None for k in kinds) else kinds
         self.trail: list[tuple[float, float, float]] = []  # the thinned path
         self.trail_every = TRAIL_SPACING_S
         self.trail_next = -math.inf
@@ -300,10 +333,13 @@ class SceneBuilder:
         ents = []
         tfs = []
         level = self.level
+        turn = self._turns(targets)
         for i, (name, pos, state) in enumerate(zip(self.names, fr.targets, fr.states, strict=True)):
             body, shell, text = self.colors[state]
             centre = fg.Vector3(x=pos[0], y=pos[1], z=pos[2])
-            pose = fg.Pose(position=centre, orientation=level)
+            q = turn[i]
+            quat = level if q is None else fg.Quaternion(x=q[0], y=q[1], z=q[2], w=q[3])
+            pose = fg.Pose(position=centre, orientation=quat)
             top = fg.Vector3(x=pos[0], y=pos[1], z=pos[2] + self.label_dz[i])
             ents.append(
                 fg.SceneEntity(
@@ -406,7 +442,11 @@ class SceneBuilder:
             x, y, z = (float(c) for c in picture.states[i, :3])
             a, b, c = (float(v) for v in self.true_axes[i])
             ai, bi, ci = (float(v) * m for v in picture.semi_axes[i])
-            pose = fg.Pose(position=fg.Vector3(x=x, y=y, z=z), orientation=self.level)
+            q = None
+            if self.orient is not None:
+                q = region_quaternion(self.orient[i], picture.states[i, 3:6])
+            quat = self.level if q is None else fg.Quaternion(x=q[0], y=q[1], z=q[2], w=q[3])
+            pose = fg.Pose(position=fg.Vector3(x=x, y=y, z=z), orientation=quat)
             out.append(
                 fg.SceneEntity(
                     timestamp=ts,
@@ -545,9 +585,12 @@ class SceneBuilder:
         level = self._level_field
         ents = []
         tfs = []
+        turn = self._turns(targets)
         for i, (pos, state) in enumerate(zip(fr.targets, fr.states, strict=True)):
             centre = _xyz(*pos)
-            pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, centre) + level)
+            q = turn[i]
+            quat = level if q is None else _field(_POSE_ORIENTATION, _quaternion(q))
+            pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, centre) + quat)
             top = _xyz(pos[0], pos[1], pos[2] + self.label_dz[i])
             text_pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, top) + level)
             body, shell = self._sphere_tail[i][state]
@@ -579,6 +622,12 @@ class SceneBuilder:
         scene = b"".join(_field(_UPDATE_ENTITIES, e) for e in ents)
         tf = b"".join(_field(_TFS_TRANSFORMS, f) for f in tfs)
         return scene, tf
+
+    def _turns(self, targets: np.ndarray) -> list:
+        """Each target sphere's orientation (x, y, z, w), None where it is aligned."""
+        if self.orient is None:
+            return [None] * len(self.names)
+        return [region_quaternion(k, row[3:6]) for k, row in zip(self.orient, targets, strict=True)]
 
     def _transform(self, stamp: bytes, child: int, translation: bytes, rotation: bytes) -> bytes:
         """A FrameTransform: time stamp, frames (world -> child), translation, rotation."""

@@ -292,11 +292,16 @@ class RunTopics:
         r = own[:, None, :3] - tg[:, :, :3]
         v = own[:, None, 3:6] - tg[:, :, 3:]
         shape = r.shape[:2]
+        targets = self.ctx.scenario.targets
+        rot = trace.rotations(targets)
         cd = guidance.conflicts(
-            r.reshape(-1, 3), v.reshape(-1, 3), np.broadcast_to(axes, r.shape).reshape(-1, 3)
+            r.reshape(-1, 3),
+            v.reshape(-1, 3),
+            np.broadcast_to(axes, r.shape).reshape(-1, 3),
+            rotations=None if rot is None else rot[:m].reshape(-1, 3, 3),
         )
         cols = {f: getattr(cd, f).reshape(shape) for f in CONFLICT_FIELDS}
-        miss = trace.miss_distances(axes)  # (m, N), shared with the summary
+        miss = trace.miss_distances(axes, targets)  # (m, N), shared with the summary
         for i, ch in enumerate(self.ch_tg):
             rows = TARGET.empty(m)
             for j, f in enumerate(("x", "y", "z", "vx", "vy", "vz")):

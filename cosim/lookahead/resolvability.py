@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 
 import guidance
+from cosim import regions
 from cosim.scenario import Scenario
 from plant import model as plant_model
 
@@ -70,6 +71,12 @@ ASSESS_COLUMNS = (
     "escape_rho",
     "escape_miss_m",
 )
+
+
+def _rotation(tgt) -> np.ndarray | None:
+    """A target's region orientation (3, 3) for its scenario velocity, None if aligned."""
+    rot = regions.rotations([tgt], tgt.velocity[None, :])
+    return None if rot is None else rot[0]
 
 
 def straight_entry(r0: np.ndarray, v_rel: np.ndarray, s: np.ndarray) -> float | None:
@@ -255,6 +262,9 @@ def assess_targets(
     for i, tgt in enumerate(scn.targets):
         v_rel = scn.velocity - tgt.velocity
         r0 = scn.position - tgt.position
+        rot = _rotation(tgt)
+        if rot is not None:  # the region's own axes (held: the target flies straight here)
+            r0, v_rel = rot.T @ r0, rot.T @ v_rel
         t_entry = straight_entry(r0, v_rel, tgt.semi_axes * margin)
         if t_entry is None:  # the straight path never meets this target's margined region
             out.append(TargetAssessment(True, "", math.inf, math.inf, math.inf))
@@ -274,7 +284,9 @@ def assess_targets(
         for j in known:
             tj = scn.targets[j]
             centre = tj.position + np.outer(t - scn.start_s, tj.velocity)
-            rel = (pos - centre[None]) / (tj.semi_axes * margin)
+            rel = pos - centre[None]
+            rot = _rotation(tj)
+            rel = (rel if rot is None else rel @ rot) / (tj.semi_axes * margin)
             rho = np.minimum(rho, np.sqrt(np.min(np.sum(rel * rel, axis=-1), axis=1)))
         best = int(np.argmax(rho))
         best_rho = float(rho[best]) * margin
@@ -282,7 +294,7 @@ def assess_targets(
         for j in known:  # miss distance (true ellipsoids) of the best escape
             tj = scn.targets[j]
             centre = tj.position + np.outer(t - scn.start_s, tj.velocity)
-            d = guidance.miss_distance(pos[best], centre, tj.semi_axes)
+            d = guidance.miss_distance(pos[best], centre, tj.semi_axes, _rotation(tj))
             miss = min(miss, float(np.min(d)))
         ok = best_rho >= margin * (1.0 + ESCAPE_GUARD)
         out.append(TargetAssessment(ok, "" if ok else "late-detection", lead, best_rho, miss))
