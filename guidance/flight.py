@@ -287,6 +287,8 @@ class FlightComputer:
         (M, 3)) at ``margin``, the nominal held since the goal ``held_nominal`` (None:
         not captured yet). What a fly-ahead steps (cosim.lookahead.flyahead): the same
         guidance, nominal and tracker law as this one, on a copy."""
+        if self.rotations is not None:  # its slots would not match the known targets'
+            raise NotImplementedError("a fly-ahead of oriented regions is not supported")
         other = FlightComputer.__new__(FlightComputer)
         other.__dict__.update(self.__dict__)
         other.tracker = tracker

@@ -12,8 +12,8 @@ roll     rotation about the first axis, positive lifting the second (left) axis,
 ``(cos pitch cos yaw, cos pitch sin yaw, sin pitch)`` (the own UAV's direction
 convention of guidance.envelope), the second is horizontal for roll 0 and points to the
 left of the first, the third completes a right-handed frame (up for pitch and roll 0).
-Identity is yaw = pitch = roll = 0: the semi-axes along east, north, up, as everywhere
-before orientations existed.
+Identity is yaw = pitch = roll = 0: the semi-axes along east, north, up (a region
+with no orientation).
 
 `velocity_frame` is the frame of a velocity v: yaw = atan2(v_y, v_x), pitch =
 atan2(v_z, |v_xy|), roll 0 (along track, across track to the left, up); v = 0 gives the
