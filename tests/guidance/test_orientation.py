@@ -273,3 +273,23 @@ def test_flight_computer_velocity_orientation():
     np.testing.assert_array_equal(a.direction, b.direction)
     with pytest.raises(ValueError, match="orientations"):
         _computer(["sideways"])
+
+
+def test_inflation_grows_the_axes_by_the_uncertainty_in_the_region_axes():
+    """Pitch 90 deg puts the region's first axis up: a vertical position error grows the
+    first two semi-axes (the horizontal rule in the region's axes), not the third."""
+    from guidance.prediction import Inflation
+
+    own = np.array([0.0, 0.0, 0.0, 30.0, 0.0, 0.0, 0.0, 0.0, 0.0, 30.0])
+    reports = np.array([[3000.0, 0.0, 0.0, 0.0, 0.0, 0.0]])
+    cov = np.zeros((1, 6, 6))
+    cov[0, 2, 2] = 10.0**2  # 10 m vertical position sigma
+    z = Inflation(h_pos=2.0, h_vel=0.0, v_pos=1.0, v_vel=0.0)
+    aligned = _computer(None)
+    aligned.inflation = z
+    aligned.guide(0, own, reports, np.array([True]), cov)
+    np.testing.assert_allclose(aligned.axes_used[0], [400.0, 100.0, 60.0])
+    tilted = _computer([rotation_matrix(0.0, 0.5 * math.pi, 0.0)])
+    tilted.inflation = z
+    tilted.guide(0, own, reports, np.array([True]), cov)
+    np.testing.assert_allclose(tilted.axes_used[0], [420.0, 120.0, 50.0], atol=1e-9)
