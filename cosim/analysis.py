@@ -34,6 +34,7 @@ import pathlib
 
 import numpy as np
 
+from cosim import regions
 from cosim.daa import daa_batch, sample_rows
 from cosim.errors import InputError
 from cosim.log.reader import RunLog, read_log
@@ -242,7 +243,7 @@ def write_figures(runlog: RunLog, out_dir: str | pathlib.Path) -> list[pathlib.P
     scn = log_scenario(runlog)
     axes, predicted = _target_table(runlog, scn)
     figures = [
-        ("trace.png", _trace_figure(runlog, axes)),
+        ("trace.png", _trace_figure(runlog, axes, _log_rotations(runlog, scn))),
         ("miss_distance.png", _miss_figure(runlog, predicted)),
         ("bank_pitch.png", _control_figure(runlog, scn)),
         ("timing.png", _timing_figure(runlog)),
@@ -291,13 +292,43 @@ def _closest(runlog: RunLog) -> list[int]:
     return out
 
 
-def _ellipsoid(centre: np.ndarray, s: np.ndarray, n_u: int = 25, n_v: int = 13):
+def _ellipsoid(centre: np.ndarray, s: np.ndarray, n_u: int = 25, n_v: int = 13, rot=None):
     u = np.linspace(0.0, 2.0 * math.pi, n_u)
     v = np.linspace(0.0, math.pi, n_v)
+    if rot is not None:  # an oriented region (cosim.regions): its own axes, turned
+        body = np.stack(
+            [
+                s[0] * np.outer(np.cos(u), np.sin(v)),
+                s[1] * np.outer(np.sin(u), np.sin(v)),
+                s[2] * np.outer(np.ones_like(u), np.cos(v)),
+            ],
+            axis=-1,
+        )
+        world = body @ np.asarray(rot).T + centre
+        return world[..., 0], world[..., 1], world[..., 2]
     x = centre[0] + s[0] * np.outer(np.cos(u), np.sin(v))
     y = centre[1] + s[1] * np.outer(np.sin(u), np.sin(v))
     z = centre[2] + s[2] * np.outer(np.ones_like(u), np.cos(v))
     return x, y, z
+
+
+def _plan_outline(centre, s, ang, rot=None):
+    """x, y of the ellipsoid's outline seen from above (its shadow on the x-y plane)."""
+    if rot is None:
+        return centre[0] + s[0] * np.cos(ang), centre[1] + s[1] * np.sin(ang)
+    shape = np.asarray(rot) @ np.diag(np.asarray(s) ** 2) @ np.asarray(rot).T
+    low = np.linalg.cholesky(shape[:2, :2])
+    xy = low @ np.stack([np.cos(ang), np.sin(ang)])
+    return centre[0] + xy[0], centre[1] + xy[1]
+
+
+def _log_rotations(runlog: RunLog, scn: Scenario) -> np.ndarray | None:
+    """(K, N, 3, 3) the logged targets' region orientations (None: all aligned)."""
+    by_name = {t.name: t for t in scn.targets}
+    targets = [by_name[n] for n in runlog.target_names]
+    if not regions.any_oriented(targets):
+        return None
+    return regions.rotations(targets, _target_vel(runlog))
 
 
 def _cube(ax, lo: np.ndarray, hi: np.ndarray) -> None:
@@ -321,7 +352,7 @@ def _inside(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return out
 
 
-def _trace_figure(runlog: RunLog, semi_axes: np.ndarray):
+def _trace_figure(runlog: RunLog, semi_axes: np.ndarray, rotations=None):
     km = 1e-3
     fig = _new_figure(16.0, 6.0)
     ax_full = fig.add_subplot(1, 3, 1, projection="3d")
@@ -367,13 +398,15 @@ def _trace_figure(runlog: RunLog, semi_axes: np.ndarray):
             if moving:
                 track = tpos[:, i, :] if box is None else _inside(tpos[:, i, :], *box)
                 ax.plot(*track.T, "--", color=color, lw=1.0)
-            ax.plot_wireframe(*_ellipsoid(centre, s), color=color, lw=0.5, alpha=0.6, label=label)
+            rot = None if rotations is None else rotations[k, i]
+            ax.plot_wireframe(
+                *_ellipsoid(centre, s, rot=rot), color=color, lw=0.5, alpha=0.6, label=label
+            )
             ax.plot(*own[k], "x", color=color, ms=8)
         if moving:
             ax_plan.plot(tpos[:, i, 0], tpos[:, i, 1], "--", color=color, lw=1.0)
-        ax_plan.plot(
-            centre[0] + s[0] * np.cos(ang), centre[1] + s[1] * np.sin(ang), color=color, lw=1
-        )
+        rot = None if rotations is None else rotations[k, i]
+        ax_plan.plot(*_plan_outline(centre, s, ang, rot), color=color, lw=1)
         ax_plan.plot(*centre[:2], "+", color=color)
         ax_plan.plot(*own[k, :2], "x", color=color, ms=8)
     allp = np.vstack(full_box)

@@ -200,3 +200,8 @@ def test_controller_fmu_flies_the_oriented_regions_as_the_built_in(tmp_path, tra
         runs[label] = obs.cmd[:-1]
     np.testing.assert_array_equal(runs["fmu"], runs["python"])
     assert np.max(np.abs(runs["python"] - runs["aligned"])) > 1e-3  # the orientation counted
+
+
+def test_analyze_draws_the_oriented_regions(oriented_run, tmp_path):
+    assert cosim_main(["analyze", str(oriented_run.log), "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "trace.png").stat().st_size > 0
