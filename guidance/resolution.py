@@ -56,6 +56,7 @@ one (towards its nearest surface point), status "infeasible".
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -247,6 +248,15 @@ def _resolve_rotated(
     cur = n if current is None else as_direction(current, "current")
     if isinstance(iterations, bool) or not isinstance(iterations, int) or iterations < 1:
         raise ValueError(f"iterations must be an integer >= 1, got {iterations!r}")
+    if FAST_PATHS and k_all and (rot == rot[0]).all():
+        # one orientation for every target (one target, usually): the whole problem in
+        # the regions' axes, where the aligned code and its fast paths solve it exactly
+        R = rot[0]
+        dec = resolve(
+            R.T @ p, V, R.T @ n, P @ R, VT @ R, S, mode=mode, look_ahead_s=look, margin=fm,
+            current=R.T @ cur, seed=seed, iterations=iterations,
+        )  # fmt: skip
+        return dataclasses.replace(dec, direction=R @ dec.direction)
     S = np.broadcast_to(S * fm, (k_all, 3))
     with np.errstate(all="ignore"):
         return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, fm, rot)

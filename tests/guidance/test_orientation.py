@@ -163,10 +163,25 @@ def test_grazing_directions_graze_the_rotated_region():
         )
 
 
+@pytest.mark.parametrize("fast", [True, False], ids=["whole-problem", "per-target"])
 @pytest.mark.parametrize("mode", ["exact", "paper"])
-def test_resolve_in_rotated_axes_equals_the_rotated_problem(mode):
+def test_resolve_in_rotated_axes_equals_the_rotated_problem(mode, fast, monkeypatch):
     """One target: resolving against a rotated region equals rotating the whole problem
-    into the region's axes, resolving there with an aligned region, and rotating back."""
+    into the region's axes, resolving there with an aligned region, and rotating back.
+    With the fast paths off, the rotated call runs the per-target numpy code (each cone
+    in its own axes) while the reference runs the aligned fast paths."""
+    import guidance.resolution as resolution
+
+    rotated_resolve = guidance.resolve
+    if not fast:
+
+        def rotated_resolve(*args, **kw):
+            monkeypatch.setattr(resolution, "FAST_PATHS", False)
+            try:
+                return guidance.resolve(*args, **kw)
+            finally:
+                monkeypatch.setattr(resolution, "FAST_PATHS", True)
+
     rng = np.random.default_rng(3 if mode == "exact" else 4)
     worst = 0.0
     avoided = 0
@@ -176,7 +191,7 @@ def test_resolve_in_rotated_axes_equals_the_rotated_problem(mode):
         P = np.array([1500.0, 0.0, 0.0]) + rng.normal(0.0, 120.0, 3)
         VT = rng.normal(0.0, 3.0, 3)
         n = np.array([1.0, 0.0, 0.0])
-        dec = guidance.resolve(
+        dec = rotated_resolve(
             np.zeros(3), 30.0, n, P[None], VT[None], s, mode=mode, rotations=R[None]
         )
         ref = guidance.resolve(
