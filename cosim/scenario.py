@@ -725,13 +725,7 @@ def _to_si(
                 "guidance.mode: off to fly the scenario without guidance)"
             )
         targets.append(tgt)
-    if spec.guidance.verify != "off" and regions.any_oriented(targets):
-        i = next(i for i, tg in enumerate(targets) if tg.orientation is not None)
-        problems.append(
-            f"guidance.verify: {spec.guidance.verify}: the plant-verified look-ahead does not "
-            f"support oriented regions yet (targets[{i}] sets orientation or orientation_deg); "
-            "use guidance.verify: off with oriented regions, or align the regions with ENU"
-        )
+    problems += regions.verify_problems(spec.guidance.verify, targets)
     if problems:
         raise _fail(origin, problems)
 
