@@ -21,15 +21,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from guidance.bands import resolve_bands
 from guidance.envelope import constrain_flight_path
 from guidance.gains import TrackerGains
+from guidance.orientation import velocity_frames
 from guidance.prediction import Inflation, inflated_semi_axes, tangent_lines
 from guidance.resolution import Decision, resolve
 from guidance.tracker import Tracker
 
 __all__ = ["MODES", "STATUS_CODES", "STATUS_NAMES", "FlightComputer", "status_name"]
 
-MODES = ("exact", "paper", "off")
+MODES = ("exact", "paper", "bands", "off")
 
 #: The guidance status as an integer (the controller FMU's ``status`` output): a
 #: `Decision.status`, "blind" (targets exist but none is known yet: flying the nominal)
@@ -42,6 +44,32 @@ STATUS_NAMES = {code: name for name, code in STATUS_CODES.items()}
 def status_name(code: int) -> str:
     """The status name of a code of `STATUS_CODES` ("unknown <code>" for any other)."""
     return STATUS_NAMES.get(int(code), f"unknown {int(code)}")
+
+
+def _orientations(orientations, n: int):
+    """``(rotations (N, 3, 3) or None, by_velocity (N,) bool or None)`` of the
+    `FlightComputer` argument: both None when every region is aligned."""
+    if orientations is None:
+        return None, None
+    items = list(orientations)
+    if len(items) != n:
+        raise ValueError(
+            f"orientations must give one entry per target slot ({n}), got {len(items)}"
+        )
+    rots = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()
+    by_velocity = np.zeros(n, dtype=bool)
+    for i, item in enumerate(items):
+        if isinstance(item, str):
+            if item != "velocity":
+                raise ValueError(
+                    f"orientations[{i}] must be None, 'velocity' or (3, 3), got {item!r}"
+                )
+            by_velocity[i] = True
+        elif item is not None:
+            rots[i] = np.asarray(item, dtype=float).reshape(3, 3)
+    if not by_velocity.any() and (rots == np.eye(3)).all():
+        return None, None
+    return rots, (by_velocity if by_velocity.any() else None)
 
 
 class FlightComputer:
@@ -57,8 +85,9 @@ class FlightComputer:
         True semi-axes of each target slot's ellipsoid, m (the margin is applied here).
     margin : float
         Semi-axis scale factor guidance uses (>= 1; ``auto`` resolved by the caller).
-    mode : {"exact", "paper", "off"}
-        Guidance mode; "off" flies the start direction.
+    mode : {"exact", "paper", "bands", "off"}
+        Guidance mode; "off" flies the start direction; "bands" steers by the DAA bands
+        (`guidance.bands`: the regions, margin and look-ahead are not used).
     guidance_every : int
         Guidance runs on the steps ``k`` with ``k % guidance_every == 0``.
     look_ahead_s : float
@@ -79,6 +108,11 @@ class FlightComputer:
     inflation : guidance.prediction.Inflation, optional
         Grow each target's region by its estimate's uncertainty (the covariances given
         to `guide`) with these z-scores; None: the true-size regions.
+    orientations : sequence, optional
+        Each target slot's region orientation: None (aligned with x, y, z), a rotation
+        matrix (3, 3) (guidance.orientation) or "velocity" (the frame of the slot's
+        reported velocity at each guidance run, held over the straight-line prediction).
+        None for the whole argument, or every slot None: aligned, today's code path.
     """
 
     def __init__(
@@ -99,6 +133,7 @@ class FlightComputer:
         goal_capture_m: float | None = None,
         seed: int = 0,
         inflation: Inflation | None = None,
+        orientations=None,
     ) -> None:
         if mode not in MODES:
             raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -109,6 +144,9 @@ class FlightComputer:
         if goal is not None and not (goal_capture_m is not None and goal_capture_m > 0):
             raise ValueError(f"a goal needs goal_capture_m > 0, got {goal_capture_m!r}")
         self.tracker = Tracker(gains, bank_limit_rad, pitch_limit_rad)
+        self.bank_limit = float(bank_limit_rad)
+        #: bands mode: each slot's alert level at the previous update (the early times)
+        self.alert_levels = np.zeros(len(np.asarray(semi_axes, float).reshape(-1, 3)), int)
         self.speed = float(speed_mps)
         self.axes = np.asarray(semi_axes, float).reshape(-1, 3)
         self.margin = float(margin)
@@ -118,6 +156,9 @@ class FlightComputer:
         self.pitch_limit = float(pitch_limit_rad)
         self.seed = int(seed)
         self.inflation = inflation
+        self.rotations, self.by_velocity = _orientations(orientations, len(self.axes))
+        #: the orientations (N, 3, 3) guidance used at its latest run (None: aligned)
+        self.rotations_used: np.ndarray | None = self.rotations
         #: the semi-axes (N, 3) guidance avoided at its latest run, before the margin
         self.axes_used = self.axes
         self.nominal = np.asarray(nominal_direction, float)  # as given: a unit vector
@@ -175,6 +216,17 @@ class FlightComputer:
         speed = self.speed
         axes = self.axes
         p_own, v_own = own[:3], own[3:6]
+        rots = self.rotations
+        if self.by_velocity is not None:
+            rots = rots.copy()
+            rots[self.by_velocity] = velocity_frames(reports[self.by_velocity, 3:])
+        self.rotations_used = rots
+        if rots is not None and covariances is not None and self.inflation is not None:
+            # the uncertainty in each region's own axes (position and velocity blocks)
+            big = np.zeros((len(rots), 6, 6))
+            big[:, :3, :3] = rots
+            big[:, 3:, 3:] = rots
+            covariances = np.einsum("nji,njk,nkl->nil", big, covariances, big)
         if covariances is not None and self.inflation is not None and len(axes):
             # a velocity error counts until the closest approach (within the look-ahead)
             r = p_own - reports[:, :3]
@@ -194,12 +246,30 @@ class FlightComputer:
             args = (p_own, speed, nominal, rep[:, :3], rep[:, 3:])
             args += (axes if every else axes[known],)
             common = dict(look_ahead_s=self.look_ahead, margin=self.margin, current=v_own / speed)
-            if turn_rates is not None:
+            if turn_rates is not None and self.mode != "bands":
                 w = np.asarray(turn_rates, float)
                 common["turn_rates"] = w.copy() if every else w[known]
-            dec = self.decide(args, common)
+            if rots is not None:  # the regions' orientations (bands mode has none)
+                common["rotations"] = rots if every else rots[known]
+            if self.mode == "bands":
+                prev = self.alert_levels if every else self.alert_levels[known]
+                dec, levels = resolve_bands(
+                    p_own,
+                    v_own,
+                    nominal,
+                    rep[:, :3],
+                    rep[:, 3:],
+                    self.bank_limit,
+                    self.pitch_limit,
+                    previous=prev,
+                )
+                self.alert_levels = np.where(known, 0, self.alert_levels)
+                self.alert_levels[known] = levels
+                self.plan_inputs = None  # no re-planning at another margin
+            else:
+                dec = self.decide(args, common)
+                self.plan_inputs = (args, common)
             direction = dec.direction
-            self.plan_inputs = (args, common)
         else:
             dec = None
             direction = nominal
@@ -268,6 +338,8 @@ class FlightComputer:
         (M, 3)) at ``margin``, the nominal held since the goal ``held_nominal`` (None:
         not captured yet). What a fly-ahead steps (cosim.lookahead.flyahead): the same
         guidance, nominal and tracker law as this one, on a copy."""
+        if self.rotations is not None:  # its slots would not match the known targets'
+            raise NotImplementedError("a fly-ahead of oriented regions is not supported")
         other = FlightComputer.__new__(FlightComputer)
         other.__dict__.update(self.__dict__)
         other.tracker = tracker

@@ -145,10 +145,19 @@ def controller_config(scn: Scenario) -> dict:
         "seed": int(scn.seed),
         "target_names": [t.name for t in scn.targets],
         "semi_axes": [[float(x) for x in t.semi_axes] for t in scn.targets],
+        # each region's orientation (cosim.regions): null, "velocity" or a rotation matrix
+        "orientations": [_orientation_json(t.orientation) for t in scn.targets],
         "gains": {d: g.to_dict() for d, g in gains.items()},
         "default_delay_steps": DEFAULT_DELAY_STEPS,
         "status_codes": dict(STATUS_CODES),
     }
+
+
+def _orientation_json(orientation):
+    """`Target.orientation` as JSON: None, "velocity" or a (3, 3) list of lists."""
+    if orientation is None or isinstance(orientation, str):
+        return orientation
+    return [[float(x) for x in row] for row in orientation]
 
 
 #: the parameters of an exported UavController that hold what it was built for
@@ -197,11 +206,11 @@ def built_for_problems(values: dict, scn: Scenario, delay_steps: int) -> list[st
     real("look_ahead", scn.look_ahead_s, "guidance.look_ahead_s", " s")
     real("margin", _margin_for(scn, delay_steps), f"guidance.margin ({scn.margin})")
     mode = values.get("guidance_mode")
-    want_mode = {"off": 0, "exact": 1, "paper": 2}.get(scn.guidance_mode)
+    want_mode = {"off": 0, "exact": 1, "paper": 2, "bands": 3}.get(scn.guidance_mode)
     if mode is not None and want_mode is not None and int(mode) != want_mode:
         problems.append(
             f"guidance_mode = {int(mode)} but the scenario's guidance.mode is "
-            f"{scn.guidance_mode} ({want_mode}; 0 off, 1 exact, 2 paper)"
+            f"{scn.guidance_mode} ({want_mode}; 0 off, 1 exact, 2 paper, 3 bands)"
         )
     every = values.get("guidance_every")
     if every is not None and int(every) != scn.guidance_every:

@@ -49,6 +49,7 @@ from typing import Any
 import numpy as np
 
 import guidance
+from cosim import regions
 from cosim.scenario import Scenario
 from cosim.traffic import flies_straight, sampled_entry, true_positions
 from plant import model as plant_model
@@ -86,6 +87,12 @@ ASSESS_COLUMNS = (
     "escape_miss_m",
     "resolvable_straight",
 )
+
+
+def _rotation(tgt) -> np.ndarray | None:
+    """A target's region orientation (3, 3) for its scenario velocity, None if aligned."""
+    rot = regions.rotations([tgt], tgt.velocity[None, :])
+    return None if rot is None else rot[0]
 
 
 def straight_entry(r0: np.ndarray, v_rel: np.ndarray, s: np.ndarray) -> float | None:
@@ -329,6 +336,9 @@ def assess_targets(
         straight = flies_straight(tgt)
         v_rel = scn.velocity - tgt.velocity
         r0 = scn.position - tgt.position
+        rot = _rotation(tgt)
+        if rot is not None:  # the region's own axes (held at the scenario velocity's)
+            r0, v_rel = rot.T @ r0, rot.T @ v_rel
         t_straight = straight_entry(r0, v_rel, tgt.semi_axes * margin)
         t_entry = t_straight if straight else true_entry(scn, i, tgt.semi_axes * margin)
         t_i = react[i] if react[i] is not None else t_end
@@ -393,12 +403,15 @@ def _best_escape(scn, margin, i, t_i, react, states, straight_tracks, key=None):
             centres[j] = true_positions(scn, j, t)
     rho = np.full(len(pos), np.inf)  # per escape: closest approach / margin, all known
     for j in known:
-        rel = (pos - centres[j][None]) / (scn.targets[j].semi_axes * margin)
+        rel = pos - centres[j][None]
+        rot = _rotation(scn.targets[j])
+        rel = (rel if rot is None else rel @ rot) / (scn.targets[j].semi_axes * margin)
         rho = np.minimum(rho, np.sqrt(np.min(np.sum(rel * rel, axis=-1), axis=1)))
     best = int(np.argmax(rho))
     miss = math.inf
     for j in known:  # miss distance (true ellipsoids) of the best escape
-        d = guidance.miss_distance(pos[best], centres[j], scn.targets[j].semi_axes)
+        tj = scn.targets[j]
+        d = guidance.miss_distance(pos[best], centres[j], tj.semi_axes, _rotation(tj))
         miss = min(miss, float(np.min(d)))
     return float(rho[best]) * margin, miss
 

@@ -164,7 +164,7 @@
   expect:
   - type_guidance_mode.yaml
   - guidance.mode (line 14)
-  - '''exact'', ''paper'' or ''off'''
+  - '''exact'', ''paper'', ''bands'' or ''off'''
   - '''fast'''
 - id: type_semi_axis_word
   what: a word inside the semi-axes
@@ -1251,3 +1251,11 @@
   - constant_velocity
   - turning
   - circular
+- id: guidance_bands_verify
+  what: the bands mode with the plant-verified look-ahead
+  file: guidance_bands_verify.yaml
+  expect:
+  - guidance_bands_verify.yaml
+  - guidance
+  - verify
+  - mode bands
