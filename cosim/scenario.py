@@ -253,8 +253,6 @@ class GuidanceSpec(_Strict):
     range_m: Annotated[float, Field(gt=0, le=MAX_LENGTH_M, strict=True)] | None = None
     # the plant-verified look-ahead (cosim.lookahead.verify); a bare YAML `off` is read as "off"
     verify: Literal["off", "plant", "model"] = "off"
-    # how guidance predicts its targets: straight on, or along arcs at their estimated
-    # turn rates (guidance.prediction.tangent_lines; docs/method.md)
     prediction: Literal["constant_velocity", "turning"] = "constant_velocity"
     # regions grown by each target's uncertainty: off, on (the default z-scores) or z-scores
     inflation: sv.InflationSpec | None = None
@@ -355,12 +353,7 @@ class ScenarioSpec(_Strict):
                 "guidance.verify: the look-ahead flies the built-in controller ahead; with "
                 "controller.fmu give guidance.verify: off"
             )
-        if self.controller is not None and self.guidance.prediction != "constant_velocity":
-            raise ValueError(
-                "guidance.prediction: turning is the built-in guidance's (it estimates the "
-                "targets' turn rates from the link's reports); a controller FMU predicts its "
-                "own way: with controller.fmu give guidance.prediction: constant_velocity"
-            )
+        traffic.check_prediction(self)
         return self
 
 
@@ -448,8 +441,7 @@ class Scenario:
     estimator_noise: tuple[float, float] = (0.05, 0.02)  # q_h, q_v, m^2/s^3
     inflation: Inflation | None = None  # None: guidance avoids the true-size regions
     datalink_preset: str | None = None
-    # guidance.prediction: constant_velocity | turning (guidance.prediction.PREDICTIONS)
-    prediction: str = "constant_velocity"
+    prediction: str = "constant_velocity"  # guidance.prediction (or "turning")
 
     @property
     def noisy_link(self) -> bool:
@@ -794,9 +786,8 @@ def _to_si(
 
 def predicted_entries(scn: Scenario) -> np.ndarray:
     """Entry time of each target's ellipsoid along the unmodified straight path (s): at
-    the own speed along the nominal direction (towards the goal, when there is one);
-    against a manoeuvring target's true track (``cosim.traffic.sampled_entry``, sampled
-    every 0.05 s), not its initial velocity."""
+    the own speed along the nominal direction (towards the goal, when there is one); a
+    manoeuvring target's along its true track (``cosim.traffic.true_entries``)."""
     if not scn.targets:
         return np.zeros(0)
     p_t = np.array([t.position for t in scn.targets])
@@ -806,8 +797,4 @@ def predicted_entries(scn: Scenario) -> np.ndarray:
     rot = regions.rotations(scn.targets, v_t)  # at the start, held along the straight line
     data = guidance.conflicts(scn.position - p_t, v_own - v_t, axes, rotations=rot)
     t_entry = np.where(data.conflict & (data.t_exit >= 0), np.maximum(data.t_entry, 0.0), np.nan)
-    for i, tgt in enumerate(scn.targets):  # a manoeuvring target: along its true track
-        if not traffic.flies_straight(tgt):
-            t_i = traffic.sampled_entry(scn, i, v_own, axes[i])
-            t_entry[i] = np.nan if t_i is None else t_i
-    return scn.start_s + t_entry
+    return scn.start_s + traffic.true_entries(scn, t_entry, v_own, axes)

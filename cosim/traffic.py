@@ -33,6 +33,7 @@ __all__ = [
     "ManoeuvreSpec",
     "check_increasing",
     "check_motion",
+    "check_prediction",
     "flies_straight",
     "load_track",
     "manoeuvre_problems",
@@ -41,6 +42,7 @@ __all__ = [
     "speed_range",
     "target_motion",
     "track_problems",
+    "true_entries",
     "true_positions",
 ]
 
@@ -422,3 +424,26 @@ def sampled_entry(scn, target_index: int, v_own, semi_axes, dt: float = 0.05) ->
         return 0.0
     a, b = rho2[j - 1] - 1.0, rho2[j] - 1.0
     return float(t[j - 1] - scn.start_s + dt * a / (a - b))
+
+
+def true_entries(scn, t_entry: np.ndarray, v_own, semi_axes) -> np.ndarray:
+    """``t_entry`` (N,) straight-line entry times (s after the start, nan: none) with each
+    manoeuvring or recorded target's replaced by its :func:`sampled_entry` along its true
+    track (its regions' semi-axes ``semi_axes`` (N, 3) axis-aligned)."""
+    out = np.array(t_entry, float)
+    for i, tgt in enumerate(scn.targets):
+        if not flies_straight(tgt):
+            t_i = sampled_entry(scn, i, v_own, semi_axes[i])
+            out[i] = np.nan if t_i is None else t_i
+    return out
+
+
+def check_prediction(spec) -> None:
+    """``guidance.prediction: turning`` needs the built-in controller (a pydantic
+    model check of the scenario)."""
+    if spec.controller is not None and spec.guidance.prediction != "constant_velocity":
+        raise ValueError(
+            "guidance.prediction: turning is the built-in guidance's (it estimates the "
+            "targets' turn rates from the link's reports); a controller FMU predicts its "
+            "own way: with controller.fmu give guidance.prediction: constant_velocity"
+        )
