@@ -7,6 +7,7 @@ pass; :mod:`cosim.scenario` calls them. The motion itself is :mod:`plant.model`'
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import pathlib
@@ -17,7 +18,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from cosim.errors import InputError
 from plant.constants import MAX_TRACK_SAMPLES
-from plant.model import Manoeuvre, TrackMotion
+from plant.model import Manoeuvre, TargetMotion, TrackMotion
 
 __all__ = [
     "MAX_ACCEL_MPS2",
@@ -28,15 +29,21 @@ __all__ = [
     "TRACK_ATTACHMENT",
     "TRACK_COLUMNS",
     "TRACK_VELOCITY_COLUMNS",
+    "TRUE_TRACK_S",
     "ManoeuvreSpec",
     "check_increasing",
     "check_motion",
+    "check_prediction",
+    "flies_straight",
     "load_track",
     "manoeuvre_problems",
     "read_track",
+    "sampled_entry",
     "speed_range",
     "target_motion",
     "track_problems",
+    "true_entries",
+    "true_positions",
 ]
 
 # Largest position (m) accepted in a track (as cosim.scenario's positions), and the
@@ -330,3 +337,113 @@ def check_motion(t):
     if t.manoeuvres:
         raise ValueError("give track or manoeuvres, not both")
     return t
+
+
+def flies_straight(tgt) -> bool:
+    """Whether a target flies at its initial velocity (no manoeuvres, no track)."""
+    return not tgt.manoeuvres and tgt.track is None
+
+
+#: s: the grid on which :func:`true_positions` flies a manoeuvring or recorded target once
+#: (cubic Hermite between its samples, from their positions and velocities)
+TRUE_TRACK_S = 0.05
+
+
+def true_positions(scn, target_index: int, t: np.ndarray) -> np.ndarray:
+    """The target's true positions (K, 3), m, at the times ``t`` (K,), s, within the run:
+    its straight line (exact), or its manoeuvres flown by the plant's integrator
+    (:class:`plant.model.TargetMotion`, RK4 sub-steps of at most ``TRUE_TRACK_S``), or
+    its recorded track (:class:`plant.model.TrackMotion`), each sampled once every
+    ``TRUE_TRACK_S`` from the start and interpolated by cubic Hermite from the sampled
+    positions and velocities (off the plant's track by far less than a millimetre at any
+    turn rate a manoeuvre accepts below 60 deg/s)."""
+    tgt = scn.targets[target_index]
+    t = np.asarray(t, float)
+    if flies_straight(tgt):
+        return tgt.position + np.outer(t - scn.start_s, tgt.velocity)
+    if tgt.track is not None:
+        key: tuple = ("track", np.asarray(tgt.track, float).tobytes(), tgt.track.shape)
+    else:
+        key = ("motion", tuple(tgt.position.tolist()), tuple(tgt.velocity.tolist()), tgt.manoeuvres)
+    grid_t, pos, vel = _sampled_track(key, float(scn.start_s), float(scn.duration_s))
+    return _hermite(grid_t, pos, vel, t)
+
+
+@functools.lru_cache(maxsize=64)
+def _sampled_track(key: tuple, start_s: float, duration_s: float):
+    """``(t, positions, velocities)`` of a target on the ``TRUE_TRACK_S`` grid covering the
+    run (one sample past its end)."""
+    k = math.ceil(duration_s / TRUE_TRACK_S - 1e-9) + 1
+    t = start_s + np.arange(k + 1) * TRUE_TRACK_S
+    out = np.empty((k + 1, 6))
+    if key[0] == "track":
+        samples = np.frombuffer(key[1], float).reshape(key[2])
+        motion = TrackMotion(samples)
+        for j, tj in enumerate(t.tolist()):
+            out[j] = motion.outputs(tj)
+    else:
+        motion = TargetMotion(
+            np.array(key[1]), np.array(key[2]), key[3], start_s=start_s, max_substep=TRUE_TRACK_S
+        )
+        out[0] = motion.outputs(start_s)
+        for j in range(k):
+            motion.step(float(t[j]), TRUE_TRACK_S)
+            out[j + 1] = motion.outputs(float(t[j + 1]))
+    return t, out[:, :3], out[:, 3:]
+
+
+def _hermite(grid_t, pos, vel, t) -> np.ndarray:
+    """Cubic Hermite interpolation of samples (positions, velocities on ``grid_t``) at
+    ``t``; held at the ends outside the grid."""
+    h = float(grid_t[1] - grid_t[0])
+    tt = np.clip(t, grid_t[0], grid_t[-1])
+    j = np.clip(((tt - grid_t[0]) / h).astype(int), 0, len(grid_t) - 2)
+    s = ((tt - grid_t[j]) / h)[:, None]
+    h00 = 2 * s**3 - 3 * s**2 + 1
+    h10 = s**3 - 2 * s**2 + s
+    h01 = -2 * s**3 + 3 * s**2
+    h11 = s**3 - s**2
+    return h00 * pos[j] + h10 * h * vel[j] + h01 * pos[j + 1] + h11 * h * vel[j + 1]
+
+
+def sampled_entry(scn, target_index: int, v_own, semi_axes, dt: float = 0.05) -> float | None:
+    """Entry time (s after the start) of the own straight path ``position + v_own t`` into
+    the region ``semi_axes`` around the target's true track (:func:`true_positions`),
+    None if never within the run: sampled every ``dt`` s, the crossing interpolated
+    linearly in the normalised radius squared (0 when inside at the start)."""
+    s = np.asarray(semi_axes, float)
+    t = scn.start_s + np.arange(0.0, scn.duration_s + 0.5 * dt, dt)
+    own = scn.position + np.outer(t - scn.start_s, np.asarray(v_own, float))
+    q = (own - true_positions(scn, target_index, t)) / s
+    rho2 = np.einsum("ij,ij->i", q, q)
+    inside = np.flatnonzero(rho2 <= 1.0)
+    if not inside.size:
+        return None
+    j = int(inside[0])
+    if j == 0:
+        return 0.0
+    a, b = rho2[j - 1] - 1.0, rho2[j] - 1.0
+    return float(t[j - 1] - scn.start_s + dt * a / (a - b))
+
+
+def true_entries(scn, t_entry: np.ndarray, v_own, semi_axes) -> np.ndarray:
+    """``t_entry`` (N,) straight-line entry times (s after the start, nan: none) with each
+    manoeuvring or recorded target's replaced by its :func:`sampled_entry` along its true
+    track (its regions' semi-axes ``semi_axes`` (N, 3) axis-aligned)."""
+    out = np.array(t_entry, float)
+    for i, tgt in enumerate(scn.targets):
+        if not flies_straight(tgt):
+            t_i = sampled_entry(scn, i, v_own, semi_axes[i])
+            out[i] = np.nan if t_i is None else t_i
+    return out
+
+
+def check_prediction(spec) -> None:
+    """``guidance.prediction: turning`` needs the built-in controller (a pydantic
+    model check of the scenario)."""
+    if spec.controller is not None and spec.guidance.prediction != "constant_velocity":
+        raise ValueError(
+            "guidance.prediction: turning is the built-in guidance's (it estimates the "
+            "targets' turn rates from the link's reports); a controller FMU predicts its "
+            "own way: with controller.fmu give guidance.prediction: constant_velocity"
+        )
