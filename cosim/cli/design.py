@@ -179,6 +179,11 @@ def main(args: argparse.Namespace) -> int:
     report = analyze_gains(
         gains, args.tau_phi, args.tau_theta, args.step, args.speed, args.delay_steps
     )
+    if args.plots is not None:
+        # the plotting modules are imported before the report is printed: a Ctrl-C
+        # during a C extension's import surfaces as ImportError, not KeyboardInterrupt
+        import matplotlib.backends.backend_agg
+        import matplotlib.figure  # noqa: F401
     print(format_report(gains, report))
     for note in notes:
         print(f"note: {note}")

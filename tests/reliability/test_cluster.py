@@ -274,9 +274,14 @@ def test_a_killed_worker_costs_only_its_encounter(cluster_factory, study, tmp_pa
     assert code == 0, out + cluster.logs()
     _same_as_reference(table, reference)
     # every case ran once, bar the one the killed worker was running (its log is cut)
-    runs = {i: len(list(logs.glob(f"*-case{i:05d}-*.mcap"))) for i in range(N)}
-    assert all(n >= 1 for n in runs.values()), runs
-    assert sum(runs.values()) - N <= 1, f"a killed worker cost more than one run: {runs}"
+    # and a result it had finished that the client had not fetched yet (Dask keeps a
+    # result on its worker until then; the client polls every 50 ms)
+    runs = {i: sorted(logs.glob(f"*-case{i:05d}-*.mcap")) for i in range(N)}
+    assert all(runs.values()), runs
+    again = {i: len(p) - 1 for i, p in runs.items() if len(p) > 1}
+    assert sum(again.values()) <= 2, f"a killed worker cost more than two runs: {again}"
+    cut = [i for i, paths in runs.items() for p in paths if p.stat().st_size < 4096]
+    assert len(cut) <= 1, f"more than one run was cut by the kill: {cut}"
 
 
 def test_resume_after_the_whole_cluster_stopped(cluster_factory, study, tmp_path, reference):
