@@ -1,6 +1,6 @@
 """The tables of docs/turning.md from `cosim encounters` tables.
 
-    python docs/turning_study.py TABLE.csv [TABLE.csv ...]
+    python benchmarks/turning_study.py TABLE.csv [TABLE.csv ...]
 
 Each table is one cell of the study (one traffic model and margin setting) run with
 ``--vary guidance.prediction=constant_velocity,turning``. Per table and prediction, of
