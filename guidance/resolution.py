@@ -189,24 +189,11 @@ def resolve(
         dec = resolve_one(*args, look_ahead_s, margin, current)
         if dec is not None:
             return dec
-    p = as_vector(p_own, "p_own")
-    V = as_positive_scalar(speed, "speed")
-    n = as_direction(nominal, "nominal")
-    P = as_rows(p_targets, "p_targets")
+    p, V, n, P, VT, S, look, fm, cur = _checked(
+        p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin,
+        current, iterations,
+    )  # fmt: skip
     k_all = P.shape[0]
-    VT = as_rows(v_targets, "v_targets", k_all)
-    S = np.asarray(semi_axes, dtype=float)
-    S = as_semi_axes(S, shape=(3,) if S.shape == (3,) else (k_all, 3))
-    look = as_positive_scalar(look_ahead_s, "look_ahead_s", allow_inf=True)
-    try:
-        fm = float(margin)
-    except (TypeError, ValueError):
-        fm = math.nan
-    if not (1.0 <= fm < math.inf):
-        raise ValueError(f"margin must be a finite factor >= 1, got {margin!r}")
-    cur = n if current is None else as_direction(current, "current")
-    if isinstance(iterations, bool) or not isinstance(iterations, int) or iterations < 1:
-        raise ValueError(f"iterations must be an integer >= 1, got {iterations!r}")
     S = S * fm
     if S.ndim == 1:
         S = np.repeat(S[None, :], k_all, axis=0)
@@ -219,22 +206,16 @@ def resolve(
         return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, fm)
 
 
-def _resolve_rotated(
-    p_own, speed, nominal, p_targets, v_targets, semi_axes, mode, look_ahead_s, margin,
-    current, seed, iterations, rotations,
-) -> Decision:  # fmt: skip
-    """`resolve` with oriented regions: the same checks, then `_resolve` with ``rot``
-    (the numpy paths, each target's tests in its own axes)."""
-    P = as_rows(p_targets, "p_targets")
-    k_all = P.shape[0]
-    rot = np.asarray(rotations, dtype=float)
-    if rot.shape == (3, 3):
-        rot = np.broadcast_to(rot, (k_all, 3, 3))
-    if rot.shape != (k_all, 3, 3) or not np.isfinite(rot).all():
-        raise ValueError(f"rotations must be finite, of shape (N, 3, 3) or (3, 3), got {rot.shape}")
+def _checked(
+    p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current,
+    iterations,
+):  # fmt: skip
+    """`resolve`'s arguments checked and as arrays: p, V, n, P, VT, S, look, margin, cur."""
     p = as_vector(p_own, "p_own")
     V = as_positive_scalar(speed, "speed")
     n = as_direction(nominal, "nominal")
+    P = as_rows(p_targets, "p_targets")
+    k_all = P.shape[0]
     VT = as_rows(v_targets, "v_targets", k_all)
     S = np.asarray(semi_axes, dtype=float)
     S = as_semi_axes(S, shape=(3,) if S.shape == (3,) else (k_all, 3))
@@ -248,6 +229,25 @@ def _resolve_rotated(
     cur = n if current is None else as_direction(current, "current")
     if isinstance(iterations, bool) or not isinstance(iterations, int) or iterations < 1:
         raise ValueError(f"iterations must be an integer >= 1, got {iterations!r}")
+    return p, V, n, P, VT, S, look, fm, cur
+
+
+def _resolve_rotated(
+    p_own, speed, nominal, p_targets, v_targets, semi_axes, mode, look_ahead_s, margin,
+    current, seed, iterations, rotations,
+) -> Decision:  # fmt: skip
+    """`resolve` with oriented regions: the same checks, then `_resolve` with ``rot``
+    (the numpy paths, each target's tests in its own axes)."""
+    p, V, n, P, VT, S, look, fm, cur = _checked(
+        p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin,
+        current, iterations,
+    )  # fmt: skip
+    k_all = P.shape[0]
+    rot = np.asarray(rotations, dtype=float)
+    if rot.shape == (3, 3):
+        rot = np.broadcast_to(rot, (k_all, 3, 3))
+    if rot.shape != (k_all, 3, 3) or not np.isfinite(rot).all():
+        raise ValueError(f"rotations must be finite, of shape (N, 3, 3) or (3, 3), got {rot.shape}")
     if FAST_PATHS and k_all and (rot == rot[0]).all():
         # one orientation for every target (one target, usually): the whole problem in
         # the regions' axes, where the aligned code and its fast paths solve it exactly
