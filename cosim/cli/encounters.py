@@ -177,18 +177,46 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=main)
 
 
+def _check_n_seed(args: argparse.Namespace) -> None:
+    """--n and --seed in range, before anything is generated (--n 1e9 took minutes)."""
+    from cosim.studies.encounters import MAX_ENCOUNTERS
+
+    if not 1 <= args.n <= MAX_ENCOUNTERS:
+        raise InputError(f"--n must be from 1 to {MAX_ENCOUNTERS:,}, got {args.n:,}")
+    if not 0 <= args.seed < 2**63:
+        raise InputError(f"--seed must be a whole number from 0 to 2**63 - 1, got {args.seed}")
+
+
+def _grid_size(args: argparse.Namespace) -> int:
+    """Cases per encounter the --vary grid makes."""
+    from cosim.studies.keys import parse_assignment
+
+    size = 1
+    for text in args.vary:
+        size *= len(parse_assignment(text, option="--vary")[1])
+    return size
+
+
+def _check_apart(axes, fixed: dict) -> None:
+    """No key both varied twice over, or both set and varied."""
+    from cosim.studies.keys import check_axes_apart
+
+    check_axes_apart(axes)
+    both = sorted({k for a in axes for k in a.keys} & set(fixed))
+    if both:
+        raise InputError(f"{', '.join(both)} is both set and varied; give it once")
+
+
 def build(args: argparse.Namespace):
     """Encounters, fixed overrides and axes from the parsed arguments (checked)."""
     from cosim.scenario import parse_scenario
     from cosim.studies.encounters import (
-        MAX_ENCOUNTERS,
         EncounterConfig,
         generate_many,
         parse_kinds,
     )
     from cosim.studies.keys import (
         MAX_CASES,
-        check_axes_apart,
         check_key,
         expand_key,
         make_axis,
@@ -198,19 +226,13 @@ def build(args: argparse.Namespace):
     if args.model == "uncor":
         return _build_uncor(args)
     kinds = parse_kinds(args.kind if args.kind is not None else "mixed")
-    if not 1 <= args.n <= MAX_ENCOUNTERS:  # before generating: --n 1e9 took minutes silently
-        raise InputError(f"--n must be from 1 to {MAX_ENCOUNTERS:,}, got {args.n:,}")
-    if not 0 <= args.seed < 2**63:
-        raise InputError(f"--seed must be a whole number from 0 to 2**63 - 1, got {args.seed}")
+    _check_n_seed(args)
     if not 0 < args.duration <= 1e9 or not 0 < args.step <= args.duration:
         raise InputError(
             f"--duration and --step must be > 0 and finite, the step no longer than the "
             f"duration (got {args.duration:g} and {args.step:g})"
         )
-    axes_cases = 1
-    for text in args.vary:
-        _, values = parse_assignment(text, option="--vary")
-        axes_cases *= len(values)
+    axes_cases = _grid_size(args)
     if args.n * axes_cases > MAX_CASES:
         raise InputError(
             f"--n {args.n:,} x the --vary grid ({axes_cases:,}) = {args.n * axes_cases:,} "
@@ -248,10 +270,7 @@ def build(args: argparse.Namespace):
         if any(a.name == key for a in axes):  # the last one silently won
             raise InputError(f"--vary {key}: given twice; give each key once, with all its values")
         axes.append(make_axis(key, values, base, origin="--vary"))
-    check_axes_apart(axes)
-    both = sorted({k for a in axes for k in a.keys} & set(fixed))
-    if both:
-        raise InputError(f"{', '.join(both)} is both set and varied; give it once")
+    _check_apart(axes, fixed)
     # the first encounter must load with the fixed keys, or every case would be invalid
     parse_scenario(base, origin="encounter 0", overrides=fixed)
     return kinds, encounters, fixed, axes
@@ -291,11 +310,9 @@ def _build_uncor(args: argparse.Namespace):
     """Encounters, fixed overrides and axes for ``--model uncor``: every encounter twice,
     equipped (the scenario's guidance mode) and unequipped (``guidance.mode: off``)."""
     from cosim.scenario import parse_scenario
-    from cosim.studies.encounters import MAX_ENCOUNTERS
     from cosim.studies.keys import (
         MAX_CASES,
         Axis,
-        check_axes_apart,
         check_key,
         expand_key,
         make_axis,
@@ -304,10 +321,7 @@ def _build_uncor(args: argparse.Namespace):
     from cosim.studies.uncor import generate_uncor_many
 
     cfg = _uncor_config(args)
-    if not 1 <= args.n <= MAX_ENCOUNTERS:
-        raise InputError(f"--n must be from 1 to {MAX_ENCOUNTERS:,}, got {args.n:,}")
-    if not 0 <= args.seed < 2**63:
-        raise InputError(f"--seed must be a whole number from 0 to 2**63 - 1, got {args.seed}")
+    _check_n_seed(args)
     if not 0 < args.duration <= 1e5 or not 0 < args.step <= args.duration:
         raise InputError(
             f"--duration and --step must be > 0, the step no longer than the duration "
@@ -315,10 +329,7 @@ def _build_uncor(args: argparse.Namespace):
         )
     if not 1 <= args.bootstrap <= 100_000:
         raise InputError(f"--bootstrap must be from 1 to 100,000, got {args.bootstrap:,}")
-    axes_cases = 2
-    for text in args.vary:
-        _, values = parse_assignment(text, option="--vary")
-        axes_cases *= len(values)
+    axes_cases = 2 * _grid_size(args)
     if args.n * axes_cases > MAX_CASES:
         raise InputError(
             f"--n {args.n:,} x 2 (equipped, unequipped) x the --vary grid = "
@@ -352,10 +363,7 @@ def _build_uncor(args: argparse.Namespace):
             raise InputError(f"--vary {key}: given twice; give each key once, with all its values")
         axes.append(make_axis(key, values, base, origin="--vary"))
     axes.append(Axis(name="guidance.mode", keys=("guidance.mode",), values=(mode, "off")))
-    check_axes_apart(axes)
-    both = sorted({k for a in axes for k in a.keys} & set(fixed))
-    if both:
-        raise InputError(f"{', '.join(both)} is both set and varied; give it once")
+    _check_apart(axes, fixed)
     parse_scenario(base, origin="encounter 0", overrides=fixed)
     return ("uncor",), encounters, fixed, axes
 
