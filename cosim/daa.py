@@ -46,6 +46,7 @@ __all__ = [
     "DAA_RATE_HZ",
     "DaaBatch",
     "bands_message",
+    "bands_messages",
     "daa_batch",
     "daa_outcome",
     "outcome_of_columns",
@@ -178,18 +179,37 @@ def bands_message(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: f
     apply). Directions are compass tracks (clockwise from north), degrees; the offsets
     of the nearest conflict-free track to the left and right (degrees, >= 0) and the
     nearest conflict-free vertical speeds above and below are left out where there is
-    none.
+    none. `bands_messages` makes those of many samples at once.
+    """
+    (msg,) = bands_messages(
+        np.asarray(own, dtype=float)[None],
+        np.asarray(targets, dtype=float)[None],
+        np.asarray(alert)[None],
+        bank_limit_rad,
+        pitch_limit_rad,
+    )
+    return msg
+
+
+def bands_messages(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: float) -> list:
+    """The ``/bands`` messages of S samples against the same N targets, each the same as
+    `bands_message` of that sample: ``own`` (S, >= 6), ``targets`` (S, N, 6), ``alert``
+    (S, N). The bands of all the samples are computed at once
+    (`guidance.daa_bands.direction_bands_many`, `~guidance.daa_bands.vertical_speed_bands_many`).
     """
     own = np.asarray(own, dtype=float)
-    so, vo = own[:3], own[3:6]
-    si, vi = targets[:, :3], targets[:, 3:6]
-    gs = math.hypot(vo[0], vo[1])
-    speed = math.sqrt(gs * gs + vo[2] * vo[2])
-    turn = G * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0
-    off, lv = db.direction_bands(so, vo, si, vi, turn, early_level=alert, recovery=True)
-    track0 = math.degrees(math.atan2(vo[0], vo[1])) % 360.0
-    vs_max = speed * math.sin(pitch_limit_rad)
-    vs, vlv = db.vertical_speed_bands(
+    targets = np.asarray(targets, dtype=float)
+    so, vo = own[:, :3], own[:, 3:6]
+    si, vi = targets[..., :3], targets[..., 3:6]
+    turns, vs_maxes = [], []
+    for o in vo.tolist():
+        gs = math.hypot(o[0], o[1])
+        speed = math.sqrt(gs * gs + o[2] * o[2])
+        turns.append(G * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0)
+        vs_maxes.append(speed * math.sin(pitch_limit_rad))
+    vs_max = np.array(vs_maxes)
+    off, lvs = db.direction_bands_many(so, vo, si, vi, turns, early_level=alert, recovery=True)
+    vertical = db.vertical_speed_bands_many(
         so,
         vo,
         si,
@@ -200,6 +220,15 @@ def bands_message(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: f
         early_level=alert,
         recovery=True,
     )
+    return [
+        _bands_message(o, turn, off, lv, vs, vlv)
+        for o, turn, lv, (vs, vlv) in zip(vo, turns, lvs, vertical, strict=True)
+    ]
+
+
+def _bands_message(vo, turn: float, off, lv, vs, vlv) -> dict:
+    """One sample's /bands fields from its own velocity and its bands."""
+    track0 = math.degrees(math.atan2(vo[0], vo[1])) % 360.0
     msg: dict = {
         "own_track_deg": track0,
         "turn_rate_dps": math.degrees(turn),

@@ -18,7 +18,8 @@ the same topics, schemas and bytes as the log.
 ``/bands``           at the alerting samples (1 Hz), JSON: the known targets, and where one
                      of them is at alert level 1 or above (``computed``) the
                      horizontal-direction and vertical-speed bands against them
-                     (:func:`cosim.daa.bands_message`)
+                     (:func:`cosim.daa.bands_messages`); in a log written when the run
+                     ends, in a live view as the run goes
 ``/targets/<name>``  every step: true position and velocity, whether guidance knows it,
                      conflict data (a_vv, b_rv, c_rr, upcoming, conflict, t_entry_s,
                      t_exit_s) of the current own velocity against the true ellipsoid,
@@ -53,7 +54,7 @@ import numpy as np
 import orjson
 
 import guidance
-from cosim.daa import DAA_LOOK_AHEAD_S, bands_message, daa_batch, sample_rows
+from cosim.daa import DAA_LOOK_AHEAD_S, bands_messages, daa_batch, sample_rows
 from cosim.log.layouts import (
     BANDS_SCHEMA,
     BANDS_TOPIC,
@@ -131,7 +132,7 @@ def guidance_message(
 class RunTopics:
     """The channels of a run on ``context``, and the messages of each trace logged to them."""
 
-    def __init__(self, ctx: RunContext, context) -> None:
+    def __init__(self, ctx: RunContext, context, bands_at_end: bool = False) -> None:
         import foxglove
         import foxglove.messages as fg
 
@@ -158,6 +159,11 @@ class RunTopics:
         # the alert levels as the run goes, at the same samples (for /scene and /bands)
         self.alert = np.zeros(len(self.names), dtype=np.int64)  # at the latest sample
         self.ch_bands = None
+        # /bands: at the end of the run for a log (all its samples' bands at once, about a
+        # fifth of the cost of one sample at a time), as the run goes for a live view
+        self.bands_at_end = bands_at_end
+        self.bands_known: list[np.ndarray] = []
+        self.bands_levels: list[np.ndarray] = []
         if self.names:
             self.ch_bands = foxglove.Channel(BANDS_TOPIC, schema=BANDS_SCHEMA, context=context).base
         # no /guidance when the controller has no guidance outputs (the provenance says why)
@@ -246,8 +252,8 @@ class RunTopics:
 
     def _alert_levels(self, trace: Trace, rows: np.ndarray) -> np.ndarray:
         """The alert levels (len(rows), N) at the batch's alerting samples, carried on from
-        the previous batch's (the same as the /daa topics' at the end), and the /bands of
-        the samples at which a known target is at level 1 or above."""
+        the previous batch's (the same as the /daa topics' at the end); their /bands are
+        logged now, or kept for the end of the run (``bands_at_end``)."""
         own = trace.own[rows, :6]
         tg = trace.targets[rows]
         s = own[:, None, :3] - tg[:, :, :3]
@@ -255,27 +261,41 @@ class RunTopics:
         levels = wc.alert_levels(
             trace.t[rows], s, v, look_ahead_s=DAA_LOOK_AHEAD_S, previous=self.alert
         )
-        known = trace.known[rows]
-        near = ((levels >= 1) & known).any(axis=1).tolist()
         if self.ch_bands is not None:
-            scn = self.ctx.scenario
-            for j, kn in enumerate(known):
-                msg = {
-                    "targets": [n for n, k in zip(self.names, kn.tolist(), strict=True) if k],
-                    "computed": near[j],
-                }
-                if near[j]:  # the bands' cost only while a target alerts
-                    msg.update(
-                        bands_message(
-                            own[j],
-                            tg[j][kn],
-                            levels[j][kn],
-                            scn.bank_limit_rad,
-                            scn.pitch_limit_rad,
-                        )
-                    )
-                self.ch_bands.log(orjson.dumps(msg), _ns(float(trace.t[rows[j]])))
+            known = trace.known[rows]
+            if self.bands_at_end:
+                self.bands_known.append(known.copy())
+                self.bands_levels.append(levels)
+            else:
+                self._log_bands(trace.t[rows], own, tg, known, levels)
         return levels
+
+    def _log_bands(self, t, own, tg, known, levels) -> None:
+        """Log the /bands of alerting samples at ``t`` (S,): own (S, 6), targets (S, N, 6),
+        which are known and their alert levels (S, N). The bands, where a known target is
+        at level 1 or above, are computed for all the samples that know the same targets
+        at once (`cosim.daa.bands_messages`)."""
+        scn = self.ctx.scenario
+        near = ((levels >= 1) & known).any(axis=1)
+        bands: dict[int, dict] = {}
+        patterns = known[near]
+        for kn in np.unique(patterns, axis=0) if patterns.size else ():
+            idx = np.flatnonzero(near & (known == kn).all(axis=1))
+            msgs = bands_messages(
+                own[idx],
+                tg[idx][:, kn],
+                levels[idx][:, kn],
+                scn.bank_limit_rad,
+                scn.pitch_limit_rad,
+            )
+            bands.update(zip(idx.tolist(), msgs, strict=True))
+        for j, (kn, ts) in enumerate(zip(known.tolist(), t.tolist(), strict=True)):
+            msg = {
+                "targets": [n for n, k in zip(self.names, kn, strict=True) if k],
+                "computed": j in bands,
+            }
+            msg.update(bands.get(j, {}))  # the bands' cost only while a target alerts
+            self.ch_bands.log(orjson.dumps(msg), _ns(ts))
 
     def _log_guidance(self, ev: GuidanceEvent) -> None:
         msg, conflicting = guidance_message(ev, self.names, self.mode)
@@ -297,12 +317,18 @@ class RunTopics:
                 ch.log(row, ns)
 
     def finish(self) -> None:
-        """Log the /daa topics: the run's DO-365 samples evaluated at once (cosim.daa)."""
+        """Log the /daa topics: the run's DO-365 samples evaluated at once (cosim.daa), and
+        the /bands kept for the end (``bands_at_end``)."""
         if not self.daa_t:
             return
         t = np.concatenate(self.daa_t)
-        b = daa_batch(t, np.concatenate(self.daa_own), np.concatenate(self.daa_tg))
+        own, tg = np.concatenate(self.daa_own), np.concatenate(self.daa_tg)
+        b = daa_batch(t, own, tg)
+        if self.bands_known:
+            known, levels = np.concatenate(self.bands_known), np.concatenate(self.bands_levels)
+            self._log_bands(t, own, tg, known, levels)
         self.daa_t, self.daa_own, self.daa_tg = [], [], []
+        self.bands_known, self.bands_levels = [], []
         times = np.rint(t * 1e9).astype(np.int64).tolist()
         for i, ch in enumerate(self.ch_daa):
             rows = DAA.empty(len(t))

@@ -153,7 +153,7 @@ class McapObserver:
             context=self.context,
             writer_options=write_options(ctx.scenario.log_compression),
         )
-        self.topics = RunTopics(ctx, self.context)
+        self.topics = RunTopics(ctx, self.context, bands_at_end=True)
         self.steps_since_flush = 0
 
         t0 = _ns(scn.start_s)

@@ -114,3 +114,40 @@ def test_bands_mode_keeps_more_separation_than_flying_straight(name, plant_fmu2,
 def run_path(folder):
     (log,) = folder.glob("*.mcap")
     return log
+
+
+def test_bands_logged_as_the_run_goes_are_the_bands_logged_at_its_end(tmp_path, plant_fmu2):
+    """A live view logs each batch's /bands as it comes (bands_at_end off), the log all of
+    them when the run ends (every sample's bands at once): the same messages, byte for
+    byte, at the same times. Late detection flying straight: the known targets change
+    during the run, and the target alerts."""
+    import foxglove
+
+    from cosim.log.topics import RunTopics
+    from cosim.observers import TraceRecorder
+
+    class PerBatch:
+        def simulation_initialized(self, ctx):
+            self.context = foxglove.Context()
+            self.writer = foxglove.open_mcap(tmp_path / "batches.mcap", context=self.context)
+            self.topics = RunTopics(ctx, self.context, bands_at_end=False)
+
+        def steps_complete(self, trace):
+            self.topics.log(trace)
+
+        def simulation_finished(self, status, error):
+            self.writer.close()
+
+    path = ROOT / "scenarios" / "late_detection.yaml"
+    scn = parse_scenario(
+        path.read_text(), origin=str(path), path=path, overrides={"guidance.mode": "off"}
+    )
+    # small batches: the samples of a run come in many of them
+    recorder = TraceRecorder([PerBatch()], rows=64)
+    result = run_scenario(scn, log_dir=tmp_path / "log", observers=[recorder])
+    at_end = list(_messages(result.log, BANDS_TOPIC))
+    as_it_goes = list(_messages(tmp_path / "batches.mcap", BANDS_TOPIC))
+    assert len(at_end) == 151
+    assert sum(b'"computed":true' in data for _, data in at_end) >= 10
+    assert len({data.split(b',"computed"')[0] for _, data in at_end}) == 2  # known changes
+    assert as_it_goes == at_end

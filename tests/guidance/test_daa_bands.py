@@ -143,3 +143,47 @@ def test_band_intervals():
         (5.0, 5.0, 0),
     ]
     assert daa_bands.band_intervals([], []) == []
+
+
+def test_many_samples_at_once_are_each_sample_alone():
+    """direction_bands_many and vertical_speed_bands_many: each row is the same as one call
+    on that sample, with the samples' turn rates (one 0: no ground speed), vertical-speed
+    ranges (so candidate sets of different sizes) and early levels all differing."""
+    rng = np.random.default_rng(11)
+    geo = _geometries(60, 12)
+    so = np.array([g[0] for g in geo])
+    vo = np.array([g[1] for g in geo])
+    vo[7, :2] = 0.0
+    si = np.array([np.vstack([g[2], g[2] * 0.7]) for g in geo])  # two traffic aircraft
+    vi = np.array([np.vstack([g[3], -g[3]]) for g in geo])
+    gs = np.hypot(vo[:, 0], vo[:, 1])
+    turn = np.where(gs > 0, G * math.tan(math.radians(30)) / np.where(gs > 0, gs, 1), 0.0)
+    early = rng.integers(-1, 4, (60, 2))
+    vs_max = rng.uniform(0.5, 15.0, 60)
+    off, lv = daa_bands.direction_bands_many(so, vo, si, vi, turn, early_level=early, recovery=True)
+    vertical = daa_bands.vertical_speed_bands_many(
+        so, vo, si, vi, G / 4, -vs_max, vs_max, early_level=early, recovery=True
+    )
+    assert lv.shape == (60, 361) and len({len(vs) for vs, _ in vertical}) > 3
+    kinds = set()
+    for j in range(60):
+        o1, l1 = daa_bands.direction_bands(
+            so[j], vo[j], si[j], vi[j], turn[j], early_level=early[j], recovery=True
+        )
+        np.testing.assert_array_equal(o1, off)
+        np.testing.assert_array_equal(l1, lv[j])
+        v1, w1 = daa_bands.vertical_speed_bands(
+            so[j],
+            vo[j],
+            si[j],
+            vi[j],
+            G / 4,
+            -vs_max[j],
+            vs_max[j],
+            early_level=early[j],
+            recovery=True,
+        )
+        np.testing.assert_array_equal(v1, vertical[j][0])
+        np.testing.assert_array_equal(w1, vertical[j][1])
+        kinds.update(np.unique(np.concatenate([l1, w1])).tolist())
+    assert kinds == {RECOVERY, 0, 2, 3}  # free, both levels and recovery all met

@@ -82,7 +82,10 @@ def test_conflict_agrees_with_points_sampled_along_the_line(r, v, s, scale):
         assert not inside[(tau > hi + 1e-6 * (1 + hi))].any()
     else:
         assert not inside.any() or inside.sum() <= 2  # tangency touches at most a sample
-    if d.discriminant > 0.0 and d.A > 0:
+    # on the surface at the roots; not where A is subnormal (a relative speed under about
+    # 1e-154 m/s, e.g. v = (0, 0, 2.5e-161)): A then has too few significant bits
+    # (test_vanishing_relative_velocity has those cases)
+    if d.discriminant > 0.0 and d.A >= np.finfo(float).tiny:
         for t in (d.t_entry, d.t_exit):
             p = r + v * t
             np.testing.assert_allclose(np.sum((p / s) ** 2), 1.0, rtol=1e-8, atol=1e-8)
