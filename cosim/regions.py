@@ -14,7 +14,7 @@ A target's region is an ellipsoid with semi-axes ``semi_axes_m`` (a, b, c). Its 
 `Target.orientation` holds None (aligned), "velocity" or the fixed (3, 3) rotation.
 `rotations` turns a list of targets and their velocities into the rotations (..., N, 3,
 3) every geometry routine takes, or None when every region is aligned: then callers pass
-nothing and run today's code.
+nothing and run the aligned code.
 """
 
 from __future__ import annotations
@@ -32,7 +32,6 @@ __all__ = [
     "controller_orientations",
     "orientation_of",
     "rotations",
-    "verify_problems",
 ]
 
 
@@ -83,19 +82,6 @@ def controller_orientations(targets: Sequence) -> list | None:
     aligned)."""
     kinds = [t.orientation for t in targets]
     return None if all(k is None for k in kinds) else kinds
-
-
-def verify_problems(verify: str, targets: Sequence) -> list[str]:
-    """The scenario's problem when ``guidance.verify`` is on with an oriented region (the
-    plant-verified look-ahead flies aligned regions only): [] when there is none."""
-    if verify == "off" or not any_oriented(targets):
-        return []
-    i = next(i for i, tg in enumerate(targets) if tg.orientation is not None)
-    return [
-        f"guidance.verify: {verify}: the plant-verified look-ahead does not support "
-        f"oriented regions yet (targets[{i}] sets orientation or orientation_deg); use "
-        "guidance.verify: off with oriented regions, or align the regions with ENU"
-    ]
 
 
 def any_oriented(targets: Sequence) -> bool:

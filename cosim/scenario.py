@@ -728,7 +728,6 @@ def _to_si(
                 "guidance.mode: off to fly the scenario without guidance)"
             )
         targets.append(tgt)
-    problems += regions.verify_problems(spec.guidance.verify, targets)
     if problems:
         raise _fail(origin, problems)
 

@@ -19,6 +19,8 @@ state. The command is meant to be applied over ``[t_{k+d}, t_{k+d+1})`` with ``d
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from guidance.bands import resolve_bands
@@ -331,17 +333,37 @@ class FlightComputer:
         self._d = dec.direction.tolist()
 
     def branch(
-        self, dec: Decision, *, tracker: Tracker, semi_axes, margin: float, held_nominal
+        self,
+        dec: Decision,
+        *,
+        tracker: Tracker,
+        semi_axes,
+        margin: float,
+        held_nominal,
+        slots: Sequence[int] | None = None,
     ) -> FlightComputer:
         """A flight computer with this one's settings that goes on from ``dec``: flying
         its direction with ``tracker``, against targets of ``semi_axes`` (true, m,
         (M, 3)) at ``margin``, the nominal held since the goal ``held_nominal`` (None:
         not captured yet). What a fly-ahead steps (cosim.lookahead.flyahead): the same
-        guidance, nominal and tracker law as this one, on a copy."""
-        if self.rotations is not None:  # its slots would not match the known targets'
-            raise NotImplementedError("a fly-ahead of oriented regions is not supported")
+        guidance, nominal and tracker law as this one, on a copy. Its M target slots are
+        this one's ``slots`` (the targets known when it branches; None: all of them), so
+        each keeps its region's orientation."""
         other = FlightComputer.__new__(FlightComputer)
         other.__dict__.update(self.__dict__)
+        if self.rotations is not None:
+            idx = list(range(len(self.axes)) if slots is None else slots)
+            if len(idx) != len(np.reshape(semi_axes, (-1, 3))):
+                raise ValueError(
+                    f"branch: {len(idx)} slots for {len(np.reshape(semi_axes, (-1, 3)))} "
+                    "targets' semi-axes"
+                )
+            other.rotations = self.rotations[idx]
+            by_velocity = None if self.by_velocity is None else self.by_velocity[idx]
+            other.by_velocity = (
+                by_velocity if by_velocity is not None and by_velocity.any() else None
+            )
+            other.rotations_used = other.rotations
         other.tracker = tracker
         other.axes = np.asarray(semi_axes, float).reshape(-1, 3)
         other.margin = float(margin)

@@ -21,8 +21,10 @@ observers:
 
 It flies until guidance is clear again and every target that conflicted on the way
 (those of the first plan and of every re-plan) is past its closest approach (``B > 0`` in
-the metric scaled by the semi-axes), at least ``MIN_FLY_S``, and then ``TAIL_S`` longer;
-or until the horizon or the end of the run: the flight's controller ends the loop there.
+the metric scaled by the semi-axes, in each region's own axes), at least ``MIN_FLY_S``,
+and then ``TAIL_S`` longer; or until the horizon or the end of the run: the flight's
+controller ends the loop there. A region oriented along its target's velocity turns with
+the predicted velocity (`FlightSetup.rotations`).
 No logging: it is the hot path (``benchmarks/verify.py``). Time is ``t0 + j h``, never
 summed.
 """
@@ -39,6 +41,7 @@ from cosim.errors import RunError
 from cosim.kernel.loop import PythonSteps, event_loop
 from cosim.scenario import Scenario
 from guidance.flight import FlightComputer
+from guidance.orientation import to_body, velocity_frames
 from guidance.prediction import predict_arcs
 from guidance.tracker import Tracker
 from plant import model as plant_model
@@ -199,6 +202,10 @@ class FlightSetup:
     stale: tuple[int, int, np.ndarray] | None = None  # (every, latency, t_report (n,))
     W: np.ndarray | None = None  # (n,) turn rates of the turning prediction, rad/s
     # (None: constant velocity; the targets then fly ``C0 + VT dt``)
+    R0: np.ndarray | None = None  # (n, 3, 3) the regions' orientations at step k (None:
+    # all aligned with ENU), as guidance used them
+    by_velocity: np.ndarray | None = None  # (n,) bool: the region turns with the velocity
+    slots: tuple[int, ...] = ()  # the known targets' slots among all the targets
 
     def __post_init__(self) -> None:
         if self.C0 is None:
@@ -213,6 +220,19 @@ class FlightSetup:
             pos = self.C0[None, :, :] + self.VT[None, :, :] * dt[:, None, None]
             return pos, np.broadcast_to(self.VT[None], pos.shape)
         return predict_arcs(self.C0, self.VT, self.W, dt)
+
+    def rotations(self, dt) -> np.ndarray | None:
+        """The regions' orientations (K, n, 3, 3) ``dt`` (K,) seconds after step k (None:
+        all aligned): fixed ones as at step k, those that turn with the velocity along
+        the predicted velocity (the same frames guidance takes from its reports)."""
+        if self.R0 is None:
+            return None
+        dt = np.asarray(dt, float).reshape(-1)
+        rot = np.broadcast_to(self.R0, (len(dt), *self.R0.shape)).copy()
+        if self.W is not None and self.by_velocity is not None:
+            vel = self.predicted(dt)[1]
+            rot[:, self.by_velocity] = velocity_frames(vel[:, self.by_velocity])
+        return rot
 
     def seen(self, j: int) -> np.ndarray:
         """The target positions guidance uses at step ``j`` (m, (n, 3))."""
@@ -244,8 +264,14 @@ class Flight:
     hand_back: int | None = None  # the step guidance took over from a held escape
 
 
-def _past(x: list[float], P: np.ndarray, VT: np.ndarray, axes: np.ndarray, idx) -> bool:
-    """Whether every target in ``idx`` is past its closest approach (B > 0, scaled)."""
+def _past(x: list[float], P: np.ndarray, VT: np.ndarray, axes: np.ndarray, idx, rot=None) -> bool:
+    """Whether every target in ``idx`` is past its closest approach (B > 0 in the metric
+    scaled by the semi-axes, in each region's own axes where ``rot`` (n, 3, 3) is given)."""
+    if rot is not None and idx:
+        idx = list(idx)
+        r = to_body(rot[idx], np.array(x[:3]) - P[idx])
+        v = to_body(rot[idx], np.array(x[3:6]) - VT[idx])
+        return bool((np.einsum("ij,ij->i", r, v / (axes[idx] * axes[idx])) > 0.0).all())
     for i in idx:
         p, v, s = P[i].tolist(), VT[i].tolist(), axes[i].tolist()
         b = sum((x[a] - p[a]) * (x[3 + a] - v[a]) / (s[a] * s[a]) for a in range(3))
@@ -277,7 +303,12 @@ def fly(
     with ``screen`` the flight ends."""
     scn = setup.scn
     branch = fc.branch(
-        first, tracker=tracker, semi_axes=setup.axes, margin=margin, held_nominal=setup.held
+        first,
+        tracker=tracker,
+        semi_axes=setup.axes,
+        margin=margin,
+        held_nominal=setup.held,
+        slots=setup.slots,
     )
     ahead = _Flight(branch, setup, first, margin, bail, hold, screen)
     steps = PythonSteps(
@@ -359,8 +390,10 @@ class _Flight:
             C = setup.C0 + VT * dt
         else:  # along the arcs: the position and the velocity now
             C, VT = (a[0] for a in setup.predicted([dt]))
+        rot = setup.rotations([dt])
+        rot = None if rot is None else rot[0]
         if self.holding:
-            if not _past(x, C, VT, axes, fl.relevant):
+            if not _past(x, C, VT, axes, fl.relevant, rot):
                 fl.decisions[j] = None  # still escaping: no guidance
                 return None
             self.holding, fl.hand_back = False, j
@@ -374,7 +407,8 @@ class _Flight:
         fl.decisions[j] = dec
         fl.relevant.update(dec.conflicting, dec.inside)
         if self.bail:
-            q = (np.array(x[:3]) - C) / axes
+            d = np.array(x[:3]) - C
+            q = (d if rot is None else to_body(rot, d)) / axes
             if float(np.min(np.einsum("ij,ij->i", q, q))) < BAIL_RHO * BAIL_RHO:
                 fl.bailed = True
                 self.end = j
@@ -383,7 +417,7 @@ class _Flight:
             not self.stopping
             and j - self.k >= self.min_steps
             and dec.status == "clear"
-            and _past(x, C, VT, axes, fl.relevant)
+            and _past(x, C, VT, axes, fl.relevant, rot)
         ):
             self.stopping = True
             self.end = min(self.end, j + self.tail)
@@ -412,14 +446,17 @@ def clearances(fl: Flight, setup: FlightSetup) -> list[tuple[float, int]]:
     h, t0 = scn.step_s, scn.start_s
     dt = (t0 + (setup.k + np.arange(K)) * h) - (t0 + setup.k * h)  # as fly's t_j - t_k
     C = setup.predicted(dt)[0]  # (K, n, 3)
-    q = (X[:, None, :] - C) / setup.axes[None]
+    rot = setup.rotations(dt)  # (K, n, 3, 3) or None
+    d = X[:, None, :] - C
+    q = (d if rot is None else to_body(rot, d)) / setup.axes[None]
     rho2 = np.einsum("kni,kni->kn", q, q)
     out = []
     for i in range(len(setup.P0)):
         j = int(np.argmin(rho2[:, i]))
 
         def dist(j, i=i):
-            return float(guidance.miss_distance(X[j], C[j, i], setup.axes[i]))
+            r = None if rot is None else rot[j, i]
+            return float(guidance.miss_distance(X[j], C[j, i], setup.axes[i], r))
 
         best = dist(j)
         for sign in (-1, 1):

@@ -84,6 +84,7 @@ from cosim.lookahead.resolvability import escape_manoeuvres
 from cosim.margins import MAX_MARGIN
 from cosim.scenario import Scenario
 from guidance.flight import FlightComputer
+from guidance.orientation import to_body, velocity_frames
 from guidance.prediction import predict_arcs
 from guidance.resolution import angle_between
 from guidance.tracker import Tracker
@@ -264,10 +265,11 @@ class Verifier:
         RunError, naming the step, if the plant fails while flying ahead."""
         known = tuple(np.flatnonzero(datalink.known).tolist())
         self._turn_rates = common.get("turn_rates")
+        self._rotations = common.get("rotations")
         trigger = self._trigger(k, dec, known, args)
         if trigger is None:
             return dec, None
-        near = self._near(x, self.fc.predicted_args(args, common))
+        near = self._near(x, self.fc.predicted_args(args, common), common.get("rotations"))
         if dec.status == "clear" and not near:
             self._pred, self._known = None, known
             self.pilot.release()  # nothing to protect: back to the plain plan
@@ -333,25 +335,34 @@ class Verifier:
         h, t0 = scn.step_s, scn.start_s
         dt = (t0 + (k + np.arange(len(rest))) * h) - (t0 + k * h)
         S = np.broadcast_to(np.asarray(args[5], float), np.shape(args[3]))
-        W = self._turn_rates
+        W, R = self._turn_rates, self._rotations
+        turns = self.fc.by_velocity
         for i, g in enumerate(known):
             if g in self._known:
                 continue
             c = np.asarray(args[3][i], float) + np.asarray(args[4][i], float) * dt[:, None]
+            vel = np.broadcast_to(np.asarray(args[4][i], float), c.shape)
             if W is not None and i < len(W) and W[i] != 0.0:  # along its arc
-                c = predict_arcs(args[3][i], args[4][i], W[i : i + 1], dt)[0][:, 0]
-            q = (rest - c) / (S[i] * self.margin)
+                c, vel = (a[:, 0] for a in predict_arcs(args[3][i], args[4][i], W[i : i + 1], dt))
+            d = rest - c
+            if R is not None:  # in the region's own axes, turning with the velocity or not
+                rot = velocity_frames(vel) if turns is not None and turns[g] else R[i]
+                d = to_body(rot, d)
+            q = d / (S[i] * self.margin)
             if float(np.min(np.einsum("ij,ij->i", q, q))) < NEAR_RHO * NEAR_RHO:
                 return True
         return False
 
-    def _near(self, x: list[float], args: tuple) -> tuple[int, ...]:
+    def _near(self, x: list[float], args: tuple, rot=None) -> tuple[int, ...]:
         """The known targets (indices among them) closing on the own UAV whose
-        straight-line CPA is within ``NEAR_RHO`` margined semi-axes and the horizon."""
+        straight-line CPA is within ``NEAR_RHO`` margined semi-axes and the horizon (in
+        each region's own axes where ``rot`` (n, 3, 3) is given)."""
         P, VT, S = np.asarray(args[3]), np.asarray(args[4]), np.asarray(args[5])
         S = np.broadcast_to(S, P.shape)
-        r = (np.array(x[:3]) - P) / S
-        v = (np.array(x[3:6]) - VT) / S
+        r, v = np.array(x[:3]) - P, np.array(x[3:6]) - VT
+        if rot is not None:
+            r, v = to_body(rot, r), to_body(rot, v)
+        r, v = r / S, v / S
         a = np.einsum("ij,ij->i", v, v)
         b = np.einsum("ij,ij->i", r, v)
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -381,6 +392,11 @@ class Verifier:
             t_rep = np.asarray(datalink.report_t, float)[list(known)]
             C0 = P0 + VT * (t - t_rep)[:, None]  # the reports, dead-reckoned to now
             stale = (datalink.every, datalink.latency, t_rep)
+        rot = common.get("rotations")  # the known regions' orientations (None: aligned)
+        by_velocity = None
+        if rot is not None and self.fc.by_velocity is not None:
+            by_velocity = self.fc.by_velocity[list(known)]
+            by_velocity = by_velocity if by_velocity.any() else None
         W = common.get("turn_rates")  # the turning prediction (None: constant velocity)
         if W is not None and (stale is not None or not np.any(W)):
             W = None  # without dead-reckoning the fly-ahead predicts straight on
@@ -396,6 +412,9 @@ class Verifier:
             C0=C0,
             stale=stale,
             W=None if W is None else np.array(W, float),
+            R0=None if rot is None else np.array(rot, float),
+            by_velocity=by_velocity,
+            slots=known,
         )
         self.pilot.release()  # an escape being flown ends with a new plan
         self.engine.begin(x)
@@ -571,6 +590,9 @@ class Verifier:
         e = p - (
             setup.C0[i] + setup.VT[i] * dt if setup.W is None else setup.predicted([dt])[0][0, i]
         )
+        rot = setup.rotations([dt])
+        if rot is not None:  # in the region's own axes
+            e = to_body(rot[0, i], e)
         norm = float(np.linalg.norm(e))
         s = setup.axes[i]
         return float(np.min(s)) if norm == 0.0 else 1.0 / float(np.linalg.norm(e / norm / s))

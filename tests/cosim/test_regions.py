@@ -17,6 +17,7 @@ from cosim.controller.export import build_controller_fmu
 from cosim.errors import InputError
 from cosim.log.reader import read_log
 from cosim.log.scene import SceneBuilder, _quaternion, region_quaternion
+from cosim.lookahead.verify import GUARD_M
 from cosim.observers import RunContext
 from cosim.run import run_scenario
 from cosim.scenario import load_scenario, parse_scenario
@@ -93,9 +94,80 @@ def test_bad_orientations_are_input_errors_naming_the_key(line, key, words, tmp_
     assert key in out.err and "Traceback" not in out.err
 
 
-def test_plant_verified_look_ahead_refuses_oriented_regions():
-    with pytest.raises(InputError, match=r"guidance\.verify: plant.*oriented regions"):
-        _scenario("orientation: velocity", **{"guidance.verify": "plant"})
+SWAP = """
+name: swap
+ownship: {position_m: [0, 0, 100], velocity_mps: [25, 0, 0]}
+targets:
+  - name: t1
+    position_m: [900, 30, 100]
+    velocity_mps: [-12, 0, 0]
+    semi_axes_m: AXES
+    ORIENTATION
+simulation: {duration_s: 60}
+"""
+
+
+def _verify_messages(path) -> list[dict]:
+    import json
+
+    from mcap.reader import make_reader
+
+    from cosim.log.layouts import VERIFY_TOPIC
+
+    with open(path, "rb") as f:
+        reader = make_reader(f)
+        return [json.loads(m.data) for _, _, m in reader.iter_messages(topics=[VERIFY_TOPIC])]
+
+
+@pytest.mark.parametrize("verify", ["plant", "model"])
+def test_plant_verified_look_ahead_flies_the_rotated_region(verify, tmp_path):
+    """A region of 300 x 60 x 40 m turned 90 deg about up is the aligned region of
+    60 x 300 x 40 m: flown ahead with guidance.verify, the two give the same
+    verifications (triggers, tries, margins, choices) and clearances to 1e-6 m. At
+    margin 1.0 guidance's plan grazes the region: the look-ahead must move it out."""
+    over = {"guidance.verify": verify, "guidance.margin": 1.0, "log.mcap": True}
+    runs = {}
+    for name, axes, orient in (
+        ("rotated", "[300, 60, 40]", "orientation_deg: [90, 0, 0]"),
+        ("aligned", "[60, 300, 40]", "orientation: axes"),
+    ):
+        text = SWAP.replace("AXES", axes).replace("ORIENTATION", orient)
+        res = run_scenario(parse_scenario(text, overrides=over), log_dir=tmp_path / name)
+        runs[name] = (res, _verify_messages(res.log))
+    (rot, rot_msgs), (ali, ali_msgs) = runs["rotated"], runs["aligned"]
+    assert rot.status == ali.status == "complete"
+    assert len(rot_msgs) == len(ali_msgs) >= 1
+    assert rot_msgs[0]["skipped"]["margin"] == 1.0 and rot_msgs[0]["margin"] > 1.0
+    for a, b in zip(rot_msgs, ali_msgs, strict=True):
+        assert (a["trigger"], a["chosen"], a["cleared"]) == (
+            b["trigger"],
+            b["chosen"],
+            b["cleared"],
+        )
+        assert a["margin"] == pytest.approx(b["margin"], abs=1e-9)
+        assert a["clearance_m"]["t1"] == pytest.approx(b["clearance_m"]["t1"], abs=1e-6)
+        for ta, tb in zip(a["tries"], b["tries"], strict=True):
+            assert ta["margin"] == pytest.approx(tb["margin"], abs=1e-9)
+            assert ta["clearance_m"] == pytest.approx(tb["clearance_m"], abs=1e-6)
+    m_rot, m_ali = rot.targets[0].min_miss_distance_m, ali.targets[0].min_miss_distance_m
+    assert m_rot == pytest.approx(m_ali, abs=1e-6)
+    assert m_rot >= GUARD_M  # verified: clear of the true region by the guard
+
+
+def test_plant_verified_look_ahead_with_a_region_turning_with_its_target(tmp_path):
+    """The turning target, its region along its velocity, verified on the plant with the
+    turning prediction: the look-ahead flies (in the compiled loop) and the run keeps
+    out of the region by the guard."""
+    scn = _scenario(
+        "orientation: velocity",
+        **{"guidance.verify": "plant", "guidance.prediction": "turning", "log.mcap": True},
+    )
+    res = run_scenario(scn, log_dir=tmp_path)
+    assert res.status == "complete"
+    assert read_log(res.log).metadata["provenance"]["step_loop"] == "compiled"
+    msgs = _verify_messages(res.log)
+    assert msgs and all(m["tries"] for m in msgs)
+    assert res.targets[0].min_miss_distance_m >= GUARD_M
 
 
 def test_start_inside_uses_the_rotated_region():
