@@ -460,16 +460,15 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
     polls for finished tasks, so it notices the flag within a fraction of a second
     wherever Dask's client code happens to be, cancels what is left and returns.
     """
-    from distributed import as_completed
     from tqdm import tqdm
 
     token = uuid.uuid4().hex[:8]  # keys unique on a shared scheduler
     batches: dict[str, list[Case]] = {}
-    pending = as_completed()
+    pending = _Fetched()
     for i, b in enumerate(_batches(todo, size)):
         key = f"{safe_name(feedback.desc)}-{token}-{i}"
-        pending.add(client.submit(run_batch, b, options, pure=False, key=key))
         batches[key] = b
+        pending.add(client.submit(run_batch, b, options, pure=False, key=key))
     bar = tqdm(
         total=len(todo),
         unit="case",
@@ -486,7 +485,7 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
             while not pending.is_empty():
                 if stop.raised:
                     raise KeyboardInterrupt
-                finished = pending.next_batch(block=False)
+                finished = pending.next_batch()
                 if not finished:
                     now = time.monotonic()
                     if now >= next_check:
@@ -504,17 +503,12 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
                             )
                     time.sleep(0.05)
                     continue
-                for fut in finished:
-                    cases = batches.pop(fut.key)
-                    if fut.status == "cancelled":  # not run: no row, --resume runs them
+                for key, status, value in finished:
+                    cases = batches.pop(key)
+                    if status == "cancelled":  # not run: no row, --resume runs them
                         lost += len(cases)
                         continue
-                    batch_rows = _batch_rows(fut, cases)
-                    # let the scheduler forget the result: a result still held for this
-                    # client is computed again when its worker dies (a killed worker cost
-                    # every task it had finished, not only the one it was running)
-                    fut.release()
-                    del fut
+                    batch_rows = _batch_rows(status, value, cases)
                     fixed = [{rename.get(k, k): v for k, v in r.items()} for r in batch_rows]
                     # a case with more targets than the header names keeps the first ones
                     fixed = [{k: v for k, v in r.items() if not k.startswith("#")} for r in fixed]
@@ -536,11 +530,62 @@ def _stream(client, todo, size, options, writer, rows, rename, feedback) -> str 
     return None
 
 
-def _cancel(client, pending) -> None:
+class _Fetched:
+    """The sweep's tasks, each fetched the moment it finishes and released at once.
+
+    Dask runs a task again when the worker holding its result dies while a client still
+    holds the key: a result the client had not fetched and released yet was lost with a
+    killed worker and its cases run twice. Here a done callback (Dask's callback thread)
+    fetches each result and releases the future there, as soon as the task is done,
+    whatever the main thread is doing (writing rows, drawing the bar); the main thread
+    takes ``(key, status, value)`` from a queue. A killed worker then costs the tasks it
+    was running and, at most, one whose result was on its way.
+    """
+
+    def __init__(self) -> None:
+        import queue
+
+        self.futures: dict[str, Any] = {}  # key -> future, not yet taken
+        self.done: queue.SimpleQueue = queue.SimpleQueue()
+
+    def add(self, fut) -> None:
+        self.futures[fut.key] = fut
+        fut.add_done_callback(self._fetch)
+
+    def _fetch(self, fut) -> None:
+        status, value = fut.status, None
+        try:
+            if status == "finished":
+                value = fut.result()
+            elif status != "cancelled":
+                status, value = "error", fut.exception()
+        except Exception as exc:  # lost between its status and its result
+            status, value = ("cancelled", None) if fut.status == "cancelled" else ("error", exc)
+        fut.release()  # the scheduler may forget it: the rows are here
+        self.done.put((fut.key, status, value))
+
+    def is_empty(self) -> bool:
+        return not self.futures
+
+    def next_batch(self) -> list[tuple[str, str, Any]]:
+        """The tasks fetched since the last call (never waits)."""
+        out = []
+        while not self.done.empty():
+            key, status, value = self.done.get()
+            if self.futures.pop(key, None) is not None:
+                out.append((key, status, value))
+        return out
+
+    def cancel(self, client) -> None:
+        """Cancel the tasks not taken yet and forget them."""
+        with contextlib.suppress(Exception):  # a client that lost its scheduler
+            client.cancel(list(self.futures.values()))
+        self.futures.clear()
+
+
+def _cancel(client, pending: _Fetched) -> None:
     """Cancel the tasks not finished yet and forget them."""
-    with contextlib.suppress(Exception):  # a client that lost its scheduler
-        client.cancel(list(pending.futures))
-    pending.clear()
+    pending.cancel(client)
 
 
 def _not_run(todo: Sequence[Case], rows: Sequence[dict[str, Any]]) -> str:
@@ -548,16 +593,13 @@ def _not_run(todo: Sequence[Case], rows: Sequence[dict[str, Any]]) -> str:
     return f"{left:,} of {len(todo):,} cases not run, {len(rows):,} rows in the table"
 
 
-def _batch_rows(fut, cases: Sequence[Case]) -> list[dict[str, Any]]:
-    """The rows a finished task returned; ``failed`` rows if the task itself failed
-    (a worker process that died, a result that could not be sent back)."""
-    if fut.status == "finished":
-        try:
-            return fut.result()
-        except Exception as exc:  # pragma: no cover (lost between status and result)
-            error = exc
-    else:
-        error = fut.exception()
+def _batch_rows(status: str, value, cases: Sequence[Case]) -> list[dict[str, Any]]:
+    """The rows a finished task returned (``value``); ``failed`` rows if the task itself
+    failed (status "error", ``value`` the exception: a worker process that died, a
+    result that could not be sent back)."""
+    if status == "finished":
+        return value
+    error = value
     message = f"task failed: {type(error).__name__}: {error}"
     return [error_row(c, "failed", message, 0.0) for c in cases]
 

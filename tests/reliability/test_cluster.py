@@ -273,13 +273,13 @@ def test_a_killed_worker_costs_only_its_encounter(cluster_factory, study, tmp_pa
     code, out = run.wait()
     assert code == 0, out + cluster.logs()
     _same_as_reference(table, reference)
-    # every case ran once, bar the one the killed worker was running (its log is cut)
-    # and a result it had finished that the client had not fetched yet (Dask keeps a
-    # result on its worker until then; the client polls every 50 ms)
+    # every case ran once, bar the one the killed worker was running (its log is cut):
+    # the client fetches and releases each result the moment its task is done
+    # (runner._Fetched), so no finished one is left on the worker to be lost with it
     runs = {i: sorted(logs.glob(f"*-case{i:05d}-*.mcap")) for i in range(N)}
     assert all(runs.values()), runs
     again = {i: len(p) - 1 for i, p in runs.items() if len(p) > 1}
-    assert sum(again.values()) <= 2, f"a killed worker cost more than two runs: {again}"
+    assert sum(again.values()) <= 1, f"a killed worker cost more than its one run: {again}"
     cut = [i for i, paths in runs.items() for p in paths if p.stat().st_size < 4096]
     assert len(cut) <= 1, f"more than one run was cut by the kill: {cut}"
 
