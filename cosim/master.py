@@ -37,7 +37,7 @@ from cosim.controller.factory import make_controller
 from cosim.errors import RunError
 from cosim.estimation import TargetFilter
 from cosim.kernel.loop import PythonSteps, compiled_steps, event_loop
-from cosim.observers import Observer, RunContext, TraceRecorder
+from cosim.observers import PACED_BATCH_S, TRACE_ROWS, Observer, Pacer, RunContext, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
 from cosim.slaves.base import Plant
 from cosim.surveillance import ErrorSource
@@ -264,7 +264,7 @@ class Master:
         self.plant = plant
         self.gains = gains
         self.margin = margin
-        self.observers = _with_recorder(list(observers or []))
+        self.observers = _with_recorder(list(observers or []), scn.step_s)
         self.datalink = DataLink(scn)
         # the built-in controller flies guidance.verify's look-ahead on this plant
         self.controller = (
@@ -381,13 +381,20 @@ class Master:
         )
 
 
-def _with_recorder(observers: list) -> list:
+def _with_recorder(observers: list, step_s: float) -> list:
     """The observers with the batch observers behind one TraceRecorder, which takes the
     place of the last of them: per-step observers listed before it (the pacer) have
-    written into the record by then, and those after it see the step already recorded."""
+    written into the record by then, and those after it see the step already recorded.
+    A paced run's batches hold at most ``PACED_BATCH_S`` of wall-clock time, so that its
+    log reaches the disk as it goes."""
     batch = [i for i, obs in enumerate(observers) if hasattr(obs, "steps_complete")]
     if not batch:
         return observers
+    rows = TRACE_ROWS
+    for obs in observers:
+        if isinstance(obs, Pacer):
+            rows = max(1, min(rows, math.floor(PACED_BATCH_S * obs.factor / step_s + 1e-9)))
     out = [obs for i, obs in enumerate(observers) if i not in batch or i == batch[-1]]
-    out[out.index(observers[batch[-1]])] = TraceRecorder([observers[i] for i in batch])
+    recorder = TraceRecorder([observers[i] for i in batch], rows=rows)
+    out[out.index(observers[batch[-1]])] = recorder
     return out

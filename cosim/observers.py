@@ -23,6 +23,7 @@ from cosim.errors import InputError
 from cosim.scenario import Scenario
 
 __all__ = [
+    "PACED_BATCH_S",
     "PHASES",
     "TRACE_ROWS",
     "BatchObserver",
@@ -99,7 +100,13 @@ class BatchObserver(Protocol):
     def simulation_finished(self, status: str, error: str | None) -> None: ...
 
 
-TRACE_ROWS = 500  # steps a Trace holds before it is handed over
+#: Steps a Trace holds before it is handed over. Each hand-over costs the batch
+#: observers a fixed amount (numpy calls, the compiled loop's return to Python): at
+#: 2,000 rows the logged guidance-off pairwise run takes about a quarter less time than
+#: at 500 (benchmarks/run.py); the rows take about 0.4 MB and 0.1 MB a target.
+TRACE_ROWS = 2000
+#: Wall-clock seconds of steps a paced run's batch holds at most (``--realtime``).
+PACED_BATCH_S = 5.0
 
 
 @dataclass

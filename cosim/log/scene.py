@@ -586,11 +586,17 @@ class SceneBuilder:
         ents = []
         tfs = []
         turn = self._turns(targets)
+        level_poses = []  # each target's pose, level: the well-clear cylinder's too
         for i, (pos, state) in enumerate(zip(fr.targets, fr.states, strict=True)):
             centre = _xyz(*pos)
             q = turn[i]
-            quat = level if q is None else _field(_POSE_ORIENTATION, _quaternion(q))
-            pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, centre) + quat)
+            level_pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, centre) + level)
+            level_poses.append(level_pose)
+            if q is None:
+                pose = level_pose
+            else:
+                quat = _field(_POSE_ORIENTATION, _quaternion(q))
+                pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, centre) + quat)
             top = _xyz(pos[0], pos[1], pos[2] + self.label_dz[i])
             text_pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, top) + level)
             body, shell = self._sphere_tail[i][state]
@@ -610,8 +616,7 @@ class SceneBuilder:
         line = self._line_head + self._trail_pb + _field(_LINE_POINTS, at) + self._line_tail
         ents.append(stamp + self._trail_head + _field(_ENTITY_LINES, line))
         if alert is not None:
-            for i, (pos, lv) in enumerate(zip(fr.targets, _levels(alert), strict=True)):
-                pose = _field(_PRIMITIVE_POSE, _field(_POSE_POSITION, _xyz(*pos)) + level)
+            for i, (pose, lv) in enumerate(zip(level_poses, _levels(alert), strict=True)):
                 ents.append(
                     stamp
                     + self._daa_head[i][lv]
