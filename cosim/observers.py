@@ -101,10 +101,11 @@ class BatchObserver(Protocol):
 
 
 #: Steps a Trace holds before it is handed over. Each hand-over costs the batch
-#: observers a fixed amount (numpy calls, the compiled loop's return to Python): at
-#: 2,000 rows the logged guidance-off pairwise run takes about a quarter less time than
-#: at 500 (benchmarks/run.py); the rows take about 0.4 MB and 0.1 MB a target.
-TRACE_ROWS = 2000
+#: observers a fixed amount (numpy calls, the compiled loop's return to Python), so
+#: fewer, larger batches are faster; at this size the log is flushed with every batch
+#: (`cosim.log.writer.McapObserver`'s ``flush_every``), as it was every other batch of
+#: 500, so its chunks and what a killed run leaves are the same.
+TRACE_ROWS = 1000
 #: Wall-clock seconds of steps a paced run's batch holds at most (``--realtime``).
 PACED_BATCH_S = 5.0
 

@@ -424,7 +424,10 @@ def _chunk_messages(
     if chunk.compression == "zstd":
         import zstandard
 
-        data = zstandard.decompress(chunk.data, chunk.uncompressed_size)
+        try:
+            data = zstandard.decompress(chunk.data, chunk.uncompressed_size)
+        except zstandard.ZstdError as exc:  # damaged data the frame's own checks catch
+            raise _CorruptChunk(f"a chunk's zstd data is damaged ({exc})") from None
     elif chunk.compression == "lz4":
         try:
             import lz4.frame

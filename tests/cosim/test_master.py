@@ -119,7 +119,8 @@ class Steps(Recorder):
 
 def test_batch_observers_get_every_step_once_in_order_as_the_records_were():
     text = BASE.replace("guidance: {mode: off}", "guidance: {mode: exact, rate_hz: 5}")
-    text = text.replace("duration_s: 5,", "duration_s: 60,")  # 1,201 steps: three batches
+    # 2 TRACE_ROWS + 201 steps: three batches
+    text = text.replace("duration_s: 5,", f"duration_s: {(2 * TRACE_ROWS + 200) * 0.05:g},")
     steps, batches = Steps(), Batches()
     scn, _, master = _master(text, [steps, batches])
     assert master.run() == "complete"

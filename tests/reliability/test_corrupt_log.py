@@ -38,7 +38,12 @@ N = 5001
 
 
 #: what the reader says of damaged compressed data, per log.compression
-DAMAGED = {"lz4": "a chunk's lz4 data is damaged", "zstd": "a chunk fails its CRC check"}
+#: (where the flipped bytes land decides whether zstd's own frame checks or the CRC
+#: of the decompressed data catch them)
+DAMAGED = {
+    "lz4": ("a chunk's lz4 data is damaged",),
+    "zstd": ("a chunk fails its CRC check", "a chunk's zstd data is damaged"),
+}
 
 
 @pytest.fixture(scope="module", params=list(DAMAGED))
@@ -85,8 +90,8 @@ def test_a_corrupt_chunk_in_the_middle(log, tmp_path, cli, clean_error):
     message = clean_error(code, err, expected_code=1)
     assert str(path) in message and "the log is corrupt" in message
     assert "1,000 steps lost" in message and "4,001 steps that could be read" in message
-    damaged = DAMAGED[_third(log).compression]
-    assert f"the chunk of t = 20 to 29.99 s is corrupt ({damaged}" in err
+    said = DAMAGED[_third(log).compression]
+    assert any(f"the chunk of t = 20 to 29.99 s is corrupt ({d}" in err for d in said), err
     assert "footer" not in err
     assert "chunks: complete" in out  # the summary of what was read
     doc = json.loads((tmp_path / "a.json").read_text())

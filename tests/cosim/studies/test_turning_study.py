@@ -9,7 +9,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[3]
 
 
 def _module():
-    spec = importlib.util.spec_from_file_location("turning_study", ROOT / "benchmarks/turning_study.py")
+    spec = importlib.util.spec_from_file_location(
+        "turning_study", ROOT / "benchmarks/turning_study.py"
+    )
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
