@@ -37,7 +37,6 @@ import numpy as np
 from guidance import bands as gb
 from guidance import daa as wc
 from guidance import daa_bands as db
-from guidance.gains import G
 
 __all__ = [
     "BANDS_VERTICAL_ACCEL_MPS2",
@@ -194,31 +193,17 @@ def bands_message(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: f
 def bands_messages(own, targets, alert, bank_limit_rad: float, pitch_limit_rad: float) -> list:
     """The ``/bands`` messages of S samples against the same N targets, each the same as
     `bands_message` of that sample: ``own`` (S, >= 6), ``targets`` (S, N, 6), ``alert``
-    (S, N). The bands of all the samples are computed at once
-    (`guidance.daa_bands.direction_bands_many`, `~guidance.daa_bands.vertical_speed_bands_many`).
+    (S, N). The bands of all the samples are computed at once, at each sample's limits
+    (`guidance.bands.limit_rates`, `guidance.bands.limit_bands_many`), as the bands mode
+    computes its own.
     """
     own = np.asarray(own, dtype=float)
     targets = np.asarray(targets, dtype=float)
     so, vo = own[:, :3], own[:, 3:6]
-    si, vi = targets[..., :3], targets[..., 3:6]
-    turns, vs_maxes = [], []
-    for o in vo.tolist():
-        gs = math.hypot(o[0], o[1])
-        speed = math.sqrt(gs * gs + o[2] * o[2])
-        turns.append(G * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0)
-        vs_maxes.append(speed * math.sin(pitch_limit_rad))
-    vs_max = np.array(vs_maxes)
-    off, lvs = db.direction_bands_many(so, vo, si, vi, turns, early_level=alert, recovery=True)
-    vertical = db.vertical_speed_bands_many(
-        so,
-        vo,
-        si,
-        vi,
-        BANDS_VERTICAL_ACCEL_MPS2,
-        -vs_max,
-        vs_max,
-        early_level=alert,
-        recovery=True,
+    limits = [gb.limit_rates(o, bank_limit_rad, pitch_limit_rad) for o in vo]
+    turns = [turn for turn, _ in limits]
+    off, lvs, vertical = gb.limit_bands_many(
+        so, vo, targets[..., :3], targets[..., 3:6], turns, [vs for _, vs in limits], alert
     )
     return [
         _bands_message(o, turn, off, lv, vs, vlv)

@@ -34,12 +34,52 @@ from guidance import daa, daa_bands
 from guidance.decision import Decision, angle_between
 from guidance.gains import G
 
-__all__ = ["BANDS_LOOK_AHEAD_S", "BANDS_VERTICAL_ACCEL_MPS2", "resolve_bands"]
+__all__ = [
+    "BANDS_LOOK_AHEAD_S",
+    "BANDS_VERTICAL_ACCEL_MPS2",
+    "limit_bands_many",
+    "limit_rates",
+    "resolve_bands",
+]
 
 #: The alerting and recovery look-ahead, s (DAIDALUS's DO-365B configurations: 180 s).
 BANDS_LOOK_AHEAD_S = 180.0
 #: The vertical acceleration of the vertical-speed bands' manoeuvre (a quarter g), m/s^2.
 BANDS_VERTICAL_ACCEL_MPS2 = 0.25 * G
+
+
+def limit_rates(v_own, bank_limit_rad: float, pitch_limit_rad: float) -> tuple[float, float]:
+    """The bands' manoeuvres for an own velocity ``v_own`` (3,): the turn rate of the bank
+    limit at its ground speed (rad/s, 0 with no ground speed) and the largest vertical
+    speed of the pitch limit at its speed (m/s)."""
+    v = np.asarray(v_own, float)
+    gs = math.hypot(v[0], v[1])
+    turn = G * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0
+    return turn, float(np.linalg.norm(v)) * math.sin(pitch_limit_rad)
+
+
+def limit_bands_many(so, vo, si, vi, turns, vs_max, early_level):
+    """The own UAV's kinematic bands with recovery for S samples at once: the direction
+    bands at the turn rates ``turns`` (S,) and the vertical-speed bands over minus to
+    plus ``vs_max`` (S,) at a quarter g (`limit_rates` gives both), against the traffic
+    ``si``, ``vi`` (S, N, 3) with alert levels ``early_level`` (S, N). Returns the track
+    offsets (M,), their levels (S, M) and a (vertical speeds, levels) pair a sample."""
+    vs_max = np.asarray(vs_max, float)
+    off, lv = daa_bands.direction_bands_many(
+        so, vo, si, vi, turns, early_level=early_level, recovery=True
+    )
+    vertical = daa_bands.vertical_speed_bands_many(
+        so,
+        vo,
+        si,
+        vi,
+        BANDS_VERTICAL_ACCEL_MPS2,
+        -vs_max,
+        vs_max,
+        early_level=early_level,
+        recovery=True,
+    )
+    return off, lv, vertical
 
 
 def _closest(values: np.ndarray, ok: np.ndarray, want: float, tie) -> int | None:
@@ -82,42 +122,30 @@ def resolve_bands(
     conflicting = tuple(hot[np.argsort(t_loss[hot], kind="stable")].tolist())
 
     speed = float(np.linalg.norm(v))
-    gs = math.hypot(v[0], v[1])
+    turn, vs_max = limit_rates(v, bank_limit_rad, pitch_limit_rad)
     psi0 = math.atan2(v[1], v[0])  # counter-clockwise from east
     psi_n = math.atan2(n[1], n[0])
-    vs_max = speed * math.sin(pitch_limit_rad)
     vs_n = float(np.clip(speed * n[2], -vs_max, vs_max))
     vz = float(v[2])
+
     # flying the nominal with no target at a banded level: the nominal's bands (no
     # manoeuvre) are the alert levels, all free; the bands need not be computed
+    def _clear(reason: str) -> Decision:  # flying the nominal
+        considered = tuple(range(len(P)))
+        return Decision(
+            n, "clear", "bands", conflicting, t_loss, considered=considered, reason=reason
+        )
+
     on_nominal = (
         abs(math.remainder(psi_n - psi0, 2 * math.pi)) <= math.radians(0.5)
         and abs(vs_n - vz) <= 50.0 * daa.FPM
     )
     if on_nominal and not (levels >= 2).any():
-        dec = Decision(
-            n,
-            "clear",
-            "bands",
-            conflicting,
-            t_loss,
-            considered=tuple(range(len(P))),
-            reason="flying the nominal, no alert",
-        )
-        return dec, levels
-    turn = G * math.tan(bank_limit_rad) / gs if gs > 0 else 0.0
-    off, lv = daa_bands.direction_bands(p, v, P, VT, turn, early_level=levels, recovery=True)
-    vs, vlv = daa_bands.vertical_speed_bands(
-        p,
-        v,
-        P,
-        VT,
-        BANDS_VERTICAL_ACCEL_MPS2,
-        -vs_max,
-        vs_max,
-        early_level=levels,
-        recovery=True,
+        return _clear("flying the nominal, no alert"), levels
+    off, lvs, ((vs, vlv),) = limit_bands_many(
+        p[None], v[None], P[None], VT[None], [turn], [vs_max], levels[None]
     )
+    lv = lvs[0]
     # the nominal track as an offset of the bands (negative: left, counter-clockwise)
     off_n = -math.degrees(math.remainder(psi_n - psi0, 2 * math.pi))
     k_n = int(np.argmin(np.abs(off - off_n)))
@@ -128,16 +156,7 @@ def resolve_bands(
     tie_h = np.abs(off)
     tie_v = np.abs(vs - vz)
     if nominal_free:
-        dec = Decision(
-            n,
-            "clear",
-            "bands",
-            conflicting,
-            t_loss,
-            considered=tuple(range(len(P))),
-            reason="nominal track and vertical speed free",
-        )
-        return dec, levels
+        return _clear("nominal track and vertical speed free"), levels
     status, reason = "avoiding", ""
     k = _closest(off, track_free, off_n, tie_h)
     if k is not None:

@@ -221,17 +221,16 @@ class FlightSetup:
             return pos, np.broadcast_to(self.VT[None], pos.shape)
         return predict_arcs(self.C0, self.VT, self.W, dt)
 
-    def rotations(self, dt) -> np.ndarray | None:
-        """The regions' orientations (K, n, 3, 3) ``dt`` (K,) seconds after step k (None:
-        all aligned): fixed ones as at step k, those that turn with the velocity along
-        the predicted velocity (the same frames guidance takes from its reports)."""
+    def rotations(self, velocities) -> np.ndarray | None:
+        """The regions' orientations (K, n, 3, 3) where the targets have the predicted
+        ``velocities`` (K, n, 3) (`predicted`'s; None: all aligned): fixed ones as at
+        step k, those that turn with the velocity along it (the same frames guidance
+        takes from its reports; under constant velocity those of step k)."""
         if self.R0 is None:
             return None
-        dt = np.asarray(dt, float).reshape(-1)
-        rot = np.broadcast_to(self.R0, (len(dt), *self.R0.shape)).copy()
+        rot = np.broadcast_to(self.R0, (len(velocities), *self.R0.shape)).copy()
         if self.W is not None and self.by_velocity is not None:
-            vel = self.predicted(dt)[1]
-            rot[:, self.by_velocity] = velocity_frames(vel[:, self.by_velocity])
+            rot[:, self.by_velocity] = velocity_frames(velocities[:, self.by_velocity])
         return rot
 
     def seen(self, j: int) -> np.ndarray:
@@ -390,7 +389,7 @@ class _Flight:
             C = setup.C0 + VT * dt
         else:  # along the arcs: the position and the velocity now
             C, VT = (a[0] for a in setup.predicted([dt]))
-        rot = setup.rotations([dt])
+        rot = setup.rotations(VT[None])
         rot = None if rot is None else rot[0]
         if self.holding:
             if not _past(x, C, VT, axes, fl.relevant, rot):
@@ -445,8 +444,8 @@ def clearances(fl: Flight, setup: FlightSetup) -> list[tuple[float, int]]:
     K = len(X)
     h, t0 = scn.step_s, scn.start_s
     dt = (t0 + (setup.k + np.arange(K)) * h) - (t0 + setup.k * h)  # as fly's t_j - t_k
-    C = setup.predicted(dt)[0]  # (K, n, 3)
-    rot = setup.rotations(dt)  # (K, n, 3, 3) or None
+    C, V = setup.predicted(dt)  # (K, n, 3) each
+    rot = setup.rotations(V)  # (K, n, 3, 3) or None
     d = X[:, None, :] - C
     q = (d if rot is None else to_body(rot, d)) / setup.axes[None]
     rho2 = np.einsum("kni,kni->kn", q, q)

@@ -587,10 +587,9 @@ class Verifier:
         j = k_min - setup.k
         p = np.array(fl.track[j][:3])
         dt = (scn.start_s + k_min * scn.step_s) - (scn.start_s + setup.k * scn.step_s)
-        e = p - (
-            setup.C0[i] + setup.VT[i] * dt if setup.W is None else setup.predicted([dt])[0][0, i]
-        )
-        rot = setup.rotations([dt])
+        pos, vel = setup.predicted([dt])
+        e = p - (setup.C0[i] + setup.VT[i] * dt if setup.W is None else pos[0, i])
+        rot = setup.rotations(vel)
         if rot is not None:  # in the region's own axes
             e = to_body(rot[0, i], e)
         norm = float(np.linalg.norm(e))
