@@ -22,6 +22,8 @@ the tracker on the held direction alone, so the steps up to the next event are o
 of held steps*, made by :mod:`cosim.kernel.loop`: in Python (`PythonSteps`, any plant,
 controller and observer) or in C (`CompiledSteps`, when the run allows it). Both give
 the same results, bit for bit; the provenance's ``step_loop`` says which made the steps.
+Exact-mode guidance against aligned regions runs compiled too (:mod:`cosim.kernel.exact`,
+the same answers to rounding), and ``exact_kernel`` says so.
 """
 
 from __future__ import annotations
@@ -36,6 +38,7 @@ from cosim.controller.builtin import PythonController
 from cosim.controller.factory import make_controller
 from cosim.errors import RunError
 from cosim.estimation import TargetFilter
+from cosim.kernel.exact import install as install_exact
 from cosim.kernel.loop import PythonSteps, compiled_steps, event_loop
 from cosim.observers import PACED_BATCH_S, TRACE_ROWS, Observer, Pacer, RunContext, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
@@ -279,6 +282,7 @@ class Master:
         self.compiled = True
         self.kernel = None
         self.loop_note = ""
+        self.exact_kernel = False  # exact mode's compiled path installed (cosim.kernel.exact)
 
     def context(self) -> RunContext:
         return RunContext(
@@ -290,6 +294,7 @@ class Master:
             predicted_entry_s=predicted_entries(self.scn),
             provenance={**self.plant.provenance, **self.controller.provenance},
             step_loop="compiled" if self.kernel is not None else f"python ({self.loop_note})",
+            exact_kernel="compiled" if self.exact_kernel else "numpy",
             guidance_note=self.controller.guidance_note,
             # optional on a controller: the look-ahead it flies (cosim.lookahead.verify) and notes
             verify=getattr(self.controller, "verify", "off"),
@@ -342,6 +347,9 @@ class Master:
         """The runs of held steps for this run: compiled when the run allows it (and
         `compiled` is true), else in Python; sets `kernel` and `loop_note`."""
         scn = self.scn
+        # exact mode's compiled resolution, whichever loop makes the steps (the numpy
+        # code with COSIM_KERNEL=0 or without a C compiler)
+        self.exact_kernel = install_exact()
         timing = dict(n=scn.n_steps, t0=scn.start_s, h=scn.step_s)
         interrupted = self._interrupted
         ctl = self.controller

@@ -82,6 +82,8 @@ class RunContext:
     notes: tuple[str, ...] = ()  # what the run chose differently from the scenario, and why
     # which loop made the steps: "compiled" (cosim.kernel) or "python (<why>)"
     step_loop: str = "python"
+    # exact-mode guidance: "compiled" (cosim.kernel.exact) or "numpy"
+    exact_kernel: str = "numpy"
 
 
 class Observer(Protocol):

@@ -40,7 +40,7 @@ from guidance.orientation import to_body
 
 __all__ = ["ConflictArrays", "ConflictData", "conflict", "conflict_fields", "conflicts"]
 
-_ROUNDING = 8.0 * float(np.finfo(float).eps)
+DISCRIMINANT_ROUNDING = 8.0 * float(np.finfo(float).eps)
 _FEW = 8  # up to this many targets, `conflicts_arrays` computes in plain floats
 
 
@@ -152,7 +152,7 @@ def conflict_fields(r: list[float], v: list[float], m: list[float], look: float)
     B = vx * rx * ia + vy * ry * ib + vz * rz * ic
     C = rx * rx * ia + ry * ry * ib + rz * rz * ic - 1.0
     D = B * B - A * C
-    Dz = 0.0 if abs(D) <= _ROUNDING * (B * B + abs(A * C)) else D
+    Dz = 0.0 if abs(D) <= DISCRIMINANT_ROUNDING * (B * B + abs(A * C)) else D
     t1, t2 = _roots_scalar(A, B, C, Dz)
     crossing = (A > 0.0 and Dz > 0.0) or (A == 0.0 and C < 0.0)
     hit = bool(crossing and t2 > 0.0 and t1 <= look)
@@ -221,7 +221,7 @@ def conflicts_arrays(r: np.ndarray, v: np.ndarray, m: np.ndarray, look: float) -
     BB = B * B
     AC = A * C
     D = BB - AC
-    Dz = np.where(np.abs(D) <= _ROUNDING * (BB + np.abs(AC)), 0.0, D)
+    Dz = np.where(np.abs(D) <= DISCRIMINANT_ROUNDING * (BB + np.abs(AC)), 0.0, D)
     q = -(B + np.copysign(np.sqrt(Dz), B))
     t1 = q / A
     t2 = C / q

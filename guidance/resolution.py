@@ -69,6 +69,7 @@ from guidance._checks import (
     as_vector,
     vecdot,
 )
+from guidance.compiled import exact_kernel
 from guidance.cones import (
     Cones,
     Curves,
@@ -90,6 +91,7 @@ from guidance.distance import closest_point
 from guidance.grazing import global_grazing_one, speed_grazing_maxima
 from guidance.orientation import to_body, to_world
 from guidance.single import (
+    CLEAR_REASON,
     exact_one,
     one_target,
     resolve_one,
@@ -108,6 +110,9 @@ __all__ = [
 ]
 
 _ILLINOIS_STEPS = 4
+_ACTIVE = 1e-6  # a cone whose |kappa| is at most this at the answer is active there
+_SLACK = 1e-12  # u . n this close to the best maximum of all curves counts as the best
+_CURVATURE = 0.25  # a cell's u . n may exceed its ends by this times their 2nd difference
 _ROUNDS = 1  # parabolic refinements of curve maxima (error in u . n about 1e-10)
 #: Exact mode takes its cheaper paths (`guidance.single.resolve_one`: one target from
 #: the arguments to the answer in plain floats; `_few_exact`: a few targets start in
@@ -197,6 +202,14 @@ def resolve(
     S = S * fm
     if S.ndim == 1:
         S = np.repeat(S[None, :], k_all, axis=0)
+    kernel = exact_kernel() if FAST_PATHS and mode == "exact" and _ROUNDS == 1 else None
+    if kernel is not None and k_all:
+        got = kernel.resolve(p, V, n, cur, P, VT, S, look)
+        if got is not None:
+            status, u, t_entry, conflicting, considered, active = got
+            if status == "clear":
+                return Decision(n, "clear", mode, (), t_entry, reason=CLEAR_REASON)
+            return _avoiding(u, n, conflicting, t_entry, considered, active)
     if FAST_PATHS and mode == "exact" and 0 < k_all <= _FEW_TARGETS:
         dec = _few_exact(p, V, n, P, VT, S, look, cur)  # enters np.errstate where it needs
         if dec is not None:
@@ -279,7 +292,7 @@ def _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, rot=N
     t_entry = np.where(cd.t_exit > 0.0, cd.t_entry, np.nan)
     hit = cd.conflict.nonzero()[0]
     if not hit.size:
-        return Decision(n, "clear", mode, (), t_entry, reason="nominal direction conflict-free")
+        return Decision(n, "clear", mode, (), t_entry, reason=CLEAR_REASON)
     conflicting = tuple(hit[np.argsort(cd.t_entry[hit], kind="stable")].tolist())
 
     inside = (cd.C < 0.0).nonzero()[0]
@@ -315,7 +328,7 @@ def _few_exact(p, V, n, P, VT, S, look, cur) -> Decision | None:
     t_entry = np.array([c[7] if c[8] > 0.0 else math.nan for c in fields])
     hit = [i for i, c in enumerate(fields) if c[6]]
     if not hit:
-        return Decision(n, "clear", "exact", (), t_entry, reason="nominal direction conflict-free")
+        return Decision(n, "clear", "exact", (), t_entry, reason=CLEAR_REASON)
     conflicting = tuple(sorted(hit, key=lambda i: fields[i][7]))  # stable, as argsort's
     if len(Pl) == 1:  # the usual pairwise case: no arrays at all up to the answer
         dec = one_target(rl[0], V, nl, VTl[0], Sl[0], look, cur.tolist(), conflicting, t_entry)
@@ -534,29 +547,17 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, rot=None) -> Deci
         i = pick_closest(U, n, cur)
         uu = U[i]
         act = {int(rel[own[i]])}
-        act.update(int(rel[j]) for j, x in enumerate(kap[i].tolist()) if abs(x) <= 1e-6)
+        act.update(int(rel[j]) for j, x in enumerate(kap[i].tolist()) if abs(x) <= _ACTIVE)
         if other[i] >= 0:
             act.add(int(rel[other[i]]))
-        kind = "vertex of targets" if len(act) > 1 else "single-cone optimum of target"
-        return Decision(
-            uu,
-            "avoiding",
-            "exact",
-            conflicting,
-            t_entry,
-            considered=considered,
-            active=tuple(sorted(act)),
-            clears=True,
-            turn_rad=angle_between(n, uu),
-            reason=f"{kind} {', '.join(str(a) for a in sorted(act))}",
-        )
+        return _avoiding(uu, n, conflicting, t_entry, considered, act)
 
     # 1. local maxima of u . n along every curve; if the best feasible one is the best of
     #    all curves, nothing on the boundary of the feasible set can beat it.
     k, _, _, fmax, umax, (u, valid, f) = curves.maxima(n, M, _ROUNDS)
     ok, kap_max = verify(umax, k)
     best_f = float(fmax[ok].max()) if ok.any() else -math.inf
-    if ok.any() and best_f >= float(fmax.max()) - 1e-12:
+    if ok.any() and best_f >= float(fmax.max()) - _SLACK:
         if ok.all():
             return decide(umax, kap_max, k, np.full(ok.size, -1))
         sel = ok.nonzero()[0]
@@ -574,7 +575,7 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, rot=None) -> Deci
     f_next = f[:, :, nxt]
     sd = np.abs(f[:, :, prv] - 2.0 * f + f_next)  # (resolve ignores -inf - -inf warnings)
     sd = np.where(np.isfinite(sd), sd, np.inf)
-    bound = np.maximum(f, f_next) + 0.25 * np.maximum(sd, sd[:, :, nxt]) + 1e-12
+    bound = np.maximum(f, f_next) + _CURVATURE * np.maximum(sd, sd[:, :, nxt]) + _SLACK
     cell = valid & valid[:, :, nxt] & (bound > best_f)
     pos = kap > 0.0
     km = (
@@ -640,6 +641,25 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, rot=None) -> Deci
         clears=False,
         turn_rad=angle_between(n, uu),
         reason="no direction at own speed clears every target: latest first entry",
+    )
+
+
+def _avoiding(uu, n, conflicting, t_entry, considered, act) -> Decision:
+    """Exact mode's answer on the boundary of the feasible set: a vertex of the targets
+    in ``act`` (more than one) or the single-cone optimum of the one in it."""
+    act = tuple(sorted(set(act)))
+    kind = "vertex of targets" if len(act) > 1 else "single-cone optimum of target"
+    return Decision(
+        uu,
+        "avoiding",
+        "exact",
+        conflicting,
+        t_entry,
+        considered=considered,
+        active=act,
+        clears=True,
+        turn_rad=angle_between(n, uu),
+        reason=f"{kind} {', '.join(str(a) for a in act)}",
     )
 
 

@@ -32,6 +32,7 @@ import math
 import numpy as np
 
 from guidance._checks import norm2
+from guidance.compiled import exact_kernel
 from guidance.cones import one_loop_maxima
 from guidance.decision import INFLATE, TIE, Decision, angle_of_lists, avoiding_decision
 from guidance.detection import conflict_fields
@@ -46,7 +47,16 @@ __all__ = [
 
 _NDARRAY = np.ndarray
 _FLOAT64 = np.dtype(float)
-_CLEAR = "nominal direction conflict-free"
+CLEAR_REASON = "nominal direction conflict-free"
+#: `tie_rests_on_rounding`: u . n and u . cur this close count as equal under rounding,
+#: and rows this far apart (any component) are different directions
+ROUNDING = 1e-12
+APART = 1e-9
+#: samples per grazing curve (`samples_for_rows`): from SAMPLES_MIN, doubled up to
+#: SAMPLES_MAX while fewer than SAMPLES_PER_RATIO times the largest axis ratio
+SAMPLES_MIN = 128
+SAMPLES_MAX = 1024
+SAMPLES_PER_RATIO = 48.0
 
 
 def _vector(x) -> list[float] | None:
@@ -120,7 +130,7 @@ def resolve_one(
         return None
     t_entry = np.array([c[7] if c[8] > 0.0 else math.nan])
     if not c[6]:
-        return avoiding_decision(np.array(n), (), t_entry, (), 0.0, _CLEAR, status="clear")
+        return avoiding_decision(np.array(n), (), t_entry, (), 0.0, CLEAR_REASON, status="clear")
     return one_target(r, V, n, VT, s, look, cur, (0,), t_entry)
 
 
@@ -140,8 +150,8 @@ def one_target(r, V, n, vt, s, look, cur, conflicting, t_entry) -> Decision | No
 def samples_for_rows(rows: list[list[float]]) -> int:
     """Samples per curve: more for elongated ellipsoids (the curve's speed varies more)."""
     ratio = max(max(row) / min(row) for row in rows)
-    m = 128
-    while m < 1024 and m < 48.0 * ratio:
+    m = SAMPLES_MIN
+    while m < SAMPLES_MAX and m < SAMPLES_PER_RATIO * ratio:
         m *= 2
     return m
 
@@ -159,10 +169,23 @@ def exact_one(r, V, nl, vt, s, cl, considered, conflicting, t_entry) -> Decision
     (`tie_rests_on_rounding`), left to the reference code.
     """
     si = [s[0] * (1.0 + INFLATE), s[1] * (1.0 + INFLATE), s[2] * (1.0 + INFLATE)]
-    m = 128  # samples_for_rows([s]), for one row
+    m = SAMPLES_MIN  # samples_for_rows([s]), for one row
     ratio = max(s) / min(s)
-    while m < 1024 and m < 48.0 * ratio:
+    while m < SAMPLES_MAX and m < SAMPLES_PER_RATIO * ratio:
         m *= 2
+    kernel = exact_kernel()
+    if kernel is not None:  # the compiled curve search (guidance.compiled)
+        got = kernel.curves([r], [vt], [s], V, nl, cl, m)
+        if got is None:
+            return None
+        return avoiding_decision(
+            np.array(got[0]),
+            conflicting,
+            t_entry,
+            considered,
+            angle_of_lists(nl, got[0]),
+            f"single-cone optimum of target {considered[0]}",
+        )
     _, fs, us = one_loop_maxima(r, si, vt, V, nl, m)
     if not us:
         return None
@@ -199,10 +222,10 @@ def tie_rests_on_rounding(U: list[list[float]], n: list[float], cur: list[float]
     True when such rows are more than 1e-9 apart. The cheaper paths hand such calls to
     the reference code, whose choice they would otherwise not reproduce.
     """
-    eps = 1e-12
+    eps = ROUNDING
     f = [u[0] * n[0] + u[1] * n[1] + u[2] * n[2] for u in U]
     c = [u[0] * cur[0] + u[1] * cur[1] + u[2] * cur[2] for u in U]
     top = max(f) - TIE
     best = max(ci for fi, ci in zip(f, c, strict=True) if fi >= top + eps)
     can = [U[i] for i in range(len(U)) if f[i] >= top - eps and c[i] >= best - eps]
-    return any(max(abs(a - b) for a, b in zip(u, can[0], strict=True)) > 1e-9 for u in can)
+    return any(max(abs(a - b) for a, b in zip(u, can[0], strict=True)) > APART for u in can)

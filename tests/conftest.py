@@ -218,3 +218,15 @@ def lichtblick_definitions():
     """Lichtblick's JSON-schema parser rules as a function: ``lichtblick_definitions(schema)``
     returns the message definitions or raises ValueError as that parser throws."""
     return _lichtblick_definitions
+
+
+@pytest.fixture(autouse=True)
+def _no_exact_kernel_left_over():
+    """Exact mode's compiled path is process state (guidance.compiled): a run installs
+    it. Each test starts without it, so the numpy code's own tests never depend on the
+    order the tests ran in; a test or run that wants it installs it."""
+    import guidance.compiled
+
+    guidance.compiled.use_exact_kernel(None)
+    yield
+    guidance.compiled.use_exact_kernel(None)

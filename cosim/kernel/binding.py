@@ -45,6 +45,7 @@ __all__ = [
     "TrackerConfig",
     "TrackerState",
     "WatchView",
+    "library",
     "load_kernel",
     "load_state",
     "store_state",
@@ -119,6 +120,12 @@ def load_kernel() -> tuple[ctypes.CDLL | None, str]:
     then takes the Python loop."""
     if os.environ.get("COSIM_KERNEL", "").strip().lower() in ("0", "off", "no", "false"):
         return None, "COSIM_KERNEL is off"
+    return _library()
+
+
+def library() -> tuple[ctypes.CDLL | None, str]:
+    """The kernel library whatever ``COSIM_KERNEL`` says (exact mode's compiled
+    resolution, :mod:`cosim.kernel.exact`, has its own switch), or None and why."""
     return _library()
 
 

@@ -1,4 +1,5 @@
-"""Build the compiled step loop (``stepper.c``) with the system C compiler, on first use.
+"""Build the compiled step loop (``stepper.c``, with exact mode's compiled resolution,
+``resolve.c``) with the system C compiler, on first use.
 
 Its structs come from one declaration: ``cosim_structs.h`` is generated from
 :mod:`cosim.kernel.structs` (`c_header`) into a scratch directory on the include path,
@@ -36,9 +37,12 @@ from plant.build import (
 )
 from plant.cache import find_recorded, notice, record_as, verify
 
-__all__ = ["KERNEL_CFLAGS", "KERNEL_SOURCE", "KernelBuildError", "build_kernel"]
+__all__ = ["KERNEL_CFLAGS", "KERNEL_SOURCE", "KERNEL_SOURCES", "KernelBuildError", "build_kernel"]
 
 KERNEL_SOURCE = pathlib.Path(__file__).resolve().parent / "stepper.c"
+#: every source compiled into the one library: the step loop and exact mode's
+#: compiled resolution (``resolve.c``)
+KERNEL_SOURCES = (KERNEL_SOURCE, KERNEL_SOURCE.with_name("resolve.c"))
 
 #: the plant's flags (plant.build.CFLAGS: no fused multiply-add, so the tracker rounds as
 #: the Python one does) in C11, for <stdatomic.h>
@@ -80,7 +84,9 @@ def _recipe(source: bytes, header: bytes) -> str:
 
 
 def _build_kernel() -> pathlib.Path:
-    source = KERNEL_SOURCE.read_bytes()
+    source = b"".join(
+        len(b := path.read_bytes()).to_bytes(8, "little") + b for path in KERNEL_SOURCES
+    )
     header = c_header().encode()
     recipe = _recipe(source, header)
     cache = cache_dir()
@@ -117,7 +123,8 @@ def _build_kernel() -> pathlib.Path:
         pathlib.Path(tmp).unlink(missing_ok=True)
         why = exc.strerror or exc
         raise KernelBuildError(f"cannot write in the cache {cache}: {why}") from None
-    cmd = [*compiler, *KERNEL_CFLAGS, "-I", include.name, str(KERNEL_SOURCE), "-o", tmp, "-lm"]
+    sources = [str(path) for path in KERNEL_SOURCES]
+    cmd = [*compiler, *KERNEL_CFLAGS, "-I", include.name, *sources, "-o", tmp, "-lm"]
     try:
         try:  # SIGINT and SIGTERM (as cosim raises them) stop the compiler too
             res = subprocess.run(

@@ -166,6 +166,7 @@ class McapObserver:
             "margin": repr(ctx.margin),
             "verify": ctx.verify,
             "step_loop": ctx.step_loop,
+            "exact_kernel": ctx.exact_kernel,
             **({"notes": " | ".join(ctx.notes)} if ctx.notes else {}),
             **{
                 (k if k.startswith("controller.") else f"plant.{k}"): v

@@ -1,0 +1,156 @@
+"""Exact mode's compiled resolution (``resolve.c``), installed into `guidance.resolution`.
+
+`guidance.resolution._exact` resolves several targets by sampling every grazing curve,
+testing every sample against every other cone and refining the vertices where two
+curves cross: numpy calls on arrays of K x M x K, where a call's fixed cost dominates
+for the few targets of an encounter. ``resolve.c`` is the same computation, operation
+for operation, in C (built into the step kernel's library on first use): `install`
+hands it to `guidance.compiled.use_exact_kernel`, and exact mode with aligned
+regions then calls it for the considered targets. Where it declines (no direction
+clears every whole cone, a tie-break that rests on rounding) the numpy code decides, as
+it does for oriented regions, with ``COSIM_EXACT_KERNEL=0``, or without a C compiler.
+The numpy code is the oracle (tests/cosim/kernel/test_compiled_exact.py).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+
+import numpy as np
+
+import guidance.resolution as resolution
+from cosim.kernel.binding import library
+from guidance import compiled, detection
+from guidance.decision import FEASIBILITY_TOL, INFLATE, TIE
+from guidance.single import APART, ROUNDING, SAMPLES_MAX, SAMPLES_MIN, SAMPLES_PER_RATIO
+
+__all__ = ["CompiledExact", "install"]
+
+_d = ctypes.c_double
+_i64 = ctypes.c_int64
+_p = ctypes.c_void_p
+
+
+class CompiledExact:
+    """The compiled path of `guidance.compiled` over the library's
+    ``cosim_resolve_exact`` (`resolve`) and ``cosim_exact_core`` (`curves`), with their
+    input, output and workspace buffers kept between calls (grown when one needs more).
+    Values go in and out as lists of floats through ctypes arrays: for the few rows of
+    an encounter that is cheaper than numpy's per-call overhead."""
+
+    def __init__(self, lib: ctypes.CDLL) -> None:
+        for name in ("cosim_resolve_exact", "cosim_exact_core"):
+            fn = getattr(lib, name)
+            fn.restype = _i64
+            fn.argtypes = (
+                [ctypes.c_int, _p, _p, _i64, _p]
+                if name == "cosim_resolve_exact"
+                else [ctypes.c_int, ctypes.c_int, _p, _p, _i64, _p]
+            )
+        lib.cosim_exact_header.restype = ctypes.c_int
+        lib.cosim_exact_header.argtypes = []
+        self.library = lib
+        self._resolve = lib.cosim_resolve_exact
+        self._core = lib.cosim_exact_core
+        head = [
+            *(0.0,) * 7,  # V, n, cur: per call
+            INFLATE,
+            FEASIBILITY_TOL,
+            TIE,
+            resolution._ILLINOIS_STEPS,
+            resolution._ACTIVE,
+            resolution._SLACK,
+            resolution._CURVATURE,
+            ROUNDING,
+            APART,
+            detection.DISCRIMINANT_ROUNDING,
+            SAMPLES_MIN,
+            SAMPLES_MAX,
+            SAMPLES_PER_RATIO,
+            *(0.0,) * 4,  # the own position and the look-ahead: per call
+        ]
+        if lib.cosim_exact_header() != len(head):  # a stale library: never call it
+            raise RuntimeError("the kernel's cosim_resolve_exact takes another header")
+        self._h = len(head)
+        self._head = head
+        self._rows = -1
+        self._grow(16)
+        self._work_n = 0
+        self._more_work(1 << 16)
+
+    def _grow(self, rows: int) -> None:
+        self._in = (_d * (self._h + 9 * rows))(*self._head)
+        self._out = (_d * (3 + 4 * rows))()
+        self._in_at = ctypes.addressof(self._in)
+        self._out_at = ctypes.addressof(self._out)
+        self._rows = rows
+
+    def _more_work(self, n: int) -> None:
+        self._work = (_d * n)()
+        self._work_at = ctypes.addressof(self._work)
+        self._work_n = n
+
+    def _run(self, call, *args) -> int:
+        while True:
+            code = call(*args, self._in_at, self._work_at, self._work_n, self._out_at)
+            if code >= 0:
+                return code
+            self._more_work(-code)
+
+    def resolve(self, p, V, n, cur, P, VT, S, look):
+        """`resolve`'s exact mode from the conflict test on (module notes of
+        guidance.resolution): None, or (status, u, t_entry, conflicting, considered,
+        active)."""
+        N = P.shape[0]
+        if N > self._rows:
+            self._grow(N)
+        buf, h = self._in, self._h
+        nl = n.tolist()
+        buf[0:7] = [V, *nl, *cur.tolist()]
+        buf[h - 4 : h] = [*p.tolist(), look]
+        buf[h : h + 9 * N] = P.ravel().tolist() + VT.ravel().tolist() + S.ravel().tolist()
+        code = self._run(self._resolve, N)
+        if code == 0:
+            return None
+        out = self._out[: 3 + 4 * N]
+        t_entry = np.array(out[3 : 3 + N])
+        if code == 1:
+            return "clear", n, t_entry, (), (), ()
+        conflicting = tuple(int(k) for k in out[3 + N : 3 + 2 * N] if k >= 0.0)
+        considered = tuple(k for k, x in enumerate(out[3 + 2 * N : 3 + 3 * N]) if x)
+        active = [k for k, x in enumerate(out[3 + 3 * N :]) if x]
+        return "avoiding", np.array(out[:3]), t_entry, conflicting, considered, active
+
+    def curves(self, r, vt, s, V, n, cur, m):
+        """`_exact`'s steps 1 and 2 for considered rows given as lists of 3 floats
+        (s margined): None, or (u, active) with u a list of 3 floats."""
+        K = len(r)
+        if K > self._rows:
+            self._grow(K)
+        buf, h = self._in, self._h
+        buf[0:7] = [V, *n, *cur]
+        rows = [x for row in r for x in row] + [x for row in vt for x in row]
+        buf[h : h + 9 * K] = rows + [x for row in s for x in row]
+        if self._run(self._core, K, m) == 0:
+            return None
+        out = self._out[: 3 + K]
+        return out[:3], [k for k, x in enumerate(out[3:]) if x]
+
+
+def install() -> bool:
+    """Install the compiled path (the library built on first use, with the step loop's);
+    False when there is none, and then the numpy code decides: ``COSIM_EXACT_KERNEL=0``
+    (or off, no, false) in the environment, or no library (no C compiler: a note said
+    why). ``COSIM_KERNEL`` is the step loop's switch and leaves this one alone."""
+    if os.environ.get("COSIM_EXACT_KERNEL", "").strip().lower() in ("0", "off", "no", "false"):
+        compiled.use_exact_kernel(None)
+        return False
+    lib, _ = library()
+    if lib is None:
+        compiled.use_exact_kernel(None)
+        return False
+    current = compiled.exact_kernel()
+    if not (isinstance(current, CompiledExact) and current.library is lib):
+        compiled.use_exact_kernel(CompiledExact(lib))
+    return True
