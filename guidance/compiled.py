@@ -9,10 +9,11 @@ code decides every call: it is the oracle (tests/cosim/kernel/test_compiled_exac
 
 The kernel has two methods, each returning None where the numpy code is to decide:
 
-- ``resolve(p, V, n, cur, P, VT, S, look)``, on `resolve`'s checked arguments (S the
-  margined semi-axes): ``(status, u, t_entry, conflicting, considered, active)``, with
-  status "clear" or "avoiding", the direction u, the entry times (N,) and the index
-  tuples of the Decision;
+- ``resolve(p, V, n, cur, P, VT, S, look, N)``, on `resolve`'s checked arguments as
+  lists of floats (P, VT and S 3 N each, S the margined semi-axes):
+  ``(status, u, t_entry, conflicting, considered, active)``, with status "clear" or
+  "avoiding", the direction u (3 floats), the entry times (N,) and the index tuples of
+  the Decision (`guidance.single.compiled_resolve`);
 - ``curves(r, vt, s, V, n, cur, m)``, on the considered rows as lists of 3 floats (s
   margined, m samples per curve): ``(u, active)``, the steps of
   `guidance.resolution._exact` that search the grazing curves and their vertices.

@@ -98,9 +98,11 @@ def avoiding_decision(
     turn_rad: float,
     reason: str,
     status: str = "avoiding",
+    active: tuple[int, ...] | None = None,
 ) -> Decision:
     """``Decision(direction, status, "exact", conflicting, t_entry_s, considered=...,
-    active=considered, clears=True, turn_rad=..., reason=...)``, in a third of the time.
+    active=considered, clears=True, turn_rad=..., reason=...)``, in a third of the time
+    (``active``: the targets active at the answer, if not every considered one).
 
     The hot path of one target builds one Decision per call, and the frozen
     dataclass's ``__init__`` (one ``object.__setattr__`` per field) costs about 1.5 us,
@@ -117,7 +119,7 @@ def avoiding_decision(
         conflicting=conflicting,
         t_entry_s=t_entry_s,
         considered=considered,
-        active=considered,
+        active=considered if active is None else active,
         clears=True,
         turn_rad=turn_rad,
         inside=(),

@@ -92,6 +92,7 @@ from guidance.grazing import global_grazing_one, speed_grazing_maxima
 from guidance.orientation import to_body, to_world
 from guidance.single import (
     CLEAR_REASON,
+    compiled_resolve,
     exact_one,
     one_target,
     resolve_one,
@@ -183,14 +184,22 @@ def resolve(
     """
     if mode not in ("exact", "paper"):
         raise ValueError(f"mode must be 'exact' or 'paper', got {mode!r}")
+    kernel = None
     if rotations is not None:
         return _resolve_rotated(
             p_own, speed, nominal, p_targets, v_targets, semi_axes, mode, look_ahead_s,
             margin, current, seed, iterations, rotations,
         )  # fmt: skip
     if FAST_PATHS and mode == "exact" and type(iterations) is int and iterations >= 1:
-        # one target, arguments as guidance.flight passes them: no arrays on the way
+        # arguments as guidance.flight passes them: no arrays on the way
         args = (p_own, speed, nominal, p_targets, v_targets, semi_axes)
+        kernel = exact_kernel() if _ROUNDS == 1 else None
+        if kernel is not None:
+            dec = compiled_resolve(kernel, *args, look_ahead_s, margin, current)
+            if type(dec) is not bool:
+                return dec
+            if dec:  # the kernel declined: the numpy code decides
+                kernel = None
         dec = resolve_one(*args, look_ahead_s, margin, current)
         if dec is not None:
             return dec
@@ -202,14 +211,11 @@ def resolve(
     S = S * fm
     if S.ndim == 1:
         S = np.repeat(S[None, :], k_all, axis=0)
-    kernel = exact_kernel() if FAST_PATHS and mode == "exact" and _ROUNDS == 1 else None
-    if kernel is not None and k_all:
-        got = kernel.resolve(p, V, n, cur, P, VT, S, look)
-        if got is not None:
-            status, u, t_entry, conflicting, considered, active = got
-            if status == "clear":
-                return Decision(n, "clear", mode, (), t_entry, reason=CLEAR_REASON)
-            return _avoiding(u, n, conflicting, t_entry, considered, active)
+    if kernel is not None and k_all:  # arguments of other types, checked: as lists
+        # (S is margined already)
+        dec = compiled_resolve(kernel, p, V, n, P, VT, S, look, 1.0, cur)
+        if type(dec) is not bool:
+            return dec
     if FAST_PATHS and mode == "exact" and 0 < k_all <= _FEW_TARGETS:
         dec = _few_exact(p, V, n, P, VT, S, look, cur)  # enters np.errstate where it needs
         if dec is not None:

@@ -38,6 +38,7 @@ from guidance.decision import INFLATE, TIE, Decision, angle_of_lists, avoiding_d
 from guidance.detection import conflict_fields
 
 __all__ = [
+    "compiled_resolve",
     "exact_one",
     "one_target",
     "resolve_one",
@@ -132,6 +133,68 @@ def resolve_one(
     if not c[6]:
         return avoiding_decision(np.array(n), (), t_entry, (), 0.0, CLEAR_REASON, status="clear")
     return one_target(r, V, n, VT, s, look, cur, (0,), t_entry)
+
+
+def _rows(x, n: int | None) -> list[float] | None:
+    """A float64 ndarray of shape (N, 3) (N = n if given) as 3 N floats, else None."""
+    if type(x) is _NDARRAY and x.ndim == 2 and x.shape[1] == 3 and x.dtype == _FLOAT64:
+        if n is None or x.shape[0] == n:
+            return x.ravel().tolist()
+    return None
+
+
+def compiled_resolve(
+    kernel, p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current
+) -> Decision | bool:
+    """`guidance.resolve` in exact mode for aligned regions by the compiled ``kernel``
+    (`guidance.compiled`): its Decision, False when the arguments are not the plain
+    ones it takes, True when the kernel declined (either way the numpy code decides).
+
+    The plain arguments are float64 ndarrays of the shapes `resolve` expects and float
+    scalars, all valid (the checks of `resolve_one`, for N >= 1 targets).
+    """
+    pl, nl = _vector(p_own), _vector(nominal)
+    P = _rows(p_targets, None)
+    if pl is None or nl is None or not P:
+        return False
+    N = len(P) // 3
+    VT, S = _rows(v_targets, N), _vector(semi_axes)
+    if S is None:
+        S = _rows(semi_axes, N)
+    elif N > 1:
+        S = S * N
+    cl = nl if current is None else _vector(current)
+    if VT is None or S is None or cl is None:
+        return False
+    V, look, fm = speed, look_ahead_s, margin
+    if not (type(V) is float and type(look) is float and type(fm) is float):
+        return False
+    if not (0.0 < V < math.inf and look > 0.0 and 1.0 <= fm < math.inf):
+        return False
+    if not math.isfinite(sum(pl) + sum(nl) + sum(P) + sum(VT) + sum(cl)):
+        return False
+    if not all(0.0 < a < math.inf for a in S):
+        return False
+    n = _unit(nl)
+    cur = n if current is None else _unit(cl)
+    if n is None or cur is None:
+        return False
+    got = kernel.resolve(pl, V, n, cur, P, VT, [a * fm for a in S], look, N)
+    if got is None:
+        return True
+    status, u, t_entry, conflicting, considered, active = got
+    if status == "clear":
+        return avoiding_decision(np.array(n), (), t_entry, (), 0.0, CLEAR_REASON, status="clear")
+    kind = "vertex of targets" if len(active) > 1 else "single-cone optimum of target"
+    return avoiding_decision(
+        np.array(u),
+        conflicting,
+        t_entry,
+        considered,
+        angle_of_lists(n, u),
+        f"{kind} {', '.join(str(a) for a in active)}",
+        active=active,
+    )
 
 
 def one_target(r, V, n, vt, s, look, cur, conflicting, t_entry) -> Decision | None:

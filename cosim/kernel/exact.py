@@ -98,18 +98,15 @@ class CompiledExact:
                 return code
             self._more_work(-code)
 
-    def resolve(self, p, V, n, cur, P, VT, S, look):
-        """`resolve`'s exact mode from the conflict test on (module notes of
-        guidance.resolution): None, or (status, u, t_entry, conflicting, considered,
-        active)."""
-        N = P.shape[0]
+    def resolve(self, p, V, n, cur, P, VT, S, look, N):
+        """`resolve`'s exact mode from the conflict test on (guidance.compiled), on
+        lists of floats (P, VT, S: 3 N each, S margined): None, or (status, u,
+        t_entry, conflicting, considered, active)."""
         if N > self._rows:
             self._grow(N)
         buf, h = self._in, self._h
-        nl = n.tolist()
-        buf[0:7] = [V, *nl, *cur.tolist()]
-        buf[h - 4 : h] = [*p.tolist(), look]
-        buf[h : h + 9 * N] = P.ravel().tolist() + VT.ravel().tolist() + S.ravel().tolist()
+        buf[0:7] = [V, *n, *cur]
+        buf[h - 4 : h + 9 * N] = [*p, look, *P, *VT, *S]
         code = self._run(self._resolve, N)
         if code == 0:
             return None
@@ -119,8 +116,8 @@ class CompiledExact:
             return "clear", n, t_entry, (), (), ()
         conflicting = tuple(int(k) for k in out[3 + N : 3 + 2 * N] if k >= 0.0)
         considered = tuple(k for k, x in enumerate(out[3 + 2 * N : 3 + 3 * N]) if x)
-        active = [k for k, x in enumerate(out[3 + 3 * N :]) if x]
-        return "avoiding", np.array(out[:3]), t_entry, conflicting, considered, active
+        active = tuple(k for k, x in enumerate(out[3 + 3 * N :]) if x)
+        return "avoiding", out[:3], t_entry, conflicting, considered, active
 
     def curves(self, r, vt, s, V, n, cur, m):
         """`_exact`'s steps 1 and 2 for considered rows given as lists of 3 floats

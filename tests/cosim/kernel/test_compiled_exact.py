@@ -135,7 +135,8 @@ def test_it_declines_inside_a_margin_and_the_numpy_code_recovers(kernel):
     P = np.array([[1000.0, 0.0, 0.0], [5000.0, 100.0, 0.0]])
     VT = np.zeros((2, 3))
     S = np.array([[980.0, 500.0, 500.0], [800.0, 800.0, 800.0]])  # inside the first's margin
-    assert kernel.resolve(p, V, n, n, P, VT, S * 1.05, 120.0) is None
+    args = (p.tolist(), V, n.tolist(), n.tolist(), P.ravel().tolist(), VT.ravel().tolist())
+    assert kernel.resolve(*args, (S * 1.05).ravel().tolist(), 120.0, 2) is None
     ref, got = both((p, V, n, P, VT, S, n), 120.0, kernel)
     assert got.status == ref.status == "recovering"
     assert same(ref, got) is None
