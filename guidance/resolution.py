@@ -92,6 +92,7 @@ from guidance.grazing import global_grazing_one, speed_grazing_maxima
 from guidance.orientation import to_body, to_world
 from guidance.single import (
     CLEAR_REASON,
+    ROUNDING,
     compiled_resolve,
     exact_one,
     one_target,
@@ -572,17 +573,23 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, rot=None) -> Deci
     # 2. vertices: kappa_j changes sign between neighbouring samples of curve k. Each
     #    vertex lies on both curves; it is looked for on curve min(k, j) only, and only in
     #    cells where f could exceed the best feasible maximum (endpoints plus a curvature
-    #    allowance from second differences).
+    #    allowance from second differences) and come within the tie tolerance of the
+    #    best feasible sample (a candidate below that can neither win nor tie).
     kap = cone_function(cones, V * u)  # (K, B, M, K)
     own = np.arange(K)
     kap[own, :, :, own] = 0.0
     bad = (kap > FEASIBILITY_TOL) & valid[..., None]
+    # the best feasible sample of each curve: an exact curve point, a safe fallback
+    fr = np.where(valid & ~bad.any(axis=-1), f, -np.inf).reshape(K, -1)
+    top = np.argmax(fr, axis=1)
+    has = np.isfinite(fr[own, top])
+    floor = max(best_f, float(fr[own, top].max()) - TIE - 2.0 * ROUNDING)
     prv, nxt = neighbours(M)
     f_next = f[:, :, nxt]
     sd = np.abs(f[:, :, prv] - 2.0 * f + f_next)  # (resolve ignores -inf - -inf warnings)
     sd = np.where(np.isfinite(sd), sd, np.inf)
     bound = np.maximum(f, f_next) + _CURVATURE * np.maximum(sd, sd[:, :, nxt]) + _SLACK
-    cell = valid & valid[:, :, nxt] & (bound > best_f)
+    cell = valid & valid[:, :, nxt] & (bound > floor)
     pos = kap > 0.0
     km = (
         cell[..., None]
@@ -599,10 +606,6 @@ def _exact(r, V, n, VT, S, m, look, cur, conflicting, t_entry, rot=None) -> Deci
         cand_u += [ua, ub]
         cand_k += [vk, vk]
         cand_j += [vj, vj]
-    # the best feasible sample of each curve: an exact curve point, a safe fallback
-    fr = np.where(valid & ~bad.any(axis=-1), f, -np.inf).reshape(K, -1)
-    top = np.argmax(fr, axis=1)
-    has = np.isfinite(fr[own, top])
     cand_u.append(u.reshape(K, -1, 3)[own[has], top[has]])
     cand_k.append(own[has])
     cand_j.append(np.full(int(has.sum()), -1))

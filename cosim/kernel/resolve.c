@@ -25,6 +25,7 @@
 #include <string.h>
 
 #define EXPORT __attribute__((visibility("default")))
+#define INLINE static inline __attribute__((always_inline))
 
 static const double PI = 3.14159265358979323846; /* math.pi */
 
@@ -37,12 +38,16 @@ typedef struct {
     double *scr; /* step 2's screen, per cone: 1 / s[3], cos_a**2, (cos_a + tol sin_a)**2 */
 } Cones;
 
+/* the neighbours of sample i of a closed curve of m samples (neighbours()) */
+INLINE int next_of(int i, int m) { return i + 1 < m ? i + 1 : 0; }
+INLINE int prev_of(int i, int m) { return i > 0 ? i - 1 : m - 1; }
+
 static double dot3(const double *a, const double *b) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 /* Curves._points for the ray at (c, sn) of curve k, branch `lower`: u and valid. */
-static int point(const Cones *C, int k, int lower, double c, double sn, double *u) {
+INLINE int point(const Cones *C, int k, int lower, double c, double sn, double *u) {
     const double *c0 = C->c0 + 3 * k, *e1 = C->e1 + 3 * k, *e2 = C->e2 + 3 * k;
     const double *vt = C->vt + 3 * k;
     double cc = C->cc[k], d[3];
@@ -133,12 +138,15 @@ static int pick(const double *U, const int *sel, int L, const double *n, const d
  */
 typedef struct {
     const Cones *C;
-    double *kap, *nbad, *many; /* S x K entries, S counts, S flags: NaN until computed */
+    double *kap;     /* S x K entries, each valid once its bit in `known` is set */
+    uint64_t *known; /* S x words bits: which entries are computed */
+    int words;       /* 64-bit words of `known` per sample */
+    double *nbad, *many; /* S counts, S flags: NaN until computed */
     const double *U;
     int per_curve; /* B M samples */
 } Rows;
 
-static double screened(const Cones *C, int j, const double *u) {
+INLINE double screened(const Cones *C, int j, const double *u) {
     const double *sc = C->scr + 5 * j, *vt = C->vt + 3 * j, *qh = C->qh + 3 * j;
     double r0 = (C->V * u[0] - vt[0]) * sc[0], r1 = (C->V * u[1] - vt[1]) * sc[1];
     double r2 = (C->V * u[2] - vt[2]) * sc[2];
@@ -150,9 +158,13 @@ static double screened(const Cones *C, int j, const double *u) {
 }
 
 /* entry j of (valid) sample x's row, x on curve k: 0 for k, as the numpy code sets it */
-static inline double entry(const Rows *R, int x, int k, int j) {
+INLINE double entry(const Rows *R, int x, int k, int j) {
     double *e = R->kap + (int64_t)x * R->C->K + j;
-    if (isnan(*e)) *e = j == k ? 0.0 : screened(R->C, j, R->U + 3 * x);
+    uint64_t *w = R->known + (int64_t)x * R->words + (j >> 6), bit = (uint64_t)1 << (j & 63);
+    if (!(*w & bit)) {
+        *e = j == k ? 0.0 : screened(R->C, j, R->U + 3 * x);
+        *w |= bit;
+    }
     return *e;
 }
 
@@ -210,7 +222,7 @@ static int feasible_sample(const Rows *R, int k, const double *f, const double *
             ok = R->nbad[x] == 0.0;
         } else {
             for (int a = 0; a < K && ok; a++) {
-                int j = (first + a) % K;
+                int j = first + a < K ? first + a : first + a - K;
                 if (entry(R, x, k, j) > R->C->tol) ok = 0, first = j;
             }
         }
@@ -232,7 +244,7 @@ EXPORT int cosim_exact_header(void) { return IN_ROWS; }
 static int64_t core_size(int64_t K, int64_t M) {
     int64_t S = K * 2 * M; /* samples */
     int64_t cand = S + 2 * S + K;
-    return 26 * K + S * (7 + K) + S * 8 + S * 13 + cand * 5 + cand + 2 * M;
+    return 27 * K + S * (7 + K) + S * 8 + S * 13 + cand * 5 + cand + 2 * M + S * ((K + 63) / 64);
 }
 
 /*
@@ -334,7 +346,7 @@ static int exact_core(int K, int M, const double *in, const double *r, const dou
             int base = (k * B + b) * M;
             for (int i = 0; i < M; i++) {
                 int x = base + i;
-                double fl = f[base + (i + M - 1) % M], fc = f[x], fr = f[base + (i + 1) % M];
+                double fl = f[base + prev_of(i, M)], fc = f[x], fr = f[base + next_of(i, M)];
                 if (!(valid[x] != 0.0 && fc >= fl && fc > fr)) continue;
                 double den = fl - 2.0 * fc + fr;
                 double delta = 0.5 * (fl - fr) / den;
@@ -386,11 +398,14 @@ static int exact_core(int K, int M, const double *in, const double *r, const dou
          * cells where u . n could beat the best feasible maximum (`entry`), the count
          * of cones a sample is beyond the tolerance of where a sign change asks for it
          * (`bad_count`), and what the search for each curve's best feasible sample
-         * tests (`feasible_sample`); NaN marks what is not computed yet. */
+         * tests (`feasible_sample`), each on its first use. */
         double *many = p;
         p += S;
-        memset(kap, 0xff, sizeof(double) * S * K); /* all bits set: a NaN */
-        memset(nbad, 0xff, sizeof(double) * S);
+        const int words = (K + 63) / 64;
+        uint64_t *known = (uint64_t *)p; /* S words doubles hold as many uint64 */
+        p += (int64_t)S * words;
+        memset(known, 0, sizeof(uint64_t) * S * words);
+        memset(nbad, 0xff, sizeof(double) * S); /* all bits set: a NaN */
         memset(many, 0xff, sizeof(double) * S);
         C.scr = p; /* per cone: 1 / s[3], cos_a**2, (cos_a + tol sin_a)**2 */
         p += 5 * K;
@@ -400,15 +415,27 @@ static int exact_core(int K, int M, const double *in, const double *r, const dou
             C.scr[5 * j + 3] = C.cos_a[j] * C.cos_a[j];
             C.scr[5 * j + 4] = lim * lim;
         }
-        Rows R = {&C, kap, nbad, many, U, B * M};
+        Rows R = {&C, kap, known, words, nbad, many, U, B * M};
         for (int c = 0; c < K * B; c++) {
             int base = c * M;
             for (int i = 0; i < M; i++) {
-                double v = fabs(f[base + (i + M - 1) % M] - 2.0 * f[base + i] +
-                                f[base + (i + 1) % M]);
+                double v =
+                    fabs(f[base + prev_of(i, M)] - 2.0 * f[base + i] + f[base + next_of(i, M)]);
                 sd[base + i] = isfinite(v) ? v : INFINITY;
             }
         }
+        /* the best feasible sample of every curve (both branches, first of the best):
+         * candidates after the vertices, and a floor for the cells searched: a vertex
+         * in a cell whose u . n cannot come within the tie tolerance of the best of
+         * them can neither win nor tie */
+        double *tops = p, floor = best_f, top_f = -INFINITY;
+        p += K;
+        for (int k = 0; k < K; k++) {
+            int top = feasible_sample(&R, k, f, valid);
+            tops[k] = top;
+            if (top >= 0 && f[top] > top_f) top_f = f[top];
+        }
+        if (top_f - tie - 2.0 * in[IN_ROUNDING] > floor) floor = top_f - tie - 2.0 * in[IN_ROUNDING];
         /* vertices: (k, b, i, j) in numpy.nonzero's order, then their Illinois steps */
         double *va = cu + 3 * nc; /* the bracket ends a, written at nc.., b after them */
         int nv = 0;
@@ -418,9 +445,9 @@ static int exact_core(int K, int M, const double *in, const double *r, const dou
             for (int b = 0; b < B && nv >= 0; b++) {
                 int base = (k * B + b) * M, hint[2] = {-1, -1};
                 for (int i = 0; i < M && nv >= 0; i++) {
-                    int x = base + i, y = base + (i + 1) % M;
+                    int x = base + i, y = base + next_of(i, M);
                     double bound = fmax(f[x], f[y]) + curvature * fmax(sd[x], sd[y]) + slack;
-                    if (!(valid[x] != 0.0 && valid[y] != 0.0 && bound > best_f)) continue;
+                    if (!(valid[x] != 0.0 && valid[y] != 0.0 && bound > floor)) continue;
                     if (two_bad(&R, x, k, hint) && two_bad(&R, y, k, hint)) continue;
                     for (int j = k + 1; j < K; j++) {
                         double kx = entry(&R, x, k, j), ky = entry(&R, y, k, j);
@@ -441,7 +468,7 @@ static int exact_core(int K, int M, const double *in, const double *r, const dou
         double *vbu = va + 3 * nv;
         for (int v = 0; v < nv; v++) {
             int k = vk[v], b = vb[v], i = vi[v], j = vj[v];
-            int x = (k * B + b) * M + i, y = (k * B + b) * M + (i + 1) % M;
+            int x = (k * B + b) * M + i, y = (k * B + b) * M + next_of(i, M);
             double a = i * h, bb = a + h;
             double ga = entry(&R, x, k, j), gb = entry(&R, y, k, j);
             if (isinf(ga)) ga = kappa(&C, j, U + 3 * x); /* screened: the exact value */
@@ -470,9 +497,8 @@ static int exact_core(int K, int M, const double *in, const double *r, const dou
             ck[nc + v] = vk[v % nv], cj[nc + v] = vj[v % nv];
         }
         nc += 2 * nv;
-        /* the best feasible sample of every curve (both branches, first of the best) */
         for (int k = 0; k < K; k++) {
-            int top = feasible_sample(&R, k, f, valid);
+            int top = (int)tops[k];
             if (top < 0) continue;
             for (int t = 0; t < 3; t++) cu[3 * nc + t] = U[3 * top + t];
             ck[nc] = k, cj[nc] = -1.0;
