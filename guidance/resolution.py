@@ -192,8 +192,13 @@ def resolve(
             margin, current, seed, iterations, rotations,
         )  # fmt: skip
     if FAST_PATHS and mode == "exact" and type(iterations) is int and iterations >= 1:
-        # arguments as guidance.flight passes them: no arrays on the way
+        # arguments as guidance.flight passes them: no arrays on the way. One target in
+        # plain floats (its curve search compiled when a kernel is installed: a clear
+        # path costs less than a call into the kernel), more through the kernel
         args = (p_own, speed, nominal, p_targets, v_targets, semi_axes)
+        dec = resolve_one(*args, look_ahead_s, margin, current)
+        if dec is not None:
+            return dec
         kernel = exact_kernel() if _ROUNDS == 1 else None
         if kernel is not None:
             dec = compiled_resolve(kernel, *args, look_ahead_s, margin, current)
@@ -201,9 +206,6 @@ def resolve(
                 return dec
             if dec:  # the kernel declined: the numpy code decides
                 kernel = None
-        dec = resolve_one(*args, look_ahead_s, margin, current)
-        if dec is not None:
-            return dec
     p, V, n, P, VT, S, look, fm, cur = _checked(
         p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin,
         current, iterations,
