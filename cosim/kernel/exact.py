@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import ctypes
 import os
+import threading
 
 import numpy as np
 
@@ -32,12 +33,35 @@ _i64 = ctypes.c_int64
 _p = ctypes.c_void_p
 
 
+class _Buffers:
+    """One thread's input, output and workspace of the kernel (grown when a call needs
+    more): the C call releases the GIL, so threads never share them."""
+
+    def __init__(self, head: list[float]) -> None:
+        self.head = head
+        self.rows = -1
+        self.grow(16)
+        self.more_work(1 << 16)
+
+    def grow(self, rows: int) -> None:
+        self.inp = (_d * (len(self.head) + 9 * rows))(*self.head)
+        self.out = (_d * (3 + 4 * rows))()
+        self.in_at = ctypes.addressof(self.inp)
+        self.out_at = ctypes.addressof(self.out)
+        self.rows = rows
+
+    def more_work(self, n: int) -> None:
+        self.work = (_d * n)()
+        self.work_at = ctypes.addressof(self.work)
+        self.work_n = n
+
+
 class CompiledExact:
     """The compiled path of `guidance.compiled` over the library's
-    ``cosim_resolve_exact`` (`resolve`) and ``cosim_exact_core`` (`curves`), with their
-    input, output and workspace buffers kept between calls (grown when one needs more).
-    Values go in and out as lists of floats through ctypes arrays: for the few rows of
-    an encounter that is cheaper than numpy's per-call overhead."""
+    ``cosim_resolve_exact`` (`resolve`) and ``cosim_exact_core`` (`curves`).
+    Values go in and out as lists of floats through ctypes arrays (for the few rows of
+    an encounter that is cheaper than numpy's per-call overhead), kept per thread
+    between calls."""
 
     def __init__(self, lib: ctypes.CDLL) -> None:
         for name in ("cosim_resolve_exact", "cosim_exact_core"):
@@ -74,43 +98,36 @@ class CompiledExact:
             raise RuntimeError("the kernel's cosim_resolve_exact takes another header")
         self._h = len(head)
         self._head = head
-        self._rows = -1
-        self._grow(16)
-        self._work_n = 0
-        self._more_work(1 << 16)
+        self._local = threading.local()
 
-    def _grow(self, rows: int) -> None:
-        self._in = (_d * (self._h + 9 * rows))(*self._head)
-        self._out = (_d * (3 + 4 * rows))()
-        self._in_at = ctypes.addressof(self._in)
-        self._out_at = ctypes.addressof(self._out)
-        self._rows = rows
+    def _buffers(self, rows: int) -> _Buffers:
+        buf = getattr(self._local, "buffers", None)
+        if buf is None:
+            buf = self._local.buffers = _Buffers(self._head)
+        if rows > buf.rows:
+            buf.grow(rows)
+        return buf
 
-    def _more_work(self, n: int) -> None:
-        self._work = (_d * n)()
-        self._work_at = ctypes.addressof(self._work)
-        self._work_n = n
-
-    def _run(self, call, *args) -> int:
+    @staticmethod
+    def _run(buf: _Buffers, call, *args) -> int:
         while True:
-            code = call(*args, self._in_at, self._work_at, self._work_n, self._out_at)
+            code = call(*args, buf.in_at, buf.work_at, buf.work_n, buf.out_at)
             if code >= 0:
                 return code
-            self._more_work(-code)
+            buf.more_work(-code)
 
     def resolve(self, p, V, n, cur, P, VT, S, look, N):
         """`resolve`'s exact mode from the conflict test on (guidance.compiled), on
         lists of floats (P, VT, S: 3 N each, S margined): None, or (status, u,
         t_entry, conflicting, considered, active)."""
-        if N > self._rows:
-            self._grow(N)
-        buf, h = self._in, self._h
-        buf[0:7] = [V, *n, *cur]
-        buf[h - 4 : h + 9 * N] = [*p, look, *P, *VT, *S]
-        code = self._run(self._resolve, N)
+        buf = self._buffers(N)
+        inp, h = buf.inp, self._h
+        inp[0:7] = [V, *n, *cur]
+        inp[h - 4 : h + 9 * N] = [*p, look, *P, *VT, *S]
+        code = self._run(buf, self._resolve, N)
         if code == 0:
             return None
-        out = self._out[: 3 + 4 * N]
+        out = buf.out[: 3 + 4 * N]
         t_entry = np.array(out[3 : 3 + N])
         if code == 1:
             return "clear", n, t_entry, (), (), ()
@@ -123,15 +140,14 @@ class CompiledExact:
         """`_exact`'s steps 1 and 2 for considered rows given as lists of 3 floats
         (s margined): None, or (u, active) with u a list of 3 floats."""
         K = len(r)
-        if K > self._rows:
-            self._grow(K)
-        buf, h = self._in, self._h
-        buf[0:7] = [V, *n, *cur]
+        buf = self._buffers(K)
+        inp, h = buf.inp, self._h
+        inp[0:7] = [V, *n, *cur]
         rows = [x for row in r for x in row] + [x for row in vt for x in row]
-        buf[h : h + 9 * K] = rows + [x for row in s for x in row]
-        if self._run(self._core, K, m) == 0:
+        inp[h : h + 9 * K] = rows + [x for row in s for x in row]
+        if self._run(buf, self._core, K, m) == 0:
             return None
-        out = self._out[: 3 + K]
+        out = buf.out[: 3 + K]
         return out[:3], [k for k, x in enumerate(out[3:]) if x]
 
 

@@ -160,3 +160,23 @@ def test_a_run_says_which_path_decided(monkeypatch, tmp_path):
     for x, y in zip(a, b, strict=True):  # the same encounter to the tolerance rule's mm
         assert abs(x.min_miss_distance_m - y.min_miss_distance_m) < 1e-3
         assert x.intruded == y.intruded
+
+
+def test_threads_calling_at_once_get_their_own_answers(kernel):
+    """The C call releases the GIL: each thread keeps its own buffers (a worker with
+    several threads runs a case in each)."""
+    import concurrent.futures
+
+    rng = np.random.default_rng(7)
+    sets = [encounter(rng, 4, 187.0, conflicts=True) for _ in range(40)]
+
+    def solve(args):
+        p, V, n, P, VT, S, cur = args
+        return resolve(p, V, n, P, VT, S, mode="exact", look_ahead_s=120.0, current=cur)
+
+    alone = [solve(a) for a in sets]
+    with concurrent.futures.ThreadPoolExecutor(4) as pool:
+        for _ in range(5):
+            together = list(pool.map(solve, sets))
+            for a, b in zip(alone, together, strict=True):
+                assert same(a, b) is None
