@@ -93,6 +93,7 @@ from guidance.orientation import to_body, to_world
 from guidance.single import (
     CLEAR_REASON,
     ROUNDING,
+    boundary_reason,
     compiled_resolve,
     exact_one,
     one_target,
@@ -659,7 +660,6 @@ def _avoiding(uu, n, conflicting, t_entry, considered, act) -> Decision:
     """Exact mode's answer on the boundary of the feasible set: a vertex of the targets
     in ``act`` (more than one) or the single-cone optimum of the one in it."""
     act = tuple(sorted(set(act)))
-    kind = "vertex of targets" if len(act) > 1 else "single-cone optimum of target"
     return Decision(
         uu,
         "avoiding",
@@ -670,7 +670,7 @@ def _avoiding(uu, n, conflicting, t_entry, considered, act) -> Decision:
         active=act,
         clears=True,
         turn_rad=angle_between(n, uu),
-        reason=f"{kind} {', '.join(str(a) for a in act)}",
+        reason=boundary_reason(act),
     )
 
 

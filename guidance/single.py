@@ -38,9 +38,11 @@ from guidance.decision import INFLATE, TIE, Decision, angle_of_lists, avoiding_d
 from guidance.detection import conflict_fields
 
 __all__ = [
+    "boundary_reason",
     "compiled_resolve",
     "exact_one",
     "one_target",
+    "plain_arguments",
     "resolve_one",
     "samples_for_rows",
     "tie_rests_on_rounding",
@@ -67,13 +69,6 @@ def _vector(x) -> list[float] | None:
     return None
 
 
-def _row(x) -> list[float] | None:
-    """The row of a float64 ndarray of shape (1, 3) as 3 floats, else None."""
-    if type(x) is _NDARRAY and x.shape == (1, 3) and x.dtype == _FLOAT64:
-        return x.tolist()[0]
-    return None
-
-
 def _unit(x: list[float]) -> list[float] | None:
     """`guidance._checks.as_direction` of 3 checked floats (None if the squared length
     is out of the range that needs no rescaling: the general code rescales)."""
@@ -84,26 +79,34 @@ def _unit(x: list[float]) -> list[float] | None:
     return [x[0] / d, x[1] / d, x[2] / d]
 
 
-def resolve_one(
-    p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current
-) -> Decision | None:
-    """`guidance.resolve` in exact mode for one target, or None (module notes).
+def _rows(x, n: int | None) -> list[float] | None:
+    """A float64 ndarray of shape (N, 3) (N = n if given) as 3 N floats, else None."""
+    if type(x) is _NDARRAY and x.ndim == 2 and x.shape[1] == 3 and x.dtype == _FLOAT64:
+        if n is None or x.shape[0] == n:
+            return x.ravel().tolist()
+    return None
 
-    Arguments as `resolve`'s; None unless they are float64 ndarrays of the shapes
-    `resolve` expects and float scalars, all valid, one target, the own UAV outside its
-    margin and the answer one `one_target` can give.
-    """
-    pl, nl, P, VT = _vector(p_own), _vector(nominal), _row(p_targets), _row(v_targets)
-    if pl is None or nl is None or P is None or VT is None:
+
+def plain_arguments(
+    p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current, n
+):  # fmt: skip
+    """`resolve`'s arguments as plain floats: (p, V, n, cur, P, VT, S, look, N), with
+    n and cur unit, P, VT and S (the margined semi-axes) 3 N floats each; None unless
+    they are float64 ndarrays of the shapes `resolve` expects (``n`` targets, or any
+    number N >= 1 for None) and float scalars, all valid. Any other kind of argument,
+    and any value the reference checks would reject, gives None: the general code
+    converts, checks and raises as documented."""
+    pl, nl, P = _vector(p_own), _vector(nominal), _rows(p_targets, n)
+    if pl is None or nl is None or not P:
         return None
-    S = _vector(semi_axes)
+    N = len(P) // 3
+    VT, S = _rows(v_targets, N), _vector(semi_axes)
     if S is None:
-        S = _row(semi_axes)
-    if current is None:
-        cl = nl
-    else:
-        cl = _vector(current)
-    if S is None or cl is None:
+        S = _rows(semi_axes, N)
+    elif N > 1:
+        S = S * N
+    cl = nl if current is None else _vector(current)
+    if VT is None or S is None or cl is None:
         return None
     V, look, fm = speed, look_ahead_s, margin
     if not (type(V) is float and type(look) is float and type(fm) is float):
@@ -114,13 +117,29 @@ def resolve_one(
     # of the general code say which argument is wrong
     if not math.isfinite(sum(pl) + sum(nl) + sum(P) + sum(VT) + sum(cl)):
         return None
-    if not (0.0 < S[0] < math.inf and 0.0 < S[1] < math.inf and 0.0 < S[2] < math.inf):
+    if not all(0.0 < a < math.inf for a in S):
         return None
-    n = _unit(nl)
-    cur = n if current is None else _unit(cl)
-    if n is None or cur is None:
+    nu = _unit(nl)
+    cur = nu if current is None else _unit(cl)
+    if nu is None or cur is None:
         return None
-    s = [S[0] * fm, S[1] * fm, S[2] * fm]
+    return pl, V, nu, cur, P, VT, [a * fm for a in S], look, N
+
+
+def resolve_one(
+    p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current
+) -> Decision | None:
+    """`guidance.resolve` in exact mode for one target, or None (module notes).
+
+    Arguments as `resolve`'s; None unless they are `plain_arguments` for one target,
+    the own UAV outside its margin and the answer one `one_target` can give.
+    """
+    args = plain_arguments(
+        p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current, 1
+    )  # fmt: skip
+    if args is None:
+        return None
+    pl, V, n, cur, P, VT, s, look, _ = args
     if min(s) < 1e-100:  # 1 / s**2 would overflow a Python float
         return None
     # `resolve`'s conflict test of the nominal direction (`_few_exact`, one row)
@@ -135,64 +154,40 @@ def resolve_one(
     return one_target(r, V, n, VT, s, look, cur, (0,), t_entry)
 
 
-def _rows(x, n: int | None) -> list[float] | None:
-    """A float64 ndarray of shape (N, 3) (N = n if given) as 3 N floats, else None."""
-    if type(x) is _NDARRAY and x.ndim == 2 and x.shape[1] == 3 and x.dtype == _FLOAT64:
-        if n is None or x.shape[0] == n:
-            return x.ravel().tolist()
-    return None
+def boundary_reason(active) -> str:
+    """The reason of an answer on the boundary of the feasible set: a vertex of the
+    targets ``active`` (more than one) or the single-cone optimum of the one there."""
+    kind = "vertex of targets" if len(active) > 1 else "single-cone optimum of target"
+    return f"{kind} {', '.join(str(a) for a in active)}"
 
 
 def compiled_resolve(
     kernel, p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current
 ) -> Decision | bool:
     """`guidance.resolve` in exact mode for aligned regions by the compiled ``kernel``
-    (`guidance.compiled`): its Decision, False when the arguments are not the plain
-    ones it takes, True when the kernel declined (either way the numpy code decides).
-
-    The plain arguments are float64 ndarrays of the shapes `resolve` expects and float
-    scalars, all valid (the checks of `resolve_one`, for N >= 1 targets).
-    """
-    pl, nl = _vector(p_own), _vector(nominal)
-    P = _rows(p_targets, None)
-    if pl is None or nl is None or not P:
+    (`guidance.compiled`): its Decision, False when the arguments are not
+    `plain_arguments`, True when the kernel declined (either way the numpy code
+    decides)."""
+    args = plain_arguments(
+        p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current,
+        None,
+    )  # fmt: skip
+    if args is None:
         return False
-    N = len(P) // 3
-    VT, S = _rows(v_targets, N), _vector(semi_axes)
-    if S is None:
-        S = _rows(semi_axes, N)
-    elif N > 1:
-        S = S * N
-    cl = nl if current is None else _vector(current)
-    if VT is None or S is None or cl is None:
-        return False
-    V, look, fm = speed, look_ahead_s, margin
-    if not (type(V) is float and type(look) is float and type(fm) is float):
-        return False
-    if not (0.0 < V < math.inf and look > 0.0 and 1.0 <= fm < math.inf):
-        return False
-    if not math.isfinite(sum(pl) + sum(nl) + sum(P) + sum(VT) + sum(cl)):
-        return False
-    if not all(0.0 < a < math.inf for a in S):
-        return False
-    n = _unit(nl)
-    cur = n if current is None else _unit(cl)
-    if n is None or cur is None:
-        return False
-    got = kernel.resolve(pl, V, n, cur, P, VT, [a * fm for a in S], look, N)
+    got = kernel.resolve(*args)
     if got is None:
         return True
     status, u, t_entry, conflicting, considered, active = got
+    n = args[2]
     if status == "clear":
         return avoiding_decision(np.array(n), (), t_entry, (), 0.0, CLEAR_REASON, status="clear")
-    kind = "vertex of targets" if len(active) > 1 else "single-cone optimum of target"
     return avoiding_decision(
         np.array(u),
         conflicting,
         t_entry,
         considered,
         angle_of_lists(n, u),
-        f"{kind} {', '.join(str(a) for a in active)}",
+        boundary_reason(active),
         active=active,
     )
 
