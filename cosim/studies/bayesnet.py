@@ -44,6 +44,7 @@ Written from the format's public description and MIT LL's public MATLAB tools
 
 from __future__ import annotations
 
+import bisect
 import pathlib
 import re
 from dataclasses import dataclass
@@ -179,35 +180,67 @@ class EncounterModel:
             out[:, i] = np.minimum(b, net.bins[i] - 1)
         return out
 
+    def _cdf_rows(self, net: BayesNet, prior: float) -> list[list[list[float]] | None]:
+        """`_cdfs` as lists of rows of floats (cached): one second of one intruder reads
+        a row per variable, and `bisect` on a list costs a fraction of a numpy call."""
+        cache = self.__dict__.setdefault("_cdf_rows_cache", {})
+        key = (id(net), float(prior))
+        if key not in cache:
+            cache[key] = [None if c is None else c.tolist() for c in self._cdfs(net, prior)]
+        return cache[key]
+
     def step_bins(self, rng: np.random.Generator, bins: np.ndarray, prior: float = 0.0):
         """One second of the transition network: the dynamic variables' next bins.
 
         ``bins`` is ``(k,)`` (0-based, initial-network order); returns a new array. A
         column without counts (a combination the data never showed) keeps the bin."""
-        net = self.transition
-        cdfs = self._cdfs(net, prior)
-        x = np.zeros(len(net.labels), dtype=np.int64)
-        k = len(self.initial.labels)
-        x[:k] = bins
-        u_all = rng.random(len(net.labels))
-        for i in net.order:
-            if cdfs[i] is None:
-                continue
+        out = np.array(bins, copy=True)
+        out[:] = self.step_list(rng, [int(b) for b in bins], prior)
+        return out
+
+    def step_list(self, rng: np.random.Generator, bins: list[int], prior: float = 0.0):
+        """`step_bins` on a list of ints (a new list): what an intruder's seconds loop
+        calls. Each variable's bin is the first whose cumulative count reaches its
+        uniform draw times the column's total (numpy.searchsorted's "left", as
+        `bisect_left` on the cached rows)."""
+        n, plan = self._step_plan(prior)
+        x = bins + [0] * (n - len(bins))
+        u = rng.random(n).tolist()
+        for i, parents, rows, last in plan:
             j = 0
-            stride = 1
-            for p in net.parents[i]:
-                j += stride * int(x[p])
-                stride *= net.bins[p]
-            cdf = cdfs[i][j]
+            for p, stride in parents:
+                j += stride * x[p]
+            cdf = rows[j]
             total = cdf[-1]
             if total <= 0:
                 x[i] = x[self._source(i)]
                 continue
-            x[i] = min(int(np.searchsorted(cdf, u_all[i] * total, side="left")), net.bins[i] - 1)
-        out = np.array(bins, copy=True)
+            b = bisect.bisect_left(cdf, u[i] * total)
+            x[i] = b if b < last else last
+        out = list(bins)
         for a, b in self.temporal:
             out[a] = x[b]
         return out
+
+    def _step_plan(self, prior: float):
+        """The transition network's sampling order as (variable, (parent, stride) pairs,
+        its cumulative rows, its last bin), for the variables with counts (cached)."""
+        cache = self.__dict__.setdefault("_step_plan_cache", {})
+        key = float(prior)
+        if key not in cache:
+            net = self.transition
+            rows = self._cdf_rows(net, prior)
+            plan = []
+            for i in net.order:
+                if rows[i] is None:
+                    continue
+                parents, stride = [], 1
+                for p in net.parents[i]:
+                    parents.append((p, stride))
+                    stride *= net.bins[p]
+                plan.append((i, tuple(parents), rows[i], net.bins[i] - 1))
+            cache[key] = (len(net.labels), tuple(plan))
+        return cache[key]
 
     def _source(self, b: int) -> int:
         return next(a for a, bb in self.temporal if bb == b)
@@ -224,6 +257,16 @@ class EncounterModel:
         if self.zero_bins[i] is not None:
             val = np.where(b == self.zero_bins[i], 0.0, val)
         return val
+
+    def value_of_bin(self, rng: np.random.Generator, i: int, b: int) -> float:
+        """`value_in_bin` for one bin ``b``, as a float (the same draw and operations)."""
+        edges = self.boundaries[i]
+        if edges is None:
+            return float(b) + 1.0
+        lo, hi = float(edges[b]), float(edges[b + 1])
+        val = lo + (hi - lo) * rng.random()
+        zero = self.zero_bins[i]
+        return 0.0 if zero is not None and b == zero else val
 
 
 # --------------------------------------------------------------------------- reading

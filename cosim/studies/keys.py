@@ -64,8 +64,10 @@ ALIASES: dict[str, tuple[str, ...]] = {
 
 
 #: Most cases one sweep (or encounter study) may have: each is a simulation, and the
-#: list of cases is built before the first runs.
-MAX_CASES = 100_000
+#: list of cases is built before the first runs (about 0.8 kB each). Twice the most
+#: encounters one command generates: an encounter-model study of 100,000 encounters
+#: flies each with and without guidance.
+MAX_CASES = 200_000
 
 
 def aliases_help() -> str:

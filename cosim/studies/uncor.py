@@ -178,13 +178,14 @@ def _rates_series(
     rates = model.resample_rates
     out = np.empty((duration_s, len(dyn)))
     out[0] = values
-    cur = np.array(bins)
-    vals = np.array(values, dtype=float)
+    cur = [int(b) for b in bins]
+    vals = [float(v) for v in values]
+    rate = [float(rates[i]) for i in dyn]
     for t in range(1, duration_s):
-        nxt = model.step_bins(rng, cur)
+        nxt = model.step_list(rng, cur)
         for k, i in enumerate(dyn):
-            if nxt[i] != cur[i] or rng.random() < rates[i]:
-                vals[k] = float(model.value_in_bin(rng, i, np.array(nxt[i])))
+            if nxt[i] != cur[i] or rng.random() < rate[k]:
+                vals[k] = model.value_of_bin(rng, i, nxt[i])
         cur = nxt
         out[t] = vals
     return out
@@ -223,9 +224,9 @@ def sample_intruder(
             block = model.sample_initial_bins(rng, 64)
             pool = [b for b in block if layer is None or b[iL] == layer][::-1]
         bins = pool.pop()
-        vals = [float(model.value_in_bin(rng, i, np.array(bins[i]))) for i in dyn]
-        v_kt = float(model.value_in_bin(rng, iv, np.array(bins[iv])))
-        alt_ft = float(model.value_in_bin(rng, iL, np.array(bins[iL])))
+        vals = [model.value_of_bin(rng, i, int(bins[i])) for i in dyn]
+        v_kt = model.value_of_bin(rng, iv, int(bins[iv]))
+        alt_ft = model.value_of_bin(rng, iL, int(bins[iL]))
         dropped = 0
         if manoeuvres:
             series = _rates_series(model, rng, bins, vals, T)

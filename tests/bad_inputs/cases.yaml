@@ -1045,7 +1045,7 @@
   - '{tmp}/table.csv'
   expect:
   - 1,000,000 cases
-  - more than the 100,000
+  - more than the 200,000
 - id: sweep_grid_huge
   what: a sweep grid of 1,000,000 cases
   file: json_is_directory.yaml
@@ -1060,7 +1060,7 @@
   - '{tmp}/table.csv'
   expect:
   - 1,000,000 cases
-  - more than the 100,000
+  - more than the 200,000
 - id: plant_build_out_in_proc
   what: plant build --out /proc/pb (an internal OSError after the build)
   args:

@@ -197,6 +197,53 @@ def test_values_within_bins_and_zero_bins():
     assert list(MODEL.value_in_bin(rng, 0, np.array([0, 3]))) == [1.0, 4.0]  # G: categories
 
 
+def test_one_second_of_the_network_draws_as_searchsorted_on_the_counts():
+    """`step_list` (bisect on cached rows of floats, the sampler's hot loop) against the
+    plain statement: per variable in order, numpy.searchsorted("left") of its draw times
+    the column total in the column of its parents' bins; the same bins and the same
+    draws consumed, from random states of the network."""
+    net, temporal = MODEL.transition, MODEL.temporal
+    cdfs = [None if c is None else np.cumsum(c, axis=0).T for c in net.counts]
+    rng = np.random.default_rng(5)
+    k = len(MODEL.initial.labels)
+    for _ in range(2000):
+        bins = [int(rng.integers(0, MODEL.initial.bins[i])) for i in range(k)]
+        state = rng.bit_generator.state
+        got = MODEL.step_list(rng, bins)
+        after = rng.random()
+        rng.bit_generator.state = state
+        x = np.array(bins + [0] * (len(net.labels) - k))
+        u = rng.random(len(net.labels))
+        for i in net.order:
+            if cdfs[i] is None:
+                continue
+            j, stride = 0, 1
+            for p in net.parents[i]:
+                j += stride * int(x[p])
+                stride *= net.bins[p]
+            cdf = cdfs[i][j]
+            if cdf[-1] <= 0:
+                x[i] = x[next(a for a, b in temporal if b == i)]
+                continue
+            x[i] = min(int(np.searchsorted(cdf, u[i] * cdf[-1], side="left")), net.bins[i] - 1)
+        want = list(bins)
+        for a, b in temporal:
+            want[a] = int(x[b])
+        assert got == want
+        assert rng.random() == after
+    # step_bins is step_list on an array, with the same draws
+    a, b = np.random.default_rng(9), np.random.default_rng(9)
+    assert MODEL.step_bins(a, np.array(bins)).tolist() == MODEL.step_list(b, bins)
+
+
+def test_a_study_of_the_most_encounters_fits_the_case_limit():
+    """100,000 encounters flown with and without guidance: 200,000 cases, one command."""
+    from cosim.studies.encounters import MAX_ENCOUNTERS
+    from cosim.studies.keys import MAX_CASES
+
+    assert 2 * MAX_ENCOUNTERS <= MAX_CASES
+
+
 def _bin_of(i, x):
     edges = MODEL.boundaries[i]
     return np.clip(np.searchsorted(edges, x, side="right") - 1, 0, edges.size - 2)
