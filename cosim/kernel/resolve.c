@@ -1,15 +1,18 @@
 /*
  * Exact-mode conflict resolution against aligned regions, compiled (guidance.resolution).
  *
- * guidance.resolution._exact, steps 1 and 2, for K considered targets whose regions are
- * aligned with x, y, z: the collision cones and their own-speed grazing curves
- * (guidance.cones.make_cones, Curves), the curves sampled at M angles, the local
- * maxima of u . n along them refined by one parabolic step (Curves.maxima with one
- * round), each checked against every other cone; then, unless the best feasible
- * maximum is the best of all, the vertices where two curves cross (sign changes of the
- * other cone's function between neighbouring samples, in the cells where u . n could
- * beat the best feasible maximum, refined by Illinois steps), and the best feasible
- * sample of every curve; the candidate closest to the nominal direction wins, ties
+ * cosim_resolve_exact: guidance.resolution.resolve in exact mode from the nominal
+ * direction's conflict test (guidance.detection.conflict_fields) and the targets within
+ * the look-ahead's reach on; cosim_exact_core: _exact's steps 1 and 2 alone, for K
+ * considered targets whose regions are aligned with x, y, z: the collision cones and
+ * their own-speed grazing curves (guidance.cones.make_cones, Curves), the curves
+ * sampled at M angles, the local maxima of u . n along them refined by one parabolic
+ * step (Curves.maxima with one round), each checked against every other cone; then,
+ * unless the best feasible maximum is the best of all, the best feasible sample of
+ * every curve and the vertices where two curves cross (sign changes of the other cone's
+ * function between neighbouring samples, in the cells where u . n could beat the best
+ * feasible maximum and come within the tie tolerance of the best feasible sample,
+ * refined by Illinois steps); the candidate closest to the nominal direction wins, ties
  * within TIE going to the one closest to the current direction. The same operations in
  * the same order as the numpy code, so the same candidates to rounding: the numpy code
  * is the oracle (tests/cosim/kernel/test_compiled_exact.py holds the two together).
