@@ -242,7 +242,7 @@ def exact_one(r, V, nl, vt, s, cl, considered, conflicting, t_entry) -> Decision
             t_entry,
             considered,
             angle_of_lists(nl, got[0]),
-            f"single-cone optimum of target {considered[0]}",
+            boundary_reason(considered),
         )
     _, fs, us = one_loop_maxima(r, si, vt, V, nl, m)
     if not us:
@@ -266,7 +266,7 @@ def exact_one(r, V, nl, vt, s, cl, considered, conflicting, t_entry) -> Decision
         t_entry,
         considered,
         angle_of_lists(nl, best),
-        f"single-cone optimum of target {considered[0]}",
+        boundary_reason(considered),
     )
 
 
