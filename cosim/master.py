@@ -164,6 +164,20 @@ class DataLink:
             if self.extrapolate:
                 out[:, :3] += targets[:, 3:] * 0.0  # as `+= v * (t - t)`: the same bits
             return
+        if self.instant and self.turns is None:
+            # not every target has appeared yet: what the general path below does then,
+            # without its queue and masks (a target is visible from its first step on)
+            vis = [i for i, a in enumerate(self.appear_k) if k >= a]
+            if vis:
+                self.reports[vis] = targets[vis]
+                self.report_t[vis] = t
+                self.known[vis] = True
+                self.delivered_k = k
+            out = self.out
+            out[:] = self.reports
+            if self.extrapolate and vis:
+                out[:, :3] += self.reports[:, 3:] * 0.0  # dt = t - t for the known: the same bits
+            return
         delivered = False
         if k % self.every == 0:
             visible = self.appear <= t + 1e-12

@@ -44,6 +44,7 @@ __all__ = [
     "check_memory",
     "command_metrics",
     "format_table",
+    "miss_near_minimum",
     "outcome_from_arrays",
     "path_deviation",
     "run_result",
@@ -112,6 +113,43 @@ class RunResult:
         return json.dumps(self.to_dict(), indent=2, allow_nan=False)
 
 
+#: `miss_near_minimum`: a sample is solved unless its lower bound exceeds the smallest
+#: distance found by this fraction of (1 m + that distance), far above the rounding of
+#: either (about 1e-12 relative, guidance.distance)
+MISS_SLACK = 1e-6
+
+
+def miss_near_minimum(own_pos, target_pos, semi_axes, rotations=None) -> np.ndarray:
+    """``(K,)`` the signed miss distances to one target's region where they could be the
+    smallest, +inf elsewhere: all that the minimum and its first sample need, for two
+    calls of the solver instead of one per batch of samples.
+
+    ``own_pos``, ``target_pos`` (K, 3), m; ``semi_axes`` (3,), m; ``rotations`` (K, 3, 3)
+    or None (aligned). The distance to the region's centre less its largest semi-axis is a
+    lower bound of the signed distance, inside the region and out. The sample with the
+    smallest bound is solved first; every sample whose bound is not above that distance
+    (plus `MISS_SLACK`) is then solved with `guidance.miss_distance`, which treats each
+    point on its own, so those distances are the full series' to the bit.
+    """
+    own_pos = np.asarray(own_pos, float)
+    target_pos = np.asarray(target_pos, float)
+    out = np.full(len(own_pos), np.inf)
+    if not len(out):
+        return out
+    lower = np.linalg.norm(own_pos - target_pos, axis=1) - float(np.max(semi_axes))
+    j = int(np.argmin(lower))
+    first = float(
+        guidance.miss_distance(
+            own_pos[j], target_pos[j], semi_axes, None if rotations is None else rotations[j]
+        )
+    )
+    keep = np.flatnonzero(lower <= first + MISS_SLACK * (1.0 + abs(first)))
+    rot = None if rotations is None else rotations[keep]
+    d = guidance.miss_distance(own_pos[keep], target_pos[keep], semi_axes, rot)
+    out[keep] = np.asarray(d, float).reshape(-1)
+    return out
+
+
 def outcome_from_arrays(
     names: tuple[str, ...],
     t: np.ndarray,
@@ -134,7 +172,7 @@ def outcome_from_arrays(
             d = miss[:, i]
         else:
             rot = None if rotations is None else rotations[:, i]
-            d = guidance.miss_distance(own_pos, target_pos[:, i, :], semi_axes[i], rot)
+            d = miss_near_minimum(own_pos, target_pos[:, i, :], semi_axes[i], rot)
         j = int(np.argmin(d))
         pred = float(predicted[i]) if np.isfinite(predicted[i]) else None
         out.append(
@@ -200,7 +238,7 @@ def run_result(
     ``known`` (K, N) what guidance knew, ``cmd`` (K, 2) ``phi_com, theta_com`` held over
     each step (the final row's is not flown); ``rest``: status, steps, sim_time_s,
     wall_time_s, realtime_factor, log, error, and optionally ``miss`` (K, N), the miss
-    distances when the caller has them (the run's, from its traces), and ``target_vel``
+    distances when the caller has them (else `miss_near_minimum`), and ``target_vel``
     (K, N, 3), the targets' velocities, for the DO-365 figures (cosim.daa; without it
     they stay None).
     """
@@ -287,9 +325,9 @@ def _verdict_warnings(names, verdicts) -> tuple[str, ...]:
 
 
 #: Bytes the summary keeps per step (time 8, own state 80, commands 16) and per target
-#: and step (position 24, velocity 24 for the DO-365 figures, distance 8, known 1), in
-#: SummaryObserver's arrays.
-STEP_BYTES, TARGET_STEP_BYTES = 104, 57
+#: and step (position 24, velocity 24 for the DO-365 figures, known 1), in
+#: SummaryObserver's arrays; the miss distances are solved at the end, a target at a time.
+STEP_BYTES, TARGET_STEP_BYTES = 104, 49
 
 
 def trajectory_bytes(n_steps: int, n_targets: int) -> int:
@@ -359,7 +397,6 @@ class SummaryObserver:
         self.tgv = np.empty((n, len(scn.targets), 3))
         self.known = np.zeros((n, len(scn.targets)), bool)
         self.cmd = np.zeros((n, 2))
-        self.miss = np.empty((n, len(scn.targets)))
         self.count = 0
         self._wall0 = time.perf_counter()
 
@@ -372,8 +409,6 @@ class SummaryObserver:
         self.tgv[i:j] = trace.targets[:m, :, 3:6]
         self.known[i:j] = trace.known[:m]
         self.cmd[i:j] = trace.cmd[:m]
-        if self.miss.shape[1]:
-            self.miss[i:j] = trace.miss_distances(self.ctx.semi_axes, self.ctx.scenario.targets)
         self.count = j
 
     def simulation_finished(self, status: str, error: str | None) -> None:
@@ -393,7 +428,6 @@ class SummaryObserver:
             self.tgt[:m],
             self.known[:m],
             self.cmd[:m],
-            miss=self.miss[:m],
             target_vel=self.tgv[:m],
             status=status,
             steps=max(m - 1, 0),

@@ -17,8 +17,9 @@ is known:
 after a fault; it must not raise). Optional attributes: ``verify`` (the look-ahead the
 controller flies, ``plant`` | ``model`` | ``off``; missing means off), ``notes``
 (sentences for the run's warnings), read after ``setup``, and ``next_guidance(k)``: the
-first step after ``k`` on which ``guide`` may return a decision (None: never); between
-the two the master calls only ``command`` (missing: ``guide`` every step). Implementations:
+first step after ``k`` on which ``guide`` may return a decision (None: not before the
+data link's next update, or never); between the two the master calls only ``command``
+(missing: ``guide`` every step). Implementations:
 :mod:`cosim.controller.builtin` (guidance and tracker in Python) and
 :mod:`cosim.controller.fmu` (a controller FMU through a controller map).
 """

@@ -85,6 +85,15 @@ class PythonController:
             self.verifier = make_verifier(scn, self.plant, self.fc, self.margin)
         v = self.verifier
         self.verify = "off" if v is None else v.mode  # the look-ahead flown
+        # while no target is known, guide answers the fixed nominal with no decision
+        # until the data link's next update changes that (`next_guidance`); a goal, a
+        # look-ahead or an uncertain link's picture make every guidance step count
+        self._idle = (
+            v is None
+            and self.fc.goal is None
+            and self.link is not None
+            and getattr(self.link, "cov", None) is None
+        )
         self.notes: tuple[str, ...] = () if v is None else v.notes
 
     def setup(self, scenario: Scenario) -> None:
@@ -122,10 +131,15 @@ class PythonController:
         )
 
     def next_guidance(self, k: int) -> int | None:
-        """The first step after ``k`` on which `guide` may return a decision (None: never,
-        guidance is off): between the two the master holds the direction."""
+        """The first step after ``k`` on which `guide` may return a decision, or None: not
+        before the data link's next update (guidance is off, or no target is known yet
+        and the nominal is fixed: every guidance step up to then would answer the
+        nominal with no decision, which the log does not record); between the two the
+        master holds the direction."""
         fc = self.fc
-        return None if fc.mode == "off" else (k // fc.every + 1) * fc.every
+        if fc.mode == "off" or (self._idle and not self.link.known.any()):
+            return None
+        return (k // fc.every + 1) * fc.every
 
     def command(self, own: list[float]) -> tuple[float, float]:
         if self.verifier is not None:  # the tracker, or an escape's held commands

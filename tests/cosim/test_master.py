@@ -274,3 +274,34 @@ def test_datalink_range_limit():
     own[0] = 600.0
     dl.update(1, 2.05, own, truth)
     assert dl.known[0]
+
+
+@pytest.mark.parametrize("extrapolate", [False, True])
+def test_the_instant_link_before_every_target_appeared_is_the_general_path(extrapolate):
+    """Sampled every step, no latency, no range, targets appearing one after another:
+    the instant link's shortcuts leave it in the general path's state at every step,
+    to the bit (the general path is run by a twin told the link is not instant)."""
+    data = yaml.safe_load(BASE)
+    data["datalink"] = {"extrapolate": extrapolate}
+    second = dict(data["targets"][0], name="second", appear_s=2.37)  # the run starts at 2 s
+    data["targets"][0]["appear_s"] = 2.12
+    data["targets"].append(second)
+    scn = parse_scenario(data)
+    fast, general = DataLink(scn), DataLink(scn)
+    assert fast.instant and not fast.ideal
+    general.instant = False
+    rng = np.random.default_rng(4)
+    own = np.zeros(10)
+    for k in range(40):
+        t = scn.time(k)
+        truth = rng.normal(0.0, 300.0, (2, 6))
+        truth[0, 0], truth[0, 3] = -0.0, 5.0  # dead-reckoned by 0 s: -0.0 + 0.0 is +0.0
+        for link in (fast, general):
+            link.update(k, t, own, truth)
+        assert fast.known.tolist() == general.known.tolist()
+        assert fast.delivered_k == general.delivered_k
+        for name in ("out", "reports", "report_t"):
+            a, b = getattr(fast, name), getattr(general, name)
+            assert np.array_equal(a, b, equal_nan=True), (k, name)
+            assert np.array_equal(np.signbit(a), np.signbit(b)), (k, name)
+    assert fast.known.all()

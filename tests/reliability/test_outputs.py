@@ -140,13 +140,20 @@ def test_a_run_that_cannot_fit_in_memory_is_refused_before_it_starts(tmp_path):
     )
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.count("cosim: error:") == 1 and "Traceback" not in proc.stderr
-    assert "10,000,000 steps with 16 target(s) keep about 9.46 GiB" in proc.stderr
+    assert "10,000,000 steps with 16 target(s) keep about 8.27 GiB" in proc.stderr
     assert "GiB this process can use" in proc.stderr
     assert not (tmp_path / "logs").exists() or not list((tmp_path / "logs").iterdir())
 
 
 def test_the_memory_estimate_is_what_the_summary_keeps():
-    from cosim.summary import trajectory_bytes
+    from types import SimpleNamespace
 
-    arrays = 8 + 10 * 8 + 2 * 8 + 16 * (3 * 8 + 3 * 8 + 8 + 1)  # t, own, cmd; per target
-    assert trajectory_bytes(999, 16) == 1000 * arrays
+    import numpy as np
+
+    from cosim.summary import SummaryObserver, trajectory_bytes
+
+    obs = SummaryObserver()
+    scn = SimpleNamespace(n_steps=999, targets=[None] * 16)
+    obs.simulation_initialized(SimpleNamespace(scenario=scn))
+    kept = sum(v.nbytes for v in vars(obs).values() if isinstance(v, np.ndarray) and v.ndim)
+    assert kept == trajectory_bytes(999, 16)
