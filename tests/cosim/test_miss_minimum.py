@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import guidance
-from guidance.orientation import velocity_frames
 from cosim.summary import miss_near_minimum
+from guidance.orientation import velocity_frames
 
 
 def _track(rng, k: int, inside: bool) -> tuple[np.ndarray, np.ndarray]:
