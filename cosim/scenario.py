@@ -18,6 +18,7 @@ can promise to avoid only slower targets (with ``guidance.mode: off`` such a sce
 
 from __future__ import annotations
 
+import copy
 import difflib
 import math
 import pathlib
@@ -383,7 +384,8 @@ class Scenario:
     name: str
     description: str
     path: pathlib.Path | None
-    source: str
+    #: the YAML text, or the mapping it is dumped from when first asked for (`source`)
+    yaml_source: str | dict[str, Any] = field(repr=False)
     # plant
     fmu: str
     fmi_version: int
@@ -442,6 +444,17 @@ class Scenario:
     inflation: Inflation | None = None  # None: guidance avoids the true-size regions
     datalink_preset: str | None = None
     prediction: str = "constant_velocity"  # guidance.prediction (or "turning")
+
+    @property
+    def source(self) -> str:
+        """The scenario's YAML text (what a log attaches as ``scenario.yaml``): as read,
+        or dumped from the mapping it was given as, once, when first asked for (a study
+        that writes no log never dumps its cases)."""
+        src = self.yaml_source
+        if not isinstance(src, str):
+            src = yaml.safe_dump(src, sort_keys=False)
+            object.__setattr__(self, "yaml_source", src)
+        return src
 
     @property
     def noisy_link(self) -> bool:
@@ -516,7 +529,7 @@ def parse_scenario(
         data, node = load_yaml(text, origin)
     else:
         data = text
-        source = yaml.safe_dump(text, sort_keys=False)
+        source = None  # the mapping, dumped if asked for (Scenario.source)
     if data is None:
         raise InputError(
             f"{origin}: the scenario is empty; it needs at least the sections ownship and "
@@ -528,8 +541,10 @@ def parse_scenario(
         )
     if overrides:
         data = apply_overrides(data, overrides, origin=origin)
-        source = yaml.safe_dump(data, sort_keys=False)
+        source = data  # a deep copy of its own
         node = None
+    elif source is None:
+        source = copy.deepcopy(data)  # as given now, whatever the caller does with it
     try:
         spec = ScenarioSpec.model_validate(data)
     except ValidationError as exc:
@@ -618,7 +633,7 @@ def _whole(value: float, unit: float, what: str, origin: str) -> int:
 def _to_si(
     spec: ScenarioSpec,
     *,
-    source: str,
+    source: str | dict[str, Any],
     origin: str,
     path: pathlib.Path | None,
     track_files: dict[str, bytes] | None = None,
@@ -736,7 +751,7 @@ def _to_si(
         name=name,
         description=spec.description,
         path=path,
-        source=source,
+        yaml_source=source,
         fmu=spec.plant.fmu,
         fmi_version=spec.plant.fmi_version,
         max_substep_s=spec.plant.max_substep_s,

@@ -144,3 +144,22 @@ def test_overrides_apply_dotted_paths():
 def test_missing_file():
     with pytest.raises(InputError, match=r"nope\.yaml: scenario file not found"):
         load_scenario("nope.yaml")
+
+
+def test_a_mapping_s_source_is_its_yaml_as_parsed_whatever_happens_to_it_after():
+    """A scenario given as a mapping (a study's case) keeps its YAML text for the log:
+    the mapping as parsed, overrides applied, even when the caller changes the mapping
+    afterwards; dumped once, when first asked for."""
+    import yaml
+
+    data = yaml.safe_load((ROOT / "scenarios" / "pairwise.yaml").read_text())
+    plain = parse_scenario(data)
+    over = parse_scenario(data, overrides={"ownship.tau_phi_s": 1.5})
+    expect_plain = yaml.safe_dump(data, sort_keys=False)
+    expect_over = yaml.safe_dump(apply_overrides(data, {"ownship.tau_phi_s": 1.5}), sort_keys=False)
+    data["ownship"]["tau_phi_s"] = 9.0  # the caller's mapping changes after parsing
+    data["targets"].clear()
+    assert plain.source == expect_plain
+    assert over.source == expect_over
+    assert yaml.safe_load(over.source)["ownship"]["tau_phi_s"] == 1.5
+    assert plain.source is plain.source  # dumped once
