@@ -97,6 +97,7 @@ from guidance.single import (
     compiled_resolve,
     exact_one,
     one_target,
+    plain_arguments,
     resolve_one,
     samples_for_rows,
     tie_rests_on_rounding,
@@ -108,6 +109,7 @@ __all__ = [
     "INFLATE",
     "Decision",
     "angle_between",
+    "clear_test",
     "resolve",
     "tie_rests_on_rounding",
 ]
@@ -227,6 +229,31 @@ def resolve(
     # the helpers below mask the special values they create (0/0, inf - inf) themselves
     with np.errstate(all="ignore"):
         return _resolve(p, V, n, P, VT, S, mode, look, cur, seed, iterations, fm)
+
+
+def clear_test(
+    p_own, speed, nominal, p_targets, v_targets, semi_axes, *, look_ahead_s, margin, current
+) -> tuple[list[float], float, list[float], float] | None:
+    """When `resolve` in exact mode, regions aligned, decides a "clear" answer for these
+    arguments by the nominal direction's conflict test alone (`resolve_one` for one
+    target, the compiled kernel for more), the test's inputs as plain floats: ``(n, V,
+    m, look)``, ``n`` the unit nominal, ``m`` 1 / s**2 of every target's margined
+    semi-axes (3 N floats); else None. The answer is then `clear_decision` whenever the
+    own UAV's current direction is a unit vector `plain_arguments` accepts and the line
+    meets no region within ``look`` and starts outside every one (the step kernel's
+    clear guard, cosim.kernel.loop, tests that on the plant's outputs)."""
+    if not (FAST_PATHS and _ROUNDS == 1):
+        return None
+    args = plain_arguments(
+        p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current,
+        None,
+    )  # fmt: skip
+    if args is None:
+        return None
+    _, V, n, _, _, _, s, look, N = args
+    if min(s) < 1e-100 or (N > 1 and exact_kernel() is None):
+        return None
+    return n, V, [1.0 / (a * a) for a in s], look
 
 
 def _checked(

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+import guidance
 from cosim import regions
 from cosim.controller.base import GuidanceUpdate
 from cosim.lookahead.verify import Verifier, make_verifier
@@ -24,6 +25,7 @@ from cosim.scenario import Scenario
 from guidance.flight import FlightComputer
 from guidance.gains import TrackerGains
 from guidance.prediction import TargetPicture
+from guidance.resolution import clear_test
 
 __all__ = ["PythonController", "flight_computer"]
 
@@ -129,6 +131,32 @@ class PythonController:
         return GuidanceUpdate(
             fc.decision, fc.direction, reached != fc.goal_reached_k, report, picture
         )
+
+    def clear_plan(self) -> tuple[list[float], float, list[float], float, int] | None:
+        """``(n, V, m, look, every)`` when the latest guidance step answered "clear" and
+        every later one will answer the same, by the same test, whenever the nominal
+        direction's line stays clear of every region (`guidance.resolution.clear_test`:
+        its inputs, and the guidance period in steps): exact mode, a fixed nominal, the
+        regions aligned, every target known, no look-ahead to fly; else None. The step
+        kernel then flies through those guidance steps itself (cosim.kernel.loop)."""
+        fc = self.fc
+        dec = fc.decision
+        if self.verifier is not None or fc.mode != "exact" or fc.goal is not None:
+            return None
+        if fc.rotations is not None or dec is None or dec.status != "clear":
+            return None
+        if fc.plan_inputs is None:
+            return None
+        args, common = fc.plan_inputs
+        if set(common) != {"look_ahead_s", "margin", "current"} or len(args[3]) != len(fc.axes):
+            return None  # a turning prediction, oriented regions, or a target not known
+        got = clear_test(*args, **common)
+        return None if got is None else (*got, fc.every)
+
+    def adopt(self, dec: guidance.Decision) -> None:
+        """Fly ``dec``, a decision the step kernel's clear guard took at a guidance step
+        (what `guide` would have decided there)."""
+        self.fc.replace_decision(dec)
 
     def next_guidance(self, k: int) -> int | None:
         """The first step after ``k`` on which `guide` may return a decision, or None: not

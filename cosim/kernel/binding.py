@@ -29,6 +29,7 @@ __all__ = [
     "BAD_OUTPUTS",
     "DONE",
     "GET_FAILED",
+    "GUIDE",
     "MAX_DELAY",
     "SET_FAILED",
     "STEP_FAILED",
@@ -36,6 +37,7 @@ __all__ = [
     "TAKEN_OVER",
     "TIMED_OUT",
     "Fmu",
+    "Guard",
     "Plant",
     "Rows",
     "Run",
@@ -53,6 +55,7 @@ __all__ = [
 ]
 
 DONE, BAD_OUTPUTS, SET_FAILED, STEP_FAILED, TIMED_OUT, TAKEN_OVER, GET_FAILED, STOPPED = range(8)
+GUIDE = 8  # the clear guard stopped at a guidance step: Python guides there
 
 _d = ctypes.c_double
 _i64 = ctypes.c_int64
@@ -68,6 +71,7 @@ Rows = _VIEWS["Rows"]
 Run = _VIEWS["Run"]
 WatchView = _VIEWS["Watch"]  # the doStep in progress as the watchdog thread sees it
 Stop = _VIEWS["Stop"]
+Guard = _VIEWS["Guard"]
 
 
 @functools.lru_cache(maxsize=1)
@@ -91,7 +95,7 @@ def _library() -> tuple[ctypes.CDLL | None, str]:
     lib.cosim_steps.restype = ctypes.c_int
     lib.cosim_steps.argtypes = [
         ptr(Plant), ptr(Timing), ptr(TrackerConfig), ptr(TrackerState), ptr(WatchView),
-        ptr(Rows), ptr(Run), ptr(Stop),
+        ptr(Rows), ptr(Run), ptr(Stop), ptr(Guard),
     ]  # fmt: skip
     lib.cosim_tracker_command.restype = None
     lib.cosim_tracker_command.argtypes = [
@@ -237,6 +241,8 @@ class StepKernel:
         self.state = TrackerState()
         self.watch = WatchView() if watched else None
         self.stop = Stop()
+        #: the clear guard (CompiledSteps.arm_guard, cosim.kernel.loop, fills it; off until then)
+        self.guard = Guard()
         self.rows = Rows()
         #: the run of steps `steps` asks for; its ``first_ns`` (the first row's read,
         #: datalink, guidance and observers times, ns) set by the caller before each call
@@ -246,7 +252,7 @@ class StepKernel:
         self._args = (
             ref(plant), ref(self.timing), ref(self.cfg), ref(self.state),
             None if self.watch is None else ref(self.watch),
-            ref(self.rows), ref(self.run), ref(self.stop),
+            ref(self.rows), ref(self.run), ref(self.stop), ref(self.guard),
         )  # fmt: skip
         self._watch_p = None if self.watch is None else ctypes.pointer(self.watch)
         self._call = lib.cosim_steps

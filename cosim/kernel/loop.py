@@ -40,6 +40,7 @@ from cosim.kernel.binding import (
     BAD_OUTPUTS,
     DONE,
     GET_FAILED,
+    GUIDE,
     MAX_DELAY,
     SET_FAILED,
     STEP_FAILED,
@@ -49,8 +50,12 @@ from cosim.kernel.binding import (
     StepKernel,
     load_kernel,
 )
+import numpy as np
+
 from cosim.observers import TRACE_ROWS, GuidanceEvent, StepRecord, Trace, TraceRecorder
 from cosim.slaves.base import OUTPUT_BOUND, SlavePlant, check_outputs
+from guidance.detection import DISCRIMINANT_ROUNDING
+from guidance.single import clear_decision
 from guidance.tracker import reference_angles
 
 __all__ = [
@@ -102,6 +107,7 @@ def event_loop(
     """
     clock = time.perf_counter_ns
     guidance_at = getattr(controller, "next_guidance", None)  # None: every step
+    arm = getattr(steps, "arm_guard", None)  # the compiled runs' clear guard
     own, targets, read_ns = steps.read(k0)
     rec = StepRecord(
         k=k0, t=t0 + k0 * h, own=own, targets=targets, known=link.known, reports=link.out
@@ -139,7 +145,10 @@ def event_loop(
             return
         timing[2] = clock() - c2
         # the next event: a guidance step, a data-link update or the end
-        if guidance_at is None:
+        guarded = arm is not None and rec.decision is not None and arm(controller, link, k)
+        if guarded:  # on through the guidance steps that stay clear (CompiledSteps.arm_guard)
+            k_to = n
+        elif guidance_at is None:
             k_to = k + 1
         else:
             nxt = guidance_at(k)
@@ -149,6 +158,8 @@ def event_loop(
             if upd_k is not None:
                 k_to = min(k_to, upd_k)
         stopped = steps.run(rec, k_to)
+        if guarded and steps.guided is not None:  # the last decision the guard took
+            last, last_k = steps.guided
         if interrupted():
             return
         k = stopped.k
@@ -349,6 +360,10 @@ class CompiledSteps:
         self.watch = self.slaves[0].watch
         self._fresh = False  # the kernel has read and checked the outputs at the stop
         self._started = False
+        #: after a guarded run (`arm_guard`): (the last decision the guard took, its
+        #: step), or None when it took none
+        self.guided: tuple | None = None
+        self._guard: tuple | None = None  # armed: (n, delivers, controller, records)
 
     def start(self, known) -> None:
         """Bind the trace's rows and ``known`` (the data link's flags, updated in place),
@@ -366,6 +381,59 @@ class CompiledSteps:
             watch.attach(kernel, *self.slaves)
         self._started = True
 
+    def arm_guard(self, controller, link, k: int) -> bool:
+        """Arm the clear guard for the next run, from the guidance step ``k`` on whose
+        decision guidance just took: True when it is armed. Then the kernel flies on
+        through every later guidance step while guidance's answer there stays the
+        "clear" nominal (`guidance.resolution.clear_test`, tested on the plant's outputs
+        as the data link passes them, `cosim.master.DataLink.truth_view`), and `run`
+        records those decisions as `guide` would have, with their causes; at the first
+        guidance step that is not clear the run stops and Python guides. Not with a
+        watchdog (its take-over must find every decision in the trace) or a pilot."""
+        if self.watch is not None or self.pilot is not None:
+            return False
+        plan = getattr(controller, "clear_plan", None)
+        view = getattr(link, "truth_view", None)
+        if plan is None or view is None:
+            return False
+        seen = view(k)
+        if seen is None:
+            return False
+        got = plan()
+        n_t = self.kernel.n_targets
+        if got is None or len(got[2]) != 3 * n_t:
+            return False
+        n, V, m, look, every = got
+        # a call makes at most a trace's rows of steps: a record per guidance step
+        records = np.empty((self.recorder.trace.rows // max(1, every) + 2, 1 + n_t))
+        m_rows = np.array(m, float)
+        g = self.kernel.guard
+        g.on, g.check_first, g.every, g.dead_reckon = 1, 0, every, int(seen[0])
+        g.V, g.look, g.rounding = V, look, DISCRIMINANT_ROUNDING
+        g.n[:] = n
+        g.m, g.rec, g.cap, g.count = m_rows.ctypes.data, records.ctypes.data, len(records), 0
+        self._guard = (n, seen[1], controller, records, m_rows, link.known)
+        return True
+
+    def _guarded(self, tr: Trace, last) -> None:
+        """The decisions the clear guard took in the kernel's last call, into the trace
+        as `guide` and the event loop would have recorded them (`decision_cause`)."""
+        g = self.kernel.guard
+        count, g.count = g.count, 0
+        if not count:
+            return
+        n, delivers, _, records, _, known = self._guard
+        t0, h = self.t0, self.h
+        for row in records[:count].tolist():
+            k = int(row[0])
+            dec = clear_decision(n, np.array(row[1:]))
+            cause = decision_cause(dec, last, delivers, False)
+            tr.guidance.append(
+                GuidanceEvent(k, t0 + k * h, dec, dec.direction, known.copy(), cause)
+            )
+            last = dec
+            self.guided = (dec, k)
+
     def read(self, k: int):
         if self._fresh:  # read and checked by the kernel at the end of its run
             own, targets = self.plant.last_read()
@@ -376,7 +444,7 @@ class CompiledSteps:
         return own, targets, time.perf_counter_ns() - c0
 
     def run(self, rec: StepRecord, k_to: int) -> Stopped:
-        kernel, pilot, tracker = self.kernel, self.pilot, self.fc.tracker
+        kernel = self.kernel
         tr = self.recorder.trace
         k = rec.k
         if tr.n == 0:
@@ -392,6 +460,19 @@ class CompiledSteps:
         # late_us stays 0 (no pacer); the kernel copies the known flags into the rows
         first[0], first[1], first[2], first[3] = timing[0], timing[1], timing[2], timing[5]
         psi_ref, gamma_ref = reference_angles(self.fc.held_direction)
+        guard = self._guard
+        self.guided = None
+        try:
+            return self._runs(rec, k_to, k, tr, timing, first, psi_ref, gamma_ref, guard)
+        finally:
+            if guard is not None:  # disarmed after each run; the controller flies the last
+                self.kernel.guard.on = 0
+                self._guard = None
+                if self.guided is not None:
+                    guard[2].adopt(self.guided[0])
+
+    def _runs(self, rec, k_to, k, tr, timing, first, psi_ref, gamma_ref, guard) -> Stopped:
+        kernel, pilot, tracker = self.kernel, self.pilot, self.fc.tracker
         while True:
             if tr.n == 0:  # a fresh trace (handed over mid-run): its rows start here
                 tr.k0 = k
@@ -407,7 +488,10 @@ class CompiledSteps:
             code = kernel.steps(k, k_end, tr.k0, psi_ref, gamma_ref, hold)
             if code == TAKEN_OVER:  # the watchdog thread finalises the run: touch nothing
                 self.watch.taken_over()
-            self._fresh = code in (DONE, STOPPED)
+            if guard is not None:
+                self._guarded(tr, rec.decision if self.guided is None else self.guided[0])
+                kernel.guard.check_first = 1  # a next call starts where this one stopped
+            self._fresh = code in (DONE, STOPPED, GUIDE)
             stop = kernel.stop
             k_stop = stop.k
             if pilot is not None:
@@ -418,7 +502,7 @@ class CompiledSteps:
             if k_stop > k or code in (SET_FAILED, STEP_FAILED, TIMED_OUT):
                 rec.phi_com, rec.theta_com = stop.phi_com, stop.theta_com
             self._stepped_to(code, k_stop)
-            if code not in (DONE, STOPPED):
+            if code not in (DONE, STOPPED, GUIDE):
                 # the step at k_stop did not complete: nor did its guidance decision
                 # (the Python runs record both when the step is done)
                 tr.guidance = [ev for ev in tr.guidance if ev.k < k_stop]
@@ -434,7 +518,7 @@ class CompiledSteps:
                 return Stopped(k_stop, "interrupted")
             if code == STOPPED:
                 return Stopped(k_stop, "stopped")
-            if k_stop == k_to:
+            if k_stop == k_to or code == GUIDE:
                 return Stopped(k_stop, "done")
             # the trace was full or a hold ended: on from k_stop, nothing to do in between
             k = k_stop

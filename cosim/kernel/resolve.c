@@ -540,10 +540,11 @@ EXPORT int64_t cosim_exact_core(int K, int M, const double *in, double *work,
     return exact_core(K, M, in, r, r + 3 * K, r + 6 * K, work, out, out + 3);
 }
 
-/* guidance.detection.conflict_fields: C (< 0 inside), hit, t_entry, t_exit. */
-static void conflict_fields(const double *r, const double *v, const double *m, double look,
-                            double rounding, double *C_out, int *hit, double *t1_out,
-                            double *t2_out) {
+/* guidance.detection.conflict_fields: C (< 0 inside), hit, t_entry, t_exit (the step
+ * loop's clear guard, stepper.c, calls it too: hidden, not exported). */
+void cosim_conflict_fields(const double *r, const double *v, const double *m, double look,
+                           double rounding, double *C_out, int *hit, double *t1_out,
+                           double *t2_out) {
     double A = v[0] * v[0] * m[0] + v[1] * v[1] * m[1] + v[2] * v[2] * m[2];
     double B = v[0] * r[0] * m[0] + v[1] * r[1] * m[1] + v[2] * r[2] * m[2];
     double C = r[0] * r[0] * m[0] + r[1] * r[1] * m[1] + r[2] * r[2] * m[2] - 1.0;
@@ -617,7 +618,7 @@ EXPORT int64_t cosim_resolve_exact(int N, const double *in, double *work, int64_
             v[i] = V * n[i] - VT[3 * k + i];
             m[i] = 1.0 / (S[3 * k + i] * S[3 * k + i]);
         }
-        conflict_fields(rk, v, m, look, in[IN_D_ROUNDING], &C, &hit, &t1, &t2);
+        cosim_conflict_fields(rk, v, m, look, in[IN_D_ROUNDING], &C, &hit, &t1, &t2);
         t_entry[k] = t2 > 0.0 ? t1 : NAN;
         inside |= C < 0.0;
         if (hit) { /* insertion by entry time, stable (numpy's argsort kind="stable") */

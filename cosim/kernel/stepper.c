@@ -43,7 +43,45 @@ typedef int (*fmi3_do_step)(void *, double, double, bool, bool *, bool *, bool *
 
 /* Where a run of steps stopped, and why (cosim.kernel.binding reads it). */
 enum { DONE = 0, BAD_OUTPUTS = 1, SET_FAILED = 2, STEP_FAILED = 3, TIMED_OUT = 4, TAKEN_OVER = 5,
-       GET_FAILED = 6, STOPPED = 7 };
+       GET_FAILED = 6, STOPPED = 7, GUIDE = 8 };
+
+/* resolve.c */
+void cosim_conflict_fields(const double *r, const double *v, const double *m, double look,
+                           double rounding, double *C_out, int *hit, double *t1_out,
+                           double *t2_out);
+
+/*
+ * The clear guard at guidance step k (cosim.kernel.loop.CompiledSteps.arm_guard): guidance's answer
+ * on the roles read at k is the clear nominal when the own UAV's current direction is a
+ * unit vector guidance.single can take and the nominal direction's line meets no
+ * target's margined region within the look-ahead (and starts outside every one), as
+ * guidance.single.resolve_one and cosim_resolve_exact test it, operation for operation.
+ * Then the step's record (k, each target's entry time) is written and 1 returned; else
+ * 0, and Python decides at k.
+ */
+static int guard_clear(Guard *g, int64_t k, const double *y, const double *yt, int64_t n_t) {
+    if (g->count >= g->cap) return 0;
+    const double c0 = y[3] / g->V, c1 = y[4] / g->V, c2 = y[5] / g->V; /* v_own / speed */
+    const double n2 = c0 * c0 + c1 * c1 + c2 * c2;                    /* guidance._checks.norm2 */
+    if (!(1e-280 < n2 && n2 < 1e280)) return 0;
+    double *rec = g->rec + g->count * (1 + n_t);
+    for (int64_t j = 0; j < n_t; j++) {
+        const double *tg = yt + 6 * j;
+        double r[3], v[3], C, t1, t2;
+        int hit;
+        for (int i = 0; i < 3; i++) {
+            const double pos = g->dead_reckon ? tg[i] + tg[3 + i] * 0.0 : tg[i];
+            r[i] = y[i] - pos;
+            v[i] = g->V * g->n[i] - tg[3 + i];
+        }
+        cosim_conflict_fields(r, v, g->m + 3 * j, g->look, g->rounding, &C, &hit, &t1, &t2);
+        if (hit || C < 0.0) return 0;
+        rec[1 + j] = t2 > 0.0 ? t1 : NAN;
+    }
+    rec[0] = (double)k;
+    g->count++;
+    return 1;
+}
 
 /* sizeof each struct, in the order of COSIM_STRUCTS: the binding checks its ctypes view. */
 EXPORT void cosim_struct_sizes(int64_t *out) {
@@ -306,10 +344,14 @@ static void convert(const Plant *p) {
  * part (the tracker then keeps its previous heading reference, or the current heading
  * before its first command). `hold`: command (hold_phi, hold_theta) instead, the tracker
  * left alone (an escape manoeuvre of the plant-verified look-ahead). A failed call stops
- * the run with the FMU's index in `stop->fmu`.
+ * the run with the FMU's index in `stop->fmu`. With the clear guard `g` on, each
+ * guidance step after k_from (and k_from itself with `check_first`) is flown through
+ * while guidance's answer there stays the clear nominal (`guard_clear`); the first that
+ * is not ends the run with GUIDE, its roles read (as on DONE).
  */
 EXPORT int cosim_steps(const Plant *p, const Timing *tm, const TrackerConfig *tc,
-                       TrackerState *s, Watch *w, const Rows *rows, const Run *run, Stop *stop) {
+                       TrackerState *s, Watch *w, const Rows *rows, const Run *run, Stop *stop,
+                       Guard *g) {
     const int64_t n_own = 10, n_t = p->n_targets, n_tg = 6 * n_t, n_fmu = p->n_fmu;
     const int64_t k_from = run->k_from, k_to = run->k_to, k_row0 = run->k_row0;
     const double psi_ref = run->psi_ref, gamma_ref = run->gamma_ref;
@@ -319,7 +361,14 @@ EXPORT int cosim_steps(const Plant *p, const Timing *tm, const TrackerConfig *tc
     bool ev = false, term = false, early = false;
     double last = 0.0;
     int64_t read_ns = first[0];
+    const bool guarded = g != NULL && g->on;
     for (int64_t k = k_from; k < k_to; k++) {
+        if (guarded && k % g->every == 0 && (k > k_from || g->check_first) &&
+            !guard_clear(g, k, y, yt, n_t)) {
+            stop->k = k; /* the roles at k are read and checked: Python guides there */
+            stop->read_ns = read_ns;
+            return GUIDE;
+        }
         const int64_t row = k - k_row0;
         int64_t *timing = rows->timing_ns + row * N_PHASES;
         int64_t c1 = now_ns();

@@ -91,6 +91,23 @@ STRUCTS: dict[str, tuple[tuple[str, str], ...]] = {
         ("hold_theta", "f64"),
         ("first_ns", "i64[4]"),  # the first row's read, datalink, guidance, observers times
     ),
+    # while guidance's answer stays "clear" (cosim.kernel.loop.CompiledSteps.arm_guard): the guidance
+    # steps the kernel flies through itself, each the nominal direction's conflict test
+    # (guidance.single.resolve_one, cosim_resolve_exact) on the roles read
+    "Guard": (
+        ("on", "i64"),  # 0: every guidance step goes back to Python
+        ("check_first", "i64"),  # k_from is a guidance step still to test (a new trace)
+        ("every", "i64"),  # guidance steps: k % every == 0
+        ("dead_reckon", "i64"),  # positions as the link's p + v * 0.0 (else p as read)
+        ("V", "f64"),  # own speed, m/s
+        ("n", "f64[3]"),  # the unit nominal direction
+        ("m", "f64*"),  # 3 per target: 1 / s**2 of the margined semi-axes
+        ("look", "f64"),  # the look-ahead, s
+        ("rounding", "f64"),  # guidance.detection.DISCRIMINANT_ROUNDING
+        ("rec", "f64*"),  # per clear step: k, then each target's entry time (nan: none)
+        ("cap", "i64"),  # records rec holds
+        ("count", "i64"),  # records written (the caller zeroes it)
+    ),
     # the doStep in progress as the watchdog thread (cosim.watchdog) sees it
     "Watch": (
         # 2 (k n_fmu + m) + 1 during FMU m's doStep of step k, even between, -1 taken over

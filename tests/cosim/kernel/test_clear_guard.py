@@ -1,0 +1,92 @@
+"""The step kernel's clear guard (cosim.kernel.loop.CompiledSteps.arm_guard): while
+guidance's answer stays the clear nominal, the kernel flies through the guidance steps
+itself and the run records the decisions guide would have taken there, with their
+causes. The oracle is the same run with the guard never armed: the log's messages are
+the same, byte for byte (the /timing topic aside: wall clock), also with traces so short
+that guarded stretches cross their boundaries and end on them."""
+
+from __future__ import annotations
+
+import pathlib
+
+import pytest
+
+import cosim.master
+from cosim.kernel.loop import CompiledSteps
+from cosim.run import run_scenario
+from cosim.scenario import parse_scenario
+
+from .test_kernel import SCENARIOS, messages, provenance_loop, use_loop
+
+
+def _scenario(name: str, overrides: dict):
+    path = SCENARIOS / f"{name}.yaml"
+    return parse_scenario(path.read_text(), path=path, overrides=overrides or None)
+
+
+#: (scenario, overrides): links that pass the truth, one target and more
+CASES = {
+    "pairwise": ("pairwise", {}),  # every target known from the start
+    # the conflict seen beyond the look-ahead first: clear answers with entry times
+    "short look-ahead": ("pairwise", {"guidance.look_ahead_s": 20.0}),
+    "two targets": ("two_targets", {"guidance.look_ahead_s": 20.0}),  # the compiled test
+    "crossing": ("crossing", {"ownship.goal_m": None}),  # a fixed nominal
+    "late target, dead-reckoned": (
+        "pairwise",
+        {"targets[0].appear_s": 30.0, "datalink.extrapolate": True},
+    ),
+    "late target, as sampled": (
+        "pairwise",
+        {"targets[0].appear_s": 30.0, "datalink.extrapolate": False},
+    ),
+}
+
+
+def _run(scn, out: pathlib.Path, monkeypatch, guard: bool) -> tuple[pathlib.Path, int]:
+    took = []
+    real = CompiledSteps._guarded
+
+    def counted(self, tr, last):
+        took.append(self.kernel.guard.count)
+        return real(self, tr, last)
+
+    monkeypatch.setattr(CompiledSteps, "_guarded", counted)
+    if not guard:
+        monkeypatch.setattr(CompiledSteps, "arm_guard", lambda *args: False)
+    res = run_scenario(scn, log_dir=out, progress=False)
+    monkeypatch.undo()
+    return pathlib.Path(res.log), sum(took)
+
+
+@pytest.mark.parametrize("rows", [1000, 37], ids=["trace of 1000 rows", "trace of 37 rows"])
+@pytest.mark.parametrize("case", list(CASES))
+def test_the_guarded_run_logs_what_guidance_decides_step_by_step(case, rows, tmp_path, monkeypatch):
+    scn = _scenario(*CASES[case])
+    logs = {}
+    for guard in (True, False):
+        use_loop(monkeypatch, "compiled")
+        monkeypatch.setattr(cosim.master, "TRACE_ROWS", rows)
+        logs[guard] = _run(scn, tmp_path / str(guard), monkeypatch, guard)
+    (guarded, took), (plain, none) = logs[True], logs[False]
+    assert provenance_loop(guarded) == provenance_loop(plain) == "compiled"
+    assert took > 0 and none == 0  # the guard took decisions, and only where armed
+    assert messages(guarded) == messages(plain)
+
+
+@pytest.mark.parametrize(
+    "name, overrides",
+    [
+        ("pairwise", {"datalink.rate_hz": 5.0, "datalink.latency_s": 0.2}),
+        ("crossing", {}),
+        ("pairwise", {"guidance.verify": "model"}),
+    ],
+    ids=["a sampled, late link", "a goal", "a look-ahead to fly"],
+)
+def test_no_guard_where_guidance_does_more_than_the_conflict_test(
+    name, overrides, tmp_path, monkeypatch
+):
+    """Where a guidance step may answer otherwise than by the nominal direction's
+    conflict test on the plant's outputs, every guidance step goes back to Python."""
+    use_loop(monkeypatch, "compiled")
+    _, took = _run(_scenario(name, overrides), tmp_path, monkeypatch, guard=True)
+    assert took == 0
