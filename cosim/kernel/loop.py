@@ -35,6 +35,8 @@ import time
 from collections.abc import Callable
 from typing import NamedTuple
 
+import numpy as np
+
 from cosim.errors import RunError
 from cosim.kernel.binding import (
     BAD_OUTPUTS,
@@ -50,8 +52,6 @@ from cosim.kernel.binding import (
     StepKernel,
     load_kernel,
 )
-import numpy as np
-
 from cosim.observers import TRACE_ROWS, GuidanceEvent, StepRecord, Trace, TraceRecorder
 from cosim.slaves.base import OUTPUT_BOUND, SlavePlant, check_outputs
 from guidance.detection import DISCRIMINANT_ROUNDING
