@@ -23,7 +23,9 @@ of held steps*, made by :mod:`cosim.kernel.loop`: in Python (`PythonSteps`, any 
 controller and observer) or in C (`CompiledSteps`, when the run allows it). Both give
 the same results, bit for bit; the provenance's ``step_loop`` says which made the steps.
 Exact-mode guidance against aligned regions runs compiled too (:mod:`cosim.kernel.exact`,
-the same answers to rounding), and ``exact_kernel`` says so.
+the same answers to rounding), and ``exact_kernel`` says so; the compiled runs also fly
+through guidance steps whose answer stays "clear" (`CompiledSteps.arm_guard`, the same
+decisions and log).
 """
 
 from __future__ import annotations

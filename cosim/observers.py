@@ -295,7 +295,7 @@ class ProgressObserver:
         )
 
     def steps_complete(self, trace: Trace) -> None:
-        """A batch observer: the bar moves by the trace's steps (500 at a time), so it
+        """A batch observer: the bar moves by the trace's steps (TRACE_ROWS at a time), so it
         leaves the master's compiled loop (cosim.kernel) in place."""
         self.bar.update(trace.n - (1 if trace.final else 0))
 

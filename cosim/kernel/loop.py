@@ -103,7 +103,10 @@ def event_loop(
     next update (``link.next_update``) or the end. ``end()`` is asked again after
     ``guide``: a controller may end the run there (a fly-ahead that has seen enough, its
     state at ``k`` the last). ``direction`` is the one flown before the first decision;
-    ``interrupted()`` ends the loop after a run of steps.
+    ``interrupted()`` ends the loop after a run of steps. After a decision, ``steps`` may
+    arm its clear guard (`CompiledSteps.arm_guard`): the run then goes on through the
+    later guidance steps that stay clear, recording their decisions, to the first that
+    is not (or the end).
     """
     clock = time.perf_counter_ns
     guidance_at = getattr(controller, "next_guidance", None)  # None: every step

@@ -6,10 +6,10 @@ the same ones to its WebSocket server): per-step fixed-layout CDR messages with 
 schemas, ``/guidance`` JSON with a JSON Schema, ``/scene`` and ``/tf`` Foxglove's own
 SceneUpdate and FrameTransforms.
 
-It is a batch observer: the master hands it its `Trace` of recent steps (500 at a time),
-whose rows are computed and written together (the conflict data and miss distances
-vectorised); the writer is flushed every ``flush_every`` steps so a killed run leaves
-every finished chunk readable.
+It is a batch observer: the master hands it its `Trace` of recent steps
+(`cosim.observers.TRACE_ROWS` at a time), whose rows are computed and written together
+(the conflict data and miss distances vectorised); the writer is flushed every
+``flush_every`` steps so a killed run leaves every finished chunk readable.
 
 Chunks are compressed with lz4 by default (``log.compression``: lz4, zstd or none;
 :func:`write_options`). Compression is the largest single cost of the log after the
