@@ -366,7 +366,8 @@ class CompiledSteps:
         #: after a guarded run (`arm_guard`): (the last decision the guard took, its
         #: step), or None when it took none
         self.guided: tuple | None = None
-        self._guard: tuple | None = None  # armed: (n, delivers, controller, records)
+        # armed: (n, delivers, controller, records, m, known), the C side holding addresses
+        self._guard: tuple | None = None
 
     def start(self, known) -> None:
         """Bind the trace's rows and ``known`` (the data link's flags, updated in place),
