@@ -151,14 +151,15 @@ def resolve_one(
         return None
     t_entry = np.array([c[7] if c[8] > 0.0 else math.nan])
     if not c[6]:
-        return clear_decision(n, t_entry)
+        return clear_decision(np.array(n), t_entry)
     return one_target(r, V, n, VT, s, look, cur, (0,), t_entry)
 
 
-def clear_decision(n: list[float], t_entry: np.ndarray) -> Decision:
-    """The "clear" answer of exact mode: the unit nominal ``n`` (3 floats) flown, each
-    target's entry time of its line ``t_entry`` (N,), nan where it enters no region."""
-    return avoiding_decision(np.array(n), (), t_entry, (), 0.0, CLEAR_REASON, status="clear")
+def clear_decision(direction: np.ndarray, t_entry: np.ndarray) -> Decision:
+    """The "clear" answer of exact mode: ``direction`` (3,), the unit nominal, flown;
+    ``t_entry`` (N,) each target's entry time of its line, nan where it enters no
+    region."""
+    return avoiding_decision(direction, (), t_entry, (), 0.0, CLEAR_REASON, status="clear")
 
 
 def boundary_reason(active) -> str:
@@ -187,7 +188,7 @@ def compiled_resolve(
     status, u, t_entry, conflicting, considered, active = got
     n = args[2]
     if status == "clear":
-        return clear_decision(n, t_entry)
+        return clear_decision(np.array(n), t_entry)
     return avoiding_decision(
         np.array(u),
         conflicting,

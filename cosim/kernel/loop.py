@@ -428,15 +428,20 @@ class CompiledSteps:
             return
         n, delivers, _, records, _, known = self._guard
         t0, h = self.t0, self.h
-        for row in records[:count].tolist():
-            k = int(row[0])
-            dec = clear_decision(n, np.array(row[1:]))
-            cause = decision_cause(dec, last, delivers, False)
-            tr.guidance.append(
-                GuidanceEvent(k, t0 + k * h, dec, dec.direction, known.copy(), cause)
-            )
+        # each decision's arrays its own rows of one block (as guide gives each its own)
+        steps = records[:count, 0].tolist()
+        entries = records[:count, 1:].copy()
+        directions = np.array([n] * count)
+        knowns = np.repeat(known[None, :], count, axis=0)
+        cause = None
+        for i, k in enumerate(steps):
+            k = int(k)
+            dec = clear_decision(directions[i], entries[i])
+            if i < 2:  # from the second on, clear after clear: the same cause each time
+                cause = decision_cause(dec, last, delivers, False)
+            tr.guidance.append(GuidanceEvent(k, t0 + k * h, dec, dec.direction, knowns[i], cause))
             last = dec
-            self.guided = (dec, k)
+        self.guided = (last, int(steps[-1]))
 
     def read(self, k: int):
         if self._fresh:  # read and checked by the kernel at the end of its run
