@@ -61,9 +61,13 @@ em-pairing-uncor-importancesampling), without their code.
 
 from __future__ import annotations
 
+import concurrent.futures
 import functools
 import importlib.resources
+import itertools
 import math
+import multiprocessing
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -596,11 +600,47 @@ def generate_uncor(index: int, seed: int, cfg: UncorConfig = UncorConfig()):
     return Encounter(index=index, kind="uncor", scenario=scenario, labels=labels)
 
 
-def generate_uncor_many(n: int, seed: int, cfg: UncorConfig = UncorConfig()) -> list:
-    """``n`` uncor encounters (encounter ``i`` the same whatever ``n`` is)."""
+#: `generate_uncor_many` draws up to this many encounters in its own process; more, in a
+#: pool of processes, one a core (100,000 took about 9.5 min in one)
+SERIAL_DRAWS = 4_000
+
+
+def _draw_range(start: int, stop: int, seed: int, cfg: UncorConfig) -> list:
+    return [generate_uncor(i, seed, cfg) for i in range(start, stop)]
+
+
+def generate_uncor_many(
+    n: int, seed: int, cfg: UncorConfig = UncorConfig(), processes: int | None = None
+) -> list:
+    """``n`` uncor encounters (encounter ``i`` the same whatever ``n`` is: each is drawn
+    from its own seeded generator, :func:`generate_uncor`).
+
+    ``processes``: how many processes draw them (None: one a usable core once ``n``
+    exceeds `SERIAL_DRAWS`, else this one); the encounters are the same either way, in
+    order."""
     from cosim.studies.encounters import MAX_ENCOUNTERS
 
     if not 1 <= n <= MAX_ENCOUNTERS:
         raise InputError(f"--n must be from 1 to {MAX_ENCOUNTERS:,}, got {n:,}")
     cfg.check()
-    return [generate_uncor(i, seed, cfg) for i in range(n)]
+    if processes is None:
+        processes = len(os.sched_getaffinity(0)) if n > SERIAL_DRAWS else 1
+    processes = max(1, min(int(processes), n))
+    if processes == 1:
+        return _draw_range(0, n, seed, cfg)
+    # a few pieces a process, so that none waits long for the last; spawned, so that a
+    # caller's threads (a Dask client) are not forked
+    edges = np.linspace(0, n, 4 * processes + 1).round().astype(int).tolist()
+    pieces = [(a, b) for a, b in itertools.pairwise(edges) if b > a]
+    ctx = multiprocessing.get_context("spawn")
+    out: list = []
+    try:
+        with concurrent.futures.ProcessPoolExecutor(processes, mp_context=ctx) as pool:
+            futures = [pool.submit(_draw_range, a, b, seed, cfg) for a, b in pieces]
+            for fut in futures:
+                out.extend(fut.result())
+    except concurrent.futures.process.BrokenProcessPool:
+        # a main module the spawned processes cannot import (a script read from stdin):
+        # the same encounters, drawn here
+        return _draw_range(0, n, seed, cfg)
+    return out

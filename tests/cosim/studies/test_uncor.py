@@ -497,3 +497,16 @@ def test_uncor_scenarios_with_manoeuvres_load():
     for enc in generate_uncor_many(20, 4, UncorConfig(max_breakpoints=MAX_MANOEUVRES)):
         scn = parse_scenario(enc.scenario, origin="test")
         assert len(scn.targets[0].manoeuvres) == enc.labels["n_manoeuvres"] + 1
+
+
+def test_a_pool_of_processes_draws_the_same_encounters_in_order():
+    """Large studies draw their encounters in spawned processes (one a core): each
+    encounter comes from its own seeded generator, so the pool gives the same ones, in
+    the same order, as one process."""
+    from plant.constants import MAX_MANOEUVRES
+
+    cfg = UncorConfig(max_breakpoints=MAX_MANOEUVRES)
+    serial = generate_uncor_many(37, 11, cfg, processes=1)
+    pooled = generate_uncor_many(37, 11, cfg, processes=2)
+    assert [e.index for e in pooled] == list(range(37))
+    assert [(e.scenario, e.labels) for e in pooled] == [(e.scenario, e.labels) for e in serial]
