@@ -13,11 +13,13 @@ and every YAML document through :func:`load_yaml`, which refuses:
 - a key given twice in one mapping (YAML itself keeps the last one silently).
 
 :func:`short_repr` quotes a value in a message with bounded work and length, whatever
-its size or nesting.
+its size or nesting; :func:`apply_overrides` applies dotted-key overrides to a copy of a
+mapping.
 """
 
 from __future__ import annotations
 
+import copy
 import difflib
 import pathlib
 import re
@@ -34,6 +36,7 @@ __all__ = [
     "MAX_YAML_DEPTH",
     "MAX_YAML_NODES",
     "SafeLoader",
+    "apply_overrides",
     "describe_error",
     "duplicate_keys",
     "key_path",
@@ -347,3 +350,43 @@ def _numeric(text: str) -> bool:
     except ValueError:
         return False
     return True
+
+
+def apply_overrides(
+    data: dict[str, Any], overrides: dict[str, Any], *, origin: str = "<scenario>"
+) -> dict[str, Any]:
+    """Return a deep copy of ``data`` with dotted-key ``overrides`` applied (a scenario's
+    ``--set`` keys and a sweep's axes, :func:`cosim.scenario.parse_scenario`)."""
+    out = copy.deepcopy(data)
+    for key, value in overrides.items():
+        parts: list[str | int] = []
+        for piece in key.split("."):
+            m = re.fullmatch(r"([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*)", piece)
+            if not m:
+                raise InputError(
+                    f"{origin}: cannot parse key path '{key}' "
+                    "(use dotted keys such as ownship.tau_phi_s or targets[0].appear_s)"
+                )
+            parts.append(m.group(1))
+            parts.extend(int(i) for i in re.findall(r"\[(\d+)\]", m.group(2)))
+        node: Any = out
+        for i, part in enumerate(parts[:-1]):
+            nxt = parts[i + 1]
+            if isinstance(part, int):
+                if not isinstance(node, list) or part >= len(node):
+                    raise InputError(f"{origin}: key path '{key}': no item [{part}]")
+                node = node[part]
+            else:
+                if not isinstance(node, dict):
+                    raise InputError(f"{origin}: key path '{key}': '{part}' is not a section")
+                node = node.setdefault(part, [] if isinstance(nxt, int) else {})
+        last = parts[-1]
+        if isinstance(last, int):
+            if not isinstance(node, list) or last >= len(node):
+                raise InputError(f"{origin}: key path '{key}': no item [{last}]")
+            node[last] = value
+        else:
+            if not isinstance(node, dict):
+                raise InputError(f"{origin}: key path '{key}': parent is not a section")
+            node[last] = value
+    return out

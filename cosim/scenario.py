@@ -41,6 +41,7 @@ from cosim import regions, traffic
 from cosim import surveillance as sv
 from cosim.errors import InputError
 from cosim.inputs import (
+    apply_overrides,
     describe_error,
     key_path,
     load_yaml,
@@ -568,48 +569,6 @@ def parse_scenario(
             problems.append(f"{key_path(loc)}{at}: {describe_error(err, ScenarioSpec)}")
         raise _fail(origin, problems) from None
     return _to_si(spec, source=source, origin=origin, path=path, track_files=track_files)
-
-
-def apply_overrides(
-    data: dict[str, Any], overrides: dict[str, Any], *, origin: str = "<scenario>"
-) -> dict[str, Any]:
-    """Return a deep copy of ``data`` with dotted-key ``overrides`` applied."""
-    import copy
-    import re
-
-    out = copy.deepcopy(data)
-    for key, value in overrides.items():
-        parts: list[str | int] = []
-        for piece in key.split("."):
-            m = re.fullmatch(r"([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*)", piece)
-            if not m:
-                raise InputError(
-                    f"{origin}: cannot parse key path '{key}' "
-                    "(use dotted keys such as ownship.tau_phi_s or targets[0].appear_s)"
-                )
-            parts.append(m.group(1))
-            parts.extend(int(i) for i in re.findall(r"\[(\d+)\]", m.group(2)))
-        node: Any = out
-        for i, part in enumerate(parts[:-1]):
-            nxt = parts[i + 1]
-            if isinstance(part, int):
-                if not isinstance(node, list) or part >= len(node):
-                    raise InputError(f"{origin}: key path '{key}': no item [{part}]")
-                node = node[part]
-            else:
-                if not isinstance(node, dict):
-                    raise InputError(f"{origin}: key path '{key}': '{part}' is not a section")
-                node = node.setdefault(part, [] if isinstance(nxt, int) else {})
-        last = parts[-1]
-        if isinstance(last, int):
-            if not isinstance(node, list) or last >= len(node):
-                raise InputError(f"{origin}: key path '{key}': no item [{last}]")
-            node[last] = value
-        else:
-            if not isinstance(node, dict):
-                raise InputError(f"{origin}: key path '{key}': parent is not a section")
-            node[last] = value
-    return out
 
 
 def _whole(value: float, unit: float, what: str, origin: str) -> int:
