@@ -402,9 +402,11 @@ def _margin(text: str) -> float:
 def main(args: argparse.Namespace) -> int:
     from cosim.studies.encounters import format_summary, summarize
     from cosim.studies.plots import plot_encounters
-    from cosim.studies.table import default_table_path, read_table
+    from cosim.studies.table import default_table_path, existing_table, read_table, table_exists
 
     check_cluster_options(args)
+    if args.out is not None and not args.resume and existing_table(args.out) is not None:
+        raise table_exists(args.out)  # before the encounters are drawn (minutes for 100,000)
     kinds, encounters, fixed, axes = build(args)
     if args.model == "uncor":
         return _main_uncor(args, encounters, fixed, axes)

@@ -59,6 +59,7 @@ __all__ = [
     "default_suffix",
     "default_table_path",
     "error_row",
+    "existing_table",
     "fingerprint_path",
     "read_fingerprint",
     "read_table",
@@ -66,6 +67,7 @@ __all__ = [
     "result_row",
     "sweep_fingerprint",
     "table_columns",
+    "table_exists",
 ]
 
 STATUSES = ("ok", "invalid", "failed", "interrupted")
@@ -182,6 +184,24 @@ def _utc() -> str:
     return time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
 
 
+def existing_table(path: str | pathlib.Path) -> pathlib.Path | None:
+    """The file a study's table ``path`` already has: the CSV, or for a Parquet table the
+    Parquet file or its unfinished ``.partial.csv``; None when there is none."""
+    path = pathlib.Path(path)
+    if path.suffix == ".parquet":
+        partial = path.with_name(path.name + ".partial.csv")
+        if partial.exists():
+            return partial
+    return path if path.exists() else None
+
+
+def table_exists(path: str | pathlib.Path) -> InputError:
+    """The error for a table that exists where a study that does not resume would write."""
+    return InputError(
+        f"{path}: the table exists; pass --resume to continue it, or choose another --out"
+    )
+
+
 class TableWriter:
     """Appends rows to a CSV table as they arrive; converts to Parquet when closed.
 
@@ -219,14 +239,9 @@ class TableWriter:
         self.rows_written = 0  # rows in the file (kept ones of a resumed table included)
         self.note: str | None = None  # what close() could not do (the table stays valid)
         self._fd: int | None = None
-        existing = self.csv_path if self.csv_path.exists() else None
-        if self.parquet and existing is None and self.path.exists():
-            existing = self.path
+        existing = existing_table(self.path)
         if existing is not None and not resume:
-            raise InputError(
-                f"{self.path}: the table exists; pass --resume to continue it, or choose "
-                "another --out"
-            )
+            raise table_exists(self.path)
         if existing is not None and fingerprint is not None:
             stored = read_fingerprint(self.path)
             if stored is None:

@@ -510,3 +510,26 @@ def test_a_pool_of_processes_draws_the_same_encounters_in_order():
     pooled = generate_uncor_many(37, 11, cfg, processes=2)
     assert [e.index for e in pooled] == list(range(37))
     assert [(e.scenario, e.labels) for e in pooled] == [(e.scenario, e.labels) for e in serial]
+
+
+@pytest.mark.parametrize("name", ["t.csv", "t.parquet", "t.parquet.partial.csv"])
+def test_an_existing_table_is_refused_before_any_encounter_is_drawn(
+    name, tmp_path, monkeypatch, capsys
+):
+    """Drawing 100,000 encounters takes minutes: a study that would overwrite a table
+    (CSV, Parquet, or a Parquet table's unfinished CSV) says so first, exit code 2,
+    and leaves the file as it was."""
+    import cosim.studies.uncor
+    from cosim.cli import main
+
+    def never(*args, **kwargs):
+        raise AssertionError("encounters drawn before the table was checked")
+
+    monkeypatch.setattr(cosim.studies.uncor, "generate_uncor_many", never)
+    (tmp_path / name).write_text("kept\n")
+    out = tmp_path / ("t.parquet" if "parquet" in name else name)
+    argv = ["encounters", "--model", "uncor", "--n", "100000", "--out", str(out)]
+    assert main([*argv, "--no-plots"]) == 2
+    err = capsys.readouterr().err
+    assert "the table exists; pass --resume" in err and "Traceback" not in err
+    assert (tmp_path / name).read_text() == "kept\n"
