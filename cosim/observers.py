@@ -95,7 +95,13 @@ class Observer(Protocol):
 
 
 class BatchObserver(Protocol):
-    """Told about the run in batches of steps (see `TraceRecorder`); must not change it."""
+    """Told about the run in batches of steps (see `TraceRecorder`); must not change it.
+
+    An observer that never reads ``trace.guidance`` may say so with a class attribute
+    ``reads_guidance = False``: when none of a run's batch observers reads it, the
+    compiled loop's clear guard builds no events for the guidance steps it flew through
+    (they are the clear nominal, and only the log records them). Without the attribute
+    an observer gets every event."""
 
     def simulation_initialized(self, ctx: RunContext) -> None: ...
     def steps_complete(self, trace: Trace) -> None: ...
@@ -181,6 +187,8 @@ class TraceRecorder:
     def __init__(self, observers: list[BatchObserver], rows: int = TRACE_ROWS) -> None:
         self.observers = list(observers)
         self.rows = rows
+        #: whether some observer reads the trace's guidance events (`BatchObserver`)
+        self.reads_guidance = any(getattr(o, "reads_guidance", True) for o in self.observers)
 
     def simulation_initialized(self, ctx: RunContext) -> None:
         self.trace = Trace(self.rows, len(ctx.target_names))
@@ -276,6 +284,8 @@ class Pacer:
 
 class ProgressObserver:
     """A tqdm progress bar, shown only after the run has taken a second."""
+
+    reads_guidance = False
 
     def __init__(self, stream=None) -> None:
         self.stream = stream

@@ -383,6 +383,8 @@ def check_memory(scn: Scenario) -> None:
 class SummaryObserver:
     """Keeps the trajectory in preallocated arrays and computes the RunResult at the end."""
 
+    reads_guidance = False
+
     def __init__(self) -> None:
         self.result: RunResult | None = None
         self.log_path: str | None = None

@@ -427,6 +427,10 @@ class CompiledSteps:
         if not count:
             return
         n, delivers, _, records, _, known = self._guard
+        if not self.recorder.reads_guidance:  # no observer reads the events: the last only
+            last = clear_decision(np.array(n), records[count - 1, 1:].copy())
+            self.guided = (last, int(records[count - 1, 0]))
+            return
         t0, h = self.t0, self.h
         # each decision's arrays its own rows of one block (as guide gives each its own)
         steps = records[:count, 0].tolist()

@@ -256,6 +256,8 @@ class ReactionStates:
     and at each moment one of its manoeuvres could be known (:func:`manoeuvre_known`),
     so :func:`assess` can start the escapes from where the UAV really was."""
 
+    reads_guidance = False
+
     def __init__(self, scn) -> None:
         pending: list[tuple[float, Any]] = [
             (t, i) for i in range(len(scn.targets)) if (t := reaction_time(scn, i)) is not None

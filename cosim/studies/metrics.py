@@ -101,6 +101,8 @@ def well_clear_lost(s: np.ndarray, v: np.ndarray) -> np.ndarray:
 class SeparationObserver:
     """Batch observer: per target, NMAC, LoWC and the smallest separations of a run."""
 
+    reads_guidance = False
+
     def __init__(self, n_targets: int) -> None:
         self.n = n_targets
         self.nmac = np.zeros(n_targets, bool)

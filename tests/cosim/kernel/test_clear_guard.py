@@ -90,3 +90,45 @@ def test_no_guard_where_guidance_does_more_than_the_conflict_test(
     use_loop(monkeypatch, "compiled")
     _, took = _run(_scenario(name, overrides), tmp_path, monkeypatch, guard=True)
     assert took == 0
+
+
+class _Decisions:
+    """A batch observer that reads every guidance event (no ``reads_guidance``)."""
+
+    def __init__(self) -> None:
+        self.seen: list[tuple] = []
+
+    def simulation_initialized(self, ctx) -> None:
+        pass
+
+    def steps_complete(self, trace) -> None:
+        for ev in trace.guidance:
+            d = ev.decision
+            self.seen.append(
+                (ev.k, ev.cause, None if d is None else (d.status, repr(d.t_entry_s.tolist())))
+            )
+
+    def simulation_finished(self, status, error) -> None:
+        pass
+
+
+def test_an_observer_that_reads_the_events_gets_every_decision(monkeypatch):
+    """Without a log, a run's own observers read no guidance event, and the guard builds
+    none; an observer that does not say it reads none gets every one, as guide takes
+    them, and the results are the same either way."""
+    from cosim.run import run_scenario as run
+
+    scn = _scenario("pairwise", {"guidance.look_ahead_s": 20.0, "log.mcap": False})
+    use_loop(monkeypatch, "compiled")
+    results, seen = {}, {}
+    for guard in (True, False):
+        if not guard:
+            monkeypatch.setattr(CompiledSteps, "arm_guard", lambda *args: False)
+        watch = _Decisions()
+        results[guard] = run(scn, progress=False, observers=[watch])
+        bare = run(scn, progress=False)  # only the run's own observers
+        seen[guard] = watch.seen
+        assert bare.targets == results[guard].targets
+    assert seen[True] == seen[False]
+    assert len(seen[True]) > 100  # every guidance step that knew the target
+    assert results[True].targets == results[False].targets
