@@ -24,20 +24,25 @@ def _scenario(name: str, overrides: dict):
     return parse_scenario(path.read_text(), path=path, overrides=overrides or None)
 
 
-#: (scenario, overrides): links that pass the truth, one target and more
+#: (scenario, overrides): links that pass the truth, one target and more; each run ends
+#: some 15 s after its last closest approach (clear again by then)
+_END = {"simulation.duration_s": 115.0}
 CASES = {
-    "pairwise": ("pairwise", {}),  # every target known from the start
+    "pairwise": ("pairwise", _END),  # every target known from the start
     # the conflict seen beyond the look-ahead first: clear answers with entry times
-    "short look-ahead": ("pairwise", {"guidance.look_ahead_s": 20.0}),
-    "two targets": ("two_targets", {"guidance.look_ahead_s": 20.0}),  # the compiled test
+    "short look-ahead": ("pairwise", {**_END, "guidance.look_ahead_s": 20.0}),
+    "two targets": (  # more than one: the compiled conflict test
+        "two_targets",
+        {"simulation.duration_s": 130.0, "guidance.look_ahead_s": 20.0},
+    ),
     "crossing": ("crossing", {"ownship.goal_m": None}),  # a fixed nominal
     "late target, dead-reckoned": (
         "pairwise",
-        {"targets[0].appear_s": 30.0, "datalink.extrapolate": True},
+        {**_END, "targets[0].appear_s": 30.0, "datalink.extrapolate": True},
     ),
     "late target, as sampled": (
         "pairwise",
-        {"targets[0].appear_s": 30.0, "datalink.extrapolate": False},
+        {**_END, "targets[0].appear_s": 30.0, "datalink.extrapolate": False},
     ),
 }
 
@@ -58,8 +63,16 @@ def _run(scn, out: pathlib.Path, monkeypatch, guard: bool) -> tuple[pathlib.Path
     return pathlib.Path(res.log), sum(took)
 
 
-@pytest.mark.parametrize("rows", [1000, 37], ids=["trace of 1000 rows", "trace of 37 rows"])
-@pytest.mark.parametrize("case", list(CASES))
+# on the runs' own traces of 1,000 rows, and two cases whose clear stretches end in an
+# avoidance on traces of 37 rows too (stretches that cross trace boundaries and end on
+# them; every batch costs the log, so the rest stay at 1,000)
+TRACES = [(case, 1000) for case in CASES] + [
+    ("short look-ahead", 37),
+    ("late target, dead-reckoned", 37),
+]
+
+
+@pytest.mark.parametrize("case, rows", TRACES, ids=lambda x: str(x))
 def test_the_guarded_run_logs_what_guidance_decides_step_by_step(case, rows, tmp_path, monkeypatch):
     scn = _scenario(*CASES[case])
     logs = {}
