@@ -153,21 +153,18 @@ class Trace:
         self.timing_ns = np.empty((rows, len(PHASES)), np.int64)
         self.late_us = np.zeros(rows)
         self.guidance: list[GuidanceEvent] = []
-        self._miss: tuple[tuple[int, int, int], np.ndarray] | None = None
 
     def miss_distances(self, semi_axes: np.ndarray, targets=()) -> np.ndarray:
         """``(n, N)`` signed miss distance of each row's own position to each target's
-        ellipsoid with ``semi_axes`` (N, 3) (`guidance.miss_distance`), m: computed once
-        per batch, for every observer that asks (the log and the summary). ``targets``
-        (the scenario's) orient the regions (cosim.regions; default: aligned)."""
-        key = (self.k0, self.n, id(semi_axes))
-        if self._miss is None or self._miss[0] != key:
-            n = self.n
-            own = self.own[:n, None, :3]
-            rot = self.rotations(targets)
-            d = guidance.miss_distance(own, self.targets[:n, :, :3], semi_axes, rot)
-            self._miss = (key, np.asarray(d, float).reshape(n, -1))
-        return self._miss[1]
+        ellipsoid with ``semi_axes`` (N, 3) (`guidance.miss_distance`), m, for the log (the
+        summary solves only near each minimum, `cosim.summary.miss_near_minimum`).
+        ``targets`` (the scenario's) orient the regions (cosim.regions; default:
+        aligned)."""
+        n = self.n
+        own = self.own[:n, None, :3]
+        rot = self.rotations(targets)
+        d = guidance.miss_distance(own, self.targets[:n, :, :3], semi_axes, rot)
+        return np.asarray(d, float).reshape(n, -1)
 
     def rotations(self, targets) -> np.ndarray | None:
         """``(n, N, 3, 3)`` each row's region orientations from the targets' true

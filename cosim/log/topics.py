@@ -381,7 +381,7 @@ class RunTopics:
             rotations=None if rot is None else rot[:m].reshape(-1, 3, 3),
         )
         cols = {f: getattr(cd, f).reshape(shape) for f in CONFLICT_FIELDS}
-        miss = trace.miss_distances(axes, targets)  # (m, N), shared with the summary
+        miss = trace.miss_distances(axes, targets)  # (m, N)
         for i, ch in enumerate(self.ch_tg):
             rows = TARGET.empty(m)
             for j, f in enumerate(("x", "y", "z", "vx", "vy", "vz")):
