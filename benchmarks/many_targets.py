@@ -13,7 +13,15 @@ Each set is a different geometry (no caches warm from the previous call): the ti
 one ``guidance.resolve(mode="exact")`` call is the median over the sets of each set's
 best of three calls. The peer, measured in the same run and interleaved with it in
 rounds, is one step of bare ``fmpy.simulate_fmu`` on the project's plant FMU (the
-pairwise scenario, 15,000 steps of 10 ms, the 16 outputs the master reads).
+pairwise scenario, 15,000 steps of 10 ms, the 16 outputs the master reads). Each
+round's calls are divided by the peer runs on either side of them, and the figure is
+the median of the rounds' ratios.
+
+Everything here runs in one thread, and so does numpy's BLAS (OPENBLAS_NUM_THREADS and
+its kin are set to 1 unless given): the numpy path's matrix products would otherwise
+leave BLAS threads spinning on the other core while the peer and the compiled path
+are timed, which on this 2-core machine slows the peer by half again and flatters the
+ratios.
 
 The goals (issue "Studies at the field's scale"): at most 2 steps for 1 target, 6 for
 4 and 15 for 16. Run: ``python benchmarks/many_targets.py [--sets 200] [--seed 1]``.
@@ -36,6 +44,9 @@ ROOT = _HERE.parent
 # shadow the guidance package)
 sys.path[:] = [p for p in sys.path if pathlib.Path(p or ".").resolve() != _HERE]
 sys.path.insert(0, str(ROOT))
+
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")  # before numpy loads its BLAS (module notes)
 
 import numpy as np  # noqa: E402
 
@@ -98,7 +109,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sets", type=int, default=200, help="geometries per target count")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--rounds", type=int, default=5, help="rounds of calls and peer runs")
+    ap.add_argument("--rounds", type=int, default=10, help="rounds of calls and peer runs")
     args = ap.parse_args()
     rng = np.random.default_rng(args.seed)
     sets = {k: [geometry(rng, k) for _ in range(args.sets)] for k in GOALS}
@@ -110,39 +121,57 @@ def main() -> None:
     for k in GOALS:
         call(sets[k][0])
 
-    peer: list[float] = []
+    # rounds: a peer run, then each path's share of the sets; a path's ratio in a round
+    # is its median call over the mean of the peer runs just before and just after it
+    # (the machine's speed drifts over seconds), and a path's figure is the median of
+    # its rounds' ratios
+    peer = [simulate_fmu_step()]
     times = {(p, k): [] for p in paths for k in GOALS}
+    ratios = {(p, k): [] for p in paths for k in GOALS}
     kinds = {(p, k): collections.Counter() for p in paths for k in GOALS}
     per_round = max(1, args.sets // args.rounds)
-    for r in range(args.rounds):  # the peer and the calls take turns
-        peer.append(simulate_fmu_step())
+    for r in range(args.rounds):
         for p, fn in paths.items():
             compiled.use_exact_kernel(fn)
+            here = {k: [] for k in GOALS}
             for k in GOALS:
                 for a in sets[k][r * per_round : (r + 1) * per_round]:
                     t, kind = call(a)
-                    times[p, k].append(t)
+                    here[k].append(t)
                     kinds[p, k][kind] += 1
+            peer.append(simulate_fmu_step())
+            step = 0.5 * (peer[-2] + peer[-1])
+            for k in GOALS:
+                times[p, k] += here[k]
+                ratios[p, k].append(statistics.median(here[k]) / step)
     compiled.use_exact_kernel(kernel)
-    step = statistics.median(peer)
     print(
         f"exact guidance on fresh random geometries, every target in conflict "
         f"({os.cpu_count()} cores; medians, the machine may be shared)"
     )
-    print(f"one simulate_fmu step (median of {len(peer)} runs): {step * 1e6:.2f} us\n")
     print(
-        f"{'targets':>8} {'calls':>6} {'path':>9} {'us/call':>9} {'steps':>7} {'goal':>6}  answers"
+        f"one simulate_fmu step: {statistics.median(peer) * 1e6:.2f} us (median of "
+        f"{len(peer)} runs, {min(peer) * 1e6:.2f} to {max(peer) * 1e6:.2f})\n"
+    )
+    print(
+        f"{'targets':>8} {'calls':>6} {'path':>9} {'us/call':>9} {'steps':>7} "
+        f"{'rounds':>13} {'goal':>5}  answers"
     )
     for p in paths:
         for k, goal in GOALS.items():
             t = statistics.median(times[p, k])
-            ratio = t / step
+            ratio = statistics.median(ratios[p, k])
+            spread = f"{min(ratios[p, k]):.1f}-{max(ratios[p, k]):.1f}"
             mix = ", ".join(f"{key} {val}" for key, val in sorted(kinds[p, k].items()))
             verdict = ("met" if ratio <= goal else "NOT met") if p == "compiled" else "-"
             print(
-                f"{k:8d} {len(times[p, k]):6d} {p:>9} {t * 1e6:9.1f} {ratio:7.2f} {goal:6.0f}  "
-                f"{verdict}; {mix}"
+                f"{k:8d} {len(times[p, k]):6d} {p:>9} {t * 1e6:9.1f} {ratio:7.2f} "
+                f"{spread:>13} {goal:5.0f}  {verdict}; {mix}"
             )
+    print(
+        "  steps: the median over the rounds of each round's ratio (its range under\n"
+        "  'rounds'); us/call: the median call over every round"
+    )
     print(
         "  compiled: as every run calls it (cosim.kernel.exact installed); numpy: the\n"
         "  reference code alone (guidance without a compiled path)"

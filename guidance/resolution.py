@@ -94,11 +94,12 @@ from guidance.single import (
     CLEAR_REASON,
     ROUNDING,
     boundary_reason,
+    compiled_plain,
     compiled_resolve,
     exact_one,
     one_target,
     plain_arguments,
-    resolve_one,
+    plain_one,
     samples_for_rows,
     tie_rests_on_rounding,
 )
@@ -198,17 +199,20 @@ def resolve(
         # arguments as guidance.flight passes them: no arrays on the way. One target in
         # plain floats (its curve search compiled when a kernel is installed: a clear
         # path costs less than a call into the kernel), more through the kernel
-        args = (p_own, speed, nominal, p_targets, v_targets, semi_axes)
-        dec = resolve_one(*args, look_ahead_s, margin, current)
-        if dec is not None:
-            return dec
+        plain = plain_arguments(
+            p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin,
+            current, None,
+        )  # fmt: skip
+        if plain is not None and plain[8] == 1:  # resolve_one
+            dec = plain_one(plain)
+            if dec is not None:
+                return dec
         kernel = exact_kernel() if _ROUNDS == 1 else None
-        if kernel is not None:
-            dec = compiled_resolve(kernel, *args, look_ahead_s, margin, current)
+        if kernel is not None and plain is not None:  # compiled_resolve
+            dec = compiled_plain(kernel, plain)
             if type(dec) is not bool:
                 return dec
-            if dec:  # the kernel declined: the numpy code decides
-                kernel = None
+            kernel = None  # the kernel declined: the numpy code decides
     p, V, n, P, VT, S, look, fm, cur = _checked(
         p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin,
         current, iterations,

@@ -27,6 +27,7 @@ functions return None and the general code decides.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -40,10 +41,12 @@ from guidance.detection import conflict_fields
 __all__ = [
     "boundary_reason",
     "clear_decision",
+    "compiled_plain",
     "compiled_resolve",
     "exact_one",
     "one_target",
     "plain_arguments",
+    "plain_one",
     "resolve_one",
     "samples_for_rows",
     "tie_rests_on_rounding",
@@ -116,9 +119,9 @@ def plain_arguments(
         return None
     # a finite sum means every term is finite (nan and inf propagate); else the checks
     # of the general code say which argument is wrong
-    if not math.isfinite(sum(pl) + sum(nl) + sum(P) + sum(VT) + sum(cl)):
+    if not math.isfinite(sum(pl) + sum(nl) + sum(P) + sum(VT) + sum(cl) + sum(S)):
         return None
-    if not all(0.0 < a < math.inf for a in S):
+    if not min(S) > 0.0:  # every semi-axis finite (above): min is the smallest
         return None
     nu = _unit(nl)
     cur = nu if current is None else _unit(cl)
@@ -138,8 +141,11 @@ def resolve_one(
     args = plain_arguments(
         p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current, 1
     )  # fmt: skip
-    if args is None:
-        return None
+    return None if args is None else plain_one(args)
+
+
+def plain_one(args) -> Decision | None:
+    """`resolve_one` from its `plain_arguments` (one target)."""
     pl, V, n, cur, P, VT, s, look, _ = args
     if min(s) < 1e-100:  # 1 / s**2 would overflow a Python float
         return None
@@ -162,6 +168,7 @@ def clear_decision(direction: np.ndarray, t_entry: np.ndarray) -> Decision:
     return avoiding_decision(direction, (), t_entry, (), 0.0, CLEAR_REASON, status="clear")
 
 
+@functools.lru_cache(maxsize=1024)  # a few target tuples recur all through a run
 def boundary_reason(active) -> str:
     """The reason of an answer on the boundary of the feasible set: a vertex of the
     targets ``active`` (more than one) or the single-cone optimum of the one there."""
@@ -180,8 +187,12 @@ def compiled_resolve(
         p_own, speed, nominal, p_targets, v_targets, semi_axes, look_ahead_s, margin, current,
         None,
     )  # fmt: skip
-    if args is None:
-        return False
+    return False if args is None else compiled_plain(kernel, args)
+
+
+def compiled_plain(kernel, args) -> Decision | bool:
+    """`compiled_resolve` from its `plain_arguments`: its Decision, or True when the
+    kernel declined."""
     got = kernel.resolve(*args)
     if got is None:
         return True

@@ -45,8 +45,16 @@ KERNEL_SOURCE = pathlib.Path(__file__).resolve().parent / "stepper.c"
 KERNEL_SOURCES = (KERNEL_SOURCE, KERNEL_SOURCE.with_name("resolve.c"))
 
 #: the plant's flags (plant.build.CFLAGS: no fused multiply-add, so the tracker rounds as
-#: the Python one does) in C11, for <stdatomic.h>
-KERNEL_CFLAGS = (*("-std=c11" if f == "-std=c99" else f for f in CFLAGS), "-fno-fast-math")
+#: the Python one does) in C11, for <stdatomic.h>; loops vectorized where the compiler
+#: can, with neither errno nor floating-point traps to keep (the kernel reads neither):
+#: the values are the same to the bit, as nothing is reassociated or contracted
+KERNEL_CFLAGS = (
+    *("-std=c11" if f == "-std=c99" else f for f in CFLAGS),
+    "-fno-fast-math",
+    "-ftree-vectorize",
+    "-fno-math-errno",
+    "-fno-trapping-math",
+)
 _RECIPE = b"uav-cosim step kernel 2"
 
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 import ctypes
 import os
 import threading
+from itertools import compress
 
 import numpy as np
 
@@ -68,10 +69,16 @@ class CompiledExact:
             fn = getattr(lib, name)
             fn.restype = _i64
             fn.argtypes = (
-                [ctypes.c_int, _p, _p, _i64, _p]
+                [ctypes.c_int, _p, _p, _p, _i64, _p]
                 if name == "cosim_resolve_exact"
-                else [ctypes.c_int, ctypes.c_int, _p, _p, _i64, _p]
+                else [ctypes.c_int, ctypes.c_int, _p, _p, _p, _i64, _p]
             )
+        lib.cosim_circle.restype = None
+        lib.cosim_circle.argtypes = [ctypes.c_int, _p]
+        # the curves' sample angles, computed once (read only: threads share them)
+        self._circle = (_d * (2 * SAMPLES_MAX))()
+        lib.cosim_circle(SAMPLES_MAX, ctypes.addressof(self._circle))
+        self._circle_at = ctypes.addressof(self._circle)
         lib.cosim_exact_header.restype = ctypes.c_int
         lib.cosim_exact_header.argtypes = []
         self.library = lib
@@ -108,10 +115,9 @@ class CompiledExact:
             buf.grow(rows)
         return buf
 
-    @staticmethod
-    def _run(buf: _Buffers, call, *args) -> int:
+    def _run(self, buf: _Buffers, call, *args) -> int:
         while True:
-            code = call(*args, buf.in_at, buf.work_at, buf.work_n, buf.out_at)
+            code = call(*args, buf.in_at, self._circle_at, buf.work_at, buf.work_n, buf.out_at)
             if code >= 0:
                 return code
             buf.more_work(-code)
@@ -131,9 +137,11 @@ class CompiledExact:
         t_entry = np.array(out[3 : 3 + N])
         if code == 1:
             return "clear", n, t_entry, (), (), ()
-        conflicting = tuple(int(k) for k in out[3 + N : 3 + 2 * N] if k >= 0.0)
-        considered = tuple(k for k, x in enumerate(out[3 + 2 * N : 3 + 3 * N]) if x)
-        active = tuple(k for k, x in enumerate(out[3 + 3 * N :]) if x)
+        by_entry = out[3 + N : 3 + 2 * N]  # the conflicts, then -1 after the last
+        last = by_entry.index(-1.0) if -1.0 in by_entry else N
+        conflicting = tuple(map(int, by_entry[:last]))
+        considered = tuple(compress(range(N), out[3 + 2 * N : 3 + 3 * N]))
+        active = tuple(compress(range(N), out[3 + 3 * N :]))
         return "avoiding", out[:3], t_entry, conflicting, considered, active
 
     def curves(self, r, vt, s, V, n, cur, m):
@@ -143,12 +151,11 @@ class CompiledExact:
         buf = self._buffers(K)
         inp, h = buf.inp, self._h
         inp[0:7] = [V, *n, *cur]
-        rows = [x for row in r for x in row] + [x for row in vt for x in row]
-        inp[h : h + 9 * K] = rows + [x for row in s for x in row]
+        inp[h : h + 9 * K] = [x for rows in (r, vt, s) for row in rows for x in row]
         if self._run(buf, self._core, K, m) == 0:
             return None
         out = buf.out[: 3 + K]
-        return out[:3], [k for k, x in enumerate(out[3:]) if x]
+        return out[:3], list(compress(range(K), out[3:]))
 
 
 def install() -> bool:

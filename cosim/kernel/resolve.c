@@ -23,6 +23,7 @@
  * the workspace holds. Nothing here allocates or keeps state: the caller owns the
  * workspace (it says how large).
  */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -44,6 +45,9 @@ typedef struct {
 /* the neighbours of sample i of a closed curve of m samples (neighbours()) */
 INLINE int next_of(int i, int m) { return i + 1 < m ? i + 1 : 0; }
 INLINE int prev_of(int i, int m) { return i > 0 ? i - 1 : m - 1; }
+
+/* fmax (the other where one is nan) without the library call */
+INLINE double max2(double a, double b) { return a > b || isnan(b) ? a : b; }
 
 static double dot3(const double *a, const double *b) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -70,6 +74,37 @@ INLINE int point(const Cones *C, int k, int lower, double c, double sn, double *
     double inv = 1.0 / sqrt(dot3(x, x));
     for (int i = 0; i < 3; i++) u[i] = x[i] * inv;
     return valid;
+}
+
+/*
+ * `point` of branch 0 for every sample of curve k when no target is as fast as the own
+ * UAV (one branch), with f = u . n (-inf where invalid): the same operations, written
+ * without branches (the root's two forms share one division) so that the compiler
+ * can run several samples at once; the results are the scalar code's to the bit.
+ */
+static void sample_curve(const Cones *C, int k, const double *restrict ct,
+                         const double *restrict st, double *restrict U,
+                         double *restrict valid, double *restrict f) {
+    const double *c0 = C->c0 + 3 * k, *e1 = C->e1 + 3 * k, *e2 = C->e2 + 3 * k;
+    const double *vt = C->vt + 3 * k;
+    const double c00 = c0[0], c01 = c0[1], c02 = c0[2], e10 = e1[0], e11 = e1[1];
+    const double e12 = e1[2], e20 = e2[0], e21 = e2[1], e22 = e2[2];
+    const double v0 = vt[0], v1 = vt[1], v2 = vt[2], n0 = C->n[0], n1 = C->n[1];
+    const double n2 = C->n[2], cc = C->cc[k], w = C->w;
+    for (int i = 0; i < C->M; i++) {
+        double c = ct[i], sn = st[i];
+        double d0 = c00 + c * e10 + sn * e20, d1 = c01 + c * e11 + sn * e21;
+        double d2 = c02 + c * e12 + sn * e22;
+        double a = d0 * d0 + d1 * d1 + d2 * d2, b = d0 * v0 + d1 * v1 + d2 * v2;
+        double sq = sqrt(b * b + a * cc);
+        double rho = (b <= 0.0 ? sq - b : cc) / (b <= 0.0 ? a : b + sq);
+        double u0 = (v0 + rho * d0) * w, u1 = (v1 + rho * d1) * w, u2 = (v2 + rho * d2) * w;
+        U[3 * i] = u0, U[3 * i + 1] = u1, U[3 * i + 2] = u2;
+        double ok = fabs(rho) <= DBL_MAX ? 1.0 : 0.0; /* isfinite */
+        valid[i] = ok;
+        double fx = u0 * n0 + u1 * n1 + u2 * n2;
+        f[i] = ok != 0.0 ? fx : -INFINITY;
+    }
 }
 
 /* cone_function of the own direction u (velocity V u) against cone j. */
@@ -187,7 +222,7 @@ static double bad_count(const Rows *R, int x, int k) {
  * cone be violated at one end of the cell). The test starts with the two cones found
  * last on this curve (`hint`) and stops at the second violated one.
  */
-static int two_bad(const Rows *R, int x, int k, int *hint) {
+INLINE int two_bad(const Rows *R, int x, int k, int *hint) {
     double *m = R->many + x;
     if (isnan(*m)) {
         const int K = R->C->K;
@@ -243,6 +278,20 @@ enum {
 /* The number of IN_* slots before the rows (the binding checks it). */
 EXPORT int cosim_exact_header(void) { return IN_ROWS; }
 
+INLINE int pow2(int m) { return m > 0 && (m & (m - 1)) == 0; }
+
+/*
+ * cos and sin of the angles i 2 pi / M, i < M, into out[0, M) and out[M, 2 M): the
+ * samples of every grazing curve. The caller computes them once for IN_M_MAX samples
+ * and passes them to every call (`circle`); a power of two M <= IN_M_MAX then reads
+ * every (IN_M_MAX / M)-th of them, the same bits as its own angles, as the product of
+ * an integer and 2 pi over a power of two rounds once either way.
+ */
+EXPORT void cosim_circle(int M, double *out) {
+    const double h = 2.0 * PI / M;
+    for (int i = 0; i < M; i++) out[i] = cos(i * h), out[M + i] = sin(i * h);
+}
+
 /* Workspace (doubles) of the core for K cones of M samples each (two branches at most). */
 static int64_t core_size(int64_t K, int64_t M) {
     int64_t S = K * 2 * M; /* samples */
@@ -256,8 +305,9 @@ static int64_t core_size(int64_t K, int64_t M) {
  * and act[K] (1 for the active cones: the own curve, the vertex's other cone, and every
  * cone with |kappa| <= active there). Returns 1 when decided, 0 when declined.
  */
-static int exact_core(int K, int M, const double *in, const double *r, const double *vt,
-                      const double *sm, double *work, double *u_out, double *act) {
+static int exact_core(int K, int M, const double *in, const double *circle, const double *r,
+                      const double *vt, const double *sm, double *work, double *u_out,
+                      double *act) {
     Cones C;
     C.K = K;
     C.M = M;
@@ -332,14 +382,24 @@ static int exact_core(int K, int M, const double *in, const double *r, const dou
     /* Curves.sample and f = u . n, the angles' cosines and sines once (`circle`) */
     double *ct = p, *st = p + M;
     p += 2 * M;
-    for (int i = 0; i < M; i++) ct[i] = cos(i * h), st[i] = sin(i * h);
-    for (int k = 0; k < K; k++)
+    const int mm = (int)in[IN_M_MAX];
+    if (circle && pow2(M) && pow2(mm) && M <= mm) { /* i h = (i mm / M) (2 pi / mm) exactly */
+        for (int i = 0; i < M; i++) ct[i] = circle[i * (mm / M)], st[i] = circle[mm + i * (mm / M)];
+    } else {
+        for (int i = 0; i < M; i++) ct[i] = cos(i * h), st[i] = sin(i * h);
+    }
+    for (int k = 0; k < K; k++) {
+        if (B == 1) {
+            sample_curve(&C, k, ct, st, U + 3 * k * M, valid + k * M, f + k * M);
+            continue;
+        }
         for (int b = 0; b < B; b++)
             for (int i = 0; i < M; i++) {
                 int x = (k * B + b) * M + i;
                 valid[x] = point(&C, k, b == 1, ct[i], st[i], U + 3 * x);
                 f[x] = valid[x] != 0.0 ? dot3(U + 3 * x, C.n) : -INFINITY;
             }
+    }
     /* step 1: the local maxima of every curve, one parabolic step each */
     double *mx = p; /* per maximum: k, b, f, u[3], ok */
     int L = 0;
@@ -449,8 +509,9 @@ static int exact_core(int K, int M, const double *in, const double *r, const dou
                 int base = (k * B + b) * M, hint[2] = {-1, -1};
                 for (int i = 0; i < M && nv >= 0; i++) {
                     int x = base + i, y = base + next_of(i, M);
-                    double bound = fmax(f[x], f[y]) + curvature * fmax(sd[x], sd[y]) + slack;
-                    if (!(valid[x] != 0.0 && valid[y] != 0.0 && bound > floor)) continue;
+                    if (valid[x] == 0.0 || valid[y] == 0.0) continue;
+                    double bound = max2(f[x], f[y]) + curvature * max2(sd[x], sd[y]) + slack;
+                    if (!(bound > floor)) continue;
                     if (two_bad(&R, x, k, hint) && two_bad(&R, y, k, hint)) continue;
                     for (int j = k + 1; j < K; j++) {
                         double kx = entry(&R, x, k, j), ky = entry(&R, y, k, j);
@@ -528,16 +589,17 @@ static int exact_core(int K, int M, const double *in, const double *r, const dou
 /*
  * _exact's steps 1 and 2 alone (guidance.single.exact_one's curve search, for one
  * target): `in` the IN_* slots (IN_P and IN_LOOK unused), rows r[3K], vt[3K], sm[3K]
- * after them, M the samples per curve. out: u[3], act[K]. Returns 1 when decided, 0
- * when declined, -W when the workspace must hold W doubles.
+ * after them, M the samples per curve, `circle` cosim_circle's IN_M_MAX angles (or
+ * NULL). out: u[3], act[K]. Returns 1 when decided, 0 when declined, -W when the
+ * workspace must hold W doubles.
  */
-EXPORT int64_t cosim_exact_core(int K, int M, const double *in, double *work,
-                                int64_t work_len, double *out) {
+EXPORT int64_t cosim_exact_core(int K, int M, const double *in, const double *circle,
+                                double *work, int64_t work_len, double *out) {
     if (K < 1 || M < 3) return 0;
     int64_t need = core_size(K, M);
     if (work_len < need) return -need;
     const double *r = in + IN_ROWS;
-    return exact_core(K, M, in, r, r + 3 * K, r + 6 * K, work, out, out + 3);
+    return exact_core(K, M, in, circle, r, r + 3 * K, r + 6 * K, work, out, out + 3);
 }
 
 /* guidance.detection.conflict_fields: C (< 0 inside), hit, t_entry, t_exit (the step
@@ -589,8 +651,8 @@ static int samples_for(const double *s, int K, const double *in) {
 /*
  * guidance.resolution.resolve in exact mode for N targets with aligned regions, from
  * the nominal direction's conflict test on: `in` holds the IN_* slots (IN_P the own
- * position, IN_LOOK the look-ahead) and the rows P[3N], VT[3N], S[3N] (S margined).
- * out: u[3], then t_entry[N] (nan where the line does not leave the region in the
+ * position, IN_LOOK the look-ahead) and the rows P[3N], VT[3N], S[3N] (S margined);
+ * `circle` as cosim_exact_core's. out: u[3], then t_entry[N] (nan where the line does not leave the region in the
  * future), conflicting[N] (the conflicts by entry time, stable, -1 after the last),
  * considered[N] and active[N] (1 or 0). Returns 1 for "clear" (no conflict on the
  * nominal direction), 2 for an answer on the boundary of the feasible set, 0 where the
@@ -598,8 +660,8 @@ static int samples_for(const double *s, int K, const double *in) {
  * look-ahead-only search, a tie-break resting on rounding), and -W when the workspace
  * must hold W doubles (call again with it).
  */
-EXPORT int64_t cosim_resolve_exact(int N, const double *in, double *work, int64_t work_len,
-                                   double *out) {
+EXPORT int64_t cosim_resolve_exact(int N, const double *in, const double *circle, double *work,
+                                   int64_t work_len, double *out) {
     if (N < 1) return 0;
     const double V = in[IN_V], *n = in + IN_N, *p = in + IN_P, look = in[IN_LOOK];
     const double *P = in + IN_ROWS, *VT = P + 3 * N, *S = P + 6 * N;
@@ -664,7 +726,7 @@ EXPORT int64_t cosim_resolve_exact(int N, const double *in, double *work, int64_
     int64_t need = 10 * (int64_t)N + K + core_size(K, M);
     if (work_len < need) return -need;
     double *act = work + 10 * (int64_t)N;
-    if (!exact_core(K, M, in, r, vt, sm, act + K, out, act)) return 0;
+    if (!exact_core(K, M, in, circle, r, vt, sm, act + K, out, act)) return 0;
     for (int a = 0; a < K; a++) active[(int)idx[a]] = act[a];
     return 2;
 }

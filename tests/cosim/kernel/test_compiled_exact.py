@@ -180,3 +180,29 @@ def test_threads_calling_at_once_get_their_own_answers(kernel):
             together = list(pool.map(solve, sets))
             for a, b in zip(alone, together, strict=True):
                 assert same(a, b) is None
+
+
+def test_the_circle_table_gives_the_angles_own_bits(kernel):
+    """Every call reads its sample angles from one table of SAMPLES_MAX (cosim_circle);
+    without it (a NULL table) the C code computes cos and sin of its own M angles. The
+    answers are the same to the bit, for each M the regions' elongation asks for."""
+    rng = np.random.default_rng(11)
+    alone = CompiledExact(kernel.library)
+    alone._circle_at = None  # NULL: the angles computed in the call
+    ms = set()
+    for i in range(60):
+        k = 1 + i % 6
+        p, V, n, P, VT, S, cur = encounter(rng, k, 187.0 if i % 3 else 60.0, conflicts=True)
+        S = S * np.where(np.arange(3) == i % 3, 1.0 + (i % 25), 1.0)  # up to 25:1
+        ratio = float((S.max(axis=1) / S.min(axis=1)).max())
+        ms.add(next(m for m in (128, 256, 512, 1024) if m >= min(1024, 48.0 * ratio)))
+        args = (p.tolist(), V, n.tolist(), cur.tolist(), P.ravel().tolist(),
+                VT.ravel().tolist(), (S * 1.05).ravel().tolist(), 120.0, k)  # fmt: skip
+        got, ref = kernel.resolve(*args), alone.resolve(*args)
+        assert repr(got) == repr(ref), f"encounter {i}"
+        r = (np.asarray(p) - P[:1]).tolist()
+        c = kernel.curves(r, VT[:1].tolist(), (S[:1] * 1.05).tolist(), V, n.tolist(),
+                          cur.tolist(), 256)  # fmt: skip
+        assert repr(c) == repr(alone.curves(r, VT[:1].tolist(), (S[:1] * 1.05).tolist(), V,
+                                            n.tolist(), cur.tolist(), 256))  # fmt: skip
+    assert ms == {128, 256, 512, 1024}
