@@ -385,10 +385,7 @@ def _sampled_track(key: tuple, start_s: float, duration_s: float):
         motion = TargetMotion(
             np.array(key[1]), np.array(key[2]), key[3], start_s=start_s, max_substep=TRUE_TRACK_S
         )
-        out[0] = motion.outputs(start_s)
-        for j in range(k):
-            motion.step(float(t[j]), TRUE_TRACK_S)
-            out[j + 1] = motion.outputs(float(t[j + 1]))
+        out[:] = motion.fly_grid(t, TRUE_TRACK_S)
     return t, out[:, :3], out[:, 3:]
 
 

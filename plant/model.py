@@ -38,6 +38,7 @@ time alone.
 from __future__ import annotations
 
 import bisect
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -57,6 +58,7 @@ __all__ = [
     "rk4",
     "sat_bank",
     "target_derivatives",
+    "target_rk4",
     "target_state",
     "track_samples",
     "track_text",
@@ -213,6 +215,32 @@ def target_derivatives(s: tuple[float, ...], rates: tuple[float, float, float]):
     return (s[4] * math.cos(s[3]), s[4] * math.sin(s[3]), w, omega, a)
 
 
+def target_rk4(s: tuple[float, ...], rates: tuple[float, float, float], h: float, n: int):
+    """``rk4`` of :func:`target_derivatives` under ``rates``: the same operations in the
+    same order, so the same bits, at a third of the cost. The rates do not depend on the
+    state, so the course and speed of the second and third stages are the same and
+    their derivative is computed once, and each sub-step adds the same increment of
+    height, course and speed."""
+    omega, w, a = rates
+    dt = h / n
+    half = 0.5 * dt
+    w6 = dt / 6.0
+    dz = w6 * (w + 2.0 * w + 2.0 * w + w)
+    dchi = w6 * (omega + 2.0 * omega + 2.0 * omega + omega)
+    dvh = w6 * (a + 2.0 * a + 2.0 * a + a)
+    cos, sin = math.cos, math.sin
+    x, y, z, chi, vh = s
+    for _ in range(n):
+        chi2, vh2 = chi + half * omega, vh + half * a  # the second and third stages'
+        chi4, vh4 = chi + dt * omega, vh + dt * a
+        x1, x2, x4 = vh * cos(chi), vh2 * cos(chi2), vh4 * cos(chi4)
+        y1, y2, y4 = vh * sin(chi), vh2 * sin(chi2), vh4 * sin(chi4)
+        x = x + w6 * (x1 + 2.0 * x2 + 2.0 * x2 + x4)
+        y = y + w6 * (y1 + 2.0 * y2 + 2.0 * y2 + y4)
+        z, chi, vh = z + dz, chi + dchi, vh + dvh
+    return (x, y, z, chi, vh)
+
+
 class TargetMotion:
     """One target slot of the plant: constant velocity, or its manoeuvres (module notes).
 
@@ -232,6 +260,8 @@ class TargetMotion:
         self.p0 = np.array(p0, dtype=float)
         self.v = np.array(v, dtype=float)
         self.manoeuvres = tuple(manoeuvres)
+        self._at = [m.at_s for m in self.manoeuvres]
+        self._in_order = all(a <= b for a, b in itertools.pairwise(self._at))
         self.start_s = float(start_s)
         self.max_substep = float(max_substep)
         self.reset()
@@ -240,10 +270,13 @@ class TargetMotion:
         """Back to the start state."""
         vx, vy = float(self.v[0]), float(self.v[1])
         self.s = (*(float(c) for c in self.p0), math.atan2(vy, vx), math.sqrt(vx * vx + vy * vy))
+        self._rates = [self.rates(j) for j in range(len(self.manoeuvres) + 1)]
 
     def segment_at(self, t: float) -> int:
         """0 before the first manoeuvre, else the 1-based manoeuvre flown at ``t``."""
         slack = TIME_SLACK * max(1.0, abs(t))
+        if self._in_order:  # the count of the leading times <= t + slack, as below
+            return bisect.bisect_right(self._at, t + slack)
         j = 0
         while j < len(self.manoeuvres) and self.manoeuvres[j].at_s <= t + slack:
             j += 1
@@ -262,25 +295,39 @@ class TargetMotion:
             return
         t1 = t0 + h
         start = t0
+        at = self._at
         while start < t1:
             segment = self.segment_at(start)
-            rates = self.rates(segment)
             end = t1
-            if segment < len(self.manoeuvres) and self.manoeuvres[
-                segment
-            ].at_s < t1 - TIME_SLACK * max(1.0, abs(t1)):
-                end = self.manoeuvres[segment].at_s
+            if segment < len(at) and at[segment] < t1 - TIME_SLACK * max(1.0, abs(t1)):
+                end = at[segment]
             n = substeps(end - start, self.max_substep)
-            self.s = rk4(lambda y, r=rates: target_derivatives(y, r), self.s, end - start, n)
+            self.s = target_rk4(self.s, self._rates[segment], end - start, n)
             start = end
 
     def outputs(self, t: float) -> np.ndarray:
         """``x, y, z, vx, vy, vz`` at FMU time ``t`` (the time :meth:`step` reached)."""
         if not self.manoeuvres:
             return target_state(self.p0, self.v, t - self.start_s)
+        return np.array(self._row(t))
+
+    def _row(self, t: float) -> tuple[float, ...]:
         x, y, z, chi, vh = self.s
-        w = self.rates(self.segment_at(t))[1]
-        return np.array([x, y, z, vh * math.cos(chi), vh * math.sin(chi), w])
+        w = self._rates[self.segment_at(t)][1]
+        return (x, y, z, vh * math.cos(chi), vh * math.sin(chi), w)
+
+    def fly_grid(self, t: np.ndarray, h: float) -> np.ndarray:
+        """From the state at ``t[0]``: the outputs (K, 6) at the times ``t`` (K,), a step
+        of ``h`` from each of them to the next (``t[j + 1]`` is ``t[j] + h`` to
+        rounding): :meth:`outputs` after each :meth:`step`, the same values."""
+        times = np.asarray(t, float).tolist()
+        if not self.manoeuvres:
+            return np.array([self.outputs(tj) for tj in times]).reshape(len(times), 6)
+        rows = [self._row(times[0])]
+        for t0, t1 in itertools.pairwise(times):
+            self.step(t0, h)
+            rows.append(self._row(t1))
+        return np.array(rows)
 
 
 def track_text(samples) -> str:

@@ -195,3 +195,59 @@ def test_a_bad_track_is_refused_by_the_fmu(version, make_plant):
         with pytest.raises(FMICallException):
             fmu.set(target1_track=text)
         assert any(message in m for m in fmu.messages), (message, fmu.messages)
+
+
+def test_the_target_integrator_is_rk4_of_the_target_equations_to_the_bit():
+    """plant.model.target_rk4 (the second and third stages' derivative computed once)
+    against the generic rk4 of target_derivatives: random states, rates, steps and
+    sub-step counts, every bit the same."""
+    from plant.model import rk4, target_derivatives, target_rk4
+
+    rng = np.random.default_rng(3)
+    for i in range(600):  # positions near 0 too, where every bit of an increment shows
+        s = (
+            *rng.normal(0.0, 5e3 if i % 2 else 1.0, 3),
+            rng.uniform(-4.0, 4.0),
+            rng.uniform(0.0, 80.0),
+        )
+        rates = (rng.normal(0.0, 0.1), rng.normal(0.0, 5.0), rng.normal(0.0, 2.0))
+        h, n = rng.uniform(1e-3, 0.5), int(rng.integers(1, 6))
+        ref = rk4(lambda y, r=rates: target_derivatives(y, r), tuple(map(float, s)), h, n)
+        assert target_rk4(tuple(map(float, s)), tuple(map(float, rates)), h, n) == ref
+
+
+def test_a_target_flown_along_a_grid_gives_each_steps_outputs():
+    """TargetMotion.fly_grid against step and outputs one grid time at a time, with
+    manoeuvre times on and off the grid (and one out of order: the scan of the C
+    model's order rather than the bisection)."""
+    at = (3.3, 7.0, 7.0 + 1e-12, 12.25, 40.0)
+    for times in (at, (7.0, 3.3, 12.25)):
+        ms = tuple(
+            Manoeuvre(at_s=a, turn_rate=0.02 * (j - 2), vertical_rate=1.5 - j, accel=0.3 * j)
+            for j, a in enumerate(times)
+        )
+        t = 1.0 + np.arange(401) * 0.05
+        one = TargetMotion([10.0, -20.0, 900.0], [60.0, -15.0, 2.0], ms, start_s=1.0)
+        rows = [one.outputs(float(t[0]))]
+        for j in range(len(t) - 1):
+            one.step(float(t[j]), 0.05)
+            rows.append(one.outputs(float(t[j + 1])))
+        grid = TargetMotion([10.0, -20.0, 900.0], [60.0, -15.0, 2.0], ms, start_s=1.0)
+        assert np.array_equal(grid.fly_grid(t, 0.05), np.array(rows))
+        assert grid.s == one.s
+
+
+def test_the_manoeuvre_flown_at_a_time_follows_the_c_models_rule():
+    """segment_at: the count of the leading manoeuvre times <= t + TIME_SLACK max(1, |t|)
+    (plant/uav/model.c), at, just before and just after each time and within the
+    slack; by bisection for times in order, by the scan otherwise."""
+    at = (0.5, 3.3, 7.0, 7.0 + 1e-12, 12.25, 40.0)
+    for times in (at, (7.0, 3.3, 12.25)):
+        m = TargetMotion([0.0, 0.0, 0.0], [50.0, 0.0, 0.0], tuple(Manoeuvre(a) for a in times))
+        for a in times:
+            slack = constants.TIME_SLACK * max(1.0, abs(a))
+            for t in (a - 2 * slack, a - 0.5 * slack, a - 1e-15, a, a + 1e-15, a + slack):
+                j = 0
+                while j < len(times) and times[j] <= t + constants.TIME_SLACK * max(1.0, abs(t)):
+                    j += 1
+                assert m.segment_at(t) == j, (times, t)
