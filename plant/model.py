@@ -264,13 +264,13 @@ class TargetMotion:
         self._in_order = all(a <= b for a, b in itertools.pairwise(self._at))
         self.start_s = float(start_s)
         self.max_substep = float(max_substep)
+        self._rates = [self.rates(j) for j in range(len(self.manoeuvres) + 1)]
         self.reset()
 
     def reset(self) -> None:
         """Back to the start state."""
         vx, vy = float(self.v[0]), float(self.v[1])
         self.s = (*(float(c) for c in self.p0), math.atan2(vy, vx), math.sqrt(vx * vx + vy * vy))
-        self._rates = [self.rates(j) for j in range(len(self.manoeuvres) + 1)]
 
     def segment_at(self, t: float) -> int:
         """0 before the first manoeuvre, else the 1-based manoeuvre flown at ``t``."""
@@ -278,7 +278,7 @@ class TargetMotion:
         if self._in_order:  # the count of the leading times <= t + slack, as below
             return bisect.bisect_right(self._at, t + slack)
         j = 0
-        while j < len(self.manoeuvres) and self.manoeuvres[j].at_s <= t + slack:
+        while j < len(self._at) and self._at[j] <= t + slack:
             j += 1
         return j
 

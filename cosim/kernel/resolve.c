@@ -384,7 +384,8 @@ static int exact_core(int K, int M, const double *in, const double *circle, cons
     p += 2 * M;
     const int mm = (int)in[IN_M_MAX];
     if (circle && pow2(M) && pow2(mm) && M <= mm) { /* i h = (i mm / M) (2 pi / mm) exactly */
-        for (int i = 0; i < M; i++) ct[i] = circle[i * (mm / M)], st[i] = circle[mm + i * (mm / M)];
+        const int every = mm / M;
+        for (int i = 0; i < M; i++) ct[i] = circle[i * every], st[i] = circle[mm + i * every];
     } else {
         for (int i = 0; i < M; i++) ct[i] = cos(i * h), st[i] = sin(i * h);
     }
@@ -652,8 +653,8 @@ static int samples_for(const double *s, int K, const double *in) {
  * guidance.resolution.resolve in exact mode for N targets with aligned regions, from
  * the nominal direction's conflict test on: `in` holds the IN_* slots (IN_P the own
  * position, IN_LOOK the look-ahead) and the rows P[3N], VT[3N], S[3N] (S margined);
- * `circle` as cosim_exact_core's. out: u[3], then t_entry[N] (nan where the line does not leave the region in the
- * future), conflicting[N] (the conflicts by entry time, stable, -1 after the last),
+ * `circle` as cosim_exact_core's. out: u[3], then t_entry[N] (nan where the line does
+ * not leave the region in the future), conflicting[N] (the conflicts by entry time, stable, -1 after the last),
  * considered[N] and active[N] (1 or 0). Returns 1 for "clear" (no conflict on the
  * nominal direction), 2 for an answer on the boundary of the feasible set, 0 where the
  * numpy code is to decide (the own UAV inside a margin, no considered target, the
