@@ -42,6 +42,7 @@ from cosim.errors import RunError
 from cosim.estimation import TargetFilter
 from cosim.kernel.exact import install as install_exact
 from cosim.kernel.loop import PythonSteps, compiled_steps, event_loop
+from cosim.kernel.track import install as install_track
 from cosim.observers import PACED_BATCH_S, TRACE_ROWS, Observer, Pacer, RunContext, TraceRecorder
 from cosim.scenario import Scenario, predicted_entries
 from cosim.slaves.base import Plant
@@ -382,6 +383,7 @@ class Master:
         # exact mode's compiled resolution, whichever loop makes the steps (the numpy
         # code with COSIM_KERNEL=0 or without a C compiler)
         self.exact_kernel = install_exact()
+        install_track()  # true tracks for the summary, flown by the plant FMU in C
         timing = dict(n=scn.n_steps, t0=scn.start_s, h=scn.step_s)
         interrupted = self._interrupted
         ctl = self.controller

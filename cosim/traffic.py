@@ -2,8 +2,8 @@
 
 The scenario's keys (:class:`ManoeuvreSpec` under ``targets[].manoeuvres``,
 ``targets[].track``), the track file reader, and the checks a scenario's targets must
-pass; :mod:`cosim.scenario` calls them. The motion itself is :mod:`plant.model`'s.
-"""
+pass; :mod:`cosim.scenario` calls them. The motion itself is the built-in plant's (its
+FMU, or the same equations in :mod:`plant.model`)."""
 
 from __future__ import annotations
 
@@ -44,6 +44,7 @@ __all__ = [
     "track_problems",
     "true_entries",
     "true_positions",
+    "use_plant_flight",
 ]
 
 # Largest position (m) accepted in a track (as cosim.scenario's positions), and the
@@ -351,8 +352,9 @@ TRUE_TRACK_S = 0.05
 
 def true_positions(scn, target_index: int, t: np.ndarray) -> np.ndarray:
     """The target's true positions (K, 3), m, at the times ``t`` (K,), s, within the run:
-    its straight line (exact), or its manoeuvres flown by the plant's integrator
-    (:class:`plant.model.TargetMotion`, RK4 sub-steps of at most ``TRUE_TRACK_S``), or
+    its straight line (exact), or its manoeuvres flown by the built-in plant FMU (RK4
+    sub-steps of at most ``TRUE_TRACK_S``, :func:`use_plant_flight`;
+    :class:`plant.model.TargetMotion`, the same bits, without it), or
     its recorded track (:class:`plant.model.TrackMotion`), each sampled once every
     ``TRUE_TRACK_S`` from the start and interpolated by cubic Hermite from the sampled
     positions and velocities (off the plant's track by far less than a millimetre at any
@@ -382,11 +384,28 @@ def _sampled_track(key: tuple, start_s: float, duration_s: float):
         for j, tj in enumerate(t.tolist()):
             out[j] = motion.outputs(tj)
     else:
-        motion = TargetMotion(
-            np.array(key[1]), np.array(key[2]), key[3], start_s=start_s, max_substep=TRUE_TRACK_S
-        )
-        out[:] = motion.fly_grid(t, TRUE_TRACK_S)
+        flight = _PLANT_FLIGHT
+        rows = None if flight is None else flight(key[1], key[2], key[3], start_s, TRUE_TRACK_S, k)
+        if rows is None:  # not installed: the Python model, the same operations
+            motion = TargetMotion(
+                np.array(key[1]), np.array(key[2]), key[3], start_s=start_s,
+                max_substep=TRUE_TRACK_S,
+            )  # fmt: skip
+            rows = motion.fly_grid(t, TRUE_TRACK_S)
+        out[:] = rows
     return t, out[:, :3], out[:, 3:]
+
+
+_PLANT_FLIGHT = None  # the built-in plant's flight of a true track (use_plant_flight)
+
+
+def use_plant_flight(flight) -> None:
+    """Fly manoeuvring targets' true tracks with ``flight(p0, v, manoeuvres, start_s, h,
+    n)``: the outputs (n + 1, 6) at ``start_s + j h`` with sub-steps of at most ``h``
+    (:func:`cosim.kernel.track.install` installs the built-in plant FMU's); None: with
+    :class:`plant.model.TargetMotion`, the same bits."""
+    global _PLANT_FLIGHT
+    _PLANT_FLIGHT = flight
 
 
 def _hermite(grid_t, pos, vel, t) -> np.ndarray:

@@ -47,6 +47,8 @@ __all__ = [
     "TrackerConfig",
     "TrackerState",
     "WatchView",
+    "fly",
+    "fmu_view",
     "library",
     "load_kernel",
     "load_state",
@@ -114,6 +116,8 @@ def _library() -> tuple[ctypes.CDLL | None, str]:
     lib.cosim_watch_request_stop.argtypes = [ptr(WatchView)]
     lib.cosim_now_s.restype = _d
     lib.cosim_now_s.argtypes = []
+    lib.cosim_fly.restype = _i64
+    lib.cosim_fly.argtypes = [ptr(Fmu), _d, _d, _i64, _p, ptr(ctypes.c_int)]
     return lib, ""
 
 
@@ -169,6 +173,34 @@ def store_state(state: TrackerState, tracker) -> None:
     tracker.restore(tuple(out))
 
 
+def fmu_view(iface: dict) -> Fmu:
+    """The kernel's view of one FMU slave (:meth:`cosim.slaves.fmu.FMUSlave.c_interface`)."""
+    fmu = Fmu()
+    fmu.fmi_version = int(iface["fmi_version"])
+    fmu.component = iface["component"]
+    fmu.get_real = iface["get_real"]
+    fmu.set_real = iface["set_real"]
+    fmu.do_step = iface["do_step"]
+    fmu.out_vr = ctypes.cast(iface["out_vr"], _p)
+    fmu.in_vr = ctypes.cast(iface["in_vr"], _p)
+    fmu.n_out = int(iface["n_out"])
+    fmu.n_in = int(iface["n_in"])
+    fmu.y = ctypes.cast(iface["out_buf"], _p)
+    return fmu
+
+
+def fly(lib: ctypes.CDLL, iface: dict, t0: float, h: float, n: int) -> tuple[np.ndarray, int, int]:
+    """An initialised FMU slave flown ``n`` steps of ``h`` from ``t0`` (step j from ``t0 +
+    j h``), no inputs written: its outputs (n + 1, outputs) before the first step and after
+    each, and ``(0, 0)``, or the 1-based step whose doStep or read failed (0: the first
+    read) and its status (the rows after it unset)."""
+    rows = np.empty((n + 1, int(iface["n_out"])))
+    status = ctypes.c_int(0)
+    fmu = fmu_view(iface)
+    failed = int(lib.cosim_fly(ctypes.byref(fmu), t0, h, n, rows.ctypes.data, ctypes.byref(status)))
+    return rows, failed, int(status.value)
+
+
 class StepKernel:
     """One run's compiled step loop over a plant's FMU slaves with one tracker.
 
@@ -204,18 +236,7 @@ class StepKernel:
             raise ValueError("only the own UAV's FMU takes inputs")
         self.lib = lib
         self.ifaces = ifaces  # keeps the value-reference arrays and the buffers alive
-        self.fmus = (Fmu * len(ifaces))()
-        for fmu, iface in zip(self.fmus, ifaces, strict=True):
-            fmu.fmi_version = int(iface["fmi_version"])
-            fmu.component = iface["component"]
-            fmu.get_real = iface["get_real"]
-            fmu.set_real = iface["set_real"]
-            fmu.do_step = iface["do_step"]
-            fmu.out_vr = ctypes.cast(iface["out_vr"], _p)
-            fmu.in_vr = ctypes.cast(iface["in_vr"], _p)
-            fmu.n_out = int(iface["n_out"])
-            fmu.n_in = int(iface["n_in"])
-            fmu.y = ctypes.cast(iface["out_buf"], _p)
+        self.fmus = (Fmu * len(ifaces))(*[fmu_view(iface) for iface in ifaces])
         plant = self.plant = Plant()
         plant.fmus = ctypes.addressof(self.fmus)
         plant.n_fmu = len(ifaces)

@@ -492,6 +492,42 @@ EXPORT int cosim_steps(const Plant *p, const Timing *tm, const TrackerConfig *tc
     return DONE;
 }
 
+/*
+ * One FMU flown on its own, no inputs written: n steps of h, step j from t0 + j h, its
+ * outputs read before the first step and after each into rows (n + 1, f->n_out). The true
+ * track of a manoeuvring target (cosim.traffic) is the built-in plant's, flown so with the
+ * own UAV inactive. Returns 0, or the 1-based step whose doStep (or the read after it; 0:
+ * the first read) failed with `*status`.
+ */
+EXPORT int64_t cosim_fly(const Fmu *f, double t0, double h, int64_t n, double *rows,
+                         int *status) {
+    bool ev = false, term = false, early = false;
+    double last = 0.0;
+    const int64_t w = f->n_out;
+    int st = get_outputs(f);
+    for (int64_t i = 0; i < w; i++) rows[i] = f->y[i];
+    if (st > 1) {
+        *status = st;
+        return 0;
+    }
+    for (int64_t j = 0; j < n; j++) {
+        const double t = t0 + (double)j * h;
+        if (f->fmi_version == 3)
+            st = ((fmi3_do_step)f->do_step)(f->component, t, h, true, &ev, &term, &early, &last);
+        else
+            st = ((fmi2_do_step)f->do_step)(f->component, t, h, 1);
+        if (st <= 1) st = get_outputs(f);
+        if (st > 1) {
+            *status = st;
+            return j + 1;
+        }
+        double *row = rows + (j + 1) * w;
+        for (int64_t i = 0; i < w; i++) row[i] = f->y[i];
+    }
+    *status = 0;
+    return 0;
+}
+
 /* The watchdog thread's side (cosim.watchdog): take the run over from the doStep whose
  * `seq` it saw, unless that doStep has returned meanwhile. */
 EXPORT int cosim_watch_take_over(Watch *w, int64_t seq) {

@@ -143,21 +143,35 @@ def builtin_parameters(scn: Scenario) -> dict[str, float | bool | int | str]:
         "max_substep": scn.max_substep_s,
     }
     for k, t in enumerate(scn.targets, start=1):
-        params[f"target{k}_active"] = True
-        for axis, i in (("x", 0), ("y", 1), ("z", 2)):
-            params[f"target{k}_{axis}0"] = float(t.position[i])
-            params[f"target{k}_v{axis}0"] = float(t.velocity[i])
+        track = None if t.track is None else plant_model.track_text(t.track)
+        params.update(
+            target_parameters(k, t.position, t.velocity, t.manoeuvres, t.semi_axes, track)
+        )
+    return params
+
+
+def target_parameters(
+    k: int, position, velocity, manoeuvres=(), semi_axes=None, track: str | None = None
+) -> dict[str, float | bool | int | str]:
+    """The built-in plant's parameters of target slot ``k``: it flies from ``position`` (m)
+    at ``velocity`` (m/s) with ``manoeuvres`` (:class:`plant.model.Manoeuvre`), or its
+    ``track`` text; ``semi_axes`` (m) of its region (None: the slot's defaults)."""
+    params: dict[str, float | bool | int | str] = {f"target{k}_active": True}
+    for axis, i in (("x", 0), ("y", 1), ("z", 2)):
+        params[f"target{k}_{axis}0"] = float(position[i])
+        params[f"target{k}_v{axis}0"] = float(velocity[i])
+    if semi_axes is not None:
         for name, i in (("a", 0), ("b", 1), ("c", 2)):
-            params[f"target{k}_{name}"] = float(t.semi_axes[i])
-        if t.track is not None:
-            params[f"target{k}_track"] = plant_model.track_text(t.track)
-        if t.manoeuvres:  # none: the slot's defaults, constant velocity
-            params[f"target{k}_manoeuvres"] = len(t.manoeuvres)
-            for j, m in enumerate(t.manoeuvres, start=1):
-                params[f"target{k}_m{j}_at"] = m.at_s
-                params[f"target{k}_m{j}_turn_rate"] = m.turn_rate
-                params[f"target{k}_m{j}_vertical_rate"] = m.vertical_rate
-                params[f"target{k}_m{j}_accel"] = m.accel
+            params[f"target{k}_{name}"] = float(semi_axes[i])
+    if track is not None:
+        params[f"target{k}_track"] = track
+    if manoeuvres:  # none: the slot's defaults, constant velocity
+        params[f"target{k}_manoeuvres"] = len(manoeuvres)
+        for j, m in enumerate(manoeuvres, start=1):
+            params[f"target{k}_m{j}_at"] = m.at_s
+            params[f"target{k}_m{j}_turn_rate"] = m.turn_rate
+            params[f"target{k}_m{j}_vertical_rate"] = m.vertical_rate
+            params[f"target{k}_m{j}_accel"] = m.accel
     return params
 
 

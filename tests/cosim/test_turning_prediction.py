@@ -9,14 +9,18 @@ import math
 import numpy as np
 import pytest
 
+from cosim import traffic
 from cosim.errors import InputError
+from cosim.kernel.track import install, plant_flight
 from cosim.log.reader import read_log
 from cosim.lookahead.resolvability import assess, assess_targets, manoeuvre_known
 from cosim.master import DataLink
 from cosim.run import run_scenario
 from cosim.scenario import parse_scenario, predicted_entries
-from cosim.traffic import true_positions
+from cosim.traffic import TRUE_TRACK_S, true_positions
 from guidance.prediction import predict
+from plant.constants import MAX_MANOEUVRES
+from plant.model import Manoeuvre, TargetMotion
 
 # A head-on target passing 30 m outside its 300 m region turns towards the own track
 # late (TURN_AT, a few seconds before the closest approach, about 30 s).
@@ -103,6 +107,54 @@ def test_turning_prediction_leaves_a_straight_target_run_as_it_was(tmp_path):
     assert la.own.keys() == lb.own.keys()
     for key in la.own:
         assert np.array_equal(la.own[key], lb.own[key]), key
+
+
+def _random_motions(seed: int, count: int):
+    rng = np.random.default_rng(seed)
+    for _ in range(count):
+        n = int(rng.integers(1, MAX_MANOEUVRES + 1))
+        at = np.sort(rng.uniform(0.0, 60.0, n))
+        at[: n // 2] = np.round(at[: n // 2] / TRUE_TRACK_S) * TRUE_TRACK_S  # on the grid
+        ms = tuple(Manoeuvre(float(a), *map(float, rng.normal(0.0, (0.05, 3.0, 0.5)))) for a in at)
+        start = float(rng.choice([0.0, 2.5, 1e-3]))
+        yield rng.normal(0.0, 3000.0, 3), rng.normal(0.0, 40.0, 3), ms, start
+
+
+def test_a_true_track_flown_by_the_plant_fmu_has_the_python_models_bits():
+    """The true track of a manoeuvring target comes from the built-in plant FMU flown in
+    the kernel's loop (sub-steps of at most TRUE_TRACK_S, the own UAV inactive): the same
+    doubles as plant.model.TargetMotion, the Python model, on random manoeuvres, half of
+    them starting on a grid time."""
+    for p0, v, ms, start in _random_motions(11, 40):
+        n = 1200
+        got = plant_flight(tuple(p0), tuple(v), ms, start, TRUE_TRACK_S, n)
+        assert got is not None, "the kernel and the plant FMU are built in the tests"
+        motion = TargetMotion(p0, v, ms, start_s=start, max_substep=TRUE_TRACK_S)
+        want = motion.fly_grid(start + np.arange(n + 1) * TRUE_TRACK_S, TRUE_TRACK_S)
+        assert np.array_equal(got, want)
+
+
+def test_true_positions_without_the_kernel_are_the_same(monkeypatch):
+    """Without the plant's flight (no kernel library) the true track is TargetMotion's
+    flight: the same arrays."""
+    flown = []
+    fly_grid = TargetMotion.fly_grid
+
+    def counted(motion, *args):
+        flown.append(1)
+        return fly_grid(motion, *args)
+
+    assert install(), "the kernel is built in the tests"
+    for p0, v, ms, start in _random_motions(12, 4):
+        key = ("motion", tuple(p0.tolist()), tuple(v.tolist()), ms)
+        with_kernel = traffic._sampled_track.__wrapped__(key, start, 90.0)
+        monkeypatch.setattr(traffic, "_PLANT_FLIGHT", None)
+        monkeypatch.setattr(TargetMotion, "fly_grid", counted)
+        python = traffic._sampled_track.__wrapped__(key, start, 90.0)
+        monkeypatch.undo()
+        for a, b in zip(with_kernel, python, strict=True):
+            assert np.array_equal(a, b)
+    assert len(flown) == 4
 
 
 def test_true_positions_are_the_plants_targets(tmp_path):
