@@ -363,12 +363,15 @@ def true_positions(scn, target_index: int, t: np.ndarray) -> np.ndarray:
     t = np.asarray(t, float)
     if flies_straight(tgt):
         return tgt.position + np.outer(t - scn.start_s, tgt.velocity)
-    if tgt.track is not None:
-        key: tuple = ("track", np.asarray(tgt.track, float).tobytes(), tgt.track.shape)
-    else:
-        key = ("motion", tuple(tgt.position.tolist()), tuple(tgt.velocity.tolist()), tgt.manoeuvres)
-    grid_t, pos, vel = _sampled_track(key, float(scn.start_s), float(scn.duration_s))
+    grid_t, pos, vel = _sampled_track(_track_key(tgt), float(scn.start_s), float(scn.duration_s))
     return _hermite(grid_t, pos, vel, t)
+
+
+def _track_key(tgt) -> tuple:
+    """What a manoeuvring or recorded target's true track depends on (hashable)."""
+    if tgt.track is not None:
+        return ("track", np.asarray(tgt.track, float).tobytes(), tgt.track.shape)
+    return ("motion", tuple(tgt.position.tolist()), tuple(tgt.velocity.tolist()), tgt.manoeuvres)
 
 
 @functools.lru_cache(maxsize=64)
@@ -415,10 +418,11 @@ def _hermite(grid_t, pos, vel, t) -> np.ndarray:
     tt = np.clip(t, grid_t[0], grid_t[-1])
     j = np.clip(((tt - grid_t[0]) / h).astype(int), 0, len(grid_t) - 2)
     s = ((tt - grid_t[j]) / h)[:, None]
-    h00 = 2 * s**3 - 3 * s**2 + 1
-    h10 = s**3 - 2 * s**2 + s
-    h01 = -2 * s**3 + 3 * s**2
-    h11 = s**3 - s**2
+    s2, s3 = s**2, s**3
+    h00 = 2 * s3 - 3 * s2 + 1
+    h10 = s3 - 2 * s2 + s
+    h01 = -2 * s3 + 3 * s2
+    h11 = s3 - s2
     return h00 * pos[j] + h10 * h * vel[j] + h01 * pos[j + 1] + h11 * h * vel[j + 1]
 
 
@@ -427,10 +431,34 @@ def sampled_entry(scn, target_index: int, v_own, semi_axes, dt: float = 0.05) ->
     the region ``semi_axes`` around the target's true track (:func:`true_positions`),
     None if never within the run: sampled every ``dt`` s, the crossing interpolated
     linearly in the normalised radius squared (0 when inside at the start)."""
+    tgt = scn.targets[target_index]
+    if flies_straight(tgt):
+        key: tuple = ("line", tuple(tgt.position.tolist()), tuple(tgt.velocity.tolist()))
+    else:
+        key = _track_key(tgt)
+    return _entry_along(
+        key,
+        float(scn.start_s),
+        float(scn.duration_s),
+        tuple(np.asarray(scn.position, float).tolist()),
+        tuple(np.asarray(v_own, float).tolist()),
+        tuple(np.asarray(semi_axes, float).tolist()),
+        float(dt),
+    )
+
+
+@functools.lru_cache(maxsize=256)
+def _entry_along(key, start_s, duration_s, position, v_own, semi_axes, dt) -> float | None:
+    """:func:`sampled_entry` of the target whose track is ``key`` (an equipped run and
+    its unequipped twin, and the summary and a study's hook, ask the same question)."""
     s = np.asarray(semi_axes, float)
-    t = scn.start_s + np.arange(0.0, scn.duration_s + 0.5 * dt, dt)
-    own = scn.position + np.outer(t - scn.start_s, np.asarray(v_own, float))
-    q = (own - true_positions(scn, target_index, t)) / s
+    t = start_s + np.arange(0.0, duration_s + 0.5 * dt, dt)
+    own = np.asarray(position, float) + np.outer(t - start_s, np.asarray(v_own, float))
+    if key[0] == "line":
+        centres = np.asarray(key[1], float) + np.outer(t - start_s, np.asarray(key[2], float))
+    else:
+        centres = _hermite(*_sampled_track(key, start_s, duration_s), t)
+    q = (own - centres) / s
     rho2 = np.einsum("ij,ij->i", q, q)
     inside = np.flatnonzero(rho2 <= 1.0)
     if not inside.size:
@@ -439,7 +467,7 @@ def sampled_entry(scn, target_index: int, v_own, semi_axes, dt: float = 0.05) ->
     if j == 0:
         return 0.0
     a, b = rho2[j - 1] - 1.0, rho2[j] - 1.0
-    return float(t[j - 1] - scn.start_s + dt * a / (a - b))
+    return float(t[j - 1] - start_s + dt * a / (a - b))
 
 
 def true_entries(scn, t_entry: np.ndarray, v_own, semi_axes) -> np.ndarray:
