@@ -106,45 +106,59 @@ static const char *variable_name(const VariableInfo *info, char *buf, size_t siz
     return buf;
 }
 
+static bool lookup_target(unsigned vr, VariableInfo *info) {
+    const unsigned offset = vr - VR_TARGET_BASE;
+    const unsigned field = offset % VR_TARGET_STRIDE;
+    int j, q;
+    info->target = (int)(offset / VR_TARGET_STRIDE);
+    info->field = (int)field;
+    info->own_name = NULL;
+    info->isBoolean = false;
+    info->isInteger = false;
+    info->isString = false;
+    if (field < NUM_TARGET_FIELDS) {
+        info->kind = field >= tf_x ? KindOutput : KindParameter;
+        info->isBoolean = field == tf_active;
+        return true;
+    }
+    if (field == TF_TRACK) {
+        info->kind = KindParameter;
+        info->isString = true;
+        return true;
+    }
+    if (field == TF_MANOEUVRES || manoeuvre_field((int)field, &j, &q)) {
+        info->kind = KindParameter;
+        info->isInteger = field == TF_MANOEUVRES;
+        return true;
+    }
+    return false;
+}
+
+/* What value reference vr names (false: none). OWN is in increasing order of value
+ * reference (tests/plant/test_model_description.py checks it), so an own variable is
+ * found by bisection: every step reads a dozen outputs this way. */
 static bool lookup(unsigned vr, VariableInfo *info) {
-    size_t i;
-    for (i = 0; i < sizeof(OWN) / sizeof(OWN[0]); i++) {
-        if (OWN[i].vr == vr) {
-            info->kind = OWN[i].kind;
-            info->isBoolean = OWN[i].isBoolean;
-            info->isInteger = false;
-            info->isString = false;
-            info->target = -1;
-            info->field = -1;
-            info->own_name = OWN[i].name;
-            return true;
+    size_t lo = 0, hi = sizeof(OWN) / sizeof(OWN[0]);
+    if (vr >= VR_TARGET_BASE && vr < VR_TARGET_BASE + NUM_TARGETS * VR_TARGET_STRIDE) {
+        return lookup_target(vr, info);
+    }
+    while (lo < hi) {
+        const size_t mid = lo + (hi - lo) / 2;
+        if (OWN[mid].vr < vr) {
+            lo = mid + 1;
+        } else {
+            hi = mid;
         }
     }
-    if (vr >= VR_TARGET_BASE && vr < VR_TARGET_BASE + NUM_TARGETS * VR_TARGET_STRIDE) {
-        const unsigned offset = vr - VR_TARGET_BASE;
-        const unsigned field = offset % VR_TARGET_STRIDE;
-        int j, q;
-        info->target = (int)(offset / VR_TARGET_STRIDE);
-        info->field = (int)field;
-        info->own_name = NULL;
-        info->isBoolean = false;
+    if (lo < sizeof(OWN) / sizeof(OWN[0]) && OWN[lo].vr == vr) {
+        info->kind = OWN[lo].kind;
+        info->isBoolean = OWN[lo].isBoolean;
         info->isInteger = false;
         info->isString = false;
-        if (field < NUM_TARGET_FIELDS) {
-            info->kind = field >= tf_x ? KindOutput : KindParameter;
-            info->isBoolean = field == tf_active;
-            return true;
-        }
-        if (field == TF_TRACK) {
-            info->kind = KindParameter;
-            info->isString = true;
-            return true;
-        }
-        if (field == TF_MANOEUVRES || manoeuvre_field((int)field, &j, &q)) {
-            info->kind = KindParameter;
-            info->isInteger = field == TF_MANOEUVRES;
-            return true;
-        }
+        info->target = -1;
+        info->field = -1;
+        info->own_name = OWN[lo].name;
+        return true;
     }
     return false;
 }
@@ -599,29 +613,44 @@ Status model_set_string(ModelInstance *comp, unsigned vr, const char *value) {
     return OK;
 }
 
+/* Target slot k's output field (tf_x .. tf_vz) at the FMU time. */
+static double target_value(const ModelInstance *comp, int k, int field) {
+    const Target *T = &comp->M.target[k];
+    const int i = (field - tf_x) % 3;
+    if (comp->track[k].n > 0) {
+        return track_output(&comp->track[k], field, comp->time);
+    }
+    if (T->n_manoeuvres > 0) {
+        return target_output(T, field, comp->time);
+    }
+    /* exact constant-velocity motion from the start time: p0 + v (t - t_start), inactive
+       slots too */
+    return field <= tf_z ? T->p0[i] + T->v[i] * (comp->time - comp->startTime) : T->v[i];
+}
+
+/* the own outputs are value references vr_x .. vr_V_H, one after the other */
+typedef char own_outputs_are_contiguous[vr_V_H - vr_x == 9 ? 1 : -1];
+
 Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value) {
     VariableInfo info;
+    /* the outputs an importer reads every step go straight to their values */
+    if (vr >= vr_x && vr <= vr_V_H) {
+        *value = own_output(&comp->M, vr);
+        return OK;
+    }
+    if (vr >= VR_TARGET_BASE && vr < VR_TARGET_BASE + NUM_TARGETS * VR_TARGET_STRIDE) {
+        const unsigned offset = vr - VR_TARGET_BASE, field = offset % VR_TARGET_STRIDE;
+        if (field >= tf_x && field <= tf_vz) {
+            *value = target_value(comp, (int)(offset / VR_TARGET_STRIDE), (int)field);
+            return OK;
+        }
+    }
     if (!lookup(vr, &info) || info.isBoolean || info.isInteger || info.isString) {
         logError(comp, "There is no Float64 variable with value reference %u.", vr);
         return Error;
     }
     if (info.kind == KindIndependent) {
         *value = comp->time;
-    } else if (info.target >= 0 && info.kind == KindOutput) {
-        const Target *T = &comp->M.target[info.target];
-        const int i = (info.field - tf_x) % 3;
-        if (comp->track[info.target].n > 0) {
-            *value = track_output(&comp->track[info.target], info.field, comp->time);
-        } else if (T->n_manoeuvres > 0) {
-            *value = target_output(T, info.field, comp->time);
-        } else {
-            /* exact constant-velocity motion from the start time: p0 + v (t - t_start),
-               inactive slots too */
-            const double since = comp->time - comp->startTime;
-            *value = info.field <= tf_z ? T->p0[i] + T->v[i] * since : T->v[i];
-        }
-    } else if (info.kind == KindOutput) {
-        *value = own_output(&comp->M, vr);
     } else if (info.target >= 0) {
         /* the slot helpers are shared with the setters; this path only reads */
         *value = *target_parameter((ModelData *)&comp->M, info.target, info.field);

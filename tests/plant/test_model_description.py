@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import re
+import shutil
 
 import fmpy
 import numpy as np
@@ -105,6 +106,30 @@ def test_value_references_agree_with_config_h(md):
     actual = {v.name: v.valueReference for v in md.modelVariables}
     assert actual == expected
     assert len(set(actual.values())) == len(actual), "value references must be unique"
+
+
+def test_own_variables_are_listed_in_the_order_of_their_value_references():
+    """model.c finds an own variable by bisection of its OWN table: the table must list
+    every own value reference of config.h once, in increasing order."""
+    text = (MODEL_DIR / "model.c").read_text()
+    table = re.search(r"OwnVariable OWN\[\] = \{(.*?)\n\};", text, re.S)[1]
+    listed = [config_h_value_references()[m] for m in re.findall(r"\{vr_(\w+),", table)]
+    assert len(listed) == 26
+    assert listed == sorted(set(listed))
+
+
+def test_every_variable_reads_back_through_the_binary(plant_fmu2):
+    """Each Float64 variable of the description is found by the binary's lookup."""
+    md = fmpy.read_model_description(str(plant_fmu2))
+    unzipped = fmpy.extract(str(plant_fmu2))
+    fmu = fmpy.instantiate_fmu(unzipped, md)
+    try:
+        reals = [v for v in md.modelVariables if v.type == "Real"]
+        values = fmu.getReal([v.valueReference for v in reals])
+        assert len(values) == len(reals) and all(math.isfinite(x) for x in values)
+    finally:
+        fmu.freeInstance()
+        shutil.rmtree(unzipped, ignore_errors=True)
 
 
 def test_committed_xml_is_what_xmlgen_writes():
