@@ -11,24 +11,11 @@ import math
 import numpy as np
 import pytest
 
+from cosim.slaves.base import target_parameters
 from plant import constants
 from plant.model import Manoeuvre, TargetMotion, TrackMotion, track_text
 
 FIELDS = ("x", "y", "z", "vx", "vy", "vz")
-
-
-def _slot(k: int, p0, v, manoeuvres) -> dict:
-    params = {f"target{k}_active": True}
-    for axis, a, b in zip("xyz", p0, v, strict=True):
-        params[f"target{k}_{axis}0"] = float(a)
-        params[f"target{k}_v{axis}0"] = float(b)
-    params[f"target{k}_manoeuvres"] = len(manoeuvres)
-    for j, m in enumerate(manoeuvres, start=1):
-        params[f"target{k}_m{j}_at"] = m.at_s
-        params[f"target{k}_m{j}_turn_rate"] = m.turn_rate
-        params[f"target{k}_m{j}_vertical_rate"] = m.vertical_rate
-        params[f"target{k}_m{j}_accel"] = m.accel
-    return params
 
 
 def _names(k: int) -> list[str]:
@@ -40,7 +27,7 @@ def test_a_constant_turn_flies_the_analytic_circle(version, make_plant, omega_dp
     """Acceptance: radius V / omega, 120 s, to 1e-6 relative (of the radius)."""
     omega = math.radians(omega_dps)
     p0, v = np.array([1000.0, -2000.0, 3000.0]), np.array([60.0, 20.0, 0.0])
-    fmu = make_plant(version, _slot(1, p0, v, [Manoeuvre(0.0, turn_rate=omega)]))
+    fmu = make_plant(version, target_parameters(1, p0, v, [Manoeuvre(0.0, turn_rate=omega)]))
     h, n = 0.05, 2400
     t, out = fmu.run(h, n, _names(1))
     vh, chi0 = math.hypot(v[0], v[1]), math.atan2(v[1], v[0])
@@ -61,7 +48,7 @@ def test_manoeuvre_times_inside_a_step_and_the_vertical_rate(version, make_plant
     2.013 s and a level-off at 7.5 s give z exactly piecewise linear."""
     p0, v = np.array([0.0, 0.0, 500.0]), np.array([50.0, 0.0, -2.0])
     schedule = [Manoeuvre(2.013, vertical_rate=5.0), Manoeuvre(7.5, vertical_rate=0.0)]
-    fmu = make_plant(version, _slot(2, p0, v, schedule))
+    fmu = make_plant(version, target_parameters(2, p0, v, schedule))
     t, out = fmu.run(0.1, 100, _names(2))
     z = np.where(t < 2.013, 500 - 2 * t, np.where(t < 7.5, 500 - 2 * 2.013 + 5 * (t - 2.013), 0))
     z[t >= 7.5] = 500 - 2 * 2.013 + 5 * (7.5 - 2.013)
@@ -93,7 +80,7 @@ def test_python_model_flies_the_targets_as_the_fmu(version, make_plant, seed):
         p0 = rng.uniform(-5e3, 5e3, 3)
         v = np.array([*rng.uniform(-60, 60, 2), rng.uniform(-5, 5)])
         schedule = _random_schedule(rng)
-        params.update(_slot(k, p0, v, schedule))
+        params.update(target_parameters(k, p0, v, schedule))
         motions[k] = TargetMotion(p0, v, tuple(schedule), start_s=1.5, max_substep=0.01)
     fmu = make_plant(version, params, start_time=1.5)
     h = 0.037
@@ -110,7 +97,7 @@ def test_python_model_flies_the_targets_as_the_fmu(version, make_plant, seed):
 
 def test_no_manoeuvres_is_constant_velocity_to_the_bit(version, make_plant):
     p0, v = np.array([100.0, 200.0, 300.0]), np.array([-30.0, 40.0, 2.5])
-    params = _slot(3, p0, v, [])
+    params = target_parameters(3, p0, v, [])
     fmu = make_plant(version, params, start_time=2.0)
     motion = TargetMotion(p0, v, (), start_s=2.0)
     for k in range(200):
@@ -128,7 +115,7 @@ def test_the_fmu_refuses_a_bad_schedule(version, make_plant):
     with pytest.raises(FMICallException):
         fmu.set(target1_manoeuvres=constants.MAX_MANOEUVRES + 1)
     assert any("target1_manoeuvres = 9 is not allowed" in m for m in fmu.messages)
-    bad = _slot(1, [0, 0, 0], [1, 0, 0], [Manoeuvre(5.0), Manoeuvre(4.0)])
+    bad = target_parameters(1, [0, 0, 0], [1, 0, 0], [Manoeuvre(5.0), Manoeuvre(4.0)])
     fmu2 = make_plant(version, bad, initialize=False)
     with pytest.raises(FMICallException):
         fmu2.exit_initialization()
@@ -136,7 +123,7 @@ def test_the_fmu_refuses_a_bad_schedule(version, make_plant):
 
 
 def test_the_count_reads_back(version, make_plant):
-    fmu = make_plant(version, _slot(4, [0, 0, 0], [1, 0, 0], [Manoeuvre(1.0), Manoeuvre(2.0)]))
+    fmu = make_plant(version, target_parameters(4, [0, 0, 0], [1, 0, 0], [Manoeuvre(1.0), Manoeuvre(2.0)]))
     vr = [fmu.vr("target4_manoeuvres")]
     got = fmu.fmu.getInteger(vr) if version == 2 else fmu.fmu.getInt32(vr)
     assert list(got) == [2]
