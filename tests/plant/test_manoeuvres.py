@@ -123,7 +123,9 @@ def test_the_fmu_refuses_a_bad_schedule(version, make_plant):
 
 
 def test_the_count_reads_back(version, make_plant):
-    fmu = make_plant(version, target_parameters(4, [0, 0, 0], [1, 0, 0], [Manoeuvre(1.0), Manoeuvre(2.0)]))
+    fmu = make_plant(
+        version, target_parameters(4, [0, 0, 0], [1, 0, 0], [Manoeuvre(1.0), Manoeuvre(2.0)])
+    )
     vr = [fmu.vr("target4_manoeuvres")]
     got = fmu.fmu.getInteger(vr) if version == 2 else fmu.fmu.getInt32(vr)
     assert list(got) == [2]
