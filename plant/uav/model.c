@@ -106,11 +106,19 @@ static const char *variable_name(const VariableInfo *info, char *buf, size_t siz
     return buf;
 }
 
-static bool lookup_target(unsigned vr, VariableInfo *info) {
-    const unsigned offset = vr - VR_TARGET_BASE;
-    const unsigned field = offset % VR_TARGET_STRIDE;
+/* Whether vr is in a target slot's range; then its 0-based slot and field. */
+static bool target_field(unsigned vr, int *k, unsigned *field) {
+    if (vr < VR_TARGET_BASE || vr >= VR_TARGET_BASE + NUM_TARGETS * VR_TARGET_STRIDE) {
+        return false;
+    }
+    *k = (int)((vr - VR_TARGET_BASE) / VR_TARGET_STRIDE);
+    *field = (vr - VR_TARGET_BASE) % VR_TARGET_STRIDE;
+    return true;
+}
+
+static bool lookup_target(int k, unsigned field, VariableInfo *info) {
     int j, q;
-    info->target = (int)(offset / VR_TARGET_STRIDE);
+    info->target = k;
     info->field = (int)field;
     info->own_name = NULL;
     info->isBoolean = false;
@@ -139,8 +147,10 @@ static bool lookup_target(unsigned vr, VariableInfo *info) {
  * found by bisection: every step reads a dozen outputs this way. */
 static bool lookup(unsigned vr, VariableInfo *info) {
     size_t lo = 0, hi = sizeof(OWN) / sizeof(OWN[0]);
-    if (vr >= VR_TARGET_BASE && vr < VR_TARGET_BASE + NUM_TARGETS * VR_TARGET_STRIDE) {
-        return lookup_target(vr, info);
+    int k;
+    unsigned field;
+    if (target_field(vr, &k, &field)) {
+        return lookup_target(k, field, info);
     }
     while (lo < hi) {
         const size_t mid = lo + (hi - lo) / 2;
@@ -633,17 +643,16 @@ typedef char own_outputs_are_contiguous[vr_V_H - vr_x == 9 ? 1 : -1];
 
 Status model_get_float64(const ModelInstance *comp, unsigned vr, double *value) {
     VariableInfo info;
+    int k;
+    unsigned field;
     /* the outputs an importer reads every step go straight to their values */
     if (vr >= vr_x && vr <= vr_V_H) {
         *value = own_output(&comp->M, vr);
         return OK;
     }
-    if (vr >= VR_TARGET_BASE && vr < VR_TARGET_BASE + NUM_TARGETS * VR_TARGET_STRIDE) {
-        const unsigned offset = vr - VR_TARGET_BASE, field = offset % VR_TARGET_STRIDE;
-        if (field >= tf_x && field <= tf_vz) {
-            *value = target_value(comp, (int)(offset / VR_TARGET_STRIDE), (int)field);
-            return OK;
-        }
+    if (target_field(vr, &k, &field) && field >= tf_x && field <= tf_vz) {
+        *value = target_value(comp, k, (int)field);
+        return OK;
     }
     if (!lookup(vr, &info) || info.isBoolean || info.isInteger || info.isString) {
         logError(comp, "There is no Float64 variable with value reference %u.", vr);
