@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.optimize
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from guidance import closest_point, miss_distance
@@ -24,9 +24,11 @@ def _surface(s: np.ndarray, theta, phi) -> np.ndarray:
 
 def _brute(p: np.ndarray, s: np.ndarray) -> float:
     """Distance to the surface by sampling: a dense parameter grid, then grids zoomed
-    around the best sample, and a Nelder-Mead polish from it. Sampling gives an upper
-    bound; it is tight unless the ellipsoid is extremely elongated, where the best grid
-    sample can lie in the wrong valley."""
+    around the best sample, a Nelder-Mead polish from it, and a constrained polish
+    (SLSQP on the unit sphere, x = s u) from the zoomed best. Each is a point on the
+    surface, so the smallest is an upper bound. The angles alone are not tight for an
+    extremely elongated ellipsoid, whose closest point can lie in a valley the grid
+    misses near a pole; the constrained polish in Cartesian coordinates reaches it."""
     th, ph = np.meshgrid(np.linspace(0, np.pi, 241), np.linspace(0, 2 * np.pi, 481))
     d = np.linalg.norm(_surface(s, th, ph) - p, axis=-1)
     i = np.unravel_index(np.argmin(d), d.shape)
@@ -44,7 +46,16 @@ def _brute(p: np.ndarray, s: np.ndarray) -> float:
     res = scipy.optimize.minimize(
         fun, [th[i], ph[i]], method="Nelder-Mead", options=dict(xatol=1e-13, fatol=1e-15)
     )
-    return min(best, float(res.fun))
+    on_sphere = scipy.optimize.minimize(
+        lambda u: float(np.sum((s * u - p) ** 2)),
+        _surface(np.ones(3), t0, p0),
+        jac=lambda u: 2.0 * s * (s * u - p),
+        constraints=[dict(type="eq", fun=lambda u: float(u @ u - 1.0), jac=lambda u: 2.0 * u)],
+        method="SLSQP",
+        options=dict(ftol=1e-16, maxiter=500),
+    )
+    u = on_sphere.x / np.linalg.norm(on_sphere.x)  # back onto the surface exactly
+    return min(best, float(res.fun), float(np.linalg.norm(s * u - p)))
 
 
 log_axes = st.tuples(*[st.floats(-3.0, 3.0)] * 3).map(lambda x: 1000.0 * np.exp(np.array(x)))
@@ -55,6 +66,9 @@ direction = (
 
 @settings(max_examples=60, deadline=None)
 @given(log_axes, direction, st.sampled_from([0.05, 0.5, 0.9, 0.999, 1.001, 1.2, 3.0, 30.0]))
+# a needle 150,000 times longer than it is wide, the closest point near its tip: the
+# angles' grid and polish alone stop 1.6e-6 short of the surface's nearest point
+@example(s=1000.0 * np.exp(np.array((3.0, -2.0, -2.0))), d=np.array([1.0, 0.0, 1.0]), scale=0.5)
 def test_miss_distance_agrees_with_brute_force(s, d, scale):
     p = d / np.sqrt(np.sum((d / s) ** 2)) * scale  # scale: the point's "radius" in axes
     got = miss_distance(p, np.zeros(3), s)
