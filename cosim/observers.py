@@ -157,7 +157,7 @@ class Trace:
     def miss_distances(self, semi_axes: np.ndarray, targets=()) -> np.ndarray:
         """``(n, N)`` signed miss distance of each row's own position to each target's
         ellipsoid with ``semi_axes`` (N, 3) (`guidance.miss_distance`), m, for the log (the
-        summary solves only near each minimum, `cosim.summary.miss_near_minimum`).
+        summary solves only near each minimum, `guidance.miss_near_minimum`).
         ``targets`` (the scenario's) orient the regions (cosim.regions; default:
         aligned)."""
         n = self.n

@@ -24,7 +24,6 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-import guidance
 from cosim import regions
 from cosim.daa import daa_outcome
 from cosim.errors import InputError
@@ -32,6 +31,7 @@ from cosim.lookahead.resolvability import assess_targets, manoeuvre_known
 from cosim.margins import scenario_warnings
 from cosim.observers import RunContext, Trace
 from cosim.scenario import Scenario
+from guidance.distance import miss_near_minimum
 
 __all__ = [
     "REVERSAL_BAND_DEG",
@@ -111,43 +111,6 @@ class RunResult:
 
     def to_json(self) -> str:
         return json.dumps(self.to_dict(), indent=2, allow_nan=False)
-
-
-#: `miss_near_minimum`: a sample is solved unless its lower bound exceeds the smallest
-#: distance found by this fraction of (1 m + that distance), far above the rounding of
-#: either (about 1e-12 relative, guidance.distance)
-MISS_SLACK = 1e-6
-
-
-def miss_near_minimum(own_pos, target_pos, semi_axes, rotations=None) -> np.ndarray:
-    """``(K,)`` the signed miss distances to one target's region where they could be the
-    smallest, +inf elsewhere: all that the minimum and its first sample need, for two
-    calls of the solver instead of one per batch of samples.
-
-    ``own_pos``, ``target_pos`` (K, 3), m; ``semi_axes`` (3,), m; ``rotations`` (K, 3, 3)
-    or None (aligned). The distance to the region's centre less its largest semi-axis is a
-    lower bound of the signed distance, inside the region and out. The sample with the
-    smallest bound is solved first; every sample whose bound is not above that distance
-    (plus `MISS_SLACK`) is then solved with `guidance.miss_distance`, which treats each
-    point on its own, so those distances are the full series' to the bit.
-    """
-    own_pos = np.asarray(own_pos, float)
-    target_pos = np.asarray(target_pos, float)
-    out = np.full(len(own_pos), np.inf)
-    if not len(out):
-        return out
-    lower = np.linalg.norm(own_pos - target_pos, axis=1) - float(np.max(semi_axes))
-    j = int(np.argmin(lower))
-    first = float(
-        guidance.miss_distance(
-            own_pos[j], target_pos[j], semi_axes, None if rotations is None else rotations[j]
-        )
-    )
-    keep = np.flatnonzero(lower <= first + MISS_SLACK * (1.0 + abs(first)))
-    rot = None if rotations is None else rotations[keep]
-    d = guidance.miss_distance(own_pos[keep], target_pos[keep], semi_axes, rot)
-    out[keep] = np.asarray(d, float).reshape(-1)
-    return out
 
 
 def outcome_from_arrays(

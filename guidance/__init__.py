@@ -8,7 +8,7 @@ Pure numerics on numpy/scipy/control: no I/O, no fmpy.
 # the named loop models (issue 19) are guidance.design.loops, their classes guidance.tracker_loops
 from guidance.design import DesignSpec, TrackerGains, analyze_gains, design_gains, loops
 from guidance.detection import ConflictArrays, ConflictData, conflict, conflicts
-from guidance.distance import closest_point, miss_distance
+from guidance.distance import closest_point, miss_distance, miss_near_minimum
 from guidance.grazing import (
     LagrangeConvergenceError,
     LagrangeResult,
@@ -42,5 +42,6 @@ __all__ = [
     "lagrange_grazing",
     "loops",
     "miss_distance",
+    "miss_near_minimum",
     "resolve",
 ]

@@ -42,7 +42,7 @@ import numpy as np
 from guidance._checks import as_points, vecdot
 from guidance.orientation import to_body, to_world
 
-__all__ = ["closest_point", "miss_distance"]
+__all__ = ["MISS_SLACK", "closest_point", "miss_distance", "miss_near_minimum"]
 
 _MAX_ITER = 200
 _TINY = 1e-150  # coordinates below this many semi-axes count as zero (module notes)
@@ -262,3 +262,39 @@ def miss_distance(p, center, semi_axes, rotation=None):
         1e-12 relative (plus rounding of the inputs); see the module notes.
     """
     return closest_point(p, center, semi_axes, rotation)[1]
+
+
+#: `miss_near_minimum`: a sample is solved unless its lower bound exceeds the smallest
+#: distance found by this fraction of (1 m + that distance), far above the rounding of
+#: either (about 1e-12 relative, `_solve`)
+MISS_SLACK = 1e-6
+
+
+def miss_near_minimum(own_pos, target_pos, semi_axes, rotations=None) -> np.ndarray:
+    """``(K,)`` the signed miss distances to one target's region where they could be the
+    smallest, +inf elsewhere: all that the minimum and its first sample need, for two
+    calls of the solver instead of one per batch of samples.
+
+    ``own_pos``, ``target_pos`` (K, 3), m; ``semi_axes`` (3,), m; ``rotations`` (K, 3, 3),
+    one (3, 3) for every sample, or None (aligned). The distance to the region's centre
+    less its largest semi-axis is a lower bound of the signed distance, inside the region
+    and out. The sample with the smallest bound is solved first; every sample whose bound
+    is not above that distance (plus `MISS_SLACK`) is then solved with `miss_distance`,
+    which treats each point on its own, so those distances are the full series' to the
+    bit.
+    """
+    own_pos = np.asarray(own_pos, float)
+    target_pos = np.asarray(target_pos, float)
+    out = np.full(len(own_pos), np.inf)
+    if not len(out):
+        return out
+    shared = rotations is not None and np.ndim(rotations) == 2  # one for every sample
+    lower = np.linalg.norm(own_pos - target_pos, axis=1) - float(np.max(semi_axes))
+    j = int(np.argmin(lower))
+    rot_j = None if rotations is None else rotations if shared else rotations[j]
+    first = float(miss_distance(own_pos[j], target_pos[j], semi_axes, rot_j))
+    keep = np.flatnonzero(lower <= first + MISS_SLACK * (1.0 + abs(first)))
+    rot = None if rotations is None else rotations if shared else rotations[keep]
+    d = miss_distance(own_pos[keep], target_pos[keep], semi_axes, rot)
+    out[keep] = np.asarray(d, float).reshape(-1)
+    return out

@@ -399,6 +399,13 @@ class TrackMotion:
         )
 
 
+def _distinct(values: np.ndarray) -> tuple[np.ndarray, list[int]]:
+    """The distinct values of a short array, as a column, and each entry's row in it."""
+    first = dict.fromkeys(values.tolist())
+    rows = {v: r for r, v in enumerate(first)}
+    return np.array(list(first))[:, None], [rows[v] for v in values.tolist()]
+
+
 def held_paths(
     p: OwnParameters,
     state: tuple[float, float, float, float, float, float],
@@ -417,18 +424,27 @@ def held_paths(
     """
     x0, y0, z0, psi0, phi0, theta0 = state
     tau = since[None, :]
-    phi_c = np.clip(commands[:, 0:1], -p.phi_clamp, p.phi_clamp)
-    th_c = commands[:, 1:2]
-    phi = phi_c + (phi0 - phi_c) * np.exp(-tau / p.tau_phi)
-    theta = th_c + (theta0 - th_c) * np.exp(-tau / p.tau_theta)
-    psi_dot = p.g * np.tan(phi) / (p.V * np.cos(theta))
-    m = len(commands)
-    psi = psi0 + np.concatenate(
-        [np.zeros((m, 1)), np.cumsum(0.5 * (psi_dot[:, 1:] + psi_dot[:, :-1]) * dt, 1)], axis=1
-    )
-    vel = p.V * np.stack(
-        [np.cos(theta) * np.cos(psi), np.cos(theta) * np.sin(psi), np.sin(theta)], axis=-1
-    )
-    steps = 0.5 * (vel[:, 1:] + vel[:, :-1]) * dt
-    p0 = np.array([x0, y0, z0], float)
-    return p0 + np.concatenate([np.zeros((m, 1, 3)), np.cumsum(steps, axis=1)], axis=1)
+    # each lag depends on its own command only: solved once per distinct command, each
+    # pair's rows gathered from those (the same doubles as one row per pair)
+    bank, b_row = _distinct(np.clip(commands[:, 0], -p.phi_clamp, p.phi_clamp))
+    pitch, p_row = _distinct(commands[:, 1])
+    phi = bank + (phi0 - bank) * np.exp(-tau / p.tau_phi)
+    theta = pitch + (theta0 - pitch) * np.exp(-tau / p.tau_theta)
+    cos_theta, sin_theta = np.cos(theta)[p_row], np.sin(theta)[p_row]
+    psi_dot = p.g * np.tan(phi)[b_row] / (p.V * cos_theta)
+    m, k = psi_dot.shape
+    psi = np.zeros((m, k))
+    np.cumsum(0.5 * (psi_dot[:, 1:] + psi_dot[:, :-1]) * dt, 1, out=psi[:, 1:])
+    psi += psi0
+    out = np.empty((m, k, 3))
+    for c, (start, rate) in enumerate(
+        (
+            (x0, p.V * (cos_theta * np.cos(psi))),
+            (y0, p.V * (cos_theta * np.sin(psi))),
+            (z0, p.V * sin_theta),
+        )
+    ):
+        out[:, 0, c] = 0.0
+        np.cumsum(0.5 * (rate[:, 1:] + rate[:, :-1]) * dt, 1, out=out[:, 1:, c])
+        out[:, :, c] += start
+    return out

@@ -43,6 +43,7 @@ start path: the pairwise criterion, blind to interactions between targets.
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass
 from typing import Any
 
@@ -379,6 +380,14 @@ def assess_targets(
     return out
 
 
+# The last few escapes judged in this thread: a run's summary and a study's hook judge
+# the same moments from the same own states (each case, twice). Keyed on everything
+# `_best_escape` reads; an entry holds its scenario, so an id is never reused while
+# the entry lives.
+_ESCAPES = threading.local()
+_ESCAPES_KEPT = 16
+
+
 def _best_escape(scn, margin, i, t_i, react, states, straight_tracks, key=None):
     """The best escape's closest normalised radius (times the margin) and its true miss
     distance, m, flown from ``t_i`` (the own state ``states[key]`` when recorded, else the
@@ -390,12 +399,27 @@ def _best_escape(scn, margin, i, t_i, react, states, straight_tracks, key=None):
     state = None
     if states is not None and key in states:
         t_i, state = states[key]
-    pos, t = escape_paths(scn, t_i, state)
     if state is None:  # no run: the straight path, this target on its own
         known = [i]
     else:
         known = [j for j in range(n) if react[j] is not None and react[j] <= t_i + 1e-9]
         known = known if i in known else [*known, i]
+    memo = _ESCAPES.__dict__.setdefault("entries", {})
+    seed = None if state is None else np.asarray(state, float).tobytes()
+    k = (id(scn), float(margin), float(t_i), seed, bool(straight_tracks), tuple(known))
+    hit = memo.get(k)
+    if hit is not None and hit[0] is scn:
+        return hit[1]
+    out = _escape_figures(scn, margin, t_i, state, known, straight_tracks)
+    if len(memo) >= _ESCAPES_KEPT:
+        del memo[next(iter(memo))]  # the oldest
+    memo[k] = (scn, out)
+    return out
+
+
+def _escape_figures(scn, margin, t_i, state, known, straight_tracks) -> tuple[float, float]:
+    """`_best_escape` for the targets ``known``, flown from ``state`` at ``t_i``."""
+    pos, t = escape_paths(scn, t_i, state)
     centres = {}
     for j in known:
         tj = scn.targets[j]
@@ -413,7 +437,7 @@ def _best_escape(scn, margin, i, t_i, react, states, straight_tracks, key=None):
     miss = math.inf
     for j in known:  # miss distance (true ellipsoids) of the best escape
         tj = scn.targets[j]
-        d = guidance.miss_distance(pos[best], centres[j], tj.semi_axes, _rotation(tj))
+        d = guidance.miss_near_minimum(pos[best], centres[j], tj.semi_axes, _rotation(tj))
         miss = min(miss, float(np.min(d)))
     return float(rho[best]) * margin, miss
 

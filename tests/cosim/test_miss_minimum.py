@@ -1,5 +1,5 @@
 """The summary's miss distances are solved only where they could be the smallest
-(`cosim.summary.miss_near_minimum`): the minimum and its first sample are the full
+(`guidance.miss_near_minimum`): the minimum and its first sample are the full
 series', bit for bit."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import guidance
-from cosim.summary import miss_near_minimum
+from guidance import miss_near_minimum
 from guidance.orientation import velocity_frames
 
 
@@ -37,6 +37,24 @@ def test_the_minimum_and_its_first_sample_are_the_full_series(seed, oriented):
     assert np.array_equal(got[solved], full[solved])  # to the bit where solved
     assert (full[~solved] > full[j]).all()  # what was not solved could not be the minimum
     assert solved.sum() < len(full) // 2  # and the bound prunes
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_one_rotation_for_every_sample(seed):
+    """A region held at one orientation (the resolvability check's escapes): one (3, 3)
+    rotation serves every sample, and the answer is the full series' to the bit."""
+    rng = np.random.default_rng(100 + seed)
+    own, tgt = _track(rng, 2001, inside=seed % 2 == 0)
+    axes = rng.uniform(20.0, 600.0, 3)
+    rot = velocity_frames(rng.normal(0.0, 30.0, 3))
+    assert rot.shape == (3, 3)
+    full = np.asarray(guidance.miss_distance(own, tgt, axes, rot), float)
+    got = miss_near_minimum(own, tgt, axes, rot)
+    j = int(np.argmin(full))
+    assert int(np.argmin(got)) == j and got[j] == full[j]
+    solved = np.isfinite(got)
+    assert np.array_equal(got[solved], full[solved])
+    assert solved.sum() < len(full) // 2
 
 
 def test_ties_keep_the_first_sample():

@@ -154,6 +154,38 @@ def test_late_target_found_while_avoiding_another_is_judged_from_the_real_state(
     assert row["escape_rho"] < 1.1
 
 
+def test_escapes_are_judged_once_per_moment_and_state(monkeypatch):
+    """The summary and a study's hook judge the same moments from the same own states:
+    the second asks no new flight. Another scenario object, another state or another
+    margin is judged afresh, and gets its own answer."""
+    import dataclasses
+
+    import cosim.lookahead.resolvability as res
+
+    flown = []
+    real = res._escape_figures
+    monkeypatch.setattr(res, "_escape_figures", lambda *a: flown.append(a[2]) or real(*a))
+    enc = generate("head-on", 1, seed=2, cfg=EncounterConfig(duration_s=60.0, lead_s=(50, 50)))
+    scn = _load(enc)
+    t_r = reaction_time(scn, 0)
+    state = np.array([*scn.position, *scn.velocity, 0.0, 0.0, 0.0, 1.0])
+    state[6] = math.atan2(scn.velocity[1], scn.velocity[0])
+    state[9] = math.hypot(scn.velocity[0], scn.velocity[1])
+    first = res.assess_targets(scn, 1.05, {0: (t_r, state)}, [t_r])
+    assert len(flown) == 1
+    assert res.assess_targets(scn, 1.05, {0: (t_r, state.copy())}, [t_r]) == first
+    assert len(flown) == 1  # the same moment, state and margin: no new flight
+    turned = state.copy()
+    turned[6] += 0.3  # the UAV already turning away
+    other = res.assess_targets(scn, 1.05, {0: (t_r, turned)}, [t_r])
+    assert len(flown) == 2 and other[0].escape_rho != first[0].escape_rho
+    res.assess_targets(scn, 1.2, {0: (t_r, state)}, [t_r])
+    assert len(flown) == 3
+    copy = dataclasses.replace(scn)
+    assert res.assess_targets(copy, 1.05, {0: (t_r, state)}, [t_r]) == first
+    assert len(flown) == 4  # another scenario object is never taken for this one
+
+
 def test_assess_early_late_and_faster():
     enc = generate("head-on", 1, seed=2, cfg=EncounterConfig(duration_s=60.0, lead_s=(50, 50)))
     scn = _load(enc)
