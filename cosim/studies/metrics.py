@@ -190,6 +190,11 @@ def bootstrap(
     vals = np.empty(n_boot)
     for b in range(n_boot):
         vals[b] = stat(rng.integers(0, n, n))
+    return _interval(vals, n_boot, level)
+
+
+def _interval(vals: np.ndarray, n_boot: int, level: float = 0.95):
+    """The percentile interval of replicate values (the undefined ones left out, counted)."""
     ok = np.isfinite(vals)
     if not ok.any():
         return (math.nan, math.nan), n_boot
@@ -257,13 +262,9 @@ def study_metrics(
     iu = np.array([_truthy(u.get("intruded")) for _, u in keep], float)
     n = len(keep)
 
-    def ci(a, b=None):
-        if b is None:
-            return bootstrap(lambda i: weighted_mean(a[i], w[i]), n, n_boot=n_boot, seed=seed)
-        return bootstrap(lambda i: _ratio(a[i], b[i], w[i]), n, n_boot=n_boot, seed=seed)
-
-    rr_ci, rr_undef = ci(ne, nu)
-    lr_ci, lr_undef = ci(le, lu)
+    intervals = _paired_intervals(w, (ne, nu, le, lu), n_boot, seed)
+    (rr_ci, rr_undef), (lr_ci, lr_undef) = intervals[:2]
+    ne_ci, nu_ci, le_ci, lu_ci = (c for c, _ in intervals[2:])
     ess = float(w.sum() ** 2 / (w**2).sum()) if n else math.nan
     # unresolved: the equipped run keeps the unequipped NMAC; induced: a new one
     unresolved = int((ne * nu).sum())
@@ -284,16 +285,16 @@ def study_metrics(
         "encounters_left_out": dropped,
         "effective_sample_size": ess,
         "p_nmac_equipped": weighted_mean(ne, w),
-        "p_nmac_equipped_ci95": ci(ne)[0],
+        "p_nmac_equipped_ci95": ne_ci,
         "p_nmac_unequipped": weighted_mean(nu, w),
-        "p_nmac_unequipped_ci95": ci(nu)[0],
+        "p_nmac_unequipped_ci95": nu_ci,
         "risk_ratio": _ratio(ne, nu, w),
         "risk_ratio_ci95": rr_ci,
         "risk_ratio_undefined_replicates": rr_undef,
         "p_lowc_equipped": weighted_mean(le, w),
-        "p_lowc_equipped_ci95": ci(le)[0],
+        "p_lowc_equipped_ci95": le_ci,
         "p_lowc_unequipped": weighted_mean(lu, w),
-        "p_lowc_unequipped_ci95": ci(lu)[0],
+        "p_lowc_unequipped_ci95": lu_ci,
         "lowc_ratio": _ratio(le, lu, w),
         "lowc_ratio_ci95": lr_ci,
         "lowc_ratio_undefined_replicates": lr_undef,
@@ -309,6 +310,30 @@ def study_metrics(
         "bootstrap_replicates": n_boot,
     }
     return StudyMetrics(values)
+
+
+def _paired_intervals(w, outcomes, n_boot: int, seed: int) -> list:
+    """The study's bootstrap intervals, as :func:`bootstrap` gives each with ``seed``: the
+    risk ratio, the LoWC ratio, then P(NMAC) and P(LoWC) equipped and unequipped.
+
+    ``outcomes``: NMAC and LoWC, equipped and unequipped, (n,) each. Every interval uses
+    the same replicates, so each draws its indices once, and each weighted sum is formed
+    once from the products ``w * x`` (gathered, they are the replicate's own products):
+    the doubles of :func:`weighted_mean` and of the ratio of two of them."""
+    n = len(w)
+    if n == 0:
+        return [((math.nan, math.nan), n_boot)] * 6
+    terms = [w, *(w * x for x in outcomes)]
+    rng = np.random.default_rng(seed)
+    vals = np.empty((6, n_boot))
+    for b in range(n_boot):
+        i = rng.integers(0, n, n)
+        total, s_ne, s_nu, s_le, s_lu = (t[i].sum() for t in terms)
+        vals[0, b] = float(s_ne) / float(s_nu) if s_nu > 0 else math.nan
+        vals[1, b] = float(s_le) / float(s_lu) if s_lu > 0 else math.nan
+        for k, s in enumerate((s_ne, s_nu, s_le, s_lu), start=2):
+            vals[k, b] = float(s / total) if total > 0 else math.nan
+    return [_interval(v, n_boot) for v in vals]
 
 
 def format_study(m: StudyMetrics) -> str:

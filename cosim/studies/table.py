@@ -424,13 +424,7 @@ def read_table_rows(
     """
     path = pathlib.Path(path)
     if path.suffix == ".parquet":
-        _require_pyarrow()
-        import pyarrow.parquet as pq
-
-        try:
-            table = pq.read_table(path)
-        except Exception as exc:  # pyarrow raises its own kinds for damaged files
-            raise InputError(f"{path}: not a readable sweep table ({exc})") from None
+        table = _read_parquet(path)
         cols = table.column_names
         data = table.to_pylist()
         return cols, [{k: "" if v is None else str(v) for k, v in r.items()} for r in data]
@@ -456,10 +450,35 @@ def read_table_rows(
     return header, rows
 
 
+def _read_parquet(path: pathlib.Path):
+    _require_pyarrow()
+    import pyarrow.parquet as pq
+
+    try:
+        return pq.read_table(path)
+    except Exception as exc:  # pyarrow raises its own kinds for damaged files
+        raise InputError(f"{path}: not a readable sweep table ({exc})") from None
+
+
 def read_table(path: str | pathlib.Path) -> list[dict[str, Any]]:
     """Rows of a sweep table with numbers, booleans and blanks decoded."""
-    _, rows = read_table_rows(path)
-    return [{k: decode_cell(v) for k, v in r.items()} for r in rows]
+    path = pathlib.Path(path)
+    if path.suffix != ".parquet":
+        _, rows = read_table_rows(path)
+        return [{k: decode_cell(v) for k, v in r.items()} for r in rows]
+    import pyarrow as pa
+
+    table = _read_parquet(path)
+    columns = []
+    for col in table.columns:
+        values = col.to_pylist()
+        t = col.type
+        if not (pa.types.is_boolean(t) or pa.types.is_integer(t) or pa.types.is_floating(t)):
+            values = [decode_cell("" if v is None else str(v)) for v in values]
+        # a typed column's values are what decoding their text gives (None for a blank)
+        columns.append(values)
+    names = table.column_names
+    return [dict(zip(names, vals, strict=True)) for vals in zip(*columns, strict=True)]
 
 
 def decode_cell(text: str) -> Any:

@@ -175,6 +175,31 @@ def test_bootstrap_interval_covers_the_truth_about_95_percent():
     assert 0.89 <= covered / reps <= 0.99
 
 
+def test_study_intervals_are_each_statistics_own_bootstrap():
+    """The study forms its six intervals from shared replicates and weighted sums; each
+    is, to the bit, what `bootstrap` gives that statistic alone with the same seed."""
+    from cosim.studies.metrics import _paired_intervals, _ratio
+
+    rng = np.random.default_rng(11)
+    n = 700
+    w = rng.lognormal(0.0, 1.0, n)
+    nu = rng.random(n) < 0.005  # rare: some replicates draw none
+    ne = nu & (rng.random(n) < 0.3)
+    lu = nu | (rng.random(n) < 0.2)
+    le = lu & (rng.random(n) < 0.7)
+    ne, nu, le, lu = (x.astype(float) for x in (ne, nu, le, lu))
+    got = _paired_intervals(w, (ne, nu, le, lu), 300, 5)
+    want = [
+        bootstrap(lambda i, a=a, b=b: _ratio(a[i], b[i], w[i]), n, n_boot=300, seed=5)
+        for a, b in ((ne, nu), (le, lu))
+    ] + [
+        bootstrap(lambda i, a=a: weighted_mean(a[i], w[i]), n, n_boot=300, seed=5)
+        for a in (ne, nu, le, lu)
+    ]
+    assert got == want
+    assert got[0][1] > 0  # some replicates without an unequipped NMAC: counted the same
+
+
 def test_risk_ratio_of_a_known_system():
     # unequipped NMAC with probability 0.2; the system removes 3 in 4 of them
     rng = np.random.default_rng(3)

@@ -171,6 +171,33 @@ def test_parquet_table(tmp_path):
     assert [(r["case"], r["tau"], r["min_miss_m"]) for r in rows] == [(0, 0.2, 1.5), (1, 0.5, -2.0)]
 
 
+def test_parquet_rows_read_as_their_text_decodes(tmp_path):
+    """A Parquet table's typed columns are read as they are; every value is what
+    decoding its text gives (the CSV reading), blanks and text columns included."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from cosim.studies.table import decode_cell, read_table_rows
+
+    path = tmp_path / "t.parquet"
+    cols = {
+        "case": pa.array([0, 1, 2, 3], pa.int64()),
+        "status": pa.array(["ok", "ok", "failed", "ok"]),
+        "flag": pa.array([True, None, False, True]),
+        "x_m": pa.array([0.1, -0.0, None, float("inf")]),
+        "n": pa.array([None, 2, 3, -4], pa.int32()),
+        "text": pa.array(["1.5", "True", "", None]),  # numbers and booleans as text
+    }
+    pq.write_table(pa.table(cols), path)
+    rows = read_table(path)
+    header, text = read_table_rows(path)
+    expected = [{k: decode_cell(v) for k, v in r.items()} for r in text]
+    assert [list(r) for r in rows] == [header] * 4
+    assert repr(rows) == repr(expected)
+    assert [type(r["x_m"]) for r in rows] == [type(r["x_m"]) for r in expected]
+    assert rows[0]["text"] == 1.5 and rows[1]["text"] is True and rows[2]["text"] is None
+
+
 def test_parquet_without_pyarrow_is_an_input_error(tmp_path, monkeypatch):
     import builtins
 
