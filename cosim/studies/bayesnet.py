@@ -57,6 +57,7 @@ __all__ = [
     "SECTIONS",
     "BayesNet",
     "EncounterModel",
+    "Uniforms",
     "read_model",
 ]
 
@@ -74,6 +75,50 @@ SECTIONS = (
 )
 
 _LABEL = re.compile(r'^\s*"([^"]*)"\s*$')
+
+
+class Uniforms:
+    """A generator's ``random()`` draws read ahead in blocks: the same doubles, in the
+    same order, for a fraction of a call each (an intruder's seconds loop draws about
+    fifteen a second, one at a time). :meth:`close` leaves the generator as if only the
+    draws taken had been made (a double is one 64-bit output of the bit generator, so
+    the state is the one before the block advanced by that many, with its buffered
+    32-bit half as it was), so whatever it draws next is unchanged."""
+
+    def __init__(self, rng: np.random.Generator, block: int) -> None:
+        self.rng = rng
+        self.block = max(1, int(block))
+        self._start = rng.bit_generator.state
+        self._buf: list[float] = rng.random(self.block).tolist()
+        self.taken = 0
+
+    def _more(self, n: int) -> None:
+        while len(self._buf) < self.taken + n:
+            self._buf += self.rng.random(self.block).tolist()
+
+    def random(self) -> float:
+        """The next draw (as ``rng.random()``)."""
+        if self.taken >= len(self._buf):
+            self._more(1)
+        self.taken += 1
+        return self._buf[self.taken - 1]
+
+    def take(self, n: int) -> list[float]:
+        """The next ``n`` draws (as ``rng.random(n).tolist()``)."""
+        if self.taken + n > len(self._buf):
+            self._more(n)
+        self.taken += n
+        return self._buf[self.taken - n : self.taken]
+
+    def close(self) -> None:
+        """Put the generator where ``taken`` single draws would have left it."""
+        bg = self.rng.bit_generator
+        bg.state = self._start
+        bg.advance(self.taken)
+        state = bg.state  # advance clears the buffered 32-bit half; doubles never touch it
+        state["has_uint32"] = self._start["has_uint32"]
+        state["uinteger"] = self._start["uinteger"]
+        bg.state = state
 
 
 @dataclass(frozen=True)
@@ -203,9 +248,17 @@ class EncounterModel:
         calls. Each variable's bin is the first whose cumulative count reaches its
         uniform draw times the column's total (numpy.searchsorted's "left", as
         `bisect_left` on the cached rows)."""
+        return self.step_uniforms(rng.random(self.transition_size).tolist(), bins, prior)
+
+    @property
+    def transition_size(self) -> int:
+        """Variables of the transition network: the draws one of its seconds takes."""
+        return len(self.transition.labels)
+
+    def step_uniforms(self, u: list[float], bins: list[int], prior: float = 0.0):
+        """`step_list` with its draws given (``transition_size`` uniforms, as a list)."""
         n, plan = self._step_plan(prior)
         x = bins + [0] * (n - len(bins))
-        u = rng.random(n).tolist()
         for i, parents, rows, last in plan:
             j = 0
             for p, stride in parents:
@@ -258,7 +311,7 @@ class EncounterModel:
             val = np.where(b == self.zero_bins[i], 0.0, val)
         return val
 
-    def value_of_bin(self, rng: np.random.Generator, i: int, b: int) -> float:
+    def value_of_bin(self, rng: np.random.Generator | Uniforms, i: int, b: int) -> float:
         """`value_in_bin` for one bin ``b``, as a float (the same draw and operations)."""
         edges = self.boundaries[i]
         if edges is None:

@@ -76,7 +76,7 @@ import numpy as np
 from scipy.special import ellipe
 
 from cosim.errors import InputError
-from cosim.studies.bayesnet import EncounterModel, read_model
+from cosim.studies.bayesnet import EncounterModel, Uniforms, read_model
 
 __all__ = [
     "FPM_MPS",
@@ -185,13 +185,18 @@ def _rates_series(
     cur = [int(b) for b in bins]
     vals = [float(v) for v in values]
     rate = [float(rates[i]) for i in dyn]
-    for t in range(1, duration_s):
-        nxt = model.step_list(rng, cur)
-        for k, i in enumerate(dyn):
-            if nxt[i] != cur[i] or rng.random() < rate[k]:
-                vals[k] = model.value_of_bin(rng, i, nxt[i])
-        cur = nxt
-        out[t] = vals
+    m = model.transition_size
+    draws = Uniforms(rng, duration_s * (m + len(dyn)))  # rng's own draws, read ahead
+    try:
+        for t in range(1, duration_s):
+            nxt = model.step_uniforms(draws.take(m), cur)
+            for k, i in enumerate(dyn):
+                if nxt[i] != cur[i] or draws.random() < rate[k]:
+                    vals[k] = model.value_of_bin(draws, i, nxt[i])
+            cur = nxt
+            out[t] = vals
+    finally:
+        draws.close()
     return out
 
 

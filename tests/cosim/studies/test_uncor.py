@@ -236,6 +236,30 @@ def test_one_second_of_the_network_draws_as_searchsorted_on_the_counts():
     assert MODEL.step_bins(a, np.array(bins)).tolist() == MODEL.step_list(b, bins)
 
 
+@pytest.mark.parametrize("block", [1, 7, 4000])
+def test_uniforms_read_ahead_are_the_generators_own_draws(block):
+    """Draws read ahead in blocks are the generator's single draws, in order, across
+    block ends; once closed, the generator goes on as if drawn one at a time, its
+    buffered 32-bit half included."""
+    from cosim.studies.bayesnet import Uniforms
+
+    one, ahead = np.random.default_rng(9), np.random.default_rng(9)
+    for rng in (one, ahead):
+        rng.integers(0, 10, dtype=np.uint32)  # leaves half a 64-bit output buffered
+    assert one.bit_generator.state["has_uint32"] == 1
+    want = [one.random() for _ in range(40)] + one.random(10).tolist() + [one.random()]
+    u = Uniforms(ahead, block)
+    got = [u.random() for _ in range(40)] + u.take(10) + [u.random()]
+    u.close()
+    assert got == want and u.taken == 51
+    assert ahead.bit_generator.state == one.bit_generator.state
+    assert (
+        ahead.integers(0, 10, 5, dtype=np.uint32).tolist()
+        == one.integers(0, 10, 5, dtype=np.uint32).tolist()
+    )
+    assert ahead.random(3).tolist() == one.random(3).tolist()
+
+
 def test_a_study_of_the_most_encounters_fits_the_case_limit():
     """100,000 encounters flown with and without guidance: 200,000 cases, one command."""
     from cosim.studies.encounters import MAX_ENCOUNTERS
