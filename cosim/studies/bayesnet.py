@@ -81,20 +81,25 @@ class Uniforms:
     """A generator's ``random()`` draws read ahead in blocks: the same doubles, in the
     same order, for a fraction of a call each (an intruder's seconds loop draws about
     fifteen a second, one at a time). :meth:`close` leaves the generator as if only the
-    draws taken had been made (a double is one 64-bit output of the bit generator, so
-    the state is the one before the block advanced by that many, with its buffered
-    32-bit half as it was), so whatever it draws next is unchanged."""
+    draws taken had been made, so whatever it draws next is unchanged.
+
+    Only a PCG family bit generator (numpy's default) is read ahead: a double is one of
+    its 64-bit outputs, so the state before the block advanced by the draws taken (its
+    buffered 32-bit half put back, which doubles never touch) is where single draws
+    would have left it. Any other bit generator is drawn as asked, no further.
+    """
 
     def __init__(self, rng: np.random.Generator, block: int) -> None:
         self.rng = rng
+        self.ahead = isinstance(rng.bit_generator, (np.random.PCG64, np.random.PCG64DXSM))
         self.block = max(1, int(block))
-        self._start = rng.bit_generator.state
-        self._buf: list[float] = rng.random(self.block).tolist()
+        self._start = rng.bit_generator.state if self.ahead else None
+        self._buf: list[float] = []
         self.taken = 0
 
     def _more(self, n: int) -> None:
-        while len(self._buf) < self.taken + n:
-            self._buf += self.rng.random(self.block).tolist()
+        need = self.taken + n - len(self._buf)
+        self._buf += self.rng.random(max(need, self.block) if self.ahead else need).tolist()
 
     def random(self) -> float:
         """The next draw (as ``rng.random()``)."""
@@ -112,10 +117,12 @@ class Uniforms:
 
     def close(self) -> None:
         """Put the generator where ``taken`` single draws would have left it."""
+        if not self.ahead:
+            return
         bg = self.rng.bit_generator
         bg.state = self._start
         bg.advance(self.taken)
-        state = bg.state  # advance clears the buffered 32-bit half; doubles never touch it
+        state = bg.state  # advance clears the buffered 32-bit half
         state["has_uint32"] = self._start["has_uint32"]
         state["uinteger"] = self._start["uinteger"]
         bg.state = state

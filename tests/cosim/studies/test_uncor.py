@@ -260,6 +260,22 @@ def test_uniforms_read_ahead_are_the_generators_own_draws(block):
     assert ahead.random(3).tolist() == one.random(3).tolist()
 
 
+@pytest.mark.parametrize("kind", [np.random.MT19937, np.random.Philox, np.random.SFC64])
+def test_uniforms_draw_other_generators_as_asked(kind):
+    """A bit generator outside the PCG family (Philox advances in blocks of four
+    outputs, MT19937 and SFC64 not at all) is not read ahead: the same draws, the same
+    state after."""
+    from cosim.studies.bayesnet import Uniforms
+
+    one, ahead = np.random.Generator(kind(4)), np.random.Generator(kind(4))
+    want = [one.random() for _ in range(30)] + one.random(10).tolist()
+    u = Uniforms(ahead, 500)
+    got = [u.random() for _ in range(30)] + u.take(10)
+    u.close()
+    assert not u.ahead and got == want
+    assert ahead.random(5).tolist() == one.random(5).tolist()
+
+
 def test_a_study_of_the_most_encounters_fits_the_case_limit():
     """100,000 encounters flown with and without guidance: 200,000 cases, one command."""
     from cosim.studies.encounters import MAX_ENCOUNTERS
