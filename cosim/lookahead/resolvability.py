@@ -380,8 +380,9 @@ def assess_targets(
     return out
 
 
-# The last few escapes judged in this thread: a run's summary and a study's hook judge
-# the same moments from the same own states (each case, twice). Keyed on everything
+# The last few escapes judged in this thread: a study case's summary and its hook ask
+# for the verdict from moments and own states that are nearly always the same (the
+# first step guidance knew a target, the data link's schedule). Keyed on everything
 # `_best_escape` reads; an entry holds its scenario, so an id is never reused while
 # the entry lives.
 _ESCAPES = threading.local()
@@ -405,8 +406,8 @@ def _best_escape(scn, margin, i, t_i, react, states, straight_tracks, key=None):
         known = [j for j in range(n) if react[j] is not None and react[j] <= t_i + 1e-9]
         known = known if i in known else [*known, i]
     memo = _ESCAPES.__dict__.setdefault("entries", {})
-    seed = None if state is None else np.asarray(state, float).tobytes()
-    k = (id(scn), float(margin), float(t_i), seed, bool(straight_tracks), tuple(known))
+    own = None if state is None else np.asarray(state, float).tobytes()
+    k = (id(scn), float(margin), float(t_i), own, bool(straight_tracks), tuple(known))
     hit = memo.get(k)
     if hit is not None and hit[0] is scn:
         return hit[1]
