@@ -166,8 +166,10 @@ def test_one_ctrl_c_ends_a_run_of_steps_at_the_next_step(
     fault_scenario, tmp_path, make_fault_variant
 ):
     """Guidance off: the kernel would run 40 steps at once. One SIGINT during the slow
-    doStep of step 20 ends the run after that step, as the Python loop ends it."""
-    make_fault_variant(tmp_path / "slow.fmu", "sleep", at_s=1.0, sleep_s=2.0)
+    doStep of step 20 ends the run after that step, as the Python loop ends it. The
+    doStep lasts 5 s so that a parent the loaded machine schedules late still signals
+    inside it."""
+    make_fault_variant(tmp_path / "slow.fmu", "sleep", at_s=1.0, sleep_s=5.0)
     text = fault_scenario("slow.fmu") + "guidance: {mode: 'off'}\n"
     (tmp_path / "slow.yaml").write_text(text)
     got = {}
@@ -180,7 +182,7 @@ def test_one_ctrl_c_ends_a_run_of_steps_at_the_next_step(
                 assert proc.poll() is None, proc.communicate()
                 assert time.monotonic() < deadline
                 time.sleep(0.02)
-            time.sleep(1.0)  # inside the 2 s doStep of step 20
+            time.sleep(1.5)  # inside the 5 s doStep of step 20
             proc.send_signal(signal.SIGINT)
             proc.communicate(timeout=30)
         finally:

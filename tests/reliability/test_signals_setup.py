@@ -94,8 +94,23 @@ def test_sigint_reaches_design_started_with_sigint_ignored(tmp_path):
     during the plots used to be swallowed, and the command exited 0."""
     env = dict(os.environ, PYTHONUNBUFFERED="1")
     argv = ["design", "--tau-phi", "0.5", "--tau-theta", "0.5", "--step", "0.05"]
+    argv += ["--plots", str(tmp_path / "plots")]
+    # the figures take about 2 s; a parent that the loaded machine leaves unscheduled
+    # for that long sent its signal after them (exit 0). The child's savefig waits
+    # first, so the signal lands inside the plots however late it is sent.
+    child = (
+        "import sys, time\n"
+        "from matplotlib.figure import Figure\n"
+        "real = Figure.savefig\n"
+        "def savefig(self, *a, **k):\n"
+        "    time.sleep(300)\n"
+        "    return real(self, *a, **k)\n"
+        "Figure.savefig = savefig\n"
+        "from cosim.cli import main\n"
+        "sys.exit(main(sys.argv[1:]))\n"
+    )
     proc = subprocess.Popen(
-        [sys.executable, "-m", "cosim.cli", *argv, "--plots", str(tmp_path / "plots")],
+        [sys.executable, "-c", child, *argv],
         env=env,
         stdin=subprocess.DEVNULL,
         stdout=subprocess.PIPE,
@@ -113,7 +128,7 @@ def test_sigint_reaches_design_started_with_sigint_ignored(tmp_path):
             proc.kill()
             proc.communicate()
     _one_line(err, proc.returncode, 130, "interrupted by SIGINT")
-    assert "plot: " not in out  # the plots take far longer than the signal
+    assert "plot: " not in out
 
 
 def test_sigterm_during_the_fmu_build_leaves_no_build_folder(tmp_path):
