@@ -336,7 +336,7 @@ def test_sigterm_stops_a_run_during_the_kernel_build(tmp_path, xdg, plant_fmu2):
         if proc.poll() is None:
             proc.kill()
             proc.communicate()
-    assert took < 5, f"SIGTERM waited for the compiler ({took:.1f} s)"
+    assert took < 15, f"SIGTERM waited for the compiler ({took:.1f} s)"  # it sleeps 30 s
     assert proc.returncode == 143, err
     assert "terminated by SIGTERM" in err and "Traceback" not in err
     assert not list((xdg / "uav-cosim").glob(".kernel-*"))

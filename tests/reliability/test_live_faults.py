@@ -219,7 +219,7 @@ def test_sigterm_with_an_idle_client_ends_the_run_with_its_log(live):
     finally:
         idle.close()
     assert code == 130, run.err()  # interrupted: the log closed and marked so
-    assert took < 6, f"SIGTERM took {took:.1f} s"
+    assert took < 12, f"SIGTERM took {took:.1f} s"  # the run lasts 30 s
     log = run.log()
     assert not log.truncated and log.status == "interrupted" and log.steps > 0
 

@@ -55,7 +55,7 @@ def test_sigterm_during_the_gain_design(tmp_path, cli, monkeypatch):
 
     def design(*args, **kwargs):
         os.kill(os.getpid(), signal.SIGTERM)
-        time.sleep(5)  # the handler raises before this ends
+        time.sleep(30)  # the handler raises before this ends
         return real(*args, **kwargs)
 
     monkeypatch.setattr(cosim.gains, "design_gains", design)
@@ -64,7 +64,7 @@ def test_sigterm_during_the_gain_design(tmp_path, cli, monkeypatch):
     scn.write_text(SCENARIO.format(tau=0.517))
     t0 = time.monotonic()
     code, out, err = cli(["run", scn, "--log-dir", tmp_path / "logs"])
-    assert time.monotonic() - t0 < 4
+    assert time.monotonic() - t0 < 15  # far less than the 30 s, even on a loaded machine
     _one_line(err, code, 143, "terminated by SIGTERM")
     assert out == "" and not (tmp_path / "logs").exists()
     assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL  # put back for pytest
