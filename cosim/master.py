@@ -147,19 +147,21 @@ class DataLink:
         return nxt
 
     def truth_view(self, k: int) -> tuple[bool, bool] | None:
-        """``(dead_reckoned, delivers)`` when every update from step ``k`` on leaves
-        ``out`` the plant's target states as read (with ``dead_reckoned`` the positions
-        as ``p + v * 0.0``, the bits of a report dead-reckoned by 0 s) and ``delivers``
+        """``(dead_reckoned, delivers)`` when every update from step ``k`` up to the
+        next one `next_update` names leaves ``out`` the plant's target states as read
+        for every target ``known`` at ``k`` (with ``dead_reckoned`` the positions as
+        ``p + v * 0.0``, the bits of a report dead-reckoned by 0 s) and ``delivers``
         says whether each update delivers a report (``delivered_k`` becomes its step);
         None when the link does more than that (a sampling period, a latency, a range,
-        report errors, an estimator, the turning prediction, a target still to appear).
-        The step kernel's clear guard (cosim.kernel.loop) reads the plant's outputs so."""
+        report errors, an estimator, the turning prediction). The step kernel's guard
+        (cosim.kernel.loop) reads the plant's outputs so, in a run that ends at that
+        next update."""
         if self.cov is not None or self.turns is not None:
             return None
         if self.ideal:
             return False, False
-        if self.instant and k >= self.all_known_k:
-            return self.extrapolate, True
+        if self.instant:  # known: the targets that have appeared by k, reported each step
+            return self.extrapolate, bool(self.known.any())
         return None
 
     def update(self, k: int, t: float, own: np.ndarray, targets: np.ndarray) -> None:

@@ -48,6 +48,7 @@ __all__ = [
     "plain_arguments",
     "plain_one",
     "resolve_one",
+    "resolved_decision",
     "samples_for_rows",
     "tie_rests_on_rounding",
 ]
@@ -194,10 +195,13 @@ def compiled_plain(kernel, args) -> Decision | bool:
     """`compiled_resolve` from its `plain_arguments`: its Decision, or True when the
     kernel declined."""
     got = kernel.resolve(*args)
-    if got is None:
-        return True
+    return True if got is None else resolved_decision(args[2], got)
+
+
+def resolved_decision(n: list[float], got: tuple) -> Decision:
+    """The Decision of the compiled kernel's answer ``got`` (status, u, t_entry,
+    conflicting, considered, active), ``n`` the unit nominal."""
     status, u, t_entry, conflicting, considered, active = got
-    n = args[2]
     if status == "clear":
         return clear_decision(np.array(n), t_entry)
     return avoiding_decision(

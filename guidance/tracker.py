@@ -143,7 +143,10 @@ def reference_angles(direction) -> tuple[float | None, float]:
     takes them; ``psi_ref`` is None for a vertical direction (the tracker then keeps its
     previous heading reference)."""
     dx, dy, dz = direction
-    horiz = math.hypot(dx, dy)
+    h2 = dx * dx + dy * dy
+    # sqrt of the sum, not math.hypot (CPython's own algorithm): the step kernel
+    # (cosim/kernel/stepper.c) computes the same bits for the directions it decides
+    horiz = math.sqrt(h2) if 1e-280 < h2 < 1e280 else math.hypot(dx, dy)
     psi_ref = math.atan2(dy, dx) if horiz > 0.0 else None
     return psi_ref, math.atan2(dz, horiz)
 

@@ -15,6 +15,8 @@ verifier sits here, between it and the master.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 import guidance
@@ -27,7 +29,19 @@ from guidance.gains import TrackerGains
 from guidance.prediction import TargetPicture
 from guidance.resolution import clear_test
 
-__all__ = ["PythonController", "flight_computer"]
+__all__ = ["GuardPlan", "PythonController", "flight_computer"]
+
+
+class GuardPlan(NamedTuple):
+    """The step kernel guard's inputs (`PythonController.guard_plan`), plain floats."""
+
+    n: list[float]  # the unit nominal direction
+    V: float  # own speed, m/s
+    m: list[float]  # 1 / s**2 of each known target's margined semi-axes (3 each), 1/m^2
+    look: float  # the look-ahead, s
+    every: int  # the guidance period, steps
+    s: list[float]  # each known target's margined semi-axes (3 each), m
+    g_max: float  # the flight-path envelope (the pitch limit), rad
 
 
 def flight_computer(scn: Scenario, gains: TrackerGains, margin: float) -> FlightComputer:
@@ -132,29 +146,33 @@ class PythonController:
             fc.decision, fc.direction, reached != fc.goal_reached_k, report, picture
         )
 
-    def clear_plan(self) -> tuple[list[float], float, list[float], float, int] | None:
-        """``(n, V, m, look, every)`` when the latest guidance step answered "clear" and
-        every later one will answer the same, by the same test, whenever the nominal
-        direction's line stays clear of every region (`guidance.resolution.clear_test`:
-        its inputs, and the guidance period in steps): exact mode, a fixed nominal, the
-        regions aligned, every target known, no look-ahead to fly; else None. The step
-        kernel then flies through those guidance steps itself (cosim.kernel.loop)."""
+    def guard_plan(self) -> GuardPlan | None:
+        """What the step kernel's guard needs to fly through the guidance steps after
+        the latest one itself (cosim.kernel.loop), or None: exact mode, a fixed nominal,
+        the regions aligned, no look-ahead to fly; its targets are those guidance knew
+        at the latest step (their number is that of ``m`` over 3). The guard then
+        decides every later guidance step that `guidance.resolution.clear_test`'s
+        inputs decide: "clear" while the nominal direction's line stays clear of every
+        region, and with exact mode's search compiled the avoiding answers of its fast
+        paths (`guidance.single.one_target` for one target, the compiled resolution for
+        more) that lie inside the flight-path envelope."""
         fc = self.fc
         dec = fc.decision
         if self.verifier is not None or fc.mode != "exact" or fc.goal is not None:
             return None
-        if fc.rotations is not None or dec is None or dec.status != "clear":
-            return None
-        if fc.plan_inputs is None:
+        if fc.rotations is not None or dec is None or fc.plan_inputs is None:
             return None
         args, common = fc.plan_inputs
-        if set(common) != {"look_ahead_s", "margin", "current"} or len(args[3]) != len(fc.axes):
-            return None  # a turning prediction, oriented regions, or a target not known
-        got = clear_test(*args, **common)
-        return None if got is None else (*got, fc.every)
+        if set(common) != {"look_ahead_s", "margin", "current"}:
+            return None  # a turning prediction or oriented regions
+        got = clear_test(*args, **common)  # on the targets known
+        if got is None:
+            return None
+        n, V, m, look, s = got
+        return GuardPlan(n, V, m, look, fc.every, s, fc.pitch_limit)
 
     def adopt(self, dec: guidance.Decision) -> None:
-        """Fly ``dec``, a decision the step kernel's clear guard took at a guidance step
+        """Fly ``dec``, a decision the step kernel's guard took at a guidance step
         (what `guide` would have decided there)."""
         self.fc.replace_decision(dec)
 

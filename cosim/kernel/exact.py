@@ -27,7 +27,7 @@ from guidance import compiled, detection
 from guidance.decision import FEASIBILITY_TOL, INFLATE, TIE
 from guidance.single import APART, ROUNDING, SAMPLES_MAX, SAMPLES_MIN, SAMPLES_PER_RATIO
 
-__all__ = ["CompiledExact", "install"]
+__all__ = ["CompiledExact", "install", "resolved"]
 
 _d = ctypes.c_double
 _i64 = ctypes.c_int64
@@ -107,6 +107,16 @@ class CompiledExact:
         self._head = head
         self._local = threading.local()
 
+    @property
+    def header(self) -> list[float]:
+        """The IN_* slots of resolve.c as every call starts them (the per-call ones 0)."""
+        return list(self._head)
+
+    @property
+    def circle_at(self) -> int:
+        """The address of the curves' sample angles (read only, shared by threads)."""
+        return self._circle_at
+
     def _buffers(self, rows: int) -> _Buffers:
         buf = getattr(self._local, "buffers", None)
         if buf is None:
@@ -133,16 +143,7 @@ class CompiledExact:
         code = self._run(buf, self._resolve, N)
         if code == 0:
             return None
-        out = buf.out[: 3 + 4 * N]
-        t_entry = np.array(out[3 : 3 + N])
-        if code == 1:
-            return "clear", n, t_entry, (), (), ()
-        by_entry = out[3 + N : 3 + 2 * N]  # the conflicts, then -1 after the last
-        last = by_entry.index(-1.0) if -1.0 in by_entry else N
-        conflicting = tuple(map(int, by_entry[:last]))
-        considered = tuple(compress(range(N), out[3 + 2 * N : 3 + 3 * N]))
-        active = tuple(compress(range(N), out[3 + 3 * N :]))
-        return "avoiding", out[:3], t_entry, conflicting, considered, active
+        return resolved(code, n, buf.out[: 3 + 4 * N], N)
 
     def curves(self, r, vt, s, V, n, cur, m):
         """`_exact`'s steps 1 and 2 for considered rows given as lists of 3 floats
@@ -156,6 +157,22 @@ class CompiledExact:
             return None
         out = buf.out[: 3 + K]
         return out[:3], list(compress(range(K), out[3:]))
+
+
+def resolved(code: int, n: list[float], out: list[float], N: int) -> tuple:
+    """``cosim_resolve_exact``'s answer (``code`` 1 or 2, ``out`` its 3 + 4 N outputs as
+    floats) as `CompiledExact.resolve` returns it: (status, u, t_entry, conflicting,
+    considered, active); ``n`` the unit nominal, the direction of a "clear" answer. The
+    step loop's guard (cosim.kernel.loop) records its steps in the same layout."""
+    t_entry = np.array(out[3 : 3 + N])
+    if code == 1:
+        return "clear", n, t_entry, (), (), ()
+    by_entry = out[3 + N : 3 + 2 * N]  # the conflicts, then -1 after the last
+    last = by_entry.index(-1.0) if -1.0 in by_entry else N
+    conflicting = tuple(map(int, by_entry[:last]))
+    considered = tuple(compress(range(N), out[3 + 2 * N : 3 + 3 * N]))
+    active = tuple(compress(range(N), out[3 + 3 * N :]))
+    return "avoiding", out[:3], t_entry, conflicting, considered, active
 
 
 def install() -> bool:

@@ -52,10 +52,12 @@ from cosim.kernel.binding import (
     StepKernel,
     load_kernel,
 )
+from cosim.kernel.exact import CompiledExact, resolved
 from cosim.observers import TRACE_ROWS, GuidanceEvent, StepRecord, Trace, TraceRecorder
 from cosim.slaves.base import OUTPUT_BOUND, SlavePlant, check_outputs
+from guidance.compiled import exact_kernel
 from guidance.detection import DISCRIMINANT_ROUNDING
-from guidance.single import clear_decision
+from guidance.single import resolved_decision
 from guidance.tracker import reference_angles
 
 __all__ = [
@@ -66,6 +68,22 @@ __all__ = [
     "decision_cause",
     "event_loop",
 ]
+
+
+#: doubles of the guard's first workspace: enough for one target at the most samples
+#: (resolve.c's core_size(1, 1024) is 100,385); a step that needs more goes back to
+#: Python, and the next arm brings what it needed
+GUARD_WORK = 1 << 17
+
+
+def _guard_decision(n: list[float], row: np.ndarray, n_t: int):
+    """The Decision `guide` takes at a step the guard decided: its record ``row`` (k,
+    kind, then ``cosim_resolve_exact``'s outputs for ``n_t`` targets), ``n`` the unit
+    nominal: "clear", or the compiled resolution's answer (with one target
+    `guidance.single.exact_one`'s, the same fields), inside the flight-path envelope
+    (`guidance.envelope.constrain_flight_path` keeps it)."""
+    code = 1 if row[1] == 0.0 else 2
+    return resolved_decision(n, resolved(code, n, row[2:].tolist(), n_t))
 
 
 class Stopped(NamedTuple):
@@ -366,8 +384,9 @@ class CompiledSteps:
         #: after a guarded run (`arm_guard`): (the last decision the guard took, its
         #: step), or None when it took none
         self.guided: tuple | None = None
-        # armed: (n, delivers, controller, records, m, known), the C side holding addresses
+        # armed: (n, delivers, controller, records, rows, known), the C side holding addresses
         self._guard: tuple | None = None
+        self._exact_bufs: tuple | None = None  # the guard's curve search (`_exact`)
 
     def start(self, known) -> None:
         """Bind the trace's rows and ``known`` (the data link's flags, updated in place),
@@ -386,17 +405,20 @@ class CompiledSteps:
         self._started = True
 
     def arm_guard(self, controller, link, k: int) -> bool:
-        """Arm the clear guard for the next run, from the guidance step ``k`` on whose
-        decision guidance just took: True when it is armed. Then the kernel flies on
-        through every later guidance step while guidance's answer there stays the
-        "clear" nominal (`guidance.resolution.clear_test`, tested on the plant's outputs
-        as the data link passes them, `cosim.master.DataLink.truth_view`), and `run`
-        records those decisions as `guide` would have, with their causes; at the first
-        guidance step that is not clear the run stops and Python guides. Not with a
-        watchdog (its take-over must find every decision in the trace) or a pilot."""
+        """Arm the guard for the next run, from the guidance step ``k`` on whose decision
+        guidance just took: True when it is armed. Then the kernel flies on through
+        every later guidance step whose answer it decides as guidance would, on the
+        plant's outputs as the data link passes them (`cosim.master.DataLink.truth_view`):
+        the "clear" nominal while the nominal direction's line stays clear of every
+        region (`guidance.resolution.clear_test`), and with one target, and the exact
+        curve search compiled, `guidance.single.one_target`'s answer where it meets its
+        region. `run` records those decisions as `guide` would have, with their causes;
+        at the first guidance step the kernel does not decide the run stops and Python
+        guides. Not with a watchdog (its take-over must find every decision in the
+        trace) or a pilot."""
         if self.watch is not None or self.pilot is not None:
             return False
-        plan = getattr(controller, "clear_plan", None)
+        plan = getattr(controller, "guard_plan", None)
         view = getattr(link, "truth_view", None)
         if plan is None or view is None:
             return False
@@ -404,48 +426,74 @@ class CompiledSteps:
         if seen is None:
             return False
         got = plan()
-        n_t = self.kernel.n_targets
-        if got is None or len(got[2]) != 3 * n_t:
+        slots = np.flatnonzero(link.known).astype(np.int64)  # the targets guidance knows
+        n_t = len(slots)
+        if got is None or n_t == 0 or len(got.m) != 3 * n_t:
             return False
-        n, V, m, look, every = got
+        exact = self._exact(self.kernel.n_targets)
+        if exact is None and controller.fc.decision.status != "clear":
+            return False  # only clear steps to fly: the next one would stop the guard
+        every = got.every
         # a call makes at most a trace's rows of steps: a record per guidance step
-        records = np.empty((self.recorder.trace.rows // max(1, every) + 2, 1 + n_t))
-        m_rows = np.array(m, float)
+        records = np.empty((self.recorder.trace.rows // max(1, every) + 2, 5 + 4 * n_t))
+        m_rows = np.array(got.m, float)
+        s_rows = np.array(got.s, float)
         g = self.kernel.guard
         g.on, g.check_first, g.every, g.dead_reckon = 1, 0, every, int(seen[0])
-        g.V, g.look, g.rounding = V, look, DISCRIMINANT_ROUNDING
-        g.n[:] = n
+        g.V, g.look, g.rounding = got.V, got.look, DISCRIMINANT_ROUNDING
+        g.n[:] = got.n
         g.m, g.rec, g.cap, g.count = m_rows.ctypes.data, records.ctypes.data, len(records), 0
-        self._guard = (n, seen[1], controller, records, m_rows, link.known)
+        g.n_known, g.known = n_t, slots.ctypes.data
+        psi_n, gamma_n = reference_angles(got.n)
+        vertical = psi_n is None  # the tracker keeps its heading reference (stepper.c)
+        g.psi_n, g.gamma_n, g.vertical_n = 0.0 if vertical else psi_n, gamma_n, int(vertical)
+        g.s, g.g_max, g.avoid = s_rows.ctypes.data, got.g_max, 0
+        if exact is not None:
+            inp, circle_at, work = exact
+            inp[0], inp[1:4] = got.V, got.n
+            g.avoid, g.exact_in, g.circle = 1, inp.ctypes.data, circle_at
+            g.work, g.work_n = work.ctypes.data, len(work)
+        self._guard = (got.n, seen[1], controller, records, (m_rows, s_rows, slots), link.known)
         return True
 
+    def _exact(self, n_t: int):
+        """The guard's compiled search (`cosim.kernel.exact`): (its input buffer, the
+        sample angles' address, a workspace), or None when exact mode's search is not
+        this library's (``COSIM_EXACT_KERNEL=0``, none installed). The workspace grows
+        to what a step the guard handed back lacked (``work_need``)."""
+        bufs, need = self._exact_bufs, self.kernel.guard.work_need
+        if bufs is None:
+            kernel = exact_kernel()
+            if not isinstance(kernel, CompiledExact) or kernel.library is not self.kernel.lib:
+                return None
+            inp = np.array([*kernel.header, *(0.0,) * (9 * n_t)])
+            bufs = self._exact_bufs = (inp, kernel.circle_at, np.empty(GUARD_WORK))
+        if need > len(bufs[2]):
+            bufs = self._exact_bufs = (bufs[0], bufs[1], np.empty(need))
+            self.kernel.guard.work_need = 0
+        return bufs
+
     def _guarded(self, tr: Trace, last) -> None:
-        """The decisions the clear guard took in the kernel's last call, into the trace
-        as `guide` and the event loop would have recorded them (`decision_cause`)."""
+        """The decisions the guard took in the kernel's last call, into the trace as
+        `guide` and the event loop would have recorded them (`decision_cause`)."""
         g = self.kernel.guard
         count, g.count = g.count, 0
         if not count:
             return
         n, delivers, _, records, _, known = self._guard
         if not self.recorder.reads_guidance:  # no observer reads the events: the last only
-            last = clear_decision(np.array(n), records[count - 1, 1:].copy())
+            last = _guard_decision(n, records[count - 1], self.kernel.guard.n_known)
             self.guided = (last, int(records[count - 1, 0]))
             return
-        t0, h = self.t0, self.h
-        # each decision's arrays its own rows of one block (as guide gives each its own)
-        steps = records[:count, 0].tolist()
-        entries = records[:count, 1:].copy()
-        directions = np.array([n] * count)
+        t0, h, n_t = self.t0, self.h, self.kernel.guard.n_known
         knowns = np.repeat(known[None, :], count, axis=0)
-        cause = None
-        for i, k in enumerate(steps):
-            k = int(k)
-            dec = clear_decision(directions[i], entries[i])
-            if i < 2:  # from the second on, clear after clear: the same cause each time
-                cause = decision_cause(dec, last, delivers, False)
+        for i, row in enumerate(records[:count]):
+            k = int(row[0])
+            dec = _guard_decision(n, row, n_t)
+            cause = decision_cause(dec, last, delivers, False)
             tr.guidance.append(GuidanceEvent(k, t0 + k * h, dec, dec.direction, knowns[i], cause))
             last = dec
-        self.guided = (last, int(steps[-1]))
+        self.guided = (last, k)
 
     def read(self, k: int):
         if self._fresh:  # read and checked by the kernel at the end of its run
@@ -504,6 +552,8 @@ class CompiledSteps:
             if guard is not None:
                 self._guarded(tr, rec.decision if self.guided is None else self.guided[0])
                 kernel.guard.check_first = 1  # a next call starts where this one stopped
+                if self.guided is not None:  # and flies what the guard decided last
+                    psi_ref, gamma_ref = reference_angles(self.guided[0].direction.tolist())
             self._fresh = code in (DONE, STOPPED, GUIDE)
             stop = kernel.stop
             k_stop = stop.k

@@ -650,6 +650,40 @@ static int samples_for(const double *s, int K, const double *in) {
 }
 
 /*
+ * guidance.single.one_target for the one target in conflict on the nominal line (the
+ * step loop's guard, stepper.c): its reach and speed tests, then exact_one's curve
+ * search. `in` holds the IN_* slots with IN_V and IN_N set and room for one target's rows
+ * after them; cur is the unit current direction, r = p_own - p_t, vt and sm (margined)
+ * the target's rows, look the look-ahead. Writes u[3] and returns 1 when decided; 0 when
+ * one_target would return None (out of reach, a target as fast as the own UAV or
+ * faster, no discrete maximum, a tie resting on rounding) or the workspace is short:
+ * then Python decides.
+ */
+int cosim_one_target(double *in, const double *circle, double *work, int64_t work_len,
+                     double look, const double *cur, const double *r, const double *vt,
+                     const double *sm, double *u) {
+    const double V = in[IN_V];
+    const double vv = vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2];
+    if (isfinite(look)) {
+        double gap = sqrt(dot3(r, r)) - fmax(fmax(sm[0], sm[1]), sm[2]);
+        double reach = (V + sqrt(vv)) * look;
+        if (!(gap <= reach)) return 0;
+    }
+    if (!(V * V - vv > 0.0)) return 0;
+    double *rows = in + IN_ROWS;
+    for (int i = 0; i < 3; i++) {
+        in[IN_CUR + i] = cur[i];
+        rows[i] = r[i];
+        rows[3 + i] = vt[i];
+        rows[6 + i] = sm[i];
+    }
+    int M = samples_for(sm, 1, in);
+    if (work_len < core_size(1, M)) return 0;
+    double act[1];
+    return exact_core(1, M, in, circle, rows, rows + 3, rows + 6, work, u, act);
+}
+
+/*
  * guidance.resolution.resolve in exact mode for N targets with aligned regions, from
  * the nominal direction's conflict test on: `in` holds the IN_* slots (IN_P the own
  * position, IN_LOOK the look-ahead) and the rows P[3N], VT[3N], S[3N] (S margined);
@@ -730,4 +764,35 @@ EXPORT int64_t cosim_resolve_exact(int N, const double *in, const double *circle
     if (!exact_core(K, M, in, circle, r, vt, sm, act + K, out, act)) return 0;
     for (int a = 0; a < K; a++) active[(int)idx[a]] = act[a];
     return 2;
+}
+
+/*
+ * cosim_resolve_exact on the step loop's roles (its guard, stepper.c): `in` holds the
+ * IN_* slots with IN_V and IN_N set and room for N targets' rows; cur is the unit current
+ * direction, y the own role (its position first), yt the targets' roles (6 each:
+ * position, velocity; a position taken as p + v * 0.0 with `dead_reckon`, as the data
+ * link extrapolates it by 0 s) of which the N in `slots` are resolved, sm their
+ * margined semi-axes (3 each, in the order of `slots`). Returns as
+ * cosim_resolve_exact, whose inputs these are as guidance.single.plain_arguments gives
+ * them to it.
+ */
+int64_t cosim_guard_resolve(double *in, const double *circle, double *work, int64_t work_len,
+                            int N, double look, const double *cur, const double *y,
+                            const double *yt, const int64_t *slots, int dead_reckon,
+                            const double *sm, double *out) {
+    double *P = in + IN_ROWS, *VT = P + 3 * N, *S = P + 6 * N;
+    for (int i = 0; i < 3; i++) {
+        in[IN_CUR + i] = cur[i];
+        in[IN_P + i] = y[i];
+    }
+    in[IN_LOOK] = look;
+    for (int k = 0; k < N; k++) {
+        const double *tg = yt + 6 * slots[k];
+        for (int i = 0; i < 3; i++) {
+            P[3 * k + i] = dead_reckon ? tg[i] + tg[3 + i] * 0.0 : tg[i];
+            VT[3 * k + i] = tg[3 + i];
+            S[3 * k + i] = sm[3 * k + i];
+        }
+    }
+    return cosim_resolve_exact(N, in, circle, work, work_len, out);
 }

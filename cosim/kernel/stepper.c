@@ -50,34 +50,109 @@ void cosim_conflict_fields(const double *r, const double *v, const double *m, do
                            double rounding, double *C_out, int *hit, double *t1_out,
                            double *t2_out);
 
+int cosim_one_target(double *in, const double *circle, double *work, int64_t work_len,
+                     double look, const double *cur, const double *r, const double *vt,
+                     const double *sm, double *u);
+
+int64_t cosim_guard_resolve(double *in, const double *circle, double *work, int64_t work_len,
+                            int N, double look, const double *cur, const double *y,
+                            const double *yt, const int64_t *slots, int dead_reckon,
+                            const double *sm, double *out);
+
+/* BAND_SLACK: how far inside the flight-path envelope an avoiding direction must be for
+ * guidance.envelope to keep it whatever math.hypot's last bit (its test uses hypot, this
+ * one sqrt(x^2 + y^2), which can differ by an ulp); nearer the edge Python decides. */
+#define BAND_SLACK 1e-14
+
 /*
- * The clear guard at guidance step k (cosim.kernel.loop.CompiledSteps.arm_guard): guidance's answer
- * on the roles read at k is the clear nominal when the own UAV's current direction is a
- * unit vector guidance.single can take and the nominal direction's line meets no
- * target's margined region within the look-ahead (and starts outside every one), as
- * guidance.single.resolve_one and cosim_resolve_exact test it, operation for operation.
- * Then the step's record (k, each target's entry time) is written and 1 returned; else
- * 0, and Python decides at k.
+ * An avoiding direction u that guidance.envelope.constrain_flight_path keeps (inside
+ * the flight-path envelope by more than BAND_SLACK): 1 and its reference angles as
+ * guidance.tracker.reference_angles computes them; else 0 (Python decides).
  */
-static int guard_clear(Guard *g, int64_t k, const double *y, const double *yt, int64_t n_t) {
+static int in_envelope(const Guard *g, const double *u, double *psi, double *gamma) {
+    const double h2 = u[0] * u[0] + u[1] * u[1];
+    if (!(1e-280 < h2 && h2 < 1e280)) return 0; /* vertical */
+    const double gam = atan2(u[2], sqrt(h2));
+    if (g->g_max < 0.5 * PI && !(fabs(gam) <= g->g_max + 1e-12 - BAND_SLACK)) return 0;
+    *psi = atan2(u[1], u[0]);
+    *gamma = gam;
+    return 1;
+}
+
+/*
+ * The guard at guidance step k (cosim.kernel.loop.CompiledSteps.arm_guard): guidance's
+ * answer on the roles read at k, decided as guidance.resolution.resolve decides it on
+ * its fast paths, operation for operation, when the own UAV's current direction is a
+ * unit vector guidance.single can take. "Targets" are the n_known guidance knows (the
+ * plant's slots `known`, in order):
+ * - without `avoid`: the clear nominal (its reference angles psi_n, gamma_n) when the
+ *   nominal direction's line meets no target's margined region within the look-ahead
+ *   and starts outside every one (guidance.single.resolve_one's test);
+ * - with `avoid` and one target: that, or where the line meets the region (the own UAV
+ *   outside it) one_target's answer (cosim_one_target);
+ * - with `avoid` and more targets: the compiled resolution (cosim_guard_resolve);
+ * an avoiding answer kept when guidance.envelope keeps it (in_envelope). Then the
+ * step's record is written (k, kind 0 clear or 1 avoiding, u[3], then for each target
+ * its entry time, the conflicts by entry time (-1 after the last), considered and
+ * active: cosim_resolve_exact's out), *psi, *gamma and *vertical set to the new
+ * reference and 1 returned; else 0, and Python decides at k.
+ */
+static int guard_step(Guard *g, int64_t k, const double *y, const double *yt, double *psi,
+                      double *gamma, bool *vertical) {
+    const int64_t n_t = g->n_known; /* the targets guidance knows: slots g->known[j] */
     if (g->count >= g->cap) return 0;
     const double c0 = y[3] / g->V, c1 = y[4] / g->V, c2 = y[5] / g->V; /* v_own / speed */
     const double n2 = c0 * c0 + c1 * c1 + c2 * c2;                    /* guidance._checks.norm2 */
     if (!(1e-280 < n2 && n2 < 1e280)) return 0;
-    double *rec = g->rec + g->count * (1 + n_t);
-    for (int64_t j = 0; j < n_t; j++) {
-        const double *tg = yt + 6 * j;
-        double r[3], v[3], C, t1, t2;
-        int hit;
-        for (int i = 0; i < 3; i++) {
-            const double pos = g->dead_reckon ? tg[i] + tg[3 + i] * 0.0 : tg[i];
-            r[i] = y[i] - pos;
-            v[i] = g->V * g->n[i] - tg[3 + i];
+    double *rec = g->rec + g->count * (5 + 4 * n_t);
+    const double d = sqrt(n2); /* guidance.single._unit */
+    const double cur[3] = {c0 / d, c1 / d, c2 / d};
+    int avoiding = 0;
+    if (n_t > 1 && g->avoid) {
+        int64_t code = cosim_guard_resolve(g->exact_in, g->circle, g->work, g->work_n, (int)n_t,
+                                           g->look, cur, y, yt, g->known, (int)g->dead_reckon,
+                                           g->s, rec + 2);
+        if (code < 0) g->work_need = -code; /* the next arm brings more workspace */
+        if (code != 1 && code != 2) return 0;
+        avoiding = code == 2;
+    } else {
+        double r_hit[3], vt_hit[3];
+        for (int64_t j = 0; j < n_t; j++) {
+            const double *tg = yt + 6 * g->known[j];
+            double r[3], v[3], C, t1, t2;
+            int hit;
+            for (int i = 0; i < 3; i++) {
+                const double pos = g->dead_reckon ? tg[i] + tg[3 + i] * 0.0 : tg[i];
+                r[i] = y[i] - pos;
+                v[i] = g->V * g->n[i] - tg[3 + i];
+            }
+            cosim_conflict_fields(r, v, g->m + 3 * j, g->look, g->rounding, &C, &hit, &t1, &t2);
+            if (C < 0.0) return 0;
+            if (hit) {
+                if (!g->avoid) return 0; /* (avoid: n_t is 1) */
+                avoiding = 1;
+                for (int i = 0; i < 3; i++) r_hit[i] = r[i], vt_hit[i] = tg[3 + i];
+            }
+            rec[5 + j] = t2 > 0.0 ? t1 : NAN;
         }
-        cosim_conflict_fields(r, v, g->m + 3 * j, g->look, g->rounding, &C, &hit, &t1, &t2);
-        if (hit || C < 0.0) return 0;
-        rec[1 + j] = t2 > 0.0 ? t1 : NAN;
+        for (int64_t j = 0; j < n_t; j++) { /* as cosim_resolve_exact's out */
+            rec[5 + n_t + j] = avoiding ? (double)j : -1.0;
+            rec[5 + 2 * n_t + j] = rec[5 + 3 * n_t + j] = avoiding ? 1.0 : 0.0;
+        }
+        if (avoiding && !cosim_one_target(g->exact_in, g->circle, g->work, g->work_n, g->look,
+                                          cur, r_hit, vt_hit, g->s, rec + 2))
+            return 0;
     }
+    if (avoiding) {
+        if (!in_envelope(g, rec + 2, psi, gamma)) return 0;
+        *vertical = false;
+    } else {
+        for (int i = 0; i < 3; i++) rec[2 + i] = g->n[i];
+        *psi = g->psi_n;
+        *gamma = g->gamma_n;
+        *vertical = g->vertical_n != 0;
+    }
+    rec[1] = avoiding ? 1.0 : 0.0;
     rec[0] = (double)k;
     g->count++;
     return 1;
@@ -344,17 +419,18 @@ static void convert(const Plant *p) {
  * part (the tracker then keeps its previous heading reference, or the current heading
  * before its first command). `hold`: command (hold_phi, hold_theta) instead, the tracker
  * left alone (an escape manoeuvre of the plant-verified look-ahead). A failed call stops
- * the run with the FMU's index in `stop->fmu`. With the clear guard `g` on, each
- * guidance step after k_from (and k_from itself with `check_first`) is flown through
- * while guidance's answer there stays the clear nominal (`guard_clear`); the first that
- * is not ends the run with GUIDE, its roles read (as on DONE).
+ * the run with the FMU's index in `stop->fmu`. With the guard `g` on, each guidance
+ * step after k_from (and k_from itself with `check_first`) is flown through while
+ * guard_step decides guidance's answer there, the reference changed to it; the first it
+ * does not decide ends the run with GUIDE, its roles read (as on DONE).
  */
 EXPORT int cosim_steps(const Plant *p, const Timing *tm, const TrackerConfig *tc,
                        TrackerState *s, Watch *w, const Rows *rows, const Run *run, Stop *stop,
                        Guard *g) {
     const int64_t n_own = 10, n_t = p->n_targets, n_tg = 6 * n_t, n_fmu = p->n_fmu;
     const int64_t k_from = run->k_from, k_to = run->k_to, k_row0 = run->k_row0;
-    const double psi_ref = run->psi_ref, gamma_ref = run->gamma_ref;
+    double psi_ref = run->psi_ref, gamma_ref = run->gamma_ref; /* the guard may change them */
+    bool vertical = run->vertical;
     const int64_t *first = run->first_ns;
     const Fmu *own_fmu = &p->fmus[0];
     const double *y = p->own, *yt = p->targets;
@@ -364,7 +440,7 @@ EXPORT int cosim_steps(const Plant *p, const Timing *tm, const TrackerConfig *tc
     const bool guarded = g != NULL && g->on;
     for (int64_t k = k_from; k < k_to; k++) {
         if (guarded && k % g->every == 0 && (k > k_from || g->check_first) &&
-            !guard_clear(g, k, y, yt, n_t)) {
+            !guard_step(g, k, y, yt, &psi_ref, &gamma_ref, &vertical)) {
             stop->k = k; /* the roles at k are read and checked: Python guides there */
             stop->read_ns = read_ns;
             return GUIDE;
@@ -387,7 +463,7 @@ EXPORT int cosim_steps(const Plant *p, const Timing *tm, const TrackerConfig *tc
             u[1] = run->hold_theta;
         } else {
             double pr = psi_ref;
-            if (run->vertical) pr = s->started ? s->psi_last : y[6];
+            if (vertical) pr = s->started ? s->psi_last : y[6];
             cosim_tracker_command(tc, s, pr, gamma_ref, y[6], y[7], y[8], y[9], &u[0], &u[1]);
         }
         rows->cmd[2 * row] = u[0];

@@ -102,12 +102,30 @@ STRUCTS: dict[str, tuple[tuple[str, str], ...]] = {
         ("dead_reckon", "i64"),  # positions as the link's p + v * 0.0 (else p as read)
         ("V", "f64"),  # own speed, m/s
         ("n", "f64[3]"),  # the unit nominal direction
-        ("m", "f64*"),  # 3 per target: 1 / s**2 of the margined semi-axes
+        ("n_known", "i64"),  # the targets guidance knows: their slots in `known`
+        ("known", "i64*"),
+        ("m", "f64*"),  # 3 per known target: 1 / s**2 of the margined semi-axes
         ("look", "f64"),  # the look-ahead, s
         ("rounding", "f64"),  # guidance.detection.DISCRIMINANT_ROUNDING
-        ("rec", "f64*"),  # per clear step: k, then each target's entry time (nan: none)
+        # per step: k, kind (0 clear, 1 avoiding), u[3], then per target its entry time,
+        # the conflicts by entry time (-1 after the last), considered, active (1 or 0)
+        ("rec", "f64*"),
         ("cap", "i64"),  # records rec holds
         ("count", "i64"),  # records written (the caller zeroes it)
+        # the nominal direction's reference angles (guidance.tracker.reference_angles)
+        ("psi_n", "f64"),
+        ("gamma_n", "f64"),
+        ("vertical_n", "i64"),  # the nominal has no horizontal part
+        # avoiding steps: guidance.single.one_target (one target) or the compiled
+        # resolution (cosim_resolve_exact, more) in C
+        ("avoid", "i64"),  # 1: conflicts on the nominal line are resolved here too
+        ("s", "f64*"),  # 3 per known target: the margined semi-axes
+        ("g_max", "f64"),  # the flight-path envelope, rad (guidance.envelope)
+        ("exact_in", "f64*"),  # resolve.c's IN_* slots and room for the targets' rows
+        ("circle", "f64*"),  # its sample angles (cosim_circle)
+        ("work", "f64*"),  # its workspace
+        ("work_n", "i64"),  # doubles in work
+        ("work_need", "i64"),  # doubles a step needed and work lacked (0: none)
     ),
     # the doStep in progress as the watchdog thread (cosim.watchdog) sees it
     "Watch": (

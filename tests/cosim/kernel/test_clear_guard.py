@@ -1,16 +1,19 @@
-"""The step kernel's clear guard (cosim.kernel.loop.CompiledSteps.arm_guard): while
-guidance's answer stays the clear nominal, the kernel flies through the guidance steps
-itself and the run records the decisions guide would have taken there, with their
-causes. The oracle is the same run with the guard never armed: the log's messages are
-the same, byte for byte (the /timing topic aside: wall clock), also with traces so short
-that guarded stretches cross their boundaries and end on them."""
+"""The step kernel's guard (cosim.kernel.loop.CompiledSteps.arm_guard): while
+guidance's answer is one the kernel decides (clear, or exact mode's compiled fast paths
+inside the flight-path envelope), the kernel flies through the guidance steps itself
+and the run records the decisions guide would have taken there, with their causes. The
+oracle is the same run with the guard never armed: the log's messages are the same,
+byte for byte (the /timing topic aside: wall clock), also with traces so short that
+guarded stretches cross their boundaries and end on them."""
 
 from __future__ import annotations
 
+import math
 import pathlib
 
 import pytest
 
+import cosim.controller.builtin
 import cosim.master
 from cosim.kernel.loop import CompiledSteps
 from cosim.run import run_scenario
@@ -47,12 +50,15 @@ CASES = {
 }
 
 
-def _run(scn, out: pathlib.Path, monkeypatch, guard: bool) -> tuple[pathlib.Path, int]:
-    took = []
+def _run(scn, out: pathlib.Path, monkeypatch, guard: bool, avoided: list | None = None):
+    """``(log, decisions the guard took)``; ``avoided`` gets the avoiding ones' count."""
+    took, avoiding = [], []
     real = CompiledSteps._guarded
 
     def counted(self, tr, last):
-        took.append(self.kernel.guard.count)
+        count = self.kernel.guard.count
+        took.append(count)
+        avoiding.append(int((self._guard[3][:count, 1] == 1.0).sum()))
         return real(self, tr, last)
 
     monkeypatch.setattr(CompiledSteps, "_guarded", counted)
@@ -60,6 +66,8 @@ def _run(scn, out: pathlib.Path, monkeypatch, guard: bool) -> tuple[pathlib.Path
         monkeypatch.setattr(CompiledSteps, "arm_guard", lambda *args: False)
     res = run_scenario(scn, log_dir=out, progress=False)
     monkeypatch.undo()
+    if avoided is not None:
+        avoided.append(sum(avoiding))
     return pathlib.Path(res.log), sum(took)
 
 
@@ -84,6 +92,57 @@ def test_the_guarded_run_logs_what_guidance_decides_step_by_step(case, rows, tmp
     assert provenance_loop(guarded) == provenance_loop(plain) == "compiled"
     assert took > 0 and none == 0  # the guard took decisions, and only where armed
     assert messages(guarded) == messages(plain)
+
+
+#: avoiding: the guard decides the avoiding steps (one target: one_target's compiled
+#: curve search; more: the compiled resolution) as well as the clear ones; where the
+#: answer leaves the flight-path envelope (a pitch limit just above the nominal's 35.9
+#: deg descent) Python decides
+AVOIDING = {
+    "pairwise": ("pairwise", _END),
+    "envelope binds": ("pairwise", {**_END, "ownship.pitch_limit_deg": 36.5}),
+    "crossing": ("crossing", {"ownship.goal_m": None}),
+    # more targets: the compiled resolution, on every target and on those known so far
+    "two targets": ("two_targets", {"simulation.duration_s": 130.0}),
+    "two targets, one late": (
+        "two_targets",
+        {"simulation.duration_s": 130.0, "targets[1].appear_s": 20.0},
+    ),
+}
+
+
+@pytest.mark.parametrize("case", AVOIDING)
+def test_the_guard_decides_avoiding_steps_as_guidance_does(case, tmp_path, monkeypatch):
+    """The same log with and without the guard; nearly every avoiding step is the
+    guard's (the unguarded run's Python decisions counted against the guard's). The
+    late target's runs have traces of 37 rows: the reference the guard changed carries
+    over from one call into the kernel to the next."""
+    scn = _scenario(*AVOIDING[case])
+    rows = 37 if "late" in case else cosim.master.TRACE_ROWS
+    avoided, python = [], []
+    real_guide = cosim.controller.builtin.PythonController.guide
+
+    def guide(self, *args):
+        upd = real_guide(self, *args)
+        if upd is not None and upd.decision is not None and upd.decision.status == "avoiding":
+            python.append(upd.decision.direction[2])
+        return upd
+
+    def patch():  # _run undoes every patch when it returns
+        use_loop(monkeypatch, "compiled")
+        monkeypatch.setattr(cosim.master, "TRACE_ROWS", rows)
+        monkeypatch.setattr(cosim.controller.builtin.PythonController, "guide", guide)
+
+    patch()
+    guarded, _ = _run(scn, tmp_path / "g", monkeypatch, True, avoided)
+    in_python = len(python)
+    patch()
+    plain, _ = _run(scn, tmp_path / "p", monkeypatch, False)
+    assert messages(guarded) == messages(plain)
+    assert avoided[0] > 0.9 * (len(python) - in_python)  # nearly every avoiding step
+    if case == "envelope binds":  # Python decided where the answer is on the envelope
+        edge = [z for z in python[:in_python] if abs(abs(math.asin(z)) - math.radians(36.5)) < 1e-9]
+        assert edge
 
 
 @pytest.mark.parametrize(
