@@ -392,7 +392,11 @@ def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, insid
     """
     S2 = S.copy()
     S2[inside] *= (rho * (1.0 - 1e-9))[:, None]
-    inner = _resolve(p, V, n, P, VT, S2, mode, look, cur, seed, iterations, 1.0, rot)
+    # as `resolve` decides against the shrunk regions: its fast paths first
+    inner = resolve(
+        p, V, n, P, VT, S2, mode=mode, look_ahead_s=look, margin=1.0, current=cur, seed=seed,
+        iterations=iterations, rotations=rot,
+    )  # fmt: skip
     j = int(np.argmin(rho))
     k = int(inside[j])
     depth = min(1.0, max(0.0, (1.0 - float(rho[j])) / (1.0 - 1.0 / margin)))

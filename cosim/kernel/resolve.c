@@ -656,12 +656,12 @@ static int samples_for(const double *s, int K, const double *in) {
  * after them; cur is the unit current direction, r = p_own - p_t, vt and sm (margined)
  * the target's rows, look the look-ahead. Writes u[3] and returns 1 when decided; 0 when
  * one_target would return None (out of reach, a target as fast as the own UAV or
- * faster, no discrete maximum, a tie resting on rounding) or the workspace is short:
- * then Python decides.
+ * faster, no discrete maximum, a tie resting on rounding), -W when the workspace must
+ * hold W doubles: then Python decides.
  */
-int cosim_one_target(double *in, const double *circle, double *work, int64_t work_len,
-                     double look, const double *cur, const double *r, const double *vt,
-                     const double *sm, double *u) {
+int64_t cosim_one_target(double *in, const double *circle, double *work, int64_t work_len,
+                         double look, const double *cur, const double *r, const double *vt,
+                         const double *sm, double *u) {
     const double V = in[IN_V];
     const double vv = vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2];
     if (isfinite(look)) {
@@ -678,7 +678,7 @@ int cosim_one_target(double *in, const double *circle, double *work, int64_t wor
         rows[6 + i] = sm[i];
     }
     int M = samples_for(sm, 1, in);
-    if (work_len < core_size(1, M)) return 0;
+    if (work_len < core_size(1, M)) return -core_size(1, M);
     double act[1];
     return exact_core(1, M, in, circle, rows, rows + 3, rows + 6, work, u, act);
 }

@@ -50,9 +50,9 @@ void cosim_conflict_fields(const double *r, const double *v, const double *m, do
                            double rounding, double *C_out, int *hit, double *t1_out,
                            double *t2_out);
 
-int cosim_one_target(double *in, const double *circle, double *work, int64_t work_len,
-                     double look, const double *cur, const double *r, const double *vt,
-                     const double *sm, double *u);
+int64_t cosim_one_target(double *in, const double *circle, double *work, int64_t work_len,
+                         double look, const double *cur, const double *r, const double *vt,
+                         const double *sm, double *u);
 
 int64_t cosim_guard_resolve(double *in, const double *circle, double *work, int64_t work_len,
                             int N, double look, const double *cur, const double *y,
@@ -139,9 +139,12 @@ static int guard_step(Guard *g, int64_t k, const double *y, const double *yt, do
             rec[5 + n_t + j] = avoiding ? (double)j : -1.0;
             rec[5 + 2 * n_t + j] = rec[5 + 3 * n_t + j] = avoiding ? 1.0 : 0.0;
         }
-        if (avoiding && !cosim_one_target(g->exact_in, g->circle, g->work, g->work_n, g->look,
-                                          cur, r_hit, vt_hit, g->s, rec + 2))
-            return 0;
+        if (avoiding) {
+            int64_t code = cosim_one_target(g->exact_in, g->circle, g->work, g->work_n, g->look,
+                                            cur, r_hit, vt_hit, g->s, rec + 2);
+            if (code < 0) g->work_need = -code; /* the next arm brings more workspace */
+            if (code != 1) return 0;
+        }
     }
     if (avoiding) {
         if (!in_envelope(g, rec + 2, psi, gamma)) return 0;

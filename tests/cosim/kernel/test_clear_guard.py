@@ -14,6 +14,7 @@ import pathlib
 import pytest
 
 import cosim.controller.builtin
+import cosim.kernel.loop
 import cosim.master
 from cosim.kernel.loop import CompiledSteps
 from cosim.run import run_scenario
@@ -204,3 +205,19 @@ def test_an_observer_that_reads_the_events_gets_every_decision(monkeypatch):
     assert seen[True] == seen[False]
     assert len(seen[True]) > 100  # every guidance step that knew the target
     assert results[True].targets == results[False].targets
+
+
+@pytest.mark.parametrize("case", ["pairwise", "two targets"])
+def test_a_workspace_too_small_is_grown_at_the_next_arm(case, tmp_path, monkeypatch):
+    """The guard's first workspace holds 1,000 doubles, too few for any curve search:
+    the first avoiding step goes back to Python, the next arm brings the workspace that
+    step needed, and the guard decides the later ones; the log is the unguarded run's."""
+    scn = _scenario(*AVOIDING[case])
+    avoided = []
+    use_loop(monkeypatch, "compiled")
+    monkeypatch.setattr(cosim.kernel.loop, "GUARD_WORK", 1000)
+    guarded, _ = _run(scn, tmp_path / "g", monkeypatch, True, avoided)
+    use_loop(monkeypatch, "compiled")
+    plain, _ = _run(scn, tmp_path / "p", monkeypatch, False)
+    assert messages(guarded) == messages(plain)
+    assert avoided[0] > 100
