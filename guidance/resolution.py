@@ -400,9 +400,8 @@ def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, insid
     j = int(np.argmin(rho))
     k = int(inside[j])
     depth = min(1.0, max(0.0, (1.0 - float(rho[j])) / (1.0 - 1.0 / margin)))
-    rk = None if rot is None else rot[k][None]
-    x, _ = closest_point(p[None, :], P[k][None, :], S[k][None, :], rk)
-    out = x[0] - p
+    x, _ = closest_point(p, P[k], S[k], None if rot is None else rot[k])  # one point
+    out = x - p
     norm = float(np.linalg.norm(out))
     if norm > 0.0:
         u_out = out / norm
