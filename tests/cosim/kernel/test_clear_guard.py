@@ -221,3 +221,56 @@ def test_a_workspace_too_small_is_grown_at_the_next_arm(case, tmp_path, monkeypa
     plain, _ = _run(scn, tmp_path / "p", monkeypatch, False)
     assert messages(guarded) == messages(plain)
     assert avoided[0] > 100
+
+
+def test_a_study_of_random_encounters_has_the_same_rows_with_and_without_the_guard(
+    monkeypatch,
+):
+    """40 generated encounters of every kind (one to four targets, late targets, the own
+    UAV inside a margin), as a study's worker flies them: every row the same to the bit
+    with the guard and with every guidance step decided in Python, and most guidance
+    steps the guard's."""
+    from cosim.studies.encounters import (
+        AssessMetricsHook,
+        EncounterConfig,
+        encounter_cases,
+        generate_many,
+        parse_kinds,
+    )
+    from cosim.studies.runner import WorkerOptions, prebuild_plants, run_case
+
+    cfg = EncounterConfig(duration_s=120.0, step_s=0.02)
+    encs = generate_many(parse_kinds("mixed"), 40, 3, cfg)
+    cases = encounter_cases(encs, fixed={"guidance.margin": "auto"}, axes=[])
+    use_loop(monkeypatch, "compiled")
+    options = WorkerOptions(fmu_paths=prebuild_plants(cases), hook=AssessMetricsHook())
+    took = []
+    real = CompiledSteps._guarded
+
+    def counted(self, tr, last):
+        took.append(self.kernel.guard.count)
+        return real(self, tr, last)
+
+    monkeypatch.setattr(CompiledSteps, "_guarded", counted)
+    decided = []  # the guidance steps Python decided
+    real_guide = cosim.controller.builtin.PythonController.guide
+
+    def guide(self, *args):
+        upd = real_guide(self, *args)
+        decided.append(upd is not None and upd.decision is not None)
+        return upd
+
+    monkeypatch.setattr(cosim.controller.builtin.PythonController, "guide", guide)
+    rows, in_python = {}, {}
+    for guard in (True, False):
+        if not guard:
+            monkeypatch.setattr(CompiledSteps, "arm_guard", lambda *args: False)
+        decided.clear()
+        rows[guard] = [run_case(c, options) for c in cases]
+        in_python[guard] = sum(decided)
+        for r in rows[guard]:
+            r.pop("wall_time_s")
+    assert rows[True] == rows[False]
+    assert all(r["status"] == "ok" for r in rows[True])
+    assert in_python[True] + sum(took) == in_python[False]  # every step decided once
+    assert sum(took) > 0.9 * in_python[False]
