@@ -99,9 +99,9 @@ class BatchObserver(Protocol):
 
     An observer that never reads ``trace.guidance`` may say so with a class attribute
     ``reads_guidance = False``: when none of a run's batch observers reads it, the
-    compiled loop's clear guard builds no events for the guidance steps it flew through
-    (they are the clear nominal, and only the log records them). Without the attribute
-    an observer gets every event."""
+    compiled loop's guard builds no events for the guidance steps it decided (only the
+    log records them; the controller gets the last). Without the attribute an observer
+    gets every event."""
 
     def simulation_initialized(self, ctx: RunContext) -> None: ...
     def steps_complete(self, trace: Trace) -> None: ...

@@ -57,7 +57,7 @@ __all__ = [
 ]
 
 DONE, BAD_OUTPUTS, SET_FAILED, STEP_FAILED, TIMED_OUT, TAKEN_OVER, GET_FAILED, STOPPED = range(8)
-GUIDE = 8  # the clear guard stopped at a guidance step: Python guides there
+GUIDE = 8  # the guard stopped at a guidance step: Python guides there
 
 _d = ctypes.c_double
 _i64 = ctypes.c_int64
@@ -262,7 +262,7 @@ class StepKernel:
         self.state = TrackerState()
         self.watch = WatchView() if watched else None
         self.stop = Stop()
-        #: the clear guard (CompiledSteps.arm_guard, cosim.kernel.loop, fills it; off until then)
+        #: the guard (CompiledSteps.arm_guard, cosim.kernel.loop, fills it; off until then)
         self.guard = Guard()
         self.rows = Rows()
         #: the run of steps `steps` asks for; its ``first_ns`` (the first row's read,

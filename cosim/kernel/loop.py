@@ -122,13 +122,13 @@ def event_loop(
     ``guide``: a controller may end the run there (a fly-ahead that has seen enough, its
     state at ``k`` the last). ``direction`` is the one flown before the first decision;
     ``interrupted()`` ends the loop after a run of steps. After a decision, ``steps`` may
-    arm its clear guard (`CompiledSteps.arm_guard`): the run then goes on through the
-    later guidance steps that stay clear, recording their decisions, to the first that
-    is not (or the end).
+    arm its guard (`CompiledSteps.arm_guard`): the run then goes on through the later
+    guidance steps the kernel decides itself, recording their decisions, to the first it
+    does not (or the next event).
     """
     clock = time.perf_counter_ns
     guidance_at = getattr(controller, "next_guidance", None)  # None: every step
-    arm = getattr(steps, "arm_guard", None)  # the compiled runs' clear guard
+    arm = getattr(steps, "arm_guard", None)  # the compiled runs' guard
     own, targets, read_ns = steps.read(k0)
     rec = StepRecord(
         k=k0, t=t0 + k0 * h, own=own, targets=targets, known=link.known, reports=link.out

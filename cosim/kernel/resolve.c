@@ -604,7 +604,7 @@ EXPORT int64_t cosim_exact_core(int K, int M, const double *in, const double *ci
 }
 
 /* guidance.detection.conflict_fields: C (< 0 inside), hit, t_entry, t_exit (the step
- * loop's clear guard, stepper.c, calls it too: hidden, not exported). */
+ * loop's guard, stepper.c, calls it too: hidden, not exported). */
 void cosim_conflict_fields(const double *r, const double *v, const double *m, double look,
                            double rounding, double *C_out, int *hit, double *t1_out,
                            double *t2_out) {

@@ -91,10 +91,9 @@ STRUCTS: dict[str, tuple[tuple[str, str], ...]] = {
         ("hold_theta", "f64"),
         ("first_ns", "i64[4]"),  # the first row's read, datalink, guidance, observers times
     ),
-    # the clear guard (cosim.kernel.loop.CompiledSteps.arm_guard): while guidance's
-    # answer stays "clear", the guidance steps the kernel flies through itself, each the
-    # nominal direction's conflict test (guidance.single.resolve_one,
-    # cosim_resolve_exact) on the roles read
+    # the guard (cosim.kernel.loop.CompiledSteps.arm_guard): the guidance steps the
+    # kernel decides itself on the roles read, as guidance.resolve's fast paths do
+    # (stepper.c's guard_step)
     "Guard": (
         ("on", "i64"),  # 0: every guidance step goes back to Python
         ("check_first", "i64"),  # k_from is a guidance step still to test (a new trace)
