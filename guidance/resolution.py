@@ -245,9 +245,8 @@ def clear_test(
     semi-axes ``s`` (3 N floats each); else None. The answer is then `clear_decision`
     whenever the own UAV's current direction is a unit vector `plain_arguments` accepts
     and the line meets no region within ``look`` and starts outside every one (the step
-    kernel's guard, cosim.kernel.loop, tests that on the plant's outputs). With one
-    target, where the line meets its region, `resolve` answers by
-    `guidance.single.one_target` on the same inputs (the guard's avoiding steps)."""
+    kernel's guard, cosim.kernel.loop, tests that on the plant's outputs, and decides
+    the avoiding steps of `resolve`'s fast paths from the same inputs)."""
     if not (FAST_PATHS and _ROUNDS == 1):
         return None
     args = plain_arguments(
@@ -392,11 +391,8 @@ def _recover(p, V, n, P, VT, S, mode, look, cur, seed, iterations, margin, insid
     """
     S2 = S.copy()
     S2[inside] *= (rho * (1.0 - 1e-9))[:, None]
-    # as `resolve` decides against the shrunk regions: its fast paths first
-    inner = resolve(
-        p, V, n, P, VT, S2, mode=mode, look_ahead_s=look, margin=1.0, current=cur, seed=seed,
-        iterations=iterations, rotations=rot,
-    )  # fmt: skip
+    kw = dict(look_ahead_s=look, margin=1.0, current=cur, seed=seed, iterations=iterations)
+    inner = resolve(p, V, n, P, VT, S2, mode=mode, rotations=rot, **kw)  # its fast paths too
     j = int(np.argmin(rho))
     k = int(inside[j])
     depth = min(1.0, max(0.0, (1.0 - float(rho[j])) / (1.0 - 1.0 / margin)))
