@@ -410,9 +410,11 @@ class CompiledSteps:
         every later guidance step whose answer it decides as guidance would, on the
         plant's outputs as the data link passes them (`cosim.master.DataLink.truth_view`):
         the "clear" nominal while the nominal direction's line stays clear of every
-        region (`guidance.resolution.clear_test`), and with one target, and the exact
-        curve search compiled, `guidance.single.one_target`'s answer where it meets its
-        region. `run` records those decisions as `guide` would have, with their causes;
+        region (`guidance.resolution.clear_test`), and with exact mode's search compiled
+        the avoiding answers of `resolve`'s fast paths inside the flight-path envelope
+        (one target: `guidance.single.one_target`; more: the compiled resolution), on the
+        targets guidance knows at ``k``. `run` records those decisions as `guide` would
+        have, with their causes;
         at the first guidance step the kernel does not decide the run stops and Python
         guides. Not with a watchdog (its take-over must find every decision in the
         trace) or a pilot."""
