@@ -237,12 +237,12 @@ def resolve(
 
 def clear_test(
     p_own, speed, nominal, p_targets, v_targets, semi_axes, *, look_ahead_s, margin, current
-) -> tuple[list[float], float, list[float], float, list[float]] | None:
+) -> tuple[list[float], float, float, list[float]] | None:
     """When `resolve` in exact mode, regions aligned, decides a "clear" answer for these
     arguments by the nominal direction's conflict test alone (`resolve_one` for one
     target, the compiled kernel for more), the test's inputs as plain floats: ``(n, V,
-    m, look, s)``, ``n`` the unit nominal, ``m`` 1 / s**2 of every target's margined
-    semi-axes ``s`` (3 N floats each); else None. The answer is then `clear_decision`
+    look, s)``, ``n`` the unit nominal, ``s`` every target's margined semi-axes (3 N
+    floats; the test takes 1 / s**2 of them); else None. The answer is then `clear_decision`
     whenever the own UAV's current direction is a unit vector `plain_arguments` accepts
     and the line meets no region within ``look`` and starts outside every one (the step
     kernel's guard, cosim.kernel.loop, tests that on the plant's outputs, and decides
@@ -258,7 +258,7 @@ def clear_test(
     _, V, n, _, _, _, s, look, N = args
     if min(s) < 1e-100 or (N > 1 and exact_kernel() is None):
         return None
-    return n, V, [1.0 / (a * a) for a in s], look, s
+    return n, V, look, s
 
 
 def _checked(

@@ -37,7 +37,6 @@ class GuardPlan(NamedTuple):
 
     n: list[float]  # the unit nominal direction
     V: float  # own speed, m/s
-    m: list[float]  # 1 / s**2 of each known target's margined semi-axes (3 each), 1/m^2
     look: float  # the look-ahead, s
     every: int  # the guidance period, steps
     s: list[float]  # each known target's margined semi-axes (3 each), m
@@ -150,7 +149,7 @@ class PythonController:
         """What the step kernel's guard needs to fly through the guidance steps after
         the latest one itself (cosim.kernel.loop), or None: exact mode, a fixed nominal,
         the regions aligned, no look-ahead to fly; its targets are those guidance knew
-        at the latest step (their number is that of ``m`` over 3). The guard then
+        at the latest step (their number is that of ``s`` over 3). The guard then
         decides every later guidance step that `guidance.resolution.clear_test`'s
         inputs decide: "clear" while the nominal direction's line stays clear of every
         region, and with exact mode's search compiled the avoiding answers of its fast
@@ -168,8 +167,8 @@ class PythonController:
         got = clear_test(*args, **common)  # on the targets known
         if got is None:
             return None
-        n, V, m, look, s = got
-        return GuardPlan(n, V, m, look, fc.every, s, fc.pitch_limit)
+        n, V, look, s = got
+        return GuardPlan(n, V, look, fc.every, s, fc.pitch_limit)
 
     def adopt(self, dec: guidance.Decision) -> None:
         """Fly ``dec``, a decision the step kernel's guard took at a guidance step

@@ -430,16 +430,16 @@ class CompiledSteps:
         got = plan()
         slots = np.flatnonzero(link.known).astype(np.int64)  # the targets guidance knows
         n_t = len(slots)
-        if got is None or n_t == 0 or len(got.m) != 3 * n_t:
+        if got is None or n_t == 0 or len(got.s) != 3 * n_t:
             return False
-        exact = self._exact(self.kernel.n_targets)
+        exact = self._exact()
         if exact is None and controller.fc.decision.status != "clear":
             return False  # only clear steps to fly: the next one would stop the guard
         every = got.every
         # a call makes at most a trace's rows of steps: a record per guidance step
         records = np.empty((self.recorder.trace.rows // max(1, every) + 2, 5 + 4 * n_t))
-        m_rows = np.array(got.m, float)
         s_rows = np.array(got.s, float)
+        m_rows = 1.0 / (s_rows * s_rows)  # as plain_one's conflict test takes them
         g = self.kernel.guard
         g.on, g.check_first, g.every, g.dead_reckon = 1, 0, every, int(seen[0])
         g.V, g.look, g.rounding = got.V, got.look, DISCRIMINANT_ROUNDING
@@ -458,7 +458,7 @@ class CompiledSteps:
         self._guard = (got.n, seen[1], controller, records, (m_rows, s_rows, slots), link.known)
         return True
 
-    def _exact(self, n_t: int):
+    def _exact(self):
         """The guard's compiled search (`cosim.kernel.exact`): (its input buffer, the
         sample angles' address, a workspace), or None when exact mode's search is not
         this library's (``COSIM_EXACT_KERNEL=0``, none installed). The workspace grows
@@ -468,7 +468,7 @@ class CompiledSteps:
             kernel = exact_kernel()
             if not isinstance(kernel, CompiledExact) or kernel.library is not self.kernel.lib:
                 return None
-            inp = np.array([*kernel.header, *(0.0,) * (9 * n_t)])
+            inp = np.array([*kernel.header, *(0.0,) * (9 * self.kernel.n_targets)])
             bufs = self._exact_bufs = (inp, kernel.circle_at, np.empty(GUARD_WORK))
         if need > len(bufs[2]):
             bufs = self._exact_bufs = (bufs[0], bufs[1], np.empty(need))

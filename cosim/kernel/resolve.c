@@ -636,6 +636,16 @@ void cosim_conflict_fields(const double *r, const double *v, const double *m, do
     *t2_out = t2;
 }
 
+/* The look-ahead's reach test of a target (r = p_own - p_t, w its velocity, s its margined
+ * semi-axes): some direction of the own UAV at speed V can meet the region within look. */
+static int within_reach(const double *r, const double *w, const double *s, double V,
+                        double look) {
+    if (!isfinite(look)) return 1;
+    double gap = sqrt(dot3(r, r)) - fmax(fmax(s[0], s[1]), s[2]);
+    double reach = (V + sqrt(dot3(w, w))) * look;
+    return gap <= reach;
+}
+
 /* guidance.single.samples_for_rows: more samples for elongated ellipsoids. */
 static int samples_for(const double *s, int K, const double *in) {
     double ratio = -INFINITY;
@@ -663,13 +673,8 @@ int64_t cosim_one_target(double *in, const double *circle, double *work, int64_t
                          double look, const double *cur, const double *r, const double *vt,
                          const double *sm, double *u) {
     const double V = in[IN_V];
-    const double vv = vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2];
-    if (isfinite(look)) {
-        double gap = sqrt(dot3(r, r)) - fmax(fmax(sm[0], sm[1]), sm[2]);
-        double reach = (V + sqrt(vv)) * look;
-        if (!(gap <= reach)) return 0;
-    }
-    if (!(V * V - vv > 0.0)) return 0;
+    if (!within_reach(r, vt, sm, V, look)) return 0;
+    if (!(V * V - dot3(vt, vt) > 0.0)) return 0;
     double *rows = in + IN_ROWS;
     for (int i = 0; i < 3; i++) {
         in[IN_CUR + i] = cur[i];
@@ -743,11 +748,7 @@ EXPORT int64_t cosim_resolve_exact(int N, const double *in, const double *circle
     for (int k = 0; k < N; k++) {
         const double *w = VT + 3 * k, *s = S + 3 * k;
         double rk[3] = {r[3 * k], r[3 * k + 1], r[3 * k + 2]};
-        if (isfinite(look)) {
-            double gap = sqrt(dot3(rk, rk)) - fmax(fmax(s[0], s[1]), s[2]);
-            double reach = (V + sqrt(dot3(w, w))) * look;
-            if (!(gap <= reach)) continue;
-        }
+        if (!within_reach(rk, w, s, V, look)) continue;
         for (int i = 0; i < 3; i++) {
             r[3 * K + i] = rk[i];
             vt[3 * K + i] = w[i];
