@@ -15,7 +15,9 @@ The numpy code is the oracle (tests/cosim/kernel/test_compiled_exact.py).
 from __future__ import annotations
 
 import ctypes
+import functools
 import os
+import struct
 import threading
 from itertools import compress
 
@@ -137,9 +139,8 @@ class CompiledExact:
         lists of floats (P, VT, S: 3 N each, S margined): None, or (status, u,
         t_entry, conflicting, considered, active)."""
         buf = self._buffers(N)
-        inp, h = buf.inp, self._h
-        inp[0:7] = [V, *n, *cur]
-        inp[h - 4 : h + 9 * N] = [*p, look, *P, *VT, *S]
+        _packer(7)(buf.inp, 0, V, *n, *cur)
+        _packer(4 + 9 * N)(buf.inp, 8 * (self._h - 4), *p, look, *P, *VT, *S)
         code = self._run(buf, self._resolve, N)
         if code == 0:
             return None
@@ -157,6 +158,13 @@ class CompiledExact:
             return None
         out = buf.out[: 3 + K]
         return out[:3], list(compress(range(K), out[3:]))
+
+
+@functools.lru_cache(maxsize=64)
+def _packer(n: int):
+    """Writes n floats into a buffer at a byte offset: half the cost of a ctypes slice
+    assignment for the rows of a few targets."""
+    return struct.Struct(f"{n}d").pack_into
 
 
 def resolved(code: int, n: list[float], out: list[float], N: int) -> tuple:

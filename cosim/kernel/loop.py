@@ -71,7 +71,7 @@ __all__ = [
 
 
 #: doubles of the guard's first workspace: enough for one target at the most samples
-#: (resolve.c's core_size(1, 1024) is 100,385); a step that needs more goes back to
+#: (resolve.c's core_size(1, 1024) is 98,593); a step that needs more goes back to
 #: Python, and the next arm brings what it needed
 GUARD_WORK = 1 << 17
 

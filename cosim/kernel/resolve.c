@@ -30,6 +30,17 @@
 
 #define EXPORT __attribute__((visibility("default")))
 #define INLINE static inline __attribute__((always_inline))
+/*
+ * The sampling, the feasible-sample search and the core in an AVX2 version too, chosen
+ * when the library loads (GCC's function multiversioning, on x86-64 with glibc): wider
+ * vectors for the same operations, each correctly rounded and none contracted
+ * (-ffp-contract=off), so the same bits as the baseline version.
+ */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__)
+#define WIDE __attribute__((target_clones("avx2", "default")))
+#else
+#define WIDE
+#endif
 
 static const double PI = 3.14159265358979323846; /* math.pi */
 
@@ -82,6 +93,7 @@ INLINE int point(const Cones *C, int k, int lower, double c, double sn, double *
  * without branches (the root's two forms share one division) so that the compiler
  * can run several samples at once; the results are the scalar code's to the bit.
  */
+WIDE
 static void sample_curve(const Cones *C, int k, const double *restrict ct,
                          const double *restrict st, double *restrict U,
                          double *restrict valid, double *restrict f) {
@@ -172,14 +184,18 @@ static int pick(const double *U, const int *sel, int L, const double *n, const d
  * Where either side wins by more than 1e-12 nn (a hundred times what rounding in these
  * sums can reach) the sign and the tolerance test are the exact kappa's, and the entry
  * is -inf or +inf for them; elsewhere, and at the ends of a vertex's bracket, it is the
- * exact kappa (`kappa`: the numpy code's operations).
+ * exact kappa (`kappa`: the numpy code's operations). An entry's state is one byte
+ * (whether it is known, and which of the three it is), the exact values kept beside:
+ * the search reads few entries of the S x K, scattered, and bytes keep them in cache.
  */
+enum { NOT_YET, OUTSIDE, BEYOND, EXACT }; /* an entry's state */
+
 typedef struct {
     const Cones *C;
-    double *kap;     /* S x K entries, each valid once its bit in `known` is set */
-    uint64_t *known; /* S x words bits: which entries are computed */
-    int words;       /* 64-bit words of `known` per sample */
-    double *nbad, *many; /* S counts, S flags: NaN until computed */
+    int8_t *state; /* S x K: NOT_YET, or the screen's answer: -inf, +inf, or kap holds it */
+    double *kap;   /* S x K, only the EXACT entries written or read (a compact hot set) */
+    int32_t *nbad; /* S counts of cones beyond the tolerance, -1 until computed */
+    int8_t *many;  /* S flags (`two_bad`), -1 until computed */
     const double *U;
     int per_curve; /* B M samples */
 } Rows;
@@ -197,18 +213,27 @@ INLINE double screened(const Cones *C, int j, const double *u) {
 
 /* entry j of (valid) sample x's row, x on curve k: 0 for k, as the numpy code sets it */
 INLINE double entry(const Rows *R, int x, int k, int j) {
-    double *e = R->kap + (int64_t)x * R->C->K + j;
-    uint64_t *w = R->known + (int64_t)x * R->words + (j >> 6), bit = (uint64_t)1 << (j & 63);
-    if (!(*w & bit)) {
-        *e = j == k ? 0.0 : screened(R->C, j, R->U + 3 * x);
-        *w |= bit;
+    if (j == k) return 0.0;
+    const int64_t at = (int64_t)x * R->C->K + j;
+    int8_t *st = R->state + at;
+    if (*st == NOT_YET) {
+        double e = screened(R->C, j, R->U + 3 * x);
+        if (e == -INFINITY) {
+            *st = OUTSIDE;
+        } else if (e == INFINITY) {
+            *st = BEYOND;
+        } else {
+            *st = EXACT;
+            R->kap[at] = e;
+        }
+        return e;
     }
-    return *e;
+    return *st == OUTSIDE ? -INFINITY : *st == BEYOND ? INFINITY : R->kap[at];
 }
 
 /* how many cones (valid) sample x of curve k is beyond the tolerance of */
-static double bad_count(const Rows *R, int x, int k) {
-    if (isnan(R->nbad[x])) {
+static int bad_count(const Rows *R, int x, int k) {
+    if (R->nbad[x] < 0) {
         int cnt = 0;
         for (int j = 0; j < R->C->K; j++) cnt += entry(R, x, k, j) > R->C->tol;
         R->nbad[x] = cnt;
@@ -223,12 +248,12 @@ static double bad_count(const Rows *R, int x, int k) {
  * last on this curve (`hint`) and stops at the second violated one.
  */
 INLINE int two_bad(const Rows *R, int x, int k, int *hint) {
-    double *m = R->many + x;
-    if (isnan(*m)) {
+    int8_t *m = R->many + x;
+    if (*m < 0) {
         const int K = R->C->K;
         int cnt = 0;
-        if (!isnan(R->nbad[x])) {
-            cnt = (int)R->nbad[x];
+        if (R->nbad[x] >= 0) {
+            cnt = R->nbad[x];
         } else {
             for (int h = 0; h < 2 && cnt < 2; h++)
                 cnt += hint[h] >= 0 && entry(R, x, k, hint[h]) > R->C->tol;
@@ -240,7 +265,7 @@ INLINE int two_bad(const Rows *R, int x, int k, int *hint) {
         }
         *m = cnt >= 2;
     }
-    return *m != 0.0;
+    return *m;
 }
 
 /*
@@ -250,14 +275,15 @@ INLINE int two_bad(const Rows *R, int x, int k, int *hint) {
  * starts with the cone that made the previous sample infeasible (neighbouring samples
  * mostly lie in the same cone), so an infeasible sample costs about one entry.
  */
+WIDE
 static int feasible_sample(const Rows *R, int k, const double *f, const double *valid) {
     int top = -1, first = 0;
     const int K = R->C->K, base = k * R->per_curve;
     for (int x = base; x < base + R->per_curve; x++) {
         if (valid[x] == 0.0 || !isfinite(f[x]) || (top >= 0 && !(f[x] > f[top]))) continue;
         int ok = 1;
-        if (!isnan(R->nbad[x])) {
-            ok = R->nbad[x] == 0.0;
+        if (R->nbad[x] >= 0) {
+            ok = R->nbad[x] == 0;
         } else {
             for (int a = 0; a < K && ok; a++) {
                 int j = first + a < K ? first + a : first + a - K;
@@ -296,7 +322,7 @@ EXPORT void cosim_circle(int M, double *out) {
 static int64_t core_size(int64_t K, int64_t M) {
     int64_t S = K * 2 * M; /* samples */
     int64_t cand = S + 2 * S + K;
-    return 27 * K + S * (7 + K) + S * 8 + S * 13 + cand * 5 + cand + 2 * M + S * ((K + 63) / 64);
+    return 27 * K + S * (7 + K) + S * 8 + S * 13 + cand * 5 + cand + 2 * M + (S * K + 7) / 8;
 }
 
 /*
@@ -305,6 +331,7 @@ static int64_t core_size(int64_t K, int64_t M) {
  * and act[K] (1 for the active cones: the own curve, the vertex's other cone, and every
  * cone with |kappa| <= active there). Returns 1 when decided, 0 when declined.
  */
+WIDE
 static int exact_core(int K, int M, const double *in, const double *circle, const double *r,
                       const double *vt, const double *sm, double *work, double *u_out,
                       double *act) {
@@ -371,7 +398,7 @@ static int exact_core(int K, int M, const double *in, const double *circle, cons
     p += S;
     double *valid = p;
     p += S;
-    double *nbad = p;
+    int32_t *nbad = (int32_t *)p; /* S ints in S doubles */
     p += S;
     double *sd = p;
     p += S;
@@ -463,14 +490,13 @@ static int exact_core(int K, int M, const double *in, const double *circle, cons
          * of cones a sample is beyond the tolerance of where a sign change asks for it
          * (`bad_count`), and what the search for each curve's best feasible sample
          * tests (`feasible_sample`), each on its first use. */
-        double *many = p;
+        int8_t *many = (int8_t *)p; /* S bytes in S doubles */
         p += S;
-        const int words = (K + 63) / 64;
-        uint64_t *known = (uint64_t *)p; /* S words doubles hold as many uint64 */
-        p += (int64_t)S * words;
-        memset(known, 0, sizeof(uint64_t) * S * words);
-        memset(nbad, 0xff, sizeof(double) * S); /* all bits set: a NaN */
-        memset(many, 0xff, sizeof(double) * S);
+        int8_t *state = (int8_t *)p; /* S K bytes in (S K + 7) / 8 doubles */
+        p += ((int64_t)S * K + 7) / 8;
+        memset(state, NOT_YET, (size_t)S * K);
+        memset(nbad, 0xff, sizeof(int32_t) * S); /* all bits set: -1 */
+        memset(many, 0xff, (size_t)S);
         C.scr = p; /* per cone: 1 / s[3], cos_a**2, (cos_a + tol sin_a)**2 */
         p += 5 * K;
         for (int j = 0; j < K; j++) {
@@ -479,7 +505,7 @@ static int exact_core(int K, int M, const double *in, const double *circle, cons
             C.scr[5 * j + 3] = C.cos_a[j] * C.cos_a[j];
             C.scr[5 * j + 4] = lim * lim;
         }
-        Rows R = {&C, kap, known, words, nbad, many, U, B * M};
+        Rows R = {&C, state, kap, nbad, many, U, B * M};
         for (int c = 0; c < K * B; c++) {
             int base = c * M;
             for (int i = 0; i < M; i++) {
