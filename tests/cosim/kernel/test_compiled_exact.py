@@ -4,7 +4,11 @@ The numpy code of guidance.resolution is the oracle: on seeded random encounters
 16 targets (slower and faster than the own UAV, round and elongated regions, conflicts
 and clear paths, finite and infinite look-aheads) every field of the Decision is the
 same with the compiled path installed and without it: status, reason, conflicting,
-considered and active targets and the entry times exactly, the direction to 1e-9.
+considered and active targets and the entry times exactly, the direction and the turn
+to 1e-9, and to 1e-7 at a vertex of two cones: there both paths start from curves
+sampled by a BLAS matrix product, whose last bits vary with the BLAS kernel (OpenBLAS's Haswell and
+SkylakeX kernels on this machine move a vertex direction by up to 1.3e-8 in either
+path, the numpy code against itself included).
 """
 
 from __future__ import annotations
@@ -84,16 +88,17 @@ def encounter(rng: np.random.Generator, k: int, speed: float, conflicts: bool):
 
 def same(a, b) -> str | None:
     """The first field in which two decisions differ, or None."""
+    tol = 1e-7 if a.reason.startswith("vertex") else 1e-9
     for f in dataclasses.fields(a):
         x, y = getattr(a, f.name), getattr(b, f.name)
         if f.name == "direction":
-            if np.abs(x - y).max() > 1e-9:
+            if np.abs(x - y).max() > tol:
                 return f"direction {x} against {y}"
         elif f.name == "t_entry_s":
             if not np.array_equal(x, y, equal_nan=True):
                 return f"t_entry_s {x} against {y}"
         elif f.name == "turn_rad":
-            if abs(x - y) > 1e-9:
+            if abs(x - y) > tol:
                 return f"turn_rad {x} against {y}"
         elif x != y:
             return f"{f.name} {x!r} against {y!r}"
