@@ -7,7 +7,7 @@ same with the compiled path installed and without it: status, reason, conflictin
 considered and active targets and the entry times exactly, the direction and the turn
 to 1e-9, and to 1e-7 at a vertex of two cones: there both paths start from curves
 sampled by a BLAS matrix product, whose last bits vary with the BLAS kernel
-(OpenBLAS's Haswell and SkylakeX kernels on this machine move a vertex direction by up
+(OpenBLAS's Haswell and SkylakeX kernels on an AMD EPYC move a vertex direction by up
 to 1.3e-8 in either path, the numpy code against itself included).
 """
 
